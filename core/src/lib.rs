@@ -1,0 +1,22 @@
+//! oxotica-core: the robot model from URDF and its kinematics with analytic Jacobians.
+//!
+//! ```no_run
+//! use std::sync::Arc;
+//! use oxotica_core::{FrameRequest, Kinematics, Robot};
+//! let robot = Arc::new(Robot::from_urdf_file("configs/robots/kuka_lwr.urdf")?);
+//! let mut kin = Kinematics::new(robot.clone());
+//! let tip = kin.add_frame(FrameRequest::link("lwr_flange"))?;
+//! kin.update(&[0.0; 7])?;
+//! let mut jac = nalgebra::Matrix6xX::zeros(robot.dof());
+//! kin.jacobian(tip, &mut jac);
+//! println!("{}", kin.pose(tip).translation.vector);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+pub mod error;
+pub mod kinematics;
+pub mod robot;
+
+pub use error::{KinematicsError, ModelError};
+pub use kinematics::{FrameId, FrameRequest, Kinematics};
+pub use robot::{CollisionShape, Geometry, Joint, JointDrive, JointKind, Link, Mimic, Robot, RobotModel};

@@ -1,0 +1,624 @@
+//! Robot model from URDF: the kinematic tree, joint limits, mimic joints, collision geometry,
+//! and the choice of which joints the optimisation controls.
+//!
+//! [`RobotModel`] is the URDF as a validated tree. [`Robot`] adds the controlled-joint
+//! selection (the state vector `x`), the values at which the other joints are held, and the
+//! pose of the root link in the world. Both are immutable once built; the kinematics
+//! ([`crate::Kinematics`]) share a `Robot` through an `Arc`.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
+
+use crate::error::ModelError;
+
+/// Kind of a joint, as far as kinematics care.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about the axis, bounded by position limits.
+    Revolute,
+    /// Rotation about the axis, unbounded.
+    Continuous,
+    /// Translation along the axis.
+    Prismatic,
+    /// Rigid connection.
+    Fixed,
+}
+
+impl JointKind {
+    /// True for joints that move (everything but `Fixed`).
+    pub fn is_movable(self) -> bool {
+        self != JointKind::Fixed
+    }
+}
+
+/// `q_joint = multiplier * q_master + offset`, as in the URDF `<mimic>` tag.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mimic {
+    /// Index of the joint followed.
+    pub master: usize,
+    pub multiplier: f64,
+    pub offset: f64,
+}
+
+/// One URDF joint, validated: finite origin, unit axis, ordered limits.
+#[derive(Debug, Clone)]
+pub struct Joint {
+    name: String,
+    kind: JointKind,
+    parent_link: usize,
+    child_link: usize,
+    origin: Isometry3<f64>,
+    axis: Unit<Vector3<f64>>,
+    lower: f64,
+    upper: f64,
+    velocity: f64,
+    mimic: Option<Mimic>,
+}
+
+impl Joint {
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    pub fn kind(&self) -> JointKind {
+        self.kind
+    }
+    /// Index of the parent link in [`RobotModel::links`].
+    pub fn parent_link(&self) -> usize {
+        self.parent_link
+    }
+    /// Index of the child link in [`RobotModel::links`].
+    pub fn child_link(&self) -> usize {
+        self.child_link
+    }
+    /// Pose of the joint frame in the parent link frame (the URDF `<origin>`).
+    pub fn origin(&self) -> &Isometry3<f64> {
+        &self.origin
+    }
+    /// Joint axis in the joint frame (unit length).
+    pub fn axis(&self) -> &Unit<Vector3<f64>> {
+        &self.axis
+    }
+    /// Position limits; `-inf..inf` for continuous joints and for limits a URDF 1.2 file omits.
+    pub fn position_limits(&self) -> (f64, f64) {
+        (self.lower, self.upper)
+    }
+    /// Velocity limit (rad/s or m/s); `inf` when the URDF gives none.
+    pub fn velocity_limit(&self) -> f64 {
+        self.velocity
+    }
+    pub fn mimic(&self) -> Option<&Mimic> {
+        self.mimic.as_ref()
+    }
+}
+
+/// A primitive or mesh collision shape, in URDF conventions (cylinder and capsule along z).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Geometry {
+    Box { size: Vector3<f64> },
+    Cylinder { radius: f64, length: f64 },
+    Capsule { radius: f64, length: f64 },
+    Sphere { radius: f64 },
+    /// Kept by name only: kinematics never loads mesh files.
+    Mesh { filename: String, scale: Vector3<f64> },
+}
+
+/// A collision shape rigidly attached to a link.
+#[derive(Debug, Clone)]
+pub struct CollisionShape {
+    /// Pose of the shape in the link frame.
+    pub origin: Isometry3<f64>,
+    pub geometry: Geometry,
+}
+
+/// One URDF link.
+#[derive(Debug, Clone)]
+pub struct Link {
+    name: String,
+    parent_joint: Option<usize>,
+    collisions: Vec<CollisionShape>,
+}
+
+impl Link {
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The joint whose child this link is; `None` for the root.
+    pub fn parent_joint(&self) -> Option<usize> {
+        self.parent_joint
+    }
+    pub fn collisions(&self) -> &[CollisionShape] {
+        &self.collisions
+    }
+}
+
+/// The URDF as a validated kinematic tree.
+#[derive(Debug, Clone)]
+pub struct RobotModel {
+    name: String,
+    links: Vec<Link>,
+    joints: Vec<Joint>,
+    root_link: usize,
+    /// Joint indices such that a parent joint always comes before its descendants.
+    topological_order: Vec<usize>,
+}
+
+impl RobotModel {
+    /// Reads and validates a URDF file. Mesh files it names are not opened.
+    pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::parse(&text, Some(path))
+    }
+
+    /// Parses and validates URDF text.
+    pub fn from_urdf_str(text: &str) -> Result<Self, ModelError> {
+        Self::parse(text, None)
+    }
+
+    fn parse(text: &str, origin: Option<&Path>) -> Result<Self, ModelError> {
+        let urdf = urdf_rs::read_from_string(text).map_err(|e| ModelError::Parse {
+            origin: origin.map(Path::to_path_buf),
+            message: e.to_string(),
+        })?;
+        Self::from_urdf(&urdf)
+    }
+
+    /// Builds the tree from an already parsed `urdf_rs::Robot`.
+    pub fn from_urdf(urdf: &urdf_rs::Robot) -> Result<Self, ModelError> {
+        if urdf.links.is_empty() {
+            return Err(ModelError::NoLinks);
+        }
+        let mut link_index = HashMap::new();
+        let mut links = Vec::with_capacity(urdf.links.len());
+        for link in &urdf.links {
+            if link_index.insert(link.name.clone(), links.len()).is_some() {
+                return Err(ModelError::DuplicateName { kind: "link", name: link.name.clone() });
+            }
+            links.push(Link {
+                name: link.name.clone(),
+                parent_joint: None,
+                collisions: convert_collisions(link)?,
+            });
+        }
+
+        let mut joint_index = HashMap::new();
+        let mut joints = Vec::with_capacity(urdf.joints.len());
+        for joint in &urdf.joints {
+            if joint_index.insert(joint.name.clone(), joints.len()).is_some() {
+                return Err(ModelError::DuplicateName { kind: "joint", name: joint.name.clone() });
+            }
+            let find_link = |role: &'static str, name: &str| {
+                link_index.get(name).copied().ok_or_else(|| ModelError::UnknownLink {
+                    joint: joint.name.clone(),
+                    role,
+                    link: name.to_string(),
+                })
+            };
+            let parent_link = find_link("parent", &joint.parent.link)?;
+            let child_link = find_link("child", &joint.child.link)?;
+            if let Some(first) = links[child_link].parent_joint {
+                return Err(ModelError::TwoParents {
+                    link: links[child_link].name.clone(),
+                    first: joints_name(&joints, first),
+                    second: joint.name.clone(),
+                });
+            }
+            links[child_link].parent_joint = Some(joints.len());
+            joints.push(convert_joint(joint, parent_link, child_link)?);
+        }
+
+        // Mimic references are resolved once every joint is known.
+        for (urdf_joint, joint) in urdf.joints.iter().zip(joints.iter_mut()) {
+            let Some(mimic) = &urdf_joint.mimic else { continue };
+            if !joint.kind.is_movable() {
+                continue; // a fixed joint has nothing to mimic with
+            }
+            let master = *joint_index.get(&mimic.joint).ok_or_else(|| {
+                ModelError::UnknownMimicMaster { joint: joint.name.clone(), master: mimic.joint.clone() }
+            })?;
+            let multiplier = mimic.multiplier.unwrap_or(1.0);
+            let offset = mimic.offset.unwrap_or(0.0);
+            if !multiplier.is_finite() || !offset.is_finite() {
+                return Err(ModelError::InvalidJoint {
+                    joint: joint.name.clone(),
+                    what: "mimic multiplier and offset must be finite".into(),
+                });
+            }
+            joint.mimic = Some(Mimic { master, multiplier, offset });
+        }
+        for (j, joint) in joints.iter().enumerate() {
+            if let Some(m) = &joint.mimic
+                && !joints[m.master].kind.is_movable()
+            {
+                return Err(ModelError::InvalidJoint {
+                    joint: joints[j].name.clone(),
+                    what: format!("mimics fixed joint '{}'", joints[m.master].name),
+                });
+            }
+        }
+
+        let roots: Vec<usize> = (0..links.len()).filter(|&l| links[l].parent_joint.is_none()).collect();
+        if roots.len() != 1 {
+            let mut names: Vec<&str> = roots.iter().map(|&l| links[l].name.as_str()).collect();
+            if names.len() > 8 {
+                names.truncate(8);
+                names.push("...");
+            }
+            // No root at all means every link has a parent: the joints must loop.
+            if roots.is_empty() {
+                return Err(ModelError::Cycle { link: links[0].name.clone() });
+            }
+            return Err(ModelError::RootCount { count: roots.len(), names: names.join(", ") });
+        }
+        let root_link = roots[0];
+        let topological_order = topological_joint_order(&links, &joints, root_link)?;
+        let model = RobotModel {
+            name: urdf.name.clone(),
+            links,
+            joints,
+            root_link,
+            topological_order,
+        };
+        for j in 0..model.joints.len() {
+            model.resolve_mimic(j)?; // rejects mimic cycles up front
+        }
+        Ok(model)
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+    pub fn root_link(&self) -> usize {
+        self.root_link
+    }
+    /// Joint indices, parents before children.
+    pub fn topological_order(&self) -> &[usize] {
+        &self.topological_order
+    }
+    pub fn link_index(&self, name: &str) -> Option<usize> {
+        self.links.iter().position(|l| l.name == name)
+    }
+    pub fn joint_index(&self, name: &str) -> Option<usize> {
+        self.joints.iter().position(|j| j.name == name)
+    }
+
+    /// Movable joints that are not mimic joints, in URDF file order: the default state vector.
+    pub fn independent_joints(&self) -> Vec<usize> {
+        (0..self.joints.len())
+            .filter(|&j| self.joints[j].kind.is_movable() && self.joints[j].mimic.is_none())
+            .collect()
+    }
+
+    /// Follows a mimic chain to the independent joint it ends at:
+    /// `q_j = multiplier * q_root + offset`. Returns `(root, multiplier, offset)`.
+    fn resolve_mimic(&self, joint: usize) -> Result<(usize, f64, f64), ModelError> {
+        let (mut current, mut multiplier, mut offset) = (joint, 1.0, 0.0);
+        for _ in 0..=self.joints.len() {
+            match self.joints[current].mimic {
+                None => return Ok((current, multiplier, offset)),
+                // q_current = m q_master + o, so q_joint = multiplier (m q_master + o) + offset.
+                Some(m) => {
+                    offset += multiplier * m.offset;
+                    multiplier *= m.multiplier;
+                    current = m.master;
+                }
+            }
+        }
+        Err(ModelError::MimicCycle { joint: self.joints[joint].name.clone() })
+    }
+
+    fn movable_names(&self) -> String {
+        let names: Vec<&str> = self.independent_joints().iter().map(|&j| self.joints[j].name.as_str()).collect();
+        if names.is_empty() { "(none)".into() } else { names.join(", ") }
+    }
+}
+
+fn joints_name(joints: &[Joint], j: usize) -> String {
+    joints[j].name.clone()
+}
+
+fn topological_joint_order(links: &[Link], joints: &[Joint], root: usize) -> Result<Vec<usize>, ModelError> {
+    let mut children: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
+    for (j, joint) in joints.iter().enumerate() {
+        children[joint.parent_link].push(j);
+    }
+    let mut order = Vec::with_capacity(joints.len());
+    let mut stack: Vec<usize> = children[root].iter().rev().copied().collect();
+    while let Some(j) = stack.pop() {
+        order.push(j);
+        stack.extend(children[joints[j].child_link].iter().rev());
+    }
+    if order.len() != joints.len() {
+        // Joints not reached from the root hang off a loop (every link has one parent).
+        let unreached = (0..joints.len()).find(|j| !order.contains(j)).unwrap_or(0);
+        return Err(ModelError::Cycle { link: links[joints[unreached].child_link].name.clone() });
+    }
+    Ok(order)
+}
+
+fn finite_pose(pose: &urdf_rs::Pose) -> Option<Isometry3<f64>> {
+    let [x, y, z] = pose.xyz.0;
+    let [r, p, yaw] = pose.rpy.0;
+    if [x, y, z, r, p, yaw].iter().all(|v| v.is_finite()) {
+        // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z.
+        Some(Isometry3::from_parts(
+            Translation3::new(x, y, z),
+            UnitQuaternion::from_euler_angles(r, p, yaw),
+        ))
+    } else {
+        None
+    }
+}
+
+fn convert_joint(joint: &urdf_rs::Joint, parent_link: usize, child_link: usize) -> Result<Joint, ModelError> {
+    let invalid = |what: String| ModelError::InvalidJoint { joint: joint.name.clone(), what };
+    let kind = match joint.joint_type {
+        urdf_rs::JointType::Revolute => JointKind::Revolute,
+        urdf_rs::JointType::Continuous => JointKind::Continuous,
+        urdf_rs::JointType::Prismatic => JointKind::Prismatic,
+        urdf_rs::JointType::Fixed => JointKind::Fixed,
+        urdf_rs::JointType::Floating => return Err(unsupported(joint, "floating")),
+        urdf_rs::JointType::Planar => return Err(unsupported(joint, "planar")),
+        urdf_rs::JointType::Spherical => return Err(unsupported(joint, "spherical")),
+    };
+    if parent_link == child_link {
+        return Err(invalid("parent and child are the same link".into()));
+    }
+    let origin = finite_pose(&joint.origin).ok_or_else(|| invalid("origin has non-finite values".into()))?;
+    let raw_axis = Vector3::from(joint.axis.xyz.0);
+    let axis = if kind.is_movable() {
+        if !raw_axis.iter().all(|v| v.is_finite()) || raw_axis.norm() < 1e-12 {
+            return Err(invalid(format!("axis {:?} is zero or not finite", joint.axis.xyz.0)));
+        }
+        Unit::new_normalize(raw_axis)
+    } else {
+        Vector3::z_axis()
+    };
+    let limit = &joint.limit;
+    let (lower, upper) = match kind {
+        JointKind::Revolute | JointKind::Prismatic => (limit.lower, limit.upper),
+        JointKind::Continuous | JointKind::Fixed => (f64::NEG_INFINITY, f64::INFINITY),
+    };
+    if lower.is_nan() || upper.is_nan() || lower > upper {
+        return Err(invalid(format!("position limits [{lower}, {upper}] are not an interval")));
+    }
+    if limit.velocity.is_nan() || limit.velocity < 0.0 {
+        return Err(invalid(format!("velocity limit {} is negative or NaN", limit.velocity)));
+    }
+    // URDF < 1.2 defaults a missing velocity limit to 0; read that as "no limit given".
+    let velocity = if limit.velocity > 0.0 { limit.velocity } else { f64::INFINITY };
+    Ok(Joint {
+        name: joint.name.clone(),
+        kind,
+        parent_link,
+        child_link,
+        origin,
+        axis,
+        lower,
+        upper,
+        velocity,
+        mimic: None,
+    })
+}
+
+fn unsupported(joint: &urdf_rs::Joint, kind: &'static str) -> ModelError {
+    ModelError::UnsupportedJointType { joint: joint.name.clone(), kind }
+}
+
+fn convert_collisions(link: &urdf_rs::Link) -> Result<Vec<CollisionShape>, ModelError> {
+    let invalid = |what: String| ModelError::InvalidLink { link: link.name.clone(), what };
+    link.collision
+        .iter()
+        .map(|c| {
+            let origin = finite_pose(&c.origin).ok_or_else(|| invalid("collision origin has non-finite values".into()))?;
+            let positive = |v: f64| v.is_finite() && v > 0.0;
+            let geometry = match &c.geometry {
+                urdf_rs::Geometry::Box { size } => {
+                    if !size.0.iter().all(|&v| positive(v)) {
+                        return Err(invalid(format!("box size {:?} must be positive", size.0)));
+                    }
+                    Geometry::Box { size: Vector3::from(size.0) }
+                }
+                &urdf_rs::Geometry::Cylinder { radius, length } => {
+                    if !positive(radius) || !positive(length) {
+                        return Err(invalid(format!("cylinder radius {radius} / length {length} must be positive")));
+                    }
+                    Geometry::Cylinder { radius, length }
+                }
+                &urdf_rs::Geometry::Capsule { radius, length } => {
+                    if !positive(radius) || !(length.is_finite() && length >= 0.0) {
+                        return Err(invalid(format!("capsule radius {radius} / length {length} must be positive")));
+                    }
+                    Geometry::Capsule { radius, length }
+                }
+                &urdf_rs::Geometry::Sphere { radius } => {
+                    if !positive(radius) {
+                        return Err(invalid(format!("sphere radius {radius} must be positive")));
+                    }
+                    Geometry::Sphere { radius }
+                }
+                urdf_rs::Geometry::Mesh { filename, scale } => Geometry::Mesh {
+                    filename: filename.clone(),
+                    scale: scale.map(|s| Vector3::from(s.0)).unwrap_or_else(|| Vector3::repeat(1.0)),
+                },
+            };
+            Ok(CollisionShape { origin, geometry })
+        })
+        .collect()
+}
+
+/// How one joint's value follows from the state: `q_j = multiplier * x[column] + offset`,
+/// or `q_j = offset` when no controlled joint drives it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointDrive {
+    pub column: Option<usize>,
+    pub multiplier: f64,
+    pub offset: f64,
+}
+
+impl JointDrive {
+    #[inline]
+    pub fn value(&self, x: &[f64]) -> f64 {
+        match self.column {
+            Some(c) => self.multiplier * x[c] + self.offset,
+            None => self.offset,
+        }
+    }
+}
+
+/// A robot model with the joints the optimisation controls (the state `x`), the values the
+/// other joints are held at, and the pose of its root link in the world.
+#[derive(Debug, Clone)]
+pub struct Robot {
+    model: RobotModel,
+    controlled: Vec<usize>,
+    held: Vec<f64>,
+    drives: Vec<JointDrive>,
+    base_pose: Isometry3<f64>,
+}
+
+impl Robot {
+    /// A robot controlling every independent movable joint, in URDF file order, held values 0.
+    pub fn new(model: RobotModel) -> Self {
+        let controlled = model.independent_joints();
+        let held = vec![0.0; model.joints.len()];
+        let mut robot = Robot { model, controlled, held, drives: Vec::new(), base_pose: Isometry3::identity() };
+        robot.drives = robot.compute_drives();
+        robot
+    }
+
+    /// Reads a URDF file; see [`Robot::new`] for the defaults.
+    pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
+        Ok(Self::new(RobotModel::from_urdf_file(path)?))
+    }
+
+    /// Parses URDF text; see [`Robot::new`] for the defaults.
+    pub fn from_urdf_str(text: &str) -> Result<Self, ModelError> {
+        Ok(Self::new(RobotModel::from_urdf_str(text)?))
+    }
+
+    /// Chooses the controlled joints and their order in the state vector. Every other movable
+    /// joint is held at its held value (0 unless set by [`Robot::with_held_value`]).
+    pub fn with_controlled_joints<S: AsRef<str>>(mut self, names: &[S]) -> Result<Self, ModelError> {
+        let mut controlled = Vec::with_capacity(names.len());
+        for name in names {
+            let name = name.as_ref();
+            let j = self.find_joint(name)?;
+            let joint = &self.model.joints[j];
+            if !joint.kind.is_movable() {
+                return Err(ModelError::NotControllable { name: name.into(), why: "it is a fixed joint".into() });
+            }
+            if let Some(m) = &joint.mimic {
+                return Err(ModelError::NotControllable {
+                    name: name.into(),
+                    why: format!("it mimics '{}'; control that joint instead", self.model.joints[m.master].name),
+                });
+            }
+            if controlled.contains(&j) {
+                return Err(ModelError::DuplicateControlled { name: name.into() });
+            }
+            controlled.push(j);
+        }
+        self.controlled = controlled;
+        self.drives = self.compute_drives();
+        Ok(self)
+    }
+
+    /// Sets the value a non-controlled joint is held at.
+    pub fn with_held_value(mut self, name: &str, value: f64) -> Result<Self, ModelError> {
+        if !value.is_finite() {
+            return Err(ModelError::NonFiniteHeldValue { name: name.into(), value });
+        }
+        let j = self.find_joint(name)?;
+        self.held[j] = value;
+        self.drives = self.compute_drives();
+        Ok(self)
+    }
+
+    /// Places the root link in the world.
+    pub fn with_base_pose(mut self, base_pose: Isometry3<f64>) -> Self {
+        self.base_pose = base_pose;
+        self
+    }
+
+    fn find_joint(&self, name: &str) -> Result<usize, ModelError> {
+        self.model.joint_index(name).ok_or_else(|| ModelError::UnknownJoint {
+            name: name.into(),
+            valid: self.model.movable_names(),
+        })
+    }
+
+    fn compute_drives(&self) -> Vec<JointDrive> {
+        (0..self.model.joints.len())
+            .map(|j| {
+                if !self.model.joints[j].kind.is_movable() {
+                    return JointDrive { column: None, multiplier: 0.0, offset: 0.0 };
+                }
+                // Cycles were rejected when the model was built.
+                let (root, multiplier, offset) = self.model.resolve_mimic(j).unwrap_or((j, 1.0, 0.0));
+                match self.controlled.iter().position(|&c| c == root) {
+                    Some(column) => JointDrive { column: Some(column), multiplier, offset },
+                    None => JointDrive { column: None, multiplier: 0.0, offset: multiplier * self.held[root] + offset },
+                }
+            })
+            .collect()
+    }
+
+    pub fn model(&self) -> &RobotModel {
+        &self.model
+    }
+    pub fn base_pose(&self) -> &Isometry3<f64> {
+        &self.base_pose
+    }
+    /// Number of controlled joints: the length of the state vector.
+    pub fn dof(&self) -> usize {
+        self.controlled.len()
+    }
+    /// Joint indices of the state vector's entries.
+    pub fn controlled_joints(&self) -> &[usize] {
+        &self.controlled
+    }
+    /// Names of the state vector's entries.
+    pub fn controlled_joint_names(&self) -> Vec<&str> {
+        self.controlled.iter().map(|&j| self.model.joints[j].name.as_str()).collect()
+    }
+    /// How each joint (by model index) follows from the state.
+    pub fn drives(&self) -> &[JointDrive] {
+        &self.drives
+    }
+    /// Lower and upper position limits of the state vector's entries.
+    pub fn position_limits(&self) -> (Vec<f64>, Vec<f64>) {
+        self.controlled.iter().map(|&j| self.model.joints[j].position_limits()).unzip()
+    }
+    /// Velocity limits of the state vector's entries (`inf` where the URDF gives none).
+    pub fn velocity_limits(&self) -> Vec<f64> {
+        self.controlled.iter().map(|&j| self.model.joints[j].velocity).collect()
+    }
+
+    /// Maps a point of the unit cube to a state within the position limits; unbounded joints
+    /// (continuous, or limits omitted) map to `[-pi, pi]`. Random states for tests and
+    /// benchmarks come from here so that every sampler respects the same limits.
+    pub fn state_from_unit_cube(&self, unit: &[f64]) -> Vec<f64> {
+        assert_eq!(unit.len(), self.dof(), "one unit-cube coordinate per controlled joint");
+        self.controlled
+            .iter()
+            .zip(unit)
+            .map(|(&j, &u)| {
+                let (lo, hi) = self.model.joints[j].position_limits();
+                let (lo, hi) = if lo.is_finite() && hi.is_finite() { (lo, hi) } else { (-std::f64::consts::PI, std::f64::consts::PI) };
+                lo + u * (hi - lo)
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,1 @@
+//! Problem types and the shared-autonomy loop (filled by later issues).

@@ -1,0 +1,1 @@
+//! Solvers (filled by the problems/solvers issue).

@@ -1,0 +1,1 @@
+//! Task-map plugins (filled by the task-map issue).
