@@ -82,6 +82,8 @@ struct ChainJoint {
 struct Frame {
     request: FrameRequest,
     link: usize,
+    /// The request's offset, `None` when it is the identity (most frames: saves a product).
+    offset: Option<Isometry3<f64>>,
     /// Driven joints from the root to `link` not shared with the base chain.
     chain: Vec<ChainJoint>,
     base: Option<BaseFrame>,
@@ -175,7 +177,8 @@ impl Kinematics {
                 Some(BaseFrame { link: base_link, offset: *offset, chain: base_chain })
             }
         };
-        self.frames.push(Frame { request, link, chain, base });
+        let offset = (request.offset != Isometry3::identity()).then_some(request.offset);
+        self.frames.push(Frame { request, link, offset, chain, base });
         self.frame_world.push(Isometry3::identity());
         self.base_world.push(Isometry3::identity());
         self.frame_pose.push(Isometry3::identity());
@@ -300,7 +303,11 @@ impl Kinematics {
             };
         }
         for (i, frame) in self.frames.iter().enumerate() {
-            let world = self.link_world[frame.link] * frame.request.offset;
+            let link = &self.link_world[frame.link];
+            let world = match &frame.offset {
+                Some(offset) => link * offset,
+                None => *link,
+            };
             self.frame_world[i] = world;
             match &frame.base {
                 None => self.frame_pose[i] = world,

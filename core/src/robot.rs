@@ -187,7 +187,7 @@ impl RobotModel {
         }
 
         let mut joint_index = HashMap::new();
-        let mut joints = Vec::with_capacity(urdf.joints.len());
+        let mut joints: Vec<Joint> = Vec::with_capacity(urdf.joints.len());
         for joint in &urdf.joints {
             if joint_index.insert(joint.name.clone(), joints.len()).is_some() {
                 return Err(ModelError::DuplicateName { kind: "joint", name: joint.name.clone() });
@@ -204,7 +204,7 @@ impl RobotModel {
             if let Some(first) = links[child_link].parent_joint {
                 return Err(ModelError::TwoParents {
                     link: links[child_link].name.clone(),
-                    first: joints_name(&joints, first),
+                    first: joints[first].name.clone(),
                     second: joint.name.clone(),
                 });
             }
@@ -324,10 +324,6 @@ impl RobotModel {
     }
 }
 
-fn joints_name(joints: &[Joint], j: usize) -> String {
-    joints[j].name.clone()
-}
-
 fn topological_joint_order(links: &[Link], joints: &[Joint], root: usize) -> Result<Vec<usize>, ModelError> {
     let mut children: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
     for (j, joint) in joints.iter().enumerate() {
@@ -437,7 +433,7 @@ fn convert_collisions(link: &urdf_rs::Link) -> Result<Vec<CollisionShape>, Model
                     Geometry::Cylinder { radius, length }
                 }
                 &urdf_rs::Geometry::Capsule { radius, length } => {
-                    if !positive(radius) || !(length.is_finite() && length >= 0.0) {
+                    if !(positive(radius) && length.is_finite() && length >= 0.0) {
                         return Err(invalid(format!("capsule radius {radius} / length {length} must be positive")));
                     }
                     Geometry::Capsule { radius, length }

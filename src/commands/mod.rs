@@ -1,0 +1,4 @@
+//! What the `oxotica` subcommands do, as library functions the CLI and the tests call.
+
+pub mod bench;
+pub mod kinematics;

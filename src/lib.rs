@@ -1,0 +1,24 @@
+#![doc = include_str!("../README.md")]
+//!
+//! ---
+//!
+//! oxotica: optimisation-based robot motion and shared autonomy, in the style of EXOTica.
+//!
+//! This facade re-exports the workspace crates and holds the command implementations behind
+//! the `oxotica` CLI. It also references every plugin crate so that their `inventory`
+//! registrations are linked into any binary that uses oxotica.
+
+pub use oxotica_core as model;
+pub use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError, ModelError, Robot, RobotModel};
+pub use oxotica_problems as problems;
+pub use oxotica_solvers as solvers;
+pub use oxotica_task_maps as task_maps;
+
+pub mod commands;
+
+/// The bundled KUKA LWR 4 model (`configs/robots/kuka_lwr.urdf`), for commands and benchmarks
+/// that need a robot without a file argument.
+pub const KUKA_LWR_URDF: &str = include_str!("../configs/robots/kuka_lwr.urdf");
+
+/// Tip frame of the bundled LWR.
+pub const KUKA_LWR_FLANGE: &str = "lwr_flange";

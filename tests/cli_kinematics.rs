@@ -1,0 +1,149 @@
+//! `oxotica kinematics` end to end: the binary's JSON, and its errors on bad input.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn repo(path: &str) -> String {
+    format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn oxotica(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_oxotica")).args(args).output().expect("the binary runs")
+}
+
+fn lwr_args<'a>(lwr: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec!["kinematics", "--urdf", lwr, "--frame", "lwr_flange"];
+    args.extend_from_slice(extra);
+    args
+}
+
+fn json_of(out: &Output) -> Value {
+    assert!(out.status.success(), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+}
+
+/// Runs a command that must fail cleanly: non-zero exit, a message on stderr, no panic.
+fn error_of(args: &[&str]) -> String {
+    let out = oxotica(args);
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(!out.status.success(), "expected failure for {args:?}");
+    assert!(!stderr.contains("panicked"), "panicked: {stderr}");
+    assert!(out.stdout.is_empty(), "nothing on stdout on error");
+    stderr
+}
+
+#[test]
+fn flange_at_zero_is_1_1785_m_up() {
+    let lwr = repo("configs/robots/kuka_lwr.urdf");
+    let v = json_of(&oxotica(&lwr_args(&lwr, &["--q", "0,0,0,0,0,0,0"])));
+    let p: Vec<f64> = serde_json::from_value(v["position"].clone()).unwrap();
+    assert!((p[0]).abs() < 1e-12 && p[1].abs() < 1e-12 && (p[2] - 1.1785).abs() < 1e-12, "{p:?}");
+    let jac: Vec<Vec<f64>> = serde_json::from_value(v["jacobian"].clone()).unwrap();
+    assert_eq!((jac.len(), jac[0].len()), (6, 7));
+    // Joint 2 (axis -y) at 0.3105 m swings the flange (0.868 m above it) towards -x.
+    assert!((jac[0][1] + 0.868).abs() < 1e-12, "{:?}", jac[0]);
+    let rot: Vec<Vec<f64>> = serde_json::from_value(v["rotation"].clone()).unwrap();
+    assert_eq!(rot, vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0], vec![0.0, 0.0, 1.0]]);
+}
+
+#[test]
+fn negative_values_and_q_file_arrays() {
+    let lwr = repo("configs/robots/kuka_lwr.urdf");
+    let single = json_of(&oxotica(&lwr_args(&lwr, &["--q", "-0.5,0.3,0,-1.2,0,0.4,0"])));
+    assert_eq!(single["q"][0], -0.5);
+
+    let file: PathBuf = std::env::temp_dir().join(format!("oxotica-q-{}.json", std::process::id()));
+    std::fs::write(&file, "[[0,0,0,0,0,0,0], [-0.5,0.3,0,-1.2,0,0.4,0]]").unwrap();
+    let many = json_of(&oxotica(&lwr_args(&lwr, &["--q-file", file.to_str().unwrap()])));
+    std::fs::remove_file(&file).ok();
+    let many = many.as_array().expect("an array for --q-file");
+    assert_eq!(many.len(), 2);
+    assert_eq!(many[1], single, "the same state gives the same report either way");
+}
+
+#[test]
+fn joints_option_selects_and_orders_the_state() {
+    let lwr = repo("configs/robots/kuka_lwr.urdf");
+    let v = json_of(&oxotica(&lwr_args(&lwr, &["--joints", "lwr_a4,lwr_a2", "--q", "0,0.5"])));
+    let jac: Vec<Vec<f64>> = serde_json::from_value(v["jacobian"].clone()).unwrap();
+    assert_eq!(jac[0].len(), 2);
+    let full = json_of(&oxotica(&lwr_args(&lwr, &["--q", "0,0.5,0,0,0,0,0"])));
+    assert_eq!(v["position"], full["position"]);
+    let full_jac: Vec<Vec<f64>> = serde_json::from_value(full["jacobian"].clone()).unwrap();
+    for row in 0..6 {
+        assert_eq!(jac[row], vec![full_jac[row][3], full_jac[row][1]]);
+    }
+}
+
+#[test]
+fn vendor_urdf_with_mesh_files_that_do_not_exist() {
+    let panda = repo("tests/data/panda_with_meshes.urdf");
+    let v = json_of(&oxotica(&["kinematics", "--urdf", &panda, "--frame", "panda_link8", "--q", "0,0,0,0,0,0,0"]));
+    let p: Vec<f64> = serde_json::from_value(v["position"].clone()).unwrap();
+    // Franka's published flange position at q = 0: x = 0.088, z = 0.333 + 0.316 + 0.384 - 0.107.
+    assert!((p[0] - 0.088).abs() < 1e-12 && p[1].abs() < 1e-12 && (p[2] - 0.926).abs() < 1e-12, "{p:?}");
+}
+
+#[test]
+fn relative_to_expresses_the_frame_in_another_link() {
+    let lwr = repo("configs/robots/kuka_lwr.urdf");
+    let v = json_of(&oxotica(&lwr_args(&lwr, &["--relative-to", "lwr_link_4", "--q", "0,0,0,0,0,0,0"])));
+    let p: Vec<f64> = serde_json::from_value(v["position"].clone()).unwrap();
+    // Link 4 sits at A4, 0.7105 m up; the flange is 0.468 m above it.
+    assert!((p[2] - 0.468).abs() < 1e-12, "{p:?}");
+}
+
+#[test]
+fn bad_input_gives_clear_errors() {
+    let lwr = repo("configs/robots/kuka_lwr.urdf");
+    let missing = error_of(&["kinematics", "--urdf", "/no/such.urdf", "--frame", "x", "--q", "0"]);
+    assert!(missing.contains("/no/such.urdf"), "{missing}");
+
+    let frame = error_of(&["kinematics", "--urdf", &lwr, "--frame", "lwr_hand", "--q", "0,0,0,0,0,0,0"]);
+    assert!(frame.contains("unknown frame 'lwr_hand'") && frame.contains("lwr_flange"), "{frame}");
+
+    let joint = error_of(&lwr_args(&lwr, &["--joints", "lwr_a9", "--q", "0"]));
+    assert!(joint.contains("lwr_a9") && joint.contains("lwr_a1"), "{joint}");
+
+    let count = error_of(&lwr_args(&lwr, &["--q", "0,0,0"]));
+    assert!(count.contains("3 values") && count.contains("7 joints"), "{count}");
+
+    let nan = error_of(&lwr_args(&lwr, &["--q", "0,0,nan,0,0,0,0"]));
+    assert!(nan.contains("value 2") && nan.contains("not finite"), "{nan}");
+
+    let word = error_of(&lwr_args(&lwr, &["--q", "0,zero,0,0,0,0,0"]));
+    assert!(word.contains("'zero'"), "{word}");
+
+    let neither = error_of(&["kinematics", "--urdf", &lwr, "--frame", "lwr_flange"]);
+    assert!(neither.contains("--q"), "{neither}");
+
+    let file = std::env::temp_dir().join(format!("oxotica-bad-q-{}.json", std::process::id()));
+    std::fs::write(&file, "[[0,0,0,0,0,0,0], [1,2]]").unwrap();
+    let short_row = error_of(&lwr_args(&lwr, &["--q-file", file.to_str().unwrap()]));
+    assert!(short_row.contains("configuration 1") && short_row.contains("2 values"), "{short_row}");
+    std::fs::write(&file, "{\"q\": 1}").unwrap();
+    let not_array = error_of(&lwr_args(&lwr, &["--q-file", file.to_str().unwrap()]));
+    assert!(not_array.contains("JSON array"), "{not_array}");
+    std::fs::remove_file(&file).ok();
+
+    let unsupported = std::env::temp_dir().join(format!("oxotica-floating-{}.urdf", std::process::id()));
+    std::fs::write(
+        &unsupported,
+        r#"<robot name="f"><link name="a"/><link name="b"/>
+           <joint name="free_base" type="floating"><parent link="a"/><child link="b"/></joint></robot>"#,
+    )
+    .unwrap();
+    let floating = error_of(&["kinematics", "--urdf", unsupported.to_str().unwrap(), "--frame", "b", "--q", "0"]);
+    assert!(floating.contains("free_base") && floating.contains("unsupported joint type"), "{floating}");
+    std::fs::remove_file(&unsupported).ok();
+}
+
+#[test]
+fn kinematics_benchmark_reports_json() {
+    let v = json_of(&oxotica(&["bench", "kinematics", "--samples", "5", "--batch", "10", "--json"]));
+    assert_eq!(v["dof"], 7);
+    let median = v["fk_all_frames_and_tip_jacobian"]["median_ns"].as_f64().unwrap();
+    assert!(median > 0.0 && median.is_finite());
+}
