@@ -20,10 +20,10 @@
 
 use std::sync::Arc;
 
-use nalgebra::{Isometry3, Matrix6xX, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix6xX, Point3, Quaternion, Unit, UnitQuaternion, Vector3};
 
 use crate::error::KinematicsError;
-use crate::robot::{JointKind, Robot};
+use crate::robot::{JointDrive, JointKind, Robot};
 
 /// Handle of a registered frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -69,6 +69,78 @@ impl FrameRequest {
     }
 }
 
+/// How a joint moves its child, specialised at set-up: most URDF axes are a signed
+/// coordinate axis, whose rotation composes with a sparse quaternion product.
+#[derive(Debug, Clone, Copy)]
+enum Motion {
+    Fixed,
+    /// Rotation about `sign * e_axis`.
+    RevoluteAbout { axis: usize, sign: f64 },
+    Revolute { axis: Unit<Vector3<f64>> },
+    Prismatic { axis: Unit<Vector3<f64>> },
+}
+
+/// One joint of the forward pass with everything it needs in one place.
+#[derive(Debug, Clone, Copy)]
+struct JointStep {
+    joint: usize,
+    parent_link: usize,
+    child_link: usize,
+    origin_translation: Vector3<f64>,
+    /// `None` when the origin has no rotation (saves a quaternion product).
+    origin_rotation: Option<UnitQuaternion<f64>>,
+    motion: Motion,
+    drive: JointDrive,
+}
+
+impl JointStep {
+    fn new(robot: &Robot, j: usize) -> Self {
+        let joint = &robot.model().joints()[j];
+        let axis = *joint.axis();
+        let basis = (0..3).find(|&k| (axis[k].abs() - 1.0).abs() < 1e-15);
+        let motion = match (joint.kind(), basis) {
+            (JointKind::Fixed, _) => Motion::Fixed,
+            (JointKind::Prismatic, _) => Motion::Prismatic { axis },
+            (_, Some(k)) => Motion::RevoluteAbout { axis: k, sign: axis[k].signum() },
+            (_, None) => Motion::Revolute { axis },
+        };
+        let rotation = joint.origin().rotation;
+        JointStep {
+            joint: j,
+            parent_link: joint.parent_link(),
+            child_link: joint.child_link(),
+            origin_translation: joint.origin().translation.vector,
+            origin_rotation: (rotation != UnitQuaternion::identity()).then_some(rotation),
+            motion,
+            drive: robot.drives()[j],
+        }
+    }
+}
+
+/// `r * (c + s e_k)`: `r` composed with a rotation about basis axis `k` given by the half-angle
+/// cosine `c` and sine `s`. Expands `w' = w c - s v_k`, `v' = c v + s (w e_k + v x e_k)`.
+#[inline]
+fn rotate_about_basis(r: &UnitQuaternion<f64>, k: usize, c: f64, s: f64) -> UnitQuaternion<f64> {
+    let (w, x, y, z) = (r.w, r.i, r.j, r.k);
+    let q = match k {
+        0 => Quaternion::new(w * c - x * s, x * c + w * s, y * c + z * s, z * c - y * s),
+        1 => Quaternion::new(w * c - y * s, x * c - z * s, y * c + w * s, z * c + x * s),
+        _ => Quaternion::new(w * c - z * s, x * c + y * s, y * c - x * s, z * c + w * s),
+    };
+    UnitQuaternion::new_unchecked(q)
+}
+
+/// Column `k` of `r`'s rotation matrix: the image of basis axis `e_k`.
+#[inline]
+fn basis_column(r: &UnitQuaternion<f64>, k: usize) -> Vector3<f64> {
+    let (w, x, y, z) = (r.w, r.i, r.j, r.k);
+    match k {
+        0 => Vector3::new(1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)),
+        1 => Vector3::new(2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x)),
+        _ => Vector3::new(2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y)),
+    }
+}
+
 /// A joint contributing to a frame's Jacobian.
 #[derive(Debug, Clone, Copy)]
 struct ChainJoint {
@@ -101,8 +173,8 @@ struct BaseFrame {
 pub struct Kinematics {
     robot: Arc<Robot>,
     frames: Vec<Frame>,
-    /// Joints the registered frames depend on, in topological order.
-    joint_pass: Vec<usize>,
+    /// Joints the registered frames depend on, in topological order, ready to apply.
+    joint_pass: Vec<JointStep>,
     link_world: Vec<Isometry3<f64>>,
     joint_axis_world: Vec<Vector3<f64>>,
     joint_origin_world: Vec<Vector3<f64>>,
@@ -182,7 +254,7 @@ impl Kinematics {
         self.frame_world.push(Isometry3::identity());
         self.base_world.push(Isometry3::identity());
         self.frame_pose.push(Isometry3::identity());
-        self.joint_pass = self.joints_needed();
+        self.joint_pass = self.joints_needed().into_iter().map(|j| JointStep::new(&self.robot, j)).collect();
         Ok(FrameId(self.frames.len() - 1))
     }
 
@@ -280,27 +352,35 @@ impl Kinematics {
     }
 
     fn forward_pass(&mut self) {
-        let robot = &*self.robot;
-        let model = robot.model();
-        self.link_world[model.root_link()] = *robot.base_pose();
-        for &j in &self.joint_pass {
-            let joint = &model.joints()[j];
-            let joint_frame = self.link_world[joint.parent_link()] * joint.origin();
-            let axis_world = joint_frame.rotation * joint.axis().into_inner();
-            self.joint_axis_world[j] = axis_world;
-            self.joint_origin_world[j] = joint_frame.translation.vector;
-            let q = robot.drives()[j].value(&self.state);
-            self.link_world[joint.child_link()] = match joint.kind() {
-                JointKind::Revolute | JointKind::Continuous => Isometry3::from_parts(
-                    joint_frame.translation,
-                    joint_frame.rotation * UnitQuaternion::from_axis_angle(joint.axis(), q),
-                ),
-                JointKind::Prismatic => Isometry3::from_parts(
-                    Translation3::from(joint_frame.translation.vector + axis_world * q),
-                    joint_frame.rotation,
-                ),
-                JointKind::Fixed => joint_frame,
+        self.link_world[self.robot.model().root_link()] = *self.robot.base_pose();
+        for step in &self.joint_pass {
+            let parent = &self.link_world[step.parent_link];
+            let joint_translation = parent.translation.vector + parent.rotation * step.origin_translation;
+            let joint_rotation = match &step.origin_rotation {
+                Some(r) => parent.rotation * r,
+                None => parent.rotation,
             };
+            let q = step.drive.value(&self.state);
+            let (axis_world, child) = match step.motion {
+                Motion::Fixed => (Vector3::zeros(), Isometry3::from_parts(joint_translation.into(), joint_rotation)),
+                Motion::RevoluteAbout { axis, sign } => {
+                    let (s, c) = (0.5 * q).sin_cos();
+                    let rotation = rotate_about_basis(&joint_rotation, axis, c, sign * s);
+                    (basis_column(&joint_rotation, axis) * sign, Isometry3::from_parts(joint_translation.into(), rotation))
+                }
+                Motion::Revolute { axis } => {
+                    let rotation = joint_rotation * UnitQuaternion::from_axis_angle(&axis, q);
+                    (joint_rotation * axis.into_inner(), Isometry3::from_parts(joint_translation.into(), rotation))
+                }
+                Motion::Prismatic { axis } => {
+                    let axis_world = joint_rotation * axis.into_inner();
+                    let translation = joint_translation + axis_world * q;
+                    (axis_world, Isometry3::from_parts(translation.into(), joint_rotation))
+                }
+            };
+            self.joint_axis_world[step.joint] = axis_world;
+            self.joint_origin_world[step.joint] = joint_translation;
+            self.link_world[step.child_link] = child;
         }
         for (i, frame) in self.frames.iter().enumerate() {
             let link = &self.link_world[frame.link];
