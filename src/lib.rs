@@ -16,6 +16,21 @@ pub use oxotica_task_maps as task_maps;
 
 pub mod commands;
 
+/// The finite-difference Jacobian suite and a test environment for maps.
+pub use oxotica_core::testing;
+
+/// Every registered task map, sorted by name (the plugin crates are linked by this facade).
+pub fn task_map_plugins() -> Vec<&'static oxotica_core::TaskMapPlugin> {
+    oxotica_task_maps::link();
+    oxotica_core::task_map::task_map_plugins()
+}
+
+/// The task map registered under `name`; the error lists the registered names.
+pub fn task_map_plugin(name: &str) -> Result<&'static oxotica_core::TaskMapPlugin, oxotica_core::ParamError> {
+    oxotica_task_maps::link();
+    oxotica_core::task_map::task_map_plugin(name)
+}
+
 /// The bundled KUKA LWR 4 model (`configs/robots/kuka_lwr.urdf`), for commands and benchmarks
 /// that need a robot without a file argument.
 pub const KUKA_LWR_URDF: &str = include_str!("../configs/robots/kuka_lwr.urdf");

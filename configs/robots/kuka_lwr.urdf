@@ -6,7 +6,9 @@
   above the base. Position limits +-170/120/170/120/170/120/170 deg, velocity limits
   110/110/128/128/204/184/184 deg/s. Equivalent standard DH table (a = 0 for all):
   d = 0.3105, 0, 0.4, 0, 0.39, 0, 0.078; alpha = pi/2, -pi/2, -pi/2, pi/2, pi/2, -pi/2, 0.
-  Collision geometry is primitive (cylinders, boxes). Tool: a parallel gripper with a
+  Collision geometry is primitive: capsules along the links (a URDF 1.2 element, which
+  urdf-rs reads; parry computes their distances exactly), a cylinder base, boxes for the
+  gripper. Visuals are cylinders. Tool: a parallel gripper with a
   spray nozzle in its palm; frames lwr_spray_nozzle and lwr_grasp_frame approach along +z.
 -->
 <robot name="kuka_lwr">
@@ -25,7 +27,7 @@
   </joint>
   <link name="lwr_link_1">
     <visual><origin xyz="0 0 0.10025" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2005"/></geometry><material name="lwr_orange"/></visual>
-    <collision><origin xyz="0 0 0.10025" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2005"/></geometry></collision>
+    <collision><origin xyz="0 0 0.10025" rpy="0 0 0"/><geometry><capsule radius="0.07" length="0.2005"/></geometry></collision>
   </link>
   <joint name="lwr_a2" type="revolute">
     <parent link="lwr_link_1"/>
@@ -36,7 +38,7 @@
   </joint>
   <link name="lwr_link_2">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2"/></geometry><material name="lwr_orange"/></visual>
-    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2"/></geometry></collision>
+    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><capsule radius="0.07" length="0.2"/></geometry></collision>
   </link>
   <joint name="lwr_a3" type="revolute">
     <parent link="lwr_link_2"/>
@@ -47,7 +49,7 @@
   </joint>
   <link name="lwr_link_3">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2"/></geometry><material name="lwr_orange"/></visual>
-    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2"/></geometry></collision>
+    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><capsule radius="0.07" length="0.2"/></geometry></collision>
   </link>
   <joint name="lwr_a4" type="revolute">
     <parent link="lwr_link_3"/>
@@ -58,7 +60,7 @@
   </joint>
   <link name="lwr_link_4">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2"/></geometry><material name="lwr_orange"/></visual>
-    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2"/></geometry></collision>
+    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><capsule radius="0.07" length="0.2"/></geometry></collision>
   </link>
   <joint name="lwr_a5" type="revolute">
     <parent link="lwr_link_4"/>
@@ -69,7 +71,7 @@
   </joint>
   <link name="lwr_link_5">
     <visual><origin xyz="0 0 0.095" rpy="0 0 0"/><geometry><cylinder radius="0.065" length="0.19"/></geometry><material name="lwr_orange"/></visual>
-    <collision><origin xyz="0 0 0.095" rpy="0 0 0"/><geometry><cylinder radius="0.065" length="0.19"/></geometry></collision>
+    <collision><origin xyz="0 0 0.095" rpy="0 0 0"/><geometry><capsule radius="0.065" length="0.19"/></geometry></collision>
   </link>
   <joint name="lwr_a6" type="revolute">
     <parent link="lwr_link_5"/>
@@ -80,7 +82,7 @@
   </joint>
   <link name="lwr_link_6">
     <visual><origin xyz="0 0 0.039" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.078"/></geometry><material name="lwr_orange"/></visual>
-    <collision><origin xyz="0 0 0.039" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.078"/></geometry></collision>
+    <collision><origin xyz="0 0 0.039" rpy="0 0 0"/><geometry><capsule radius="0.06" length="0.078"/></geometry></collision>
   </link>
   <joint name="lwr_a7" type="revolute">
     <parent link="lwr_link_6"/>
@@ -91,7 +93,7 @@
   </joint>
   <link name="lwr_link_7">
     <visual><origin xyz="0 0 -0.01" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.02"/></geometry><material name="lwr_orange"/></visual>
-    <collision><origin xyz="0 0 -0.01" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.02"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.01" rpy="0 0 0"/><geometry><capsule radius="0.04" length="0.02"/></geometry></collision>
   </link>
   <joint name="lwr_flange_joint" type="fixed">
     <parent link="lwr_link_7"/>
@@ -117,7 +119,7 @@
     <origin xyz="0 0 0.1" rpy="0 0 0"/>
   </joint>
   <link name="lwr_spray_nozzle">
-    <collision><origin xyz="0 0 -0.01" rpy="0 0 0"/><geometry><cylinder radius="0.012" length="0.02"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.01" rpy="0 0 0"/><geometry><capsule radius="0.012" length="0.02"/></geometry></collision>
   </link>
   <joint name="lwr_grasp_joint" type="fixed">
     <parent link="lwr_gripper"/>

@@ -61,3 +61,19 @@ pub enum KinematicsError {
     #[error("frame offset of '{name}' is not finite")]
     NonFiniteOffset { name: String },
 }
+
+/// A bad plugin parameter block: where in the block (`frame`, `weights[2]`) and what is wrong.
+/// Config loading prefixes the path with the entry's own (`problem.cost[2].params.`).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}{message}", if path.is_empty() { String::new() } else { format!("{path}: ") })]
+pub struct ParamError {
+    /// Path inside the parameter block; empty for the block as a whole.
+    pub path: String,
+    pub message: String,
+}
+
+impl ParamError {
+    pub fn at(path: impl Into<String>, message: impl Into<String>) -> Self {
+        ParamError { path: path.into(), message: message.into() }
+    }
+}

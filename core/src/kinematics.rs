@@ -184,6 +184,8 @@ pub struct Kinematics {
     base_world: Vec<Isometry3<f64>>,
     /// Pose returned by [`Kinematics::pose`]: relative to the base where there is one.
     frame_pose: Vec<Isometry3<f64>>,
+    /// Jacobian of each frame at its origin, filled by [`Kinematics::update_jacobians`].
+    frame_jacobians: Vec<Matrix6xX<f64>>,
     state: Vec<f64>,
 }
 
@@ -203,6 +205,7 @@ impl Kinematics {
             frame_world: Vec::new(),
             base_world: Vec::new(),
             frame_pose: Vec::new(),
+            frame_jacobians: Vec::new(),
             state: vec![0.0; dof],
         }
     }
@@ -254,6 +257,7 @@ impl Kinematics {
         self.frame_world.push(Isometry3::identity());
         self.base_world.push(Isometry3::identity());
         self.frame_pose.push(Isometry3::identity());
+        self.frame_jacobians.push(Matrix6xX::zeros(self.robot.dof()));
         self.joint_pass = self.joints_needed().into_iter().map(|j| JointStep::new(&self.robot, j)).collect();
         Ok(FrameId(self.frames.len() - 1))
     }
@@ -398,6 +402,22 @@ impl Kinematics {
                 }
             }
         }
+    }
+
+    /// Fills the cached Jacobian of every registered frame (at its origin) for the state of
+    /// the last [`Kinematics::update`]; read them with [`Kinematics::frame_jacobian`].
+    pub fn update_jacobians(&mut self) {
+        let mut cache = std::mem::take(&mut self.frame_jacobians);
+        for (i, jacobian) in cache.iter_mut().enumerate() {
+            self.jacobian(FrameId(i), jacobian);
+        }
+        self.frame_jacobians = cache;
+    }
+
+    /// The Jacobian cached by the last [`Kinematics::update_jacobians`].
+    #[inline]
+    pub fn frame_jacobian(&self, id: FrameId) -> &Matrix6xX<f64> {
+        &self.frame_jacobians[id.0]
     }
 
     /// Pose of the frame: in world, or in its base frame for a relative request.

@@ -15,8 +15,17 @@
 
 pub mod error;
 pub mod kinematics;
+pub mod collision;
 pub mod robot;
+pub mod scene;
+pub mod task_map;
+pub mod testing;
 
-pub use error::{KinematicsError, ModelError};
+pub use error::{KinematicsError, ModelError, ParamError};
 pub use kinematics::{FrameId, FrameRequest, Kinematics};
 pub use robot::{CollisionShape, Geometry, Joint, JointDrive, JointKind, Link, Mimic, Robot, RobotModel};
+pub use scene::{EnvironmentHistory, ObjectId, Scene, SceneError, SceneObject};
+pub use task_map::{EvalContext, FromParams, Goal, GoalError, RecentStates, TaskMap, TaskMapError, TaskMapPlugin};
+
+/// Re-exported so that plugin crates register with the same `inventory` as the registry.
+pub use inventory;

@@ -102,6 +102,9 @@ pub enum Geometry {
     Sphere { radius: f64 },
     /// Kept by name only: kinematics never loads mesh files.
     Mesh { filename: String, scale: Vector3<f64> },
+    /// The half-space below the plane through the origin with this outward unit normal
+    /// (scene objects only; URDF has no planes).
+    HalfSpace { normal: Vector3<f64> },
 }
 
 /// A collision shape rigidly attached to a link.

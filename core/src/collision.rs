@@ -1,0 +1,175 @@
+//! The one place where oxotica's nalgebra types meet parry3d's (glam) types, and the signed
+//! distance query every collision-aware map uses.
+//!
+//! Conventions: cylinders and capsules are z-aligned as in URDF (parry's cylinder is y-aligned;
+//! the conversion adds the rotation); a half-space is the solid below the plane through its
+//! frame's origin with the given outward normal.
+
+use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
+use parry3d_f64::math::{Pose, Rotation, Vector};
+use parry3d_f64::shape::SharedShape;
+
+use crate::robot::Geometry;
+
+pub fn to_parry_vector(v: &Vector3<f64>) -> Vector {
+    Vector::new(v.x, v.y, v.z)
+}
+
+pub fn from_parry_vector(v: Vector) -> Vector3<f64> {
+    Vector3::new(v.x, v.y, v.z)
+}
+
+pub fn to_parry_pose(pose: &Isometry3<f64>) -> Pose {
+    let q = pose.rotation.quaternion();
+    Pose::from_parts(to_parry_vector(&pose.translation.vector), Rotation::from_xyzw(q.i, q.j, q.k, q.w))
+}
+
+/// A parry shape, inflated by `radius`, and where it sits in its owner's frame (link or
+/// scene object). Capsules are kept as their segment with the capsule radius: parry's
+/// distance to a segment is exact (GJK on polytopes terminates on the true closest
+/// features), while its GJK on the rounded capsule stops short of the minimum (errors of
+/// ~1e-5 m were measured against a box).
+#[derive(Clone)]
+pub struct PlacedShape {
+    pub shape: SharedShape,
+    /// Inflation: the solid is every point within `radius` of `shape`.
+    pub radius: f64,
+    /// Pose of the parry shape in the owner's frame (the geometry origin, plus parry's own
+    /// axis convention where it differs from URDF's).
+    pub local: Isometry3<f64>,
+}
+
+impl std::fmt::Debug for PlacedShape {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PlacedShape")
+            .field("shape", &self.shape.shape_type())
+            .field("radius", &self.radius)
+            .field("local", &self.local)
+            .finish()
+    }
+}
+
+/// Builds the parry shape of a geometry placed at `origin`; `None` for meshes (not loaded).
+pub fn placed_shape(geometry: &Geometry, origin: &Isometry3<f64>) -> Option<PlacedShape> {
+    let z_from_y = || UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+    let (shape, radius, local) = match geometry {
+        Geometry::Box { size } => (SharedShape::cuboid(size.x / 2.0, size.y / 2.0, size.z / 2.0), 0.0, *origin),
+        Geometry::Sphere { radius } => (SharedShape::ball(*radius), 0.0, *origin),
+        Geometry::Cylinder { radius, length } => {
+            (SharedShape::cylinder(length / 2.0, *radius), 0.0, origin * Isometry3::from_parts(Default::default(), z_from_y()))
+        }
+        Geometry::Capsule { radius, length } => {
+            let half = Vector::new(0.0, 0.0, length / 2.0);
+            (SharedShape::segment(-half, half), *radius, *origin)
+        }
+        Geometry::HalfSpace { normal } => (SharedShape::halfspace(to_parry_vector(&normal.normalize())), 0.0, *origin),
+        Geometry::Mesh { .. } => return None,
+    };
+    Some(PlacedShape { shape, radius, local })
+}
+
+/// Closest points of two shapes, with the signed distance (negative when they overlap).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Separation {
+    /// Signed distance: positive apart, negative the penetration depth.
+    pub distance: f64,
+    /// Witness point on the first shape, world coordinates.
+    pub point_a: Point3<f64>,
+    /// Witness point on the second shape, world coordinates.
+    pub point_b: Point3<f64>,
+    /// Unit normal at `point_a`, pointing out of the first shape (towards the second when apart).
+    pub normal_a: Vector3<f64>,
+}
+
+/// Signed distance between two placed shapes whose owners are at `owner_a` and `owner_b`.
+/// `None` when parry cannot compare the two shape types.
+pub fn separation(a: &PlacedShape, owner_a: &Isometry3<f64>, b: &PlacedShape, owner_b: &Isometry3<f64>) -> Option<Separation> {
+    let pose_a = to_parry_pose(&(owner_a * a.local));
+    let pose_b = to_parry_pose(&(owner_b * b.local));
+    let is_half_space = |s: &PlacedShape| s.shape.as_halfspace().is_some();
+    // parry 0.31 gets (shape, half-space) wrong (distance measured from the far side) but
+    // (half-space, shape) right: query in that order and swap the answer back.
+    let core = if is_half_space(b) && !is_half_space(a) {
+        contact(&pose_b, b, &pose_a, a).map(|s| Separation {
+            distance: s.distance,
+            point_a: s.point_b,
+            point_b: s.point_a,
+            normal_a: -s.normal_a,
+        })
+    } else {
+        contact(&pose_a, a, &pose_b, b)
+    }?;
+    // Inflate both cores along the normal (it points from a to b, also when they overlap).
+    Some(Separation {
+        distance: core.distance - a.radius - b.radius,
+        point_a: core.point_a + core.normal_a * a.radius,
+        point_b: core.point_b - core.normal_a * b.radius,
+        normal_a: core.normal_a,
+    })
+}
+
+fn contact(pose_a: &Pose, a: &PlacedShape, pose_b: &Pose, b: &PlacedShape) -> Option<Separation> {
+    // A prediction beyond any distance in a workspace makes parry report separated pairs too.
+    let contact = parry3d_f64::query::contact(pose_a, &*a.shape, pose_b, &*b.shape, 1e6).ok()??;
+    Some(Separation {
+        distance: contact.dist,
+        point_a: from_parry_vector(contact.point1).into(),
+        point_b: from_parry_vector(contact.point2).into(),
+        normal_a: from_parry_vector(contact.normal1),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn separated_and_penetrating_balls() {
+        let ball = placed_shape(&Geometry::Sphere { radius: 0.5 }, &Isometry3::identity()).unwrap();
+        let apart = separation(&ball, &Isometry3::identity(), &ball, &Isometry3::translation(2.0, 0.0, 0.0)).unwrap();
+        assert!((apart.distance - 1.0).abs() < 1e-12);
+        assert!((apart.point_a - Point3::new(0.5, 0.0, 0.0)).norm() < 1e-12);
+        assert!((apart.normal_a - Vector3::x()).norm() < 1e-12);
+        let overlap = separation(&ball, &Isometry3::identity(), &ball, &Isometry3::translation(0.8, 0.0, 0.0)).unwrap();
+        assert!((overlap.distance + 0.2).abs() < 1e-12, "{}", overlap.distance);
+    }
+
+    #[test]
+    fn cylinders_are_z_aligned() {
+        let cylinder = placed_shape(&Geometry::Cylinder { radius: 0.1, length: 2.0 }, &Isometry3::identity()).unwrap();
+        let ball = placed_shape(&Geometry::Sphere { radius: 0.1 }, &Isometry3::identity()).unwrap();
+        // Along z the cylinder reaches 1.0; along x only 0.1.
+        let above = separation(&cylinder, &Isometry3::identity(), &ball, &Isometry3::translation(0.0, 0.0, 1.5)).unwrap();
+        assert!((above.distance - 0.4).abs() < 1e-9, "{}", above.distance);
+        let beside = separation(&cylinder, &Isometry3::identity(), &ball, &Isometry3::translation(0.5, 0.0, 0.0)).unwrap();
+        assert!((beside.distance - 0.3).abs() < 1e-9, "{}", beside.distance);
+    }
+
+    #[test]
+    fn capsule_distance_is_exact_against_a_box() {
+        // A capsule along z (segment |z| <= 0.2, radius 0.05) tilted over a box top face.
+        let capsule = placed_shape(&Geometry::Capsule { radius: 0.05, length: 0.4 }, &Isometry3::identity()).unwrap();
+        let cuboid = placed_shape(&Geometry::Box { size: Vector3::new(1.0, 1.0, 0.2) }, &Isometry3::identity()).unwrap();
+        let tilt = Isometry3::from_parts(nalgebra::Translation3::new(0.1, 0.0, 0.5), UnitQuaternion::from_euler_angles(0.3, 0.0, 0.0));
+        let s = separation(&capsule, &tilt, &cuboid, &Isometry3::identity()).unwrap();
+        // Lowest segment end: z = 0.5 - 0.2 cos(0.3); box top at z = 0.1.
+        let expected = 0.5 - 0.2 * 0.3f64.cos() - 0.1 - 0.05;
+        assert!((s.distance - expected).abs() < 1e-12, "{} vs {expected}", s.distance);
+        assert!((s.normal_a + Vector3::z()).norm() < 1e-9);
+        assert!((s.point_b.z - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn half_space_distance() {
+        let floor = placed_shape(&Geometry::HalfSpace { normal: Vector3::z() }, &Isometry3::identity()).unwrap();
+        let ball = placed_shape(&Geometry::Sphere { radius: 0.1 }, &Isometry3::identity()).unwrap();
+        let at = Isometry3::translation(0.3, 0.2, 0.5);
+        let s = separation(&ball, &at, &floor, &Isometry3::identity()).unwrap();
+        assert!((s.distance - 0.4).abs() < 1e-12, "{s:?}");
+        assert!((s.normal_a + Vector3::z()).norm() < 1e-12);
+        assert!((s.point_a - Point3::new(0.3, 0.2, 0.4)).norm() < 1e-12);
+        assert!((s.point_b - Point3::new(0.3, 0.2, 0.0)).norm() < 1e-12);
+        let flipped = separation(&floor, &Isometry3::identity(), &ball, &at).unwrap();
+        assert_eq!((flipped.point_a, flipped.point_b), (s.point_b, s.point_a));
+    }
+}

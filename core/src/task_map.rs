@@ -1,0 +1,264 @@
+//! Task maps: `phi(x) in R^m` with its analytic Jacobian `J = dphi/dx` (m x n), the context they
+//! are evaluated in, and the plugin registry they are found through.
+//!
+//! A map's `phi` is a residual: a cost term is `rho ||phi||^2`, an equality `phi = 0`, an
+//! inequality `phi <= 0`. Goals (a target position, a target point to look at, a nominal
+//! posture) are given to the map with [`TaskMap::set_goal`] and enter `phi` there, so a goal
+//! can change every control cycle without rebuilding anything.
+//!
+//! Registering a map is one `inventory::submit!` beside its struct:
+//! ```ignore
+//! inventory::submit! { TaskMapPlugin::new::<EffPos>("EffPos", "Position of a frame minus its goal.", EFF_POS_EXAMPLE) }
+//! ```
+//! where `EffPos: FromParams` builds it from its YAML parameter block.
+
+use nalgebra::{DMatrixViewMut, Isometry3, Matrix6xX, Point3, UnitQuaternion, Vector3};
+use serde::de::DeserializeOwned;
+
+use crate::error::{KinematicsError, ParamError};
+use crate::kinematics::Kinematics;
+use crate::scene::{Scene, SceneError};
+
+/// Everything a map may read when it is evaluated. The kinematics are already updated at
+/// `x`, Jacobians included ([`Kinematics::frame_jacobian`]).
+#[derive(Clone, Copy)]
+pub struct EvalContext<'a> {
+    pub x: &'a [f64],
+    pub kinematics: &'a Kinematics,
+    pub scene: &'a Scene,
+    /// The visible environment history `e_{0:t}`, oldest first.
+    pub history: &'a [Point3<f64>],
+    /// The last solutions `x_t, x_{t-1}, x_{t-2}`.
+    pub recent: &'a RecentStates,
+    /// Control period, seconds.
+    pub dt: f64,
+}
+
+/// The last three solutions of the policy loop, newest first, in fixed buffers.
+#[derive(Debug, Clone)]
+pub struct RecentStates {
+    states: [Vec<f64>; 3],
+    newest: usize,
+}
+
+impl RecentStates {
+    /// All three equal to `x0` (the robot at rest before the first cycle).
+    pub fn at_rest(x0: &[f64]) -> Self {
+        RecentStates { states: [x0.to_vec(), x0.to_vec(), x0.to_vec()], newest: 0 }
+    }
+
+    /// Makes `x` the newest solution; the oldest is dropped. Does not allocate.
+    pub fn push(&mut self, x: &[f64]) {
+        self.newest = (self.newest + 2) % 3;
+        self.states[self.newest].copy_from_slice(x);
+    }
+
+    /// `age` 0 is `x_t`, 1 is `x_{t-1}`, 2 is `x_{t-2}`.
+    pub fn get(&self, age: usize) -> &[f64] {
+        assert!(age < 3, "three states are kept");
+        &self.states[(self.newest + age) % 3]
+    }
+}
+
+/// A goal given to a map at run time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Goal<'a> {
+    /// A vector: a point `[x, y, z]`, a posture, a scalar.
+    Values(&'a [f64]),
+    /// A frame: position and orientation.
+    Pose(&'a Isometry3<f64>),
+}
+
+impl Goal<'_> {
+    /// A point: three values, or the position of a pose.
+    pub fn point(&self) -> Result<Point3<f64>, GoalError> {
+        match *self {
+            Goal::Values(&[x, y, z]) => finite_point(x, y, z),
+            Goal::Values(v) => Err(GoalError::Shape(format!("a point needs 3 values, got {}", v.len()))),
+            Goal::Pose(p) => finite_point(p.translation.x, p.translation.y, p.translation.z),
+        }
+    }
+
+    /// An orientation: a pose's rotation, or a quaternion as 4 values `[x, y, z, w]`.
+    pub fn rotation(&self) -> Result<UnitQuaternion<f64>, GoalError> {
+        match *self {
+            Goal::Pose(p) => Ok(p.rotation),
+            Goal::Values(&[x, y, z, w]) => {
+                let q = nalgebra::Quaternion::new(w, x, y, z);
+                if !q.coords.iter().all(|v| v.is_finite()) || q.norm() < 1e-9 {
+                    return Err(GoalError::Shape("the quaternion must be finite and non-zero".into()));
+                }
+                Ok(UnitQuaternion::from_quaternion(q))
+            }
+            Goal::Values(v) => Err(GoalError::Shape(format!(
+                "an orientation needs a pose or a quaternion [x, y, z, w], got {} values",
+                v.len()
+            ))),
+        }
+    }
+
+    /// Exactly `n` finite values.
+    pub fn values(&self, n: usize) -> Result<&[f64], GoalError> {
+        match *self {
+            Goal::Values(v) if v.len() == n && v.iter().all(|x| x.is_finite()) => Ok(v),
+            Goal::Values(v) if v.len() == n => Err(GoalError::Shape("goal values must be finite".into())),
+            Goal::Values(v) => Err(GoalError::Shape(format!("{n} values needed, got {}", v.len()))),
+            Goal::Pose(_) => Err(GoalError::Shape(format!("{n} values needed, got a pose"))),
+        }
+    }
+}
+
+fn finite_point(x: f64, y: f64, z: f64) -> Result<Point3<f64>, GoalError> {
+    if [x, y, z].iter().all(|v| v.is_finite()) {
+        Ok(Point3::new(x, y, z))
+    } else {
+        Err(GoalError::Shape("point coordinates must be finite".into()))
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GoalError {
+    #[error("this map takes no goal")]
+    NoGoal,
+    #[error("{0}")]
+    Shape(String),
+}
+
+/// Errors setting a map up against a robot and scene.
+#[derive(Debug, thiserror::Error)]
+pub enum TaskMapError {
+    #[error(transparent)]
+    Kinematics(#[from] KinematicsError),
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// A task map. Implementations keep their per-state work allocation-free: buffers they need are
+/// sized in [`TaskMap::setup`].
+pub trait TaskMap: Send {
+    /// Registers the frames the map reads and resolves scene names. Called once, before any
+    /// evaluation, and again if the robot or scene is rebuilt.
+    fn setup(&mut self, kinematics: &mut Kinematics, scene: &Scene) -> Result<(), TaskMapError>;
+
+    /// Number of rows of `phi` in this context (may change between cycles, e.g. with the
+    /// environment history).
+    fn dim(&self, ctx: &EvalContext) -> usize;
+
+    /// Fills `phi` (length [`TaskMap::dim`]) and, when given, the Jacobian (`dim x n`).
+    fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>);
+
+    /// Sets the goal; maps without one refuse.
+    fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
+        let _ = goal;
+        Err(GoalError::NoGoal)
+    }
+
+    /// False where `phi` is not differentiable at `ctx.x` (a closest-feature switch, a
+    /// singularity); the finite-difference suite skips, counts and reports those states.
+    fn differentiable_at(&self, ctx: &EvalContext) -> bool {
+        let _ = ctx;
+        true
+    }
+}
+
+/// A map built from its YAML parameter block (`#[serde(deny_unknown_fields)]` on `Params`).
+pub trait FromParams: TaskMap + Sized + 'static {
+    type Params: DeserializeOwned;
+    fn from_params(params: Self::Params) -> Result<Self, ParamError>;
+}
+
+/// A registered task-map plugin.
+pub struct TaskMapPlugin {
+    pub name: &'static str,
+    /// One line: what `phi` is.
+    pub doc: &'static str,
+    /// A parameter block that builds the map on the bundled LWR (YAML text).
+    pub example_params: &'static str,
+    pub build: fn(&serde_yaml_ng::Value) -> Result<Box<dyn TaskMap>, ParamError>,
+}
+
+impl TaskMapPlugin {
+    pub const fn new<T: FromParams>(name: &'static str, doc: &'static str, example_params: &'static str) -> Self {
+        TaskMapPlugin { name, doc, example_params, build: build_from_yaml::<T> }
+    }
+
+    /// Builds the map from its example parameters.
+    pub fn build_example(&self) -> Result<Box<dyn TaskMap>, ParamError> {
+        let value: serde_yaml_ng::Value = serde_yaml_ng::from_str(self.example_params)
+            .map_err(|e| ParamError::at("", format!("example params of {} are not YAML: {e}", self.name)))?;
+        (self.build)(&value)
+    }
+}
+
+inventory::collect!(TaskMapPlugin);
+
+/// Deserialises a plugin's parameter block, naming the offending key on error.
+pub fn parse_params<P: DeserializeOwned>(value: &serde_yaml_ng::Value) -> Result<P, ParamError> {
+    let empty = serde_yaml_ng::Value::Mapping(Default::default());
+    let value = if value.is_null() { &empty } else { value };
+    serde_path_to_error::deserialize(value).map_err(|e| {
+        let path = e.path().to_string();
+        let path = if path == "." { String::new() } else { path };
+        ParamError::at(path, e.into_inner().to_string())
+    })
+}
+
+fn build_from_yaml<T: FromParams>(value: &serde_yaml_ng::Value) -> Result<Box<dyn TaskMap>, ParamError> {
+    let params = parse_params::<T::Params>(value)?;
+    Ok(Box::new(T::from_params(params)?))
+}
+
+/// Every registered task map, sorted by name.
+pub fn task_map_plugins() -> Vec<&'static TaskMapPlugin> {
+    let mut plugins: Vec<_> = inventory::iter::<TaskMapPlugin>.into_iter().collect();
+    plugins.sort_by_key(|p| p.name);
+    plugins
+}
+
+/// The plugin registered under `name`; the error lists the registered names.
+pub fn task_map_plugin(name: &str) -> Result<&'static TaskMapPlugin, ParamError> {
+    inventory::iter::<TaskMapPlugin>.into_iter().find(|p| p.name == name).ok_or_else(|| {
+        let names: Vec<&str> = task_map_plugins().iter().map(|p| p.name).collect();
+        ParamError::at("", format!("unknown task map '{name}'; registered maps: {}", names.join(", ")))
+    })
+}
+
+/// Writes row `row` of `out` as `a . J_v[:, k] + b . J_w[:, k]` for every column `k` of the
+/// frame Jacobian `jac`. Every first-order motion of a frame-bound quantity has this form:
+/// * a point `p` on the frame, seen along world direction `w`: `a = w`, `b = (p - o) x w`;
+/// * a fixed world point `t` seen from the frame, along world direction `d`
+///   (`d . d/dt[R^T (t - o)]` in frame terms): `a = -d`, `b = d x (t - o)`;
+/// * an axis `u` turning with the frame, seen along `w`: `a = 0`, `b = u x w`.
+#[inline]
+pub fn set_row(out: &mut DMatrixViewMut<'_, f64>, row: usize, jac: &Matrix6xX<f64>, a: &Vector3<f64>, b: &Vector3<f64>) {
+    for (k, column) in jac.column_iter().enumerate() {
+        out[(row, k)] = a.x * column[0] + a.y * column[1] + a.z * column[2] + b.x * column[3] + b.y * column[4] + b.z * column[5];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recent_states_rotate_without_reallocating() {
+        let mut recent = RecentStates::at_rest(&[0.0, 0.0]);
+        recent.push(&[1.0, 1.0]);
+        recent.push(&[2.0, 2.0]);
+        assert_eq!((recent.get(0), recent.get(1), recent.get(2)), (&[2.0, 2.0][..], &[1.0, 1.0][..], &[0.0, 0.0][..]));
+        recent.push(&[3.0, 3.0]);
+        assert_eq!((recent.get(0), recent.get(2)), (&[3.0, 3.0][..], &[1.0, 1.0][..]));
+    }
+
+    #[test]
+    fn goal_shapes() {
+        assert_eq!(Goal::Values(&[1.0, 2.0, 3.0]).point().unwrap(), Point3::new(1.0, 2.0, 3.0));
+        assert!(Goal::Values(&[1.0, 2.0]).point().is_err());
+        assert!(Goal::Values(&[0.0, 0.0, 0.0, 0.0]).rotation().is_err());
+        let q = Goal::Values(&[0.0, 0.0, 1.0, 1.0]).rotation().unwrap();
+        assert!((q.angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!(Goal::Values(&[f64::NAN]).values(1).is_err());
+    }
+}

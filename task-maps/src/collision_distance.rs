@@ -1,0 +1,129 @@
+//! CollisionDistance: keep robot link shapes a margin away from scene objects.
+//!
+//! One row per pair (robot collision shape `i`, scene object `k`):
+//! `phi = margin - d(x)` (m), an inequality `phi <= 0` (or a cost), where `d` is the signed
+//! distance between the two shapes from parry3d: positive apart, minus the penetration depth
+//! when they overlap. With `p` the witness point on the robot shape and `n` the unit normal
+//! out of it (towards the object), moving the robot by `dx` changes `d` by `-n . J_v(p) dx`
+//! (the object is fixed), so `J = n^T J_v(p) = n . J_v + ((p - o) x n) . J_w` for the link
+//! frame at `o`. Not differentiable where the closest features switch or the shapes just
+//! touch; states where a pair touches are declared. Mesh geometry is not loaded and is left out.
+
+use nalgebra::DMatrixViewMut;
+use oxotica_core::collision::{PlacedShape, placed_shape, separation};
+use oxotica_core::task_map::set_row;
+use oxotica_core::{EvalContext, FrameId, FrameRequest, FromParams, Kinematics, ObjectId, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use serde::Deserialize;
+
+use crate::common::non_negative;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CollisionDistanceParams {
+    /// Robot links to check (default: every link with collision geometry).
+    #[serde(default)]
+    pub links: Option<Vec<String>>,
+    /// Scene objects to check against (default: every colliding object).
+    #[serde(default)]
+    pub objects: Option<Vec<String>>,
+    /// Clearance to keep (m).
+    #[serde(default)]
+    pub margin: f64,
+}
+
+struct LinkShape {
+    frame: FrameId,
+    shape: PlacedShape,
+}
+
+pub struct CollisionDistance {
+    params: CollisionDistanceParams,
+    margin: f64,
+    link_shapes: Vec<LinkShape>,
+    objects: Vec<ObjectId>,
+}
+
+/// Distance below which a pair counts as touching (not differentiable).
+const TOUCHING: f64 = 1e-7;
+
+impl FromParams for CollisionDistance {
+    type Params = CollisionDistanceParams;
+    fn from_params(params: CollisionDistanceParams) -> Result<Self, ParamError> {
+        let margin = non_negative("margin", params.margin)?;
+        Ok(CollisionDistance { params, margin, link_shapes: Vec::new(), objects: Vec::new() })
+    }
+}
+
+impl CollisionDistance {
+    /// `(row, link shape, object)` for every pair, in row order.
+    fn pairs(&self) -> impl Iterator<Item = (usize, &LinkShape, ObjectId)> {
+        let per_shape = self.objects.len();
+        self.link_shapes
+            .iter()
+            .enumerate()
+            .flat_map(move |(i, s)| self.objects.iter().enumerate().map(move |(k, &o)| (i * per_shape + k, s, o)))
+    }
+}
+
+impl TaskMap for CollisionDistance {
+    fn setup(&mut self, kinematics: &mut Kinematics, scene: &Scene) -> Result<(), TaskMapError> {
+        let robot = kinematics.robot().clone();
+        let model = robot.model();
+        let links: Vec<usize> = match &self.params.links {
+            Some(names) => names
+                .iter()
+                .map(|n| kinematics.add_frame(FrameRequest::link(n)).map(|_| model.link_index(n).expect("known link")))
+                .collect::<Result<_, _>>()?,
+            None => (0..model.links().len()).filter(|&l| !model.links()[l].collisions().is_empty()).collect(),
+        };
+        self.link_shapes.clear();
+        for link in links {
+            let frame = kinematics.add_frame(FrameRequest::link(model.links()[link].name()))?;
+            for c in model.links()[link].collisions() {
+                if let Some(shape) = placed_shape(&c.geometry, &c.origin) {
+                    self.link_shapes.push(LinkShape { frame, shape });
+                }
+            }
+        }
+        self.objects = match &self.params.objects {
+            Some(names) => names.iter().map(|n| scene.lookup(n)).collect::<Result<_, _>>()?,
+            None => scene.objects().filter(|(_, o)| o.collides()).map(|(id, _)| id).collect(),
+        };
+        if let Some(&id) = self.objects.iter().find(|&&id| scene.object(id).shape().is_none()) {
+            return Err(TaskMapError::Invalid(format!("scene object '{}' has no collision shape", scene.object(id).name())));
+        }
+        Ok(())
+    }
+
+    fn dim(&self, _ctx: &EvalContext) -> usize {
+        self.link_shapes.len() * self.objects.len()
+    }
+
+    fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], mut jacobian: Option<DMatrixViewMut<'_, f64>>) {
+        for (row, link, object) in self.pairs() {
+            let object = ctx.scene.object(object);
+            let object_shape = object.shape().expect("checked in setup");
+            let link_pose = ctx.kinematics.pose(link.frame);
+            let Some(s) = separation(&link.shape, link_pose, object_shape, object.pose()) else {
+                phi[row] = f64::NAN; // parry cannot compare these shapes: surfaces as an error, not a wrong value
+                continue;
+            };
+            phi[row] = self.margin - s.distance;
+            if let Some(j) = jacobian.as_mut() {
+                let lever = s.point_a.coords - link_pose.translation.vector;
+                set_row(j, row, ctx.kinematics.frame_jacobian(link.frame), &s.normal_a, &lever.cross(&s.normal_a));
+            }
+        }
+    }
+
+    fn differentiable_at(&self, ctx: &EvalContext) -> bool {
+        self.pairs().all(|(_, link, object)| {
+            let object = ctx.scene.object(object);
+            let shape = object.shape().expect("checked in setup");
+            separation(&link.shape, ctx.kinematics.pose(link.frame), shape, object.pose())
+                .is_some_and(|s| s.distance.abs() > TOUCHING)
+        })
+    }
+}
+
+inventory::submit! { TaskMapPlugin::new::<CollisionDistance>("CollisionDistance", "margin - signed distance between robot link shapes and scene objects (one row per pair, m).", "links: [lwr_link_3, lwr_link_4, lwr_link_5, lwr_link_6, lwr_gripper]\nmargin: 0.05\n") }

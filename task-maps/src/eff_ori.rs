@@ -1,0 +1,76 @@
+//! EffOri (paper eq. 8): orientation error of a frame against its goal orientation.
+//!
+//! `phi = log(R*^T R(x))` (3 rows, rad): the rotation vector taking the goal orientation `R*`
+//! to the frame's `R`, in the goal's axes. Its exact Jacobian is
+//! `J = J_l^-1(phi) R*^T J_w`, with `J_l^-1` the inverse left Jacobian of SO(3) and `J_w` the
+//! frame's angular Jacobian (see `common::rotation_residual`). Singular where the error angle
+//! is pi (the logarithm jumps); those states are declared non-differentiable. Goal: an
+//! orientation (a pose, or a quaternion `[x, y, z, w]`).
+
+use nalgebra::{DMatrixViewMut, UnitQuaternion, Vector3};
+use oxotica_core::task_map::set_row;
+use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use serde::Deserialize;
+
+use crate::common::{LOG_SINGULARITY_MARGIN, finite, frame_request, registered, rotation_residual};
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EffOriParams {
+    pub frame: String,
+    #[serde(default)]
+    pub relative_to: Option<String>,
+    /// Initial goal orientation as roll, pitch, yaw (rad, fixed axes as in URDF).
+    #[serde(default)]
+    pub target_rpy: Option<[f64; 3]>,
+}
+
+pub struct EffOri {
+    params: EffOriParams,
+    target: UnitQuaternion<f64>,
+    frame: Option<FrameId>,
+}
+
+impl FromParams for EffOri {
+    type Params = EffOriParams;
+    fn from_params(params: EffOriParams) -> Result<Self, ParamError> {
+        let [r, p, y] = params.target_rpy.unwrap_or([0.0; 3]);
+        finite("target_rpy", &[r, p, y])?;
+        Ok(EffOri { target: UnitQuaternion::from_euler_angles(r, p, y), params, frame: None })
+    }
+}
+
+impl TaskMap for EffOri {
+    fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
+        self.frame = Some(kinematics.add_frame(frame_request(&self.params.frame, None, self.params.relative_to.as_deref()))?);
+        Ok(())
+    }
+
+    fn dim(&self, _ctx: &EvalContext) -> usize {
+        3
+    }
+
+    fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
+        let frame = registered(self.frame);
+        let (residual, m) = rotation_residual(&self.target, &ctx.kinematics.pose(frame).rotation);
+        phi.copy_from_slice(residual.as_slice());
+        if let Some(mut j) = jacobian {
+            let jac = ctx.kinematics.frame_jacobian(frame);
+            for row in 0..3 {
+                set_row(&mut j, row, jac, &Vector3::zeros(), &m.row(row).transpose());
+            }
+        }
+    }
+
+    fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
+        self.target = goal.rotation()?;
+        Ok(())
+    }
+
+    fn differentiable_at(&self, ctx: &EvalContext) -> bool {
+        let rotation = ctx.kinematics.pose(registered(self.frame)).rotation;
+        self.target.angle_to(&rotation) < std::f64::consts::PI - LOG_SINGULARITY_MARGIN
+    }
+}
+
+inventory::submit! { TaskMapPlugin::new::<EffOri>("EffOri", "Orientation error log(R*^T R) of a frame (3 rows, rad), exact Jacobian.", "frame: lwr_grasp_frame\ntarget_rpy: [3.14159, 0.0, 0.5]\n") }
