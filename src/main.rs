@@ -3,7 +3,7 @@
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use oxotica::commands::{bench, kinematics};
+use oxotica::commands::{bench, jacobians, kinematics, plugins};
 
 #[derive(Parser)]
 #[command(name = "oxotica", version, about = "Optimisation-based robot motion and shared autonomy")]
@@ -16,6 +16,10 @@ struct Cli {
 enum Command {
     /// Print the pose and geometric Jacobian of a frame at one or more joint states, as JSON.
     Kinematics(kinematics::KinematicsArgs),
+    /// Check every registered task map's Jacobian against finite differences.
+    Jacobians(jacobians::JacobiansArgs),
+    /// List the registered plugins with their docs and example parameters.
+    Plugins(plugins::PluginsArgs),
     /// Run a benchmark and print its timings.
     Bench {
         #[command(subcommand)]
@@ -44,20 +48,52 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Kinematics(args) => println!("{}", kinematics::run(&args)?),
+        Command::Kinematics(args) => emit(&kinematics::run(&args)?),
+        Command::Jacobians(args) => {
+            let checks = jacobians::check(&args)?;
+            if args.json {
+                emit(&serde_json::to_string_pretty(&checks)?);
+            } else {
+                emit(&jacobians::table(&checks));
+            }
+            let failed = checks.iter().filter(|c| !c.passed).count();
+            if failed > 0 {
+                anyhow::bail!("{failed} task map(s) failed the Jacobian check");
+            }
+        }
+        Command::Plugins(args) => {
+            let list = plugins::list();
+            if args.json {
+                emit(&serde_json::to_string_pretty(&list)?);
+            } else {
+                emit(&plugins::text(&list));
+            }
+        }
         Command::Bench { which: BenchCommand::Kinematics(args), json } => {
             let report = bench::kinematics(&args)?;
             if json {
-                println!("{}", serde_json::to_string_pretty(&report)?);
+                emit(&serde_json::to_string_pretty(&report)?);
             } else {
                 let t = &report.fk_all_frames_and_tip_jacobian;
-                println!(
+                emit(&format!(
                     "{} ({} dof, {} frames): FK of all frames + {} Jacobian: median {:.0} ns (p10 {:.0}, p90 {:.0}); FK alone: median {:.0} ns",
                     report.robot, report.dof, report.frames, report.jacobian_frame, t.median_ns, t.p10_ns, t.p90_ns,
                     report.fk_all_frames.median_ns
-                );
+                ));
             }
         }
     }
     Ok(())
+}
+
+/// Prints one block of output; a closed pipe (`oxotica plugins | head`) ends quietly.
+fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = writeln!(out, "{text}")
+        && e.kind() != std::io::ErrorKind::BrokenPipe
+    {
+        eprintln!("error: cannot write output: {e}");
+        std::process::exit(1);
+    }
 }

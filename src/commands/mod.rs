@@ -1,4 +1,6 @@
 //! What the `oxotica` subcommands do, as library functions the CLI and the tests call.
 
 pub mod bench;
+pub mod jacobians;
 pub mod kinematics;
+pub mod plugins;
