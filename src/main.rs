@@ -34,6 +34,8 @@ enum Command {
 enum BenchCommand {
     /// Forward kinematics of every link plus the tip Jacobian, per call.
     Kinematics(bench::KinematicsBenchArgs),
+    /// One evaluation of the spraying set of task maps (phi and J, 469 history points).
+    TaskMaps(bench::TaskMapsBenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -79,6 +81,18 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     "{} ({} dof, {} frames): FK of all frames + {} Jacobian: median {:.0} ns (p10 {:.0}, p90 {:.0}); FK alone: median {:.0} ns",
                     report.robot, report.dof, report.frames, report.jacobian_frame, t.median_ns, t.p10_ns, t.p90_ns,
                     report.fk_all_frames.median_ns
+                ));
+            }
+        }
+        Command::Bench { which: BenchCommand::TaskMaps(args), json } => {
+            let report = bench::task_maps(&args)?;
+            if json {
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                let t = &report.evaluation;
+                emit(&format!(
+                    "spraying set ({} maps, {} rows with {} history points): median {:.2} us (p10 {:.2}, p90 {:.2})",
+                    report.maps.len(), report.rows, report.history_points, t.median_ns / 1e3, t.p10_ns / 1e3, t.p90_ns / 1e3
                 ));
             }
         }
