@@ -16,6 +16,10 @@ pub use oxotica_task_maps as task_maps;
 
 pub mod commands;
 
+/// For plugin authors: register with `oxotica::inventory::submit!` (same registry as the
+/// built-in plugins, no extra dependency).
+pub use oxotica_core::inventory;
+
 /// The finite-difference Jacobian suite and a test environment for maps.
 pub use oxotica_core::testing;
 

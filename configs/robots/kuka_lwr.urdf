@@ -6,12 +6,12 @@
   above the base. Position limits +-170/120/170/120/170/120/170 deg, velocity limits
   110/110/128/128/204/184/184 deg/s. Equivalent standard DH table (a = 0 for all):
   d = 0.3105, 0, 0.4, 0, 0.39, 0, 0.078; alpha = pi/2, -pi/2, -pi/2, pi/2, pi/2, -pi/2, 0.
-  Collision geometry is primitive: capsules along the links (a URDF 1.2 element, which
-  urdf-rs reads; parry computes their distances exactly), a cylinder base, boxes for the
+  Collision geometry is primitive: capsules along the links (URDF 1.1, hence the
+  version attribute; parry computes their distances exactly), a cylinder base, boxes for the
   gripper. Visuals are cylinders. Tool: a parallel gripper with a
   spray nozzle in its palm; frames lwr_spray_nozzle and lwr_grasp_frame approach along +z.
 -->
-<robot name="kuka_lwr">
+<robot name="kuka_lwr" version="1.1">
   <material name="lwr_orange"><color rgba="1.0 0.45 0.0 1.0"/></material>
   <material name="lwr_grey"><color rgba="0.5 0.5 0.5 1.0"/></material>
   <link name="lwr_base_link">

@@ -8,10 +8,10 @@
 //! gradient vanishes for a point on the axis).
 
 use nalgebra::{DMatrixViewMut, Vector3};
-use oxotica_core::{EvalContext, FrameId, FromParams, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{EvalContext, FromParams, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{frame_request, positive, registered, set_target_row, target_in_frame};
+use crate::common::{FrameRef, positive, set_target_row, target_in_frame};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -22,9 +22,8 @@ pub struct AvoidLookAtSphereParams {
 }
 
 pub struct AvoidLookAtSphere {
-    frame_name: String,
+    frame: FrameRef,
     radius_squared: f64,
-    frame: Option<FrameId>,
 }
 
 impl FromParams for AvoidLookAtSphere {
@@ -32,16 +31,14 @@ impl FromParams for AvoidLookAtSphere {
     fn from_params(params: AvoidLookAtSphereParams) -> Result<Self, ParamError> {
         Ok(AvoidLookAtSphere {
             radius_squared: positive("radius", params.radius)?.powi(2),
-            frame_name: params.frame,
-            frame: None,
+            frame: FrameRef::link(&params.frame),
         })
     }
 }
 
 impl TaskMap for AvoidLookAtSphere {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        self.frame = Some(kinematics.add_frame(frame_request(&self.frame_name, None, None))?);
-        Ok(())
+        self.frame.setup(kinematics)
     }
 
     fn dim(&self, ctx: &EvalContext) -> usize {
@@ -49,7 +46,7 @@ impl TaskMap for AvoidLookAtSphere {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], mut jacobian: Option<DMatrixViewMut<'_, f64>>) {
-        let frame = registered(self.frame);
+        let frame = self.frame.id();
         let pose = ctx.kinematics.pose(frame);
         let jac = ctx.kinematics.frame_jacobian(frame);
         for (k, point) in ctx.history.iter().enumerate() {

@@ -1,23 +1,87 @@
 //! Parameter pieces and checks shared by the maps.
 
-use nalgebra::{Isometry3, Point3, Vector3};
-use oxotica_core::{FrameId, FrameRequest, ParamError};
+use nalgebra::{DMatrixViewMut, Isometry3, Matrix6xX, Point3, Vector3};
+use oxotica_core::{EvalContext, FrameId, FrameRequest, Goal, GoalError, Kinematics, ParamError, TaskMapError};
 
-/// `frame` (a link), an optional position `offset` on it, and an optional `relative_to` link.
-pub fn frame_request(frame: &str, offset: Option<[f64; 3]>, relative_to: Option<&str>) -> FrameRequest {
-    let mut request = FrameRequest::link(frame);
-    if let Some([x, y, z]) = offset {
-        request = request.with_offset(Isometry3::translation(x, y, z));
-    }
-    if let Some(base) = relative_to {
-        request = request.relative_to(base, Isometry3::identity());
-    }
-    request
+/// The frame a map reads: a link, an optional position `offset` on it, optionally expressed in
+/// a `relative_to` link's frame; registered with the kinematics in `setup`.
+pub struct FrameRef {
+    request: FrameRequest,
+    id: Option<FrameId>,
 }
 
-/// The frame a map registered in `setup`.
-pub fn registered(frame: Option<FrameId>) -> FrameId {
-    frame.expect("TaskMap::setup must run before the map is evaluated")
+impl FrameRef {
+    pub fn new(frame: &str, offset: Option<[f64; 3]>, relative_to: Option<&str>) -> Result<Self, ParamError> {
+        let mut request = FrameRequest::link(frame);
+        if let Some(offset) = offset {
+            finite("offset", &offset)?;
+            let [x, y, z] = offset;
+            request = request.with_offset(Isometry3::translation(x, y, z));
+        }
+        if let Some(base) = relative_to {
+            request = request.relative_to(base, Isometry3::identity());
+        }
+        Ok(FrameRef { request, id: None })
+    }
+
+    /// The link's own frame in world axes.
+    pub fn link(frame: &str) -> Self {
+        FrameRef { request: FrameRequest::link(frame), id: None }
+    }
+
+    pub fn setup(&mut self, kinematics: &mut Kinematics) -> Result<(), TaskMapError> {
+        self.id = Some(kinematics.add_frame(self.request.clone())?);
+        Ok(())
+    }
+
+    /// The registered frame; evaluating a map before its `setup` is a programming error.
+    pub fn id(&self) -> FrameId {
+        self.id.expect("TaskMap::setup must run before the map is evaluated")
+    }
+}
+
+/// A frame and a fixed world target point seen from it: what LookAt, StandoffDist and GazeAt
+/// share. The target is the map's goal.
+pub struct FrameTarget {
+    pub frame: FrameRef,
+    pub target: Point3<f64>,
+}
+
+impl FrameTarget {
+    /// `target` defaults to a point 1 m along world x.
+    pub fn new(frame: &str, target: Option<[f64; 3]>) -> Result<Self, ParamError> {
+        Ok(FrameTarget { frame: FrameRef::link(frame), target: point("target", target.unwrap_or([1.0, 0.0, 0.0]))? })
+    }
+
+    pub fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
+        self.target = goal.point()?;
+        Ok(())
+    }
+
+    /// The target in frame coordinates at the current state, with what its Jacobian rows need.
+    pub fn view<'a>(&self, ctx: &EvalContext<'a>) -> TargetView<'a> {
+        let id = self.frame.id();
+        let pose = ctx.kinematics.pose(id);
+        let (p, r) = target_in_frame(pose, &self.target);
+        TargetView { pose, jacobian: ctx.kinematics.frame_jacobian(id), p, r }
+    }
+}
+
+/// A target seen from a frame: `p = R^T (t - o)` and `r = t - o`.
+pub struct TargetView<'a> {
+    pub pose: &'a Isometry3<f64>,
+    pub jacobian: &'a Matrix6xX<f64>,
+    /// The target in frame coordinates.
+    pub p: Vector3<f64>,
+    /// `t - o`, world axes.
+    pub r: Vector3<f64>,
+}
+
+impl TargetView<'_> {
+    /// Writes the Jacobian row of `w . p` (`w` in frame coordinates); see [`set_target_row`].
+    pub fn set_row(&self, out: &mut DMatrixViewMut<'_, f64>, row: usize, w: &Vector3<f64>) {
+        set_target_row(out, row, self.jacobian, self.pose, &self.r, w);
+    }
 }
 
 pub fn finite(path: &str, values: &[f64]) -> Result<(), ParamError> {
@@ -81,9 +145,9 @@ pub fn target_in_frame(pose: &Isometry3<f64>, t: &Point3<f64>) -> (Vector3<f64>,
 /// coordinates: `dp/dt = R^T ([r] J_w - J_v) xdot`, so with `d = R w` the row is
 /// `-d . J_v + (d x r) . J_w`.
 pub fn set_target_row(
-    out: &mut nalgebra::DMatrixViewMut<'_, f64>,
+    out: &mut DMatrixViewMut<'_, f64>,
     row: usize,
-    jac: &nalgebra::Matrix6xX<f64>,
+    jac: &Matrix6xX<f64>,
     pose: &Isometry3<f64>,
     r: &Vector3<f64>,
     w: &Vector3<f64>,

@@ -7,10 +7,10 @@
 //! Goal: the distance `d*` (1 value).
 
 use nalgebra::{DMatrixViewMut, Point3};
-use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{frame_request, point, registered};
+use crate::common::{FrameRef, point};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -27,16 +27,14 @@ pub struct DistanceParams {
 }
 
 enum OtherEnd {
-    Frame(String, Option<FrameId>),
+    Frame(FrameRef),
     Point(Point3<f64>),
 }
 
 pub struct Distance {
-    frame_name: String,
-    offset: Option<[f64; 3]>,
+    frame: FrameRef,
     other: OtherEnd,
     goal: f64,
-    frame: Option<FrameId>,
 }
 
 /// Separation below which the direction `u` is undefined.
@@ -46,19 +44,19 @@ impl FromParams for Distance {
     type Params = DistanceParams;
     fn from_params(params: DistanceParams) -> Result<Self, ParamError> {
         let other = match (params.to_frame, params.to_point) {
-            (Some(f), None) => OtherEnd::Frame(f, None),
+            (Some(f), None) => OtherEnd::Frame(FrameRef::link(&f)),
             (None, Some(p)) => OtherEnd::Point(point("to_point", p)?),
             _ => return Err(ParamError::at("", "give exactly one of to_frame and to_point")),
         };
-        Ok(Distance { frame_name: params.frame, offset: params.offset, other, goal: 0.0, frame: None })
+        Ok(Distance { frame: FrameRef::new(&params.frame, params.offset, None)?, other, goal: 0.0 })
     }
 }
 
 impl Distance {
     fn ends(&self, ctx: &EvalContext) -> (Point3<f64>, Point3<f64>) {
-        let a = ctx.kinematics.pose(registered(self.frame)).translation.vector.into();
+        let a = ctx.kinematics.pose(self.frame.id()).translation.vector.into();
         let b = match &self.other {
-            OtherEnd::Frame(_, id) => ctx.kinematics.pose(registered(*id)).translation.vector.into(),
+            OtherEnd::Frame(other) => ctx.kinematics.pose(other.id()).translation.vector.into(),
             OtherEnd::Point(p) => *p,
         };
         (a, b)
@@ -67,9 +65,9 @@ impl Distance {
 
 impl TaskMap for Distance {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        self.frame = Some(kinematics.add_frame(frame_request(&self.frame_name, self.offset, None))?);
-        if let OtherEnd::Frame(name, id) = &mut self.other {
-            *id = Some(kinematics.add_frame(frame_request(name, None, None))?);
+        self.frame.setup(kinematics)?;
+        if let OtherEnd::Frame(other) = &mut self.other {
+            other.setup(kinematics)?;
         }
         Ok(())
     }
@@ -85,11 +83,11 @@ impl TaskMap for Distance {
         phi[0] = length - self.goal;
         if let Some(mut j) = jacobian {
             let u = if length > 0.0 { separation / length } else { separation };
-            let jac_a = ctx.kinematics.frame_jacobian(registered(self.frame));
+            let jac_a = ctx.kinematics.frame_jacobian(self.frame.id());
             for k in 0..ctx.x.len() {
                 let mut column = jac_a.fixed_view::<3, 1>(0, k).into_owned();
-                if let OtherEnd::Frame(_, id) = &self.other {
-                    column -= ctx.kinematics.frame_jacobian(registered(*id)).fixed_view::<3, 1>(0, k);
+                if let OtherEnd::Frame(other) = &self.other {
+                    column -= ctx.kinematics.frame_jacobian(other.id()).fixed_view::<3, 1>(0, k);
                 }
                 j[(0, k)] = u.dot(&column);
             }

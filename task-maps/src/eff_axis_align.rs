@@ -9,10 +9,10 @@
 
 use nalgebra::{DMatrixViewMut, Vector3};
 use oxotica_core::task_map::set_row;
-use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{frame_request, registered, unit_vector};
+use crate::common::{FrameRef, unit_vector};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -26,10 +26,9 @@ pub struct EffAxisAlignParams {
 }
 
 pub struct EffAxisAlign {
-    frame_name: String,
+    frame: FrameRef,
     axis: Vector3<f64>,
     direction: Vector3<f64>,
-    frame: Option<FrameId>,
 }
 
 impl FromParams for EffAxisAlign {
@@ -38,16 +37,14 @@ impl FromParams for EffAxisAlign {
         Ok(EffAxisAlign {
             axis: unit_vector("axis", params.axis.unwrap_or([0.0, 0.0, 1.0]))?,
             direction: unit_vector("direction", params.direction)?,
-            frame_name: params.frame,
-            frame: None,
+            frame: FrameRef::link(&params.frame),
         })
     }
 }
 
 impl TaskMap for EffAxisAlign {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        self.frame = Some(kinematics.add_frame(frame_request(&self.frame_name, None, None))?);
-        Ok(())
+        self.frame.setup(kinematics)
     }
 
     fn dim(&self, _ctx: &EvalContext) -> usize {
@@ -55,7 +52,7 @@ impl TaskMap for EffAxisAlign {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
-        let frame = registered(self.frame);
+        let frame = self.frame.id();
         let axis_world = ctx.kinematics.pose(frame).rotation * self.axis;
         phi[0] = axis_world.dot(&self.direction) - 1.0;
         if let Some(mut j) = jacobian {

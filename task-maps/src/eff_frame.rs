@@ -1,15 +1,16 @@
 //! EffFrame: position and orientation error of a frame against a goal pose.
 //!
-//! `phi = [p(x) - p*; log(R*^T R(x))]` (6 rows: m, then rad). Jacobian: `J_v` on top,
-//! `J_l^-1(phi_w) R*^T J_w` below (the EffPos and EffOri Jacobians stacked). Singular where the
-//! orientation error angle is pi. Goal: a pose.
+//! `phi = [p(x) - p*; log(R*^T R(x))]` (6 rows: m, then rad): EffPos stacked on EffOri, and so
+//! is the Jacobian, `[J_v; J_l^-1(phi_w) R*^T J_w]`. Singular where the orientation error angle
+//! is pi. Goal: a pose.
 
-use nalgebra::{DMatrixViewMut, Isometry3, Translation3, UnitQuaternion, Vector3};
-use oxotica_core::task_map::set_row;
-use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use nalgebra::{DMatrixViewMut, Point3};
+use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{LOG_SINGULARITY_MARGIN, finite, frame_request, registered, rotation_residual};
+use crate::common::{FrameRef, point};
+use crate::eff_ori::{EffOri, rpy_param};
+use crate::eff_pos::EffPos;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -28,28 +29,26 @@ pub struct EffFrameParams {
 }
 
 pub struct EffFrame {
-    params: EffFrameParams,
-    target: Isometry3<f64>,
-    frame: Option<FrameId>,
+    position: EffPos,
+    orientation: EffOri,
 }
 
 impl FromParams for EffFrame {
     type Params = EffFrameParams;
     fn from_params(params: EffFrameParams) -> Result<Self, ParamError> {
-        let [x, y, z] = params.target.unwrap_or([0.0; 3]);
-        let [r, p, w] = params.target_rpy.unwrap_or([0.0; 3]);
-        finite("target", &[x, y, z])?;
-        finite("target_rpy", &[r, p, w])?;
-        let target = Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(r, p, w));
-        Ok(EffFrame { params, target, frame: None })
+        let frame = || FrameRef::new(&params.frame, params.offset, params.relative_to.as_deref());
+        Ok(EffFrame {
+            position: EffPos::new(frame()?, point("target", params.target.unwrap_or([0.0; 3]))?),
+            orientation: EffOri::new(frame()?, rpy_param("target_rpy", params.target_rpy)?),
+        })
     }
 }
 
 impl TaskMap for EffFrame {
-    fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        let p = &self.params;
-        self.frame = Some(kinematics.add_frame(frame_request(&p.frame, p.offset, p.relative_to.as_deref()))?);
-        Ok(())
+    fn setup(&mut self, kinematics: &mut Kinematics, scene: &Scene) -> Result<(), TaskMapError> {
+        // Both halves register the same frame; the kinematics keep one copy.
+        self.position.setup(kinematics, scene)?;
+        self.orientation.setup(kinematics, scene)
     }
 
     fn dim(&self, _ctx: &EvalContext) -> usize {
@@ -57,16 +56,15 @@ impl TaskMap for EffFrame {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
-        let frame = registered(self.frame);
-        let pose = ctx.kinematics.pose(frame);
-        let (residual, m) = rotation_residual(&self.target.rotation, &pose.rotation);
-        phi[..3].copy_from_slice((pose.translation.vector - self.target.translation.vector).as_slice());
-        phi[3..].copy_from_slice(residual.as_slice());
-        if let Some(mut j) = jacobian {
-            let jac = ctx.kinematics.frame_jacobian(frame);
-            j.fixed_rows_mut::<3>(0).copy_from(&jac.fixed_rows::<3>(0));
-            for row in 0..3 {
-                set_row(&mut j, 3 + row, jac, &Vector3::zeros(), &m.row(row).transpose());
+        let (top, bottom) = phi.split_at_mut(3);
+        match jacobian {
+            Some(mut j) => {
+                self.position.update(ctx, top, Some(j.rows_mut(0, 3)));
+                self.orientation.update(ctx, bottom, Some(j.rows_mut(3, 3)));
+            }
+            None => {
+                self.position.update(ctx, top, None);
+                self.orientation.update(ctx, bottom, None);
             }
         }
     }
@@ -74,17 +72,18 @@ impl TaskMap for EffFrame {
     fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
         match goal {
             Goal::Pose(pose) => {
-                self.target = *pose;
-                Ok(())
+                let position = Point3::from(pose.translation.vector);
+                self.position.set_goal(Goal::Values(position.coords.as_slice()))?;
+                self.orientation.set_goal(Goal::Pose(pose))
             }
             Goal::Values(_) => Err(GoalError::Shape("EffFrame needs a pose goal (position and orientation)".into())),
         }
     }
 
     fn differentiable_at(&self, ctx: &EvalContext) -> bool {
-        let rotation = ctx.kinematics.pose(registered(self.frame)).rotation;
-        self.target.rotation.angle_to(&rotation) < std::f64::consts::PI - LOG_SINGULARITY_MARGIN
+        self.orientation.differentiable_at(ctx)
     }
 }
+
 
 inventory::submit! { TaskMapPlugin::new::<EffFrame>("EffFrame", "Frame position and orientation error against a goal pose (6 rows: m, rad).", "frame: lwr_grasp_frame\ntarget: [0.5, 0.0, 0.5]\ntarget_rpy: [3.14159, 0.0, 0.0]\n") }

@@ -9,10 +9,10 @@
 
 use nalgebra::{DMatrixViewMut, UnitQuaternion, Vector3};
 use oxotica_core::task_map::set_row;
-use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{LOG_SINGULARITY_MARGIN, finite, frame_request, registered, rotation_residual};
+use crate::common::{FrameRef, LOG_SINGULARITY_MARGIN, finite, rotation_residual};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -26,24 +26,34 @@ pub struct EffOriParams {
 }
 
 pub struct EffOri {
-    params: EffOriParams,
+    frame: FrameRef,
     target: UnitQuaternion<f64>,
-    frame: Option<FrameId>,
+}
+
+impl EffOri {
+    pub(crate) fn new(frame: FrameRef, target: UnitQuaternion<f64>) -> Self {
+        EffOri { frame, target }
+    }
+}
+
+/// `UnitQuaternion` from a `[roll, pitch, yaw]` parameter (rad, fixed axes as in URDF).
+pub(crate) fn rpy_param(path: &str, rpy: Option<[f64; 3]>) -> Result<UnitQuaternion<f64>, ParamError> {
+    let [r, p, y] = rpy.unwrap_or([0.0; 3]);
+    finite(path, &[r, p, y])?;
+    Ok(UnitQuaternion::from_euler_angles(r, p, y))
 }
 
 impl FromParams for EffOri {
     type Params = EffOriParams;
     fn from_params(params: EffOriParams) -> Result<Self, ParamError> {
-        let [r, p, y] = params.target_rpy.unwrap_or([0.0; 3]);
-        finite("target_rpy", &[r, p, y])?;
-        Ok(EffOri { target: UnitQuaternion::from_euler_angles(r, p, y), params, frame: None })
+        let frame = FrameRef::new(&params.frame, None, params.relative_to.as_deref())?;
+        Ok(EffOri::new(frame, rpy_param("target_rpy", params.target_rpy)?))
     }
 }
 
 impl TaskMap for EffOri {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        self.frame = Some(kinematics.add_frame(frame_request(&self.params.frame, None, self.params.relative_to.as_deref()))?);
-        Ok(())
+        self.frame.setup(kinematics)
     }
 
     fn dim(&self, _ctx: &EvalContext) -> usize {
@@ -51,7 +61,7 @@ impl TaskMap for EffOri {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
-        let frame = registered(self.frame);
+        let frame = self.frame.id();
         let (residual, m) = rotation_residual(&self.target, &ctx.kinematics.pose(frame).rotation);
         phi.copy_from_slice(residual.as_slice());
         if let Some(mut j) = jacobian {
@@ -68,7 +78,7 @@ impl TaskMap for EffOri {
     }
 
     fn differentiable_at(&self, ctx: &EvalContext) -> bool {
-        let rotation = ctx.kinematics.pose(registered(self.frame)).rotation;
+        let rotation = ctx.kinematics.pose(self.frame.id()).rotation;
         self.target.angle_to(&rotation) < std::f64::consts::PI - LOG_SINGULARITY_MARGIN
     }
 }

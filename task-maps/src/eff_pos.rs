@@ -6,10 +6,10 @@
 //! position of a pose).
 
 use nalgebra::{DMatrixViewMut, Point3};
-use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{frame_request, point, registered};
+use crate::common::{FrameRef, point};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -28,24 +28,27 @@ pub struct EffPosParams {
 }
 
 pub struct EffPos {
-    params: EffPosParams,
+    frame: FrameRef,
     target: Point3<f64>,
-    frame: Option<FrameId>,
+}
+
+impl EffPos {
+    pub(crate) fn new(frame: FrameRef, target: Point3<f64>) -> Self {
+        EffPos { frame, target }
+    }
 }
 
 impl FromParams for EffPos {
     type Params = EffPosParams;
     fn from_params(params: EffPosParams) -> Result<Self, ParamError> {
         let target = point("target", params.target.unwrap_or([0.0; 3]))?;
-        Ok(EffPos { params, target, frame: None })
+        Ok(EffPos { frame: FrameRef::new(&params.frame, params.offset, params.relative_to.as_deref())?, target })
     }
 }
 
 impl TaskMap for EffPos {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        let p = &self.params;
-        self.frame = Some(kinematics.add_frame(frame_request(&p.frame, p.offset, p.relative_to.as_deref()))?);
-        Ok(())
+        self.frame.setup(kinematics)
     }
 
     fn dim(&self, _ctx: &EvalContext) -> usize {
@@ -53,7 +56,7 @@ impl TaskMap for EffPos {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
-        let frame = registered(self.frame);
+        let frame = self.frame.id();
         let p = ctx.kinematics.pose(frame).translation.vector;
         phi.copy_from_slice((p - self.target.coords).as_slice());
         if let Some(mut j) = jacobian {

@@ -7,11 +7,11 @@
 //! row 1 is `(2 p_x, 2 p_y, -2 tan^2 psi p_z) . dp/dx`, row 2 is `-dp_z/dx`. Smooth everywhere.
 //! Goal: the target point (world).
 
-use nalgebra::{DMatrixViewMut, Point3, Vector3};
-use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use nalgebra::{DMatrixViewMut, Vector3};
+use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{frame_request, point, positive, registered, set_target_row, target_in_frame};
+use crate::common::{FrameTarget, positive};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -25,10 +25,8 @@ pub struct GazeAtParams {
 }
 
 pub struct GazeAt {
-    frame_name: String,
+    view: FrameTarget,
     tan_squared: f64,
-    target: Point3<f64>,
-    frame: Option<FrameId>,
 }
 
 impl FromParams for GazeAt {
@@ -38,19 +36,13 @@ impl FromParams for GazeAt {
         if half_angle >= std::f64::consts::FRAC_PI_2 {
             return Err(ParamError::at("half_angle", format!("must be below pi/2, got {half_angle}")));
         }
-        Ok(GazeAt {
-            tan_squared: half_angle.tan().powi(2),
-            target: point("target", params.target.unwrap_or([1.0, 0.0, 0.0]))?,
-            frame_name: params.frame,
-            frame: None,
-        })
+        Ok(GazeAt { tan_squared: half_angle.tan().powi(2), view: FrameTarget::new(&params.frame, params.target)? })
     }
 }
 
 impl TaskMap for GazeAt {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        self.frame = Some(kinematics.add_frame(frame_request(&self.frame_name, None, None))?);
-        Ok(())
+        self.view.frame.setup(kinematics)
     }
 
     fn dim(&self, _ctx: &EvalContext) -> usize {
@@ -58,22 +50,18 @@ impl TaskMap for GazeAt {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
-        let frame = registered(self.frame);
-        let pose = ctx.kinematics.pose(frame);
-        let (p, r) = target_in_frame(pose, &self.target);
+        let view = self.view.view(ctx);
+        let p = view.p;
         phi[0] = p.x * p.x + p.y * p.y - self.tan_squared * p.z * p.z;
         phi[1] = -p.z;
         if let Some(mut j) = jacobian {
-            let jac = ctx.kinematics.frame_jacobian(frame);
-            let cone = Vector3::new(2.0 * p.x, 2.0 * p.y, -2.0 * self.tan_squared * p.z);
-            set_target_row(&mut j, 0, jac, pose, &r, &cone);
-            set_target_row(&mut j, 1, jac, pose, &r, &-Vector3::z());
+            view.set_row(&mut j, 0, &Vector3::new(2.0 * p.x, 2.0 * p.y, -2.0 * self.tan_squared * p.z));
+            view.set_row(&mut j, 1, &-Vector3::z());
         }
     }
 
     fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
-        self.target = goal.point()?;
-        Ok(())
+        self.view.set_goal(goal)
     }
 }
 

@@ -7,11 +7,11 @@
 //! Smooth everywhere; `phi = 0` also holds for a target behind the frame, which GazeAt's
 //! in-front row excludes. Goal: the target point `p_t` (world), e.g. `phi_t + u_t`.
 
-use nalgebra::{DMatrixViewMut, Point3, Vector3};
-use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use nalgebra::{DMatrixViewMut, Vector3};
+use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{frame_request, point, registered, set_target_row, target_in_frame};
+use crate::common::{FrameRef, FrameTarget};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -24,24 +24,20 @@ pub struct LookAtParams {
     pub target: Option<[f64; 3]>,
 }
 
-pub struct LookAt {
-    params: LookAtParams,
-    target: Point3<f64>,
-    frame: Option<FrameId>,
-}
+pub struct LookAt(FrameTarget);
 
 impl FromParams for LookAt {
     type Params = LookAtParams;
     fn from_params(params: LookAtParams) -> Result<Self, ParamError> {
-        let target = point("target", params.target.unwrap_or([1.0, 0.0, 0.0]))?;
-        Ok(LookAt { params, target, frame: None })
+        let mut view = FrameTarget::new(&params.frame, params.target)?;
+        view.frame = FrameRef::new(&params.frame, params.offset, None)?;
+        Ok(LookAt(view))
     }
 }
 
 impl TaskMap for LookAt {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        self.frame = Some(kinematics.add_frame(frame_request(&self.params.frame, self.params.offset, None))?);
-        Ok(())
+        self.0.frame.setup(kinematics)
     }
 
     fn dim(&self, _ctx: &EvalContext) -> usize {
@@ -49,21 +45,17 @@ impl TaskMap for LookAt {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
-        let frame = registered(self.frame);
-        let pose = ctx.kinematics.pose(frame);
-        let (p, r) = target_in_frame(pose, &self.target);
-        phi[0] = p.x;
-        phi[1] = p.y;
+        let view = self.0.view(ctx);
+        phi[0] = view.p.x;
+        phi[1] = view.p.y;
         if let Some(mut j) = jacobian {
-            let jac = ctx.kinematics.frame_jacobian(frame);
-            set_target_row(&mut j, 0, jac, pose, &r, &Vector3::x());
-            set_target_row(&mut j, 1, jac, pose, &r, &Vector3::y());
+            view.set_row(&mut j, 0, &Vector3::x());
+            view.set_row(&mut j, 1, &Vector3::y());
         }
     }
 
     fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
-        self.target = goal.point()?;
-        Ok(())
+        self.0.set_goal(goal)
     }
 }
 

@@ -8,10 +8,10 @@
 
 use nalgebra::{DMatrixViewMut, Point3, Vector3};
 use oxotica_core::task_map::set_row;
-use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{frame_request, point, registered, unit_vector};
+use crate::common::{FrameRef, point, unit_vector};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -26,12 +26,10 @@ pub struct PointToPlaneParams {
 }
 
 pub struct PointToPlane {
-    frame_name: String,
-    offset: Option<[f64; 3]>,
+    frame: FrameRef,
     plane_point: Point3<f64>,
     normal: Vector3<f64>,
     height: f64,
-    frame: Option<FrameId>,
 }
 
 impl FromParams for PointToPlane {
@@ -40,18 +38,15 @@ impl FromParams for PointToPlane {
         Ok(PointToPlane {
             plane_point: point("point", params.point)?,
             normal: unit_vector("normal", params.normal)?,
-            frame_name: params.frame,
-            offset: params.offset,
+            frame: FrameRef::new(&params.frame, params.offset, None)?,
             height: 0.0,
-            frame: None,
         })
     }
 }
 
 impl TaskMap for PointToPlane {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        self.frame = Some(kinematics.add_frame(frame_request(&self.frame_name, self.offset, None))?);
-        Ok(())
+        self.frame.setup(kinematics)
     }
 
     fn dim(&self, _ctx: &EvalContext) -> usize {
@@ -59,7 +54,7 @@ impl TaskMap for PointToPlane {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
-        let frame = registered(self.frame);
+        let frame = self.frame.id();
         let p = ctx.kinematics.pose(frame).translation.vector;
         phi[0] = self.normal.dot(&(p - self.plane_point.coords)) - self.height;
         if let Some(mut j) = jacobian {

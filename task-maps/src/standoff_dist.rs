@@ -6,11 +6,11 @@
 //! exactly `delta*` in front of the frame on its approach axis. Jacobian:
 //! `-R^T ([t - o] J_w - J_v)`. Smooth everywhere. Goal: the target point (world).
 
-use nalgebra::{DMatrixViewMut, Point3, Vector3};
-use oxotica_core::{EvalContext, FrameId, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use nalgebra::{DMatrixViewMut, Vector3};
+use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
 use serde::Deserialize;
 
-use crate::common::{frame_request, point, positive, registered, set_target_row, target_in_frame};
+use crate::common::{FrameTarget, positive};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -24,28 +24,20 @@ pub struct StandoffDistParams {
 }
 
 pub struct StandoffDist {
-    frame_name: String,
+    view: FrameTarget,
     standoff: f64,
-    target: Point3<f64>,
-    frame: Option<FrameId>,
 }
 
 impl FromParams for StandoffDist {
     type Params = StandoffDistParams;
     fn from_params(params: StandoffDistParams) -> Result<Self, ParamError> {
-        Ok(StandoffDist {
-            standoff: positive("distance", params.distance)?,
-            target: point("target", params.target.unwrap_or([1.0, 0.0, 0.0]))?,
-            frame_name: params.frame,
-            frame: None,
-        })
+        Ok(StandoffDist { standoff: positive("distance", params.distance)?, view: FrameTarget::new(&params.frame, params.target)? })
     }
 }
 
 impl TaskMap for StandoffDist {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        self.frame = Some(kinematics.add_frame(frame_request(&self.frame_name, None, None))?);
-        Ok(())
+        self.view.frame.setup(kinematics)
     }
 
     fn dim(&self, _ctx: &EvalContext) -> usize {
@@ -53,21 +45,17 @@ impl TaskMap for StandoffDist {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
-        let frame = registered(self.frame);
-        let pose = ctx.kinematics.pose(frame);
-        let (p, r) = target_in_frame(pose, &self.target);
-        phi.copy_from_slice((Vector3::new(0.0, 0.0, self.standoff) - p).as_slice());
+        let view = self.view.view(ctx);
+        phi.copy_from_slice((Vector3::new(0.0, 0.0, self.standoff) - view.p).as_slice());
         if let Some(mut j) = jacobian {
-            let jac = ctx.kinematics.frame_jacobian(frame);
             for (row, w) in [-Vector3::x(), -Vector3::y(), -Vector3::z()].iter().enumerate() {
-                set_target_row(&mut j, row, jac, pose, &r, w);
+                view.set_row(&mut j, row, w);
             }
         }
     }
 
     fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
-        self.target = goal.point()?;
-        Ok(())
+        self.view.set_goal(goal)
     }
 }
 

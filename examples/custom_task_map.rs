@@ -1,0 +1,112 @@
+//! A task map written outside the library: keep the elbow up.
+//!
+//! `ElbowHeight` is `phi = h_min - z_elbow(x)` (1 row, m): the height of a frame (by default
+//! the LWR's elbow, `lwr_link_4`, at joint A4) below a minimum height. As an inequality
+//! `phi <= 0` it keeps the elbow at least `h_min` high; as a cost it pulls it towards `h_min`.
+//! Jacobian: `dz/dx` is the z row of the frame's linear Jacobian, so `J = -J_v[z]`.
+//!
+//! The example registers the map with one `inventory::submit!`, finds it in the registry by
+//! name, builds it from a YAML parameter block and runs the finite-difference Jacobian suite on
+//! it. Run it with `cargo run --example custom_task_map`; it exits non-zero if the check fails.
+
+use std::process::ExitCode;
+use std::sync::Arc;
+
+use nalgebra::DMatrixViewMut;
+use oxotica::model::{EvalContext, FromParams, Goal, GoalError, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica::{FrameId, FrameRequest, Kinematics, Robot};
+use serde::Deserialize;
+
+/// The YAML parameter block. `deny_unknown_fields` turns a typo into an error naming the key.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ElbowHeightParams {
+    /// Frame whose height is kept (default: the LWR elbow).
+    #[serde(default = "default_frame")]
+    frame: String,
+    /// Minimum height `h_min` (m).
+    min_height: f64,
+}
+
+fn default_frame() -> String {
+    "lwr_link_4".into()
+}
+
+struct ElbowHeight {
+    frame_name: String,
+    min_height: f64,
+    frame: Option<FrameId>,
+}
+
+impl FromParams for ElbowHeight {
+    type Params = ElbowHeightParams;
+    fn from_params(params: ElbowHeightParams) -> Result<Self, ParamError> {
+        if !params.min_height.is_finite() {
+            return Err(ParamError::at("min_height", "must be finite"));
+        }
+        Ok(ElbowHeight { frame_name: params.frame, min_height: params.min_height, frame: None })
+    }
+}
+
+impl TaskMap for ElbowHeight {
+    fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
+        // Register the frame once; every evaluation then reads the shared forward pass.
+        self.frame = Some(kinematics.add_frame(FrameRequest::link(&self.frame_name))?);
+        Ok(())
+    }
+
+    fn dim(&self, _ctx: &EvalContext) -> usize {
+        1
+    }
+
+    fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], jacobian: Option<DMatrixViewMut<'_, f64>>) {
+        let frame = self.frame.expect("setup ran");
+        phi[0] = self.min_height - ctx.kinematics.pose(frame).translation.z;
+        if let Some(mut j) = jacobian {
+            let z_row = ctx.kinematics.frame_jacobian(frame).row(2);
+            for k in 0..z_row.len() {
+                j[(0, k)] = -z_row[k];
+            }
+        }
+    }
+
+    /// The goal is the minimum height.
+    fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
+        self.min_height = goal.values(1)?[0];
+        Ok(())
+    }
+}
+
+// The one line that makes `ElbowHeight` a plugin: listed by the registry, usable by name.
+oxotica::inventory::submit! { TaskMapPlugin::new::<ElbowHeight>("ElbowHeight", "Minimum height minus a frame's height (1 row, m).", "frame: lwr_link_4\nmin_height: 0.6\n") }
+
+fn main() -> ExitCode {
+    let names: Vec<&str> = oxotica::task_map_plugins().iter().map(|p| p.name).collect();
+    println!("registered task maps: {}", names.join(", "));
+    let plugin = match oxotica::task_map_plugin("ElbowHeight") {
+        Ok(plugin) => plugin,
+        Err(e) => {
+            eprintln!("the custom map is not registered: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+
+    let params = serde_yaml_ng::from_str("frame: lwr_link_4\nmin_height: 0.7\n").expect("valid YAML");
+    let mut map = (plugin.build)(&params).expect("valid params");
+    let robot = Arc::new(Robot::from_urdf_str(oxotica::KUKA_LWR_URDF).expect("bundled model"));
+    let report = oxotica::testing::check_jacobian(map.as_mut(), robot, 200, 1).expect("setup");
+    println!(
+        "ElbowHeight: {} states, max |J - J_fd| = {:.2e}, max relative error {:.2e}, skipped {}: {}",
+        report.samples,
+        report.max_abs_error,
+        report.max_rel_error,
+        report.skipped,
+        if report.passed() { "ok" } else { "FAIL" }
+    );
+
+    let typo = (plugin.build)(&serde_yaml_ng::from_str("min_hieght: 0.7").expect("valid YAML"));
+    if let Err(e) = typo {
+        println!("a typo in the params is reported: {e}");
+    }
+    if report.passed() { ExitCode::SUCCESS } else { ExitCode::FAILURE }
+}
