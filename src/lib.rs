@@ -23,15 +23,21 @@ pub use oxotica_core::inventory;
 /// The finite-difference Jacobian suite and a test environment for maps.
 pub use oxotica_core::testing;
 
+/// Every registered solver, sorted by name.
+pub fn solver_plugins() -> Vec<&'static oxotica_solvers::SolverPlugin> {
+    oxotica_solvers::link();
+    oxotica_solvers::solver_plugins()
+}
+
 /// Every registered task map, sorted by name (the plugin crates are linked by this facade).
 pub fn task_map_plugins() -> Vec<&'static oxotica_core::TaskMapPlugin> {
-    oxotica_task_maps::link();
+    link_plugins();
     oxotica_core::task_map::task_map_plugins()
 }
 
 /// The task map registered under `name`; the error lists the registered names.
 pub fn task_map_plugin(name: &str) -> Result<&'static oxotica_core::TaskMapPlugin, oxotica_core::ParamError> {
-    oxotica_task_maps::link();
+    link_plugins();
     oxotica_core::task_map::task_map_plugin(name)
 }
 
@@ -41,3 +47,10 @@ pub const KUKA_LWR_URDF: &str = include_str!("../configs/robots/kuka_lwr.urdf");
 
 /// Tip frame of the bundled LWR.
 pub const KUKA_LWR_FLANGE: &str = "lwr_flange";
+
+/// Keeps every plugin crate's registrations in the binary (the linker drops crates nothing
+/// references, and their `inventory` entries with them).
+pub fn link_plugins() {
+    oxotica_task_maps::link();
+    oxotica_solvers::link();
+}

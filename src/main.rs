@@ -3,7 +3,7 @@
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use oxotica::commands::{bench, jacobians, kinematics, plugins};
+use oxotica::commands::{bench, jacobians, kinematics, plugins, solve};
 
 #[derive(Parser)]
 #[command(name = "oxotica", version, about = "Optimisation-based robot motion and shared autonomy")]
@@ -16,6 +16,10 @@ struct Cli {
 enum Command {
     /// Print the pose and geometric Jacobian of a frame at one or more joint states, as JSON.
     Kinematics(kinematics::KinematicsArgs),
+    /// Solve a problem configuration (YAML), once or for each goal set of a file.
+    Solve(solve::SolveArgs),
+    /// Validate a problem configuration and print the composed problem.
+    Check(solve::CheckArgs),
     /// Check every registered task map's Jacobian against finite differences.
     Jacobians(jacobians::JacobiansArgs),
     /// List the registered plugins with their docs and example parameters.
@@ -51,6 +55,15 @@ fn main() -> ExitCode {
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Kinematics(args) => emit(&kinematics::run(&args)?),
+        Command::Solve(args) => {
+            let report = solve::solve(&args)?;
+            if args.json {
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                emit(&solve::solve_text(&report));
+            }
+        }
+        Command::Check(args) => emit(&solve::check(&args)?),
         Command::Jacobians(args) => {
             let checks = jacobians::check(&args)?;
             if args.json {

@@ -1,1 +1,9 @@
-//! Problem types and the shared-autonomy loop (filled by later issues).
+//! oxotica-problems: problem types composed from YAML, solved by any registered solver.
+
+pub mod compose;
+pub mod config;
+pub mod end_pose;
+
+pub use compose::{Composed, compose, load};
+pub use config::{Config, ConfigError, ProblemType};
+pub use end_pose::{EndPoseProblem, ProblemError, Task, TaskId, TaskKind};

@@ -4,3 +4,4 @@ pub mod bench;
 pub mod jacobians;
 pub mod kinematics;
 pub mod plugins;
+pub mod solve;

@@ -19,10 +19,13 @@ pub struct PluginInfo {
 }
 
 pub fn list() -> Vec<PluginInfo> {
-    crate::task_map_plugins()
+    let maps = crate::task_map_plugins()
         .into_iter()
-        .map(|p| PluginInfo { kind: "task_map", name: p.name, doc: p.doc, example_params: p.example_params })
-        .collect()
+        .map(|p| PluginInfo { kind: "task_map", name: p.name, doc: p.doc, example_params: p.example_params });
+    let solvers = crate::solver_plugins()
+        .into_iter()
+        .map(|p| PluginInfo { kind: "solver", name: p.name, doc: p.doc, example_params: p.example_params });
+    maps.chain(solvers).collect()
 }
 
 pub fn text(plugins: &[PluginInfo]) -> String {

@@ -1,0 +1,221 @@
+//! The YAML configuration: one module owns the format (serde_yaml_ng) so it can be swapped.
+//!
+//! ```yaml
+//! robot:
+//!   urdf: ../robots/kuka_lwr.urdf        # relative to this file
+//!   joints: [lwr_a1, lwr_a2]             # controlled joints (default: all movable, file order)
+//!   held: {lwr_a3: 0.2}                  # values of the other joints (default 0)
+//!   start: [0.0, 0.5]                    # start state (default zeros)
+//!   base: {position: [0, 0, 0], rpy: [0, 0, 0]}
+//! scene:
+//!   - {name: table, shape: {box: {size: [1, 1, 0.1]}}, pose: {position: [0.6, 0, 0.3]}}
+//! problem:
+//!   type: EndPose                        # UnconstrainedEndPose | BoundedEndPose | EndPose
+//!   cost:
+//!     - {map: EffFrame, name: reach, rho: 1.0, goal: {position: [..], quaternion: [..]}, params: {frame: lwr_grasp_frame}}
+//!   equality: []
+//!   inequality: []
+//! solver: {type: ClarabelSqp, params: {max_iterations: 50}}
+//! ```
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use serde::Deserialize;
+
+/// A configuration error: the file, where in it, and what was wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}: {}{message}", file.display(), if path.is_empty() { String::new() } else { format!("{path}: ") })]
+pub struct ConfigError {
+    pub file: PathBuf,
+    /// YAML path: `problem.cost[2].params.frme`; empty for the document as a whole.
+    pub path: String,
+    pub message: String,
+}
+
+impl ConfigError {
+    pub fn new(file: &Path, path: impl Into<String>, message: impl Into<String>) -> Self {
+        ConfigError { file: file.to_path_buf(), path: path.into(), message: message.into() }
+    }
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    pub robot: RobotConfig,
+    #[serde(default)]
+    pub scene: Vec<ObjectConfig>,
+    pub problem: ProblemConfig,
+    pub solver: SolverConfig,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotConfig {
+    /// URDF path, relative to the config file.
+    pub urdf: PathBuf,
+    #[serde(default)]
+    pub joints: Option<Vec<String>>,
+    #[serde(default)]
+    pub held: BTreeMap<String, f64>,
+    #[serde(default)]
+    pub start: Option<Vec<f64>>,
+    #[serde(default)]
+    pub base: Option<PoseConfig>,
+}
+
+/// A pose: `position` plus either `rpy` (fixed-axis roll, pitch, yaw, rad) or `quaternion`
+/// (`[x, y, z, w]`); both default to no rotation.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoseConfig {
+    #[serde(default)]
+    pub position: [f64; 3],
+    #[serde(default)]
+    pub rpy: Option<[f64; 3]>,
+    #[serde(default)]
+    pub quaternion: Option<[f64; 4]>,
+}
+
+impl PoseConfig {
+    /// The pose, or what is wrong with it.
+    pub fn to_isometry(&self) -> Result<Isometry3<f64>, String> {
+        let rotation = match (self.rpy, self.quaternion) {
+            (Some(_), Some(_)) => return Err("give rpy or quaternion, not both".into()),
+            (Some([r, p, y]), None) => {
+                if ![r, p, y].iter().all(|v| v.is_finite()) {
+                    return Err("rpy must be finite".into());
+                }
+                UnitQuaternion::from_euler_angles(r, p, y)
+            }
+            (None, Some([x, y, z, w])) => {
+                let q = Quaternion::new(w, x, y, z);
+                if !q.coords.iter().all(|v| v.is_finite()) || q.norm() < 1e-9 {
+                    return Err("quaternion [x, y, z, w] must be finite and non-zero".into());
+                }
+                UnitQuaternion::from_quaternion(q)
+            }
+            (None, None) => UnitQuaternion::identity(),
+        };
+        let [x, y, z] = self.position;
+        if ![x, y, z].iter().all(|v| v.is_finite()) {
+            return Err("position must be finite".into());
+        }
+        Ok(Isometry3::from_parts(Translation3::new(x, y, z), rotation))
+    }
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectConfig {
+    pub name: String,
+    /// No shape: a marker (a target frame, say).
+    #[serde(default)]
+    pub shape: Option<ShapeConfig>,
+    #[serde(default)]
+    pub pose: PoseConfig,
+    /// Whether collision-aware maps see the object (default: true when it has a shape).
+    #[serde(default = "yes")]
+    pub collides: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// A primitive shape; cylinders and capsules along the object's z axis.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum ShapeConfig {
+    Box { size: [f64; 3] },
+    Sphere { radius: f64 },
+    Cylinder { radius: f64, length: f64 },
+    Capsule { radius: f64, length: f64 },
+    /// The half-space below the plane through the object's origin, `normal` pointing out.
+    Plane { normal: [f64; 3] },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+pub enum ProblemType {
+    /// Cost terms only; no bounds.
+    UnconstrainedEndPose,
+    /// Cost terms within the joint limits.
+    BoundedEndPose,
+    /// Cost terms, equality and inequality constraints, joint limits.
+    EndPose,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProblemConfig {
+    #[serde(rename = "type")]
+    pub kind: ProblemType,
+    /// Time step for maps that read it (MotionSmooth), seconds.
+    #[serde(default = "default_dt")]
+    pub dt: f64,
+    #[serde(default)]
+    pub cost: Vec<TaskConfig>,
+    #[serde(default)]
+    pub equality: Vec<TaskConfig>,
+    #[serde(default)]
+    pub inequality: Vec<TaskConfig>,
+}
+
+fn default_dt() -> f64 {
+    0.02
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TaskConfig {
+    /// Registered task-map name.
+    pub map: String,
+    /// Name for setting goals and weights at run time (default: the map name).
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Weight of a cost term (default 1; constraints ignore it).
+    #[serde(default)]
+    pub rho: Option<f64>,
+    #[serde(default)]
+    pub goal: Option<GoalConfig>,
+    /// The map's own parameters.
+    #[serde(default)]
+    pub params: serde_yaml_ng::Value,
+}
+
+/// A goal in YAML or JSON: a list of numbers, or a pose `{position, rpy | quaternion}`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged, expecting = "a list of numbers or a pose {position: [x, y, z], rpy: [r, p, y] | quaternion: [x, y, z, w]}")]
+pub enum GoalConfig {
+    Values(Vec<f64>),
+    Pose(PoseConfig),
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverConfig {
+    /// Registered solver name.
+    #[serde(rename = "type")]
+    pub kind: String,
+    #[serde(default)]
+    pub params: serde_yaml_ng::Value,
+}
+
+impl Config {
+    /// Parses configuration text; `file` names it in errors.
+    pub fn from_str(text: &str, file: &Path) -> Result<Config, ConfigError> {
+        let document = serde_yaml_ng::Deserializer::from_str(text);
+        serde_path_to_error::deserialize(document).map_err(|e| {
+            let path = e.path().to_string();
+            let path = if path == "." { String::new() } else { path };
+            ConfigError::new(file, path, e.into_inner().to_string())
+        })
+    }
+
+    /// Reads and parses a configuration file.
+    pub fn from_file(file: &Path) -> Result<Config, ConfigError> {
+        let text = std::fs::read_to_string(file).map_err(|e| ConfigError::new(file, "", format!("cannot read: {e}")))?;
+        Config::from_str(&text, file)
+    }
+}

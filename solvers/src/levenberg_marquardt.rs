@@ -1,0 +1,355 @@
+//! LevenbergMarquardt: our bounded Levenberg–Marquardt on the stacked weighted residual.
+//!
+//! Minimises `F(x) = 1/2 |r(x)|^2` over `lower <= x <= upper` (unconstrained and
+//! bound-constrained problems; equality and inequality rows belong to ClarabelSqp).
+//! Each iteration, with `g = J^T r` and `H = J^T J`:
+//! * active set: a variable on a bound whose gradient pushes it outwards is held fixed;
+//! * step: `(H + lambda I) d = -g` on the free variables (Cholesky, in place), then the trial
+//!   point `x + d` projected onto the bounds;
+//! * gain ratio `q = (F(x) - F(x_new)) / (1/2 |r|^2 - 1/2 |r + J s|^2)` with `s` the projected
+//!   step; accept when `q > 0` and shrink `lambda` by `max(1/3, 1 - (2q - 1)^3)`, otherwise grow it
+//!   by `nu` and double `nu` (Nielsen's update, as in Madsen, Nielsen & Tingleff 2004);
+//! * stop on a small projected gradient, a small step, a small relative cost decrease, a cost
+//!   below `cost_tolerance`, the iteration limit or the time budget.
+//!
+//! `restarts` random restarts (uniform within the bounds, seeded) are tried while the best cost
+//! stays above `restart_above` and the time budget allows; IK uses them to escape local minima.
+
+use std::time::{Duration, Instant};
+
+use nalgebra::{Cholesky, DMatrix, DVector};
+use oxotica_core::ParamError;
+use rand::rngs::StdRng;
+use rand::{RngExt, SeedableRng};
+use serde::Deserialize;
+
+use crate::problem::Problem;
+use crate::solver::{FromSolverParams, SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into};
+
+/// Settings, with the defaults `LevenbergMarquardt` uses when a key is absent.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LevenbergMarquardtSettings {
+    pub max_iterations: usize,
+    /// Wall-clock budget of one solve, seconds, restarts included (none by default).
+    pub time_budget: Option<f64>,
+    /// Stop when the projected gradient's largest entry is below this.
+    pub gradient_tolerance: f64,
+    /// Stop when `|s| <= step_tolerance (|x| + step_tolerance)`.
+    pub step_tolerance: f64,
+    /// Stop when an accepted step lowers the cost by less than this fraction.
+    pub relative_decrease_tolerance: f64,
+    /// Stop when the cost `|r|^2` is below this: the goals are met.
+    pub cost_tolerance: f64,
+    /// Initial damping relative to the largest diagonal entry of `J^T J`.
+    pub initial_damping: f64,
+    /// Random restarts after a solve that ends above `restart_above`.
+    pub restarts: usize,
+    pub restart_above: f64,
+    pub seed: u64,
+}
+
+impl Default for LevenbergMarquardtSettings {
+    fn default() -> Self {
+        LevenbergMarquardtSettings {
+            max_iterations: 100,
+            time_budget: None,
+            gradient_tolerance: 1e-12,
+            step_tolerance: 1e-12,
+            relative_decrease_tolerance: 1e-12,
+            cost_tolerance: 1e-20,
+            initial_damping: 1e-3,
+            restarts: 0,
+            restart_above: 1e-10,
+            seed: 0,
+        }
+    }
+}
+
+pub struct LevenbergMarquardt {
+    settings: LevenbergMarquardtSettings,
+    rng: StdRng,
+    buffers: Buffers,
+}
+
+/// Work buffers, sized on the first solve of a given problem size.
+#[derive(Default)]
+struct Buffers {
+    x: Vec<f64>,
+    trial: Vec<f64>,
+    best: Vec<f64>,
+    gradient: DVector<f64>,
+    hessian: DMatrix<f64>,
+    system: DMatrix<f64>,
+    step: DVector<f64>,
+    free: Vec<bool>,
+}
+
+impl Buffers {
+    /// Sizes for `n` variables; allocates only when that changes.
+    fn size(&mut self, n: usize) {
+        if self.x.len() != n {
+            *self = Buffers {
+                x: vec![0.0; n],
+                trial: vec![0.0; n],
+                best: vec![0.0; n],
+                gradient: DVector::zeros(n),
+                hessian: DMatrix::zeros(n, n),
+                system: DMatrix::zeros(n, n),
+                step: DVector::zeros(n),
+                free: vec![true; n],
+            };
+        }
+    }
+}
+
+impl FromSolverParams for LevenbergMarquardt {
+    type Params = LevenbergMarquardtSettings;
+    fn from_params(settings: LevenbergMarquardtSettings) -> Result<Self, ParamError> {
+        let positive = |name: &str, v: f64| {
+            if v.is_finite() && v >= 0.0 { Ok(()) } else { Err(ParamError::at(name, format!("must be >= 0, got {v}"))) }
+        };
+        positive("gradient_tolerance", settings.gradient_tolerance)?;
+        positive("step_tolerance", settings.step_tolerance)?;
+        positive("relative_decrease_tolerance", settings.relative_decrease_tolerance)?;
+        positive("cost_tolerance", settings.cost_tolerance)?;
+        positive("restart_above", settings.restart_above)?;
+        if !(settings.initial_damping.is_finite() && settings.initial_damping > 0.0) {
+            return Err(ParamError::at("initial_damping", "must be positive"));
+        }
+        if let Some(t) = settings.time_budget
+            && !(t.is_finite() && t > 0.0)
+        {
+            return Err(ParamError::at("time_budget", format!("must be a positive number of seconds, got {t}")));
+        }
+        Ok(LevenbergMarquardt::new(settings))
+    }
+}
+
+impl LevenbergMarquardt {
+    pub fn new(settings: LevenbergMarquardtSettings) -> Self {
+        LevenbergMarquardt { rng: StdRng::seed_from_u64(settings.seed), settings, buffers: Buffers::default() }
+    }
+
+    pub fn settings(&self) -> &LevenbergMarquardtSettings {
+        &self.settings
+    }
+}
+
+/// `F = 1/2 |r|^2`.
+fn half_cost(problem: &dyn Problem) -> f64 {
+    0.5 * problem.cost()
+}
+
+impl Solver for LevenbergMarquardt {
+    fn name(&self) -> &'static str {
+        "LevenbergMarquardt"
+    }
+
+    fn supports(&self, problem: &dyn Problem) -> Result<(), Unsupported> {
+        let (eq, ineq) = (problem.equality().len(), problem.inequality().len());
+        if eq + ineq > 0 {
+            return Err(Unsupported {
+                solver: "LevenbergMarquardt",
+                why: format!("it has {eq} equality and {ineq} inequality rows; use ClarabelSqp for constrained problems"),
+            });
+        }
+        Ok(())
+    }
+
+    fn solve(&mut self, problem: &mut dyn Problem, x0: &[f64]) -> SolveResult {
+        let setup_start = Instant::now();
+        let n = problem.dof();
+        let (lower, upper) = {
+            let (lo, hi) = problem.bounds();
+            (lo.to_vec(), hi.to_vec())
+        };
+        // Size the buffers from one evaluation at the start.
+        let mut start = x0.to_vec();
+        clamp_into(&mut start, &lower, &upper);
+        if let Err(e) = problem.evaluate(&start, true) {
+            return failed(start, setup_start.elapsed(), e.to_string());
+        }
+        self.buffers.size(n);
+        let setup_time = setup_start.elapsed();
+
+        let solve_start = Instant::now();
+        let deadline = self.settings.time_budget.map(|t| solve_start + Duration::from_secs_f64(t));
+        let mut total_iterations = 0;
+        let mut best_cost = f64::INFINITY;
+        let mut best_status = Status::NumericalFailure;
+        for attempt in 0..=self.settings.restarts {
+            if attempt > 0 {
+                for (i, v) in start.iter_mut().enumerate() {
+                    let (lo, hi) = bounded_range(lower[i], upper[i], x0[i]);
+                    *v = lo + self.rng.random::<f64>() * (hi - lo);
+                }
+            }
+            let (status, iterations, cost) = self.run(problem, &start, &lower, &upper, deadline);
+            total_iterations += iterations;
+            if cost < best_cost {
+                best_cost = cost;
+                best_status = status;
+                self.buffers.best.copy_from_slice(&self.buffers.x);
+            }
+            let out_of_time = deadline.is_some_and(|d| Instant::now() >= d);
+            if best_cost <= self.settings.restart_above || out_of_time {
+                if out_of_time && best_cost > self.settings.restart_above && best_status != Status::Converged {
+                    best_status = Status::TimeLimit;
+                }
+                break;
+            }
+        }
+        let x = self.buffers.best.clone();
+        // Leave the problem evaluated at the answer, so callers read consistent values.
+        let _ = problem.evaluate(&x, false);
+        SolveResult {
+            cost: problem.cost(),
+            max_violation: problem.max_violation(),
+            x,
+            status: best_status,
+            iterations: total_iterations,
+            setup_time,
+            solve_time: solve_start.elapsed(),
+        }
+    }
+}
+
+/// Where a restart samples one variable: its bounds, or `start +- pi` where unbounded.
+fn bounded_range(lower: f64, upper: f64, start: f64) -> (f64, f64) {
+    let lo = if lower.is_finite() { lower } else { start - std::f64::consts::PI };
+    let hi = if upper.is_finite() { upper } else { start + std::f64::consts::PI };
+    (lo, hi)
+}
+
+fn failed(x: Vec<f64>, setup_time: Duration, _why: String) -> SolveResult {
+    SolveResult {
+        x,
+        status: Status::NumericalFailure,
+        iterations: 0,
+        cost: f64::NAN,
+        max_violation: f64::NAN,
+        setup_time,
+        solve_time: Duration::ZERO,
+    }
+}
+
+impl LevenbergMarquardt {
+    /// One LM run from `start`; leaves the accepted state in `buffers.x`.
+    /// Returns the status, the iterations and the final cost `|r|^2`.
+    fn run(&mut self, problem: &mut dyn Problem, start: &[f64], lower: &[f64], upper: &[f64], deadline: Option<Instant>) -> (Status, usize, f64) {
+        let s = &self.settings;
+        let b = &mut self.buffers;
+        let n = start.len();
+        b.x.copy_from_slice(start);
+        if problem.evaluate(&b.x, true).is_err() {
+            return (Status::NumericalFailure, 0, f64::INFINITY);
+        }
+        let mut cost = half_cost(problem);
+        gauss_newton_terms(problem, &mut b.gradient, &mut b.hessian);
+        let max_diagonal = (0..n).map(|i| b.hessian[(i, i)]).fold(0.0f64, f64::max);
+        let mut damping = s.initial_damping * max_diagonal.max(1e-12);
+        let mut growth = 2.0;
+
+        for iteration in 0..s.max_iterations {
+            if 2.0 * cost <= s.cost_tolerance {
+                return (Status::Converged, iteration, 2.0 * cost);
+            }
+            if deadline.is_some_and(|d| Instant::now() >= d) {
+                return (Status::TimeLimit, iteration, 2.0 * cost);
+            }
+            // Active set: a variable on a bound whose descent direction leaves the box stays put.
+            let mut gradient_norm = 0.0f64;
+            for i in 0..n {
+                let at_lower = b.x[i] <= lower[i] && b.gradient[i] > 0.0;
+                let at_upper = b.x[i] >= upper[i] && b.gradient[i] < 0.0;
+                b.free[i] = !(at_lower || at_upper);
+                if b.free[i] {
+                    gradient_norm = gradient_norm.max(b.gradient[i].abs());
+                }
+            }
+            if gradient_norm <= s.gradient_tolerance {
+                return (Status::Converged, iteration, 2.0 * cost);
+            }
+
+            // (H + lambda I) d = -g on the free variables; fixed ones get d = 0.
+            for j in 0..n {
+                for i in 0..n {
+                    b.system[(i, j)] = if b.free[i] && b.free[j] { b.hessian[(i, j)] } else { 0.0 };
+                }
+                b.system[(j, j)] += if b.free[j] { damping } else { 1.0 };
+                b.step[j] = if b.free[j] { -b.gradient[j] } else { 0.0 };
+            }
+            let factor = Cholesky::new_unchecked(std::mem::take(&mut b.system));
+            let factored = (0..n).all(|i| factor.l_dirty()[(i, i)].is_finite() && factor.l_dirty()[(i, i)] > 0.0);
+            if factored {
+                factor.solve_mut(&mut b.step);
+            }
+            b.system = factor.unpack_dirty();
+            if !factored || !b.step.iter().all(|v| v.is_finite()) {
+                damping *= growth;
+                growth *= 2.0;
+                continue;
+            }
+
+            // Projected trial point and the step actually taken.
+            for i in 0..n {
+                b.trial[i] = (b.x[i] + b.step[i]).clamp(lower[i], upper[i]);
+                b.step[i] = b.trial[i] - b.x[i];
+            }
+            let step_norm = b.step.norm();
+            let x_norm = b.x.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if step_norm <= s.step_tolerance * (x_norm + s.step_tolerance) {
+                return (Status::Converged, iteration, 2.0 * cost);
+            }
+            // Predicted decrease of the linear model: 1/2 |r|^2 - 1/2 |r + J s|^2.
+            let predicted = {
+                let (r, j) = (problem.cost_residual(), problem.cost_jacobian());
+                let mut after = 0.0;
+                for (row, &ri) in r.iter().enumerate() {
+                    let mut v = ri;
+                    for k in 0..n {
+                        v += j[(row, k)] * b.step[k];
+                    }
+                    after += v * v;
+                }
+                cost - 0.5 * after
+            };
+            // The problem's buffers still hold x; evaluate the trial.
+            if problem.evaluate(&b.trial, true).is_err() {
+                return (Status::NumericalFailure, iteration, 2.0 * cost);
+            }
+            let trial_cost = half_cost(problem);
+            let gain = if predicted > 0.0 { (cost - trial_cost) / predicted } else { -1.0 };
+            if gain > 0.0 && trial_cost.is_finite() {
+                let decrease = cost - trial_cost;
+                b.x.copy_from_slice(&b.trial);
+                cost = trial_cost;
+                gauss_newton_terms(problem, &mut b.gradient, &mut b.hessian);
+                damping *= f64::max(1.0 / 3.0, 1.0 - (2.0 * gain - 1.0).powi(3));
+                growth = 2.0;
+                if decrease <= s.relative_decrease_tolerance * (cost + decrease) {
+                    return (Status::Converged, iteration + 1, 2.0 * cost);
+                }
+            } else {
+                // Rejected: the problem now holds the trial's values, but g and H are x's.
+                damping *= growth;
+                growth *= 2.0;
+                if !damping.is_finite() {
+                    return (Status::NumericalFailure, iteration + 1, 2.0 * cost);
+                }
+            }
+        }
+        (Status::IterationLimit, s.max_iterations, 2.0 * cost)
+    }
+}
+
+/// `g = J^T r` and `H = J^T J` from the problem's current cost rows.
+fn gauss_newton_terms(problem: &dyn Problem, gradient: &mut DVector<f64>, hessian: &mut DMatrix<f64>) {
+    let (r, j) = (problem.cost_residual(), problem.cost_jacobian());
+    let r = nalgebra::DVectorView::from_slice(r, r.len());
+    j.tr_mul_to(&r, gradient);
+    j.tr_mul_to(j, hessian);
+}
+
+inventory::submit! { SolverPlugin::new::<LevenbergMarquardt>("LevenbergMarquardt", "Bounded Levenberg-Marquardt on the weighted cost residual (no constraint rows).", "max_iterations: 100\ngradient_tolerance: 1.0e-12\nstep_tolerance: 1.0e-12\ncost_tolerance: 1.0e-20\ninitial_damping: 0.001\nrestarts: 0\nrestart_above: 1.0e-10\nseed: 0\n") }

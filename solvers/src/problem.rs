@@ -1,0 +1,44 @@
+//! The interface every solver works on: a state with bounds, a stacked weighted cost residual,
+//! and equality and inequality constraint rows, each with its Jacobian.
+//!
+//! The problem is `min_x ||r(x)||^2` subject to `c_eq(x) = 0`, `c_in(x) <= 0` and
+//! `lower <= x <= upper`, where `r` stacks `sqrt(rho_i) phi_i(x)` over the cost terms (so the
+//! cost is `sum_i rho_i ||phi_i||^2`). Buffers live in the problem, allocated once; a solver reads
+//! them after each [`Problem::evaluate`].
+
+use nalgebra::DMatrix;
+
+/// What a solver sees of a problem after an evaluation.
+pub trait Problem {
+    /// Length of the state.
+    fn dof(&self) -> usize;
+    /// Lower and upper state bounds (`-inf` / `inf` where there are none).
+    fn bounds(&self) -> (&[f64], &[f64]);
+    /// Evaluates every row at `x` (and the Jacobians when asked). Errors on a non-finite state.
+    fn evaluate(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError>;
+    /// Weighted cost residual `r`; the cost is `|r|^2`.
+    fn cost_residual(&self) -> &[f64];
+    /// `dr/dx`, `cost rows x dof`.
+    fn cost_jacobian(&self) -> &DMatrix<f64>;
+    /// `c_eq(x)`, driven to 0.
+    fn equality(&self) -> &[f64];
+    fn equality_jacobian(&self) -> &DMatrix<f64>;
+    /// `c_in(x)`, kept `<= 0`.
+    fn inequality(&self) -> &[f64];
+    fn inequality_jacobian(&self) -> &DMatrix<f64>;
+
+    /// The cost `|r|^2` of the last evaluation.
+    fn cost(&self) -> f64 {
+        self.cost_residual().iter().map(|v| v * v).sum()
+    }
+
+    /// Largest constraint violation of the last evaluation: `max(|c_eq|, max(c_in, 0))`.
+    fn max_violation(&self) -> f64 {
+        let eq = self.equality().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        self.inequality().iter().fold(eq, |m, &v| m.max(v))
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("cannot evaluate the problem: {0}")]
+pub struct EvaluationError(pub String);

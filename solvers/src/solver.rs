@@ -1,0 +1,109 @@
+//! The solver interface, its result, and the solver plugin registry.
+
+use std::time::Duration;
+
+use oxotica_core::ParamError;
+use serde::Serialize;
+
+use crate::problem::Problem;
+
+/// How a solve ended. A solver that did not converge still returns its best state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Status {
+    Converged,
+    IterationLimit,
+    TimeLimit,
+    /// The constraints could not be satisfied (the QP subproblem was infeasible).
+    Infeasible,
+    /// A linear solve or an evaluation failed; the state is the last good one.
+    NumericalFailure,
+}
+
+/// The outcome of one solve.
+#[derive(Debug, Clone, Serialize)]
+pub struct SolveResult {
+    pub x: Vec<f64>,
+    pub status: Status,
+    pub iterations: usize,
+    /// `sum_i rho_i ||phi_i||^2` at `x`.
+    pub cost: f64,
+    /// `max(|c_eq|, max(c_in, 0))` at `x`.
+    pub max_violation: f64,
+    /// Solver set-up: sizing buffers, building the QP structure.
+    #[serde(serialize_with = "seconds")]
+    pub setup_time: Duration,
+    /// The iterations.
+    #[serde(serialize_with = "seconds")]
+    pub solve_time: Duration,
+}
+
+fn seconds<S: serde::Serializer>(d: &Duration, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(d.as_secs_f64())
+}
+
+/// A problem a solver cannot take, with the solver that can.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("solver {solver} cannot solve this problem: {why}")]
+pub struct Unsupported {
+    pub solver: &'static str,
+    pub why: String,
+}
+
+pub trait Solver: Send {
+    /// The registered name.
+    fn name(&self) -> &'static str;
+    /// Refuses problems outside what the solver handles (before any iteration).
+    fn supports(&self, problem: &dyn Problem) -> Result<(), Unsupported>;
+    /// Solves from `x0` (clamped into the bounds first).
+    fn solve(&mut self, problem: &mut dyn Problem, x0: &[f64]) -> SolveResult;
+}
+
+/// A registered solver plugin.
+pub struct SolverPlugin {
+    pub name: &'static str,
+    pub doc: &'static str,
+    /// A parameter block (YAML text) with the defaults spelled out.
+    pub example_params: &'static str,
+    pub build: fn(&serde_yaml_ng::Value) -> Result<Box<dyn Solver>, ParamError>,
+}
+
+inventory::collect!(SolverPlugin);
+
+/// A solver built from its YAML parameter block.
+pub trait FromSolverParams: Solver + Sized + 'static {
+    type Params: serde::de::DeserializeOwned;
+    fn from_params(params: Self::Params) -> Result<Self, ParamError>;
+}
+
+impl SolverPlugin {
+    pub const fn new<T: FromSolverParams>(name: &'static str, doc: &'static str, example_params: &'static str) -> Self {
+        SolverPlugin { name, doc, example_params, build: build_from_yaml::<T> }
+    }
+}
+
+fn build_from_yaml<T: FromSolverParams>(value: &serde_yaml_ng::Value) -> Result<Box<dyn Solver>, ParamError> {
+    let params = oxotica_core::task_map::parse_params::<T::Params>(value)?;
+    Ok(Box::new(T::from_params(params)?))
+}
+
+/// Every registered solver, sorted by name.
+pub fn solver_plugins() -> Vec<&'static SolverPlugin> {
+    let mut plugins: Vec<_> = inventory::iter::<SolverPlugin>.into_iter().collect();
+    plugins.sort_by_key(|p| p.name);
+    plugins
+}
+
+/// The solver registered under `name`; the error lists the registered names.
+pub fn solver_plugin(name: &str) -> Result<&'static SolverPlugin, ParamError> {
+    inventory::iter::<SolverPlugin>.into_iter().find(|p| p.name == name).ok_or_else(|| {
+        let names: Vec<&str> = solver_plugins().iter().map(|p| p.name).collect();
+        ParamError::at("", format!("unknown solver '{name}'; registered solvers: {}", names.join(", ")))
+    })
+}
+
+/// Projects `x` onto `[lower, upper]`.
+pub fn clamp_into(x: &mut [f64], lower: &[f64], upper: &[f64]) {
+    for ((v, &lo), &hi) in x.iter_mut().zip(lower).zip(upper) {
+        *v = v.clamp(lo, hi);
+    }
+}

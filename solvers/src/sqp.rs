@@ -1,0 +1,409 @@
+//! ClarabelSqp: sequential quadratic programming with Clarabel solving each subproblem.
+//!
+//! At `x`, with the weighted residual `r`, `J = dr/dx`, and the constraint rows `c_eq`, `c_in`
+//! with their Jacobians, the step `d` solves the QP
+//! ```text
+//! min 1/2 d^T (J^T J + mu I) d + (J^T r)^T d
+//! s.t. J_eq d = -c_eq,            (zero cone)
+//!      J_in d <= -c_in,           (non-negative cone)
+//!      max(lower - x, -D) <= d <= min(upper - x, D)   (bounds and the trust region D)
+//! ```
+//! The Gauss–Newton Hessian `J^T J` (plus a small `mu`) makes the QP convex. The QP is built
+//! once per problem size with its full sparsity pattern (structural zeros kept, presolve off)
+//! and then only updated in place (`update_P/q/A/b`). The step is accepted by a backtracking
+//! line search on the l1 merit `1/2 |r|^2 + nu (|c_eq|_1 + |max(c_in, 0)|_1)`, with `nu` kept
+//! above the QP's constraint multipliers. The trust region grows after full steps that reach
+//! it and shrinks after cut steps. Stops on a step below `step_tolerance` with the constraints
+//! satisfied to `feasibility_tolerance`, the iteration limit or the time budget; an infeasible
+//! QP at the largest trust region ends as `Infeasible`.
+//!
+//! `max_qp_inequalities` screens inequality rows: when there are more, the QP takes only the
+//! rows closest to active (largest `c_in`); the merit function and the final check keep them all,
+//! so a row left out that the step would violate is caught and enters the next QP.
+
+use std::time::{Duration, Instant};
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use nalgebra::{DMatrix, DVector};
+use oxotica_core::ParamError;
+use serde::Deserialize;
+
+use crate::problem::Problem;
+use crate::solver::{FromSolverParams, SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into};
+
+/// Settings, with the defaults used when a key is absent.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ClarabelSqpSettings {
+    pub max_iterations: usize,
+    /// Wall-clock budget of one solve, seconds (none by default).
+    pub time_budget: Option<f64>,
+    /// Converged when the step's largest entry is below this ...
+    pub step_tolerance: f64,
+    /// ... and no constraint is violated by more than this.
+    pub feasibility_tolerance: f64,
+    /// Converged also when the cost is below this with the constraints satisfied.
+    pub cost_tolerance: f64,
+    pub initial_trust_radius: f64,
+    pub max_trust_radius: f64,
+    /// `mu` added to the Gauss–Newton Hessian's diagonal.
+    pub regularisation: f64,
+    /// At most this many inequality rows enter each QP (the ones closest to active); all rows
+    /// when absent.
+    pub max_qp_inequalities: Option<usize>,
+    /// Interior-point iterations per QP.
+    pub qp_max_iterations: u32,
+}
+
+impl Default for ClarabelSqpSettings {
+    fn default() -> Self {
+        ClarabelSqpSettings {
+            max_iterations: 50,
+            time_budget: None,
+            step_tolerance: 1e-8,
+            feasibility_tolerance: 1e-6,
+            cost_tolerance: 1e-20,
+            initial_trust_radius: 0.5,
+            max_trust_radius: 2.0,
+            regularisation: 1e-9,
+            max_qp_inequalities: None,
+            qp_max_iterations: 50,
+        }
+    }
+}
+
+pub struct ClarabelSqp {
+    settings: ClarabelSqpSettings,
+    qp: Option<QpWorkspace>,
+}
+
+impl FromSolverParams for ClarabelSqp {
+    type Params = ClarabelSqpSettings;
+    fn from_params(settings: ClarabelSqpSettings) -> Result<Self, ParamError> {
+        let check = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 { Ok(()) } else { Err(ParamError::at(name, format!("must be positive, got {v}"))) }
+        };
+        check("step_tolerance", settings.step_tolerance)?;
+        check("feasibility_tolerance", settings.feasibility_tolerance)?;
+        check("initial_trust_radius", settings.initial_trust_radius)?;
+        check("max_trust_radius", settings.max_trust_radius)?;
+        if settings.regularisation < 0.0 || !settings.regularisation.is_finite() {
+            return Err(ParamError::at("regularisation", "must be >= 0"));
+        }
+        if let Some(t) = settings.time_budget {
+            check("time_budget", t)?;
+        }
+        if settings.max_qp_inequalities == Some(0) {
+            return Err(ParamError::at("max_qp_inequalities", "must be at least 1 (or absent for all rows)"));
+        }
+        Ok(ClarabelSqp::new(settings))
+    }
+}
+
+impl ClarabelSqp {
+    pub fn new(settings: ClarabelSqpSettings) -> Self {
+        ClarabelSqp { settings, qp: None }
+    }
+}
+
+/// The QP in Clarabel form, its pattern fixed for one problem size.
+struct QpWorkspace {
+    n: usize,
+    equalities: usize,
+    /// Inequality rows the QP holds (all, or the screening cap).
+    qp_inequalities: usize,
+    /// Inequality rows of the problem.
+    inequalities: usize,
+    solver: DefaultSolver<f64>,
+    p_values: Vec<f64>,
+    q: Vec<f64>,
+    a_values: Vec<f64>,
+    b: Vec<f64>,
+    hessian: DMatrix<f64>,
+    gradient: DVector<f64>,
+    /// Problem rows in the QP's inequality block, closest to active first.
+    selected: Vec<usize>,
+    x: Vec<f64>,
+    trial: Vec<f64>,
+    step: Vec<f64>,
+}
+
+fn qp_settings(max_iter: u32) -> DefaultSettings<f64> {
+    DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .input_sparse_dropzeros(false)
+        .iterative_refinement_enable(false)
+        .max_iter(max_iter)
+        .build()
+        .expect("valid Clarabel settings")
+}
+
+impl QpWorkspace {
+    /// Builds the pattern: P the dense upper triangle; A = [J_eq; J_in(selected); I; -I] dense
+    /// in the Jacobian blocks.
+    fn new(n: usize, equalities: usize, inequalities: usize, qp_inequalities: usize, max_iter: u32) -> Result<Self, String> {
+        let (mut colptr, mut rowval) = (vec![0], Vec::new());
+        for j in 0..n {
+            rowval.extend(0..=j);
+            colptr.push(rowval.len());
+        }
+        let p_values = vec![0.0; rowval.len()];
+        let p = CscMatrix::new(n, n, colptr, rowval, p_values.clone());
+
+        let jacobian_rows = equalities + qp_inequalities;
+        let rows = jacobian_rows + 2 * n;
+        let (mut colptr, mut rowval) = (vec![0], Vec::new());
+        for j in 0..n {
+            rowval.extend(0..jacobian_rows);
+            rowval.push(jacobian_rows + j);
+            rowval.push(jacobian_rows + n + j);
+            colptr.push(rowval.len());
+        }
+        // Start from a valid, nonsingular problem; the real values come before each solve.
+        let mut a_values = vec![0.0; rowval.len()];
+        for j in 0..n {
+            let end = colptr[j + 1];
+            a_values[end - 2] = 1.0;
+            a_values[end - 1] = -1.0;
+        }
+        let a = CscMatrix::new(rows, n, colptr, rowval, a_values.clone());
+        let q = vec![0.0; n];
+        let b = vec![1.0; rows];
+        let mut cones = Vec::new();
+        if equalities > 0 {
+            cones.push(SupportedConeT::ZeroConeT(equalities));
+        }
+        cones.push(SupportedConeT::NonnegativeConeT(qp_inequalities + 2 * n));
+        let mut p_start = p.clone();
+        for j in 0..n {
+            // diagonal entry of column j is its last
+            p_start.nzval[p.colptr[j + 1] - 1] = 1.0;
+        }
+        let solver = DefaultSolver::new(&p_start, &q, &a, &b, &cones, qp_settings(max_iter)).map_err(|e| e.to_string())?;
+        Ok(QpWorkspace {
+            n,
+            equalities,
+            qp_inequalities,
+            inequalities,
+            solver,
+            p_values,
+            q,
+            a_values,
+            b,
+            hessian: DMatrix::zeros(n, n),
+            gradient: DVector::zeros(n),
+            selected: (0..inequalities).collect(),
+            x: vec![0.0; n],
+            trial: vec![0.0; n],
+            step: vec![0.0; n],
+        })
+    }
+
+    fn fits(&self, n: usize, equalities: usize, inequalities: usize, qp_inequalities: usize) -> bool {
+        self.n == n && self.equalities == equalities && self.inequalities == inequalities && self.qp_inequalities == qp_inequalities
+    }
+
+    /// Fills the QP at the problem's current evaluation (state `self.x`) and solves it.
+    /// Returns the QP status; the step is in `self.step`, the largest constraint multiplier is
+    /// returned alongside.
+    fn solve_step(&mut self, problem: &dyn Problem, lower: &[f64], upper: &[f64], trust: f64, mu: f64) -> (SolverStatus, f64) {
+        let n = self.n;
+        let (r, j) = (problem.cost_residual(), problem.cost_jacobian());
+        j.tr_mul_to(&nalgebra::DVectorView::from_slice(r, r.len()), &mut self.gradient);
+        j.tr_mul_to(j, &mut self.hessian);
+        let mut k = 0;
+        for col in 0..n {
+            for row in 0..=col {
+                self.p_values[k] = self.hessian[(row, col)] + if row == col { mu } else { 0.0 };
+                k += 1;
+            }
+            self.q[col] = self.gradient[col];
+        }
+
+        // Screening: the QP takes the inequality rows with the largest c_in.
+        let c_in = problem.inequality();
+        if self.qp_inequalities < self.inequalities {
+            self.selected.sort_unstable_by(|&a, &b| c_in[b].total_cmp(&c_in[a]));
+        }
+        let (j_eq, j_in) = (problem.equality_jacobian(), problem.inequality_jacobian());
+        let mut k = 0;
+        for col in 0..n {
+            for row in 0..self.equalities {
+                self.a_values[k] = j_eq[(row, col)];
+                k += 1;
+            }
+            for &row in &self.selected[..self.qp_inequalities] {
+                self.a_values[k] = j_in[(row, col)];
+                k += 1;
+            }
+            self.a_values[k] = 1.0;
+            self.a_values[k + 1] = -1.0;
+            k += 2;
+        }
+        let c_eq = problem.equality();
+        for (i, v) in c_eq.iter().enumerate() {
+            self.b[i] = -v;
+        }
+        for (i, &row) in self.selected[..self.qp_inequalities].iter().enumerate() {
+            self.b[self.equalities + i] = -c_in[row];
+        }
+        let offset = self.equalities + self.qp_inequalities;
+        for i in 0..n {
+            self.b[offset + i] = (upper[i] - self.x[i]).min(trust);
+            self.b[offset + n + i] = (self.x[i] - lower[i]).min(trust);
+        }
+        let updated = self.solver.update_P(&self.p_values).is_ok()
+            && self.solver.update_q(&self.q).is_ok()
+            && self.solver.update_A(&self.a_values).is_ok()
+            && self.solver.update_b(&self.b).is_ok();
+        if !updated {
+            return (SolverStatus::NumericalError, 0.0);
+        }
+        self.solver.solve();
+        let solution = &self.solver.solution;
+        self.step.copy_from_slice(&solution.x);
+        let multiplier = solution.z[..offset].iter().fold(0.0f64, |m, z| m.max(z.abs()));
+        (solution.status, multiplier)
+    }
+}
+
+/// `sum |c_eq| + sum max(c_in, 0)` over every row.
+fn l1_violation(problem: &dyn Problem) -> f64 {
+    problem.equality().iter().map(|v| v.abs()).sum::<f64>() + problem.inequality().iter().map(|v| v.max(0.0)).sum::<f64>()
+}
+
+impl Solver for ClarabelSqp {
+    fn name(&self) -> &'static str {
+        "ClarabelSqp"
+    }
+
+    fn supports(&self, _problem: &dyn Problem) -> Result<(), Unsupported> {
+        Ok(())
+    }
+
+    fn solve(&mut self, problem: &mut dyn Problem, x0: &[f64]) -> SolveResult {
+        let setup_start = Instant::now();
+        let s = self.settings.clone();
+        let n = problem.dof();
+        let (lower, upper) = {
+            let (lo, hi) = problem.bounds();
+            (lo.to_vec(), hi.to_vec())
+        };
+        let mut x = x0.to_vec();
+        clamp_into(&mut x, &lower, &upper);
+        if problem.evaluate(&x, true).is_err() {
+            return finish(problem, x, Status::NumericalFailure, 0, setup_start.elapsed(), Duration::ZERO);
+        }
+        let (equalities, inequalities) = (problem.equality().len(), problem.inequality().len());
+        let qp_inequalities = s.max_qp_inequalities.map_or(inequalities, |cap| cap.min(inequalities));
+        if !self.qp.as_ref().is_some_and(|qp| qp.fits(n, equalities, inequalities, qp_inequalities)) {
+            match QpWorkspace::new(n, equalities, inequalities, qp_inequalities, s.qp_max_iterations) {
+                Ok(qp) => self.qp = Some(qp),
+                Err(_) => return finish(problem, x, Status::NumericalFailure, 0, setup_start.elapsed(), Duration::ZERO),
+            }
+        }
+        let qp = self.qp.as_mut().expect("built above");
+        qp.x.copy_from_slice(&x);
+        let setup_time = setup_start.elapsed();
+
+        let start = Instant::now();
+        let deadline = s.time_budget.map(|t| start + Duration::from_secs_f64(t));
+        let mut trust = s.initial_trust_radius;
+        let mut penalty: f64 = 1.0;
+        let mut status = Status::IterationLimit;
+        let mut iterations = 0;
+        while iterations < s.max_iterations {
+            if deadline.is_some_and(|d| Instant::now() >= d) {
+                status = Status::TimeLimit;
+                break;
+            }
+            iterations += 1;
+            let violation = l1_violation(problem);
+            let max_violation = problem.max_violation();
+            if problem.cost() <= s.cost_tolerance && max_violation <= s.feasibility_tolerance {
+                status = Status::Converged;
+                break;
+            }
+            let (qp_status, multiplier) = qp.solve_step(problem, &lower, &upper, trust, s.regularisation);
+            match qp_status {
+                SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+                SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible if trust < s.max_trust_radius => {
+                    trust = s.max_trust_radius; // the linearised constraints may need a longer step
+                    continue;
+                }
+                SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+                    status = Status::Infeasible;
+                    break;
+                }
+                _ => {
+                    status = Status::NumericalFailure;
+                    break;
+                }
+            }
+            let step_size = qp.step.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            if step_size <= s.step_tolerance && max_violation <= s.feasibility_tolerance {
+                status = Status::Converged;
+                break;
+            }
+            penalty = penalty.max(1.1 * multiplier);
+            let merit = 0.5 * problem.cost() + penalty * violation;
+            // Directional derivative of the merit along a step that meets the linearisation.
+            let slope = qp.gradient.iter().zip(&qp.step).map(|(g, d)| g * d).sum::<f64>() - penalty * violation;
+            let mut alpha = 1.0;
+            let mut accepted = false;
+            for _ in 0..12 {
+                for i in 0..n {
+                    qp.trial[i] = (qp.x[i] + alpha * qp.step[i]).clamp(lower[i], upper[i]);
+                }
+                if problem.evaluate(&qp.trial, true).is_err() {
+                    break;
+                }
+                let trial_merit = 0.5 * problem.cost() + penalty * l1_violation(problem);
+                if trial_merit <= merit + 1e-4 * alpha * slope.min(0.0) {
+                    accepted = true;
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            if accepted {
+                qp.x.copy_from_slice(&qp.trial);
+                if alpha == 1.0 && step_size >= 0.9 * trust {
+                    trust = (2.0 * trust).min(s.max_trust_radius);
+                } else if alpha < 0.5 {
+                    trust = (0.5 * trust).max(1e-6);
+                }
+            } else {
+                // No decrease along the step: restore x, shrink the region and try again.
+                if problem.evaluate(&qp.x, true).is_err() {
+                    status = Status::NumericalFailure;
+                    break;
+                }
+                trust *= 0.25;
+                if trust < 1e-10 {
+                    status = if problem.max_violation() <= s.feasibility_tolerance { Status::Converged } else { Status::NumericalFailure };
+                    break;
+                }
+            }
+        }
+        let x = qp.x.clone();
+        let solve_time = start.elapsed();
+        finish(problem, x, status, iterations, setup_time, solve_time)
+    }
+}
+
+fn finish(problem: &mut dyn Problem, x: Vec<f64>, status: Status, iterations: usize, setup_time: Duration, solve_time: Duration) -> SolveResult {
+    let evaluated = problem.evaluate(&x, false).is_ok();
+    SolveResult {
+        cost: if evaluated { problem.cost() } else { f64::NAN },
+        max_violation: if evaluated { problem.max_violation() } else { f64::NAN },
+        x,
+        status,
+        iterations,
+        setup_time,
+        solve_time,
+    }
+}
+
+inventory::submit! { SolverPlugin::new::<ClarabelSqp>("ClarabelSqp", "SQP with Gauss-Newton Hessian, trust region and l1 merit line search; QPs by Clarabel.", "max_iterations: 50\nstep_tolerance: 1.0e-8\nfeasibility_tolerance: 1.0e-6\ninitial_trust_radius: 0.5\nmax_trust_radius: 2.0\nregularisation: 1.0e-9\n") }

@@ -1,0 +1,184 @@
+//! `oxotica solve` and `oxotica check`: compose a problem from YAML, solve it, or show it.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use serde::Serialize;
+
+use crate::problems::config::GoalConfig;
+use crate::problems::{Composed, Config};
+use crate::solvers::{Problem, SolveResult, Status};
+
+#[derive(Debug, clap::Args)]
+pub struct SolveArgs {
+    /// Problem configuration (YAML).
+    pub config: PathBuf,
+    /// Use this registered solver instead of the config's (with its default parameters).
+    #[arg(long)]
+    pub solver: Option<String>,
+    /// JSON array of goal sets (`[{"task name": goal, ...}, ...]`), each solved from the start
+    /// state in turn.
+    #[arg(long, value_name = "FILE.json")]
+    pub goals: Option<PathBuf>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct CheckArgs {
+    /// Problem configuration (YAML).
+    pub config: PathBuf,
+}
+
+/// Loads a config, with the solver swapped when asked.
+pub fn compose(config: &Path, solver: Option<&str>) -> Result<Composed> {
+    crate::link_plugins();
+    let mut parsed = Config::from_file(config)?;
+    if let Some(name) = solver
+        && name != parsed.solver.kind
+    {
+        parsed.solver.kind = name.to_string();
+        parsed.solver.params = serde_yaml_ng::Value::Null;
+    }
+    Ok(crate::problems::compose(parsed, config)?)
+}
+
+/// The report of `oxotica solve`.
+#[derive(Debug, Serialize)]
+pub struct SolveReport {
+    pub config: String,
+    pub solver: String,
+    pub solves: Vec<SolveResult>,
+    pub summary: Summary,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Summary {
+    pub solves: usize,
+    /// Share of solves that ended `Converged` with the constraints met.
+    pub success_rate: f64,
+    pub median_solve_time: f64,
+    pub median_iterations: f64,
+}
+
+pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
+    let mut composed = compose(&args.config, args.solver.as_deref())?;
+    let goal_sets = match &args.goals {
+        None => vec![serde_json::Map::new()],
+        Some(path) => read_goal_sets(path)?,
+    };
+    let start = composed.problem.start().to_vec();
+    let mut solves = Vec::with_capacity(goal_sets.len());
+    for (i, set) in goal_sets.iter().enumerate() {
+        for (task, goal) in set {
+            let goal: GoalConfig = serde_json::from_value(goal.clone())
+                .with_context(|| format!("goal set {i}, task '{task}': a list of numbers or a pose {{position, rpy | quaternion}}"))?;
+            set_goal(&mut composed, task, &goal).with_context(|| format!("goal set {i}"))?;
+        }
+        solves.push(composed.solver.solve(&mut composed.problem, &start));
+    }
+    let summary = summarise(&solves);
+    Ok(SolveReport { config: args.config.display().to_string(), solver: composed.solver_name.clone(), solves, summary })
+}
+
+fn set_goal(composed: &mut Composed, task: &str, goal: &GoalConfig) -> Result<()> {
+    match goal {
+        GoalConfig::Values(values) => composed.problem.set_goal(task, oxotica_core::Goal::Values(values))?,
+        GoalConfig::Pose(pose) => {
+            let isometry = pose.to_isometry().map_err(anyhow::Error::msg)?;
+            composed.problem.set_goal(task, oxotica_core::Goal::Pose(&isometry))?
+        }
+    }
+    Ok(())
+}
+
+fn read_goal_sets(path: &Path) -> Result<Vec<serde_json::Map<String, serde_json::Value>>> {
+    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read --goals '{}'", path.display()))?;
+    let sets: Vec<serde_json::Map<String, serde_json::Value>> = serde_json::from_str(&text)
+        .with_context(|| format!("'{}' must hold a JSON array of goal sets ({{\"task\": goal}})", path.display()))?;
+    if sets.is_empty() {
+        bail!("'{}' holds no goal set", path.display());
+    }
+    Ok(sets)
+}
+
+/// A solve succeeds when it converged and meets the constraints.
+pub fn succeeded(result: &SolveResult) -> bool {
+    result.status == Status::Converged && result.max_violation <= 1e-6
+}
+
+pub fn median(values: &mut [f64]) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
+    values.sort_by(f64::total_cmp);
+    let mid = values.len() / 2;
+    if values.len() % 2 == 1 { values[mid] } else { 0.5 * (values[mid - 1] + values[mid]) }
+}
+
+fn summarise(solves: &[SolveResult]) -> Summary {
+    let mut times: Vec<f64> = solves.iter().map(|s| s.solve_time.as_secs_f64()).collect();
+    let mut iterations: Vec<f64> = solves.iter().map(|s| s.iterations as f64).collect();
+    Summary {
+        solves: solves.len(),
+        success_rate: solves.iter().filter(|s| succeeded(s)).count() as f64 / solves.len().max(1) as f64,
+        median_solve_time: median(&mut times),
+        median_iterations: median(&mut iterations),
+    }
+}
+
+pub fn solve_text(report: &SolveReport) -> String {
+    let mut out = format!("{} with {}\n", report.config, report.solver);
+    for (i, s) in report.solves.iter().enumerate() {
+        out += &format!(
+            "solve {i}: {:?} after {} iterations, cost {:.3e}, max violation {:.2e}, set-up {:.1} us, solve {:.1} us\n    x = [{}]\n",
+            s.status,
+            s.iterations,
+            s.cost,
+            s.max_violation,
+            s.setup_time.as_secs_f64() * 1e6,
+            s.solve_time.as_secs_f64() * 1e6,
+            s.x.iter().map(|v| format!("{v:.5}")).collect::<Vec<_>>().join(", ")
+        );
+    }
+    let m = &report.summary;
+    out += &format!(
+        "{} solves, success rate {:.1}%, median solve {:.1} us, median iterations {}",
+        m.solves,
+        100.0 * m.success_rate,
+        m.median_solve_time * 1e6,
+        m.median_iterations
+    );
+    out
+}
+
+/// What `oxotica check` prints: the composed problem.
+pub fn check(args: &CheckArgs) -> Result<String> {
+    let mut composed = compose(&args.config, None)?;
+    let start = composed.problem.start().to_vec();
+    composed.problem.evaluate(&start, false)?;
+    let problem = &composed.problem;
+    let robot = problem.kinematics().robot();
+    let mut out = format!("{}: ok\n", args.config.display());
+    out += &format!(
+        "robot: {} ({} controlled joints: {})\n",
+        robot.model().name(),
+        robot.dof(),
+        robot.controlled_joint_names().join(", ")
+    );
+    let objects: Vec<String> = problem
+        .scene()
+        .objects()
+        .map(|(_, o)| format!("{}{}", o.name(), if o.collides() { "" } else { " (no collision)" }))
+        .collect();
+    out += &format!("scene: {}\n", if objects.is_empty() { "(empty)".into() } else { objects.join(", ") });
+    out += &format!("problem: {:?}, start cost {:.4e}, start violation {:.3e}\n", problem.kind(), problem.cost(), problem.max_violation());
+    out += &format!("  {:<11} {:<20} {:<18} {:>5} {:>8}\n", "block", "task", "map", "rows", "rho");
+    for (task, rows) in problem.tasks().iter().zip(problem.task_rows()) {
+        let rho = if task.kind == crate::problems::TaskKind::Cost { format!("{}", task.rho) } else { "-".into() };
+        out += &format!("  {:<11} {:<20} {:<18} {:>5} {:>8}\n", task.kind.label(), task.name, task.map_name, rows, rho);
+    }
+    out += &format!("solver: {}", composed.solver_name);
+    Ok(out)
+}
