@@ -101,7 +101,13 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             tasks.push(task);
         }
     }
-    let problem = EndPoseProblem::new(p.kind, kinematics, scene, tasks, start, p.dt);
+    let mut problem = EndPoseProblem::new(p.kind, kinematics, scene, tasks, start, p.dt);
+    for (i, point) in p.history.iter().enumerate() {
+        if !point.iter().all(|v| v.is_finite()) {
+            return Err(err(&format!("problem.history[{i}]"), "must be finite".into()));
+        }
+        problem.history_mut().log(nalgebra::Point3::from(*point));
+    }
 
     // Solver.
     let plugin = solver_plugin(&config.solver.kind).map_err(|e| err("solver.type", e.to_string()))?;

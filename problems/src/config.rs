@@ -110,8 +110,8 @@ impl PoseConfig {
 #[serde(deny_unknown_fields)]
 pub struct ObjectConfig {
     pub name: String,
-    /// No shape: a marker (a target frame, say).
-    #[serde(default)]
+    /// No shape: a marker (a target frame, say). Written as a one-key map: `{box: {size: [..]}}`.
+    #[serde(default, with = "serde_yaml_ng::with::singleton_map")]
     pub shape: Option<ShapeConfig>,
     #[serde(default)]
     pub pose: PoseConfig,
@@ -160,6 +160,9 @@ pub struct ProblemConfig {
     pub equality: Vec<TaskConfig>,
     #[serde(default)]
     pub inequality: Vec<TaskConfig>,
+    /// Points already in the environment history `e_{0:t}` (world, m), e.g. sprayed points.
+    #[serde(default)]
+    pub history: Vec<[f64; 3]>,
 }
 
 fn default_dt() -> f64 {

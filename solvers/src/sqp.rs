@@ -14,7 +14,8 @@
 //! line search on the l1 merit `1/2 |r|^2 + nu (|c_eq|_1 + |max(c_in, 0)|_1)`, with `nu` kept
 //! above the QP's constraint multipliers. The trust region grows after full steps that reach
 //! it and shrinks after cut steps. Stops on a step below `step_tolerance` with the constraints
-//! satisfied to `feasibility_tolerance`, the iteration limit or the time budget; an infeasible
+//! satisfied to `feasibility_tolerance` (or a feasible step that lowers the merit by less than
+//! `relative_decrease_tolerance`), the iteration limit or the time budget; an infeasible
 //! QP at the largest trust region ends as `Infeasible`.
 //!
 //! `max_qp_inequalities` screens inequality rows: when there are more, the QP takes only the
@@ -43,8 +44,10 @@ pub struct ClarabelSqpSettings {
     pub step_tolerance: f64,
     /// ... and no constraint is violated by more than this.
     pub feasibility_tolerance: f64,
-    /// Converged also when the cost is below this with the constraints satisfied.
+    /// Converged also when the cost is below this with the constraints satisfied ...
     pub cost_tolerance: f64,
+    /// ... or when an accepted step lowers the merit by less than this fraction.
+    pub relative_decrease_tolerance: f64,
     pub initial_trust_radius: f64,
     pub max_trust_radius: f64,
     /// `mu` added to the Gauss–Newton Hessian's diagonal.
@@ -64,6 +67,7 @@ impl Default for ClarabelSqpSettings {
             step_tolerance: 1e-8,
             feasibility_tolerance: 1e-6,
             cost_tolerance: 1e-20,
+            relative_decrease_tolerance: 1e-10,
             initial_trust_radius: 0.5,
             max_trust_radius: 2.0,
             regularisation: 1e-9,
@@ -369,6 +373,11 @@ impl Solver for ClarabelSqp {
             }
             if accepted {
                 qp.x.copy_from_slice(&qp.trial);
+                let new_merit = 0.5 * problem.cost() + penalty * l1_violation(problem);
+                if merit - new_merit <= s.relative_decrease_tolerance * merit.max(1e-300) && problem.max_violation() <= s.feasibility_tolerance {
+                    status = Status::Converged;
+                    break;
+                }
                 if alpha == 1.0 && step_size >= 0.9 * trust {
                     trust = (2.0 * trust).min(s.max_trust_radius);
                 } else if alpha < 0.5 {
