@@ -3,7 +3,7 @@
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use oxotica::commands::{bench, jacobians, kinematics, plugins, solve};
+use oxotica::commands::{bench, bench_ik, jacobians, kinematics, plugins, solve};
 
 #[derive(Parser)]
 #[command(name = "oxotica", version, about = "Optimisation-based robot motion and shared autonomy")]
@@ -40,6 +40,8 @@ enum BenchCommand {
     Kinematics(bench::KinematicsBenchArgs),
     /// One evaluation of the spraying set of task maps (phi and J, 469 history points).
     TaskMaps(bench::TaskMapsBenchArgs),
+    /// Pose IK on random reachable targets with each solver, and SQP with K sphere rows.
+    Ik(bench_ik::IkBenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -95,6 +97,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     report.robot, report.dof, report.frames, report.jacobian_frame, t.median_ns, t.p10_ns, t.p90_ns,
                     report.fk_all_frames.median_ns
                 ));
+            }
+        }
+        Command::Bench { which: BenchCommand::Ik(args), json } => {
+            let runs = bench_ik::ik(&args)?;
+            if json {
+                emit(&serde_json::to_string_pretty(&runs)?);
+            } else {
+                emit(&bench_ik::table(&runs));
             }
         }
         Command::Bench { which: BenchCommand::TaskMaps(args), json } => {

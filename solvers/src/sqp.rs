@@ -3,12 +3,14 @@
 //! At `x`, with the weighted residual `r`, `J = dr/dx`, and the constraint rows `c_eq`, `c_in`
 //! with their Jacobians, the step `d` solves the QP
 //! ```text
-//! min 1/2 d^T (J^T J + mu I) d + (J^T r)^T d
+//! min 1/2 d^T (J^T J + lambda I) d + (J^T r)^T d
 //! s.t. J_eq d = -c_eq,            (zero cone)
 //!      J_in d <= -c_in,           (non-negative cone)
 //!      max(lower - x, -D) <= d <= min(upper - x, D)   (bounds and the trust region D)
 //! ```
-//! The Gauss–Newton Hessian `J^T J` (plus a small `mu`) makes the QP convex. The QP is built
+//! The Gauss–Newton Hessian `J^T J` keeps the QP convex; the damping `lambda` is adapted as in
+//! Levenberg–Marquardt, from the ratio of the merit's actual to predicted decrease (a third
+//! after a good full step, doubled after a poor or cut one). The QP is built
 //! once per problem size with its full sparsity pattern (structural zeros kept, presolve off)
 //! and then only updated in place (`update_P/q/A/b`). The step is accepted by a backtracking
 //! line search on the l1 merit `1/2 |r|^2 + nu (|c_eq|_1 + |max(c_in, 0)|_1)`, with `nu` kept
@@ -50,8 +52,8 @@ pub struct ClarabelSqpSettings {
     pub relative_decrease_tolerance: f64,
     pub initial_trust_radius: f64,
     pub max_trust_radius: f64,
-    /// `mu` added to the Gauss–Newton Hessian's diagonal.
-    pub regularisation: f64,
+    /// Initial damping `lambda`, relative to the largest diagonal entry of `J^T J`.
+    pub initial_damping: f64,
     /// At most this many inequality rows enter each QP (the ones closest to active); all rows
     /// when absent.
     pub max_qp_inequalities: Option<usize>,
@@ -70,7 +72,7 @@ impl Default for ClarabelSqpSettings {
             relative_decrease_tolerance: 1e-10,
             initial_trust_radius: 0.5,
             max_trust_radius: 2.0,
-            regularisation: 1e-9,
+            initial_damping: 1e-3,
             max_qp_inequalities: None,
             qp_max_iterations: 50,
         }
@@ -92,9 +94,7 @@ impl FromSolverParams for ClarabelSqp {
         check("feasibility_tolerance", settings.feasibility_tolerance)?;
         check("initial_trust_radius", settings.initial_trust_radius)?;
         check("max_trust_radius", settings.max_trust_radius)?;
-        if settings.regularisation < 0.0 || !settings.regularisation.is_finite() {
-            return Err(ParamError::at("regularisation", "must be >= 0"));
-        }
+        check("initial_damping", settings.initial_damping)?;
         if let Some(t) = settings.time_budget {
             check("time_budget", t)?;
         }
@@ -316,6 +316,8 @@ impl Solver for ClarabelSqp {
         let deadline = s.time_budget.map(|t| start + Duration::from_secs_f64(t));
         let mut trust = s.initial_trust_radius;
         let mut penalty: f64 = 1.0;
+        let largest_curvature = problem.cost_jacobian().column_iter().map(|c| c.norm_squared()).fold(0.0, f64::max);
+        let mut damping = s.initial_damping * largest_curvature.max(1e-12);
         let mut status = Status::IterationLimit;
         let mut iterations = 0;
         while iterations < s.max_iterations {
@@ -330,7 +332,7 @@ impl Solver for ClarabelSqp {
                 status = Status::Converged;
                 break;
             }
-            let (qp_status, multiplier) = qp.solve_step(problem, &lower, &upper, trust, s.regularisation);
+            let (qp_status, multiplier) = qp.solve_step(problem, &lower, &upper, trust, damping);
             match qp_status {
                 SolverStatus::Solved | SolverStatus::AlmostSolved => {}
                 SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible if trust < s.max_trust_radius => {
@@ -354,7 +356,11 @@ impl Solver for ClarabelSqp {
             penalty = penalty.max(1.1 * multiplier);
             let merit = 0.5 * problem.cost() + penalty * violation;
             // Directional derivative of the merit along a step that meets the linearisation.
-            let slope = qp.gradient.iter().zip(&qp.step).map(|(g, d)| g * d).sum::<f64>() - penalty * violation;
+            let linear = qp.gradient.iter().zip(&qp.step).map(|(g, d)| g * d).sum::<f64>();
+            let slope = linear - penalty * violation;
+            // The merit's decrease the Gauss–Newton model predicts for the full step.
+            let curvature = (&qp.hessian * DVector::from_column_slice(&qp.step)).dot(&DVector::from_column_slice(&qp.step));
+            let predicted = -(linear + 0.5 * curvature) + penalty * violation;
             let mut alpha = 1.0;
             let mut accepted = false;
             for _ in 0..12 {
@@ -378,6 +384,12 @@ impl Solver for ClarabelSqp {
                     status = Status::Converged;
                     break;
                 }
+                let ratio = if predicted > 0.0 { (merit - new_merit) / predicted } else { 0.0 };
+                if alpha == 1.0 && ratio > 0.75 {
+                    damping = (damping / 3.0).max(1e-15);
+                } else if alpha < 1.0 || ratio < 0.25 {
+                    damping *= 2.0;
+                }
                 if alpha == 1.0 && step_size >= 0.9 * trust {
                     trust = (2.0 * trust).min(s.max_trust_radius);
                 } else if alpha < 0.5 {
@@ -390,6 +402,7 @@ impl Solver for ClarabelSqp {
                     break;
                 }
                 trust *= 0.25;
+                damping *= 4.0;
                 if trust < 1e-10 {
                     status = if problem.max_violation() <= s.feasibility_tolerance { Status::Converged } else { Status::NumericalFailure };
                     break;
@@ -415,4 +428,4 @@ fn finish(problem: &mut dyn Problem, x: Vec<f64>, status: Status, iterations: us
     }
 }
 
-inventory::submit! { SolverPlugin::new::<ClarabelSqp>("ClarabelSqp", "SQP with Gauss-Newton Hessian, trust region and l1 merit line search; QPs by Clarabel.", "max_iterations: 50\nstep_tolerance: 1.0e-8\nfeasibility_tolerance: 1.0e-6\ninitial_trust_radius: 0.5\nmax_trust_radius: 2.0\nregularisation: 1.0e-9\n") }
+inventory::submit! { SolverPlugin::new::<ClarabelSqp>("ClarabelSqp", "SQP with Gauss-Newton Hessian, trust region and l1 merit line search; QPs by Clarabel.", "max_iterations: 50\nstep_tolerance: 1.0e-8\nfeasibility_tolerance: 1.0e-6\ninitial_trust_radius: 0.5\nmax_trust_radius: 2.0\ninitial_damping: 0.001\n") }

@@ -1,0 +1,181 @@
+//! `oxotica bench ik`: pose IK on random reachable targets for the LWR, with each solver, and
+//! the SQP with K AvoidLookAtSphere rows (points placed so that most are inactive).
+
+use std::path::Path;
+
+use anyhow::Result;
+use nalgebra::Isometry3;
+use rand::rngs::StdRng;
+use rand::{RngExt, SeedableRng};
+use serde::Serialize;
+
+use crate::commands::solve::{median, succeeded};
+use crate::problems::config::{Config, TaskConfig};
+use crate::solvers::Problem;
+use crate::{FrameRequest, Kinematics};
+
+#[derive(Debug, clap::Args)]
+pub struct IkBenchArgs {
+    /// The pose-reaching config whose `reach` task gets each target.
+    #[arg(long, default_value = "configs/problems/lwr_reach.yaml")]
+    pub config: std::path::PathBuf,
+    /// Random reachable targets per run.
+    #[arg(long, default_value_t = 200)]
+    pub targets: usize,
+    #[arg(long, default_value_t = 3)]
+    pub seed: u64,
+    /// AvoidLookAtSphere row counts for the SQP runs.
+    #[arg(long, value_delimiter = ',', default_value = "0,50,200,469")]
+    pub rows: Vec<usize>,
+}
+
+/// Success: position error below 1e-4 m and orientation error below 1e-3 rad.
+pub const POSITION_TOLERANCE: f64 = 1e-4;
+pub const ORIENTATION_TOLERANCE: f64 = 1e-3;
+
+#[derive(Debug, Serialize)]
+pub struct IkRun {
+    pub solver: String,
+    /// AvoidLookAtSphere rows in the problem (0: the plain pose problem).
+    pub sphere_rows: usize,
+    /// Rows the SQP's QPs take (screening), when capped.
+    pub qp_inequality_cap: Option<usize>,
+    pub targets: usize,
+    pub success_rate: f64,
+    pub median_time_us: f64,
+    pub p90_time_us: f64,
+    pub median_iterations: f64,
+    /// Share of solves that also satisfy every inequality row (for the K-row runs).
+    pub feasible_rate: f64,
+}
+
+fn quantile(values: &mut [f64], q: f64) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values[((values.len() - 1) as f64 * q).round() as usize]
+}
+
+/// Random targets: the grasp frame's pose at uniformly random states within the limits.
+fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<Vec<Isometry3<f64>>> {
+    let composed = crate::problems::compose(config.clone(), file)?;
+    let robot = composed.problem.kinematics().robot().clone();
+    let mut kin = Kinematics::new(robot.clone());
+    let frame = kin.add_frame(FrameRequest::link("lwr_grasp_frame"))?;
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut out = Vec::with_capacity(count);
+    for _ in 0..count {
+        kin.update(&crate::testing::random_state(&robot, &mut rng))?;
+        out.push(*kin.pose(frame));
+    }
+    Ok(out)
+}
+
+/// History points for the K-row runs: scattered 1.5-2.5 m from the base, where an approach
+/// axis through a reachable target rarely passes within the 5 cm radius.
+fn sphere_points(count: usize, seed: u64) -> Vec<[f64; 3]> {
+    let mut rng = StdRng::seed_from_u64(seed);
+    (0..count)
+        .map(|_| {
+            let (azimuth, elevation) = (rng.random::<f64>() * std::f64::consts::TAU, (rng.random::<f64>() - 0.3) * 1.2);
+            let radius = 1.5 + rng.random::<f64>();
+            [radius * elevation.cos() * azimuth.cos(), radius * elevation.cos() * azimuth.sin(), 0.3 + radius * elevation.sin()]
+        })
+        .collect()
+}
+
+fn run(config: &Config, file: &Path, goals: &[Isometry3<f64>], sphere_rows: usize, cap: Option<usize>) -> Result<IkRun> {
+    let mut composed = crate::problems::compose(config.clone(), file)?;
+    let start = composed.problem.start().to_vec();
+    let reach = composed.problem.task_id("reach")?;
+    let (mut times, mut iterations) = (Vec::new(), Vec::new());
+    let (mut successes, mut feasible) = (0, 0);
+    let frame = composed.problem.kinematics().frame_id("lwr_grasp_frame").expect("the reach task's frame");
+    for goal in goals {
+        composed.problem.set_goal_of(reach, oxotica_core::Goal::Pose(goal))?;
+        let result = composed.solver.solve(&mut composed.problem, &start);
+        composed.problem.evaluate(&result.x, false)?;
+        let pose = composed.problem.kinematics().pose(frame);
+        let position_error = (pose.translation.vector - goal.translation.vector).norm();
+        let orientation_error = pose.rotation.angle_to(&goal.rotation);
+        let feasible_now = succeeded(&result) || result.max_violation <= 1e-6;
+        if position_error < POSITION_TOLERANCE && orientation_error < ORIENTATION_TOLERANCE && feasible_now {
+            successes += 1;
+        }
+        if composed.problem.max_violation() <= 1e-6 {
+            feasible += 1;
+        }
+        times.push(result.solve_time.as_secs_f64() * 1e6);
+        iterations.push(result.iterations as f64);
+    }
+    let n = goals.len() as f64;
+    Ok(IkRun {
+        solver: composed.solver_name.clone(),
+        sphere_rows,
+        qp_inequality_cap: cap,
+        targets: goals.len(),
+        success_rate: successes as f64 / n,
+        median_time_us: median(&mut times.clone()),
+        p90_time_us: quantile(&mut times, 0.9),
+        median_iterations: median(&mut iterations),
+        feasible_rate: feasible as f64 / n,
+    })
+}
+
+pub fn ik(args: &IkBenchArgs) -> Result<Vec<IkRun>> {
+    crate::link_plugins();
+    let base = Config::from_file(&args.config)?;
+    let goals = targets(&base, &args.config, args.targets, args.seed)?;
+    let mut runs = Vec::new();
+    for solver in ["LevenbergMarquardt", "ClarabelSqp"] {
+        let mut config = base.clone();
+        if config.solver.kind != solver {
+            config.solver.kind = solver.into();
+            config.solver.params = serde_yaml_ng::Value::Null;
+        }
+        runs.push(run(&config, &args.config, &goals, 0, None)?);
+    }
+    for &rows in &args.rows {
+        for cap in [None, Some(16)] {
+            if rows == 0 && cap.is_some() {
+                continue; // nothing to screen
+            }
+            let mut config = base.clone();
+            config.problem.kind = crate::problems::ProblemType::EndPose;
+            config.problem.history = sphere_points(rows, args.seed + 1);
+            config.problem.inequality.push(TaskConfig {
+                map: "AvoidLookAtSphere".into(),
+                name: Some("spheres".into()),
+                rho: None,
+                goal: None,
+                params: serde_yaml_ng::from_str("{frame: lwr_grasp_frame, radius: 0.05}")?,
+            });
+            config.solver.kind = "ClarabelSqp".into();
+            config.solver.params = match cap {
+                Some(c) => serde_yaml_ng::from_str(&format!("{{max_qp_inequalities: {c}}}"))?,
+                None => serde_yaml_ng::Value::Null,
+            };
+            runs.push(run(&config, &args.config, &goals, rows, cap)?);
+        }
+    }
+    Ok(runs)
+}
+
+pub fn table(runs: &[IkRun]) -> String {
+    let mut out = format!(
+        "{:<20} {:>6} {:>8} {:>8} {:>9} {:>11} {:>10} {:>10}\n",
+        "solver", "rows", "qp cap", "targets", "success", "median us", "p90 us", "median it"
+    );
+    for r in runs {
+        out += &format!(
+            "{:<20} {:>6} {:>8} {:>8} {:>8.1}% {:>11.1} {:>10.1} {:>10}\n",
+            r.solver,
+            r.sphere_rows,
+            r.qp_inequality_cap.map_or("all".to_string(), |c| c.to_string()),
+            r.targets,
+            100.0 * r.success_rate,
+            r.median_time_us,
+            r.p90_time_us,
+            r.median_iterations
+        );
+    }
+    out.trim_end().to_string()
+}
