@@ -6,8 +6,9 @@
 //! Jacobian: `dz/dx` is the z row of the frame's linear Jacobian, so `J = -J_v[z]`.
 //!
 //! The example registers the map with one `inventory::submit!`, finds it in the registry by
-//! name, builds it from a YAML parameter block and runs the finite-difference Jacobian suite on
-//! it. Run it with `cargo run --example custom_task_map`; it exits non-zero if the check fails.
+//! name, builds it from a YAML parameter block, runs the finite-difference Jacobian suite on
+//! it, and solves `examples/elbow_height.yaml`, a problem that uses it by name. Run it with
+//! `cargo run --example custom_task_map`; it exits non-zero if the check or the solve fails.
 
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -108,5 +109,30 @@ fn main() -> ExitCode {
     if let Err(e) = typo {
         println!("a typo in the params is reported: {e}");
     }
-    if report.passed() { ExitCode::SUCCESS } else { ExitCode::FAILURE }
+    if !report.passed() {
+        return ExitCode::FAILURE;
+    }
+
+    // The map by name in a YAML problem: reach low while the elbow stays up.
+    let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/elbow_height.yaml");
+    let mut composed = match oxotica::problems::load(&config) {
+        Ok(composed) => composed,
+        Err(e) => {
+            eprintln!("{e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let start = composed.problem.start().to_vec();
+    let result = composed.solver.solve(&mut composed.problem, &start);
+    let elbow = {
+        use oxotica::solvers::Problem;
+        composed.problem.evaluate(&result.x, false).expect("a valid state");
+        let kinematics = composed.problem.kinematics();
+        kinematics.pose(kinematics.frame_id("lwr_link_4").expect("registered by ElbowHeight")).translation.z
+    };
+    println!(
+        "elbow_height.yaml with {}: {:?} in {} iterations, reach cost {:.2e}, elbow at {elbow:.3} m, constraint violation {:.1e}",
+        composed.solver_name, result.status, result.iterations, result.cost, result.max_violation
+    );
+    if result.status == oxotica::solvers::Status::Converged && result.max_violation <= 1e-6 { ExitCode::SUCCESS } else { ExitCode::FAILURE }
 }

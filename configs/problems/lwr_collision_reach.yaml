@@ -23,4 +23,4 @@ problem:
         margin: 0.03
 solver:
   type: ClarabelSqp
-  params: {max_iterations: 100}
+  params: {max_iterations: 200, relative_decrease_tolerance: 1.0e-8}

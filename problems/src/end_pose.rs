@@ -242,6 +242,11 @@ impl Problem for EndPoseProblem {
         Ok(())
     }
 
+    fn constraint_blocks(&self) -> (bool, bool) {
+        let has = |kind| self.tasks.iter().any(|t| t.kind == kind);
+        (has(TaskKind::Equality), has(TaskKind::Inequality))
+    }
+
     fn cost_residual(&self) -> &[f64] {
         &self.cost.values
     }

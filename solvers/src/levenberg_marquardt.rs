@@ -147,11 +147,16 @@ impl Solver for LevenbergMarquardt {
     }
 
     fn supports(&self, problem: &dyn Problem) -> Result<(), Unsupported> {
-        let (eq, ineq) = (problem.equality().len(), problem.inequality().len());
-        if eq + ineq > 0 {
+        let (eq, ineq) = problem.constraint_blocks();
+        if eq || ineq {
+            let kinds = match (eq, ineq) {
+                (true, true) => "equality and inequality constraints",
+                (true, false) => "equality constraints",
+                _ => "inequality constraints",
+            };
             return Err(Unsupported {
                 solver: "LevenbergMarquardt",
-                why: format!("it has {eq} equality and {ineq} inequality rows; use ClarabelSqp for constrained problems"),
+                why: format!("it has {kinds}; use ClarabelSqp for constrained problems"),
             });
         }
         Ok(())

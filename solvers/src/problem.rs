@@ -27,6 +27,12 @@ pub trait Problem {
     fn inequality(&self) -> &[f64];
     fn inequality_jacobian(&self) -> &DMatrix<f64>;
 
+    /// Whether the problem has equality and inequality rows at all (known before the first
+    /// evaluation, when the blocks are still empty).
+    fn constraint_blocks(&self) -> (bool, bool) {
+        (!self.equality().is_empty(), !self.inequality().is_empty())
+    }
+
     /// The cost `|r|^2` of the last evaluation.
     fn cost(&self) -> f64 {
         self.cost_residual().iter().map(|v| v * v).sum()

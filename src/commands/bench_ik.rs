@@ -55,7 +55,7 @@ fn quantile(values: &mut [f64], q: f64) -> f64 {
 }
 
 /// Random targets: the grasp frame's pose at uniformly random states within the limits.
-fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<Vec<Isometry3<f64>>> {
+pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<Vec<Isometry3<f64>>> {
     let composed = crate::problems::compose(config.clone(), file)?;
     let robot = composed.problem.kinematics().robot().clone();
     let mut kin = Kinematics::new(robot.clone());
@@ -82,7 +82,7 @@ fn sphere_points(count: usize, seed: u64) -> Vec<[f64; 3]> {
         .collect()
 }
 
-fn run(config: &Config, file: &Path, goals: &[Isometry3<f64>], sphere_rows: usize, cap: Option<usize>) -> Result<IkRun> {
+pub fn run(config: &Config, file: &Path, goals: &[Isometry3<f64>], sphere_rows: usize, cap: Option<usize>) -> Result<IkRun> {
     let mut composed = crate::problems::compose(config.clone(), file)?;
     let start = composed.problem.start().to_vec();
     let reach = composed.problem.task_id("reach")?;

@@ -1,0 +1,263 @@
+//! Problems from YAML: every bad-config case gives its specific error (file, YAML path, what
+//! was expected), and the bundled configs solve with both solvers where both apply.
+
+use std::path::{Path, PathBuf};
+
+use oxotica::problems::{ConfigError, compose};
+use oxotica::problems::config::Config;
+use oxotica::solvers::{Problem, Status};
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+/// A config in configs/problems/ (so `../robots/` resolves), composed from text.
+fn compose_text(text: &str) -> Result<oxotica::problems::Composed, ConfigError> {
+    oxotica::link_plugins();
+    let file = repo("configs/problems/inline-test.yaml");
+    let config = Config::from_str(text, &file)?;
+    compose(config, &file)
+}
+
+fn error(text: &str) -> ConfigError {
+    match compose_text(text) {
+        Ok(_) => panic!("config must be rejected:\n{text}"),
+        Err(e) => e,
+    }
+}
+
+const ROBOT: &str = "robot:\n  urdf: ../robots/kuka_lwr.urdf\n";
+const SOLVER: &str = "solver:\n  type: LevenbergMarquardt\n";
+
+fn with_problem(problem: &str) -> String {
+    format!("{ROBOT}problem:\n{problem}{SOLVER}")
+}
+
+const REACH: &str = "  type: BoundedEndPose\n  cost:\n    - {map: EffPos, name: reach, goal: [0.4, 0.1, 0.6], params: {frame: lwr_grasp_frame}}\n";
+
+#[test]
+fn a_valid_inline_config_composes() {
+    let composed = compose_text(&with_problem(REACH)).unwrap();
+    assert_eq!(composed.solver_name, "LevenbergMarquardt");
+    assert_eq!(composed.problem.tasks().len(), 1);
+}
+
+#[test]
+fn unknown_top_level_key() {
+    let e = error(&format!("{}extra: 1\n", with_problem(REACH)));
+    assert!(e.message.contains("unknown field `extra`") && e.message.contains("robot"), "{e}");
+    assert!(e.to_string().contains("inline-test.yaml"), "names the file: {e}");
+}
+
+#[test]
+fn unknown_key_in_map_params_names_its_yaml_path() {
+    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_grasp_frame}}\n    - {map: LookAt, params: {frme: lwr_flange}}\n"));
+    assert_eq!(e.path, "problem.cost[1].params.frme");
+    assert!(e.message.contains("expected one of") && e.message.contains("`frame`"), "{e}");
+}
+
+#[test]
+fn unknown_map_lists_the_registered_ones() {
+    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPoz}\n"));
+    assert_eq!(e.path, "problem.cost[0].map");
+    assert!(e.message.contains("EffPoz") && e.message.contains("EffPos") && e.message.contains("LookAt"), "{e}");
+}
+
+#[test]
+fn unknown_solver_lists_the_registered_ones() {
+    let e = error(&format!("{ROBOT}problem:\n{REACH}solver:\n  type: Ipopt\n"));
+    assert_eq!(e.path, "solver.type");
+    assert!(e.message.contains("LevenbergMarquardt") && e.message.contains("ClarabelSqp"), "{e}");
+}
+
+#[test]
+fn bad_solver_param() {
+    let e = error(&format!("{ROBOT}problem:\n{REACH}solver:\n  type: LevenbergMarquardt\n  params: {{max_iteration: 3}}\n"));
+    assert_eq!(e.path, "solver.params.max_iteration");
+}
+
+#[test]
+fn missing_config_and_missing_urdf() {
+    let e = oxotica::problems::load(Path::new("/no/such/config.yaml")).err().unwrap();
+    assert!(e.to_string().contains("/no/such/config.yaml") && e.message.contains("cannot read"), "{e}");
+    let e = error(&format!("robot:\n  urdf: ../robots/nope.urdf\nproblem:\n{REACH}{SOLVER}"));
+    assert_eq!(e.path, "robot.urdf");
+    assert!(e.message.contains("nope.urdf"), "{e}");
+}
+
+#[test]
+fn wrong_number_of_start_values() {
+    let e = error(&format!("{ROBOT}  start: [0, 0, 0]\nproblem:\n{REACH}{SOLVER}"));
+    assert_eq!(e.path, "robot.start");
+    assert!(e.message.contains("3 values") && e.message.contains("7 joints"), "{e}");
+}
+
+#[test]
+fn unknown_controlled_joint() {
+    let e = error(&format!("{ROBOT}  joints: [lwr_a1, lwr_a9]\nproblem:\n{REACH}{SOLVER}"));
+    assert_eq!(e.path, "robot.joints");
+    assert!(e.message.contains("lwr_a9"), "{e}");
+}
+
+#[test]
+fn goal_of_the_wrong_shape() {
+    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, goal: [1, 2], params: {frame: lwr_flange}}\n"));
+    assert_eq!(e.path, "problem.cost[0].goal");
+    assert!(e.message.contains("3 values"), "{e}");
+    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, goal: {position: [1, 2, 3], rpy: [0, 0, 0], quaternion: [0, 0, 0, 1]}, params: {frame: lwr_flange}}\n"));
+    assert!(e.message.contains("not both"), "{e}");
+}
+
+#[test]
+fn non_positive_weight() {
+    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, rho: -1, params: {frame: lwr_flange}}\n"));
+    assert_eq!(e.path, "problem.cost[0].rho");
+}
+
+#[test]
+fn constraints_need_the_end_pose_type() {
+    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n  inequality:\n    - {map: JointLimit}\n"));
+    assert_eq!(e.path, "problem.inequality");
+    assert!(e.message.contains("EndPose"), "{e}");
+}
+
+#[test]
+fn a_solver_that_cannot_take_the_problem_names_the_one_that_can() {
+    let e = error(&with_problem("  type: EndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n  inequality:\n    - {map: JointLimit}\n"));
+    assert_eq!(e.path, "solver.type");
+    assert!(e.message.contains("ClarabelSqp"), "{e}");
+}
+
+#[test]
+fn duplicate_task_names() {
+    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n    - {map: EffPos, params: {frame: lwr_link_4}}\n"));
+    assert_eq!(e.path, "problem.cost[1].name");
+}
+
+#[test]
+fn unknown_problem_type_and_empty_problem() {
+    let e = error(&with_problem("  type: Trajectory\n  cost: []\n"));
+    assert_eq!(e.path, "problem.type");
+    assert!(e.message.contains("EndPose"), "{e}");
+    let e = error(&with_problem("  type: EndPose\n"));
+    assert_eq!(e.path, "problem");
+}
+
+#[test]
+fn bad_scene_objects() {
+    let e = error(&format!("{ROBOT}scene:\n  - {{name: ball, shape: {{sphere: {{radius: -1}}}}}}\nproblem:\n{REACH}{SOLVER}"));
+    assert_eq!(e.path, "scene[0].shape");
+    let e = error(&format!("{ROBOT}scene:\n  - {{name: ball, shape: {{cone: {{radius: 1}}}}}}\nproblem:\n{REACH}{SOLVER}"));
+    assert!(e.message.contains("cone") && e.message.contains("sphere"), "{e}");
+    let e = error(&format!("{ROBOT}scene:\n  - {{name: a}}\n  - {{name: a}}\nproblem:\n{REACH}{SOLVER}"));
+    assert_eq!(e.path, "scene[1].name");
+    let e = error(&with_problem("  type: EndPose\n  inequality:\n    - {map: CollisionDistance, params: {objects: [table]}}\n"));
+    assert_eq!(e.path, "problem.inequality[0].params");
+    assert!(e.message.contains("table"), "{e}");
+}
+
+#[test]
+fn yaml_syntax_errors_give_a_location() {
+    let e = error("robot: [\n");
+    assert!(e.message.contains("line"), "{e}");
+}
+
+#[test]
+fn every_bundled_config_solves() {
+    oxotica::link_plugins();
+    for name in ["lwr_reach", "spray_pose", "spray_avoid_sprayed", "lwr_collision_reach"] {
+        let file = repo(&format!("configs/problems/{name}.yaml"));
+        let mut composed = oxotica::problems::load(&file).unwrap();
+        let start = composed.problem.start().to_vec();
+        let result = composed.solver.solve(&mut composed.problem, &start);
+        assert_eq!(result.status, Status::Converged, "{name}: {result:?}");
+        assert!(result.max_violation <= 1e-6, "{name}: {result:?}");
+        // The SQP's answer satisfies every inequality row within the tolerance.
+        composed.problem.evaluate(&result.x, false).unwrap();
+        assert!(composed.problem.inequality().iter().all(|&c| c <= 1e-6), "{name}");
+    }
+}
+
+#[test]
+fn swapping_the_solver_type_is_the_only_change() {
+    for solver in ["LevenbergMarquardt", "ClarabelSqp"] {
+        let mut composed = oxotica::commands::solve::compose(&repo("configs/problems/lwr_reach.yaml"), Some(solver)).unwrap();
+        assert_eq!(composed.solver_name, solver);
+        let start = composed.problem.start().to_vec();
+        let result = composed.solver.solve(&mut composed.problem, &start);
+        assert_eq!(result.status, Status::Converged, "{solver}");
+        assert!(result.cost < 1e-12, "{solver}: {result:?}");
+    }
+}
+
+fn solve_text(text: &str) -> (oxotica::solvers::SolveResult, oxotica::problems::Composed) {
+    let mut composed = compose_text(text).unwrap();
+    let start = composed.problem.start().to_vec();
+    let result = composed.solver.solve(&mut composed.problem, &start);
+    (result, composed)
+}
+
+#[test]
+fn both_solvers_reach_random_reachable_pose_targets() {
+    oxotica::link_plugins();
+    let file = repo("configs/problems/lwr_reach.yaml");
+    let base = Config::from_file(&file).unwrap();
+    let goals = oxotica::commands::bench_ik::targets(&base, &file, 30, 17).unwrap();
+    for (solver, required) in [("LevenbergMarquardt", 0.95), ("ClarabelSqp", 0.9)] {
+        let mut config = base.clone();
+        if config.solver.kind != solver {
+            config.solver.kind = solver.into(); // the config's own LM settings (restarts) otherwise
+            config.solver.params = serde_yaml_ng::Value::Null;
+        }
+        let run = oxotica::commands::bench_ik::run(&config, &file, &goals, 0, None).unwrap();
+        assert!(run.success_rate >= required, "{solver}: {run:?}");
+    }
+}
+
+#[test]
+fn levenberg_marquardt_respects_joint_bounds() {
+    // The nominal posture lies beyond joint 1's limit (170 deg = 2.967 rad) and joint 4's.
+    let (result, composed) = solve_text(&with_problem(
+        "  type: BoundedEndPose\n  cost:\n    - {map: JointPose, params: {nominal: [3.5, 0.2, 0, -2.5, 0, 0, 0]}}\n",
+    ));
+    let (lower, upper) = composed.problem.bounds();
+    assert!(result.x.iter().zip(lower.iter().zip(upper)).all(|(x, (lo, hi))| lo <= x && x <= hi), "{result:?}");
+    assert_eq!(result.x[0], upper[0], "held on the bound it pushes against");
+    assert_eq!(result.x[3], lower[3]);
+    assert!((result.x[1] - 0.2).abs() < 1e-9, "free joints still reach the nominal: {result:?}");
+    assert_eq!(result.status, Status::Converged);
+}
+
+#[test]
+fn sqp_keeps_an_active_inequality() {
+    // Reach for a point 10 cm below a plane the grasp frame must stay above.
+    let (result, mut composed) = solve_text(&format!(
+        "{ROBOT}  start: [0, 0.3, 0, -1.2, 0, 0.6, 0]\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [-0.5, 0.0, 0.5], params: {{frame: lwr_grasp_frame}}}}\n  inequality:\n    - {{map: PointToPlane, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.6], normal: [0, 0, -1]}}}}\nsolver:\n  type: ClarabelSqp\n"
+    ));
+    assert_eq!(result.status, Status::Converged, "{result:?}");
+    composed.problem.evaluate(&result.x, false).unwrap();
+    let height_below_plane = composed.problem.inequality()[0];
+    assert!(height_below_plane <= 1e-6 && height_below_plane > -1e-4, "active: {height_below_plane}");
+    assert!((result.cost - 0.01).abs() < 1e-4, "the closest feasible point is 10 cm from the goal: {result:?}");
+}
+
+#[test]
+fn an_unreachable_target_is_reported_not_hidden() {
+    let text = "  type: BoundedEndPose\n  cost:\n    - {map: EffPos, goal: [3.0, 0.0, 0.5], params: {frame: lwr_grasp_frame}}\n";
+    let (result, _) = solve_text(&with_problem(text));
+    // The arm stretches towards the target: a least-squares minimum, well short of it.
+    assert!(result.cost > 1.0, "{result:?}");
+    assert!(matches!(result.status, Status::Converged | Status::IterationLimit), "{result:?}");
+    let (sqp, _) = solve_text(&format!("{ROBOT}problem:\n{text}solver:\n  type: ClarabelSqp\n"));
+    assert!(sqp.cost > 1.0 && sqp.status != Status::NumericalFailure, "{sqp:?}");
+}
+
+#[test]
+fn an_infeasible_constraint_set_ends_infeasible() {
+    // The grasp frame above z = 0.8 and below z = 0.5 at once.
+    let (result, _) = solve_text(&format!(
+        "{ROBOT}problem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [0.4, 0.0, 0.6], params: {{frame: lwr_grasp_frame}}}}\n  inequality:\n    - {{map: PointToPlane, name: above, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.8], normal: [0, 0, -1]}}}}\n    - {{map: PointToPlane, name: below, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.5], normal: [0, 0, 1]}}}}\nsolver:\n  type: ClarabelSqp\n"
+    ));
+    assert_eq!(result.status, Status::Infeasible, "{result:?}");
+    assert!(result.max_violation > 0.1);
+}
