@@ -2,24 +2,35 @@
 //! 469 AvoidLookAtSphere rows), goals and kinematics included, under a counting global allocator.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use oxotica::commands::bench::{SPRAY_NOMINAL, SprayFixture};
 
+/// Counts the allocations of the current thread (tests run in parallel threads).
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -32,20 +43,47 @@ fn evaluating_the_spraying_set_allocates_nothing() {
     let mut fixture = SprayFixture::new(469).unwrap();
     assert_eq!(fixture.rows[6], 469, "one AvoidLookAtSphere row per history point");
     fixture.evaluate(&SPRAY_NOMINAL).unwrap();
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = allocations();
     for step in 0..10 {
         let mut x = SPRAY_NOMINAL;
         x[0] += 0.01 * step as f64;
         fixture.evaluate(&x).unwrap();
     }
-    let allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
+    let allocations = allocations() - before;
     assert_eq!(allocations, 0, "the hot path allocated {allocations} times");
     assert!(fixture.phi.iter().all(|v| v.is_finite()) && fixture.jacobian.iter().any(|&v| v != 0.0));
 }
 
 #[test]
 fn the_counter_sees_allocations() {
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = allocations();
     let v = std::hint::black_box(vec![1u8; 64]);
-    assert!(ALLOCATIONS.load(Ordering::Relaxed) > before && v.len() == 64);
+    assert!(allocations() > before && v.len() == 64);
+}
+
+/// Allocations of one solve of `config` from `start`, and its iteration count.
+fn solve_allocations(composed: &mut oxotica::problems::Composed, start: &[f64]) -> (usize, usize) {
+    let before = allocations();
+    let result = composed.solver.solve(&mut composed.problem, start);
+    (allocations() - before, result.iterations)
+}
+
+/// LevenbergMarquardt's iterations allocate nothing. (ClarabelSqp's own code does not either,
+/// but Clarabel's `solve` makes a few small allocations per QP, so it is not held to this.)
+#[test]
+fn solver_iterations_allocate_nothing() {
+    oxotica::link_plugins();
+    {
+        let solver = "LevenbergMarquardt";
+        let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/problems/lwr_reach.yaml");
+        let mut composed = oxotica::commands::solve::compose(&config, Some(solver)).unwrap();
+        let near = composed.problem.start().to_vec();
+        let far = vec![1.0, -0.5, 1.0, 1.0, -1.0, -0.5, 1.0];
+        solve_allocations(&mut composed, &near); // first solve sizes the buffers
+        let (short, few) = solve_allocations(&mut composed, &near);
+        let (long, many) = solve_allocations(&mut composed, &far);
+        assert!(many > few, "{solver}: the far start takes more iterations ({many} vs {few})");
+        // Set-up and result allocate a fixed amount; the iterations add nothing.
+        assert_eq!(short, long, "{solver}: {few} iterations allocated {short} times, {many} allocated {long}");
+    }
 }

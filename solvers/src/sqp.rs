@@ -359,7 +359,7 @@ impl Solver for ClarabelSqp {
             let linear = qp.gradient.iter().zip(&qp.step).map(|(g, d)| g * d).sum::<f64>();
             let slope = linear - penalty * violation;
             // The merit's decrease the Gauss–Newton model predicts for the full step.
-            let curvature = (&qp.hessian * DVector::from_column_slice(&qp.step)).dot(&DVector::from_column_slice(&qp.step));
+            let curvature: f64 = (0..n).map(|i| qp.step[i] * (0..n).map(|k| qp.hessian[(i, k)] * qp.step[k]).sum::<f64>()).sum();
             let predicted = -(linear + 0.5 * curvature) + penalty * violation;
             let mut alpha = 1.0;
             let mut accepted = false;

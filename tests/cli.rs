@@ -1,4 +1,4 @@
-//! `oxotica kinematics` end to end: the binary's JSON, and its errors on bad input.
+//! The `oxotica` binary end to end: its JSON and text, and its errors on bad input.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -146,4 +146,59 @@ fn kinematics_benchmark_reports_json() {
     assert_eq!(v["dof"], 7);
     let median = v["fk_all_frames_and_tip_jacobian"]["median_ns"].as_f64().unwrap();
     assert!(median > 0.0 && median.is_finite());
+}
+
+#[test]
+fn solve_every_bundled_config_and_check_prints_the_composition() {
+    for name in ["lwr_reach", "spray_pose", "spray_avoid_sprayed", "lwr_collision_reach"] {
+        let config = repo(&format!("configs/problems/{name}.yaml"));
+        let report = json_of(&oxotica(&["solve", &config, "--json"]));
+        assert_eq!(report["summary"]["success_rate"], 1.0, "{name}: {report}");
+        assert_eq!(report["solves"][0]["status"], "Converged", "{name}");
+        let check = oxotica(&["check", &config]);
+        let text = String::from_utf8_lossy(&check.stdout);
+        assert!(check.status.success() && text.contains("solver: ") && text.contains("rows"), "{text}");
+    }
+    let check = oxotica(&["check", &repo("configs/problems/spray_avoid_sprayed.yaml")]);
+    let text = String::from_utf8_lossy(&check.stdout);
+    assert!(text.contains("inequality  sprayed") && text.contains("AvoidLookAtSphere     17"), "{text}");
+}
+
+#[test]
+fn solve_goal_sets_and_solver_swap() {
+    let config = repo("configs/problems/lwr_reach.yaml");
+    let goals = std::env::temp_dir().join(format!("oxotica-goals-{}.json", std::process::id()));
+    std::fs::write(
+        &goals,
+        r#"[{"reach": {"position": [-0.73776, -0.165355, 0.345612], "quaternion": [-0.178646, -0.943193, 0.088332, 0.265839]}},
+           {"reach": {"position": [0.3, 0.3, 0.8], "rpy": [3.14159, 0.0, 0.0]}}]"#,
+    )
+    .unwrap();
+    let report = json_of(&oxotica(&["solve", &config, "--goals", goals.to_str().unwrap(), "--solver", "ClarabelSqp", "--json"]));
+    assert_eq!(report["solver"], "ClarabelSqp");
+    assert_eq!(report["solves"].as_array().unwrap().len(), 2);
+    assert_eq!(report["summary"]["solves"], 2);
+    std::fs::write(&goals, r#"[{"nope": [1, 2, 3]}]"#).unwrap();
+    let unknown_task = error_of(&["solve", &config, "--goals", goals.to_str().unwrap()]);
+    assert!(unknown_task.contains("nope") && unknown_task.contains("reach"), "{unknown_task}");
+    std::fs::remove_file(&goals).ok();
+    let bad_solver = error_of(&["solve", &config, "--solver", "Snopt"]);
+    assert!(bad_solver.contains("solver.type") && bad_solver.contains("ClarabelSqp"), "{bad_solver}");
+}
+
+#[test]
+fn plugins_lists_task_maps_and_solvers() {
+    let list = json_of(&oxotica(&["plugins", "--json"]));
+    let names: Vec<(&str, &str)> = list.as_array().unwrap().iter().map(|p| (p["kind"].as_str().unwrap(), p["name"].as_str().unwrap())).collect();
+    assert!(names.contains(&("task_map", "GazeAt")) && names.contains(&("solver", "ClarabelSqp")) && names.contains(&("solver", "LevenbergMarquardt")));
+    assert!(list.as_array().unwrap().iter().all(|p| !p["example_params"].as_str().unwrap().is_empty()));
+}
+
+#[test]
+fn jacobians_command_passes_and_reports_one_map() {
+    let all = json_of(&oxotica(&["jacobians", "--samples", "20", "--json"]));
+    assert!(all.as_array().unwrap().len() >= 14 && all.as_array().unwrap().iter().all(|c| c["passed"] == true));
+    let one = json_of(&oxotica(&["jacobians", "--map", "GazeAt", "--samples", "20", "--json"]));
+    assert_eq!(one.as_array().unwrap().len(), 1);
+    assert!(error_of(&["jacobians", "--map", "Gaze"]).contains("GazeAt"));
 }
