@@ -14,7 +14,9 @@ use std::process::ExitCode;
 use std::sync::Arc;
 
 use nalgebra::DMatrixViewMut;
-use oxotica::model::{EvalContext, FromParams, Goal, GoalError, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica::model::{
+    EvalContext, FromParams, Goal, GoalError, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use oxotica::{FrameId, FrameRequest, Kinematics, Robot};
 use serde::Deserialize;
 
@@ -134,5 +136,9 @@ fn main() -> ExitCode {
         "elbow_height.yaml with {}: {:?} in {} iterations, reach cost {:.2e}, elbow at {elbow:.3} m, constraint violation {:.1e}",
         composed.solver_name, result.status, result.iterations, result.cost, result.max_violation
     );
-    if result.status == oxotica::solvers::Status::Converged && result.max_violation <= 1e-6 { ExitCode::SUCCESS } else { ExitCode::FAILURE }
+    if result.status == oxotica::solvers::Status::Converged && result.max_violation <= 1e-6 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }
 }

@@ -94,7 +94,13 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 let t = &report.fk_all_frames_and_tip_jacobian;
                 emit(&format!(
                     "{} ({} dof, {} frames): FK of all frames + {} Jacobian: median {:.0} ns (p10 {:.0}, p90 {:.0}); FK alone: median {:.0} ns",
-                    report.robot, report.dof, report.frames, report.jacobian_frame, t.median_ns, t.p10_ns, t.p90_ns,
+                    report.robot,
+                    report.dof,
+                    report.frames,
+                    report.jacobian_frame,
+                    t.median_ns,
+                    t.p10_ns,
+                    t.p90_ns,
                     report.fk_all_frames.median_ns
                 ));
             }
@@ -115,7 +121,12 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 let t = &report.evaluation;
                 emit(&format!(
                     "spraying set ({} maps, {} rows with {} history points): median {:.2} us (p10 {:.2}, p90 {:.2})",
-                    report.maps.len(), report.rows, report.history_points, t.median_ns / 1e3, t.p10_ns / 1e3, t.p90_ns / 1e3
+                    report.maps.len(),
+                    report.rows,
+                    report.history_points,
+                    t.median_ns / 1e3,
+                    t.p10_ns / 1e3,
+                    t.p90_ns / 1e3
                 ));
             }
         }

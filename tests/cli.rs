@@ -174,7 +174,8 @@ fn solve_goal_sets_and_solver_swap() {
            {"reach": {"position": [0.3, 0.3, 0.8], "rpy": [3.14159, 0.0, 0.0]}}]"#,
     )
     .unwrap();
-    let report = json_of(&oxotica(&["solve", &config, "--goals", goals.to_str().unwrap(), "--solver", "ClarabelSqp", "--json"]));
+    let report =
+        json_of(&oxotica(&["solve", &config, "--goals", goals.to_str().unwrap(), "--solver", "ClarabelSqp", "--json"]));
     assert_eq!(report["solver"], "ClarabelSqp");
     assert_eq!(report["solves"].as_array().unwrap().len(), 2);
     assert_eq!(report["summary"]["solves"], 2);
@@ -189,8 +190,13 @@ fn solve_goal_sets_and_solver_swap() {
 #[test]
 fn plugins_lists_task_maps_and_solvers() {
     let list = json_of(&oxotica(&["plugins", "--json"]));
-    let names: Vec<(&str, &str)> = list.as_array().unwrap().iter().map(|p| (p["kind"].as_str().unwrap(), p["name"].as_str().unwrap())).collect();
-    assert!(names.contains(&("task_map", "GazeAt")) && names.contains(&("solver", "ClarabelSqp")) && names.contains(&("solver", "LevenbergMarquardt")));
+    let names: Vec<(&str, &str)> =
+        list.as_array().unwrap().iter().map(|p| (p["kind"].as_str().unwrap(), p["name"].as_str().unwrap())).collect();
+    assert!(
+        names.contains(&("task_map", "GazeAt"))
+            && names.contains(&("solver", "ClarabelSqp"))
+            && names.contains(&("solver", "LevenbergMarquardt"))
+    );
     assert!(list.as_array().unwrap().iter().all(|p| !p["example_params"].as_str().unwrap().is_empty()));
 }
 

@@ -3,8 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use oxotica::problems::{ConfigError, compose};
 use oxotica::problems::config::Config;
+use oxotica::problems::{ConfigError, compose};
 use oxotica::solvers::{Problem, Status};
 
 fn repo(path: &str) -> PathBuf {
@@ -51,7 +51,9 @@ fn unknown_top_level_key() {
 
 #[test]
 fn unknown_key_in_map_params_names_its_yaml_path() {
-    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_grasp_frame}}\n    - {map: LookAt, params: {frme: lwr_flange}}\n"));
+    let e = error(&with_problem(
+        "  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_grasp_frame}}\n    - {map: LookAt, params: {frme: lwr_flange}}\n",
+    ));
     assert_eq!(e.path, "problem.cost[1].params.frme");
     assert!(e.message.contains("expected one of") && e.message.contains("`frame`"), "{e}");
 }
@@ -72,7 +74,9 @@ fn unknown_solver_lists_the_registered_ones() {
 
 #[test]
 fn bad_solver_param() {
-    let e = error(&format!("{ROBOT}problem:\n{REACH}solver:\n  type: LevenbergMarquardt\n  params: {{max_iteration: 3}}\n"));
+    let e = error(&format!(
+        "{ROBOT}problem:\n{REACH}solver:\n  type: LevenbergMarquardt\n  params: {{max_iteration: 3}}\n"
+    ));
     assert_eq!(e.path, "solver.params.max_iteration");
 }
 
@@ -101,36 +105,48 @@ fn unknown_controlled_joint() {
 
 #[test]
 fn goal_of_the_wrong_shape() {
-    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, goal: [1, 2], params: {frame: lwr_flange}}\n"));
+    let e = error(&with_problem(
+        "  type: BoundedEndPose\n  cost:\n    - {map: EffPos, goal: [1, 2], params: {frame: lwr_flange}}\n",
+    ));
     assert_eq!(e.path, "problem.cost[0].goal");
     assert!(e.message.contains("3 values"), "{e}");
-    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, goal: {position: [1, 2, 3], rpy: [0, 0, 0], quaternion: [0, 0, 0, 1]}, params: {frame: lwr_flange}}\n"));
+    let e = error(&with_problem(
+        "  type: BoundedEndPose\n  cost:\n    - {map: EffPos, goal: {position: [1, 2, 3], rpy: [0, 0, 0], quaternion: [0, 0, 0, 1]}, params: {frame: lwr_flange}}\n",
+    ));
     assert!(e.message.contains("not both"), "{e}");
 }
 
 #[test]
 fn non_positive_weight() {
-    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, rho: -1, params: {frame: lwr_flange}}\n"));
+    let e = error(&with_problem(
+        "  type: BoundedEndPose\n  cost:\n    - {map: EffPos, rho: -1, params: {frame: lwr_flange}}\n",
+    ));
     assert_eq!(e.path, "problem.cost[0].rho");
 }
 
 #[test]
 fn constraints_need_the_end_pose_type() {
-    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n  inequality:\n    - {map: JointLimit}\n"));
+    let e = error(&with_problem(
+        "  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n  inequality:\n    - {map: JointLimit}\n",
+    ));
     assert_eq!(e.path, "problem.inequality");
     assert!(e.message.contains("EndPose"), "{e}");
 }
 
 #[test]
 fn a_solver_that_cannot_take_the_problem_names_the_one_that_can() {
-    let e = error(&with_problem("  type: EndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n  inequality:\n    - {map: JointLimit}\n"));
+    let e = error(&with_problem(
+        "  type: EndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n  inequality:\n    - {map: JointLimit}\n",
+    ));
     assert_eq!(e.path, "solver.type");
     assert!(e.message.contains("ClarabelSqp"), "{e}");
 }
 
 #[test]
 fn duplicate_task_names() {
-    let e = error(&with_problem("  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n    - {map: EffPos, params: {frame: lwr_link_4}}\n"));
+    let e = error(&with_problem(
+        "  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n    - {map: EffPos, params: {frame: lwr_link_4}}\n",
+    ));
     assert_eq!(e.path, "problem.cost[1].name");
 }
 
@@ -145,13 +161,18 @@ fn unknown_problem_type_and_empty_problem() {
 
 #[test]
 fn bad_scene_objects() {
-    let e = error(&format!("{ROBOT}scene:\n  - {{name: ball, shape: {{sphere: {{radius: -1}}}}}}\nproblem:\n{REACH}{SOLVER}"));
+    let e = error(&format!(
+        "{ROBOT}scene:\n  - {{name: ball, shape: {{sphere: {{radius: -1}}}}}}\nproblem:\n{REACH}{SOLVER}"
+    ));
     assert_eq!(e.path, "scene[0].shape");
-    let e = error(&format!("{ROBOT}scene:\n  - {{name: ball, shape: {{cone: {{radius: 1}}}}}}\nproblem:\n{REACH}{SOLVER}"));
+    let e =
+        error(&format!("{ROBOT}scene:\n  - {{name: ball, shape: {{cone: {{radius: 1}}}}}}\nproblem:\n{REACH}{SOLVER}"));
     assert!(e.message.contains("cone") && e.message.contains("sphere"), "{e}");
     let e = error(&format!("{ROBOT}scene:\n  - {{name: a}}\n  - {{name: a}}\nproblem:\n{REACH}{SOLVER}"));
     assert_eq!(e.path, "scene[1].name");
-    let e = error(&with_problem("  type: EndPose\n  inequality:\n    - {map: CollisionDistance, params: {objects: [table]}}\n"));
+    let e = error(&with_problem(
+        "  type: EndPose\n  inequality:\n    - {map: CollisionDistance, params: {objects: [table]}}\n",
+    ));
     assert_eq!(e.path, "problem.inequality[0].params");
     assert!(e.message.contains("table"), "{e}");
 }
@@ -181,7 +202,8 @@ fn every_bundled_config_solves() {
 #[test]
 fn swapping_the_solver_type_is_the_only_change() {
     for solver in ["LevenbergMarquardt", "ClarabelSqp"] {
-        let mut composed = oxotica::commands::solve::compose(&repo("configs/problems/lwr_reach.yaml"), Some(solver)).unwrap();
+        let mut composed =
+            oxotica::commands::solve::compose(&repo("configs/problems/lwr_reach.yaml"), Some(solver)).unwrap();
         assert_eq!(composed.solver_name, solver);
         let start = composed.problem.start().to_vec();
         let result = composed.solver.solve(&mut composed.problem, &start);

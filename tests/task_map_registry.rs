@@ -43,7 +43,8 @@ fn every_registered_map_matches_finite_differences() {
     let mut failures = Vec::new();
     for plugin in oxotica::task_map_plugins() {
         let mut map = plugin.build_example().unwrap_or_else(|e| panic!("{}: example params: {e}", plugin.name));
-        let report = check_jacobian(map.as_mut(), lwr(), 200, 2024).unwrap_or_else(|e| panic!("{}: setup: {e}", plugin.name));
+        let report =
+            check_jacobian(map.as_mut(), lwr(), 200, 2024).unwrap_or_else(|e| panic!("{}: setup: {e}", plugin.name));
         println!(
             "{:<18} rows {:>3}  max abs {:.2e}  max rel {:.2e}  skipped {}",
             plugin.name, report.rows, report.max_abs_error, report.max_rel_error, report.skipped

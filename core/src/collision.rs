@@ -55,9 +55,11 @@ pub fn placed_shape(geometry: &Geometry, origin: &Isometry3<f64>) -> Option<Plac
     let (shape, radius, local) = match geometry {
         Geometry::Box { size } => (SharedShape::cuboid(size.x / 2.0, size.y / 2.0, size.z / 2.0), 0.0, *origin),
         Geometry::Sphere { radius } => (SharedShape::ball(*radius), 0.0, *origin),
-        Geometry::Cylinder { radius, length } => {
-            (SharedShape::cylinder(length / 2.0, *radius), 0.0, origin * Isometry3::from_parts(Default::default(), z_from_y()))
-        }
+        Geometry::Cylinder { radius, length } => (
+            SharedShape::cylinder(length / 2.0, *radius),
+            0.0,
+            origin * Isometry3::from_parts(Default::default(), z_from_y()),
+        ),
         Geometry::Capsule { radius, length } => {
             let half = Vector::new(0.0, 0.0, length / 2.0);
             (SharedShape::segment(-half, half), *radius, *origin)
@@ -83,7 +85,12 @@ pub struct Separation {
 
 /// Signed distance between two placed shapes whose owners are at `owner_a` and `owner_b`.
 /// `None` when parry cannot compare the two shape types.
-pub fn separation(a: &PlacedShape, owner_a: &Isometry3<f64>, b: &PlacedShape, owner_b: &Isometry3<f64>) -> Option<Separation> {
+pub fn separation(
+    a: &PlacedShape,
+    owner_a: &Isometry3<f64>,
+    b: &PlacedShape,
+    owner_b: &Isometry3<f64>,
+) -> Option<Separation> {
     let pose_a = to_parry_pose(&(owner_a * a.local));
     let pose_b = to_parry_pose(&(owner_b * b.local));
     let is_half_space = |s: &PlacedShape| s.shape.as_halfspace().is_some();
@@ -139,9 +146,11 @@ mod tests {
         let cylinder = placed_shape(&Geometry::Cylinder { radius: 0.1, length: 2.0 }, &Isometry3::identity()).unwrap();
         let ball = placed_shape(&Geometry::Sphere { radius: 0.1 }, &Isometry3::identity()).unwrap();
         // Along z the cylinder reaches 1.0; along x only 0.1.
-        let above = separation(&cylinder, &Isometry3::identity(), &ball, &Isometry3::translation(0.0, 0.0, 1.5)).unwrap();
+        let above =
+            separation(&cylinder, &Isometry3::identity(), &ball, &Isometry3::translation(0.0, 0.0, 1.5)).unwrap();
         assert!((above.distance - 0.4).abs() < 1e-9, "{}", above.distance);
-        let beside = separation(&cylinder, &Isometry3::identity(), &ball, &Isometry3::translation(0.5, 0.0, 0.0)).unwrap();
+        let beside =
+            separation(&cylinder, &Isometry3::identity(), &ball, &Isometry3::translation(0.5, 0.0, 0.0)).unwrap();
         assert!((beside.distance - 0.3).abs() < 1e-9, "{}", beside.distance);
     }
 
@@ -149,8 +158,12 @@ mod tests {
     fn capsule_distance_is_exact_against_a_box() {
         // A capsule along z (segment |z| <= 0.2, radius 0.05) tilted over a box top face.
         let capsule = placed_shape(&Geometry::Capsule { radius: 0.05, length: 0.4 }, &Isometry3::identity()).unwrap();
-        let cuboid = placed_shape(&Geometry::Box { size: Vector3::new(1.0, 1.0, 0.2) }, &Isometry3::identity()).unwrap();
-        let tilt = Isometry3::from_parts(nalgebra::Translation3::new(0.1, 0.0, 0.5), UnitQuaternion::from_euler_angles(0.3, 0.0, 0.0));
+        let cuboid =
+            placed_shape(&Geometry::Box { size: Vector3::new(1.0, 1.0, 0.2) }, &Isometry3::identity()).unwrap();
+        let tilt = Isometry3::from_parts(
+            nalgebra::Translation3::new(0.1, 0.0, 0.5),
+            UnitQuaternion::from_euler_angles(0.3, 0.0, 0.0),
+        );
         let s = separation(&capsule, &tilt, &cuboid, &Isometry3::identity()).unwrap();
         // Lowest segment end: z = 0.5 - 0.2 cos(0.3); box top at z = 0.1.
         let expected = 0.5 - 0.2 * 0.3f64.cos() - 0.1 - 0.05;

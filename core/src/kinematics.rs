@@ -75,9 +75,16 @@ impl FrameRequest {
 enum Motion {
     Fixed,
     /// Rotation about `sign * e_axis`.
-    RevoluteAbout { axis: usize, sign: f64 },
-    Revolute { axis: Unit<Vector3<f64>> },
-    Prismatic { axis: Unit<Vector3<f64>> },
+    RevoluteAbout {
+        axis: usize,
+        sign: f64,
+    },
+    Revolute {
+        axis: Unit<Vector3<f64>>,
+    },
+    Prismatic {
+        axis: Unit<Vector3<f64>>,
+    },
 }
 
 /// One joint of the forward pass with everything it needs in one place.
@@ -370,7 +377,10 @@ impl Kinematics {
                 Motion::RevoluteAbout { axis, sign } => {
                     let (s, c) = (0.5 * q).sin_cos();
                     let rotation = rotate_about_basis(&joint_rotation, axis, c, sign * s);
-                    (basis_column(&joint_rotation, axis) * sign, Isometry3::from_parts(joint_translation.into(), rotation))
+                    (
+                        basis_column(&joint_rotation, axis) * sign,
+                        Isometry3::from_parts(joint_translation.into(), rotation),
+                    )
                 }
                 Motion::Revolute { axis } => {
                     let rotation = joint_rotation * UnitQuaternion::from_axis_angle(&axis, q);

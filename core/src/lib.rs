@@ -13,9 +13,9 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod collision;
 pub mod error;
 pub mod kinematics;
-pub mod collision;
 pub mod robot;
 pub mod scene;
 pub mod task_map;

@@ -96,15 +96,30 @@ impl Joint {
 /// A primitive or mesh collision shape, in URDF conventions (cylinder and capsule along z).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Geometry {
-    Box { size: Vector3<f64> },
-    Cylinder { radius: f64, length: f64 },
-    Capsule { radius: f64, length: f64 },
-    Sphere { radius: f64 },
+    Box {
+        size: Vector3<f64>,
+    },
+    Cylinder {
+        radius: f64,
+        length: f64,
+    },
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
+    Sphere {
+        radius: f64,
+    },
     /// Kept by name only: kinematics never loads mesh files.
-    Mesh { filename: String, scale: Vector3<f64> },
+    Mesh {
+        filename: String,
+        scale: Vector3<f64>,
+    },
     /// The half-space below the plane through the origin with this outward unit normal
     /// (scene objects only; URDF has no planes).
-    HalfSpace { normal: Vector3<f64> },
+    HalfSpace {
+        normal: Vector3<f64>,
+    },
 }
 
 /// A collision shape rigidly attached to a link.
@@ -151,10 +166,8 @@ impl RobotModel {
     /// Reads and validates a URDF file. Mesh files it names are not opened.
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| ModelError::Io { path: path.to_path_buf(), source })?;
         Self::parse(&text, Some(path))
     }
 
@@ -164,10 +177,8 @@ impl RobotModel {
     }
 
     fn parse(text: &str, origin: Option<&Path>) -> Result<Self, ModelError> {
-        let urdf = urdf_rs::read_from_string(text).map_err(|e| ModelError::Parse {
-            origin: origin.map(Path::to_path_buf),
-            message: e.to_string(),
-        })?;
+        let urdf = urdf_rs::read_from_string(text)
+            .map_err(|e| ModelError::Parse { origin: origin.map(Path::to_path_buf), message: e.to_string() })?;
         Self::from_urdf(&urdf)
     }
 
@@ -182,11 +193,7 @@ impl RobotModel {
             if link_index.insert(link.name.clone(), links.len()).is_some() {
                 return Err(ModelError::DuplicateName { kind: "link", name: link.name.clone() });
             }
-            links.push(Link {
-                name: link.name.clone(),
-                parent_joint: None,
-                collisions: convert_collisions(link)?,
-            });
+            links.push(Link { name: link.name.clone(), parent_joint: None, collisions: convert_collisions(link)? });
         }
 
         let mut joint_index = HashMap::new();
@@ -221,8 +228,9 @@ impl RobotModel {
             if !joint.kind.is_movable() {
                 continue; // a fixed joint has nothing to mimic with
             }
-            let master = *joint_index.get(&mimic.joint).ok_or_else(|| {
-                ModelError::UnknownMimicMaster { joint: joint.name.clone(), master: mimic.joint.clone() }
+            let master = *joint_index.get(&mimic.joint).ok_or_else(|| ModelError::UnknownMimicMaster {
+                joint: joint.name.clone(),
+                master: mimic.joint.clone(),
             })?;
             let multiplier = mimic.multiplier.unwrap_or(1.0);
             let offset = mimic.offset.unwrap_or(0.0);
@@ -260,13 +268,7 @@ impl RobotModel {
         }
         let root_link = roots[0];
         let topological_order = topological_joint_order(&links, &joints, root_link)?;
-        let model = RobotModel {
-            name: urdf.name.clone(),
-            links,
-            joints,
-            root_link,
-            topological_order,
-        };
+        let model = RobotModel { name: urdf.name.clone(), links, joints, root_link, topological_order };
         for j in 0..model.joints.len() {
             model.resolve_mimic(j)?; // rejects mimic cycles up front
         }
@@ -298,9 +300,7 @@ impl RobotModel {
 
     /// Movable joints that are not mimic joints, in URDF file order: the default state vector.
     pub fn independent_joints(&self) -> Vec<usize> {
-        (0..self.joints.len())
-            .filter(|&j| self.joints[j].kind.is_movable() && self.joints[j].mimic.is_none())
-            .collect()
+        (0..self.joints.len()).filter(|&j| self.joints[j].kind.is_movable() && self.joints[j].mimic.is_none()).collect()
     }
 
     /// Follows a mimic chain to the independent joint it ends at:
@@ -351,10 +351,7 @@ fn finite_pose(pose: &urdf_rs::Pose) -> Option<Isometry3<f64>> {
     let [r, p, yaw] = pose.rpy.0;
     if [x, y, z, r, p, yaw].iter().all(|v| v.is_finite()) {
         // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z.
-        Some(Isometry3::from_parts(
-            Translation3::new(x, y, z),
-            UnitQuaternion::from_euler_angles(r, p, yaw),
-        ))
+        Some(Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(r, p, yaw)))
     } else {
         None
     }
@@ -420,7 +417,8 @@ fn convert_collisions(link: &urdf_rs::Link) -> Result<Vec<CollisionShape>, Model
     link.collision
         .iter()
         .map(|c| {
-            let origin = finite_pose(&c.origin).ok_or_else(|| invalid("collision origin has non-finite values".into()))?;
+            let origin =
+                finite_pose(&c.origin).ok_or_else(|| invalid("collision origin has non-finite values".into()))?;
             let positive = |v: f64| v.is_finite() && v > 0.0;
             let geometry = match &c.geometry {
                 urdf_rs::Geometry::Box { size } => {
@@ -552,10 +550,9 @@ impl Robot {
     }
 
     fn find_joint(&self, name: &str) -> Result<usize, ModelError> {
-        self.model.joint_index(name).ok_or_else(|| ModelError::UnknownJoint {
-            name: name.into(),
-            valid: self.model.movable_names(),
-        })
+        self.model
+            .joint_index(name)
+            .ok_or_else(|| ModelError::UnknownJoint { name: name.into(), valid: self.model.movable_names() })
     }
 
     fn compute_drives(&self) -> Vec<JointDrive> {
@@ -615,7 +612,11 @@ impl Robot {
             .zip(unit)
             .map(|(&j, &u)| {
                 let (lo, hi) = self.model.joints[j].position_limits();
-                let (lo, hi) = if lo.is_finite() && hi.is_finite() { (lo, hi) } else { (-std::f64::consts::PI, std::f64::consts::PI) };
+                let (lo, hi) = if lo.is_finite() && hi.is_finite() {
+                    (lo, hi)
+                } else {
+                    (-std::f64::consts::PI, std::f64::consts::PI)
+                };
                 lo + u * (hi - lo)
             })
             .collect()

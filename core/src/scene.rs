@@ -70,7 +70,13 @@ impl Scene {
     }
 
     /// Adds an object; a shape-less object is a marker (a target frame, say).
-    pub fn add(&mut self, name: &str, pose: Isometry3<f64>, geometry: Option<Geometry>, collides: bool) -> Result<ObjectId, SceneError> {
+    pub fn add(
+        &mut self,
+        name: &str,
+        pose: Isometry3<f64>,
+        geometry: Option<Geometry>,
+        collides: bool,
+    ) -> Result<ObjectId, SceneError> {
         if self.find(name).is_some() {
             return Err(SceneError::Duplicate(name.into()));
         }

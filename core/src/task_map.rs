@@ -232,9 +232,16 @@ pub fn task_map_plugin(name: &str) -> Result<&'static TaskMapPlugin, ParamError>
 ///   (`d . d/dt[R^T (t - o)]` in frame terms): `a = -d`, `b = d x (t - o)`;
 /// * an axis `u` turning with the frame, seen along `w`: `a = 0`, `b = u x w`.
 #[inline]
-pub fn set_row(out: &mut DMatrixViewMut<'_, f64>, row: usize, jac: &Matrix6xX<f64>, a: &Vector3<f64>, b: &Vector3<f64>) {
+pub fn set_row(
+    out: &mut DMatrixViewMut<'_, f64>,
+    row: usize,
+    jac: &Matrix6xX<f64>,
+    a: &Vector3<f64>,
+    b: &Vector3<f64>,
+) {
     for (k, column) in jac.column_iter().enumerate() {
-        out[(row, k)] = a.x * column[0] + a.y * column[1] + a.z * column[2] + b.x * column[3] + b.y * column[4] + b.z * column[5];
+        out[(row, k)] =
+            a.x * column[0] + a.y * column[1] + a.z * column[2] + b.x * column[3] + b.y * column[4] + b.z * column[5];
     }
 }
 

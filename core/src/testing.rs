@@ -57,7 +57,10 @@ impl TestEnvironment {
     pub fn standard(robot: Arc<Robot>) -> Self {
         let mut env = TestEnvironment::new(robot.clone());
         let pose = |x: f64, y: f64, z: f64, yaw: f64| {
-            Isometry3::from_parts(nalgebra::Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(0.2, -0.1, yaw))
+            Isometry3::from_parts(
+                nalgebra::Translation3::new(x, y, z),
+                UnitQuaternion::from_euler_angles(0.2, -0.1, yaw),
+            )
         };
         let objects = [
             ("test_box", pose(0.6, 0.3, 0.5, 0.4), Some(Geometry::Box { size: Vector3::new(0.2, 0.3, 0.25) })),
@@ -106,7 +109,13 @@ impl TestEnvironment {
     }
 
     /// Evaluates `phi` (and the Jacobian when asked) at `x`, sizing the buffers.
-    pub fn evaluate(&mut self, map: &mut dyn TaskMap, x: &[f64], phi: &mut Vec<f64>, jacobian: Option<&mut DMatrix<f64>>) {
+    pub fn evaluate(
+        &mut self,
+        map: &mut dyn TaskMap,
+        x: &[f64],
+        phi: &mut Vec<f64>,
+        jacobian: Option<&mut DMatrix<f64>>,
+    ) {
         self.update(x);
         let ctx = self.context();
         let m = map.dim(&ctx);
@@ -167,7 +176,12 @@ impl JacobianReport {
 }
 
 /// Checks a map on `robot` in the [`TestEnvironment::standard`] environment.
-pub fn check_jacobian(map: &mut dyn TaskMap, robot: Arc<Robot>, samples: usize, seed: u64) -> Result<JacobianReport, TaskMapError> {
+pub fn check_jacobian(
+    map: &mut dyn TaskMap,
+    robot: Arc<Robot>,
+    samples: usize,
+    seed: u64,
+) -> Result<JacobianReport, TaskMapError> {
     let mut env = TestEnvironment::standard(robot);
     check_jacobian_in(map, &mut env, samples, seed)
 }

@@ -149,8 +149,12 @@ fn panda_craig(q: &[f64]) -> Matrix4<f64> {
     let alpha = [0.0, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2];
     let mut t = Matrix4::<f64>::identity();
     for i in 0..7 {
-        let rx = Isometry3::from_parts(Translation3::new(a[i], 0.0, 0.0), UnitQuaternion::from_euler_angles(alpha[i], 0.0, 0.0));
-        let rz = Isometry3::from_parts(Translation3::new(0.0, 0.0, d[i]), UnitQuaternion::from_euler_angles(0.0, 0.0, q[i]));
+        let rx = Isometry3::from_parts(
+            Translation3::new(a[i], 0.0, 0.0),
+            UnitQuaternion::from_euler_angles(alpha[i], 0.0, 0.0),
+        );
+        let rz =
+            Isometry3::from_parts(Translation3::new(0.0, 0.0, d[i]), UnitQuaternion::from_euler_angles(0.0, 0.0, q[i]));
         // Rx(alpha) then Tx(a): the translation is along the un-rotated x, the same either way.
         t *= (rx * rz).to_homogeneous();
     }
@@ -233,7 +237,10 @@ fn relative_frame_pose_and_jacobian() {
     ] {
         let robot = load(urdf);
         let mut kin = Kinematics::new(robot.clone());
-        let base_offset = Isometry3::from_parts(Translation3::new(0.1, -0.2, 0.05), UnitQuaternion::from_euler_angles(0.3, -0.2, 1.0));
+        let base_offset = Isometry3::from_parts(
+            Translation3::new(0.1, -0.2, 0.05),
+            UnitQuaternion::from_euler_angles(0.3, -0.2, 1.0),
+        );
         let rel = kin.add_frame(FrameRequest::link(target).relative_to(base, base_offset)).unwrap();
         let t_world = kin.add_frame(FrameRequest::link(target)).unwrap();
         let b_world = kin.add_frame(FrameRequest::link(base).with_offset(base_offset)).unwrap();
@@ -271,7 +278,8 @@ fn jacobian_at_an_attached_point() {
 
 #[test]
 fn base_pose_moves_every_frame() {
-    let base = Isometry3::from_parts(Translation3::new(1.0, 2.0, 0.5), UnitQuaternion::from_euler_angles(0.0, 0.0, 0.7));
+    let base =
+        Isometry3::from_parts(Translation3::new(1.0, 2.0, 0.5), UnitQuaternion::from_euler_angles(0.0, 0.0, 0.7));
     let moved = Arc::new(Robot::from_urdf_file(robot_path("kuka_lwr.urdf")).unwrap().with_base_pose(base));
     let mut kin = Kinematics::with_all_links(moved.clone());
     let mut kin_origin = Kinematics::with_all_links(load("kuka_lwr.urdf"));

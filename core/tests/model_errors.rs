@@ -23,23 +23,34 @@ fn error_of(text: &str) -> ModelError {
 #[test]
 fn unsupported_joint_types_name_the_joint() {
     for kind in ["floating", "planar", "spherical"] {
-        let err = error_of(&urdf_with(&format!(r#"<joint name="jx" type="{kind}"><parent link="b"/><child link="c"/></joint>"#), ""));
+        let err = error_of(&urdf_with(
+            &format!(r#"<joint name="jx" type="{kind}"><parent link="b"/><child link="c"/></joint>"#),
+            "",
+        ));
         assert!(matches!(&err, ModelError::UnsupportedJointType { joint, .. } if joint == "jx"), "{err}");
         let message = err.to_string();
-        assert!(message.contains("jx") && message.contains(kind) && message.contains("unsupported joint type"), "{message}");
+        assert!(
+            message.contains("jx") && message.contains(kind) && message.contains("unsupported joint type"),
+            "{message}"
+        );
     }
 }
 
 #[test]
 fn structural_errors() {
-    let unknown_link = error_of(&urdf_with(r#"<joint name="j2" type="fixed"><parent link="b"/><child link="zz"/></joint>"#, ""));
+    let unknown_link =
+        error_of(&urdf_with(r#"<joint name="j2" type="fixed"><parent link="b"/><child link="zz"/></joint>"#, ""));
     assert!(unknown_link.to_string().contains("'zz'") && unknown_link.to_string().contains("j2"), "{unknown_link}");
 
-    let two_parents = error_of(&urdf_with(r#"<joint name="j2" type="fixed"><parent link="a"/><child link="b"/></joint>"#, ""));
+    let two_parents =
+        error_of(&urdf_with(r#"<joint name="j2" type="fixed"><parent link="a"/><child link="b"/></joint>"#, ""));
     assert!(matches!(two_parents, ModelError::TwoParents { .. }), "{two_parents}");
 
     let two_roots = error_of(&urdf_with("", ""));
-    assert!(matches!(&two_roots, ModelError::RootCount { count: 2, names } if names.contains('a') && names.contains('c')), "{two_roots}");
+    assert!(
+        matches!(&two_roots, ModelError::RootCount { count: 2, names } if names.contains('a') && names.contains('c')),
+        "{two_roots}"
+    );
 
     let cycle = error_of(
         r#"<robot name="t"><link name="r"/><link name="a"/><link name="b"/>
@@ -48,7 +59,8 @@ fn structural_errors() {
     );
     assert!(matches!(cycle, ModelError::Cycle { .. }), "{cycle}");
 
-    let duplicate = error_of(&urdf_with(r#"<joint name="j1" type="fixed"><parent link="b"/><child link="c"/></joint>"#, ""));
+    let duplicate =
+        error_of(&urdf_with(r#"<joint name="j1" type="fixed"><parent link="b"/><child link="c"/></joint>"#, ""));
     assert!(matches!(&duplicate, ModelError::DuplicateName { kind: "joint", name } if name == "j1"), "{duplicate}");
 
     assert!(matches!(error_of(r#"<robot name="t"></robot>"#), ModelError::NoLinks));
@@ -70,11 +82,17 @@ fn invalid_joint_values_name_the_joint() {
     let cases = [
         (r#"<axis xyz="0 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>"#, "axis"),
         (r#"<axis xyz="0 0 1"/><limit lower="1" upper="-1" effort="1" velocity="1"/>"#, "limits"),
-        (r#"<origin xyz="0 nan 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>"#, "origin"),
+        (
+            r#"<origin xyz="0 nan 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>"#,
+            "origin",
+        ),
         (r#"<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="-2"/>"#, "velocity"),
     ];
     for (body, what) in cases {
-        let err = error_of(&urdf_with(&format!(r#"<joint name="j2" type="revolute"><parent link="b"/><child link="c"/>{body}</joint>"#), ""));
+        let err = error_of(&urdf_with(
+            &format!(r#"<joint name="j2" type="revolute"><parent link="b"/><child link="c"/>{body}</joint>"#),
+            "",
+        ));
         let message = err.to_string();
         assert!(message.contains("'j2'") && message.contains(what), "{what}: {message}");
     }
@@ -97,7 +115,10 @@ fn mimic_errors() {
            <limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="nope"/></joint>"#,
         "",
     ));
-    assert!(matches!(&unknown, ModelError::UnknownMimicMaster { joint, master } if joint == "j2" && master == "nope"), "{unknown}");
+    assert!(
+        matches!(&unknown, ModelError::UnknownMimicMaster { joint, master } if joint == "j2" && master == "nope"),
+        "{unknown}"
+    );
 
     let cycle = error_of(
         r#"<robot name="t"><link name="a"/><link name="b"/><link name="c"/>
@@ -138,10 +159,14 @@ fn controlled_joint_selection_errors() {
 fn kinematics_request_and_state_errors() {
     let mut kin = Kinematics::new(Arc::new(mixed()));
     let unknown = kin.add_frame(FrameRequest::link("mx_nowhere")).unwrap_err();
-    assert!(matches!(&unknown, KinematicsError::UnknownFrame { name, valid } if name == "mx_nowhere" && valid.contains("mx_tool")));
-    let bad_base = kin.add_frame(FrameRequest::link("mx_tool").relative_to("mx_nowhere", nalgebra::Isometry3::identity()));
+    assert!(
+        matches!(&unknown, KinematicsError::UnknownFrame { name, valid } if name == "mx_nowhere" && valid.contains("mx_tool"))
+    );
+    let bad_base =
+        kin.add_frame(FrameRequest::link("mx_tool").relative_to("mx_nowhere", nalgebra::Isometry3::identity()));
     assert!(bad_base.is_err());
-    let nan_offset = kin.add_frame(FrameRequest::link("mx_tool").with_offset(nalgebra::Isometry3::translation(f64::NAN, 0.0, 0.0)));
+    let nan_offset =
+        kin.add_frame(FrameRequest::link("mx_tool").with_offset(nalgebra::Isometry3::translation(f64::NAN, 0.0, 0.0)));
     assert!(matches!(nan_offset, Err(KinematicsError::NonFiniteOffset { .. })));
 
     let short = kin.update(&[0.0; 3]).unwrap_err();

@@ -50,7 +50,12 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             if start.len() != robot.dof() {
                 return Err(err(
                     "robot.start",
-                    format!("{} values given, the robot controls {} joints ({})", start.len(), robot.dof(), robot.controlled_joint_names().join(", ")),
+                    format!(
+                        "{} values given, the robot controls {} joints ({})",
+                        start.len(),
+                        robot.dof(),
+                        robot.controlled_joint_names().join(", ")
+                    ),
                 ));
             }
             if let Some(i) = start.iter().position(|v| !v.is_finite()) {
@@ -82,7 +87,10 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     if p.kind != ProblemType::EndPose {
         for (key, list) in [("equality", &p.equality), ("inequality", &p.inequality)] {
             if !list.is_empty() {
-                return Err(err(&format!("problem.{key}"), format!("{:?} takes no constraints; use type EndPose", p.kind)));
+                return Err(err(
+                    &format!("problem.{key}"),
+                    format!("{:?} takes no constraints; use type EndPose", p.kind),
+                ));
             }
         }
     }
@@ -91,12 +99,20 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     }
     let mut kinematics = Kinematics::new(robot.clone());
     let mut tasks = Vec::new();
-    for (key, kind, list) in [("cost", TaskKind::Cost, &p.cost), ("equality", TaskKind::Equality, &p.equality), ("inequality", TaskKind::Inequality, &p.inequality)] {
+    for (key, kind, list) in [
+        ("cost", TaskKind::Cost, &p.cost),
+        ("equality", TaskKind::Equality, &p.equality),
+        ("inequality", TaskKind::Inequality, &p.inequality),
+    ] {
         for (i, entry) in list.iter().enumerate() {
             let at = format!("problem.{key}[{i}]");
-            let task = build_task(entry, kind, &mut kinematics, &scene).map_err(|(sub, message)| err(&format!("{at}{sub}"), message))?;
+            let task = build_task(entry, kind, &mut kinematics, &scene)
+                .map_err(|(sub, message)| err(&format!("{at}{sub}"), message))?;
             if tasks.iter().any(|t: &Task| t.name == task.name) {
-                return Err(err(&format!("{at}.name"), format!("task name '{}' is used twice; give each task its own name", task.name)));
+                return Err(err(
+                    &format!("{at}.name"),
+                    format!("task name '{}' is used twice; give each task its own name", task.name),
+                ));
             }
             tasks.push(task);
         }
@@ -111,7 +127,8 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
 
     // Solver.
     let plugin = solver_plugin(&config.solver.kind).map_err(|e| err("solver.type", e.to_string()))?;
-    let solver = (plugin.build)(&config.solver.params).map_err(|e| err(&param_path("solver.params", &e), e.message.clone()))?;
+    let solver =
+        (plugin.build)(&config.solver.params).map_err(|e| err(&param_path("solver.params", &e), e.message.clone()))?;
     solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
     Ok(Composed { problem, solver, solver_name: plugin.name.to_string(), config, file: file.to_path_buf() })
 }
@@ -122,7 +139,12 @@ fn param_path(prefix: &str, e: &ParamError) -> String {
 }
 
 /// Builds one task; errors carry the path below the entry (`.params.frame`) and the message.
-fn build_task(entry: &TaskConfig, kind: TaskKind, kinematics: &mut Kinematics, scene: &Scene) -> Result<Task, (String, String)> {
+fn build_task(
+    entry: &TaskConfig,
+    kind: TaskKind,
+    kinematics: &mut Kinematics,
+    scene: &Scene,
+) -> Result<Task, (String, String)> {
     let plugin = task_map_plugin(&entry.map).map_err(|e| (".map".to_string(), e.message))?;
     let mut map = (plugin.build)(&entry.params).map_err(|e| (param_path(".params", &e), e.message.clone()))?;
     map.setup(kinematics, scene).map_err(|e| (".params".to_string(), e.to_string()))?;
@@ -141,11 +163,19 @@ fn build_task(entry: &TaskConfig, kind: TaskKind, kinematics: &mut Kinematics, s
     if !(rho.is_finite() && rho > 0.0) {
         return Err((".rho".to_string(), format!("must be a positive weight, got {rho}")));
     }
-    Ok(Task { name: entry.name.clone().unwrap_or_else(|| entry.map.clone()), map_name: plugin.name.to_string(), kind, rho, map })
+    Ok(Task {
+        name: entry.name.clone().unwrap_or_else(|| entry.map.clone()),
+        map_name: plugin.name.to_string(),
+        kind,
+        rho,
+        map,
+    })
 }
 
 fn geometry(shape: &ShapeConfig) -> Result<Geometry, String> {
-    let positive = |name: &str, v: f64| if v.is_finite() && v > 0.0 { Ok(v) } else { Err(format!("{name} must be positive, got {v}")) };
+    let positive = |name: &str, v: f64| {
+        if v.is_finite() && v > 0.0 { Ok(v) } else { Err(format!("{name} must be positive, got {v}")) }
+    };
     Ok(match *shape {
         ShapeConfig::Box { size } => {
             for v in size {
@@ -154,8 +184,12 @@ fn geometry(shape: &ShapeConfig) -> Result<Geometry, String> {
             Geometry::Box { size: size.into() }
         }
         ShapeConfig::Sphere { radius } => Geometry::Sphere { radius: positive("radius", radius)? },
-        ShapeConfig::Cylinder { radius, length } => Geometry::Cylinder { radius: positive("radius", radius)?, length: positive("length", length)? },
-        ShapeConfig::Capsule { radius, length } => Geometry::Capsule { radius: positive("radius", radius)?, length: positive("length", length)? },
+        ShapeConfig::Cylinder { radius, length } => {
+            Geometry::Cylinder { radius: positive("radius", radius)?, length: positive("length", length)? }
+        }
+        ShapeConfig::Capsule { radius, length } => {
+            Geometry::Capsule { radius: positive("radius", radius)?, length: positive("length", length)? }
+        }
         ShapeConfig::Plane { normal } => {
             let n = nalgebra::Vector3::from(normal);
             if !n.iter().all(|v| v.is_finite()) || n.norm() < 1e-9 {

@@ -128,12 +128,24 @@ fn yes() -> bool {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum ShapeConfig {
-    Box { size: [f64; 3] },
-    Sphere { radius: f64 },
-    Cylinder { radius: f64, length: f64 },
-    Capsule { radius: f64, length: f64 },
+    Box {
+        size: [f64; 3],
+    },
+    Sphere {
+        radius: f64,
+    },
+    Cylinder {
+        radius: f64,
+        length: f64,
+    },
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
     /// The half-space below the plane through the object's origin, `normal` pointing out.
-    Plane { normal: [f64; 3] },
+    Plane {
+        normal: [f64; 3],
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -189,7 +201,10 @@ pub struct TaskConfig {
 
 /// A goal in YAML or JSON: a list of numbers, or a pose `{position, rpy | quaternion}`.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(untagged, expecting = "a list of numbers or a pose {position: [x, y, z], rpy: [r, p, y] | quaternion: [x, y, z, w]}")]
+#[serde(
+    untagged,
+    expecting = "a list of numbers or a pose {position: [x, y, z], rpy: [r, p, y] | quaternion: [x, y, z, w]}"
+)]
 pub enum GoalConfig {
     Values(Vec<f64>),
     Pose(PoseConfig),
@@ -218,7 +233,8 @@ impl Config {
 
     /// Reads and parses a configuration file.
     pub fn from_file(file: &Path) -> Result<Config, ConfigError> {
-        let text = std::fs::read_to_string(file).map_err(|e| ConfigError::new(file, "", format!("cannot read: {e}")))?;
+        let text =
+            std::fs::read_to_string(file).map_err(|e| ConfigError::new(file, "", format!("cannot read: {e}")))?;
         Config::from_str(&text, file)
     }
 }

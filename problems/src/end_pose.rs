@@ -86,7 +86,14 @@ pub struct EndPoseProblem {
 
 impl EndPoseProblem {
     /// A problem over `kinematics` (its robot) whose tasks are already set up against it.
-    pub fn new(kind: ProblemType, kinematics: Kinematics, scene: Scene, tasks: Vec<Task>, start: Vec<f64>, dt: f64) -> Self {
+    pub fn new(
+        kind: ProblemType,
+        kinematics: Kinematics,
+        scene: Scene,
+        tasks: Vec<Task>,
+        start: Vec<f64>,
+        dt: f64,
+    ) -> Self {
         let robot = kinematics.robot().clone();
         let n = robot.dof();
         let (lower, upper) = match kind {
@@ -235,7 +242,8 @@ impl Problem for EndPoseProblem {
             }
             *offset += m;
         }
-        let finite = [&self.cost, &self.equality, &self.inequality].iter().all(|b| b.values.iter().all(|v| v.is_finite()));
+        let finite =
+            [&self.cost, &self.equality, &self.inequality].iter().all(|b| b.values.iter().all(|v| v.is_finite()));
         if !finite {
             return Err(EvaluationError("a task map produced a non-finite value".into()));
         }

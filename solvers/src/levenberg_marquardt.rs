@@ -19,12 +19,14 @@ use std::time::{Duration, Instant};
 
 use nalgebra::{Cholesky, DMatrix, DVector};
 use oxotica_core::ParamError;
+use rand::SeedableRng;
 use rand::rngs::StdRng;
-use rand::{RngExt, SeedableRng};
 use serde::Deserialize;
 
 use crate::problem::Problem;
-use crate::solver::{FromSolverParams, SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into};
+use crate::solver::{
+    FromSolverParams, SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, random_state_within,
+};
 
 /// Settings, with the defaults `LevenbergMarquardt` uses when a key is absent.
 #[derive(Debug, Clone, Deserialize)]
@@ -185,10 +187,7 @@ impl Solver for LevenbergMarquardt {
         let mut best_status = Status::NumericalFailure;
         for attempt in 0..=self.settings.restarts {
             if attempt > 0 {
-                for (i, v) in start.iter_mut().enumerate() {
-                    let (lo, hi) = bounded_range(lower[i], upper[i], x0[i]);
-                    *v = lo + self.rng.random::<f64>() * (hi - lo);
-                }
+                random_state_within(&mut self.rng, &lower, &upper, x0, &mut start);
             }
             let (status, iterations, cost) = self.run(problem, &start, &lower, &upper, deadline);
             total_iterations += iterations;
@@ -220,13 +219,6 @@ impl Solver for LevenbergMarquardt {
     }
 }
 
-/// Where a restart samples one variable: its bounds, or `start +- pi` where unbounded.
-fn bounded_range(lower: f64, upper: f64, start: f64) -> (f64, f64) {
-    let lo = if lower.is_finite() { lower } else { start - std::f64::consts::PI };
-    let hi = if upper.is_finite() { upper } else { start + std::f64::consts::PI };
-    (lo, hi)
-}
-
 fn failed(x: Vec<f64>, setup_time: Duration, _why: String) -> SolveResult {
     SolveResult {
         x,
@@ -242,7 +234,14 @@ fn failed(x: Vec<f64>, setup_time: Duration, _why: String) -> SolveResult {
 impl LevenbergMarquardt {
     /// One LM run from `start`; leaves the accepted state in `buffers.x`.
     /// Returns the status, the iterations and the final cost `|r|^2`.
-    fn run(&mut self, problem: &mut dyn Problem, start: &[f64], lower: &[f64], upper: &[f64], deadline: Option<Instant>) -> (Status, usize, f64) {
+    fn run(
+        &mut self,
+        problem: &mut dyn Problem,
+        start: &[f64],
+        lower: &[f64],
+        upper: &[f64],
+        deadline: Option<Instant>,
+    ) -> (Status, usize, f64) {
         let s = &self.settings;
         let b = &mut self.buffers;
         let n = start.len();

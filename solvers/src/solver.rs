@@ -107,3 +107,20 @@ pub fn clamp_into(x: &mut [f64], lower: &[f64], upper: &[f64]) {
         *v = v.clamp(lo, hi);
     }
 }
+
+/// A uniformly random state within the bounds, for restarts; unbounded variables are drawn
+/// within `center +- pi`.
+pub fn random_state_within(
+    rng: &mut rand::rngs::StdRng,
+    lower: &[f64],
+    upper: &[f64],
+    center: &[f64],
+    out: &mut [f64],
+) {
+    use rand::RngExt;
+    for i in 0..out.len() {
+        let lo = if lower[i].is_finite() { lower[i] } else { center[i] - std::f64::consts::PI };
+        let hi = if upper[i].is_finite() { upper[i] } else { center[i] + std::f64::consts::PI };
+        out[i] = lo + rng.random::<f64>() * (hi - lo);
+    }
+}

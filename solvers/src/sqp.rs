@@ -27,13 +27,19 @@
 use std::time::{Duration, Instant};
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use clarabel::solver::{
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
 use nalgebra::{DMatrix, DVector};
 use oxotica_core::ParamError;
+use rand::SeedableRng;
+use rand::rngs::StdRng;
 use serde::Deserialize;
 
 use crate::problem::Problem;
-use crate::solver::{FromSolverParams, SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into};
+use crate::solver::{
+    FromSolverParams, SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, random_state_within,
+};
 
 /// Settings, with the defaults used when a key is absent.
 #[derive(Debug, Clone, Deserialize)]
@@ -59,6 +65,11 @@ pub struct ClarabelSqpSettings {
     pub max_qp_inequalities: Option<usize>,
     /// Interior-point iterations per QP.
     pub qp_max_iterations: u32,
+    /// Random restarts after a solve that does not converge feasibly to a cost below
+    /// `restart_above`, within the time budget (seeded).
+    pub restarts: usize,
+    pub restart_above: f64,
+    pub seed: u64,
 }
 
 impl Default for ClarabelSqpSettings {
@@ -75,6 +86,9 @@ impl Default for ClarabelSqpSettings {
             initial_damping: 1e-3,
             max_qp_inequalities: None,
             qp_max_iterations: 50,
+            restarts: 0,
+            restart_above: 1e-10,
+            seed: 0,
         }
     }
 }
@@ -82,13 +96,18 @@ impl Default for ClarabelSqpSettings {
 pub struct ClarabelSqp {
     settings: ClarabelSqpSettings,
     qp: Option<QpWorkspace>,
+    rng: StdRng,
 }
 
 impl FromSolverParams for ClarabelSqp {
     type Params = ClarabelSqpSettings;
     fn from_params(settings: ClarabelSqpSettings) -> Result<Self, ParamError> {
         let check = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 { Ok(()) } else { Err(ParamError::at(name, format!("must be positive, got {v}"))) }
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(ParamError::at(name, format!("must be positive, got {v}")))
+            }
         };
         check("step_tolerance", settings.step_tolerance)?;
         check("feasibility_tolerance", settings.feasibility_tolerance)?;
@@ -107,7 +126,7 @@ impl FromSolverParams for ClarabelSqp {
 
 impl ClarabelSqp {
     pub fn new(settings: ClarabelSqpSettings) -> Self {
-        ClarabelSqp { settings, qp: None }
+        ClarabelSqp { rng: StdRng::seed_from_u64(settings.seed), settings, qp: None }
     }
 }
 
@@ -147,7 +166,13 @@ fn qp_settings(max_iter: u32) -> DefaultSettings<f64> {
 impl QpWorkspace {
     /// Builds the pattern: P the dense upper triangle; A = [J_eq; J_in(selected); I; -I] dense
     /// in the Jacobian blocks.
-    fn new(n: usize, equalities: usize, inequalities: usize, qp_inequalities: usize, max_iter: u32) -> Result<Self, String> {
+    fn new(
+        n: usize,
+        equalities: usize,
+        inequalities: usize,
+        qp_inequalities: usize,
+        max_iter: u32,
+    ) -> Result<Self, String> {
         let (mut colptr, mut rowval) = (vec![0], Vec::new());
         for j in 0..n {
             rowval.extend(0..=j);
@@ -185,7 +210,8 @@ impl QpWorkspace {
             // diagonal entry of column j is its last
             p_start.nzval[p.colptr[j + 1] - 1] = 1.0;
         }
-        let solver = DefaultSolver::new(&p_start, &q, &a, &b, &cones, qp_settings(max_iter)).map_err(|e| e.to_string())?;
+        let solver =
+            DefaultSolver::new(&p_start, &q, &a, &b, &cones, qp_settings(max_iter)).map_err(|e| e.to_string())?;
         Ok(QpWorkspace {
             n,
             equalities,
@@ -206,13 +232,23 @@ impl QpWorkspace {
     }
 
     fn fits(&self, n: usize, equalities: usize, inequalities: usize, qp_inequalities: usize) -> bool {
-        self.n == n && self.equalities == equalities && self.inequalities == inequalities && self.qp_inequalities == qp_inequalities
+        self.n == n
+            && self.equalities == equalities
+            && self.inequalities == inequalities
+            && self.qp_inequalities == qp_inequalities
     }
 
     /// Fills the QP at the problem's current evaluation (state `self.x`) and solves it.
     /// Returns the QP status; the step is in `self.step`, the largest constraint multiplier is
     /// returned alongside.
-    fn solve_step(&mut self, problem: &dyn Problem, lower: &[f64], upper: &[f64], trust: f64, mu: f64) -> (SolverStatus, f64) {
+    fn solve_step(
+        &mut self,
+        problem: &dyn Problem,
+        lower: &[f64],
+        upper: &[f64],
+        trust: f64,
+        mu: f64,
+    ) -> (SolverStatus, f64) {
         let n = self.n;
         let (r, j) = (problem.cost_residual(), problem.cost_jacobian());
         j.tr_mul_to(&nalgebra::DVectorView::from_slice(r, r.len()), &mut self.gradient);
@@ -275,7 +311,8 @@ impl QpWorkspace {
 
 /// `sum |c_eq| + sum max(c_in, 0)` over every row.
 fn l1_violation(problem: &dyn Problem) -> f64 {
-    problem.equality().iter().map(|v| v.abs()).sum::<f64>() + problem.inequality().iter().map(|v| v.max(0.0)).sum::<f64>()
+    problem.equality().iter().map(|v| v.abs()).sum::<f64>()
+        + problem.inequality().iter().map(|v| v.max(0.0)).sum::<f64>()
 }
 
 impl Solver for ClarabelSqp {
@@ -305,117 +342,175 @@ impl Solver for ClarabelSqp {
         if !self.qp.as_ref().is_some_and(|qp| qp.fits(n, equalities, inequalities, qp_inequalities)) {
             match QpWorkspace::new(n, equalities, inequalities, qp_inequalities, s.qp_max_iterations) {
                 Ok(qp) => self.qp = Some(qp),
-                Err(_) => return finish(problem, x, Status::NumericalFailure, 0, setup_start.elapsed(), Duration::ZERO),
+                Err(_) => {
+                    return finish(problem, x, Status::NumericalFailure, 0, setup_start.elapsed(), Duration::ZERO);
+                }
             }
         }
-        let qp = self.qp.as_mut().expect("built above");
-        qp.x.copy_from_slice(&x);
         let setup_time = setup_start.elapsed();
 
         let start = Instant::now();
         let deadline = s.time_budget.map(|t| start + Duration::from_secs_f64(t));
-        let mut trust = s.initial_trust_radius;
-        let mut penalty: f64 = 1.0;
-        let largest_curvature = problem.cost_jacobian().column_iter().map(|c| c.norm_squared()).fold(0.0, f64::max);
-        let mut damping = s.initial_damping * largest_curvature.max(1e-12);
-        let mut status = Status::IterationLimit;
-        let mut iterations = 0;
-        while iterations < s.max_iterations {
-            if deadline.is_some_and(|d| Instant::now() >= d) {
-                status = Status::TimeLimit;
-                break;
-            }
-            iterations += 1;
-            let violation = l1_violation(problem);
-            let max_violation = problem.max_violation();
-            if problem.cost() <= s.cost_tolerance && max_violation <= s.feasibility_tolerance {
-                status = Status::Converged;
-                break;
-            }
-            let (qp_status, multiplier) = qp.solve_step(problem, &lower, &upper, trust, damping);
-            match qp_status {
-                SolverStatus::Solved | SolverStatus::AlmostSolved => {}
-                SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible if trust < s.max_trust_radius => {
-                    trust = s.max_trust_radius; // the linearised constraints may need a longer step
+        let qp = self.qp.as_mut().expect("built above");
+        let mut best: Option<(f64, Status, Vec<f64>)> = None;
+        let mut total_iterations = 0;
+        let mut restart = x.clone();
+        for attempt in 0..=s.restarts {
+            if attempt > 0 {
+                random_state_within(&mut self.rng, &lower, &upper, x0, &mut restart);
+                if problem.evaluate(&restart, true).is_err() {
                     continue;
                 }
-                SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
-                    status = Status::Infeasible;
-                    break;
-                }
-                _ => {
-                    status = Status::NumericalFailure;
-                    break;
-                }
             }
-            let step_size = qp.step.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            if step_size <= s.step_tolerance && max_violation <= s.feasibility_tolerance {
-                status = Status::Converged;
+            qp.x.copy_from_slice(if attempt == 0 { &x } else { &restart });
+            let (status, iterations) = iterate(qp, problem, &s, &lower, &upper, deadline);
+            total_iterations += iterations;
+            // Rank attempts: feasible ones by cost, then infeasible ones by violation.
+            let _ = problem.evaluate(&qp.x, false);
+            let score = if problem.max_violation() <= s.feasibility_tolerance {
+                problem.cost()
+            } else {
+                1e300 + problem.max_violation()
+            };
+            if best.as_ref().is_none_or(|(b, _, _)| score < *b) {
+                best = Some((score, status, qp.x.clone()));
+            }
+            let (score, status, _) = best.as_ref().expect("set above");
+            let good = *status == Status::Converged && *score <= s.restart_above;
+            if good || deadline.is_some_and(|d| Instant::now() >= d) {
                 break;
             }
-            penalty = penalty.max(1.1 * multiplier);
-            let merit = 0.5 * problem.cost() + penalty * violation;
-            // Directional derivative of the merit along a step that meets the linearisation.
-            let linear = qp.gradient.iter().zip(&qp.step).map(|(g, d)| g * d).sum::<f64>();
-            let slope = linear - penalty * violation;
-            // The merit's decrease the Gauss–Newton model predicts for the full step.
-            let curvature: f64 = (0..n).map(|i| qp.step[i] * (0..n).map(|k| qp.hessian[(i, k)] * qp.step[k]).sum::<f64>()).sum();
-            let predicted = -(linear + 0.5 * curvature) + penalty * violation;
-            let mut alpha = 1.0;
-            let mut accepted = false;
-            for _ in 0..12 {
-                for i in 0..n {
-                    qp.trial[i] = (qp.x[i] + alpha * qp.step[i]).clamp(lower[i], upper[i]);
-                }
-                if problem.evaluate(&qp.trial, true).is_err() {
-                    break;
-                }
-                let trial_merit = 0.5 * problem.cost() + penalty * l1_violation(problem);
-                if trial_merit <= merit + 1e-4 * alpha * slope.min(0.0) {
-                    accepted = true;
-                    break;
-                }
-                alpha *= 0.5;
-            }
-            if accepted {
-                qp.x.copy_from_slice(&qp.trial);
-                let new_merit = 0.5 * problem.cost() + penalty * l1_violation(problem);
-                if merit - new_merit <= s.relative_decrease_tolerance * merit.max(1e-300) && problem.max_violation() <= s.feasibility_tolerance {
-                    status = Status::Converged;
-                    break;
-                }
-                let ratio = if predicted > 0.0 { (merit - new_merit) / predicted } else { 0.0 };
-                if alpha == 1.0 && ratio > 0.75 {
-                    damping = (damping / 3.0).max(1e-15);
-                } else if alpha < 1.0 || ratio < 0.25 {
-                    damping *= 2.0;
-                }
-                if alpha == 1.0 && step_size >= 0.9 * trust {
-                    trust = (2.0 * trust).min(s.max_trust_radius);
-                } else if alpha < 0.5 {
-                    trust = (0.5 * trust).max(1e-6);
-                }
-            } else {
-                // No decrease along the step: restore x, shrink the region and try again.
-                if problem.evaluate(&qp.x, true).is_err() {
-                    status = Status::NumericalFailure;
-                    break;
-                }
-                trust *= 0.25;
-                damping *= 4.0;
-                if trust < 1e-10 {
-                    status = if problem.max_violation() <= s.feasibility_tolerance { Status::Converged } else { Status::NumericalFailure };
-                    break;
-                }
-            }
         }
-        let x = qp.x.clone();
-        let solve_time = start.elapsed();
-        finish(problem, x, status, iterations, setup_time, solve_time)
+        let (_, status, x) = best.expect("at least one attempt");
+        finish(problem, x, status, total_iterations, setup_time, start.elapsed())
     }
 }
 
-fn finish(problem: &mut dyn Problem, x: Vec<f64>, status: Status, iterations: usize, setup_time: Duration, solve_time: Duration) -> SolveResult {
+/// SQP iterations from `qp.x` (where the problem is evaluated, Jacobians included); leaves the
+/// last accepted state in `qp.x`.
+fn iterate(
+    qp: &mut QpWorkspace,
+    problem: &mut dyn Problem,
+    s: &ClarabelSqpSettings,
+    lower: &[f64],
+    upper: &[f64],
+    deadline: Option<Instant>,
+) -> (Status, usize) {
+    let n = qp.n;
+
+    let mut trust = s.initial_trust_radius;
+    let mut penalty: f64 = 1.0;
+    let largest_curvature = problem.cost_jacobian().column_iter().map(|c| c.norm_squared()).fold(0.0, f64::max);
+    let mut damping = s.initial_damping * largest_curvature.max(1e-12);
+    let mut status = Status::IterationLimit;
+    let mut iterations = 0;
+    while iterations < s.max_iterations {
+        if deadline.is_some_and(|d| Instant::now() >= d) {
+            status = Status::TimeLimit;
+            break;
+        }
+        iterations += 1;
+        let violation = l1_violation(problem);
+        let max_violation = problem.max_violation();
+        if problem.cost() <= s.cost_tolerance && max_violation <= s.feasibility_tolerance {
+            status = Status::Converged;
+            break;
+        }
+        let (qp_status, multiplier) = qp.solve_step(problem, lower, upper, trust, damping);
+        match qp_status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible if trust < s.max_trust_radius => {
+                trust = s.max_trust_radius; // the linearised constraints may need a longer step
+                continue;
+            }
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+                status = Status::Infeasible;
+                break;
+            }
+            _ => {
+                status = Status::NumericalFailure;
+                break;
+            }
+        }
+        let step_size = qp.step.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if step_size <= s.step_tolerance && max_violation <= s.feasibility_tolerance {
+            status = Status::Converged;
+            break;
+        }
+        penalty = penalty.max(1.1 * multiplier);
+        let merit = 0.5 * problem.cost() + penalty * violation;
+        // Directional derivative of the merit along a step that meets the linearisation.
+        let linear = qp.gradient.iter().zip(&qp.step).map(|(g, d)| g * d).sum::<f64>();
+        let slope = linear - penalty * violation;
+        // The merit's decrease the Gauss–Newton model predicts for the full step.
+        let curvature: f64 =
+            (0..n).map(|i| qp.step[i] * (0..n).map(|k| qp.hessian[(i, k)] * qp.step[k]).sum::<f64>()).sum();
+        let predicted = -(linear + 0.5 * curvature) + penalty * violation;
+        let mut alpha = 1.0;
+        let mut accepted = false;
+        for _ in 0..12 {
+            for i in 0..n {
+                qp.trial[i] = (qp.x[i] + alpha * qp.step[i]).clamp(lower[i], upper[i]);
+            }
+            if problem.evaluate(&qp.trial, true).is_err() {
+                break;
+            }
+            let trial_merit = 0.5 * problem.cost() + penalty * l1_violation(problem);
+            if trial_merit <= merit + 1e-4 * alpha * slope.min(0.0) {
+                accepted = true;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if accepted {
+            qp.x.copy_from_slice(&qp.trial);
+            let new_merit = 0.5 * problem.cost() + penalty * l1_violation(problem);
+            if merit - new_merit <= s.relative_decrease_tolerance * merit.max(1e-300)
+                && problem.max_violation() <= s.feasibility_tolerance
+            {
+                status = Status::Converged;
+                break;
+            }
+            let ratio = if predicted > 0.0 { (merit - new_merit) / predicted } else { 0.0 };
+            if alpha == 1.0 && ratio > 0.75 {
+                damping = (damping / 3.0).max(1e-15);
+            } else if alpha < 1.0 || ratio < 0.25 {
+                damping *= 2.0;
+            }
+            if alpha == 1.0 && step_size >= 0.9 * trust {
+                trust = (2.0 * trust).min(s.max_trust_radius);
+            } else if alpha < 0.5 {
+                trust = (0.5 * trust).max(1e-6);
+            }
+        } else {
+            // No decrease along the step: restore x, shrink the region and try again.
+            if problem.evaluate(&qp.x, true).is_err() {
+                status = Status::NumericalFailure;
+                break;
+            }
+            trust *= 0.25;
+            damping *= 4.0;
+            if trust < 1e-10 {
+                status = if problem.max_violation() <= s.feasibility_tolerance {
+                    Status::Converged
+                } else {
+                    Status::NumericalFailure
+                };
+                break;
+            }
+        }
+    }
+    (status, iterations)
+}
+
+fn finish(
+    problem: &mut dyn Problem,
+    x: Vec<f64>,
+    status: Status,
+    iterations: usize,
+    setup_time: Duration,
+    solve_time: Duration,
+) -> SolveResult {
     let evaluated = problem.evaluate(&x, false).is_ok();
     SolveResult {
         cost: if evaluated { problem.cost() } else { f64::NAN },

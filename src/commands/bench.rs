@@ -11,8 +11,8 @@ use std::time::Instant;
 
 use anyhow::Result;
 use nalgebra::Matrix6xX;
-use rand::rngs::StdRng;
 use rand::SeedableRng;
+use rand::rngs::StdRng;
 use serde::Serialize;
 
 use crate::model::{Goal, TaskMap};

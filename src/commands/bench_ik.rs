@@ -1,5 +1,6 @@
-//! `oxotica bench ik`: pose IK on random reachable targets for the LWR, with each solver, and
-//! the SQP with K AvoidLookAtSphere rows (points placed so that most are inactive).
+//! `oxotica bench ik`: pose IK on random reachable targets for the LWR with LevenbergMarquardt,
+//! and with ClarabelSqp carrying K AvoidLookAtSphere rows (points placed so that most are
+//! inactive; K = 0 is the plain pose problem), all rows or screened.
 
 use std::path::Path;
 
@@ -27,6 +28,12 @@ pub struct IkBenchArgs {
     /// AvoidLookAtSphere row counts for the SQP runs.
     #[arg(long, value_delimiter = ',', default_value = "0,50,200,469")]
     pub rows: Vec<usize>,
+    /// Random restarts the SQP may take after a local minimum ...
+    #[arg(long, default_value_t = 5)]
+    pub sqp_restarts: usize,
+    /// ... within this budget per solve, seconds.
+    #[arg(long, default_value_t = 0.05)]
+    pub sqp_budget: f64,
 }
 
 /// Success: position error below 1e-4 m and orientation error below 1e-3 rad.
@@ -77,12 +84,22 @@ fn sphere_points(count: usize, seed: u64) -> Vec<[f64; 3]> {
         .map(|_| {
             let (azimuth, elevation) = (rng.random::<f64>() * std::f64::consts::TAU, (rng.random::<f64>() - 0.3) * 1.2);
             let radius = 1.5 + rng.random::<f64>();
-            [radius * elevation.cos() * azimuth.cos(), radius * elevation.cos() * azimuth.sin(), 0.3 + radius * elevation.sin()]
+            [
+                radius * elevation.cos() * azimuth.cos(),
+                radius * elevation.cos() * azimuth.sin(),
+                0.3 + radius * elevation.sin(),
+            ]
         })
         .collect()
 }
 
-pub fn run(config: &Config, file: &Path, goals: &[Isometry3<f64>], sphere_rows: usize, cap: Option<usize>) -> Result<IkRun> {
+pub fn run(
+    config: &Config,
+    file: &Path,
+    goals: &[Isometry3<f64>],
+    sphere_rows: usize,
+    cap: Option<usize>,
+) -> Result<IkRun> {
     let mut composed = crate::problems::compose(config.clone(), file)?;
     let start = composed.problem.start().to_vec();
     let reach = composed.problem.task_id("reach")?;
@@ -124,15 +141,10 @@ pub fn ik(args: &IkBenchArgs) -> Result<Vec<IkRun>> {
     crate::link_plugins();
     let base = Config::from_file(&args.config)?;
     let goals = targets(&base, &args.config, args.targets, args.seed)?;
-    let mut runs = Vec::new();
-    for solver in ["LevenbergMarquardt", "ClarabelSqp"] {
-        let mut config = base.clone();
-        if config.solver.kind != solver {
-            config.solver.kind = solver.into();
-            config.solver.params = serde_yaml_ng::Value::Null;
-        }
-        runs.push(run(&config, &args.config, &goals, 0, None)?);
-    }
+    // LM with the config's own settings (its restarts and budget).
+    let mut lm = base.clone();
+    lm.solver.kind = "LevenbergMarquardt".into();
+    let mut runs = vec![run(&lm, &args.config, &goals, 0, None)?];
     for &rows in &args.rows {
         for cap in [None, Some(16)] {
             if rows == 0 && cap.is_some() {
@@ -149,10 +161,11 @@ pub fn ik(args: &IkBenchArgs) -> Result<Vec<IkRun>> {
                 params: serde_yaml_ng::from_str("{frame: lwr_grasp_frame, radius: 0.05}")?,
             });
             config.solver.kind = "ClarabelSqp".into();
-            config.solver.params = match cap {
-                Some(c) => serde_yaml_ng::from_str(&format!("{{max_qp_inequalities: {c}}}"))?,
-                None => serde_yaml_ng::Value::Null,
-            };
+            let screening = cap.map_or(String::new(), |c| format!(", max_qp_inequalities: {c}"));
+            config.solver.params = serde_yaml_ng::from_str(&format!(
+                "{{restarts: {}, time_budget: {}{screening}}}",
+                args.sqp_restarts, args.sqp_budget
+            ))?;
             runs.push(run(&config, &args.config, &goals, rows, cap)?);
         }
     }

@@ -116,6 +116,11 @@ pub fn table(checks: &[MapCheck]) -> String {
         }
     }
     let failed = checks.iter().filter(|c| !c.passed).count();
-    out += &format!("{} maps, {} passed, {} failed (tolerance |J - J_fd| <= {JACOBIAN_TOLERANCE:e} max(1, |J|))", checks.len(), checks.len() - failed, failed);
+    out += &format!(
+        "{} maps, {} passed, {} failed (tolerance |J - J_fd| <= {JACOBIAN_TOLERANCE:e} max(1, |J|))",
+        checks.len(),
+        checks.len() - failed,
+        failed
+    );
     out
 }

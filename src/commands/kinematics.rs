@@ -94,9 +94,7 @@ pub fn parse_q(text: &str) -> Result<Vec<f64>> {
         .enumerate()
         .map(|(i, item)| {
             let item = item.trim();
-            let value: f64 = item
-                .parse()
-                .map_err(|_| anyhow::anyhow!("--q value {i} ('{item}') is not a number"))?;
+            let value: f64 = item.parse().map_err(|_| anyhow::anyhow!("--q value {i} ('{item}') is not a number"))?;
             if !value.is_finite() {
                 bail!("--q value {i} ('{item}') is not finite");
             }

@@ -19,12 +19,18 @@ pub struct PluginInfo {
 }
 
 pub fn list() -> Vec<PluginInfo> {
-    let maps = crate::task_map_plugins()
-        .into_iter()
-        .map(|p| PluginInfo { kind: "task_map", name: p.name, doc: p.doc, example_params: p.example_params });
-    let solvers = crate::solver_plugins()
-        .into_iter()
-        .map(|p| PluginInfo { kind: "solver", name: p.name, doc: p.doc, example_params: p.example_params });
+    let maps = crate::task_map_plugins().into_iter().map(|p| PluginInfo {
+        kind: "task_map",
+        name: p.name,
+        doc: p.doc,
+        example_params: p.example_params,
+    });
+    let solvers = crate::solver_plugins().into_iter().map(|p| PluginInfo {
+        kind: "solver",
+        name: p.name,
+        doc: p.doc,
+        example_params: p.example_params,
+    });
     maps.chain(solvers).collect()
 }
 

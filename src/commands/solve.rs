@@ -72,8 +72,9 @@ pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
     let mut solves = Vec::with_capacity(goal_sets.len());
     for (i, set) in goal_sets.iter().enumerate() {
         for (task, goal) in set {
-            let goal: GoalConfig = serde_json::from_value(goal.clone())
-                .with_context(|| format!("goal set {i}, task '{task}': a list of numbers or a pose {{position, rpy | quaternion}}"))?;
+            let goal: GoalConfig = serde_json::from_value(goal.clone()).with_context(|| {
+                format!("goal set {i}, task '{task}': a list of numbers or a pose {{position, rpy | quaternion}}")
+            })?;
             set_goal(&mut composed, task, &goal).with_context(|| format!("goal set {i}"))?;
         }
         solves.push(composed.solver.solve(&mut composed.problem, &start));
@@ -173,7 +174,12 @@ pub fn check(args: &CheckArgs) -> Result<String> {
         .map(|(_, o)| format!("{}{}", o.name(), if o.collides() { "" } else { " (no collision)" }))
         .collect();
     out += &format!("scene: {}\n", if objects.is_empty() { "(empty)".into() } else { objects.join(", ") });
-    out += &format!("problem: {:?}, start cost {:.4e}, start violation {:.3e}\n", problem.kind(), problem.cost(), problem.max_violation());
+    out += &format!(
+        "problem: {:?}, start cost {:.4e}, start violation {:.3e}\n",
+        problem.kind(),
+        problem.cost(),
+        problem.max_violation()
+    );
     out += &format!("  {:<11} {:<20} {:<18} {:>5} {:>8}\n", "block", "task", "map", "rows", "rho");
     for (task, rows) in problem.tasks().iter().zip(problem.task_rows()) {
         let rho = if task.kind == crate::problems::TaskKind::Cost { format!("{}", task.rho) } else { "-".into() };

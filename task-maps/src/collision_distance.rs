@@ -12,7 +12,10 @@
 use nalgebra::DMatrixViewMut;
 use oxotica_core::collision::{PlacedShape, placed_shape, separation};
 use oxotica_core::task_map::set_row;
-use oxotica_core::{EvalContext, FrameId, FrameRequest, FromParams, Kinematics, ObjectId, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FrameId, FrameRequest, FromParams, Kinematics, ObjectId, ParamError, Scene, TaskMap, TaskMapError,
+    TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::non_negative;
@@ -90,7 +93,10 @@ impl TaskMap for CollisionDistance {
             None => scene.objects().filter(|(_, o)| o.collides()).map(|(id, _)| id).collect(),
         };
         if let Some(&id) = self.objects.iter().find(|&&id| scene.object(id).shape().is_none()) {
-            return Err(TaskMapError::Invalid(format!("scene object '{}' has no collision shape", scene.object(id).name())));
+            return Err(TaskMapError::Invalid(format!(
+                "scene object '{}' has no collision shape",
+                scene.object(id).name()
+            )));
         }
         Ok(())
     }

@@ -7,7 +7,9 @@
 //! Goal: the distance `d*` (1 value).
 
 use nalgebra::{DMatrixViewMut, Point3};
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::{FrameRef, point};

@@ -9,7 +9,9 @@
 
 use nalgebra::{DMatrixViewMut, Vector3};
 use oxotica_core::task_map::set_row;
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::{FrameRef, unit_vector};
@@ -56,7 +58,13 @@ impl TaskMap for EffAxisAlign {
         let axis_world = ctx.kinematics.pose(frame).rotation * self.axis;
         phi[0] = axis_world.dot(&self.direction) - 1.0;
         if let Some(mut j) = jacobian {
-            set_row(&mut j, 0, ctx.kinematics.frame_jacobian(frame), &Vector3::zeros(), &axis_world.cross(&self.direction));
+            set_row(
+                &mut j,
+                0,
+                ctx.kinematics.frame_jacobian(frame),
+                &Vector3::zeros(),
+                &axis_world.cross(&self.direction),
+            );
         }
     }
 

@@ -5,7 +5,9 @@
 //! is pi. Goal: a pose.
 
 use nalgebra::{DMatrixViewMut, Point3};
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::{FrameRef, point};
@@ -84,6 +86,5 @@ impl TaskMap for EffFrame {
         self.orientation.differentiable_at(ctx)
     }
 }
-
 
 inventory::submit! { TaskMapPlugin::new::<EffFrame>("EffFrame", "Frame position and orientation error against a goal pose (6 rows: m, rad).", "frame: lwr_grasp_frame\ntarget: [0.5, 0.0, 0.5]\ntarget_rpy: [3.14159, 0.0, 0.0]\n") }

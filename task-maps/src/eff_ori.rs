@@ -9,7 +9,9 @@
 
 use nalgebra::{DMatrixViewMut, UnitQuaternion, Vector3};
 use oxotica_core::task_map::set_row;
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::{FrameRef, LOG_SINGULARITY_MARGIN, finite, rotation_residual};

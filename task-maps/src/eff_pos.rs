@@ -6,7 +6,9 @@
 //! position of a pose).
 
 use nalgebra::{DMatrixViewMut, Point3};
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::{FrameRef, point};

@@ -8,7 +8,9 @@
 //! Goal: the target point (world).
 
 use nalgebra::{DMatrixViewMut, Vector3};
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::{FrameTarget, positive};

@@ -47,7 +47,10 @@ impl TaskMap for JointLimit {
         for ((lo, hi), name) in lower.iter().zip(&upper).zip(names) {
             let (lo, hi) = (lo + self.margin, hi - self.margin);
             if lo > hi {
-                return Err(TaskMapError::Invalid(format!("margin {} leaves no range for joint '{name}'", self.margin)));
+                return Err(TaskMapError::Invalid(format!(
+                    "margin {} leaves no range for joint '{name}'",
+                    self.margin
+                )));
             }
             self.lower.push(lo);
             self.upper.push(hi);
@@ -79,7 +82,10 @@ impl TaskMap for JointLimit {
     }
 
     fn differentiable_at(&self, ctx: &EvalContext) -> bool {
-        ctx.x.iter().enumerate().all(|(i, &x)| (x - self.upper[i]).abs() > KINK_WIDTH && (x - self.lower[i]).abs() > KINK_WIDTH)
+        ctx.x
+            .iter()
+            .enumerate()
+            .all(|(i, &x)| (x - self.upper[i]).abs() > KINK_WIDTH && (x - self.lower[i]).abs() > KINK_WIDTH)
     }
 }
 

@@ -6,7 +6,9 @@
 //! Goal: the nominal values (one per selected joint).
 
 use nalgebra::DMatrixViewMut;
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::finite;
@@ -53,7 +55,10 @@ impl TaskMap for JointPose {
                 .iter()
                 .map(|name| {
                     controlled.iter().position(|c| c == name).ok_or_else(|| {
-                        TaskMapError::Invalid(format!("joint '{name}' is not controlled; controlled joints: {}", controlled.join(", ")))
+                        TaskMapError::Invalid(format!(
+                            "joint '{name}' is not controlled; controlled joints: {}",
+                            controlled.join(", ")
+                        ))
                     })
                 })
                 .collect::<Result<_, _>>()?,

@@ -8,7 +8,9 @@
 //! in-front row excludes. Goal: the target point `p_t` (world), e.g. `phi_t + u_t`.
 
 use nalgebra::{DMatrixViewMut, Vector3};
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::{FrameRef, FrameTarget};

@@ -8,7 +8,9 @@
 
 use nalgebra::{DMatrixViewMut, Point3, Vector3};
 use oxotica_core::task_map::set_row;
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::{FrameRef, point, unit_vector};

@@ -7,7 +7,9 @@
 //! `-R^T ([t - o] J_w - J_v)`. Smooth everywhere. Goal: the target point (world).
 
 use nalgebra::{DMatrixViewMut, Vector3};
-use oxotica_core::{EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+use oxotica_core::{
+    EvalContext, FromParams, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
+};
 use serde::Deserialize;
 
 use crate::common::{FrameTarget, positive};
@@ -31,7 +33,10 @@ pub struct StandoffDist {
 impl FromParams for StandoffDist {
     type Params = StandoffDistParams;
     fn from_params(params: StandoffDistParams) -> Result<Self, ParamError> {
-        Ok(StandoffDist { standoff: positive("distance", params.distance)?, view: FrameTarget::new(&params.frame, params.target)? })
+        Ok(StandoffDist {
+            standoff: positive("distance", params.distance)?,
+            view: FrameTarget::new(&params.frame, params.target)?,
+        })
     }
 }
 

@@ -89,7 +89,12 @@ fn standoff_is_zero_at_the_standoff_distance() {
 #[test]
 fn axis_align_measures_cos_minus_one() {
     let mut e = env();
-    let cases = [([0.0, 0.0, 1.0], 0.0), ([1.0, 0.0, 0.0], -1.0), ([0.0, 0.0, -1.0], -2.0), ([1.0, 0.0, 1.0], 0.5f64.sqrt() - 1.0)];
+    let cases = [
+        ([0.0, 0.0, 1.0], 0.0),
+        ([1.0, 0.0, 0.0], -1.0),
+        ([0.0, 0.0, -1.0], -2.0),
+        ([1.0, 0.0, 1.0], 0.5f64.sqrt() - 1.0),
+    ];
     for (direction, expected) in cases {
         let mut map = build("EffAxisAlign", "frame: lwr_spray_nozzle\ndirection: [0, 0, 1]");
         map.set_goal(Goal::Values(&direction)).unwrap();
