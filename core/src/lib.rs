@@ -16,6 +16,7 @@
 pub mod collision;
 pub mod error;
 pub mod kinematics;
+pub mod plugin;
 pub mod robot;
 pub mod scene;
 pub mod task_map;

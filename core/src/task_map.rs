@@ -210,19 +210,20 @@ fn build_from_yaml<T: FromParams>(value: &serde_yaml_ng::Value) -> Result<Box<dy
     Ok(Box::new(T::from_params(params)?))
 }
 
+impl crate::plugin::Named for TaskMapPlugin {
+    fn plugin_name(&self) -> &'static str {
+        self.name
+    }
+}
+
 /// Every registered task map, sorted by name.
 pub fn task_map_plugins() -> Vec<&'static TaskMapPlugin> {
-    let mut plugins: Vec<_> = inventory::iter::<TaskMapPlugin>.into_iter().collect();
-    plugins.sort_by_key(|p| p.name);
-    plugins
+    crate::plugin::sorted(inventory::iter::<TaskMapPlugin>)
 }
 
 /// The plugin registered under `name`; the error lists the registered names.
 pub fn task_map_plugin(name: &str) -> Result<&'static TaskMapPlugin, ParamError> {
-    inventory::iter::<TaskMapPlugin>.into_iter().find(|p| p.name == name).ok_or_else(|| {
-        let names: Vec<&str> = task_map_plugins().iter().map(|p| p.name).collect();
-        ParamError::at("", format!("unknown task map '{name}'; registered maps: {}", names.join(", ")))
-    })
+    crate::plugin::find(task_map_plugins(), name, "task map")
 }
 
 /// Writes row `row` of `out` as `a . J_v[:, k] + b . J_w[:, k]` for every column `k` of the

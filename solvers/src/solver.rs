@@ -86,19 +86,20 @@ fn build_from_yaml<T: FromSolverParams>(value: &serde_yaml_ng::Value) -> Result<
     Ok(Box::new(T::from_params(params)?))
 }
 
+impl oxotica_core::plugin::Named for SolverPlugin {
+    fn plugin_name(&self) -> &'static str {
+        self.name
+    }
+}
+
 /// Every registered solver, sorted by name.
 pub fn solver_plugins() -> Vec<&'static SolverPlugin> {
-    let mut plugins: Vec<_> = inventory::iter::<SolverPlugin>.into_iter().collect();
-    plugins.sort_by_key(|p| p.name);
-    plugins
+    oxotica_core::plugin::sorted(inventory::iter::<SolverPlugin>)
 }
 
 /// The solver registered under `name`; the error lists the registered names.
 pub fn solver_plugin(name: &str) -> Result<&'static SolverPlugin, ParamError> {
-    inventory::iter::<SolverPlugin>.into_iter().find(|p| p.name == name).ok_or_else(|| {
-        let names: Vec<&str> = solver_plugins().iter().map(|p| p.name).collect();
-        ParamError::at("", format!("unknown solver '{name}'; registered solvers: {}", names.join(", ")))
-    })
+    oxotica_core::plugin::find(solver_plugins(), name, "solver")
 }
 
 /// Projects `x` onto `[lower, upper]`.
