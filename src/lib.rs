@@ -53,4 +53,11 @@ pub const KUKA_LWR_FLANGE: &str = "lwr_flange";
 pub fn link_plugins() {
     oxotica_task_maps::link();
     oxotica_solvers::link();
+    oxotica_problems::link();
+}
+
+/// Every registered input shaper, sorted by name.
+pub fn input_shaper_plugins() -> Vec<&'static oxotica_core::InputShaperPlugin> {
+    link_plugins();
+    oxotica_core::input_shaper::input_shaper_plugins()
 }

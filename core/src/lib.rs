@@ -15,6 +15,7 @@
 
 pub mod collision;
 pub mod error;
+pub mod input_shaper;
 pub mod kinematics;
 pub mod plugin;
 pub mod robot;
@@ -23,6 +24,7 @@ pub mod task_map;
 pub mod testing;
 
 pub use error::{KinematicsError, ModelError, ParamError};
+pub use input_shaper::{FromShaperParams, InputShaper, InputShaperPlugin};
 pub use kinematics::{FrameId, FrameRequest, Kinematics};
 pub use robot::{CollisionShape, Geometry, Joint, JointDrive, JointKind, Link, Mimic, Robot, RobotModel};
 pub use scene::{EnvironmentHistory, ObjectId, Scene, SceneError, SceneObject};

@@ -3,7 +3,12 @@
 pub mod compose;
 pub mod config;
 pub mod end_pose;
+pub mod shapers;
 
 pub use compose::{Composed, compose, load};
 pub use config::{Config, ConfigError, ProblemType};
 pub use end_pose::{EndPoseProblem, ProblemError, Task, TaskId, TaskKind};
+
+/// Call (or reference) from a binary or test to keep this crate's registrations linked.
+#[inline(never)]
+pub fn link() {}

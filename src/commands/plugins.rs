@@ -31,7 +31,13 @@ pub fn list() -> Vec<PluginInfo> {
         doc: p.doc,
         example_params: p.example_params,
     });
-    maps.chain(solvers).collect()
+    let shapers = crate::input_shaper_plugins().into_iter().map(|p| PluginInfo {
+        kind: "input_shaper",
+        name: p.name,
+        doc: p.doc,
+        example_params: p.example_params,
+    });
+    maps.chain(solvers).chain(shapers).collect()
 }
 
 pub fn text(plugins: &[PluginInfo]) -> String {
