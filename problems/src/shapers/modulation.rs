@@ -225,7 +225,8 @@ mod tests {
         m.observe(&[0.5, 0.0]); // beyond the radius: no effect
         let mut u = [0.0; 2];
         m.shape(&[0.0, 0.0], &[0.0, 0.0], &mut u);
-        let expected = 0.1 * -1.0 * 0.75f64.powi(2) * 0.1;
+        let (alpha_a, gain) = (0.1, -1.0);
+        let expected = alpha_a * gain * 0.75f64.powi(2) * 0.1;
         assert!((u[0] - expected).abs() < 1e-15 && u[1] == 0.0, "{u:?}");
     }
 
