@@ -20,6 +20,17 @@ enum Command {
     Solve(solve::SolveArgs),
     /// Validate a problem configuration and print the composed problem.
     Check(solve::CheckArgs),
+    /// Run the spraying scenario: every mode on the bundled human path, metrics and table.
+    Spray(SprayArgs),
+    /// Write the bundled spraying input path (deterministic) as CSV.
+    SprayInput {
+        /// Output file.
+        #[arg(long, default_value = "configs/inputs/spray_path.csv")]
+        out: std::path::PathBuf,
+        /// Number of points.
+        #[arg(long, default_value_t = 469)]
+        points: usize,
+    },
     /// Check every registered task map's Jacobian against finite differences.
     Jacobians(jacobians::JacobiansArgs),
     /// List the registered plugins with their docs and example parameters.
@@ -32,6 +43,16 @@ enum Command {
         #[arg(long, global = true)]
         json: bool,
     },
+}
+
+#[derive(clap::Args)]
+struct SprayArgs {
+    /// Scenario file.
+    #[arg(default_value = "configs/scenarios/spray.yaml")]
+    config: std::path::PathBuf,
+    /// Folder for metrics.json and the per-mode cycle logs.
+    #[arg(long, default_value = "out/spray")]
+    out: std::path::PathBuf,
 }
 
 #[derive(Subcommand)]
@@ -66,6 +87,16 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             }
         }
         Command::Check(args) => emit(&solve::check(&args)?),
+        Command::Spray(args) => spray(&args)?,
+        Command::SprayInput { out, points } => {
+            let path = oxotica::scenarios::spray::generate_path(points);
+            let mut text = String::from("a,b\n");
+            for p in &path {
+                text += &format!("{:.6},{:.6}\n", p[0], p[1]);
+            }
+            std::fs::write(&out, text).map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", out.display()))?;
+            emit(&format!("wrote {} points to {}", path.len(), out.display()));
+        }
         Command::Jacobians(args) => {
             let checks = jacobians::check(&args)?;
             if args.json {
@@ -144,4 +175,22 @@ fn emit(text: &str) {
         eprintln!("error: cannot write output: {e}");
         std::process::exit(1);
     }
+}
+
+fn spray(args: &SprayArgs) -> anyhow::Result<()> {
+    use oxotica::scenarios::spray;
+    let (_, _, runs) = spray::run(&args.config, &mut |_, _, _| {})?;
+    std::fs::create_dir_all(&args.out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", args.out.display()))?;
+    let metrics: Vec<&spray::SprayMetrics> = runs.iter().map(|r| &r.metrics).collect();
+    let path = args.out.join("metrics.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&metrics)?)
+        .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
+    for r in &runs {
+        let path = args.out.join(format!("{}_cycles.json", r.metrics.mode));
+        std::fs::write(&path, serde_json::to_string(&r.cycles)?)
+            .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
+    }
+    emit(&spray::table(&runs));
+    emit(&format!("wrote {}", args.out.join("metrics.json").display()));
+    Ok(())
 }

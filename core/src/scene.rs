@@ -143,14 +143,16 @@ impl EnvironmentHistory {
         self.visible.reserve(additional);
     }
 
-    /// Logs this cycle's point.
-    pub fn log(&mut self, point: Point3<f64>) {
+    /// Logs this cycle's point; returns the point that became visible with it, if any (the one
+    /// logged `delay` cycles ago).
+    pub fn log(&mut self, point: Point3<f64>) -> Option<Point3<f64>> {
         self.pending.push_back(point);
-        while self.pending.len() > self.delay {
-            if let Some(p) = self.pending.pop_front() {
-                self.visible.push(p);
-            }
+        if self.pending.len() > self.delay {
+            let p = self.pending.pop_front()?;
+            self.visible.push(p);
+            return Some(p);
         }
+        None
     }
 
     /// The points visible now, oldest first.
@@ -180,10 +182,10 @@ mod tests {
     #[test]
     fn history_delays_points() {
         let mut h = EnvironmentHistory::with_delay(2);
-        h.log(Point3::new(1.0, 0.0, 0.0));
-        h.log(Point3::new(2.0, 0.0, 0.0));
+        assert_eq!(h.log(Point3::new(1.0, 0.0, 0.0)), None);
+        assert_eq!(h.log(Point3::new(2.0, 0.0, 0.0)), None);
         assert!(h.points().is_empty());
-        h.log(Point3::new(3.0, 0.0, 0.0));
+        assert_eq!(h.log(Point3::new(3.0, 0.0, 0.0)), Some(Point3::new(1.0, 0.0, 0.0)));
         assert_eq!(h.points(), &[Point3::new(1.0, 0.0, 0.0)]);
         assert_eq!(h.pending(), 2);
         let mut immediate = EnvironmentHistory::with_delay(0);

@@ -47,6 +47,13 @@ impl RecentStates {
         RecentStates { states: [x0.to_vec(), x0.to_vec(), x0.to_vec()], newest: 0 }
     }
 
+    /// All three back to `x` (a new run from rest).
+    pub fn reset(&mut self, x: &[f64]) {
+        for s in &mut self.states {
+            s.copy_from_slice(x);
+        }
+    }
+
     /// Makes `x` the newest solution; the oldest is dropped. Does not allocate.
     pub fn push(&mut self, x: &[f64]) {
         self.newest = (self.newest + 2) % 3;

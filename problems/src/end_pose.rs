@@ -129,6 +129,14 @@ impl EndPoseProblem {
     pub fn kinematics(&self) -> &Kinematics {
         &self.kinematics
     }
+    /// For registering more frames (a task space's) after composition.
+    pub fn kinematics_mut(&mut self) -> &mut Kinematics {
+        &mut self.kinematics
+    }
+    /// Starts an empty environment history whose points become visible `delay` cycles late.
+    pub fn set_history_delay(&mut self, delay: usize) {
+        self.history = EnvironmentHistory::with_delay(delay);
+    }
     pub fn scene(&self) -> &Scene {
         &self.scene
     }

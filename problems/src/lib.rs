@@ -3,6 +3,7 @@
 pub mod compose;
 pub mod config;
 pub mod end_pose;
+pub mod policy;
 pub mod shapers;
 
 pub use compose::{Composed, compose, load};

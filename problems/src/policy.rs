@@ -1,0 +1,193 @@
+//! The shared-autonomy policy loop (paper eq. 1-2): each control cycle
+//! 1. read the human input `h_t` from an input source;
+//! 2. compute the task value `phi_t = phi(x_t)`;
+//! 3. set-up phase: the input shaper gives `u_t`, and the named tasks get the goal `phi_t + u_t`
+//!    (mapped to the world);
+//! 4. solve phase: `x_{t+1} = argmin f(x; x_t, u_t, e_{0:t})`, warm-started at `x_t`; a failed
+//!    solve keeps `x_t` and is counted;
+//! 5. log `e_t = phi(x_{t+1})` into the environment history (visible after the delay, to the
+//!    shaper and to the task maps alike) and `x_{t+1}` into the recent states.
+//!
+//! Time is simulated: the loop runs as fast as it can and records how long each phase took,
+//! which is what a real 50 Hz controller would have to fit into its 20 ms.
+
+use std::time::Instant;
+
+use nalgebra::Point3;
+use oxotica_core::{Goal, InputShaper, Kinematics, KinematicsError};
+use oxotica_solvers::{Problem, Solver, Status};
+use serde::Serialize;
+
+use crate::end_pose::{EndPoseProblem, ProblemError, TaskId};
+
+/// Where the human input, the task value and the history points live (the 2-D wall coordinates
+/// for spraying), and how its points map to the world points the goals are given in.
+pub trait TaskSpace {
+    fn dim(&self) -> usize;
+    /// Registers the frames `phi` reads (once, before the loop).
+    fn setup(&mut self, kinematics: &mut Kinematics) -> Result<(), KinematicsError>;
+    /// `phi(x)` from kinematics updated at `x`; `false` where it is undefined (the nozzle's
+    /// axis does not meet the wall).
+    fn phi(&self, kinematics: &Kinematics, out: &mut [f64]) -> bool;
+    fn to_world(&self, point: &[f64]) -> Point3<f64>;
+    fn from_world(&self, point: &Point3<f64>, out: &mut [f64]);
+}
+
+/// Where the human input comes from.
+pub trait InputSource {
+    /// Writes `h_t` for cycle `t`; `false` when the input has ended.
+    fn next(&mut self, t: usize, h: &mut [f64]) -> bool;
+}
+
+/// A recorded input: one point per cycle.
+pub struct RecordedInput {
+    pub points: Vec<Vec<f64>>,
+}
+
+impl InputSource for RecordedInput {
+    fn next(&mut self, t: usize, h: &mut [f64]) -> bool {
+        match self.points.get(t) {
+            Some(p) => {
+                h.copy_from_slice(p);
+                true
+            }
+            None => false,
+        }
+    }
+}
+
+/// One control cycle, as recorded.
+#[derive(Debug, Clone, Serialize)]
+pub struct Cycle {
+    pub t: usize,
+    pub h: Vec<f64>,
+    pub phi: Vec<f64>,
+    pub u: Vec<f64>,
+    /// `phi_t + u_t`, the goal in task space.
+    pub goal: Vec<f64>,
+    /// `phi(x_{t+1})`: where the robot points after the cycle (the sprayed point).
+    pub reached: Vec<f64>,
+    pub x: Vec<f64>,
+    /// Shaping and goal setting.
+    pub setup_time: f64,
+    pub solve_time: f64,
+    pub iterations: usize,
+    pub status: Status,
+    /// Whether the solve was kept (a failed one keeps the previous state).
+    pub accepted: bool,
+    /// History points visible to the maps and the shaper during this cycle.
+    pub history_points: usize,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum PolicyError {
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
+    #[error(transparent)]
+    Kinematics(#[from] KinematicsError),
+    #[error("cycle {t}: {what}")]
+    Cycle { t: usize, what: String },
+}
+
+/// The loop's parts: the problem and its solver, the shaper, the task space, and the tasks
+/// whose goal is the shaped target.
+pub struct PolicyLoop<S: TaskSpace> {
+    pub problem: EndPoseProblem,
+    pub solver: Box<dyn Solver>,
+    pub shaper: Box<dyn InputShaper>,
+    pub space: S,
+    goal_tasks: Vec<TaskId>,
+    /// Largest constraint violation of a solve that is still applied.
+    pub accept_violation: f64,
+}
+
+impl<S: TaskSpace> PolicyLoop<S> {
+    /// `goal_tasks` name the tasks that take `phi_t + u_t` as their goal (LookAt, StandoffDist,
+    /// GazeAt for spraying); the history is delayed by `history_delay` cycles.
+    pub fn new(
+        mut problem: EndPoseProblem,
+        solver: Box<dyn Solver>,
+        mut shaper: Box<dyn InputShaper>,
+        mut space: S,
+        goal_tasks: &[String],
+        history_delay: usize,
+    ) -> Result<Self, PolicyError> {
+        space.setup(problem.kinematics_mut())?;
+        let goal_tasks = goal_tasks.iter().map(|name| problem.task_id(name)).collect::<Result<_, _>>()?;
+        problem.set_history_delay(history_delay);
+        shaper.reset(space.dim());
+        Ok(PolicyLoop { problem, solver, shaper, space, goal_tasks, accept_violation: 1e-4 })
+    }
+
+    /// Runs from `x0` until the input ends or `max_cycles`; calls `progress` after each cycle.
+    pub fn run(
+        &mut self,
+        input: &mut dyn InputSource,
+        x0: &[f64],
+        max_cycles: usize,
+        progress: &mut dyn FnMut(&Cycle),
+    ) -> Result<Vec<Cycle>, PolicyError> {
+        let d = self.space.dim();
+        let (mut h, mut phi, mut u, mut goal, mut reached, mut seen) =
+            (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+        let mut x = x0.to_vec();
+        self.problem.recent_mut().reset(&x);
+        let mut cycles = Vec::with_capacity(max_cycles.min(100_000));
+        for t in 0..max_cycles {
+            if !input.next(t, &mut h) {
+                break;
+            }
+            self.problem.evaluate(&x, false).map_err(|e| PolicyError::Cycle { t, what: e.to_string() })?;
+            if !self.space.phi(self.problem.kinematics(), &mut phi) {
+                return Err(PolicyError::Cycle { t, what: "the task value is undefined at the current state".into() });
+            }
+
+            let setup_start = Instant::now();
+            self.shaper.shape(&h, &phi, &mut u);
+            for k in 0..d {
+                goal[k] = phi[k] + u[k];
+            }
+            let target = self.space.to_world(&goal);
+            for &task in &self.goal_tasks {
+                self.problem.set_goal_of(task, Goal::Values(target.coords.as_slice()))?;
+            }
+            let setup_time = setup_start.elapsed();
+
+            let history_points = self.problem.history().points().len();
+            let result = self.solver.solve(&mut self.problem, &x);
+            let usable = matches!(result.status, Status::Converged | Status::IterationLimit | Status::TimeLimit)
+                && result.max_violation <= self.accept_violation;
+            if usable {
+                x.copy_from_slice(&result.x);
+            }
+            self.problem.recent_mut().push(&x);
+            self.problem.evaluate(&x, false).map_err(|e| PolicyError::Cycle { t, what: e.to_string() })?;
+            let defined = self.space.phi(self.problem.kinematics(), &mut reached);
+            if defined {
+                let sprayed = self.space.to_world(&reached);
+                if let Some(visible) = self.problem.history_mut().log(sprayed) {
+                    self.space.from_world(&visible, &mut seen);
+                    self.shaper.observe(&seen);
+                }
+            }
+            let cycle = Cycle {
+                t,
+                h: h.clone(),
+                phi: phi.clone(),
+                u: u.clone(),
+                goal: goal.clone(),
+                reached: reached.clone(),
+                x: x.clone(),
+                setup_time: setup_time.as_secs_f64(),
+                solve_time: result.solve_time.as_secs_f64(),
+                iterations: result.iterations,
+                status: result.status,
+                accepted: usable,
+                history_points,
+            };
+            progress(&cycle);
+            cycles.push(cycle);
+        }
+        Ok(cycles)
+    }
+}

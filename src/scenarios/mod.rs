@@ -1,0 +1,3 @@
+//! The paper's experiments as scenarios.
+
+pub mod spray;
