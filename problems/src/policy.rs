@@ -29,8 +29,8 @@ pub trait TaskSpace {
     /// `phi(x)` from kinematics updated at `x`; `false` where it is undefined (the nozzle's
     /// axis does not meet the wall).
     fn phi(&self, kinematics: &Kinematics, out: &mut [f64]) -> bool;
-    fn to_world(&self, point: &[f64]) -> Point3<f64>;
-    fn from_world(&self, point: &Point3<f64>, out: &mut [f64]);
+    fn task_to_world(&self, point: &[f64]) -> Point3<f64>;
+    fn world_to_task(&self, point: &Point3<f64>, out: &mut [f64]);
 }
 
 /// Where the human input comes from.
@@ -147,7 +147,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
             for k in 0..d {
                 goal[k] = phi[k] + u[k];
             }
-            let target = self.space.to_world(&goal);
+            let target = self.space.task_to_world(&goal);
             for &task in &self.goal_tasks {
                 self.problem.set_goal_of(task, Goal::Values(target.coords.as_slice()))?;
             }
@@ -164,9 +164,9 @@ impl<S: TaskSpace> PolicyLoop<S> {
             self.problem.evaluate(&x, false).map_err(|e| PolicyError::Cycle { t, what: e.to_string() })?;
             let defined = self.space.phi(self.problem.kinematics(), &mut reached);
             if defined {
-                let sprayed = self.space.to_world(&reached);
+                let sprayed = self.space.task_to_world(&reached);
                 if let Some(visible) = self.problem.history_mut().log(sprayed) {
-                    self.space.from_world(&visible, &mut seen);
+                    self.space.world_to_task(&visible, &mut seen);
                     self.shaper.observe(&seen);
                 }
             }

@@ -164,11 +164,11 @@ impl TaskSpace for Wall {
         t > 0.0
     }
 
-    fn to_world(&self, p: &[f64]) -> Point3<f64> {
+    fn task_to_world(&self, p: &[f64]) -> Point3<f64> {
         self.origin + self.u * p[0] + self.v * p[1]
     }
 
-    fn from_world(&self, p: &Point3<f64>, out: &mut [f64]) {
+    fn world_to_task(&self, p: &Point3<f64>, out: &mut [f64]) {
         out[0] = (p - self.origin).dot(&self.u);
         out[1] = (p - self.origin).dot(&self.v);
     }
