@@ -53,6 +53,12 @@ struct SprayArgs {
     /// Folder for metrics.json and the per-mode cycle logs.
     #[arg(long, default_value = "out/spray")]
     out: std::path::PathBuf,
+    /// Compare the inequality and modulation formulations' timings instead (paper Fig. 7).
+    #[arg(long)]
+    timing: bool,
+    /// Repetitions of each formulation for --timing.
+    #[arg(long, default_value_t = 20)]
+    reps: usize,
 }
 
 #[derive(Subcommand)]
@@ -179,8 +185,30 @@ fn emit(text: &str) {
 
 fn spray(args: &SprayArgs) -> anyhow::Result<()> {
     use oxotica::scenarios::spray;
-    let (_, _, runs) = spray::run(&args.config, &mut |_, _, _| {})?;
     std::fs::create_dir_all(&args.out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", args.out.display()))?;
+    if args.timing {
+        let series = spray::timing(&args.config, args.reps, &mut |_, _, _| {})?;
+        let path = args.out.join("timing.csv");
+        std::fs::write(&path, spray::timing_csv(&series))
+            .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
+        for s in &series {
+            let last = s.points.len().saturating_sub(1);
+            emit(&format!(
+                "{:<11} iterations {:.2} ± {:.2}; at {} points: set-up {:.2} us, solve {:.1} us (first cycle: {:.2} us, {:.1} us)",
+                s.formulation,
+                s.mean_iterations,
+                s.sd_iterations,
+                s.points[last],
+                s.setup_us[last],
+                s.solve_us[last],
+                s.setup_us[0],
+                s.solve_us[0]
+            ));
+        }
+        emit(&format!("wrote {}", path.display()));
+        return Ok(());
+    }
+    let (_, runs) = spray::run(&args.config, &mut |_, _, _| {})?;
     let metrics: Vec<&spray::SprayMetrics> = runs.iter().map(|r| &r.metrics).collect();
     let path = args.out.join("metrics.json");
     std::fs::write(&path, serde_json::to_string_pretty(&metrics)?)

@@ -23,3 +23,8 @@ modes:
     shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.0001, beta: {constant: -1.0}}}
   - name: modulation_kernel
     shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.8, beta: {kernel: {gain: -1.0, radius: 0.08}}}}
+# `oxotica spray --timing` (paper Fig. 7): the inequality formulation, with an AvoidLookAtSphere
+# row for every logged point and the human input direct, against the modulation formulation.
+timing:
+  inequality: {map: AvoidLookAtSphere, name: sprayed, params: {frame: lwr_spray_nozzle, radius: 0.03}}
+  modulation_mode: modulation_kernel

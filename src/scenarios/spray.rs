@@ -44,6 +44,18 @@ pub struct SprayConfig {
     pub target_area: AreaConfig,
     pub deposition: DepositionConfig,
     pub modes: Vec<ModeConfig>,
+    /// The formulation comparison of `oxotica spray --timing` (paper Fig. 7).
+    pub timing: Option<TimingConfig>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimingConfig {
+    /// The inequality formulation's extra task (an AvoidLookAtSphere row per logged point),
+    /// added to the problem and run with the Direct shaper.
+    pub inequality: crate::problems::config::TaskConfig,
+    /// The mode whose shaper is the modulation formulation.
+    pub modulation_mode: String,
 }
 
 fn default_rate() -> f64 {
@@ -372,31 +384,60 @@ pub struct ModeRun {
 }
 
 /// Runs every mode of a scenario file on its input.
-pub fn run(
-    file: &Path,
-    progress: &mut dyn FnMut(&str, usize, usize),
-) -> Result<(SprayConfig, Vec<Vec<f64>>, Vec<ModeRun>)> {
-    crate::link_plugins();
-    let config = SprayConfig::from_file(file)?;
-    let folder = file.parent().unwrap_or(Path::new("."));
-    let input = read_input(&folder.join(&config.input))?;
-    let problem_file = folder.join(&config.problem);
-    let layer_step = mean_step(&input);
-    let mut runs = Vec::with_capacity(config.modes.len());
-    for mode in &config.modes {
-        let composed = crate::problems::compose(Config::from_file(&problem_file)?, &problem_file)?;
-        let plugin = oxotica_core::input_shaper::input_shaper_plugin(&mode.shaper.kind)
-            .map_err(|e| anyhow::anyhow!("{}: modes[{}].shaper.type: {e}", file.display(), mode.name))?;
-        let shaper = (plugin.build)(&mode.shaper.params).map_err(|e| {
-            anyhow::anyhow!("{}: mode '{}': shaper.params.{}: {}", file.display(), mode.name, e.path, e.message)
+/// A scenario file with its input and problem config read.
+pub struct Scenario {
+    pub file: PathBuf,
+    pub config: SprayConfig,
+    pub input: Vec<Vec<f64>>,
+    pub problem_file: PathBuf,
+    pub problem: Config,
+}
+
+impl Scenario {
+    pub fn load(file: &Path) -> Result<Self> {
+        crate::link_plugins();
+        let config = SprayConfig::from_file(file)?;
+        let folder = file.parent().unwrap_or(Path::new("."));
+        let input = read_input(&folder.join(&config.input))?;
+        let problem_file = folder.join(&config.problem);
+        let problem = Config::from_file(&problem_file)?;
+        Ok(Scenario { file: file.to_path_buf(), config, input, problem_file, problem })
+    }
+
+    /// Runs the policy loop over the whole input with `shaper` on `problem`.
+    pub fn run_mode(
+        &self,
+        problem: &Config,
+        shaper: &ShaperConfig,
+        label: &str,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<Vec<Cycle>> {
+        let composed = crate::problems::compose(problem.clone(), &self.problem_file)?;
+        let plugin = oxotica_core::input_shaper::input_shaper_plugin(&shaper.kind)
+            .map_err(|e| anyhow::anyhow!("{}: mode '{label}': shaper.type: {e}", self.file.display()))?;
+        let shaper = (plugin.build)(&shaper.params).map_err(|e| {
+            anyhow::anyhow!("{}: mode '{label}': shaper.params.{}: {}", self.file.display(), e.path, e.message)
         })?;
-        let wall = Wall::new(&config.wall, &config.nozzle_frame)?;
+        let wall = Wall::new(&self.config.wall, &self.config.nozzle_frame)?;
         let start = composed.problem.start().to_vec();
+        let config = &self.config;
         let mut policy =
             PolicyLoop::new(composed.problem, composed.solver, shaper, wall, &config.goal_tasks, config.history_delay)?;
-        let mut source = RecordedInput { points: input.clone() };
-        let total = input.len();
-        let cycles = policy.run(&mut source, &start, total, &mut |c| progress(&mode.name, c.t + 1, total))?;
+        let mut source = RecordedInput { points: self.input.clone() };
+        let total = self.input.len();
+        Ok(policy.run(&mut source, &start, total, &mut |c| progress(c.t + 1, total))?)
+    }
+}
+
+/// Runs every mode of a scenario file on its input.
+pub fn run(file: &Path, progress: &mut dyn FnMut(&str, usize, usize)) -> Result<(Scenario, Vec<ModeRun>)> {
+    let scenario = Scenario::load(file)?;
+    let config = &scenario.config;
+    let layer_step = mean_step(&scenario.input);
+    let mut runs = Vec::with_capacity(config.modes.len());
+    for mode in &config.modes {
+        let cycles = scenario
+            .run_mode(&scenario.problem, &mode.shaper, &mode.name, &mut |t, total| progress(&mode.name, t, total))?;
         let mut deposition = Deposition::new(config.wall.size, &config.deposition);
         for c in &cycles {
             deposition.deposit(&c.reached);
@@ -405,7 +446,84 @@ pub fn run(
         let metrics = metrics(&mode.name, &cycles, &deposition, &config.target_area, layer);
         runs.push(ModeRun { metrics, cycles, deposition });
     }
-    Ok((config, input, runs))
+    Ok((scenario, runs))
+}
+
+/// Per-cycle means over the repetitions of one formulation.
+#[derive(Debug, Clone, Serialize)]
+pub struct TimingSeries {
+    pub formulation: String,
+    /// History points visible in each cycle.
+    pub points: Vec<usize>,
+    pub setup_us: Vec<f64>,
+    pub solve_us: Vec<f64>,
+    pub iterations: Vec<f64>,
+    /// Over every cycle of every repetition.
+    pub mean_iterations: f64,
+    pub sd_iterations: f64,
+}
+
+/// Paper Fig. 7: the inequality formulation (an AvoidLookAtSphere row per logged point, direct
+/// input) against the modulation formulation, `reps` times each.
+pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, usize)) -> Result<Vec<TimingSeries>> {
+    let scenario = Scenario::load(file)?;
+    let Some(timing) = &scenario.config.timing else {
+        bail!("{}: no `timing` section", file.display());
+    };
+    let mut inequality = scenario.problem.clone();
+    inequality.problem.inequality.push(timing.inequality.clone());
+    let direct = ShaperConfig { kind: "Direct".into(), params: serde_yaml_ng::Value::Null };
+    let modulation = scenario.config.modes.iter().find(|m| m.name == timing.modulation_mode).with_context(|| {
+        format!("{}: timing.modulation_mode '{}' is not a mode", file.display(), timing.modulation_mode)
+    })?;
+    let mut series = Vec::new();
+    for (label, problem, shaper) in
+        [("inequality", &inequality, &direct), ("modulation", &scenario.problem, &modulation.shaper)]
+    {
+        let cycles = scenario.input.len();
+        let (mut setup, mut solve, mut iterations) = (vec![0.0; cycles], vec![0.0; cycles], vec![0.0; cycles]);
+        let mut points = vec![0; cycles];
+        let mut all_iterations = Vec::new();
+        for rep in 0..reps.max(1) {
+            let run = scenario
+                .run_mode(problem, shaper, label, &mut |t, total| progress(label, rep * total + t, reps * total))?;
+            for c in &run {
+                setup[c.t] += c.setup_time * 1e6 / reps as f64;
+                solve[c.t] += c.solve_time * 1e6 / reps as f64;
+                iterations[c.t] += c.iterations as f64 / reps as f64;
+                points[c.t] = c.history_points;
+                all_iterations.push(c.iterations as f64);
+            }
+        }
+        let (mean_iterations, sd_iterations) = mean_sd(&all_iterations);
+        series.push(TimingSeries {
+            formulation: label.into(),
+            points,
+            setup_us: setup,
+            solve_us: solve,
+            iterations,
+            mean_iterations,
+            sd_iterations,
+        });
+    }
+    Ok(series)
+}
+
+/// `cycle,points,<formulation>_setup_us,<formulation>_solve_us,<formulation>_iterations,...`
+pub fn timing_csv(series: &[TimingSeries]) -> String {
+    let mut out = String::from("cycle");
+    for s in series {
+        out += &format!(",{0}_points,{0}_setup_us,{0}_solve_us,{0}_iterations", s.formulation);
+    }
+    out.push('\n');
+    for t in 0..series.first().map_or(0, |s| s.points.len()) {
+        out += &t.to_string();
+        for s in series {
+            out += &format!(",{},{:.3},{:.3},{:.2}", s.points[t], s.setup_us[t], s.solve_us[t], s.iterations[t]);
+        }
+        out.push('\n');
+    }
+    out
 }
 
 pub fn table(runs: &[ModeRun]) -> String {
