@@ -15,6 +15,7 @@ pub use oxotica_solvers as solvers;
 pub use oxotica_task_maps as task_maps;
 
 pub mod commands;
+pub mod plots;
 pub mod scenarios;
 
 /// For plugin authors: register with `oxotica::inventory::submit!` (same registry as the

@@ -59,6 +59,9 @@ struct SprayArgs {
     /// Repetitions of each formulation for --timing.
     #[arg(long, default_value_t = 20)]
     reps: usize,
+    /// Also write every cycle of every mode (`<mode>_cycles.json`).
+    #[arg(long)]
+    cycles: bool,
 }
 
 #[derive(Subcommand)]
@@ -205,20 +208,27 @@ fn spray(args: &SprayArgs) -> anyhow::Result<()> {
                 s.solve_us[0]
             ));
         }
-        emit(&format!("wrote {}", path.display()));
+        for phase in ["setup", "solve"] {
+            let png = args.out.join(format!("timing_{phase}.png"));
+            oxotica::plots::timing_plot(&png, &series, phase)?;
+        }
+        emit(&format!("wrote {} and timing_setup.png, timing_solve.png", path.display()));
         return Ok(());
     }
-    let (_, runs) = spray::run(&args.config, &mut |_, _, _| {})?;
+    let (scenario, runs) = spray::run(&args.config, &mut |_, _, _| {})?;
     let metrics: Vec<&spray::SprayMetrics> = runs.iter().map(|r| &r.metrics).collect();
     let path = args.out.join("metrics.json");
     std::fs::write(&path, serde_json::to_string_pretty(&metrics)?)
         .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
-    for r in &runs {
+    for r in runs.iter().filter(|_| args.cycles) {
         let path = args.out.join(format!("{}_cycles.json", r.metrics.mode));
         std::fs::write(&path, serde_json::to_string(&r.cycles)?)
             .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
     }
+    let layer = spray::nominal_layer(runs[0].deposition.sigma, spray::mean_step(&scenario.input));
+    let heatmaps = args.out.join("heatmaps.png");
+    oxotica::plots::spray_heatmaps(&heatmaps, &runs, &scenario.input, scenario.config.wall.size, layer)?;
     emit(&spray::table(&runs));
-    emit(&format!("wrote {}", args.out.join("metrics.json").display()));
+    emit(&format!("wrote {} and {}", args.out.join("metrics.json").display(), heatmaps.display()));
     Ok(())
 }

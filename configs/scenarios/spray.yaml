@@ -22,7 +22,7 @@ modes:
   - name: modulation_constant
     shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.0001, beta: {constant: -1.0}}}
   - name: modulation_kernel
-    shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.8, beta: {kernel: {gain: -1.0, radius: 0.08}}}}
+    shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.15, beta: {kernel: {gain: -1.0, radius: 0.1}}}}
 # `oxotica spray --timing` (paper Fig. 7): the inequality formulation, with an AvoidLookAtSphere
 # row for every logged point and the human input direct, against the modulation formulation.
 timing:

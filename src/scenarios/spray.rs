@@ -314,6 +314,8 @@ pub struct SprayMetrics {
     pub thickness_cv: f64,
     /// Mean distance between the sprayed point and the human's, m.
     pub mean_tracking_distance: f64,
+    /// Mean second difference of the sprayed point, m per cycle^2: how much the nozzle jitters.
+    pub path_roughness: f64,
     pub median_setup_time_us: f64,
     pub max_setup_time_us: f64,
     pub median_solve_time_us: f64,
@@ -365,6 +367,14 @@ pub fn metrics(mode: &str, cycles: &[Cycle], deposition: &Deposition, area: &Are
         overlap: cells.iter().filter(|&&t| t > 1.5 * layer).count() as f64 / n,
         thickness_cv: if mean > 0.0 { sd / mean } else { f64::NAN },
         mean_tracking_distance: tracking,
+        path_roughness: cycles
+            .windows(3)
+            .map(|w| {
+                let (a, b, c) = (&w[0].reached, &w[1].reached, &w[2].reached);
+                ((c[0] - 2.0 * b[0] + a[0]).powi(2) + (c[1] - 2.0 * b[1] + a[1]).powi(2)).sqrt()
+            })
+            .sum::<f64>()
+            / cycles.len().saturating_sub(2).max(1) as f64,
         max_setup_time_us: setup.iter().copied().fold(0.0, f64::max),
         max_solve_time_us: solve.iter().copied().fold(0.0, f64::max),
         max_cycle_time_us: cycles.iter().map(|c| (c.setup_time + c.solve_time) * 1e6).fold(0.0, f64::max),
@@ -528,18 +538,19 @@ pub fn timing_csv(series: &[TimingSeries]) -> String {
 
 pub fn table(runs: &[ModeRun]) -> String {
     let mut out = format!(
-        "{:<22} {:>8} {:>8} {:>8} {:>10} {:>11} {:>11} {:>10} {:>7}\n",
-        "mode", "coverage", "overlap", "CV", "tracking m", "solve us", "max cycle", "iters", "failed"
+        "{:<22} {:>8} {:>8} {:>7} {:>11} {:>11} {:>10} {:>11} {:>9} {:>7}\n",
+        "mode", "coverage", "overlap", "CV", "tracking mm", "rough. mm", "solve us", "max cycle", "iters", "failed"
     );
     for r in runs {
         let m = &r.metrics;
         out += &format!(
-            "{:<22} {:>7.1}% {:>7.1}% {:>8.3} {:>10.4} {:>11.1} {:>11.1} {:>4.1}±{:<4.1} {:>7}\n",
+            "{:<22} {:>7.1}% {:>7.1}% {:>7.3} {:>11.1} {:>11.2} {:>10.1} {:>11.1} {:>4.1}±{:<4.1} {:>7}\n",
             m.mode,
             100.0 * m.coverage,
             100.0 * m.overlap,
             m.thickness_cv,
-            m.mean_tracking_distance,
+            1e3 * m.mean_tracking_distance,
+            1e3 * m.path_roughness,
             m.median_solve_time_us,
             m.max_cycle_time_us,
             m.mean_iterations,
