@@ -113,17 +113,46 @@ pub fn timing_plot(path: &Path, series: &[TimingSeries], phase: &str) -> Result<
     let root = BitMapBackend::new(path, (760, 480)).into_drawing_area();
     root.fill(&WHITE).map_err(&err)?;
     let caption = if phase == "setup" { "set-up phase per cycle" } else { "solver phase per cycle" };
-    let mut chart = ChartBuilder::on(&root)
-        .caption(caption, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..points.max(1.0), 0.0..top.max(1e-6))
-        .map_err(&err)?;
+    if phase == "setup" {
+        let mut chart = ChartBuilder::on(&root)
+            .caption(caption, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..points.max(1.0), 0.0..top.max(1e-3))
+            .map_err(&err)?;
+        draw_timing_series(&mut chart, series, &value, path)?;
+    } else {
+        // Log scale: the two formulations' solve times differ by orders of magnitude.
+        let bottom = series.iter().flat_map(|s| (0..s.points.len()).map(move |t| value(s, t))).fold(f64::MAX, f64::min);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(caption, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..points.max(1.0), ((0.8 * bottom).max(1e-3)..top.max(1e-2)).log_scale())
+            .map_err(&err)?;
+        draw_timing_series(&mut chart, series, &value, path)?;
+    }
+    root.present().map_err(&err)?;
+    Ok(())
+}
+
+fn draw_timing_series<'a, Y>(
+    chart: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<plotters::coord::types::RangedCoordf64, Y>>,
+    series: &[TimingSeries],
+    value: &dyn Fn(&TimingSeries, usize) -> f64,
+    path: &Path,
+) -> Result<()>
+where
+    Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
+{
+    let err = plot_error(path);
     chart
         .configure_mesh()
         .x_desc("points in the scene (environment history)")
-        .y_desc("time (us), mean over repetitions")
+        .y_desc("time (us), median over repetitions")
+        .label_style(("sans-serif", 13))
         .draw()
         .map_err(&err)?;
     for (s, color) in series.iter().zip([RED, BLUE]) {
@@ -134,6 +163,5 @@ pub fn timing_plot(path: &Path, series: &[TimingSeries], phase: &str) -> Result<
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
     }
     chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(&err)?;
-    root.present().map_err(&err)?;
     Ok(())
 }

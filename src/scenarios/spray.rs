@@ -459,7 +459,7 @@ pub fn run(file: &Path, progress: &mut dyn FnMut(&str, usize, usize)) -> Result<
     Ok((scenario, runs))
 }
 
-/// Per-cycle means over the repetitions of one formulation.
+/// Per-cycle medians over the repetitions of one formulation.
 #[derive(Debug, Clone, Serialize)]
 pub struct TimingSeries {
     pub formulation: String,
@@ -491,20 +491,25 @@ pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, us
         [("inequality", &inequality, &direct), ("modulation", &scenario.problem, &modulation.shaper)]
     {
         let cycles = scenario.input.len();
-        let (mut setup, mut solve, mut iterations) = (vec![0.0; cycles], vec![0.0; cycles], vec![0.0; cycles]);
+        // Per cycle, one sample per repetition; the series keeps their medians (one slow cycle
+        // on a shared machine must not move the curve).
+        let (mut setup, mut solve, mut iterations) =
+            (vec![Vec::new(); cycles], vec![Vec::new(); cycles], vec![Vec::new(); cycles]);
         let mut points = vec![0; cycles];
         let mut all_iterations = Vec::new();
         for rep in 0..reps.max(1) {
             let run = scenario
                 .run_mode(problem, shaper, label, &mut |t, total| progress(label, rep * total + t, reps * total))?;
             for c in &run {
-                setup[c.t] += c.setup_time * 1e6 / reps as f64;
-                solve[c.t] += c.solve_time * 1e6 / reps as f64;
-                iterations[c.t] += c.iterations as f64 / reps as f64;
+                setup[c.t].push(c.setup_time * 1e6);
+                solve[c.t].push(c.solve_time * 1e6);
+                iterations[c.t].push(c.iterations as f64);
                 points[c.t] = c.history_points;
                 all_iterations.push(c.iterations as f64);
             }
         }
+        let medians = |samples: &mut Vec<Vec<f64>>| samples.iter_mut().map(|v| median(v)).collect::<Vec<f64>>();
+        let (setup, solve, iterations) = (medians(&mut setup), medians(&mut solve), medians(&mut iterations));
         let (mean_iterations, sd_iterations) = mean_sd(&all_iterations);
         series.push(TimingSeries {
             formulation: label.into(),
