@@ -189,8 +189,22 @@ fn emit(text: &str) {
 fn spray(args: &SprayArgs) -> anyhow::Result<()> {
     use oxotica::scenarios::spray;
     std::fs::create_dir_all(&args.out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", args.out.display()))?;
+    let bar = indicatif::ProgressBar::new(0);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg:>20} [{bar:40}] {pos}/{len} cycles ({eta})")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    let mut progress = |label: &str, done: usize, total: usize| {
+        if bar.length() != Some(total as u64) || bar.message() != label {
+            bar.set_length(total as u64);
+            bar.set_message(label.to_string());
+        }
+        bar.set_position(done as u64);
+    };
     if args.timing {
-        let series = spray::timing(&args.config, args.reps, &mut |_, _, _| {})?;
+        let series = spray::timing(&args.config, args.reps, &mut progress)?;
+        bar.finish_and_clear();
         let path = args.out.join("timing.csv");
         std::fs::write(&path, spray::timing_csv(&series))
             .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
@@ -215,7 +229,8 @@ fn spray(args: &SprayArgs) -> anyhow::Result<()> {
         emit(&format!("wrote {} and timing_setup.png, timing_solve.png", path.display()));
         return Ok(());
     }
-    let (scenario, runs) = spray::run(&args.config, &mut |_, _, _| {})?;
+    let (scenario, runs) = spray::run(&args.config, &mut progress)?;
+    bar.finish_and_clear();
     let metrics: Vec<&spray::SprayMetrics> = runs.iter().map(|r| &r.metrics).collect();
     let path = args.out.join("metrics.json");
     std::fs::write(&path, serde_json::to_string_pretty(&metrics)?)

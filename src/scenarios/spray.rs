@@ -410,7 +410,12 @@ impl Scenario {
         let folder = file.parent().unwrap_or(Path::new("."));
         let input = read_input(&folder.join(&config.input))?;
         let problem_file = folder.join(&config.problem);
-        let problem = Config::from_file(&problem_file)?;
+        let mut problem = Config::from_file(&problem_file)?;
+        if !(config.rate.is_finite() && config.rate > 0.0) {
+            bail!("{}: rate: must be a positive frequency in Hz, got {}", file.display(), config.rate);
+        }
+        // The control period is the scenario's: MotionSmooth differentiates over it.
+        problem.problem.dt = 1.0 / config.rate;
         Ok(Scenario { file: file.to_path_buf(), config, input, problem_file, problem })
     }
 
