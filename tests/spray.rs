@@ -10,19 +10,22 @@ fn repo(path: &str) -> PathBuf {
 }
 
 #[test]
-fn bundled_run_direct_tracks_and_kernel_modulation_sprays_more_evenly() {
+fn bundled_run_direct_tracks_and_both_modulations_spray_more_evenly() {
     let (_, runs) = spray::run(&repo("configs/scenarios/spray.yaml"), &mut |_, _, _| {}).unwrap();
     let by_name = |name: &str| &runs.iter().find(|r| r.metrics.mode == name).unwrap().metrics;
-    let (direct, kernel) = (by_name("direct"), by_name("modulation_kernel"));
+    let direct = by_name("direct");
     assert_eq!(direct.cycles, 469);
-    assert_eq!(direct.failed_solves + kernel.failed_solves, 0);
     // Direct control follows the human path to within a couple of millimetres ...
     assert!(direct.mean_tracking_distance < 2e-3, "{direct:?}");
-    // ... so where the path crosses itself and strokes come too close it over-sprays; the
-    // kernel modulation moves away from what is sprayed: less overlap, more even, more covered.
-    assert!(kernel.overlap < direct.overlap, "{kernel:?} vs {direct:?}");
-    assert!(kernel.thickness_cv < direct.thickness_cv, "{kernel:?} vs {direct:?}");
-    assert!(kernel.coverage >= direct.coverage, "{kernel:?} vs {direct:?}");
+    // ... so where its strokes come too close and cross it over-sprays and leaves the top bare;
+    // modulation moves away from what is sprayed: less overlap, more even, at least as covered.
+    for mode in ["modulation_constant", "modulation_kernel"] {
+        let m = by_name(mode);
+        assert_eq!(m.failed_solves + direct.failed_solves, 0);
+        assert!(m.overlap < direct.overlap, "{m:?} vs {direct:?}");
+        assert!(m.thickness_cv < direct.thickness_cv, "{m:?} vs {direct:?}");
+        assert!(m.coverage >= direct.coverage, "{m:?} vs {direct:?}");
+    }
 }
 
 #[test]

@@ -20,9 +20,9 @@ modes:
   - name: direct
     shaper: {type: Direct}
   - name: modulation_constant
-    shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.0001, beta: {constant: -1.0}}}
+    shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.0003, beta: {constant: -1.0}}}
   - name: modulation_kernel
-    shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.15, beta: {kernel: {gain: -1.0, radius: 0.1}}}}
+    shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.15, beta: {kernel: {gain: -1.0, radius: 0.12}}}}
 # `oxotica spray --timing` (paper Fig. 7): the inequality formulation, with an AvoidLookAtSphere
 # row for every logged point and the human input direct, against the modulation formulation.
 timing:

@@ -211,11 +211,13 @@ pub fn read_input(file: &Path) -> Result<Vec<Vec<f64>>> {
     Ok(points)
 }
 
-/// The bundled human path, deterministic: a coarse serpentine over the target area whose
-/// strokes are unevenly spaced (two pairs come too close), wobbling like a hand, then a diagonal
-/// stroke back across all of them; `count` points equally spaced along it.
+/// The bundled human path, deterministic, shaped like the paper's Fig. 5: a coarse serpentine
+/// whose strokes are too close together (two pairs much too close) and stop short of the top of
+/// the target area, wobbling like a hand, then a diagonal stroke back across all of them;
+/// `count` points equally spaced along it. Tracked directly it over-sprays the middle and leaves
+/// the top bare (the paper's Fig. 6a).
 pub fn generate_path(count: usize) -> Vec<Vec<f64>> {
-    let strokes = [0.12, 0.22, 0.27, 0.38, 0.48, 0.52, 0.62];
+    let strokes = [0.12, 0.19, 0.24, 0.33, 0.40, 0.44, 0.52];
     let (left, right) = (0.12, 0.88);
     // A dense polyline first, then resampled by arc length.
     let mut dense: Vec<[f64; 2]> = Vec::new();
