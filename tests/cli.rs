@@ -208,3 +208,25 @@ fn jacobians_command_passes_and_reports_one_map() {
     assert_eq!(one.as_array().unwrap().len(), 1);
     assert!(error_of(&["jacobians", "--map", "Gaze"]).contains("GazeAt"));
 }
+
+#[test]
+fn spray_writes_metrics_heatmaps_and_timing_files() {
+    let out = std::env::temp_dir().join(format!("oxotica-spray-cli-{}", std::process::id()));
+    let scenario = repo("tests/data/spray_short.yaml");
+    let run = oxotica(&["spray", &scenario, "--out", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let table = String::from_utf8_lossy(&run.stdout);
+    assert!(table.contains("modulation_kernel") && table.contains("coverage"), "{table}");
+    let metrics: Value = serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(metrics.as_array().unwrap().len(), 3);
+    assert_eq!(metrics[0]["cycles"], 80);
+    let png = std::fs::read(out.join("heatmaps.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    let timing = oxotica(&["spray", &scenario, "--timing", "--reps", "1", "--out", out.to_str().unwrap()]);
+    assert!(timing.status.success(), "{}", String::from_utf8_lossy(&timing.stderr));
+    assert_eq!(std::fs::read_to_string(out.join("timing.csv")).unwrap().lines().count(), 81);
+    assert!(out.join("timing_setup.png").exists() && out.join("timing_solve.png").exists());
+    std::fs::remove_dir_all(&out).ok();
+    let missing = error_of(&["spray", "/no/such/scenario.yaml"]);
+    assert!(missing.contains("/no/such/scenario.yaml"), "{missing}");
+}
