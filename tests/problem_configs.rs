@@ -283,3 +283,22 @@ fn an_infeasible_constraint_set_ends_infeasible() {
     assert_eq!(result.status, Status::Infeasible, "{result:?}");
     assert!(result.max_violation > 0.1);
 }
+
+#[test]
+fn sqp_relaxed_start_skips_the_qps_when_the_cost_optimum_is_feasible_and_not_otherwise() {
+    let problem = |relaxed: bool, plane_z: f64| {
+        format!(
+            "{ROBOT}  start: [0, 0.3, 0, -1.2, 0, 0.6, 0]\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [-0.5, 0.0, 0.5], params: {{frame: lwr_grasp_frame}}}}\n  inequality:\n    - {{map: PointToPlane, params: {{frame: lwr_grasp_frame, point: [0, 0, {plane_z}], normal: [0, 0, -1]}}}}\nsolver:\n  type: ClarabelSqp\n  params: {{relaxed_start: {relaxed}}}\n"
+        )
+    };
+    // Plane below the goal: inactive, the cost's own optimum is the answer.
+    let (plain, _) = solve_text(&problem(false, 0.3));
+    let (relaxed, _) = solve_text(&problem(true, 0.3));
+    assert_eq!((plain.status, relaxed.status), (Status::Converged, Status::Converged));
+    assert!(plain.cost < 1e-12 && relaxed.cost < 1e-12, "{plain:?} {relaxed:?}");
+    // Plane above the goal: active, the SQP has to run from the relaxed answer.
+    let (active, mut composed) = solve_text(&problem(true, 0.6));
+    assert_eq!(active.status, Status::Converged, "{active:?}");
+    composed.problem.evaluate(&active.x, false).unwrap();
+    assert!(composed.problem.inequality()[0].abs() < 1e-4 && (active.cost - 0.01).abs() < 1e-4, "{active:?}");
+}

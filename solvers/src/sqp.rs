@@ -36,6 +36,7 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use serde::Deserialize;
 
+use crate::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
 use crate::problem::Problem;
 use crate::solver::{
     FromSolverParams, SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, random_state_within,
@@ -70,6 +71,11 @@ pub struct ClarabelSqpSettings {
     pub restarts: usize,
     pub restart_above: f64,
     pub seed: u64,
+    /// Solve the cost alone first (LevenbergMarquardt, same restarts, budget and seed); when its
+    /// answer already satisfies every constraint it is the constrained optimum too, and no QP is
+    /// solved. Otherwise the SQP starts from it. Pays off when few constraints are active at the
+    /// solution (AvoidLookAtSphere rows far from the target, say).
+    pub relaxed_start: bool,
 }
 
 impl Default for ClarabelSqpSettings {
@@ -89,6 +95,7 @@ impl Default for ClarabelSqpSettings {
             restarts: 0,
             restart_above: 1e-10,
             seed: 0,
+            relaxed_start: false,
         }
     }
 }
@@ -97,6 +104,8 @@ pub struct ClarabelSqp {
     settings: ClarabelSqpSettings,
     qp: Option<QpWorkspace>,
     rng: StdRng,
+    /// The cost-only solver of `relaxed_start`.
+    relaxed_solver: Option<LevenbergMarquardt>,
 }
 
 impl FromSolverParams for ClarabelSqp {
@@ -126,7 +135,7 @@ impl FromSolverParams for ClarabelSqp {
 
 impl ClarabelSqp {
     pub fn new(settings: ClarabelSqpSettings) -> Self {
-        ClarabelSqp { rng: StdRng::seed_from_u64(settings.seed), settings, qp: None }
+        ClarabelSqp { rng: StdRng::seed_from_u64(settings.seed), settings, qp: None, relaxed_solver: None }
     }
 }
 
@@ -334,6 +343,28 @@ impl Solver for ClarabelSqp {
         };
         let mut x = x0.to_vec();
         clamp_into(&mut x, &lower, &upper);
+        let mut relaxed_iterations = 0;
+        let mut relaxed_time = Duration::ZERO;
+        if s.relaxed_start {
+            let relaxed = self.relaxed_solver.get_or_insert_with(|| {
+                LevenbergMarquardt::new(LevenbergMarquardtSettings {
+                    restarts: s.restarts,
+                    restart_above: s.restart_above,
+                    time_budget: s.time_budget,
+                    seed: s.seed,
+                    ..Default::default()
+                })
+            });
+            let result = relaxed.solve(problem, &x);
+            if result.status == Status::Converged && result.max_violation <= s.feasibility_tolerance {
+                return result;
+            }
+            relaxed_iterations = result.iterations;
+            relaxed_time = result.solve_time;
+            if result.max_violation.is_finite() {
+                x = result.x;
+            }
+        }
         if problem.evaluate(&x, true).is_err() {
             return finish(problem, x, Status::NumericalFailure, 0, setup_start.elapsed(), Duration::ZERO);
         }
@@ -382,7 +413,7 @@ impl Solver for ClarabelSqp {
             }
         }
         let (_, status, x) = best.expect("at least one attempt");
-        finish(problem, x, status, total_iterations, setup_time, start.elapsed())
+        finish(problem, x, status, relaxed_iterations + total_iterations, setup_time, relaxed_time + start.elapsed())
     }
 }
 

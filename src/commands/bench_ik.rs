@@ -36,6 +36,9 @@ pub struct IkBenchArgs {
     pub sqp_budget: f64,
 }
 
+/// The SQP variants each K-row case runs: (QP row cap, relaxed start).
+const SQP_VARIANTS: [(Option<usize>, bool); 3] = [(None, false), (Some(16), false), (Some(16), true)];
+
 /// Success: position error below 1e-4 m and orientation error below 1e-3 rad.
 pub const POSITION_TOLERANCE: f64 = 1e-4;
 pub const ORIENTATION_TOLERANCE: f64 = 1e-3;
@@ -47,8 +50,14 @@ pub struct IkRun {
     pub sphere_rows: usize,
     /// Rows the SQP's QPs take (screening), when capped.
     pub qp_inequality_cap: Option<usize>,
+    /// Whether the SQP first solved the cost alone (`relaxed_start`).
+    pub relaxed_start: bool,
     pub targets: usize,
     pub success_rate: f64,
+    /// Share of targets whose exact pose satisfies the constraints (its generating state does).
+    pub attainable_rate: f64,
+    /// Success rate over those targets.
+    pub success_on_attainable: f64,
     pub median_time_us: f64,
     pub p90_time_us: f64,
     pub median_iterations: f64,
@@ -62,7 +71,14 @@ fn quantile(values: &mut [f64], q: f64) -> f64 {
 }
 
 /// Random targets: the grasp frame's pose at uniformly random states within the limits.
-pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<Vec<Isometry3<f64>>> {
+/// A random reachable target: the grasp frame's pose at a random state, and that state.
+#[derive(Debug, Clone)]
+pub struct Target {
+    pub pose: Isometry3<f64>,
+    pub state: Vec<f64>,
+}
+
+pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<Vec<Target>> {
     let composed = crate::problems::compose(config.clone(), file)?;
     let robot = composed.problem.kinematics().robot().clone();
     let mut kin = Kinematics::new(robot.clone());
@@ -70,8 +86,9 @@ pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<
     let mut rng = StdRng::seed_from_u64(seed);
     let mut out = Vec::with_capacity(count);
     for _ in 0..count {
-        kin.update(&crate::testing::random_state(&robot, &mut rng))?;
-        out.push(*kin.pose(frame));
+        let state = crate::testing::random_state(&robot, &mut rng);
+        kin.update(&state)?;
+        out.push(Target { pose: *kin.pose(frame), state });
     }
     Ok(out)
 }
@@ -93,30 +110,29 @@ fn sphere_points(count: usize, seed: u64) -> Vec<[f64; 3]> {
         .collect()
 }
 
-pub fn run(
-    config: &Config,
-    file: &Path,
-    goals: &[Isometry3<f64>],
-    sphere_rows: usize,
-    cap: Option<usize>,
-) -> Result<IkRun> {
+pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, cap: Option<usize>) -> Result<IkRun> {
     let mut composed = crate::problems::compose(config.clone(), file)?;
     let start = composed.problem.start().to_vec();
     let reach = composed.problem.task_id("reach")?;
     let (mut times, mut iterations) = (Vec::new(), Vec::new());
-    let (mut successes, mut feasible) = (0, 0);
+    let (mut successes, mut feasible, mut attainable, mut attained) = (0, 0, 0, 0);
     let frame = composed.problem.kinematics().frame_id("lwr_grasp_frame").expect("the reach task's frame");
-    for goal in goals {
+    for target in goals {
+        let goal = &target.pose;
         composed.problem.set_goal_of(reach, oxotica_core::Goal::Pose(goal))?;
+        // The exact pose can only be reached where the constraints allow it.
+        composed.problem.evaluate(&target.state, false)?;
+        let pose_is_feasible = composed.problem.max_violation() <= 0.0;
         let result = composed.solver.solve(&mut composed.problem, &start);
         composed.problem.evaluate(&result.x, false)?;
         let pose = composed.problem.kinematics().pose(frame);
         let position_error = (pose.translation.vector - goal.translation.vector).norm();
         let orientation_error = pose.rotation.angle_to(&goal.rotation);
         let feasible_now = succeeded(&result) || result.max_violation <= 1e-6;
-        if position_error < POSITION_TOLERANCE && orientation_error < ORIENTATION_TOLERANCE && feasible_now {
-            successes += 1;
-        }
+        let success = position_error < POSITION_TOLERANCE && orientation_error < ORIENTATION_TOLERANCE && feasible_now;
+        successes += usize::from(success);
+        attainable += usize::from(pose_is_feasible);
+        attained += usize::from(pose_is_feasible && success);
         if composed.problem.max_violation() <= 1e-6 {
             feasible += 1;
         }
@@ -128,8 +144,11 @@ pub fn run(
         solver: composed.solver_name.clone(),
         sphere_rows,
         qp_inequality_cap: cap,
+        relaxed_start: false,
         targets: goals.len(),
         success_rate: successes as f64 / n,
+        attainable_rate: attainable as f64 / n,
+        success_on_attainable: attained as f64 / attainable.max(1) as f64,
         median_time_us: median(&mut times.clone()),
         p90_time_us: quantile(&mut times, 0.9),
         median_iterations: median(&mut iterations),
@@ -146,7 +165,7 @@ pub fn ik(args: &IkBenchArgs) -> Result<Vec<IkRun>> {
     lm.solver.kind = "LevenbergMarquardt".into();
     let mut runs = vec![run(&lm, &args.config, &goals, 0, None)?];
     for &rows in &args.rows {
-        for cap in [None, Some(16)] {
+        for (cap, relaxed) in SQP_VARIANTS {
             if rows == 0 && cap.is_some() {
                 continue; // nothing to screen
             }
@@ -163,10 +182,12 @@ pub fn ik(args: &IkBenchArgs) -> Result<Vec<IkRun>> {
             config.solver.kind = "ClarabelSqp".into();
             let screening = cap.map_or(String::new(), |c| format!(", max_qp_inequalities: {c}"));
             config.solver.params = serde_yaml_ng::from_str(&format!(
-                "{{restarts: {}, time_budget: {}{screening}}}",
+                "{{restarts: {}, time_budget: {}, relaxed_start: {relaxed}{screening}}}",
                 args.sqp_restarts, args.sqp_budget
             ))?;
-            runs.push(run(&config, &args.config, &goals, rows, cap)?);
+            let mut result = run(&config, &args.config, &goals, rows, cap)?;
+            result.relaxed_start = relaxed;
+            runs.push(result);
         }
     }
     Ok(runs)
@@ -174,17 +195,30 @@ pub fn ik(args: &IkBenchArgs) -> Result<Vec<IkRun>> {
 
 pub fn table(runs: &[IkRun]) -> String {
     let mut out = format!(
-        "{:<20} {:>6} {:>8} {:>8} {:>9} {:>11} {:>10} {:>10}\n",
-        "solver", "rows", "qp cap", "targets", "success", "median us", "p90 us", "median it"
+        "{:<20} {:>6} {:>7} {:>8} {:>8} {:>9} {:>11} {:>11} {:>11} {:>10} {:>10}\n",
+        "solver",
+        "rows",
+        "qp cap",
+        "relaxed",
+        "targets",
+        "success",
+        "attainable",
+        "succ./att.",
+        "median us",
+        "p90 us",
+        "median it"
     );
     for r in runs {
         out += &format!(
-            "{:<20} {:>6} {:>8} {:>8} {:>8.1}% {:>11.1} {:>10.1} {:>10}\n",
+            "{:<20} {:>6} {:>7} {:>8} {:>8} {:>8.1}% {:>10.1}% {:>10.1}% {:>11.1} {:>10.1} {:>10}\n",
             r.solver,
             r.sphere_rows,
             r.qp_inequality_cap.map_or("all".to_string(), |c| c.to_string()),
+            if r.relaxed_start { "yes" } else { "no" },
             r.targets,
             100.0 * r.success_rate,
+            100.0 * r.attainable_rate,
+            100.0 * r.success_on_attainable,
             r.median_time_us,
             r.p90_time_us,
             r.median_iterations
