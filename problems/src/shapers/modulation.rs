@@ -33,6 +33,18 @@ pub struct ModulationParams {
     /// Kernel strategy: use the uniform-grid index (default true).
     #[serde(default = "yes")]
     pub spatial_index: bool,
+    /// The point the history is weighed around: `phi` (the robot's own task value, eq. 5) or
+    /// `human` (the human's point `h_t`: no feedback through the robot's motion, no chatter).
+    #[serde(default)]
+    pub around: Around,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Around {
+    #[default]
+    Phi,
+    Human,
 }
 
 fn one() -> f64 {
@@ -55,6 +67,7 @@ pub struct Modulation {
     alpha_a: f64,
     beta: BetaStrategy,
     spatial_index: bool,
+    around: Around,
     dim: usize,
     /// Constant strategy: `sum_tau e_tau` and the count.
     sum: Vec<f64>,
@@ -86,6 +99,7 @@ impl FromShaperParams for Modulation {
             alpha_a,
             beta: p.beta,
             spatial_index: p.spatial_index,
+            around: p.around,
             dim: 0,
             sum: Vec::new(),
             count: 0,
@@ -169,14 +183,15 @@ impl InputShaper for Modulation {
 
     fn shape(&mut self, h: &[f64], phi: &[f64], u: &mut [f64]) {
         human_term(self.alpha_h, h, phi, u);
+        let centre = if self.around == Around::Human { h } else { phi };
         match self.beta {
             BetaStrategy::Constant(b) => {
-                // alpha_A b (sum e - N phi)
+                // alpha_A b (sum e - N centre)
                 for k in 0..self.dim {
-                    u[k] += self.alpha_a * b * (self.sum[k] - self.count as f64 * phi[k]);
+                    u[k] += self.alpha_a * b * (self.sum[k] - self.count as f64 * centre[k]);
                 }
             }
-            BetaStrategy::Kernel { gain, radius } => self.kernel_sum(phi, radius, self.alpha_a * gain, u),
+            BetaStrategy::Kernel { gain, radius } => self.kernel_sum(centre, radius, self.alpha_a * gain, u),
         }
     }
 }
@@ -189,8 +204,14 @@ mod tests {
     use crate::shapers::direct::{Direct, DirectParams};
 
     fn modulation(beta: BetaStrategy, spatial_index: bool) -> Modulation {
-        let mut m =
-            Modulation::from_params(ModulationParams { alpha_h: 0.5, alpha_a: 0.1, beta, spatial_index }).unwrap();
+        let mut m = Modulation::from_params(ModulationParams {
+            alpha_h: 0.5,
+            alpha_a: 0.1,
+            beta,
+            spatial_index,
+            around: Around::Phi,
+        })
+        .unwrap();
         m.reset(2);
         m
     }
@@ -231,6 +252,25 @@ mod tests {
     }
 
     #[test]
+    fn around_human_weighs_the_history_around_h() {
+        let beta = BetaStrategy::Kernel { gain: -1.0, radius: 0.2 };
+        let mut m = Modulation::from_params(ModulationParams {
+            alpha_h: 0.5,
+            alpha_a: 0.1,
+            beta,
+            spatial_index: true,
+            around: Around::Human,
+        })
+        .unwrap();
+        m.reset(2);
+        m.observe(&[1.1, 0.0]); // 0.1 from h, 1.1 from phi
+        let mut u = [0.0; 2];
+        m.shape(&[1.0, 0.0], &[0.0, 0.0], &mut u);
+        let expected = 0.5 * 1.0 + 0.1 * -1.0 * 0.75f64.powi(2) * 0.1;
+        assert!((u[0] - expected).abs() < 1e-15 && u[1] == 0.0, "{u:?}");
+    }
+
+    #[test]
     fn the_grid_index_gives_the_brute_force_sum() {
         use rand::rngs::StdRng;
         use rand::{RngExt, SeedableRng};
@@ -259,6 +299,7 @@ mod tests {
             alpha_a: 1.0,
             beta: BetaStrategy::Kernel { gain: -1.0, radius: 0.0 },
             spatial_index: true,
+            around: Around::Phi,
         })
         .err()
         .unwrap();
