@@ -266,7 +266,8 @@ mod tests {
         m.observe(&[1.1, 0.0]); // 0.1 from h, 1.1 from phi
         let mut u = [0.0; 2];
         m.shape(&[1.0, 0.0], &[0.0, 0.0], &mut u);
-        let expected = 0.5 * 1.0 + 0.1 * -1.0 * 0.75f64.powi(2) * 0.1;
+        let (alpha_h, alpha_a, gain) = (0.5, 0.1, -1.0);
+        let expected = alpha_h * 1.0 + alpha_a * gain * 0.75f64.powi(2) * 0.1;
         assert!((u[0] - expected).abs() < 1e-15 && u[1] == 0.0, "{u:?}");
     }
 
