@@ -98,5 +98,9 @@ fn bad_scenario_files_name_what_is_wrong() {
     let input = write("bad.csv", "a,b\n0.1,0.2\n0.3\n");
     let e = spray::read_input(&input).err().unwrap().to_string();
     assert!(e.contains("bad.csv:3"), "{e}");
+    let json = write("input.json", "[[0.1, 0.2], [0.3, 0.4]]");
+    assert_eq!(spray::read_input(&json).unwrap(), vec![vec![0.1, 0.2], vec![0.3, 0.4]]);
+    let bad_json = write("bad.json", "[[0.1, 0.2], [0.3]]");
+    assert!(spray::read_input(&bad_json).err().unwrap().to_string().contains("JSON array"));
     std::fs::remove_dir_all(&dir).ok();
 }

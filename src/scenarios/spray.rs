@@ -186,9 +186,21 @@ impl TaskSpace for Wall {
     }
 }
 
-/// Reads `a,b` rows (a header line is allowed).
+/// Reads the human input: CSV rows `a,b` (a header line is allowed), or, for a `.json` file, an
+/// array of `[a, b]` points.
 pub fn read_input(file: &Path) -> Result<Vec<Vec<f64>>> {
     let text = std::fs::read_to_string(file).with_context(|| format!("cannot read input '{}'", file.display()))?;
+    if file.extension().is_some_and(|e| e == "json") {
+        let points: Vec<[f64; 2]> = serde_json::from_str(&text)
+            .with_context(|| format!("'{}' must hold a JSON array of [a, b] points", file.display()))?;
+        if let Some(i) = points.iter().position(|p| !p.iter().all(|v| v.is_finite())) {
+            bail!("'{}': point {i} is not finite", file.display());
+        }
+        if points.is_empty() {
+            bail!("'{}' holds no input point", file.display());
+        }
+        return Ok(points.into_iter().map(|p| p.to_vec()).collect());
+    }
     let mut points = Vec::new();
     for (line_number, line) in text.lines().enumerate() {
         let line = line.trim();
