@@ -35,9 +35,27 @@ pub trait TaskSpace {
 
 /// Where the human input comes from.
 pub trait InputSource {
-    /// Writes `h_t` for cycle `t`; `false` when the input has ended.
-    fn next(&mut self, t: usize, h: &mut [f64]) -> bool;
+    /// Writes `h_t` for cycle `t`, given the current task value `phi` (what an operator sees);
+    /// `false` when the input has ended.
+    fn next(&mut self, t: usize, phi: &[f64], h: &mut [f64]) -> bool;
 }
+
+/// What a scenario does around each cycle, beyond the loop's own steps.
+pub trait CycleHooks {
+    /// After `phi_t` is known, before shaping: move scene objects, feed the shaper, set goals
+    /// of other tasks (intent prediction). Counted in the set-up phase.
+    fn before_shaping(&mut self, _t: usize, _problem: &mut EndPoseProblem, _shaper: &mut dyn InputShaper, _phi: &[f64]) {}
+    /// After the solve, with the problem evaluated at `x_{t+1}` and `reached = phi(x_{t+1})`;
+    /// `true` ends the run.
+    fn after_solve(&mut self, _t: usize, _problem: &mut EndPoseProblem, _reached: &[f64]) -> bool {
+        false
+    }
+}
+
+/// No hooks.
+pub struct NoHooks;
+
+impl CycleHooks for NoHooks {}
 
 /// A recorded input: one point per cycle.
 pub struct RecordedInput {
@@ -45,7 +63,7 @@ pub struct RecordedInput {
 }
 
 impl InputSource for RecordedInput {
-    fn next(&mut self, t: usize, h: &mut [f64]) -> bool {
+    fn next(&mut self, t: usize, _phi: &[f64], h: &mut [f64]) -> bool {
         match self.points.get(t) {
             Some(p) => {
                 h.copy_from_slice(p);
@@ -99,6 +117,9 @@ pub struct PolicyLoop<S: TaskSpace> {
     goal_tasks: Vec<TaskId>,
     /// Largest constraint violation of a solve that is still applied.
     pub accept_violation: f64,
+    /// Log `phi(x_{t+1})` into the environment history each cycle (spraying: the sprayed
+    /// points); off where the history means something else.
+    pub log_history: bool,
 }
 
 impl<S: TaskSpace> PolicyLoop<S> {
@@ -116,13 +137,25 @@ impl<S: TaskSpace> PolicyLoop<S> {
         let goal_tasks = goal_tasks.iter().map(|name| problem.task_id(name)).collect::<Result<_, _>>()?;
         problem.set_history_delay(history_delay);
         shaper.reset(space.dim());
-        Ok(PolicyLoop { problem, solver, shaper, space, goal_tasks, accept_violation: 1e-4 })
+        Ok(PolicyLoop { problem, solver, shaper, space, goal_tasks, accept_violation: 1e-4, log_history: true })
     }
 
     /// Runs from `x0` until the input ends or `max_cycles`; calls `progress` after each cycle.
     pub fn run(
         &mut self,
         input: &mut dyn InputSource,
+        x0: &[f64],
+        max_cycles: usize,
+        progress: &mut dyn FnMut(&Cycle),
+    ) -> Result<Vec<Cycle>, PolicyError> {
+        self.run_with(input, &mut NoHooks, x0, max_cycles, progress)
+    }
+
+    /// [`PolicyLoop::run`] with a scenario's hooks.
+    pub fn run_with(
+        &mut self,
+        input: &mut dyn InputSource,
+        hooks: &mut dyn CycleHooks,
         x0: &[f64],
         max_cycles: usize,
         progress: &mut dyn FnMut(&Cycle),
@@ -134,15 +167,16 @@ impl<S: TaskSpace> PolicyLoop<S> {
         self.problem.recent_mut().reset(&x);
         let mut cycles = Vec::with_capacity(max_cycles.min(100_000));
         for t in 0..max_cycles {
-            if !input.next(t, &mut h) {
-                break;
-            }
             self.problem.evaluate(&x, false).map_err(|e| PolicyError::Cycle { t, what: e.to_string() })?;
             if !self.space.phi(self.problem.kinematics(), &mut phi) {
                 return Err(PolicyError::Cycle { t, what: "the task value is undefined at the current state".into() });
             }
+            if !input.next(t, &phi, &mut h) {
+                break;
+            }
 
             let setup_start = Instant::now();
+            hooks.before_shaping(t, &mut self.problem, self.shaper.as_mut(), &phi);
             self.shaper.shape(&h, &phi, &mut u);
             for k in 0..d {
                 goal[k] = phi[k] + u[k];
@@ -163,7 +197,8 @@ impl<S: TaskSpace> PolicyLoop<S> {
             self.problem.recent_mut().push(&x);
             self.problem.evaluate(&x, false).map_err(|e| PolicyError::Cycle { t, what: e.to_string() })?;
             let defined = self.space.phi(self.problem.kinematics(), &mut reached);
-            if defined {
+            let done = hooks.after_solve(t, &mut self.problem, &reached);
+            if defined && self.log_history {
                 let sprayed = self.space.task_to_world(&reached);
                 if let Some(visible) = self.problem.history_mut().log(sprayed) {
                     self.space.world_to_task(&visible, &mut seen);
@@ -187,6 +222,9 @@ impl<S: TaskSpace> PolicyLoop<S> {
             };
             progress(&cycle);
             cycles.push(cycle);
+            if done {
+                break;
+            }
         }
         Ok(cycles)
     }
