@@ -22,6 +22,19 @@ enum Command {
     Check(solve::CheckArgs),
     /// Run the spraying scenario: every mode on the bundled human path, metrics and table.
     Spray(SprayArgs),
+    /// Run the grasping scenario: every mode over several trials, metrics and table.
+    Grasp {
+        /// Scenario file.
+        #[arg(default_value = "configs/scenarios/grasp.yaml")]
+        config: std::path::PathBuf,
+        #[arg(long, default_value_t = 5)]
+        trials: usize,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Folder for metrics.json.
+        #[arg(long, default_value = "out/grasp")]
+        out: std::path::PathBuf,
+    },
     /// Write the bundled spraying input path (deterministic) as CSV.
     SprayInput {
         /// Output file.
@@ -97,6 +110,16 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Check(args) => emit(&solve::check(&args)?),
         Command::Spray(args) => spray(&args)?,
+        Command::Grasp { config, trials, seed, out } => {
+            let (_, trials, summaries) = oxotica::scenarios::grasp::run(&config, trials, seed)?;
+            std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", out.display()))?;
+            let path = out.join("metrics.json");
+            let json = serde_json::json!({ "summary": summaries, "trials": trials });
+            std::fs::write(&path, serde_json::to_string_pretty(&json)?)
+                .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
+            emit(&oxotica::scenarios::grasp::table(&summaries));
+            emit(&format!("wrote {}", path.display()));
+        }
         Command::SprayInput { out, points } => {
             let path = oxotica::scenarios::spray::generate_path(points);
             let mut text = String::from("a,b\n");

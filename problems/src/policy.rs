@@ -44,7 +44,14 @@ pub trait InputSource {
 pub trait CycleHooks {
     /// After `phi_t` is known, before shaping: move scene objects, feed the shaper, set goals
     /// of other tasks (intent prediction). Counted in the set-up phase.
-    fn before_shaping(&mut self, _t: usize, _problem: &mut EndPoseProblem, _shaper: &mut dyn InputShaper, _phi: &[f64]) {}
+    fn before_shaping(
+        &mut self,
+        _t: usize,
+        _problem: &mut EndPoseProblem,
+        _shaper: &mut dyn InputShaper,
+        _phi: &[f64],
+    ) {
+    }
     /// After the solve, with the problem evaluated at `x_{t+1}` and `reached = phi(x_{t+1})`;
     /// `true` ends the run.
     fn after_solve(&mut self, _t: usize, _problem: &mut EndPoseProblem, _reached: &[f64]) -> bool {

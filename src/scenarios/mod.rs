@@ -1,3 +1,4 @@
 //! The paper's experiments as scenarios.
 
+pub mod grasp;
 pub mod spray;

@@ -8,6 +8,10 @@
 //! (the object is fixed), so `J = n^T J_v(p) = n . J_v + ((p - o) x n) . J_w` for the link
 //! frame at `o`. Not differentiable where the closest features switch or the shapes just
 //! touch; states where a pair touches are declared. Mesh geometry is not loaded and is left out.
+//!
+//! As a cost, `margin - d` would pull every link towards `margin` from every object; set
+//! `hinge: true` for `phi = max(0, margin - d)` (zero, with a zero Jacobian row, for pairs
+//! clearer than the margin; not differentiable where `d = margin`, declared).
 
 use nalgebra::DMatrixViewMut;
 use oxotica_core::collision::{PlacedShape, placed_shape, separation};
@@ -32,6 +36,9 @@ pub struct CollisionDistanceParams {
     /// Clearance to keep (m).
     #[serde(default)]
     pub margin: f64,
+    /// `max(0, margin - d)`: for use as a cost (default false: an inequality's `margin - d`).
+    #[serde(default)]
+    pub hinge: bool,
 }
 
 struct LinkShape {
@@ -115,6 +122,13 @@ impl TaskMap for CollisionDistance {
                 continue;
             };
             phi[row] = self.margin - s.distance;
+            if self.params.hinge && phi[row] <= 0.0 {
+                phi[row] = 0.0;
+                if let Some(j) = jacobian.as_mut() {
+                    j.row_mut(row).fill(0.0);
+                }
+                continue;
+            }
             if let Some(j) = jacobian.as_mut() {
                 let lever = s.point_a.coords - link_pose.translation.vector;
                 set_row(j, row, ctx.kinematics.frame_jacobian(link.frame), &s.normal_a, &lever.cross(&s.normal_a));
@@ -126,8 +140,10 @@ impl TaskMap for CollisionDistance {
         self.pairs().all(|(_, link, object)| {
             let object = ctx.scene.object(object);
             let shape = object.shape().expect("checked in setup");
-            separation(&link.shape, ctx.kinematics.pose(link.frame), shape, object.pose())
-                .is_some_and(|s| s.distance.abs() > TOUCHING)
+            separation(&link.shape, ctx.kinematics.pose(link.frame), shape, object.pose()).is_some_and(|s| {
+                let at_hinge = self.params.hinge && (s.distance - self.margin).abs() <= TOUCHING;
+                s.distance.abs() > TOUCHING && !at_hinge
+            })
         })
     }
 }

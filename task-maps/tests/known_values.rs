@@ -33,6 +33,10 @@ fn phi(env: &mut TestEnvironment, map: &mut dyn TaskMap, x: &[f64]) -> Vec<f64> 
     phi
 }
 
+fn close_enough(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1e-12
+}
+
 fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
 }
@@ -165,6 +169,11 @@ fn collision_distance_against_a_hand_computed_pair() {
     let expected = (0.25f64 + 0.0895f64.powi(2)).sqrt() - 0.07 - 0.1;
     let values = phi(&mut e, map.as_mut(), &ZERO);
     assert!(close(&values, &[0.05 - expected], 1e-12), "{values:?} vs {}", 0.05 - expected);
+    // As a hinge (for costs) the clear pair contributes nothing, value and Jacobian.
+    let mut hinge = build("CollisionDistance", "links: [lwr_link_4]\nmargin: 0.05\nhinge: true");
+    assert_eq!(phi(&mut e, hinge.as_mut(), &ZERO), vec![0.0]);
+    let mut near = build("CollisionDistance", "links: [lwr_link_4]\nmargin: 0.4\nhinge: true");
+    assert!(close_enough(phi(&mut e, near.as_mut(), &ZERO)[0], 0.4 - expected));
     // Move the ball into the capsule: the distance turns negative (penetration depth).
     e.scene.set_pose(e.scene.find("ball").unwrap(), Isometry3::translation(0.1, 0.0, 0.8));
     let values = phi(&mut e, map.as_mut(), &ZERO);
