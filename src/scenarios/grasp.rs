@@ -466,6 +466,8 @@ pub struct Trial {
     /// Times the robot went from clear to touching.
     pub contact_events: usize,
     pub min_clearance: f64,
+    /// When each object was picked up, s.
+    pub attach_times: Vec<f64>,
     pub median_cycle_time_us: f64,
     pub max_cycle_time_us: f64,
     /// End-effector path (x, y), for the figure.
@@ -513,14 +515,9 @@ impl GraspScenario {
         Ok(GraspScenario { file: file.to_path_buf(), config, problem_file, problem })
     }
 
-    /// One trial of one mode with the operator's noise seeded by `seed`.
-    pub fn trial(&self, mode: &GraspModeConfig, seed: u64) -> Result<(Trial, Vec<Cycle>)> {
+    /// The objects and posts as the scene of `problem` has them, nothing held or placed.
+    fn build_state(&self, problem: &EndPoseProblem) -> Result<GraspState> {
         let c = &self.config;
-        let mut problem_config = self.problem.clone();
-        problem_config.problem.cost.extend(mode.extra_costs.iter().cloned());
-        let composed = crate::problems::compose(problem_config, &self.problem_file)?;
-        let mut problem = composed.problem;
-        let dt = 1.0 / c.rate;
         let scene = problem.scene();
         let find = |name: &str| scene.lookup(name).map_err(|e| anyhow::anyhow!("{}: {e}", self.file.display()));
         let mut objects = Vec::new();
@@ -545,11 +542,42 @@ impl GraspScenario {
             let object = scene.object(id);
             posts.push((id, object.shape().cloned().context("posts need a shape")?, *object.pose()));
         }
+        Ok(GraspState {
+            objects,
+            held: None,
+            held_offset: Isometry3::identity(),
+            placed: 0,
+            grasp_pose: Isometry3::identity(),
+            posts,
+            clearance: Vec::new(),
+            attach_times: Vec::new(),
+        })
+    }
+
+    /// The state a trial starts from (for inspection and tests).
+    pub fn initial_state(&self) -> Result<GraspState> {
+        let composed = crate::problems::compose(self.problem.clone(), &self.problem_file)?;
+        self.build_state(&composed.problem)
+    }
+
+    /// One trial of one mode with the operator's noise seeded by `seed`.
+    pub fn trial(&self, mode: &GraspModeConfig, seed: u64) -> Result<(Trial, Vec<Cycle>)> {
+        let c = &self.config;
+        let mut problem_config = self.problem.clone();
+        problem_config.problem.cost.extend(mode.extra_costs.iter().cloned());
+        let composed = crate::problems::compose(problem_config, &self.problem_file)?;
+        let mut problem = composed.problem;
+        let dt = 1.0 / c.rate;
+        let state = self.build_state(&problem)?;
         let order = c
             .order
             .iter()
             .map(|n| {
-                objects.iter().position(|o| &o.name == n).with_context(|| format!("order: '{n}' is not an object"))
+                state
+                    .objects
+                    .iter()
+                    .position(|o| &o.name == n)
+                    .with_context(|| format!("order: '{n}' is not an object"))
             })
             .collect::<Result<Vec<_>>>()?;
         let frame = problem.kinematics_mut().add_frame(FrameRequest::link(&c.grasp_frame))?;
@@ -564,22 +592,14 @@ impl GraspScenario {
                 }
             }
         }
-        let state = Rc::new(RefCell::new(GraspState {
-            objects,
-            held: None,
-            held_offset: Isometry3::identity(),
-            placed: 0,
-            grasp_pose: Isometry3::identity(),
-            posts,
-            clearance: Vec::new(),
-            attach_times: Vec::new(),
-        }));
+        let state = Rc::new(RefCell::new(state));
         let orient = problem.task_id(&c.orient_task)?;
         let plugin = oxotica_core::input_shaper::input_shaper_plugin(&mode.shaper.kind)?;
         let shaper = (plugin.build)(&mode.shaper.params).map_err(|e| anyhow::anyhow!("mode '{}': {e}", mode.name))?;
         let start = problem.start().to_vec();
         let space = GraspPoint { frame_name: c.grasp_frame.clone(), frame: None };
-        let mut policy = PolicyLoop::new(problem, composed.solver, shaper, space, &[c.reach_task.clone()], 0)?;
+        let mut policy =
+            PolicyLoop::new(problem, composed.solver, shaper, space, std::slice::from_ref(&c.reach_task), 0)?;
         policy.log_history = false;
         policy.problem.evaluate(&start, false)?;
         let start_pose = *policy.problem.kinematics().pose(frame);
@@ -640,6 +660,7 @@ impl GraspScenario {
             collision_cycles,
             contact_events,
             min_clearance: state.clearance.iter().copied().fold(f64::INFINITY, f64::min),
+            attach_times: state.attach_times.clone(),
             max_cycle_time_us: times.iter().copied().fold(0.0, f64::max),
             median_cycle_time_us: crate::commands::solve::median(&mut times),
             path: cycles.iter().map(|c| [c.reached[0], c.reached[1]]).collect(),
