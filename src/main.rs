@@ -111,14 +111,23 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Check(args) => emit(&solve::check(&args)?),
         Command::Spray(args) => spray(&args)?,
         Command::Grasp { config, trials, seed, out } => {
-            let (_, trials, summaries) = oxotica::scenarios::grasp::run(&config, trials, seed)?;
+            let (scenario, trials, summaries) = oxotica::scenarios::grasp::run(&config, trials, seed)?;
             std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", out.display()))?;
             let path = out.join("metrics.json");
             let json = serde_json::json!({ "summary": summaries, "trials": trials });
             std::fs::write(&path, serde_json::to_string_pretty(&json)?)
                 .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
+            oxotica::plots::grasp_times(&out.join("completion_times.png"), &summaries)?;
+            let first: Vec<&oxotica::scenarios::grasp::Trial> =
+                summaries.iter().filter_map(|s| trials.iter().find(|t| t.mode == s.mode)).collect();
+            oxotica::plots::grasp_paths(
+                &out.join("paths.png"),
+                &first,
+                &scenario.initial_state()?,
+                &scenario.config.bin,
+            )?;
             emit(&oxotica::scenarios::grasp::table(&summaries));
-            emit(&format!("wrote {}", path.display()));
+            emit(&format!("wrote {}, completion_times.png and paths.png", path.display()));
         }
         Command::SprayInput { out, points } => {
             let path = oxotica::scenarios::spray::generate_path(points);

@@ -165,3 +165,108 @@ where
     chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(&err)?;
     Ok(())
 }
+
+/// Completion time per mode, mean and spread over the trials (paper Fig. 4).
+pub fn grasp_times(path: &Path, summaries: &[crate::scenarios::grasp::ModeSummary]) -> Result<()> {
+    register_font();
+    let err = plot_error(path);
+    let root = BitMapBackend::new(path, (520, 420)).into_drawing_area();
+    root.fill(&WHITE).map_err(&err)?;
+    let top = summaries.iter().map(|s| s.completion_time_mean + s.completion_time_sd).fold(0.0, f64::max) * 1.2;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("completion time (mean ± sd over trials)", ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..summaries.len() as f64, 0.0..top.max(1.0))
+        .map_err(&err)?;
+    let labels: Vec<String> = summaries.iter().map(|s| s.mode.clone()).collect();
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_labels(summaries.len() * 2 + 1)
+        .x_label_formatter(&|x| {
+            let i = (x - 0.5).round();
+            if (x - 0.5 - i).abs() < 1e-6 && i >= 0.0 {
+                labels.get(i as usize).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
+        })
+        .y_desc("seconds")
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(&err)?;
+    for (i, s) in summaries.iter().enumerate() {
+        let x = i as f64;
+        let colour = if i == 0 { RGBColor(200, 90, 60) } else { RGBColor(60, 120, 200) };
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(x + 0.2, 0.0), (x + 0.8, s.completion_time_mean)],
+                colour.filled(),
+            )))
+            .map_err(&err)?;
+        let (lo, hi) = (s.completion_time_mean - s.completion_time_sd, s.completion_time_mean + s.completion_time_sd);
+        chart.draw_series(LineSeries::new([(x + 0.5, lo), (x + 0.5, hi)], BLACK.stroke_width(2))).map_err(&err)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                format!("{:.1} s", s.completion_time_mean),
+                (x + 0.32, hi + top * 0.03),
+                ("sans-serif", 14),
+            )))
+            .map_err(&err)?;
+    }
+    root.present().map_err(&err)?;
+    Ok(())
+}
+
+/// Top view of one trial's end-effector path per mode among the objects (coloured squares),
+/// the posts (black) and the bin (grey).
+pub fn grasp_paths(
+    path: &Path,
+    trials: &[&crate::scenarios::grasp::Trial],
+    state: &crate::scenarios::grasp::GraspState,
+    bin: &crate::scenarios::grasp::BinConfig,
+) -> Result<()> {
+    register_font();
+    let err = plot_error(path);
+    let root = BitMapBackend::new(path, (1000, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(&err)?;
+    for (area, trial) in root.split_evenly((1, trials.len().max(1))).iter().zip(trials) {
+        let mut chart = ChartBuilder::on(area)
+            .caption(format!("{}: {:.1} s", trial.mode, trial.completion_time), ("sans-serif", 16))
+            .margin(10)
+            .x_label_area_size(30)
+            .y_label_area_size(40)
+            .build_cartesian_2d(0.1..0.75, -0.65..0.55)
+            .map_err(&err)?;
+        chart.configure_mesh().x_desc("x (m)").y_desc("y (m)").label_style(("sans-serif", 12)).draw().map_err(&err)?;
+        let (bx, by, hx, hy) = (bin.centre[0], bin.centre[1], bin.half_size[0], bin.half_size[1]);
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(bx - hx, by - hy), (bx + hx, by + hy)],
+                RGBColor(190, 190, 190).filled(),
+            )))
+            .map_err(&err)?;
+        chart
+            .draw_series(state.objects.iter().map(|o| {
+                let (x, y) = (o.pose.translation.x, o.pose.translation.y);
+                let [r, g, b] = o.colour;
+                Rectangle::new([(x - 0.025, y - 0.025), (x + 0.025, y + 0.025)], RGBColor(r, g, b).filled())
+            }))
+            .map_err(&err)?;
+        chart
+            .draw_series(
+                state
+                    .posts
+                    .iter()
+                    .map(|(_, _, pose)| Circle::new((pose.translation.x, pose.translation.y), 6, BLACK.filled())),
+            )
+            .map_err(&err)?;
+        chart
+            .draw_series(LineSeries::new(trial.path.iter().map(|p| (p[0], p[1])), RGBColor(60, 60, 60).stroke_width(1)))
+            .map_err(&err)?;
+    }
+    root.present().map_err(&err)?;
+    Ok(())
+}
