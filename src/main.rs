@@ -31,9 +31,13 @@ enum Command {
         trials: usize,
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        /// Folder for metrics.json.
+        /// Folder for metrics.json and the figures.
         #[arg(long, default_value = "out/grasp")]
         out: std::path::PathBuf,
+        /// Also write each mode's first-trial commands as `<mode>_input.csv` (replayable with
+        /// a mode's `input:` key).
+        #[arg(long)]
+        record: bool,
     },
     /// Write the bundled spraying input path (deterministic) as CSV.
     SprayInput {
@@ -110,7 +114,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Check(args) => emit(&solve::check(&args)?),
         Command::Spray(args) => spray(&args)?,
-        Command::Grasp { config, trials, seed, out } => {
+        Command::Grasp { config, trials, seed, out, record } => {
             let (scenario, trials, summaries) = oxotica::scenarios::grasp::run(&config, trials, seed)?;
             std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", out.display()))?;
             let path = out.join("metrics.json");
@@ -118,6 +122,13 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             std::fs::write(&path, serde_json::to_string_pretty(&json)?)
                 .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
             oxotica::plots::grasp_times(&out.join("completion_times.png"), &summaries)?;
+            for s in summaries.iter().filter(|_| record) {
+                if let Some(t) = trials.iter().find(|t| t.mode == s.mode) {
+                    let file = out.join(format!("{}_input.csv", s.mode));
+                    std::fs::write(&file, oxotica::scenarios::grasp::commands_csv(&t.commands))
+                        .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", file.display()))?;
+                }
+            }
             let first: Vec<&oxotica::scenarios::grasp::Trial> =
                 summaries.iter().filter_map(|s| trials.iter().find(|t| t.mode == s.mode)).collect();
             oxotica::plots::grasp_paths(

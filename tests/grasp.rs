@@ -78,3 +78,29 @@ fn attach_and_release_follow_the_gripper() {
     assert!(trial.attach_times.windows(2).all(|w| w[0] < w[1]));
     assert!((trial.completion_time - cycles.len() as f64 * 0.02).abs() < 1e-9);
 }
+
+#[test]
+fn a_recorded_run_replays_to_the_same_result() {
+    let scenario = GraspScenario::load(&repo("configs/scenarios/grasp.yaml")).unwrap();
+    let (live, _) = scenario.trial(&scenario.config.modes[0], 5).unwrap();
+    let dir = std::env::temp_dir().join(format!("oxotica-grasp-replay-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let recording = dir.join("direct_input.csv");
+    std::fs::write(&recording, grasp::commands_csv(&live.commands)).unwrap();
+    let rows = grasp::read_commands(&recording).unwrap();
+    assert_eq!(rows.len(), live.commands.len());
+    let mut mode = scenario.config.modes[0].clone();
+    mode.input = Some(recording.clone());
+    let (replayed, _) = scenario.trial(&mode, 999).unwrap();
+    assert_eq!((replayed.placed, replayed.completed), (live.placed, live.completed));
+    // The commands were written with 6 decimals: the replay follows the live run closely.
+    assert!(
+        (replayed.completion_time - live.completion_time).abs() < 1.0,
+        "{} vs {}",
+        replayed.completion_time,
+        live.completion_time
+    );
+    std::fs::write(dir.join("bad.csv"), "vx,vy,vz,yaw\n0.1,0.2\n").unwrap();
+    assert!(grasp::read_commands(&dir.join("bad.csv")).err().unwrap().to_string().contains("bad.csv:2"));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -124,6 +124,41 @@ pub struct GraspModeConfig {
     /// Repulsion reach, m (assisted).
     #[serde(default = "default_repulsion_radius")]
     pub repulsion_radius: f64,
+    /// Replay recorded commands (CSV `vx,vy,vz,yaw` per cycle, as `oxotica grasp --record`
+    /// writes them, relative to the scenario file) instead of the synthetic operator.
+    #[serde(default)]
+    pub input: Option<PathBuf>,
+}
+
+/// Recorded operator commands: velocity (m/s) and gripper yaw (rad) per cycle.
+pub fn read_commands(file: &Path) -> Result<Vec<[f64; 4]>> {
+    let text = std::fs::read_to_string(file).with_context(|| format!("cannot read '{}'", file.display()))?;
+    let mut rows = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') || (n == 0 && line.chars().any(|c| c.is_alphabetic())) {
+            continue;
+        }
+        let values: Vec<f64> = line
+            .split(',')
+            .map(|v| v.trim().parse())
+            .collect::<Result<_, _>>()
+            .with_context(|| format!("{}:{}: expected 'vx,vy,vz,yaw'", file.display(), n + 1))?;
+        match values[..] {
+            [vx, vy, vz, yaw] if values.iter().all(|v| v.is_finite()) => rows.push([vx, vy, vz, yaw]),
+            _ => bail!("{}:{}: expected four finite numbers 'vx,vy,vz,yaw'", file.display(), n + 1),
+        }
+    }
+    Ok(rows)
+}
+
+/// `vx,vy,vz,yaw` rows for [`read_commands`].
+pub fn commands_csv(commands: &[[f64; 4]]) -> String {
+    let mut out = String::from("vx,vy,vz,yaw\n");
+    for c in commands {
+        out += &format!("{:.6},{:.6},{:.6},{:.6}\n", c[0], c[1], c[2], c[3]);
+    }
+    out
 }
 
 fn default_repulsion_radius() -> f64 {
@@ -473,6 +508,9 @@ pub struct Trial {
     /// End-effector path (x, y), for the figure.
     #[serde(skip)]
     pub path: Vec<[f64; 2]>,
+    /// The operator's commands, `vx,vy,vz,yaw` per cycle (for `--record`).
+    #[serde(skip)]
+    pub commands: Vec<[f64; 4]>,
 }
 
 /// Per-mode summary over the trials.
@@ -631,19 +669,41 @@ impl GraspScenario {
             repulsion_radius: mode.repulsion_radius,
             t_end: cycles_max,
         };
-        // The operator's yaw reaches the hooks through the shared cell, once per cycle.
+        let replay = match &mode.input {
+            Some(file) => Some(read_commands(&self.file.parent().unwrap_or(Path::new(".")).join(file))?),
+            None => None,
+        };
+        // The operator's (or the recording's) yaw reaches the hooks through the shared cell;
+        // every command is kept for `--record`.
         struct Linked<'a> {
             operator: &'a mut Operator,
+            replay: Option<Vec<[f64; 4]>>,
             yaw: Rc<RefCell<f64>>,
+            dt: f64,
+            commands: Vec<[f64; 4]>,
         }
         impl InputSource for Linked<'_> {
             fn next(&mut self, t: usize, phi: &[f64], h: &mut [f64]) -> bool {
-                let more = self.operator.next(t, phi, h);
+                let more = match &self.replay {
+                    Some(rows) => match rows.get(t) {
+                        Some(r) => {
+                            for k in 0..3 {
+                                h[k] = phi[k] + r[k] * self.dt;
+                            }
+                            self.operator.yaw = r[3];
+                            true
+                        }
+                        None => false,
+                    },
+                    None => self.operator.next(t, phi, h),
+                };
                 *self.yaw.borrow_mut() = self.operator.yaw;
+                let v: [f64; 3] = std::array::from_fn(|k| (h[k] - phi[k]) / self.dt);
+                self.commands.push([v[0], v[1], v[2], self.operator.yaw]);
                 more
             }
         }
-        let mut input = Linked { operator: &mut operator, yaw: operator_yaw };
+        let mut input = Linked { operator: &mut operator, replay, yaw: operator_yaw, dt, commands: Vec::new() };
         let cycles = policy.run_with(&mut input, &mut hooks, &start, cycles_max, &mut |_| {})?;
         let state = state.borrow();
         let collision_cycles = state.clearance.iter().filter(|&&d| d < 0.0).count();
@@ -664,6 +724,7 @@ impl GraspScenario {
             max_cycle_time_us: times.iter().copied().fold(0.0, f64::max),
             median_cycle_time_us: crate::commands::solve::median(&mut times),
             path: cycles.iter().map(|c| [c.reached[0], c.reached[1]]).collect(),
+            commands: input.commands,
         };
         Ok((trial, cycles))
     }
