@@ -15,6 +15,8 @@ pub use oxotica_solvers as solvers;
 pub use oxotica_task_maps as task_maps;
 
 pub mod commands;
+#[cfg(feature = "gamepad")]
+pub mod gamepad;
 pub mod plots;
 pub mod scenarios;
 

@@ -38,6 +38,9 @@ enum Command {
         /// a mode's `input:` key).
         #[arg(long)]
         record: bool,
+        /// Drive one trial of this mode live with a connected gamepad (feature `gamepad`).
+        #[arg(long, value_name = "MODE")]
+        gamepad: Option<String>,
     },
     /// Write the bundled spraying input path (deterministic) as CSV.
     SprayInput {
@@ -114,7 +117,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Check(args) => emit(&solve::check(&args)?),
         Command::Spray(args) => spray(&args)?,
-        Command::Grasp { config, trials, seed, out, record } => {
+        Command::Grasp { config, out, gamepad: Some(mode), .. } => grasp_live(&config, &mode, &out)?,
+        Command::Grasp { config, trials, seed, out, record, gamepad: None } => {
             let (scenario, trials, summaries) = oxotica::scenarios::grasp::run(&config, trials, seed)?;
             std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", out.display()))?;
             let path = out.join("metrics.json");
@@ -289,4 +293,43 @@ fn spray(args: &SprayArgs) -> anyhow::Result<()> {
     emit(&spray::table(&runs));
     emit(&format!("wrote {} and {}", args.out.join("metrics.json").display(), heatmaps.display()));
     Ok(())
+}
+
+#[cfg(feature = "gamepad")]
+fn grasp_live(config: &std::path::Path, mode: &str, out: &std::path::Path) -> anyhow::Result<()> {
+    use oxotica::scenarios::grasp;
+    let scenario = grasp::GraspScenario::load(config)?;
+    let mode =
+        scenario.config.modes.iter().find(|m| m.name == mode).ok_or_else(|| anyhow::anyhow!("no mode '{mode}'"))?;
+    let (dt, operator) = (1.0 / scenario.config.rate, &scenario.config.operator);
+    let mut pad = oxotica::gamepad::Gamepad::connect(operator.speed, operator.yaw_rate, 0.0)?;
+    let start = std::time::Instant::now();
+    let mut live = |t: usize| {
+        // Real time: wait for this cycle's slot.
+        let due = start + std::time::Duration::from_secs_f64(t as f64 * dt);
+        if let Some(wait) = due.checked_duration_since(std::time::Instant::now()) {
+            std::thread::sleep(wait);
+        }
+        let v = pad.read(dt);
+        Some([v[0], v[1], v[2], pad.yaw])
+    };
+    let (trial, _) = scenario.trial_with(mode, 0, Some(&mut live))?;
+    std::fs::create_dir_all(out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", out.display()))?;
+    let file = out.join(format!("{}_gamepad_input.csv", trial.mode));
+    std::fs::write(&file, grasp::commands_csv(&trial.commands))
+        .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", file.display()))?;
+    emit(&format!(
+        "{}: {} objects placed in {:.1} s, {} collision cycles; wrote {}",
+        trial.mode,
+        trial.placed,
+        trial.completion_time,
+        trial.collision_cycles,
+        file.display()
+    ));
+    Ok(())
+}
+
+#[cfg(not(feature = "gamepad"))]
+fn grasp_live(_config: &std::path::Path, _mode: &str, _out: &std::path::Path) -> anyhow::Result<()> {
+    anyhow::bail!("this build has no gamepad support: rebuild with `--features gamepad` (needs Debian's libudev-dev)")
 }

@@ -600,6 +600,17 @@ impl GraspScenario {
 
     /// One trial of one mode with the operator's noise seeded by `seed`.
     pub fn trial(&self, mode: &GraspModeConfig, seed: u64) -> Result<(Trial, Vec<Cycle>)> {
+        self.trial_with(mode, seed, None)
+    }
+
+    /// A trial driven live: `live(t)` gives cycle `t`'s `[vx, vy, vz, yaw]` (a gamepad, paced
+    /// by the caller), `None` to stop.
+    pub fn trial_with(
+        &self,
+        mode: &GraspModeConfig,
+        seed: u64,
+        live: Option<&mut dyn FnMut(usize) -> Option<[f64; 4]>>,
+    ) -> Result<(Trial, Vec<Cycle>)> {
         let c = &self.config;
         let mut problem_config = self.problem.clone();
         problem_config.problem.cost.extend(mode.extra_costs.iter().cloned());
@@ -675,26 +686,30 @@ impl GraspScenario {
         };
         // The operator's (or the recording's) yaw reaches the hooks through the shared cell;
         // every command is kept for `--record`.
-        struct Linked<'a> {
+        struct Linked<'a, 'b> {
             operator: &'a mut Operator,
             replay: Option<Vec<[f64; 4]>>,
+            live: Option<&'b mut dyn FnMut(usize) -> Option<[f64; 4]>>,
             yaw: Rc<RefCell<f64>>,
             dt: f64,
             commands: Vec<[f64; 4]>,
         }
-        impl InputSource for Linked<'_> {
+        impl InputSource for Linked<'_, '_> {
             fn next(&mut self, t: usize, phi: &[f64], h: &mut [f64]) -> bool {
-                let more = match &self.replay {
-                    Some(rows) => match rows.get(t) {
-                        Some(r) => {
-                            for k in 0..3 {
-                                h[k] = phi[k] + r[k] * self.dt;
-                            }
-                            self.operator.yaw = r[3];
-                            true
+                let command = match (&mut self.live, &self.replay) {
+                    (Some(live), _) => Some(live(t)),
+                    (None, Some(rows)) => Some(rows.get(t).copied()),
+                    (None, None) => None,
+                };
+                let more = match command {
+                    Some(Some(r)) => {
+                        for k in 0..3 {
+                            h[k] = phi[k] + r[k] * self.dt;
                         }
-                        None => false,
-                    },
+                        self.operator.yaw = r[3];
+                        true
+                    }
+                    Some(None) => false,
                     None => self.operator.next(t, phi, h),
                 };
                 *self.yaw.borrow_mut() = self.operator.yaw;
@@ -703,7 +718,7 @@ impl GraspScenario {
                 more
             }
         }
-        let mut input = Linked { operator: &mut operator, replay, yaw: operator_yaw, dt, commands: Vec::new() };
+        let mut input = Linked { operator: &mut operator, replay, live, yaw: operator_yaw, dt, commands: Vec::new() };
         let cycles = policy.run_with(&mut input, &mut hooks, &start, cycles_max, &mut |_| {})?;
         let state = state.borrow();
         let collision_cycles = state.clearance.iter().filter(|&&d| d < 0.0).count();
