@@ -30,6 +30,7 @@ use crate::model::collision::{PlacedShape, placed_shape, separation};
 use crate::problems::config::{Config, TaskConfig};
 use crate::problems::policy::{Cycle, CycleHooks, InputSource, PolicyLoop, TaskSpace};
 use crate::problems::{EndPoseProblem, TaskId};
+use crate::scenarios::mean_sd;
 use crate::scenarios::spray::ShaperConfig;
 use crate::solvers::Problem;
 use crate::{FrameId, FrameRequest, Kinematics, KinematicsError};
@@ -132,24 +133,7 @@ pub struct GraspModeConfig {
 
 /// Recorded operator commands: velocity (m/s) and gripper yaw (rad) per cycle.
 pub fn read_commands(file: &Path) -> Result<Vec<[f64; 4]>> {
-    let text = std::fs::read_to_string(file).with_context(|| format!("cannot read '{}'", file.display()))?;
-    let mut rows = Vec::new();
-    for (n, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') || (n == 0 && line.chars().any(|c| c.is_alphabetic())) {
-            continue;
-        }
-        let values: Vec<f64> = line
-            .split(',')
-            .map(|v| v.trim().parse())
-            .collect::<Result<_, _>>()
-            .with_context(|| format!("{}:{}: expected 'vx,vy,vz,yaw'", file.display(), n + 1))?;
-        match values[..] {
-            [vx, vy, vz, yaw] if values.iter().all(|v| v.is_finite()) => rows.push([vx, vy, vz, yaw]),
-            _ => bail!("{}:{}: expected four finite numbers 'vx,vy,vz,yaw'", file.display(), n + 1),
-        }
-    }
-    Ok(rows)
+    Ok(super::read_csv_rows(file, 4, "vx,vy,vz,yaw")?.into_iter().map(|r| [r[0], r[1], r[2], r[3]]).collect())
 }
 
 /// `vx,vy,vz,yaw` rows for [`read_commands`].
@@ -167,12 +151,7 @@ fn default_repulsion_radius() -> f64 {
 
 impl GraspConfig {
     pub fn from_file(file: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(file).with_context(|| format!("cannot read '{}'", file.display()))?;
-        let document = serde_yaml_ng::Deserializer::from_str(&text);
-        serde_path_to_error::deserialize(document).map_err(|e| {
-            let path = e.path().to_string();
-            anyhow::anyhow!("{}: {path}: {}", file.display(), e.into_inner())
-        })
+        super::read_yaml(file)
     }
 }
 
@@ -743,12 +722,6 @@ impl GraspScenario {
         };
         Ok((trial, cycles))
     }
-}
-
-fn mean_sd(values: &[f64]) -> (f64, f64) {
-    let n = values.len().max(1) as f64;
-    let mean = values.iter().sum::<f64>() / n;
-    (mean, (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt())
 }
 
 /// Runs `trials` trials of every mode (seeds `seed`, `seed + 1`, ...).

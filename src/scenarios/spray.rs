@@ -21,6 +21,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::problems::config::Config;
 use crate::problems::policy::{Cycle, PolicyLoop, RecordedInput, TaskSpace};
+use crate::scenarios::mean_sd;
 use crate::{FrameId, FrameRequest, Kinematics, KinematicsError};
 
 /// The scenario file.
@@ -109,12 +110,7 @@ pub struct ShaperConfig {
 
 impl SprayConfig {
     pub fn from_file(file: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(file).with_context(|| format!("cannot read '{}'", file.display()))?;
-        let document = serde_yaml_ng::Deserializer::from_str(&text);
-        serde_path_to_error::deserialize(document).map_err(|e| {
-            let path = e.path().to_string();
-            anyhow::anyhow!("{}: {path}: {}", file.display(), e.into_inner())
-        })
+        super::read_yaml(file)
     }
 }
 
@@ -189,8 +185,8 @@ impl TaskSpace for Wall {
 /// Reads the human input: CSV rows `a,b` (a header line is allowed), or, for a `.json` file, an
 /// array of `[a, b]` points.
 pub fn read_input(file: &Path) -> Result<Vec<Vec<f64>>> {
-    let text = std::fs::read_to_string(file).with_context(|| format!("cannot read input '{}'", file.display()))?;
     if file.extension().is_some_and(|e| e == "json") {
+        let text = std::fs::read_to_string(file).with_context(|| format!("cannot read input '{}'", file.display()))?;
         let points: Vec<[f64; 2]> = serde_json::from_str(&text)
             .with_context(|| format!("'{}' must hold a JSON array of [a, b] points", file.display()))?;
         if let Some(i) = points.iter().position(|p| !p.iter().all(|v| v.is_finite())) {
@@ -201,26 +197,7 @@ pub fn read_input(file: &Path) -> Result<Vec<Vec<f64>>> {
         }
         return Ok(points.into_iter().map(|p| p.to_vec()).collect());
     }
-    let mut points = Vec::new();
-    for (line_number, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') || (line_number == 0 && line.chars().any(|c| c.is_alphabetic())) {
-            continue;
-        }
-        let values: Vec<f64> = line
-            .split(',')
-            .map(|v| v.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .with_context(|| format!("{}:{}: expected two numbers 'a,b'", file.display(), line_number + 1))?;
-        if values.len() != 2 || !values.iter().all(|v| v.is_finite()) {
-            bail!("{}:{}: expected two finite numbers 'a,b', got '{line}'", file.display(), line_number + 1);
-        }
-        points.push(values);
-    }
-    if points.is_empty() {
-        bail!("'{}' holds no input point", file.display());
-    }
-    Ok(points)
+    super::read_csv_rows(file, 2, "a,b")
 }
 
 /// The bundled human path, deterministic, shaped like the paper's Fig. 5: a coarse serpentine
@@ -350,13 +327,6 @@ pub fn mean_step(points: &[Vec<f64>]) -> f64 {
     let total: f64 =
         points.windows(2).map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt()).sum();
     total / (points.len().saturating_sub(1)).max(1) as f64
-}
-
-fn mean_sd(values: &[f64]) -> (f64, f64) {
-    let n = values.len().max(1) as f64;
-    let mean = values.iter().sum::<f64>() / n;
-    let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
-    (mean, var.sqrt())
 }
 
 fn median(values: &mut [f64]) -> f64 {
