@@ -150,8 +150,15 @@ fn kinematics_benchmark_reports_json() {
 
 #[test]
 fn solve_every_bundled_config_and_check_prints_the_composition() {
-    for name in ["lwr_reach", "spray_pose", "spray_avoid_sprayed", "lwr_collision_reach"] {
-        let config = repo(&format!("configs/problems/{name}.yaml"));
+    let mut configs: Vec<String> = std::fs::read_dir(repo("configs/problems"))
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .map(|p| p.display().to_string())
+        .collect();
+    configs.sort();
+    for config in configs {
+        let name = &config;
         let report = json_of(&oxotica(&["solve", &config, "--json"]));
         assert_eq!(report["summary"]["success_rate"], 1.0, "{name}: {report}");
         assert_eq!(report["solves"][0]["status"], "Converged", "{name}");

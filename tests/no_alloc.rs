@@ -1,10 +1,11 @@
-//! The hot path allocates nothing after set-up: evaluating a spraying-like set of maps (with
+//! The hot path allocates nothing after set-up: evaluating the spraying problem (with
 //! 469 AvoidLookAtSphere rows), goals and kinematics included, under a counting global allocator.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
 use oxotica::commands::bench::{SPRAY_NOMINAL, SprayFixture};
+use oxotica::solvers::Problem;
 
 /// Counts the allocations of the current thread (tests run in parallel threads).
 struct Counting;
@@ -40,8 +41,9 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn evaluating_the_spraying_set_allocates_nothing() {
-    let mut fixture = SprayFixture::new(469).unwrap();
-    assert_eq!(fixture.rows[6], 469, "one AvoidLookAtSphere row per history point");
+    let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/problems/spray_tracking.yaml");
+    let mut fixture = SprayFixture::new(&config, 469).unwrap();
+    assert_eq!(fixture.problem.inequality().len(), 2 + 469, "GazeAt and one AvoidLookAtSphere row per point");
     fixture.evaluate(&SPRAY_NOMINAL).unwrap();
     let before = allocations();
     for step in 0..10 {
@@ -51,7 +53,8 @@ fn evaluating_the_spraying_set_allocates_nothing() {
     }
     let allocations = allocations() - before;
     assert_eq!(allocations, 0, "the hot path allocated {allocations} times");
-    assert!(fixture.phi.iter().all(|v| v.is_finite()) && fixture.jacobian.iter().any(|&v| v != 0.0));
+    assert!(fixture.problem.cost_residual().iter().all(|v| v.is_finite()));
+    assert!(fixture.problem.inequality_jacobian().iter().any(|&v| v != 0.0));
 }
 
 #[test]

@@ -186,8 +186,15 @@ fn yaml_syntax_errors_give_a_location() {
 #[test]
 fn every_bundled_config_solves() {
     oxotica::link_plugins();
-    for name in ["lwr_reach", "spray_pose", "spray_avoid_sprayed", "lwr_collision_reach"] {
-        let file = repo(&format!("configs/problems/{name}.yaml"));
+    let mut files: Vec<PathBuf> = std::fs::read_dir(repo("configs/problems"))
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 6, "{files:?}");
+    for file in files {
+        let name = file.display().to_string();
         let mut composed = oxotica::problems::load(&file).unwrap();
         let start = composed.problem.start().to_vec();
         let result = composed.solver.solve(&mut composed.problem, &start);

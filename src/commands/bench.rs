@@ -15,8 +15,12 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use serde::Serialize;
 
-use crate::model::{Goal, TaskMap};
-use crate::testing::TestEnvironment;
+use std::path::Path;
+
+use crate::model::Goal;
+use crate::problems::config::{Config, TaskConfig};
+use crate::problems::{EndPoseProblem, TaskId};
+use crate::solvers::Problem;
 use crate::{Kinematics, Robot};
 
 #[derive(Debug, clap::Args)]
@@ -115,75 +119,65 @@ pub fn kinematics(args: &KinematicsBenchArgs) -> Result<KinematicsBenchReport> {
     })
 }
 
-/// The spraying cost and constraint maps: name, parameters, and the goal the policy loop sets
-/// each cycle (the target point, the wall direction, the nominal posture; `None`: no goal).
-pub const SPRAY_SET: [(&str, &str, Option<&[f64]>); 7] = [
-    ("LookAt", "frame: lwr_spray_nozzle", Some(&SPRAY_TARGET)),
-    ("EffAxisAlign", "frame: lwr_spray_nozzle\ndirection: [1, 0, 0]", Some(&[1.0, 0.0, 0.0])),
-    ("StandoffDist", "frame: lwr_spray_nozzle\ndistance: 0.3", Some(&SPRAY_TARGET)),
-    ("JointPose", "nominal: [0.0, 0.5, 0.0, -1.2, 0.0, 0.8, 0.0]", Some(&SPRAY_NOMINAL)),
-    ("MotionSmooth", "weights: [1.0, 0.1, 0.01]", None),
-    ("GazeAt", "frame: lwr_spray_nozzle\nhalf_angle: 0.35", Some(&SPRAY_TARGET)),
-    ("AvoidLookAtSphere", "frame: lwr_spray_nozzle\nradius: 0.05", None),
-];
-
+/// The goal the policy loop gives the spraying problem's target tasks each cycle.
 const SPRAY_TARGET: [f64; 3] = [1.0, 0.05, 0.7];
-/// The elbow-up posture the spraying set is evaluated around.
-pub const SPRAY_NOMINAL: [f64; 7] = [0.0, 0.5, 0.0, -1.2, 0.0, 0.8, 0.0];
+/// The tasks of `configs/problems/spray_tracking.yaml` that take the target point.
+const SPRAY_GOAL_TASKS: [&str; 3] = ["look", "standoff", "cone"];
+/// A spraying posture the set is evaluated around.
+pub const SPRAY_NOMINAL: [f64; 7] = [0.0, -0.4, 0.0, 0.8, 0.0, -0.4, 0.0];
 
-/// The spraying set on the LWR with a history of `points` sprayed points on a wall at x = 1 m,
-/// set up once, with stacked `phi` and Jacobian buffers: what one evaluation of a spraying
-/// problem does, for the benchmark and the allocation test.
+/// The spraying problem the policy loop solves (`configs/problems/spray_tracking.yaml`: LookAt,
+/// EffAxisAlign, StandoffDist, JointPose, MotionSmooth, GazeAt) with the inequality
+/// formulation's AvoidLookAtSphere row for each of `points` sprayed points on the wall: what one
+/// evaluation of a spraying cycle does, for the benchmark and the allocation test.
 pub struct SprayFixture {
-    pub env: TestEnvironment,
-    pub maps: Vec<Box<dyn TaskMap>>,
-    pub rows: Vec<usize>,
-    pub phi: Vec<f64>,
-    pub jacobian: nalgebra::DMatrix<f64>,
+    pub problem: EndPoseProblem,
+    goals: Vec<TaskId>,
 }
 
 impl SprayFixture {
-    pub fn new(points: usize) -> Result<Self> {
-        let robot = Arc::new(Robot::from_urdf_str(crate::KUKA_LWR_URDF)?);
-        let mut env = TestEnvironment::new(robot);
-        env.history.reserve(points);
+    pub fn new(config: &Path, points: usize) -> Result<Self> {
+        crate::link_plugins();
+        let mut parsed = Config::from_file(config)?;
+        parsed.problem.inequality.push(TaskConfig {
+            map: "AvoidLookAtSphere".into(),
+            name: Some("sprayed".into()),
+            rho: None,
+            goal: None,
+            params: serde_yaml_ng::from_str("{frame: lwr_spray_nozzle, radius: 0.05}")?,
+        });
+        let mut problem = crate::problems::compose(parsed, config)?.problem;
+        let history = problem.history_mut();
+        history.reserve(points);
         for k in 0..points {
             let s = k as f64 / points.max(1) as f64;
-            env.history.log(nalgebra::Point3::new(1.0, -0.6 + 1.2 * s, 0.4 + 0.3 * (20.0 * s).sin()));
+            history.log(nalgebra::Point3::new(1.0, -0.5 + s, 0.4 + 0.3 * (20.0 * s).sin()));
         }
-        let mut maps = Vec::with_capacity(SPRAY_SET.len());
-        for (name, params, _) in SPRAY_SET {
-            let plugin = crate::task_map_plugin(name)?;
-            let mut map = (plugin.build)(&serde_yaml_ng::from_str(params)?)?;
-            env.setup(map.as_mut())?;
-            maps.push(map);
-        }
-        env.update(&SPRAY_NOMINAL);
-        let rows: Vec<usize> = maps.iter().map(|m| m.dim(&env.context())).collect();
-        let total = rows.iter().sum();
-        let jacobian = nalgebra::DMatrix::zeros(total, SPRAY_NOMINAL.len());
-        Ok(SprayFixture { env, maps, rows, phi: vec![0.0; total], jacobian })
+        let goals = SPRAY_GOAL_TASKS.iter().map(|t| problem.task_id(t)).collect::<Result<_, _>>()?;
+        let mut fixture = SprayFixture { problem, goals };
+        fixture.evaluate(&SPRAY_NOMINAL)?; // sizes the blocks
+        Ok(fixture)
     }
 
-    /// Sets the goals, runs the kinematics at `x` and fills the stacked `phi` and Jacobian.
+    /// Sets the goals and evaluates every row and Jacobian at `x` (kinematics included).
     pub fn evaluate(&mut self, x: &[f64]) -> Result<()> {
-        self.env.kinematics.update(x)?;
-        self.env.kinematics.update_jacobians();
-        let ctx = self.env.context();
-        let mut offset = 0;
-        for ((map, &m), (_, _, goal)) in self.maps.iter_mut().zip(&self.rows).zip(SPRAY_SET) {
-            if let Some(goal) = goal {
-                map.set_goal(Goal::Values(goal))?;
-            }
-            map.update(&ctx, &mut self.phi[offset..offset + m], Some(self.jacobian.rows_mut(offset, m)));
-            offset += m;
+        for &task in &self.goals {
+            self.problem.set_goal_of(task, Goal::Values(&SPRAY_TARGET))?;
         }
-        Ok(())
+        Ok(self.problem.evaluate(x, true)?)
+    }
+
+    /// Rows of the cost, equality and inequality blocks together.
+    pub fn rows(&self) -> usize {
+        self.problem.cost_residual().len() + self.problem.equality().len() + self.problem.inequality().len()
     }
 }
 
 #[derive(Debug, clap::Args)]
 pub struct TaskMapsBenchArgs {
+    /// The spraying problem.
+    #[arg(long, default_value = "configs/problems/spray_tracking.yaml")]
+    pub config: std::path::PathBuf,
     /// Points in the environment history (AvoidLookAtSphere rows).
     #[arg(long, default_value_t = 469)]
     pub points: usize,
@@ -196,7 +190,7 @@ pub struct TaskMapsBenchArgs {
 #[derive(Debug, Serialize)]
 pub struct TaskMapsBenchReport {
     pub benchmark: &'static str,
-    pub maps: Vec<&'static str>,
+    pub maps: Vec<String>,
     pub history_points: usize,
     pub rows: usize,
     pub samples: usize,
@@ -206,19 +200,19 @@ pub struct TaskMapsBenchReport {
 }
 
 pub fn task_maps(args: &TaskMapsBenchArgs) -> Result<TaskMapsBenchReport> {
-    let mut fixture = SprayFixture::new(args.points)?;
-    let robot = fixture.env.kinematics.robot().clone();
+    let mut fixture = SprayFixture::new(&args.config, args.points)?;
+    let robot = fixture.problem.kinematics().robot().clone();
     let mut rng = StdRng::seed_from_u64(11);
     let states: Vec<Vec<f64>> = (0..256).map(|_| crate::testing::random_state(&robot, &mut rng)).collect();
     let evaluation = time_per_call(args.samples, args.batch, |i| {
         fixture.evaluate(black_box(&states[i % states.len()])).expect("valid states");
-        black_box(&fixture.jacobian);
+        black_box(fixture.problem.inequality_jacobian());
     });
     Ok(TaskMapsBenchReport {
         benchmark: "task_maps_spray_set",
-        maps: SPRAY_SET.iter().map(|(name, _, _)| *name).collect(),
+        maps: fixture.problem.tasks().iter().map(|t| t.map_name.clone()).collect(),
         history_points: args.points,
-        rows: fixture.rows.iter().sum(),
+        rows: fixture.rows(),
         samples: args.samples,
         calls_per_sample: args.batch,
         evaluation,

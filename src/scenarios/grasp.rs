@@ -220,6 +220,8 @@ pub struct GraspState {
     /// The grasp frame's pose after the last solve.
     pub grasp_pose: Isometry3<f64>,
     pub posts: Vec<(ObjectId, PlacedShape, Isometry3<f64>)>,
+    /// A point-sized ball, for distances from a point to the obstacles (built once).
+    probe: PlacedShape,
     /// Per cycle: the smallest signed distance between the robot and the scene (m).
     pub clearance: Vec<f64>,
     pub attach_times: Vec<f64>,
@@ -256,12 +258,11 @@ impl GraspState {
     /// Closest point of every obstacle (posts and the objects other than `except`) to `p`,
     /// with its distance.
     pub fn obstacle_points(&self, p: &Point3<f64>, except: Option<usize>) -> Vec<(Point3<f64>, f64)> {
-        let probe =
-            placed_shape(&crate::model::Geometry::Sphere { radius: 1e-6 }, &Isometry3::identity()).expect("a sphere");
+        let probe = &self.probe;
         let at = Isometry3::translation(p.x, p.y, p.z);
         let mut out = Vec::new();
         for (_, shape, pose) in &self.posts {
-            if let Some(s) = separation(&probe, &at, shape, pose) {
+            if let Some(s) = separation(probe, &at, shape, pose) {
                 out.push((s.point_b, s.distance));
             }
         }
@@ -269,7 +270,7 @@ impl GraspState {
             if o.in_bin || Some(i) == except || Some(i) == self.held {
                 continue;
             }
-            if let Some(s) = separation(&probe, &at, &o.shape, &o.pose) {
+            if let Some(s) = separation(probe, &at, &o.shape, &o.pose) {
                 out.push((s.point_b, s.distance));
             }
         }
@@ -566,6 +567,8 @@ impl GraspScenario {
             placed: 0,
             grasp_pose: Isometry3::identity(),
             posts,
+            probe: placed_shape(&crate::model::Geometry::Sphere { radius: 1e-6 }, &Isometry3::identity())
+                .expect("a sphere has a shape"),
             clearance: Vec::new(),
             attach_times: Vec::new(),
         })

@@ -19,6 +19,7 @@ use anyhow::{Context, Result, bail};
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::commands::solve::median;
 use crate::problems::config::Config;
 use crate::problems::policy::{Cycle, PolicyLoop, RecordedInput, TaskSpace};
 use crate::scenarios::mean_sd;
@@ -327,10 +328,6 @@ pub fn mean_step(points: &[Vec<f64>]) -> f64 {
     let total: f64 =
         points.windows(2).map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt()).sum();
     total / (points.len().saturating_sub(1)).max(1) as f64
-}
-
-fn median(values: &mut [f64]) -> f64 {
-    crate::commands::solve::median(values)
 }
 
 pub fn metrics(mode: &str, cycles: &[Cycle], deposition: &Deposition, area: &AreaConfig, layer: f64) -> SprayMetrics {
