@@ -4,21 +4,21 @@
 //!
 //! oxotica: optimisation-based robot motion and shared autonomy, in the style of EXOTica.
 //!
-//! This facade re-exports the workspace crates and holds the command implementations behind
-//! the `oxotica` CLI. It also references every plugin crate so that their `inventory`
-//! registrations are linked into any binary that uses oxotica.
+//! This facade is the one crate a user depends on: it re-exports the workspace's library
+//! crates and nothing else (no command line, plots or experiments: those are `cli/` and
+//! `experiments/`). Depending on it links every built-in plugin.
 
+pub use oxotica_autonomy as autonomy;
 pub use oxotica_core as model;
 pub use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError, ModelError, Robot, RobotModel};
 pub use oxotica_problems as problems;
 pub use oxotica_solvers as solvers;
 pub use oxotica_task_maps as task_maps;
 
-pub mod commands;
-#[cfg(feature = "gamepad")]
-pub mod gamepad;
-pub mod plots;
-pub mod scenarios;
+pub use oxotica_autonomy::InputShaperPlugin;
+pub use oxotica_core::plugin::{FromParams, Plugin};
+pub use oxotica_core::{TaskMap, TaskMapPlugin};
+pub use oxotica_solvers::SolverPlugin;
 
 /// For plugin authors: register with `oxotica::inventory::submit!` (same registry as the
 /// built-in plugins, no extra dependency).
@@ -27,22 +27,26 @@ pub use oxotica_core::inventory;
 /// The finite-difference Jacobian suite and a test environment for maps.
 pub use oxotica_core::testing;
 
-/// Every registered solver, sorted by name.
-pub fn solver_plugins() -> Vec<&'static oxotica_solvers::SolverPlugin> {
-    oxotica_solvers::link();
-    oxotica_solvers::solver_plugins()
-}
-
-/// Every registered task map, sorted by name (the plugin crates are linked by this facade).
-pub fn task_map_plugins() -> Vec<&'static oxotica_core::TaskMapPlugin> {
-    link_plugins();
-    oxotica_core::task_map::task_map_plugins()
+/// Every registered task map, sorted by name (the built-in ones included).
+pub fn task_map_plugins() -> Vec<&'static TaskMapPlugin> {
+    oxotica_task_maps::link();
+    TaskMapPlugin::all()
 }
 
 /// The task map registered under `name`; the error lists the registered names.
-pub fn task_map_plugin(name: &str) -> Result<&'static oxotica_core::TaskMapPlugin, oxotica_core::ParamError> {
-    link_plugins();
-    oxotica_core::task_map::task_map_plugin(name)
+pub fn task_map_plugin(name: &str) -> Result<&'static TaskMapPlugin, oxotica_core::ParamError> {
+    oxotica_task_maps::link();
+    TaskMapPlugin::find(name)
+}
+
+/// Every registered solver, sorted by name.
+pub fn solver_plugins() -> Vec<&'static SolverPlugin> {
+    SolverPlugin::all()
+}
+
+/// Every registered input shaper, sorted by name.
+pub fn input_shaper_plugins() -> Vec<&'static InputShaperPlugin> {
+    InputShaperPlugin::all()
 }
 
 /// The bundled KUKA LWR 4 model (`configs/robots/kuka_lwr.urdf`), for commands and benchmarks
@@ -51,17 +55,3 @@ pub const KUKA_LWR_URDF: &str = include_str!("../configs/robots/kuka_lwr.urdf");
 
 /// Tip frame of the bundled LWR.
 pub const KUKA_LWR_FLANGE: &str = "lwr_flange";
-
-/// Keeps every plugin crate's registrations in the binary (the linker drops crates nothing
-/// references, and their `inventory` entries with them).
-pub fn link_plugins() {
-    oxotica_task_maps::link();
-    oxotica_solvers::link();
-    oxotica_problems::link();
-}
-
-/// Every registered input shaper, sorted by name.
-pub fn input_shaper_plugins() -> Vec<&'static oxotica_core::InputShaperPlugin> {
-    link_plugins();
-    oxotica_core::input_shaper::input_shaper_plugins()
-}

@@ -1,4 +1,11 @@
-//! oxotica-core: the robot model from URDF and its kinematics with analytic Jacobians.
+//! oxotica-core: the robot model from URDF and its kinematics with analytic Jacobians, the
+//! scene (objects and the environment history `e_{0:t}` as plain data), the parry3d collision
+//! boundary, the [`TaskMap`] contract, the one plugin mechanism every kind uses
+//! ([`plugin`]), and the finite-difference Jacobian suite ([`testing`]).
+//!
+//! It depends on no other oxotica crate and on no file format beyond URDF: plugin parameters
+//! arrive through serde (any format), never as YAML values. Problems, solvers, shared autonomy
+//! and command-line code live in the crates above it.
 //!
 //! ```no_run
 //! use std::sync::Arc;
@@ -15,8 +22,8 @@
 
 pub mod collision;
 pub mod error;
-pub mod input_shaper;
 pub mod kinematics;
+pub mod params;
 pub mod plugin;
 pub mod robot;
 pub mod scene;
@@ -24,11 +31,11 @@ pub mod task_map;
 pub mod testing;
 
 pub use error::{KinematicsError, ModelError, ParamError};
-pub use input_shaper::{FromShaperParams, InputShaper, InputShaperPlugin};
 pub use kinematics::{FrameId, FrameRequest, Kinematics};
+pub use plugin::{ExampleParams, FromParams, Plugin};
 pub use robot::{CollisionShape, Geometry, Joint, JointDrive, JointKind, Link, Mimic, Robot, RobotModel};
 pub use scene::{EnvironmentHistory, ObjectId, Scene, SceneError, SceneObject};
-pub use task_map::{EvalContext, FromParams, Goal, GoalError, RecentStates, TaskMap, TaskMapError, TaskMapPlugin};
+pub use task_map::{EvalContext, Goal, GoalError, RecentStates, TaskMap, TaskMapError, TaskMapPlugin};
 
 /// Re-exported so that plugin crates register with the same `inventory` as the registry.
 pub use inventory;

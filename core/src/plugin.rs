@@ -1,26 +1,165 @@
-//! What every plugin registry shares: listing its plugins by name and finding one by name with
-//! an error that lists the others.
+//! The one plugin mechanism every kind shares (task maps here; solvers and input shapers in
+//! their crates): a kind's plugin type, its registration through `inventory`, listing and
+//! finding plugins by name, and building one from a typed parameter block.
+//!
+//! A kind is declared once with [`plugin_kind!`]:
+//! ```ignore
+//! oxotica_core::plugin_kind! {
+//!     /// A registered solver plugin.
+//!     pub struct SolverPlugin for dyn Solver, kind "solver"
+//! }
+//! ```
+//! and a plugin is one `inventory::submit!` beside its struct, which implements [`FromParams`]:
+//! ```ignore
+//! inventory::submit! { SolverPlugin::new::<MySolver>("MySolver", "One line.", "max_iterations: 10\n") }
+//! ```
+//!
+//! Parameters are format-neutral: a plugin deserialises its `Params` (serde, with
+//! `deny_unknown_fields`) from any `erased_serde::Deserializer`: a YAML config's value, a
+//! Python dict, JSON. The YAML side lives in `oxotica-problems`' config module.
+
+use serde::de::DeserializeOwned;
 
 use crate::error::ParamError;
 
-/// A registered plugin with a name.
-pub trait Named: Sync + 'static {
-    fn plugin_name(&self) -> &'static str;
+pub use erased_serde;
+
+/// Something built from a typed parameter block: every plugin of every kind.
+pub trait FromParams: Sized {
+    /// The parameter block (`#[serde(deny_unknown_fields)]`, so typos are errors).
+    type Params: DeserializeOwned;
+    fn from_params(params: Self::Params) -> Result<Self, ParamError>;
 }
 
-/// The plugins, sorted by name.
-pub fn sorted<P: Named>(plugins: impl IntoIterator<Item = &'static P>) -> Vec<&'static P> {
-    let mut plugins: Vec<_> = plugins.into_iter().collect();
-    plugins.sort_by_key(|p| p.plugin_name());
+/// A plugin's example parameter block.
+#[derive(Clone, Copy)]
+pub enum ExampleParams {
+    /// Written out (YAML text): for plugins whose parameters have no defaults (frame names).
+    Text(&'static str),
+    /// The `Params::default()`: the example and the defaults cannot drift apart.
+    Defaults(fn() -> Box<dyn erased_serde::Serialize>),
+}
+
+/// What every generated plugin type offers; [`all`] and [`find`] work on any kind.
+pub trait Plugin: Sync + 'static {
+    /// What a plugin builds: `dyn TaskMap`, `dyn Solver`, `dyn InputShaper`.
+    type Object: ?Sized;
+    /// The kind's name in messages: "task map", "solver", "input shaper".
+    const KIND: &'static str;
+    fn name(&self) -> &'static str;
+    /// One line: what the plugin is.
+    fn doc(&self) -> &'static str;
+    fn example(&self) -> ExampleParams;
+    /// Builds the plugin from a parameter block in any serde format.
+    fn build(&self, params: &mut dyn erased_serde::Deserializer<'_>) -> Result<Box<Self::Object>, ParamError>;
+}
+
+/// Every registered plugin of a kind, sorted by name.
+pub fn all<P: Plugin + inventory::Collect>() -> Vec<&'static P> {
+    let mut plugins: Vec<&'static P> = inventory::iter::<P>.into_iter().collect();
+    plugins.sort_by_key(|p| p.name());
     plugins
 }
 
-/// The plugin called `name`; the error names the `kind` ("task map", "solver") and lists
-/// every registered name.
-pub fn find<P: Named>(plugins: Vec<&'static P>, name: &str, kind: &str) -> Result<&'static P, ParamError> {
-    if let Some(&plugin) = plugins.iter().find(|p| p.plugin_name() == name) {
+/// The plugin of a kind registered under `name`; the error names the kind and lists every
+/// registered name.
+pub fn find<P: Plugin + inventory::Collect>(name: &str) -> Result<&'static P, ParamError> {
+    let plugins = all::<P>();
+    if let Some(&plugin) = plugins.iter().find(|p| p.name() == name) {
         return Ok(plugin);
     }
-    let names: Vec<&str> = plugins.iter().map(|p| p.plugin_name()).collect();
+    let names: Vec<&str> = plugins.iter().map(|p| p.name()).collect();
+    let kind = P::KIND;
     Err(ParamError::at("", format!("unknown {kind} '{name}'; registered {kind}s: {}", names.join(", "))))
+}
+
+/// Deserialises a parameter block, naming the offending key (`weights[2]`) on error.
+pub fn parse_params<P: DeserializeOwned>(params: &mut dyn erased_serde::Deserializer<'_>) -> Result<P, ParamError> {
+    serde_path_to_error::deserialize(params).map_err(|e| {
+        let path = e.path().to_string();
+        let path = if path == "." { String::new() } else { path };
+        ParamError::at(path, e.into_inner().to_string())
+    })
+}
+
+/// Declares a plugin kind: the plugin struct for `dyn Trait`, its `inventory` collection, its
+/// [`Plugin`] impl, and `new` (example as text) / `with_defaults` (example from
+/// `Params::default()`) constructors for registrations, plus `all()` and `find(name)`.
+#[macro_export]
+macro_rules! plugin_kind {
+    ($(#[$meta:meta])* $vis:vis struct $plugin:ident for dyn $object:path, kind $kind:literal) => {
+        $(#[$meta])*
+        $vis struct $plugin {
+            pub name: &'static str,
+            /// One line: what the plugin is.
+            pub doc: &'static str,
+            pub example: $crate::plugin::ExampleParams,
+            build: fn(
+                &mut dyn $crate::plugin::erased_serde::Deserializer<'_>,
+            ) -> ::std::result::Result<Box<dyn $object>, $crate::ParamError>,
+        }
+
+        impl $plugin {
+            /// A registration whose example parameter block is written out (YAML text).
+            pub const fn new<T: $crate::plugin::FromParams + $object + 'static>(
+                name: &'static str,
+                doc: &'static str,
+                example_params: &'static str,
+            ) -> Self {
+                $plugin { name, doc, example: $crate::plugin::ExampleParams::Text(example_params), build: Self::build_as::<T> }
+            }
+
+            /// A registration whose example is `T::Params::default()`.
+            pub const fn with_defaults<T>(name: &'static str, doc: &'static str) -> Self
+            where
+                T: $crate::plugin::FromParams + $object + 'static,
+                T::Params: Default + $crate::plugin::erased_serde::Serialize + 'static,
+            {
+                $plugin {
+                    name,
+                    doc,
+                    example: $crate::plugin::ExampleParams::Defaults(|| Box::new(T::Params::default())),
+                    build: Self::build_as::<T>,
+                }
+            }
+
+            fn build_as<T: $crate::plugin::FromParams + $object + 'static>(
+                params: &mut dyn $crate::plugin::erased_serde::Deserializer<'_>,
+            ) -> ::std::result::Result<Box<dyn $object>, $crate::ParamError> {
+                Ok(Box::new(T::from_params($crate::plugin::parse_params(params)?)?))
+            }
+
+            /// Every registered plugin of this kind, sorted by name.
+            pub fn all() -> Vec<&'static Self> {
+                $crate::plugin::all::<Self>()
+            }
+
+            /// The plugin registered under `name`; the error lists the registered names.
+            pub fn find(name: &str) -> ::std::result::Result<&'static Self, $crate::ParamError> {
+                $crate::plugin::find::<Self>(name)
+            }
+        }
+
+        impl $crate::plugin::Plugin for $plugin {
+            type Object = dyn $object;
+            const KIND: &'static str = $kind;
+            fn name(&self) -> &'static str {
+                self.name
+            }
+            fn doc(&self) -> &'static str {
+                self.doc
+            }
+            fn example(&self) -> $crate::plugin::ExampleParams {
+                self.example
+            }
+            fn build(
+                &self,
+                params: &mut dyn $crate::plugin::erased_serde::Deserializer<'_>,
+            ) -> ::std::result::Result<Box<dyn $object>, $crate::ParamError> {
+                (self.build)(params)
+            }
+        }
+
+        $crate::inventory::collect!($plugin);
+    };
 }

@@ -10,12 +10,10 @@
 //! ```ignore
 //! inventory::submit! { TaskMapPlugin::new::<EffPos>("EffPos", "Position of a frame minus its goal.", EFF_POS_EXAMPLE) }
 //! ```
-//! where `EffPos: FromParams` builds it from its YAML parameter block.
+//! where `EffPos: FromParams` builds it from its parameter block ([`crate::plugin`]).
 
 use nalgebra::{DMatrixViewMut, Isometry3, Matrix6xX, Point3, UnitQuaternion, Vector3};
-use serde::de::DeserializeOwned;
-
-use crate::error::{KinematicsError, ParamError};
+use crate::error::KinematicsError;
 use crate::kinematics::Kinematics;
 use crate::scene::{Scene, SceneError};
 
@@ -170,67 +168,10 @@ pub trait TaskMap: Send {
     }
 }
 
-/// A map built from its YAML parameter block (`#[serde(deny_unknown_fields)]` on `Params`).
-pub trait FromParams: TaskMap + Sized + 'static {
-    type Params: DeserializeOwned;
-    fn from_params(params: Self::Params) -> Result<Self, ParamError>;
-}
-
-/// A registered task-map plugin.
-pub struct TaskMapPlugin {
-    pub name: &'static str,
-    /// One line: what `phi` is.
-    pub doc: &'static str,
-    /// A parameter block that builds the map on the bundled LWR (YAML text).
-    pub example_params: &'static str,
-    pub build: fn(&serde_yaml_ng::Value) -> Result<Box<dyn TaskMap>, ParamError>,
-}
-
-impl TaskMapPlugin {
-    pub const fn new<T: FromParams>(name: &'static str, doc: &'static str, example_params: &'static str) -> Self {
-        TaskMapPlugin { name, doc, example_params, build: build_from_yaml::<T> }
-    }
-
-    /// Builds the map from its example parameters.
-    pub fn build_example(&self) -> Result<Box<dyn TaskMap>, ParamError> {
-        let value: serde_yaml_ng::Value = serde_yaml_ng::from_str(self.example_params)
-            .map_err(|e| ParamError::at("", format!("example params of {} are not YAML: {e}", self.name)))?;
-        (self.build)(&value)
-    }
-}
-
-inventory::collect!(TaskMapPlugin);
-
-/// Deserialises a plugin's parameter block, naming the offending key on error.
-pub fn parse_params<P: DeserializeOwned>(value: &serde_yaml_ng::Value) -> Result<P, ParamError> {
-    let empty = serde_yaml_ng::Value::Mapping(Default::default());
-    let value = if value.is_null() { &empty } else { value };
-    serde_path_to_error::deserialize(value).map_err(|e| {
-        let path = e.path().to_string();
-        let path = if path == "." { String::new() } else { path };
-        ParamError::at(path, e.into_inner().to_string())
-    })
-}
-
-fn build_from_yaml<T: FromParams>(value: &serde_yaml_ng::Value) -> Result<Box<dyn TaskMap>, ParamError> {
-    let params = parse_params::<T::Params>(value)?;
-    Ok(Box::new(T::from_params(params)?))
-}
-
-impl crate::plugin::Named for TaskMapPlugin {
-    fn plugin_name(&self) -> &'static str {
-        self.name
-    }
-}
-
-/// Every registered task map, sorted by name.
-pub fn task_map_plugins() -> Vec<&'static TaskMapPlugin> {
-    crate::plugin::sorted(inventory::iter::<TaskMapPlugin>)
-}
-
-/// The plugin registered under `name`; the error lists the registered names.
-pub fn task_map_plugin(name: &str) -> Result<&'static TaskMapPlugin, ParamError> {
-    crate::plugin::find(task_map_plugins(), name, "task map")
+crate::plugin_kind! {
+    /// A registered task-map plugin: its name, one-line doc (what `phi` is), an example
+    /// parameter block that builds it on the bundled LWR, and its builder.
+    pub struct TaskMapPlugin for dyn TaskMap, kind "task map"
 }
 
 /// Writes row `row` of `out` as `a . J_v[:, k] + b . J_w[:, k]` for every column `k` of the

@@ -1,16 +1,18 @@
 //! Builds a problem and its solver from a [`Config`]: the robot from its URDF, the scene
 //! objects, every task map from the registry, the solver from the registry. Every error names
 //! the file and the YAML path of the entry at fault.
+//!
+//! The built-in task maps are linked here, so a config finds them with no set-up call.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use oxotica_core::task_map::task_map_plugin;
-use oxotica_core::{Geometry, Goal, Kinematics, ParamError, Robot, Scene};
-use oxotica_solvers::{Solver, solver_plugin};
+use oxotica_core::{Geometry, Goal, Robot, Scene, TaskMapPlugin};
+use oxotica_solvers::{Solver, SolverPlugin};
 
-use crate::config::{Config, ConfigError, GoalConfig, ProblemType, ShapeConfig, TaskConfig};
-use crate::end_pose::{EndPoseProblem, Task, TaskKind};
+use crate::config::{Config, ConfigError, GoalConfig, ProblemType, ShapeConfig, TaskConfig, build_plugin, join_path};
+use crate::end_pose::{EndPoseKind, EndPoseProblem};
+use crate::task_stack::{ProblemError, Task, TaskKind};
 
 /// A problem ready to solve, with the solver its config names.
 pub struct Composed {
@@ -27,9 +29,19 @@ pub fn load(file: &Path) -> Result<Composed, ConfigError> {
     compose(config, file)
 }
 
+/// The problem type a config names, as the domain type (a closed set: a new type is a new arm).
+fn end_pose_kind(kind: ProblemType) -> EndPoseKind {
+    match kind {
+        ProblemType::UnconstrainedEndPose => EndPoseKind::Unconstrained,
+        ProblemType::BoundedEndPose => EndPoseKind::Bounded,
+        ProblemType::EndPose => EndPoseKind::Constrained,
+    }
+}
+
 /// Builds the problem and solver of a parsed configuration found at `file` (paths in it are
 /// relative to the file's folder).
 pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
+    oxotica_task_maps::link();
     let err = |path: &str, message: String| ConfigError::new(file, path, message);
     let folder = file.parent().unwrap_or(Path::new("."));
 
@@ -45,26 +57,10 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     if let Some(base) = &config.robot.base {
         robot = robot.with_base_pose(base.to_isometry().map_err(|e| err("robot.base", e))?);
     }
-    let start = match &config.robot.start {
-        Some(start) => {
-            if start.len() != robot.dof() {
-                return Err(err(
-                    "robot.start",
-                    format!(
-                        "{} values given, the robot controls {} joints ({})",
-                        start.len(),
-                        robot.dof(),
-                        robot.controlled_joint_names().join(", ")
-                    ),
-                ));
-            }
-            if let Some(i) = start.iter().position(|v| !v.is_finite()) {
-                return Err(err(&format!("robot.start[{i}]"), "must be finite".into()));
-            }
-            start.clone()
-        }
-        None => vec![0.0; robot.dof()],
-    };
+    let start = config.robot.start.clone().unwrap_or_else(|| vec![0.0; robot.dof()]);
+    if let Some(i) = start.iter().position(|v| !v.is_finite()) {
+        return Err(err(&format!("robot.start[{i}]"), "must be finite".into()));
+    }
     let robot = Arc::new(robot);
 
     // Scene.
@@ -94,11 +90,8 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             }
         }
     }
-    if p.cost.is_empty() && p.equality.is_empty() && p.inequality.is_empty() {
-        return Err(err("problem", "no tasks: give at least one entry in cost, equality or inequality".into()));
-    }
-    let mut kinematics = Kinematics::new(robot.clone());
     let mut tasks = Vec::new();
+    let mut paths = Vec::new();
     for (key, kind, list) in [
         ("cost", TaskKind::Cost, &p.cost),
         ("equality", TaskKind::Equality, &p.equality),
@@ -106,18 +99,24 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     ] {
         for (i, entry) in list.iter().enumerate() {
             let at = format!("problem.{key}[{i}]");
-            let task = build_task(entry, kind, &mut kinematics, &scene)
-                .map_err(|(sub, message)| err(&format!("{at}{sub}"), message))?;
-            if tasks.iter().any(|t: &Task| t.name == task.name) {
-                return Err(err(
-                    &format!("{at}.name"),
-                    format!("task name '{}' is used twice; give each task its own name", task.name),
-                ));
-            }
-            tasks.push(task);
+            tasks.push(build_task(entry, kind).map_err(|(sub, message)| err(&format!("{at}{sub}"), message))?);
+            paths.push(at);
         }
     }
-    let mut problem = EndPoseProblem::new(p.kind, kinematics, scene, tasks, start, p.dt);
+    let mut problem = EndPoseProblem::new(end_pose_kind(p.kind), robot, scene, tasks, start, p.dt).map_err(|e| {
+        match &e {
+            ProblemError::DuplicateTask { index, .. } => err(&format!("{}.name", paths[*index]), e.to_string()),
+            ProblemError::Setup { index, source, .. } => err(&format!("{}.params", paths[*index]), source.to_string()),
+            ProblemError::Weight { index: Some(index), rho, .. } => {
+                err(&format!("{}.rho", paths[*index]), format!("must be a positive weight, got {rho}"))
+            }
+            ProblemError::Start(what) => err("robot.start", what.clone()),
+            ProblemError::NoTasks => {
+                err("problem", "no tasks: give at least one entry in cost, equality or inequality".into())
+            }
+            _ => err("problem", e.to_string()),
+        }
+    })?;
     for (i, point) in p.history.iter().enumerate() {
         if !point.iter().all(|v| v.is_finite()) {
             return Err(err(&format!("problem.history[{i}]"), "must be finite".into()));
@@ -126,28 +125,16 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     }
 
     // Solver.
-    let plugin = solver_plugin(&config.solver.kind).map_err(|e| err("solver.type", e.to_string()))?;
-    let solver =
-        (plugin.build)(&config.solver.params).map_err(|e| err(&param_path("solver.params", &e), e.message.clone()))?;
+    let (plugin, solver) = config.solver.build::<SolverPlugin>().map_err(|e| err(&join_path("solver", &e.path), e.message))?;
     solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
     Ok(Composed { problem, solver, solver_name: plugin.name.to_string(), config, file: file.to_path_buf() })
 }
 
-/// `prefix.path` for a plugin's parameter error.
-fn param_path(prefix: &str, e: &ParamError) -> String {
-    if e.path.is_empty() { prefix.to_string() } else { format!("{prefix}.{}", e.path) }
-}
-
-/// Builds one task; errors carry the path below the entry (`.params.frame`) and the message.
-fn build_task(
-    entry: &TaskConfig,
-    kind: TaskKind,
-    kinematics: &mut Kinematics,
-    scene: &Scene,
-) -> Result<Task, (String, String)> {
-    let plugin = task_map_plugin(&entry.map).map_err(|e| (".map".to_string(), e.message))?;
-    let mut map = (plugin.build)(&entry.params).map_err(|e| (param_path(".params", &e), e.message.clone()))?;
-    map.setup(kinematics, scene).map_err(|e| (".params".to_string(), e.to_string()))?;
+/// Builds one task's map and sets its goal; errors carry the path below the entry
+/// (`.params.frame`) and the message. The map is set up by the problem.
+fn build_task(entry: &TaskConfig, kind: TaskKind) -> Result<Task, (String, String)> {
+    let plugin = TaskMapPlugin::find(&entry.map).map_err(|e| (".map".to_string(), e.message))?;
+    let mut map = build_plugin(plugin, &entry.params).map_err(|e| (format!(".{}", join_path("params", &e.path)), e.message))?;
     if let Some(goal) = &entry.goal {
         let isometry;
         let goal = match goal {
@@ -159,23 +146,12 @@ fn build_task(
         };
         map.set_goal(goal).map_err(|e| (".goal".to_string(), e.to_string()))?;
     }
-    let rho = entry.rho.unwrap_or(1.0);
-    if !(rho.is_finite() && rho > 0.0) {
-        return Err((".rho".to_string(), format!("must be a positive weight, got {rho}")));
-    }
-    Ok(Task {
-        name: entry.name.clone().unwrap_or_else(|| entry.map.clone()),
-        map_name: plugin.name.to_string(),
-        kind,
-        rho,
-        map,
-    })
+    let name = entry.name.as_deref().unwrap_or(&entry.map);
+    Ok(Task::new(name, plugin.name, kind, entry.rho.unwrap_or(1.0), map))
 }
 
 fn geometry(shape: &ShapeConfig) -> Result<Geometry, String> {
-    let positive = |name: &str, v: f64| {
-        if v.is_finite() && v > 0.0 { Ok(v) } else { Err(format!("{name} must be positive, got {v}")) }
-    };
+    let positive = |name: &str, v: f64| oxotica_core::params::positive(name, v).map_err(|e| format!("{name} {}", e.message));
     Ok(match *shape {
         ShapeConfig::Box { size } => {
             for v in size {

@@ -22,6 +22,8 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use oxotica_core::plugin::{ExampleParams, Plugin, erased_serde};
+use oxotica_core::{ParamError, inventory};
 use serde::Deserialize;
 
 /// A configuration error: the file, where in it, and what was wrong.
@@ -47,7 +49,7 @@ pub struct Config {
     #[serde(default)]
     pub scene: Vec<ObjectConfig>,
     pub problem: ProblemConfig,
-    pub solver: SolverConfig,
+    pub solver: PluginConfig,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -148,6 +150,7 @@ pub enum ShapeConfig {
     },
 }
 
+/// The problem types a config can name (composition maps each to its domain type).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 pub enum ProblemType {
     /// Cost terms only; no bounds.
@@ -210,31 +213,107 @@ pub enum GoalConfig {
     Pose(PoseConfig),
 }
 
+/// A plugin named in a config: `{type: Name, params: {...}}` (the solver, a mode's shaper).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct SolverConfig {
-    /// Registered solver name.
+pub struct PluginConfig {
+    /// Registered plugin name.
     #[serde(rename = "type")]
     pub kind: String,
+    /// Its parameter block (absent: every key at its default).
     #[serde(default)]
     pub params: serde_yaml_ng::Value,
+}
+
+/// A plugin ([`Plugin`] of any kind: a solver, an input shaper) built by name from `type` and
+/// `params`; an error's path is `type` or `params.<key>`, below the entry.
+impl PluginConfig {
+    pub fn new(kind: &str) -> Self {
+        PluginConfig { kind: kind.into(), params: serde_yaml_ng::Value::Null }
+    }
+
+    /// Finds the plugin named by `type` and builds it from `params`.
+    pub fn build<P: Plugin + inventory::Collect>(&self) -> Result<(&'static P, Box<P::Object>), ParamError> {
+        let plugin = oxotica_core::plugin::find::<P>(&self.kind).map_err(|e| ParamError::at("type", e.message))?;
+        let built = build_plugin(plugin, &self.params).map_err(|e| ParamError::at(join_path("params", &e.path), e.message))?;
+        Ok((plugin, built))
+    }
+}
+
+/// `prefix.path`, or `prefix` for an error about the whole block.
+pub fn join_path(prefix: &str, path: &str) -> String {
+    match (prefix.is_empty(), path.is_empty()) {
+        (_, true) => prefix.to_string(),
+        (true, false) => path.to_string(),
+        (false, false) => format!("{prefix}.{path}"),
+    }
+}
+
+/// Builds a plugin from a YAML parameter block (absent or `null`: every key at its default).
+pub fn build_plugin<P: Plugin>(plugin: &P, params: &serde_yaml_ng::Value) -> Result<Box<P::Object>, ParamError> {
+    let empty = serde_yaml_ng::Value::Mapping(Default::default());
+    let params = if params.is_null() { &empty } else { params };
+    plugin.build(&mut <dyn erased_serde::Deserializer>::erase(params))
+}
+
+/// A plugin's example parameter block as YAML.
+pub fn example_value<P: Plugin>(plugin: &P) -> Result<serde_yaml_ng::Value, ParamError> {
+    let not_yaml = |e: serde_yaml_ng::Error| ParamError::at("", format!("example params of {} are not YAML: {e}", plugin.name()));
+    match plugin.example() {
+        ExampleParams::Text(text) => serde_yaml_ng::from_str(text).map_err(not_yaml),
+        ExampleParams::Defaults(defaults) => serde_yaml_ng::to_value(&*defaults()).map_err(not_yaml),
+    }
+}
+
+/// Builds a plugin from its own example parameters.
+pub fn build_example<P: Plugin>(plugin: &P) -> Result<Box<P::Object>, ParamError> {
+    build_plugin(plugin, &example_value(plugin)?)
+}
+
+/// A plugin's example parameter block as YAML text.
+pub fn example_text<P: Plugin>(plugin: &P) -> String {
+    match plugin.example() {
+        ExampleParams::Text(text) => text.to_string(),
+        ExampleParams::Defaults(_) => match example_value(plugin) {
+            Ok(value) => serde_yaml_ng::to_string(&value).unwrap_or_default(),
+            Err(e) => e.to_string(),
+        },
+    }
 }
 
 impl Config {
     /// Parses configuration text; `file` names it in errors.
     pub fn from_str(text: &str, file: &Path) -> Result<Config, ConfigError> {
-        let document = serde_yaml_ng::Deserializer::from_str(text);
-        serde_path_to_error::deserialize(document).map_err(|e| {
-            let path = e.path().to_string();
-            let path = if path == "." { String::new() } else { path };
-            ConfigError::new(file, path, e.into_inner().to_string())
-        })
+        parse_yaml(text, file)
     }
 
     /// Reads and parses a configuration file.
     pub fn from_file(file: &Path) -> Result<Config, ConfigError> {
-        let text =
-            std::fs::read_to_string(file).map_err(|e| ConfigError::new(file, "", format!("cannot read: {e}")))?;
-        Config::from_str(&text, file)
+        read_yaml(file)
     }
+
+    /// The same config with solver `name` at its default settings (unchanged if it already
+    /// names that solver).
+    pub fn with_solver(mut self, name: &str) -> Config {
+        if self.solver.kind != name {
+            self.solver = PluginConfig::new(name);
+        }
+        self
+    }
+}
+
+/// Parses YAML text into any config type; `file` names it in errors, with the YAML path.
+pub fn parse_yaml<T: serde::de::DeserializeOwned>(text: &str, file: &Path) -> Result<T, ConfigError> {
+    let document = serde_yaml_ng::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(document).map_err(|e| {
+        let path = e.path().to_string();
+        let path = if path == "." { String::new() } else { path };
+        ConfigError::new(file, path, e.into_inner().to_string())
+    })
+}
+
+/// Reads and parses a YAML file into any config type (a problem, a scenario).
+pub fn read_yaml<T: serde::de::DeserializeOwned>(file: &Path) -> Result<T, ConfigError> {
+    let text = std::fs::read_to_string(file).map_err(|e| ConfigError::new(file, "", format!("cannot read: {e}")))?;
+    parse_yaml(&text, file)
 }

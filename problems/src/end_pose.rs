@@ -1,137 +1,114 @@
 //! End-pose problems, as EXOTica has them: find one state `x` minimising
-//! `sum_i rho_i ||phi_i(x)||^2` (UnconstrainedEndPose), within the joint limits
-//! (BoundedEndPose), and subject to `phi_eq(x) = 0`, `phi_in(x) <= 0` (EndPose).
+//! `sum_i rho_i ||phi_i(x)||^2` (unconstrained), within the joint limits (bounded), and subject
+//! to `phi_eq(x) = 0`, `phi_in(x) <= 0` (constrained).
 //!
-//! Goals and weights of named tasks change between solves without rebuilding anything. The
-//! stacked residual, constraint rows and Jacobians are allocated once and resized only when a
-//! map's dimension changes (AvoidLookAtSphere as the history grows).
+//! Goals and weights of named tasks change between solves without rebuilding anything; the
+//! rows live in the shared [`TaskStack`].
+
+use std::sync::Arc;
 
 use nalgebra::DMatrix;
-use oxotica_core::{EnvironmentHistory, EvalContext, Goal, GoalError, Kinematics, RecentStates, Scene, TaskMap};
+use oxotica_core::{
+    EnvironmentHistory, EvalContext, FrameId, FrameRequest, Goal, Kinematics, KinematicsError, RecentStates, Robot,
+    Scene,
+};
 use oxotica_solvers::{EvaluationError, Problem};
 
-pub use crate::config::ProblemType;
+use crate::task_stack::{ProblemError, Task, TaskId, TaskKind, TaskStack};
 
-/// Which block of the problem a task belongs to.
+/// The three end-pose problem types.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TaskKind {
-    Cost,
-    Equality,
-    Inequality,
+pub enum EndPoseKind {
+    /// Cost tasks only; no bounds (EXOTica's UnconstrainedEndPose).
+    Unconstrained,
+    /// Cost tasks within the joint limits (BoundedEndPose).
+    Bounded,
+    /// Cost tasks, equality and inequality constraints, joint limits (EndPose).
+    Constrained,
 }
 
-impl TaskKind {
-    pub fn label(self) -> &'static str {
+impl EndPoseKind {
+    /// EXOTica's name for the type.
+    pub fn name(self) -> &'static str {
         match self {
-            TaskKind::Cost => "cost",
-            TaskKind::Equality => "equality",
-            TaskKind::Inequality => "inequality",
+            EndPoseKind::Unconstrained => "UnconstrainedEndPose",
+            EndPoseKind::Bounded => "BoundedEndPose",
+            EndPoseKind::Constrained => "EndPose",
         }
     }
 }
 
-/// One task: a map in one block, with its weight.
-pub struct Task {
-    pub name: String,
-    /// The registered map name.
-    pub map_name: String,
-    pub kind: TaskKind,
-    /// Weight (cost terms only).
-    pub rho: f64,
-    pub map: Box<dyn TaskMap>,
-}
-
-/// Handle of a task, for allocation-free goal setting in a loop.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TaskId(usize);
-
-#[derive(Debug, thiserror::Error)]
-pub enum ProblemError {
-    #[error("no task named '{name}'; tasks: {valid}")]
-    UnknownTask { name: String, valid: String },
-    #[error("task '{task}': {source}")]
-    Goal {
-        task: String,
-        #[source]
-        source: GoalError,
-    },
-    #[error("task '{task}': the weight must be positive and finite, got {rho}")]
-    Weight { task: String, rho: f64 },
-}
-
-/// Stacked rows of one block and their Jacobian.
-#[derive(Default)]
-struct Block {
-    values: Vec<f64>,
-    jacobian: DMatrix<f64>,
-}
-
 pub struct EndPoseProblem {
-    kind: ProblemType,
+    kind: EndPoseKind,
     kinematics: Kinematics,
     scene: Scene,
     history: EnvironmentHistory,
     recent: RecentStates,
     dt: f64,
-    tasks: Vec<Task>,
-    /// Rows of each task at the last evaluation.
-    rows: Vec<usize>,
+    stack: TaskStack,
     lower: Vec<f64>,
     upper: Vec<f64>,
     start: Vec<f64>,
-    cost: Block,
-    equality: Block,
-    inequality: Block,
 }
 
 impl EndPoseProblem {
-    /// A problem over `kinematics` (its robot) whose tasks are already set up against it.
+    /// A problem over `robot` in `scene`: sets every task's map up (its frames, its scene
+    /// objects) and checks that the kind allows the tasks' blocks and that `start` is a state.
     pub fn new(
-        kind: ProblemType,
-        kinematics: Kinematics,
+        kind: EndPoseKind,
+        robot: Arc<Robot>,
         scene: Scene,
         tasks: Vec<Task>,
         start: Vec<f64>,
         dt: f64,
-    ) -> Self {
-        let robot = kinematics.robot().clone();
+    ) -> Result<Self, ProblemError> {
         let n = robot.dof();
+        if start.len() != n {
+            return Err(ProblemError::Start(format!(
+                "{} values given, the robot controls {n} joints ({})",
+                start.len(),
+                robot.controlled_joint_names().join(", ")
+            )));
+        }
+        if let Some(i) = start.iter().position(|v| !v.is_finite()) {
+            return Err(ProblemError::Start(format!("value {i} is not finite")));
+        }
         let (lower, upper) = match kind {
-            ProblemType::UnconstrainedEndPose => (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n]),
-            ProblemType::BoundedEndPose | ProblemType::EndPose => robot.position_limits(),
+            EndPoseKind::Unconstrained => (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n]),
+            EndPoseKind::Bounded | EndPoseKind::Constrained => robot.position_limits(),
         };
-        let recent = RecentStates::at_rest(&start);
-        let empty = || Block { values: Vec::new(), jacobian: DMatrix::zeros(0, n) };
-        EndPoseProblem {
+        let mut kinematics = Kinematics::new(robot);
+        let stack = TaskStack::new(tasks, &mut kinematics, &scene)?;
+        if kind != EndPoseKind::Constrained && (stack.has(TaskKind::Equality) || stack.has(TaskKind::Inequality)) {
+            return Err(ProblemError::Constraints { kind: kind.name() });
+        }
+        Ok(EndPoseProblem {
             kind,
             kinematics,
             scene,
             history: EnvironmentHistory::with_delay(0),
-            recent,
+            recent: RecentStates::at_rest(&start),
             dt,
-            rows: vec![0; tasks.len()],
-            tasks,
+            stack,
             lower,
             upper,
             start,
-            cost: empty(),
-            equality: empty(),
-            inequality: empty(),
-        }
+        })
     }
 
-    pub fn kind(&self) -> ProblemType {
+    pub fn kind(&self) -> EndPoseKind {
         self.kind
     }
     pub fn tasks(&self) -> &[Task] {
-        &self.tasks
+        self.stack.tasks()
     }
     pub fn kinematics(&self) -> &Kinematics {
         &self.kinematics
     }
-    /// For registering more frames (a task space's) after composition.
-    pub fn kinematics_mut(&mut self) -> &mut Kinematics {
-        &mut self.kinematics
+    /// Registers one more frame (a task space's, a scenario's) with the problem's kinematics;
+    /// the frames of the tasks keep their ids.
+    pub fn add_frame(&mut self, request: FrameRequest) -> Result<FrameId, KinematicsError> {
+        self.kinematics.add_frame(request)
     }
     /// Starts an empty environment history whose points become visible `delay` cycles late.
     pub fn set_history_delay(&mut self, delay: usize) {
@@ -140,6 +117,7 @@ impl EndPoseProblem {
     pub fn scene(&self) -> &Scene {
         &self.scene
     }
+    /// Scene objects move (a carried object, a target that follows the human).
     pub fn scene_mut(&mut self) -> &mut Scene {
         &mut self.scene
     }
@@ -159,35 +137,25 @@ impl EndPoseProblem {
 
     /// Rows of each task at the last evaluation.
     pub fn task_rows(&self) -> &[usize] {
-        &self.rows
+        self.stack.task_rows()
     }
 
     pub fn task_id(&self, name: &str) -> Result<TaskId, ProblemError> {
-        self.tasks.iter().position(|t| t.name == name).map(TaskId).ok_or_else(|| ProblemError::UnknownTask {
-            name: name.into(),
-            valid: self.tasks.iter().map(|t| t.name.as_str()).collect::<Vec<_>>().join(", "),
-        })
+        self.stack.task_id(name)
     }
 
     /// Sets a task's goal (allocation-free with a [`TaskId`]).
     pub fn set_goal_of(&mut self, id: TaskId, goal: Goal<'_>) -> Result<(), ProblemError> {
-        let task = &mut self.tasks[id.0];
-        task.map.set_goal(goal).map_err(|source| ProblemError::Goal { task: task.name.clone(), source })
+        self.stack.set_goal_of(id, goal)
     }
 
     pub fn set_goal(&mut self, name: &str, goal: Goal<'_>) -> Result<(), ProblemError> {
-        let id = self.task_id(name)?;
-        self.set_goal_of(id, goal)
+        self.stack.set_goal(name, goal)
     }
 
     /// Changes a cost term's weight.
     pub fn set_rho(&mut self, name: &str, rho: f64) -> Result<(), ProblemError> {
-        let id = self.task_id(name)?;
-        if !(rho.is_finite() && rho > 0.0) {
-            return Err(ProblemError::Weight { task: name.into(), rho });
-        }
-        self.tasks[id.0].rho = rho;
-        Ok(())
+        self.stack.set_rho(name, rho)
     }
 }
 
@@ -201,11 +169,10 @@ impl Problem for EndPoseProblem {
     }
 
     fn evaluate(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError> {
-        self.kinematics.update(x).map_err(|e| EvaluationError(e.to_string()))?;
+        self.kinematics.update(x)?;
         if jacobians {
             self.kinematics.update_jacobians();
         }
-        let n = x.len();
         let ctx = EvalContext {
             x,
             kinematics: &self.kinematics,
@@ -214,71 +181,29 @@ impl Problem for EndPoseProblem {
             recent: &self.recent,
             dt: self.dt,
         };
-        // Size the blocks for this context (they only reallocate when a dimension changes).
-        let mut totals = [0usize; 3];
-        for (task, rows) in self.tasks.iter().zip(self.rows.iter_mut()) {
-            *rows = task.map.dim(&ctx);
-            totals[task.kind as usize] += *rows;
-        }
-        for (block, &total) in [&mut self.cost, &mut self.equality, &mut self.inequality].into_iter().zip(&totals) {
-            if block.values.len() != total {
-                block.values.resize(total, 0.0);
-                block.jacobian = DMatrix::zeros(total, n);
-            }
-        }
-        let mut offsets = [0usize; 3];
-        for (task, &m) in self.tasks.iter_mut().zip(&self.rows) {
-            let block = match task.kind {
-                TaskKind::Cost => &mut self.cost,
-                TaskKind::Equality => &mut self.equality,
-                TaskKind::Inequality => &mut self.inequality,
-            };
-            let offset = &mut offsets[task.kind as usize];
-            let values = &mut block.values[*offset..*offset + m];
-            if jacobians {
-                let mut j = block.jacobian.rows_mut(*offset, m);
-                task.map.update(&ctx, values, Some(j.as_view_mut()));
-                if task.kind == TaskKind::Cost {
-                    j *= task.rho.sqrt();
-                }
-            } else {
-                task.map.update(&ctx, values, None);
-            }
-            if task.kind == TaskKind::Cost {
-                let w = task.rho.sqrt();
-                values.iter_mut().for_each(|v| *v *= w);
-            }
-            *offset += m;
-        }
-        let finite =
-            [&self.cost, &self.equality, &self.inequality].iter().all(|b| b.values.iter().all(|v| v.is_finite()));
-        if !finite {
-            return Err(EvaluationError("a task map produced a non-finite value".into()));
-        }
-        Ok(())
+        self.stack.evaluate(&ctx, jacobians)
     }
 
     fn constraint_blocks(&self) -> (bool, bool) {
-        let has = |kind| self.tasks.iter().any(|t| t.kind == kind);
-        (has(TaskKind::Equality), has(TaskKind::Inequality))
+        (self.stack.has(TaskKind::Equality), self.stack.has(TaskKind::Inequality))
     }
 
     fn cost_residual(&self) -> &[f64] {
-        &self.cost.values
+        self.stack.values(TaskKind::Cost)
     }
     fn cost_jacobian(&self) -> &DMatrix<f64> {
-        &self.cost.jacobian
+        self.stack.jacobian(TaskKind::Cost)
     }
     fn equality(&self) -> &[f64] {
-        &self.equality.values
+        self.stack.values(TaskKind::Equality)
     }
     fn equality_jacobian(&self) -> &DMatrix<f64> {
-        &self.equality.jacobian
+        self.stack.jacobian(TaskKind::Equality)
     }
     fn inequality(&self) -> &[f64] {
-        &self.inequality.values
+        self.stack.values(TaskKind::Inequality)
     }
     fn inequality_jacobian(&self) -> &DMatrix<f64> {
-        &self.inequality.jacobian
+        self.stack.jacobian(TaskKind::Inequality)
     }
 }

@@ -1,15 +1,16 @@
-//! oxotica-problems: problem types composed from YAML, solved by any registered solver.
+//! oxotica-problems: the problem types (end-pose today; time-indexed ones share the same
+//! [`TaskStack`]), the YAML configuration, and composition of a problem and its solver from it.
+//!
+//! It owns the config format: YAML is read here and nowhere below (core, task maps and solvers
+//! take typed parameters). It depends on core, the solvers and the built-in task maps (linked by
+//! [`compose`]); it knows nothing of shared autonomy, experiments or the command line.
 
 pub mod compose;
 pub mod config;
 pub mod end_pose;
-pub mod policy;
-pub mod shapers;
+pub mod task_stack;
 
 pub use compose::{Composed, compose, load};
-pub use config::{Config, ConfigError, ProblemType};
-pub use end_pose::{EndPoseProblem, ProblemError, Task, TaskId, TaskKind};
-
-/// Call (or reference) from a binary or test to keep this crate's registrations linked.
-#[inline(never)]
-pub fn link() {}
+pub use config::{Config, ConfigError, PluginConfig, ProblemType};
+pub use end_pose::{EndPoseKind, EndPoseProblem};
+pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskStack};

@@ -17,19 +17,20 @@
 
 use std::time::{Duration, Instant};
 
+use std::borrow::Cow;
+
 use nalgebra::{Cholesky, DMatrix, DVector};
-use oxotica_core::ParamError;
+use oxotica_core::params::{non_negative, positive};
+use oxotica_core::{FromParams, ParamError};
 use rand::SeedableRng;
 use rand::rngs::StdRng;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::problem::Problem;
-use crate::solver::{
-    FromSolverParams, SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, random_state_within,
-};
+use crate::solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, random_state_within};
 
 /// Settings, with the defaults `LevenbergMarquardt` uses when a key is absent.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LevenbergMarquardtSettings {
     pub max_iterations: usize,
@@ -105,24 +106,17 @@ impl Buffers {
     }
 }
 
-impl FromSolverParams for LevenbergMarquardt {
+impl FromParams for LevenbergMarquardt {
     type Params = LevenbergMarquardtSettings;
     fn from_params(settings: LevenbergMarquardtSettings) -> Result<Self, ParamError> {
-        let positive = |name: &str, v: f64| {
-            if v.is_finite() && v >= 0.0 { Ok(()) } else { Err(ParamError::at(name, format!("must be >= 0, got {v}"))) }
-        };
-        positive("gradient_tolerance", settings.gradient_tolerance)?;
-        positive("step_tolerance", settings.step_tolerance)?;
-        positive("relative_decrease_tolerance", settings.relative_decrease_tolerance)?;
-        positive("cost_tolerance", settings.cost_tolerance)?;
-        positive("restart_above", settings.restart_above)?;
-        if !(settings.initial_damping.is_finite() && settings.initial_damping > 0.0) {
-            return Err(ParamError::at("initial_damping", "must be positive"));
-        }
-        if let Some(t) = settings.time_budget
-            && !(t.is_finite() && t > 0.0)
-        {
-            return Err(ParamError::at("time_budget", format!("must be a positive number of seconds, got {t}")));
+        non_negative("gradient_tolerance", settings.gradient_tolerance)?;
+        non_negative("step_tolerance", settings.step_tolerance)?;
+        non_negative("relative_decrease_tolerance", settings.relative_decrease_tolerance)?;
+        non_negative("cost_tolerance", settings.cost_tolerance)?;
+        non_negative("restart_above", settings.restart_above)?;
+        positive("initial_damping", settings.initial_damping)?;
+        if let Some(t) = settings.time_budget {
+            positive("time_budget", t)?;
         }
         Ok(LevenbergMarquardt::new(settings))
     }
@@ -175,7 +169,7 @@ impl Solver for LevenbergMarquardt {
         let mut start = x0.to_vec();
         clamp_into(&mut start, &lower, &upper);
         if let Err(e) = problem.evaluate(&start, true) {
-            return failed(start, setup_start.elapsed(), e.to_string());
+            return failed(start, setup_start.elapsed(), format!("the start state cannot be evaluated: {e}"));
         }
         self.buffers.size(n);
         let setup_time = setup_start.elapsed();
@@ -185,21 +179,26 @@ impl Solver for LevenbergMarquardt {
         let mut total_iterations = 0;
         let mut best_cost = f64::INFINITY;
         let mut best_status = Status::NumericalFailure;
+        let mut best_reason = Cow::Borrowed("no attempt could be evaluated");
+        // A run that never evaluates leaves the start as the answer, not an unvisited state.
+        self.buffers.best.copy_from_slice(&start);
         for attempt in 0..=self.settings.restarts {
             if attempt > 0 {
                 random_state_within(&mut self.rng, &lower, &upper, x0, &mut start);
             }
-            let (status, iterations, cost) = self.run(problem, &start, &lower, &upper, deadline);
+            let (status, reason, iterations, cost) = self.run(problem, &start, &lower, &upper, deadline);
             total_iterations += iterations;
             if cost < best_cost {
                 best_cost = cost;
                 best_status = status;
+                best_reason = reason;
                 self.buffers.best.copy_from_slice(&self.buffers.x);
             }
             let out_of_time = deadline.is_some_and(|d| Instant::now() >= d);
             if best_cost <= self.settings.restart_above || out_of_time {
                 if out_of_time && best_cost > self.settings.restart_above && best_status != Status::Converged {
                     best_status = Status::TimeLimit;
+                    best_reason = Cow::Borrowed("time budget spent");
                 }
                 break;
             }
@@ -215,11 +214,12 @@ impl Solver for LevenbergMarquardt {
             iterations: total_iterations,
             setup_time,
             solve_time: solve_start.elapsed(),
+            reason: best_reason,
         }
     }
 }
 
-fn failed(x: Vec<f64>, setup_time: Duration, _why: String) -> SolveResult {
+fn failed(x: Vec<f64>, setup_time: Duration, why: String) -> SolveResult {
     SolveResult {
         x,
         status: Status::NumericalFailure,
@@ -228,12 +228,13 @@ fn failed(x: Vec<f64>, setup_time: Duration, _why: String) -> SolveResult {
         max_violation: f64::NAN,
         setup_time,
         solve_time: Duration::ZERO,
+        reason: Cow::Owned(why),
     }
 }
 
 impl LevenbergMarquardt {
     /// One LM run from `start`; leaves the accepted state in `buffers.x`.
-    /// Returns the status, the iterations and the final cost `|r|^2`.
+    /// Returns the status, why it stopped, the iterations and the final cost `|r|^2`.
     fn run(
         &mut self,
         problem: &mut dyn Problem,
@@ -241,13 +242,14 @@ impl LevenbergMarquardt {
         lower: &[f64],
         upper: &[f64],
         deadline: Option<Instant>,
-    ) -> (Status, usize, f64) {
+    ) -> (Status, Cow<'static, str>, usize, f64) {
         let s = &self.settings;
+        let stop = |status, reason: &'static str, iterations, cost| (status, Cow::Borrowed(reason), iterations, cost);
         let b = &mut self.buffers;
         let n = start.len();
         b.x.copy_from_slice(start);
-        if problem.evaluate(&b.x, true).is_err() {
-            return (Status::NumericalFailure, 0, f64::INFINITY);
+        if let Err(e) = problem.evaluate(&b.x, true) {
+            return (Status::NumericalFailure, Cow::Owned(format!("evaluation failed: {e}")), 0, f64::INFINITY);
         }
         let mut cost = half_cost(problem);
         gauss_newton_terms(problem, &mut b.gradient, &mut b.hessian);
@@ -257,10 +259,10 @@ impl LevenbergMarquardt {
 
         for iteration in 0..s.max_iterations {
             if 2.0 * cost <= s.cost_tolerance {
-                return (Status::Converged, iteration, 2.0 * cost);
+                return stop(Status::Converged, "cost below cost_tolerance", iteration, 2.0 * cost);
             }
             if deadline.is_some_and(|d| Instant::now() >= d) {
-                return (Status::TimeLimit, iteration, 2.0 * cost);
+                return stop(Status::TimeLimit, "time budget spent", iteration, 2.0 * cost);
             }
             // Active set: a variable on a bound whose descent direction leaves the box stays put.
             let mut gradient_norm = 0.0f64;
@@ -273,7 +275,7 @@ impl LevenbergMarquardt {
                 }
             }
             if gradient_norm <= s.gradient_tolerance {
-                return (Status::Converged, iteration, 2.0 * cost);
+                return stop(Status::Converged, "projected gradient below gradient_tolerance", iteration, 2.0 * cost);
             }
 
             // (H + lambda I) d = -g on the free variables; fixed ones get d = 0.
@@ -304,7 +306,7 @@ impl LevenbergMarquardt {
             let step_norm = b.step.norm();
             let x_norm = b.x.iter().map(|v| v * v).sum::<f64>().sqrt();
             if step_norm <= s.step_tolerance * (x_norm + s.step_tolerance) {
-                return (Status::Converged, iteration, 2.0 * cost);
+                return stop(Status::Converged, "step below step_tolerance", iteration, 2.0 * cost);
             }
             // Predicted decrease of the linear model: 1/2 |r|^2 - 1/2 |r + J s|^2.
             let predicted = {
@@ -320,8 +322,8 @@ impl LevenbergMarquardt {
                 cost - 0.5 * after
             };
             // The problem's buffers still hold x; evaluate the trial.
-            if problem.evaluate(&b.trial, true).is_err() {
-                return (Status::NumericalFailure, iteration, 2.0 * cost);
+            if let Err(e) = problem.evaluate(&b.trial, true) {
+                return (Status::NumericalFailure, Cow::Owned(format!("evaluation failed: {e}")), iteration, 2.0 * cost);
             }
             let trial_cost = half_cost(problem);
             let gain = if predicted > 0.0 { (cost - trial_cost) / predicted } else { -1.0 };
@@ -333,18 +335,23 @@ impl LevenbergMarquardt {
                 damping *= f64::max(1.0 / 3.0, 1.0 - (2.0 * gain - 1.0).powi(3));
                 growth = 2.0;
                 if decrease <= s.relative_decrease_tolerance * (cost + decrease) {
-                    return (Status::Converged, iteration + 1, 2.0 * cost);
+                    return stop(
+                        Status::Converged,
+                        "cost decrease below relative_decrease_tolerance",
+                        iteration + 1,
+                        2.0 * cost,
+                    );
                 }
             } else {
                 // Rejected: the problem now holds the trial's values, but g and H are x's.
                 damping *= growth;
                 growth *= 2.0;
                 if !damping.is_finite() {
-                    return (Status::NumericalFailure, iteration + 1, 2.0 * cost);
+                    return stop(Status::NumericalFailure, "damping overflowed", iteration + 1, 2.0 * cost);
                 }
             }
         }
-        (Status::IterationLimit, s.max_iterations, 2.0 * cost)
+        stop(Status::IterationLimit, "iteration limit", s.max_iterations, 2.0 * cost)
     }
 }
 
@@ -356,4 +363,4 @@ fn gauss_newton_terms(problem: &dyn Problem, gradient: &mut DVector<f64>, hessia
     j.tr_mul_to(j, hessian);
 }
 
-inventory::submit! { SolverPlugin::new::<LevenbergMarquardt>("LevenbergMarquardt", "Bounded Levenberg-Marquardt on the weighted cost residual (no constraint rows).", "max_iterations: 100\ngradient_tolerance: 1.0e-12\nstep_tolerance: 1.0e-12\ncost_tolerance: 1.0e-20\ninitial_damping: 0.001\nrestarts: 0\nrestart_above: 1.0e-10\nseed: 0\n") }
+inventory::submit! { SolverPlugin::with_defaults::<LevenbergMarquardt>("LevenbergMarquardt", "Bounded Levenberg-Marquardt on the weighted cost residual (no constraint rows).") }

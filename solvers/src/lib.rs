@@ -1,14 +1,14 @@
-//! oxotica-solvers: the solver interface ([`Problem`], [`Solver`]), its plugin registry, and
-//! the two solvers: our bounded Levenberg–Marquardt and an SQP on Clarabel.
+//! oxotica-solvers: the solver interface ([`Problem`], [`Solver`]), the solver plugin kind,
+//! and the two solvers: our bounded Levenberg–Marquardt and an SQP on Clarabel.
+//!
+//! It depends on oxotica-core alone (parameters, errors) and knows nothing of robots, task
+//! maps or file formats: a [`Problem`] is residual and constraint rows with their Jacobians,
+//! so `solvers/tests/` tests both solvers on analytic problems.
 
 pub mod levenberg_marquardt;
 pub mod problem;
 pub mod solver;
 pub mod sqp;
 
-pub use problem::{EvaluationError, Problem};
-pub use solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported, solver_plugin, solver_plugins};
-
-/// Call (or reference) from a binary or test to keep this crate's registrations linked.
-#[inline(never)]
-pub fn link() {}
+pub use problem::{CscView, EvaluationError, Problem, SparseJacobians};
+pub use solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported};

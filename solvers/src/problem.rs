@@ -5,8 +5,13 @@
 //! `lower <= x <= upper`, where `r` stacks `sqrt(rho_i) phi_i(x)` over the cost terms (so the
 //! cost is `sum_i rho_i ||phi_i||^2`). Buffers live in the problem, allocated once; a solver reads
 //! them after each [`Problem::evaluate`].
+//!
+//! Problems whose Jacobians are mostly zeros (time-indexed trajectories) can also hand them
+//! over in compressed-column form through [`Problem::sparse_jacobians`]; the dense accessors
+//! stay the reference every solver can read.
 
 use nalgebra::DMatrix;
+use oxotica_core::KinematicsError;
 
 /// What a solver sees of a problem after an evaluation.
 pub trait Problem {
@@ -27,6 +32,12 @@ pub trait Problem {
     fn inequality(&self) -> &[f64];
     fn inequality_jacobian(&self) -> &DMatrix<f64>;
 
+    /// The Jacobians in compressed-column form, for problems that keep them sparse; `None`
+    /// (the default) when only the dense blocks are available. Same evaluation, same values.
+    fn sparse_jacobians(&self) -> Option<SparseJacobians<'_>> {
+        None
+    }
+
     /// Whether the problem has equality and inequality rows at all (known before the first
     /// evaluation, when the blocks are still empty).
     fn constraint_blocks(&self) -> (bool, bool) {
@@ -45,6 +56,32 @@ pub trait Problem {
     }
 }
 
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("cannot evaluate the problem: {0}")]
-pub struct EvaluationError(pub String);
+/// A matrix in compressed-column form: the row indices and values of column `j` are at
+/// `column_starts[j]..column_starts[j + 1]`, row indices ascending within a column.
+#[derive(Debug, Clone, Copy)]
+pub struct CscView<'a> {
+    pub rows: usize,
+    pub columns: usize,
+    pub column_starts: &'a [usize],
+    pub row_indices: &'a [usize],
+    pub values: &'a [f64],
+}
+
+/// The three Jacobian blocks of a problem, sparse.
+#[derive(Debug, Clone, Copy)]
+pub struct SparseJacobians<'a> {
+    pub cost: CscView<'a>,
+    pub equality: CscView<'a>,
+    pub inequality: CscView<'a>,
+}
+
+/// Why a state could not be evaluated.
+#[derive(Debug, PartialEq, thiserror::Error)]
+pub enum EvaluationError {
+    /// A state of the wrong length or with a non-finite value.
+    #[error("cannot evaluate the problem: {0}")]
+    State(#[from] KinematicsError),
+    /// A task produced NaN or an infinity.
+    #[error("cannot evaluate the problem: task '{task}' ({map}) gave a non-finite value in its row {row}")]
+    NonFinite { task: String, map: String, row: usize },
+}

@@ -1,8 +1,8 @@
 //! The solver interface, its result, and the solver plugin registry.
 
+use std::borrow::Cow;
 use std::time::Duration;
 
-use oxotica_core::ParamError;
 use serde::Serialize;
 
 use crate::problem::Problem;
@@ -35,6 +35,9 @@ pub struct SolveResult {
     /// The iterations.
     #[serde(serialize_with = "seconds")]
     pub solve_time: Duration,
+    /// Why it stopped: the criterion met ("step below step_tolerance") or what failed (the
+    /// evaluation error, Clarabel's set-up error). Static text on the normal paths: no allocation.
+    pub reason: Cow<'static, str>,
 }
 
 fn seconds<S: serde::Serializer>(d: &Duration, s: S) -> Result<S::Ok, S::Error> {
@@ -58,48 +61,9 @@ pub trait Solver: Send {
     fn solve(&mut self, problem: &mut dyn Problem, x0: &[f64]) -> SolveResult;
 }
 
-/// A registered solver plugin.
-pub struct SolverPlugin {
-    pub name: &'static str,
-    pub doc: &'static str,
-    /// A parameter block (YAML text) with the defaults spelled out.
-    pub example_params: &'static str,
-    pub build: fn(&serde_yaml_ng::Value) -> Result<Box<dyn Solver>, ParamError>,
-}
-
-inventory::collect!(SolverPlugin);
-
-/// A solver built from its YAML parameter block.
-pub trait FromSolverParams: Solver + Sized + 'static {
-    type Params: serde::de::DeserializeOwned;
-    fn from_params(params: Self::Params) -> Result<Self, ParamError>;
-}
-
-impl SolverPlugin {
-    pub const fn new<T: FromSolverParams>(name: &'static str, doc: &'static str, example_params: &'static str) -> Self {
-        SolverPlugin { name, doc, example_params, build: build_from_yaml::<T> }
-    }
-}
-
-fn build_from_yaml<T: FromSolverParams>(value: &serde_yaml_ng::Value) -> Result<Box<dyn Solver>, ParamError> {
-    let params = oxotica_core::task_map::parse_params::<T::Params>(value)?;
-    Ok(Box::new(T::from_params(params)?))
-}
-
-impl oxotica_core::plugin::Named for SolverPlugin {
-    fn plugin_name(&self) -> &'static str {
-        self.name
-    }
-}
-
-/// Every registered solver, sorted by name.
-pub fn solver_plugins() -> Vec<&'static SolverPlugin> {
-    oxotica_core::plugin::sorted(inventory::iter::<SolverPlugin>)
-}
-
-/// The solver registered under `name`; the error lists the registered names.
-pub fn solver_plugin(name: &str) -> Result<&'static SolverPlugin, ParamError> {
-    oxotica_core::plugin::find(solver_plugins(), name, "solver")
+oxotica_core::plugin_kind! {
+    /// A registered solver plugin (its example parameters are its settings' defaults).
+    pub struct SolverPlugin for dyn Solver, kind "solver"
 }
 
 /// Projects `x` onto `[lower, upper]`.

@@ -24,6 +24,7 @@
 //! rows closest to active (largest `c_in`); the merit function and the final check keep them all,
 //! so a row left out that the step would violate is caught and enters the next QP.
 
+use std::borrow::Cow;
 use std::time::{Duration, Instant};
 
 use clarabel::algebra::CscMatrix;
@@ -31,19 +32,18 @@ use clarabel::solver::{
     DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
 use nalgebra::{DMatrix, DVector};
-use oxotica_core::ParamError;
+use oxotica_core::params::positive;
+use oxotica_core::{FromParams, ParamError};
 use rand::SeedableRng;
 use rand::rngs::StdRng;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
 use crate::problem::Problem;
-use crate::solver::{
-    FromSolverParams, SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, random_state_within,
-};
+use crate::solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, random_state_within};
 
 /// Settings, with the defaults used when a key is absent.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ClarabelSqpSettings {
     pub max_iterations: usize,
@@ -108,23 +108,16 @@ pub struct ClarabelSqp {
     relaxed_solver: Option<LevenbergMarquardt>,
 }
 
-impl FromSolverParams for ClarabelSqp {
+impl FromParams for ClarabelSqp {
     type Params = ClarabelSqpSettings;
     fn from_params(settings: ClarabelSqpSettings) -> Result<Self, ParamError> {
-        let check = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(ParamError::at(name, format!("must be positive, got {v}")))
-            }
-        };
-        check("step_tolerance", settings.step_tolerance)?;
-        check("feasibility_tolerance", settings.feasibility_tolerance)?;
-        check("initial_trust_radius", settings.initial_trust_radius)?;
-        check("max_trust_radius", settings.max_trust_radius)?;
-        check("initial_damping", settings.initial_damping)?;
+        positive("step_tolerance", settings.step_tolerance)?;
+        positive("feasibility_tolerance", settings.feasibility_tolerance)?;
+        positive("initial_trust_radius", settings.initial_trust_radius)?;
+        positive("max_trust_radius", settings.max_trust_radius)?;
+        positive("initial_damping", settings.initial_damping)?;
         if let Some(t) = settings.time_budget {
-            check("time_budget", t)?;
+            positive("time_budget", t)?;
         }
         if settings.max_qp_inequalities == Some(0) {
             return Err(ParamError::at("max_qp_inequalities", "must be at least 1 (or absent for all rows)"));
@@ -365,16 +358,18 @@ impl Solver for ClarabelSqp {
                 x = result.x;
             }
         }
-        if problem.evaluate(&x, true).is_err() {
-            return finish(problem, x, Status::NumericalFailure, 0, setup_start.elapsed(), Duration::ZERO);
+        if let Err(e) = problem.evaluate(&x, true) {
+            let why = Cow::Owned(format!("the start state cannot be evaluated: {e}"));
+            return finish(problem, x, (Status::NumericalFailure, why), 0, setup_start.elapsed(), Duration::ZERO);
         }
         let (equalities, inequalities) = (problem.equality().len(), problem.inequality().len());
         let qp_inequalities = s.max_qp_inequalities.map_or(inequalities, |cap| cap.min(inequalities));
         if !self.qp.as_ref().is_some_and(|qp| qp.fits(n, equalities, inequalities, qp_inequalities)) {
             match QpWorkspace::new(n, equalities, inequalities, qp_inequalities, s.qp_max_iterations) {
                 Ok(qp) => self.qp = Some(qp),
-                Err(_) => {
-                    return finish(problem, x, Status::NumericalFailure, 0, setup_start.elapsed(), Duration::ZERO);
+                Err(e) => {
+                    let why = Cow::Owned(format!("Clarabel set-up failed: {e}"));
+                    return finish(problem, x, (Status::NumericalFailure, why), 0, setup_start.elapsed(), Duration::ZERO);
                 }
             }
         }
@@ -383,7 +378,7 @@ impl Solver for ClarabelSqp {
         let start = Instant::now();
         let deadline = s.time_budget.map(|t| start + Duration::from_secs_f64(t));
         let qp = self.qp.as_mut().expect("built above");
-        let mut best: Option<(f64, Status, Vec<f64>)> = None;
+        let mut best: Option<(f64, (Status, &'static str), Vec<f64>)> = None;
         let mut total_iterations = 0;
         let mut restart = x.clone();
         for attempt in 0..=s.restarts {
@@ -407,18 +402,18 @@ impl Solver for ClarabelSqp {
                 best = Some((score, status, qp.x.clone()));
             }
             let (score, status, _) = best.as_ref().expect("set above");
-            let good = *status == Status::Converged && *score <= s.restart_above;
+            let good = status.0 == Status::Converged && *score <= s.restart_above;
             if good || deadline.is_some_and(|d| Instant::now() >= d) {
                 break;
             }
         }
-        let (_, status, x) = best.expect("at least one attempt");
-        finish(problem, x, status, relaxed_iterations + total_iterations, setup_time, relaxed_time + start.elapsed())
+        let (_, (status, reason), x) = best.expect("at least one attempt");
+        finish(problem, x, (status, Cow::Borrowed(reason)), relaxed_iterations + total_iterations, setup_time, relaxed_time + start.elapsed())
     }
 }
 
 /// SQP iterations from `qp.x` (where the problem is evaluated, Jacobians included); leaves the
-/// last accepted state in `qp.x`.
+/// last accepted state in `qp.x`. Returns the status with why it stopped, and the iterations.
 fn iterate(
     qp: &mut QpWorkspace,
     problem: &mut dyn Problem,
@@ -426,25 +421,25 @@ fn iterate(
     lower: &[f64],
     upper: &[f64],
     deadline: Option<Instant>,
-) -> (Status, usize) {
+) -> ((Status, &'static str), usize) {
     let n = qp.n;
 
     let mut trust = s.initial_trust_radius;
     let mut penalty: f64 = 1.0;
     let largest_curvature = problem.cost_jacobian().column_iter().map(|c| c.norm_squared()).fold(0.0, f64::max);
     let mut damping = s.initial_damping * largest_curvature.max(1e-12);
-    let mut status = Status::IterationLimit;
+    let mut status = (Status::IterationLimit, "iteration limit");
     let mut iterations = 0;
     while iterations < s.max_iterations {
         if deadline.is_some_and(|d| Instant::now() >= d) {
-            status = Status::TimeLimit;
+            status = (Status::TimeLimit, "time budget spent");
             break;
         }
         iterations += 1;
         let violation = l1_violation(problem);
         let max_violation = problem.max_violation();
         if problem.cost() <= s.cost_tolerance && max_violation <= s.feasibility_tolerance {
-            status = Status::Converged;
+            status = (Status::Converged, "cost below cost_tolerance, constraints met");
             break;
         }
         let (qp_status, multiplier) = qp.solve_step(problem, lower, upper, trust, damping);
@@ -455,17 +450,17 @@ fn iterate(
                 continue;
             }
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
-                status = Status::Infeasible;
+                status = (Status::Infeasible, "the QP is infeasible at the largest trust region");
                 break;
             }
             _ => {
-                status = Status::NumericalFailure;
+                status = (Status::NumericalFailure, "the QP solve failed");
                 break;
             }
         }
         let step_size = qp.step.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if step_size <= s.step_tolerance && max_violation <= s.feasibility_tolerance {
-            status = Status::Converged;
+            status = (Status::Converged, "step below step_tolerance, constraints met");
             break;
         }
         penalty = penalty.max(1.1 * multiplier);
@@ -499,7 +494,7 @@ fn iterate(
             if merit - new_merit <= s.relative_decrease_tolerance * merit.max(1e-300)
                 && problem.max_violation() <= s.feasibility_tolerance
             {
-                status = Status::Converged;
+                status = (Status::Converged, "merit decrease below relative_decrease_tolerance, constraints met");
                 break;
             }
             let ratio = if predicted > 0.0 { (merit - new_merit) / predicted } else { 0.0 };
@@ -516,16 +511,16 @@ fn iterate(
         } else {
             // No decrease along the step: restore x, shrink the region and try again.
             if problem.evaluate(&qp.x, true).is_err() {
-                status = Status::NumericalFailure;
+                status = (Status::NumericalFailure, "the accepted state cannot be re-evaluated");
                 break;
             }
             trust *= 0.25;
             damping *= 4.0;
             if trust < 1e-10 {
                 status = if problem.max_violation() <= s.feasibility_tolerance {
-                    Status::Converged
+                    (Status::Converged, "no merit decrease within the smallest trust region, constraints met")
                 } else {
-                    Status::NumericalFailure
+                    (Status::NumericalFailure, "no merit decrease within the smallest trust region")
                 };
                 break;
             }
@@ -537,7 +532,7 @@ fn iterate(
 fn finish(
     problem: &mut dyn Problem,
     x: Vec<f64>,
-    status: Status,
+    (status, reason): (Status, Cow<'static, str>),
     iterations: usize,
     setup_time: Duration,
     solve_time: Duration,
@@ -551,7 +546,8 @@ fn finish(
         iterations,
         setup_time,
         solve_time,
+        reason,
     }
 }
 
-inventory::submit! { SolverPlugin::new::<ClarabelSqp>("ClarabelSqp", "SQP with Gauss-Newton Hessian, trust region and l1 merit line search; QPs by Clarabel.", "max_iterations: 50\nstep_tolerance: 1.0e-8\nfeasibility_tolerance: 1.0e-6\ninitial_trust_radius: 0.5\nmax_trust_radius: 2.0\ninitial_damping: 0.001\n") }
+inventory::submit! { SolverPlugin::with_defaults::<ClarabelSqp>("ClarabelSqp", "SQP with Gauss-Newton Hessian, trust region and l1 merit line search; QPs by Clarabel.") }

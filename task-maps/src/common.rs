@@ -3,6 +3,8 @@
 use nalgebra::{DMatrixViewMut, Isometry3, Matrix6xX, Point3, Vector3};
 use oxotica_core::{EvalContext, FrameId, FrameRequest, Goal, GoalError, Kinematics, ParamError, TaskMapError};
 
+pub use oxotica_core::params::{finite, non_negative, point, positive, unit_vector};
+
 /// The frame a map reads: a link, an optional position `offset` on it, optionally expressed in
 /// a `relative_to` link's frame; registered with the kinematics in `setup`.
 pub struct FrameRef {
@@ -82,35 +84,6 @@ impl TargetView<'_> {
     pub fn set_row(&self, out: &mut DMatrixViewMut<'_, f64>, row: usize, w: &Vector3<f64>) {
         set_target_row(out, row, self.jacobian, self.pose, &self.r, w);
     }
-}
-
-pub fn finite(path: &str, values: &[f64]) -> Result<(), ParamError> {
-    match values.iter().position(|v| !v.is_finite()) {
-        Some(i) => Err(ParamError::at(format!("{path}[{i}]"), "must be finite")),
-        None => Ok(()),
-    }
-}
-
-pub fn point(path: &str, p: [f64; 3]) -> Result<Point3<f64>, ParamError> {
-    finite(path, &p)?;
-    Ok(Point3::from(p))
-}
-
-pub fn unit_vector(path: &str, v: [f64; 3]) -> Result<Vector3<f64>, ParamError> {
-    finite(path, &v)?;
-    let v = Vector3::from(v);
-    if v.norm() < 1e-9 {
-        return Err(ParamError::at(path, "must be a non-zero direction"));
-    }
-    Ok(v.normalize())
-}
-
-pub fn positive(path: &str, v: f64) -> Result<f64, ParamError> {
-    if v.is_finite() && v > 0.0 { Ok(v) } else { Err(ParamError::at(path, format!("must be positive, got {v}"))) }
-}
-
-pub fn non_negative(path: &str, v: f64) -> Result<f64, ParamError> {
-    if v.is_finite() && v >= 0.0 { Ok(v) } else { Err(ParamError::at(path, format!("must be >= 0, got {v}"))) }
 }
 
 /// Orientation residual `phi = log(R*^T R)` (rotation vector, rad) and the 3x3 matrix `M` with

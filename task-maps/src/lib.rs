@@ -1,8 +1,10 @@
-//! oxotica-task-maps: the task-map plugins, one file per map with its math in the file's doc
-//! comment. Each file registers its map with one `inventory::submit!`; nothing else names it.
+//! oxotica-task-maps: the built-in task-map plugins, one file per map with its math in the
+//! file's doc comment. Each file registers its map with one `inventory::submit!`; nothing else
+//! names it. It depends on oxotica-core alone: no problem, solver or file format.
 //!
 //! [`link`] exists so that a crate depending on this one can force it to be linked (inventory
-//! registrations of an unreferenced crate are dropped by the linker).
+//! registrations of an unreferenced crate are dropped by the linker); `oxotica-problems`'
+//! composition calls it, so a config finds the built-in maps without any set-up call.
 
 mod common;
 

@@ -1,8 +1,9 @@
 //! The shared-autonomy policy loop (paper eq. 1-2): each control cycle
 //! 1. read the human input `h_t` from an input source;
 //! 2. compute the task value `phi_t = phi(x_t)`;
-//! 3. set-up phase: the input shaper gives `u_t`, and the named tasks get the goal `phi_t + u_t`
-//!    (mapped to the world);
+//! 3. set-up phase: the hooks move the scene and set other goals, this cycle's environment
+//!    points reach the shaper, the input shaper gives `u_t`, and the named tasks get the goal
+//!    `phi_t + u_t` (mapped to the world);
 //! 4. solve phase: `x_{t+1} = argmin f(x; x_t, u_t, e_{0:t})`, warm-started at `x_t`; a failed
 //!    solve keeps `x_t` and is counted;
 //! 5. log `e_t = phi(x_{t+1})` into the environment history (visible after the delay, to the
@@ -10,22 +11,26 @@
 //!
 //! Time is simulated: the loop runs as fast as it can and records how long each phase took,
 //! which is what a real 50 Hz controller would have to fit into its 20 ms.
+//!
+//! A scenario's input source and hooks share one `&mut C` context (its objects, its operator's
+//! state) that the loop hands to both in turn.
 
 use std::time::Instant;
 
 use nalgebra::Point3;
-use oxotica_core::{Goal, InputShaper, Kinematics, KinematicsError};
+use oxotica_core::{Goal, Kinematics, KinematicsError};
+use oxotica_problems::{EndPoseProblem, ProblemError, TaskId};
 use oxotica_solvers::{Problem, Solver, Status};
 use serde::Serialize;
 
-use crate::end_pose::{EndPoseProblem, ProblemError, TaskId};
+use crate::input_shaper::InputShaper;
 
 /// Where the human input, the task value and the history points live (the 2-D wall coordinates
 /// for spraying), and how its points map to the world points the goals are given in.
 pub trait TaskSpace {
     fn dim(&self) -> usize;
-    /// Registers the frames `phi` reads (once, before the loop).
-    fn setup(&mut self, kinematics: &mut Kinematics) -> Result<(), KinematicsError>;
+    /// Registers the frames `phi` reads with the problem (once, before the loop).
+    fn setup(&mut self, problem: &mut EndPoseProblem) -> Result<(), KinematicsError>;
     /// `phi(x)` from kinematics updated at `x`; `false` where it is undefined (the nozzle's
     /// axis does not meet the wall).
     fn phi(&self, kinematics: &Kinematics, out: &mut [f64]) -> bool;
@@ -34,27 +39,30 @@ pub trait TaskSpace {
 }
 
 /// Where the human input comes from.
-pub trait InputSource {
-    /// Writes `h_t` for cycle `t`, given the current task value `phi` (what an operator sees);
-    /// `false` when the input has ended.
-    fn next(&mut self, t: usize, phi: &[f64], h: &mut [f64]) -> bool;
+pub trait InputSource<C = ()> {
+    /// Writes `h_t` for cycle `t`, given the current task value `phi` (what an operator sees)
+    /// and the scenario's context; `false` when the input has ended.
+    fn next(&mut self, t: usize, phi: &[f64], context: &mut C, h: &mut [f64]) -> bool;
+}
+
+/// What the hooks may touch before shaping.
+pub struct BeforeShaping<'a> {
+    pub t: usize,
+    /// `phi_t`.
+    pub phi: &'a [f64],
+    pub problem: &'a mut EndPoseProblem,
+    /// This cycle's environment points for the shaper (task space, flat), empty on entry.
+    pub environment: &'a mut Vec<f64>,
 }
 
 /// What a scenario does around each cycle, beyond the loop's own steps.
-pub trait CycleHooks {
-    /// After `phi_t` is known, before shaping: move scene objects, feed the shaper, set goals
-    /// of other tasks (intent prediction). Counted in the set-up phase.
-    fn before_shaping(
-        &mut self,
-        _t: usize,
-        _problem: &mut EndPoseProblem,
-        _shaper: &mut dyn InputShaper,
-        _phi: &[f64],
-    ) {
-    }
+pub trait CycleHooks<C = ()> {
+    /// After `phi_t` is known, before shaping: move scene objects, set goals of other tasks
+    /// (intent prediction), give this cycle's environment points. Counted in the set-up phase.
+    fn before_shaping(&mut self, _cycle: BeforeShaping<'_>, _context: &mut C) {}
     /// After the solve, with the problem evaluated at `x_{t+1}` and `reached = phi(x_{t+1})`;
     /// `true` ends the run.
-    fn after_solve(&mut self, _t: usize, _problem: &mut EndPoseProblem, _reached: &[f64]) -> bool {
+    fn after_solve(&mut self, _t: usize, _problem: &mut EndPoseProblem, _reached: &[f64], _context: &mut C) -> bool {
         false
     }
 }
@@ -62,15 +70,15 @@ pub trait CycleHooks {
 /// No hooks.
 pub struct NoHooks;
 
-impl CycleHooks for NoHooks {}
+impl<C> CycleHooks<C> for NoHooks {}
 
 /// A recorded input: one point per cycle.
 pub struct RecordedInput {
     pub points: Vec<Vec<f64>>,
 }
 
-impl InputSource for RecordedInput {
-    fn next(&mut self, t: usize, _phi: &[f64], h: &mut [f64]) -> bool {
+impl<C> InputSource<C> for RecordedInput {
+    fn next(&mut self, t: usize, _phi: &[f64], _context: &mut C, h: &mut [f64]) -> bool {
         match self.points.get(t) {
             Some(p) => {
                 h.copy_from_slice(p);
@@ -115,36 +123,115 @@ pub enum PolicyError {
 }
 
 /// The loop's parts: the problem and its solver, the shaper, the task space, and the tasks
-/// whose goal is the shaped target.
+/// whose goal is the shaped target. Built with [`PolicyLoop::builder`].
 pub struct PolicyLoop<S: TaskSpace> {
-    pub problem: EndPoseProblem,
-    pub solver: Box<dyn Solver>,
-    pub shaper: Box<dyn InputShaper>,
-    pub space: S,
+    problem: EndPoseProblem,
+    solver: Box<dyn Solver>,
+    shaper: Box<dyn InputShaper>,
+    space: S,
     goal_tasks: Vec<TaskId>,
-    /// Largest constraint violation of a solve that is still applied.
-    pub accept_violation: f64,
-    /// Log `phi(x_{t+1})` into the environment history each cycle (spraying: the sprayed
-    /// points); off where the history means something else.
-    pub log_history: bool,
+    accept_violation: f64,
+    log_history: bool,
 }
 
-impl<S: TaskSpace> PolicyLoop<S> {
-    /// `goal_tasks` name the tasks that take `phi_t + u_t` as their goal (LookAt, StandoffDist,
-    /// GazeAt for spraying); the history is delayed by `history_delay` cycles.
-    pub fn new(
-        mut problem: EndPoseProblem,
-        solver: Box<dyn Solver>,
-        mut shaper: Box<dyn InputShaper>,
-        mut space: S,
-        goal_tasks: &[String],
-        history_delay: usize,
-    ) -> Result<Self, PolicyError> {
-        space.setup(problem.kinematics_mut())?;
+/// Settings of a [`PolicyLoop`] beyond its parts, with their defaults.
+pub struct PolicyLoopBuilder<S: TaskSpace> {
+    problem: EndPoseProblem,
+    solver: Box<dyn Solver>,
+    shaper: Box<dyn InputShaper>,
+    space: S,
+    goal_tasks: Vec<String>,
+    history_delay: usize,
+    accept_violation: f64,
+    log_history: bool,
+}
+
+impl<S: TaskSpace> PolicyLoopBuilder<S> {
+    /// The tasks that take `phi_t + u_t` as their goal (LookAt, StandoffDist, GazeAt for
+    /// spraying; none by default).
+    pub fn goal_tasks(mut self, names: &[String]) -> Self {
+        self.goal_tasks = names.to_vec();
+        self
+    }
+    /// Cycles before a logged point becomes visible (default 0).
+    pub fn history_delay(mut self, cycles: usize) -> Self {
+        self.history_delay = cycles;
+        self
+    }
+    /// Largest constraint violation of a solve that is still applied (default 1e-4).
+    pub fn accept_violation(mut self, violation: f64) -> Self {
+        self.accept_violation = violation;
+        self
+    }
+    /// Log `phi(x_{t+1})` into the environment history each cycle (default on: spraying's
+    /// sprayed points); off where the history means something else.
+    pub fn log_history(mut self, log: bool) -> Self {
+        self.log_history = log;
+        self
+    }
+
+    /// Registers the task space's frames, resolves the goal tasks, starts the history with its
+    /// delay and resets the shaper.
+    pub fn build(self) -> Result<PolicyLoop<S>, PolicyError> {
+        let PolicyLoopBuilder {
+            mut problem,
+            solver,
+            mut shaper,
+            mut space,
+            goal_tasks,
+            history_delay,
+            accept_violation,
+            log_history,
+        } = self;
+        space.setup(&mut problem)?;
         let goal_tasks = goal_tasks.iter().map(|name| problem.task_id(name)).collect::<Result<_, _>>()?;
         problem.set_history_delay(history_delay);
         shaper.reset(space.dim());
-        Ok(PolicyLoop { problem, solver, shaper, space, goal_tasks, accept_violation: 1e-4, log_history: true })
+        Ok(PolicyLoop { problem, solver, shaper, space, goal_tasks, accept_violation, log_history })
+    }
+}
+
+impl<S: TaskSpace> PolicyLoop<S> {
+    pub fn builder(
+        problem: EndPoseProblem,
+        solver: Box<dyn Solver>,
+        shaper: Box<dyn InputShaper>,
+        space: S,
+    ) -> PolicyLoopBuilder<S> {
+        PolicyLoopBuilder {
+            problem,
+            solver,
+            shaper,
+            space,
+            goal_tasks: Vec::new(),
+            history_delay: 0,
+            accept_violation: 1e-4,
+            log_history: true,
+        }
+    }
+
+    pub fn problem(&self) -> &EndPoseProblem {
+        &self.problem
+    }
+
+    /// The problem, to move scene objects or set goals between runs.
+    pub fn problem_mut(&mut self) -> &mut EndPoseProblem {
+        &mut self.problem
+    }
+
+    pub fn space(&self) -> &S {
+        &self.space
+    }
+
+    /// Swaps the shaper; the new one starts in the task space with the history visible so far.
+    pub fn set_shaper(&mut self, mut shaper: Box<dyn InputShaper>) {
+        shaper.reset(self.space.dim());
+        let mut point = vec![0.0; self.space.dim()];
+        for visible in self.problem.history().points() {
+            self.space.world_to_task(visible, &mut point);
+            shaper.observe(&point);
+        }
+        self.shaper = shaper;
     }
 
     /// Runs from `x0` until the input ends or `max_cycles`; calls `progress` after each cycle.
@@ -155,14 +242,15 @@ impl<S: TaskSpace> PolicyLoop<S> {
         max_cycles: usize,
         progress: &mut dyn FnMut(&Cycle),
     ) -> Result<Vec<Cycle>, PolicyError> {
-        self.run_with(input, &mut NoHooks, x0, max_cycles, progress)
+        self.run_with(input, &mut NoHooks, &mut (), x0, max_cycles, progress)
     }
 
-    /// [`PolicyLoop::run`] with a scenario's hooks.
-    pub fn run_with(
+    /// [`PolicyLoop::run`] with a scenario's hooks, sharing `context` with its input source.
+    pub fn run_with<C>(
         &mut self,
-        input: &mut dyn InputSource,
-        hooks: &mut dyn CycleHooks,
+        input: &mut dyn InputSource<C>,
+        hooks: &mut dyn CycleHooks<C>,
+        context: &mut C,
         x0: &[f64],
         max_cycles: usize,
         progress: &mut dyn FnMut(&Cycle),
@@ -170,6 +258,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
         let d = self.space.dim();
         let (mut h, mut phi, mut u, mut goal, mut reached, mut seen) =
             (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+        let mut environment = Vec::new();
         let mut x = x0.to_vec();
         self.problem.recent_mut().reset(&x);
         let mut cycles = Vec::with_capacity(max_cycles.min(100_000));
@@ -178,12 +267,15 @@ impl<S: TaskSpace> PolicyLoop<S> {
             if !self.space.phi(self.problem.kinematics(), &mut phi) {
                 return Err(PolicyError::Cycle { t, what: "the task value is undefined at the current state".into() });
             }
-            if !input.next(t, &phi, &mut h) {
+            if !input.next(t, &phi, context, &mut h) {
                 break;
             }
 
             let setup_start = Instant::now();
-            hooks.before_shaping(t, &mut self.problem, self.shaper.as_mut(), &phi);
+            environment.clear();
+            let cycle = BeforeShaping { t, phi: &phi, problem: &mut self.problem, environment: &mut environment };
+            hooks.before_shaping(cycle, context);
+            self.shaper.set_current(&environment);
             self.shaper.shape(&h, &phi, &mut u);
             for k in 0..d {
                 goal[k] = phi[k] + u[k];
@@ -204,7 +296,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
             self.problem.recent_mut().push(&x);
             self.problem.evaluate(&x, false).map_err(|e| PolicyError::Cycle { t, what: e.to_string() })?;
             let defined = self.space.phi(self.problem.kinematics(), &mut reached);
-            let done = hooks.after_solve(t, &mut self.problem, &reached);
+            let done = hooks.after_solve(t, &mut self.problem, &reached, context);
             if defined && self.log_history {
                 let sprayed = self.space.task_to_world(&reached);
                 if let Some(visible) = self.problem.history_mut().log(sprayed) {

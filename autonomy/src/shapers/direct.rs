@@ -2,10 +2,13 @@
 //!
 //! With `alpha_H = 1` the goal `phi_t + u_t` is the human's point itself: plain teleoperation.
 
-use oxotica_core::{FromShaperParams, InputShaper, InputShaperPlugin, ParamError};
-use serde::Deserialize;
+use oxotica_core::params::positive;
+use oxotica_core::{FromParams, ParamError};
+use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Deserialize)]
+use crate::input_shaper::{InputShaper, InputShaperPlugin};
+
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct DirectParams {
     /// `alpha_H > 0`, the strength of the human part (default 1).
@@ -13,7 +16,13 @@ pub struct DirectParams {
     pub alpha_h: f64,
 }
 
-fn one() -> f64 {
+impl Default for DirectParams {
+    fn default() -> Self {
+        DirectParams { alpha_h: 1.0 }
+    }
+}
+
+pub(crate) fn one() -> f64 {
     1.0
 }
 
@@ -21,15 +30,11 @@ pub struct Direct {
     alpha_h: f64,
 }
 
-impl FromShaperParams for Direct {
+impl FromParams for Direct {
     type Params = DirectParams;
     fn from_params(params: DirectParams) -> Result<Self, ParamError> {
         Ok(Direct { alpha_h: positive("alpha_h", params.alpha_h)? })
     }
-}
-
-pub(crate) fn positive(path: &str, v: f64) -> Result<f64, ParamError> {
-    if v.is_finite() && v > 0.0 { Ok(v) } else { Err(ParamError::at(path, format!("must be positive, got {v}"))) }
 }
 
 /// `u = alpha_H (h - phi)`.
@@ -47,4 +52,4 @@ impl InputShaper for Direct {
     }
 }
 
-inventory::submit! { InputShaperPlugin::new::<Direct>("Direct", "u = alpha_H (h - phi): the human input alone (paper eq. 4).", "alpha_h: 1.0\n") }
+inventory::submit! { InputShaperPlugin::with_defaults::<Direct>("Direct", "u = alpha_H (h - phi): the human input alone (paper eq. 4).") }

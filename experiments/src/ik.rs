@@ -1,6 +1,6 @@
-//! `oxotica bench ik`: pose IK on random reachable targets for the LWR with LevenbergMarquardt,
-//! and with ClarabelSqp carrying K AvoidLookAtSphere rows (points placed so that most are
-//! inactive; K = 0 is the plain pose problem), all rows or screened.
+//! The IK benchmark (`oxotica bench ik`): pose IK on random reachable targets for the LWR with
+//! LevenbergMarquardt, and with ClarabelSqp carrying K AvoidLookAtSphere rows (points placed so
+//! that most are inactive; K = 0 is the plain pose problem), all rows or screened.
 
 use std::path::Path;
 
@@ -10,30 +10,31 @@ use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
 
-use crate::commands::solve::{median, succeeded};
-use crate::problems::config::{Config, TaskConfig};
-use crate::solvers::Problem;
-use crate::{FrameRequest, Kinematics};
+use oxotica_core::{FrameRequest, Kinematics};
+use oxotica_problems::config::{Config, TaskConfig};
+use oxotica_solvers::{Problem, SolveResult, Status};
 
-#[derive(Debug, clap::Args)]
-pub struct IkBenchArgs {
+use crate::stats::median;
+
+/// What one benchmark run compares.
+#[derive(Debug, Clone)]
+pub struct IkBenchSettings {
     /// The pose-reaching config whose `reach` task gets each target.
-    #[arg(long, default_value = "configs/problems/lwr_reach.yaml")]
     pub config: std::path::PathBuf,
     /// Random reachable targets per run.
-    #[arg(long, default_value_t = 200)]
     pub targets: usize,
-    #[arg(long, default_value_t = 3)]
     pub seed: u64,
     /// AvoidLookAtSphere row counts for the SQP runs.
-    #[arg(long, value_delimiter = ',', default_value = "0,50,200,469")]
     pub rows: Vec<usize>,
     /// Random restarts the SQP may take after a local minimum ...
-    #[arg(long, default_value_t = 5)]
     pub sqp_restarts: usize,
     /// ... within this budget per solve, seconds.
-    #[arg(long, default_value_t = 0.05)]
     pub sqp_budget: f64,
+}
+
+/// A solve succeeds when it converged and meets the constraints.
+pub fn succeeded(result: &SolveResult) -> bool {
+    result.status == Status::Converged && result.max_violation <= 1e-6
 }
 
 /// The SQP variants each K-row case runs: (QP row cap, relaxed start).
@@ -79,14 +80,14 @@ pub struct Target {
 }
 
 pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<Vec<Target>> {
-    let composed = crate::problems::compose(config.clone(), file)?;
+    let composed = oxotica_problems::compose(config.clone(), file)?;
     let robot = composed.problem.kinematics().robot().clone();
     let mut kin = Kinematics::new(robot.clone());
     let frame = kin.add_frame(FrameRequest::link("lwr_grasp_frame"))?;
     let mut rng = StdRng::seed_from_u64(seed);
     let mut out = Vec::with_capacity(count);
     for _ in 0..count {
-        let state = crate::testing::random_state(&robot, &mut rng);
+        let state = oxotica_core::testing::random_state(&robot, &mut rng);
         kin.update(&state)?;
         out.push(Target { pose: *kin.pose(frame), state });
     }
@@ -111,7 +112,7 @@ fn sphere_points(count: usize, seed: u64) -> Vec<[f64; 3]> {
 }
 
 pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, cap: Option<usize>) -> Result<IkRun> {
-    let mut composed = crate::problems::compose(config.clone(), file)?;
+    let mut composed = oxotica_problems::compose(config.clone(), file)?;
     let start = composed.problem.start().to_vec();
     let reach = composed.problem.task_id("reach")?;
     let (mut times, mut iterations) = (Vec::new(), Vec::new());
@@ -156,8 +157,7 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
     })
 }
 
-pub fn ik(args: &IkBenchArgs) -> Result<Vec<IkRun>> {
-    crate::link_plugins();
+pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
     let base = Config::from_file(&args.config)?;
     let goals = targets(&base, &args.config, args.targets, args.seed)?;
     // LM with the config's own settings (its restarts and budget).
@@ -170,7 +170,7 @@ pub fn ik(args: &IkBenchArgs) -> Result<Vec<IkRun>> {
                 continue; // nothing to screen
             }
             let mut config = base.clone();
-            config.problem.kind = crate::problems::ProblemType::EndPose;
+            config.problem.kind = oxotica_problems::ProblemType::EndPose;
             config.problem.history = sphere_points(rows, args.seed + 1);
             config.problem.inequality.push(TaskConfig {
                 map: "AvoidLookAtSphere".into(),

@@ -1,9 +1,16 @@
-//! The `oxotica` command line.
+//! The `oxotica` command line: clap commands over the facade crate and the experiments, with
+//! progress bars. The only crate with clap and indicatif in its dependencies; the commands'
+//! logic lives in `commands/`, each a library-like module the CLI tests drive end to end.
 
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use oxotica::commands::{bench, bench_ik, jacobians, kinematics, plugins, solve};
+mod commands;
+#[cfg(feature = "gamepad")]
+mod gamepad;
+
+use commands::{bench, bench_ik, jacobians, kinematics, plugins, solve};
+use oxotica_experiments::plots;
 
 #[derive(Parser)]
 #[command(name = "oxotica", version, about = "Optimisation-based robot motion and shared autonomy")]
@@ -119,33 +126,33 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Spray(args) => spray(&args)?,
         Command::Grasp { config, out, gamepad: Some(mode), .. } => grasp_live(&config, &mode, &out)?,
         Command::Grasp { config, trials, seed, out, record, gamepad: None } => {
-            let (scenario, trials, summaries) = oxotica::scenarios::grasp::run(&config, trials, seed)?;
+            let (scenario, trials, summaries) = oxotica_experiments::grasp::run(&config, trials, seed)?;
             std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", out.display()))?;
             let path = out.join("metrics.json");
             let json = serde_json::json!({ "summary": summaries, "trials": trials });
             std::fs::write(&path, serde_json::to_string_pretty(&json)?)
                 .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
-            oxotica::plots::grasp_times(&out.join("completion_times.png"), &summaries)?;
+            plots::grasp_times(&out.join("completion_times.png"), &summaries)?;
             for s in summaries.iter().filter(|_| record) {
                 if let Some(t) = trials.iter().find(|t| t.mode == s.mode) {
                     let file = out.join(format!("{}_input.csv", s.mode));
-                    std::fs::write(&file, oxotica::scenarios::grasp::commands_csv(&t.commands))
+                    std::fs::write(&file, oxotica_experiments::grasp::commands_csv(&t.commands))
                         .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", file.display()))?;
                 }
             }
-            let first: Vec<&oxotica::scenarios::grasp::Trial> =
+            let first: Vec<&oxotica_experiments::grasp::Trial> =
                 summaries.iter().filter_map(|s| trials.iter().find(|t| t.mode == s.mode)).collect();
-            oxotica::plots::grasp_paths(
+            plots::grasp_paths(
                 &out.join("paths.png"),
                 &first,
                 &scenario.initial_state()?,
                 &scenario.config.bin,
             )?;
-            emit(&oxotica::scenarios::grasp::table(&summaries));
+            emit(&oxotica_experiments::grasp::table(&summaries));
             emit(&format!("wrote {}, completion_times.png and paths.png", path.display()));
         }
         Command::SprayInput { out, points } => {
-            let path = oxotica::scenarios::spray::generate_path(points);
+            let path = oxotica_experiments::spray::generate_path(points);
             let mut text = String::from("a,b\n");
             for p in &path {
                 text += &format!("{:.6},{:.6}\n", p[0], p[1]);
@@ -193,11 +200,11 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             }
         }
         Command::Bench { which: BenchCommand::Ik(args), json } => {
-            let runs = bench_ik::ik(&args)?;
+            let runs = oxotica_experiments::ik::ik(&args.settings())?;
             if json {
                 emit(&serde_json::to_string_pretty(&runs)?);
             } else {
-                emit(&bench_ik::table(&runs));
+                emit(&oxotica_experiments::ik::table(&runs));
             }
         }
         Command::Bench { which: BenchCommand::TaskMaps(args), json } => {
@@ -234,7 +241,7 @@ fn emit(text: &str) {
 }
 
 fn spray(args: &SprayArgs) -> anyhow::Result<()> {
-    use oxotica::scenarios::spray;
+    use oxotica_experiments::spray;
     std::fs::create_dir_all(&args.out).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", args.out.display()))?;
     let bar = indicatif::ProgressBar::new(0);
     bar.set_style(
@@ -271,7 +278,7 @@ fn spray(args: &SprayArgs) -> anyhow::Result<()> {
         }
         for phase in ["setup", "solve"] {
             let png = args.out.join(format!("timing_{phase}.png"));
-            oxotica::plots::timing_plot(&png, &series, phase)?;
+            plots::timing_plot(&png, &series, phase)?;
         }
         emit(&format!("wrote {} and timing_setup.png, timing_solve.png", path.display()));
         return Ok(());
@@ -289,7 +296,7 @@ fn spray(args: &SprayArgs) -> anyhow::Result<()> {
     }
     let layer = spray::nominal_layer(runs[0].deposition.sigma, spray::mean_step(&scenario.input));
     let heatmaps = args.out.join("heatmaps.png");
-    oxotica::plots::spray_heatmaps(&heatmaps, &runs, &scenario.input, scenario.config.wall.size, layer)?;
+    plots::spray_heatmaps(&heatmaps, &runs, &scenario.input, scenario.config.wall.size, layer)?;
     emit(&spray::table(&runs));
     emit(&format!("wrote {} and {}", args.out.join("metrics.json").display(), heatmaps.display()));
     Ok(())
@@ -297,12 +304,12 @@ fn spray(args: &SprayArgs) -> anyhow::Result<()> {
 
 #[cfg(feature = "gamepad")]
 fn grasp_live(config: &std::path::Path, mode: &str, out: &std::path::Path) -> anyhow::Result<()> {
-    use oxotica::scenarios::grasp;
+    use oxotica_experiments::grasp;
     let scenario = grasp::GraspScenario::load(config)?;
     let mode =
         scenario.config.modes.iter().find(|m| m.name == mode).ok_or_else(|| anyhow::anyhow!("no mode '{mode}'"))?;
     let (dt, operator) = (1.0 / scenario.config.rate, &scenario.config.operator);
-    let mut pad = oxotica::gamepad::Gamepad::connect(operator.speed, operator.yaw_rate, 0.0)?;
+    let mut pad = gamepad::Gamepad::connect(operator.speed, operator.yaw_rate, 0.0)?;
     let start = std::time::Instant::now();
     let mut live = |t: usize| {
         // Real time: wait for this cycle's slot.

@@ -15,13 +15,9 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use serde::Serialize;
 
-use std::path::Path;
-
-use crate::model::Goal;
-use crate::problems::config::{Config, TaskConfig};
-use crate::problems::{EndPoseProblem, TaskId};
-use crate::solvers::Problem;
-use crate::{Kinematics, Robot};
+use oxotica::solvers::Problem;
+use oxotica::{Kinematics, Robot};
+use oxotica_experiments::spray::SprayFixture;
 
 #[derive(Debug, clap::Args)]
 pub struct KinematicsBenchArgs {
@@ -86,15 +82,15 @@ pub fn time_per_call(samples: usize, batch: usize, mut call: impl FnMut(usize)) 
 pub fn kinematics(args: &KinematicsBenchArgs) -> Result<KinematicsBenchReport> {
     let robot = match &args.urdf {
         Some(path) => Robot::from_urdf_file(path)?,
-        None => Robot::from_urdf_str(crate::KUKA_LWR_URDF)?,
+        None => Robot::from_urdf_str(oxotica::KUKA_LWR_URDF)?,
     };
     let robot = Arc::new(robot);
-    let tip_name = args.frame.clone().unwrap_or_else(|| crate::KUKA_LWR_FLANGE.to_string());
+    let tip_name = args.frame.clone().unwrap_or_else(|| oxotica::KUKA_LWR_FLANGE.to_string());
     let mut kin = Kinematics::with_all_links(robot.clone());
-    let tip = kin.add_frame(crate::FrameRequest::link(&tip_name))?;
+    let tip = kin.add_frame(oxotica::FrameRequest::link(&tip_name))?;
 
     let mut rng = StdRng::seed_from_u64(7);
-    let states: Vec<Vec<f64>> = (0..1024).map(|_| crate::testing::random_state(&robot, &mut rng)).collect();
+    let states: Vec<Vec<f64>> = (0..1024).map(|_| oxotica::testing::random_state(&robot, &mut rng)).collect();
     let mut jacobian = Matrix6xX::zeros(robot.dof());
 
     let with_jacobian = time_per_call(args.samples, args.batch, |i| {
@@ -117,60 +113,6 @@ pub fn kinematics(args: &KinematicsBenchArgs) -> Result<KinematicsBenchReport> {
         fk_all_frames_and_tip_jacobian: with_jacobian,
         fk_all_frames: fk_only,
     })
-}
-
-/// The goal the policy loop gives the spraying problem's target tasks each cycle.
-const SPRAY_TARGET: [f64; 3] = [1.0, 0.05, 0.7];
-/// The tasks of `configs/problems/spray_tracking.yaml` that take the target point.
-const SPRAY_GOAL_TASKS: [&str; 3] = ["look", "standoff", "cone"];
-/// A spraying posture the set is evaluated around.
-pub const SPRAY_NOMINAL: [f64; 7] = [0.0, -0.4, 0.0, 0.8, 0.0, -0.4, 0.0];
-
-/// The spraying problem the policy loop solves (`configs/problems/spray_tracking.yaml`: LookAt,
-/// EffAxisAlign, StandoffDist, JointPose, MotionSmooth, GazeAt) with the inequality
-/// formulation's AvoidLookAtSphere row for each of `points` sprayed points on the wall: what one
-/// evaluation of a spraying cycle does, for the benchmark and the allocation test.
-pub struct SprayFixture {
-    pub problem: EndPoseProblem,
-    goals: Vec<TaskId>,
-}
-
-impl SprayFixture {
-    pub fn new(config: &Path, points: usize) -> Result<Self> {
-        crate::link_plugins();
-        let mut parsed = Config::from_file(config)?;
-        parsed.problem.inequality.push(TaskConfig {
-            map: "AvoidLookAtSphere".into(),
-            name: Some("sprayed".into()),
-            rho: None,
-            goal: None,
-            params: serde_yaml_ng::from_str("{frame: lwr_spray_nozzle, radius: 0.05}")?,
-        });
-        let mut problem = crate::problems::compose(parsed, config)?.problem;
-        let history = problem.history_mut();
-        history.reserve(points);
-        for k in 0..points {
-            let s = k as f64 / points.max(1) as f64;
-            history.log(nalgebra::Point3::new(1.0, -0.5 + s, 0.4 + 0.3 * (20.0 * s).sin()));
-        }
-        let goals = SPRAY_GOAL_TASKS.iter().map(|t| problem.task_id(t)).collect::<Result<_, _>>()?;
-        let mut fixture = SprayFixture { problem, goals };
-        fixture.evaluate(&SPRAY_NOMINAL)?; // sizes the blocks
-        Ok(fixture)
-    }
-
-    /// Sets the goals and evaluates every row and Jacobian at `x` (kinematics included).
-    pub fn evaluate(&mut self, x: &[f64]) -> Result<()> {
-        for &task in &self.goals {
-            self.problem.set_goal_of(task, Goal::Values(&SPRAY_TARGET))?;
-        }
-        Ok(self.problem.evaluate(x, true)?)
-    }
-
-    /// Rows of the cost, equality and inequality blocks together.
-    pub fn rows(&self) -> usize {
-        self.problem.cost_residual().len() + self.problem.equality().len() + self.problem.inequality().len()
-    }
 }
 
 #[derive(Debug, clap::Args)]
@@ -203,14 +145,14 @@ pub fn task_maps(args: &TaskMapsBenchArgs) -> Result<TaskMapsBenchReport> {
     let mut fixture = SprayFixture::new(&args.config, args.points)?;
     let robot = fixture.problem.kinematics().robot().clone();
     let mut rng = StdRng::seed_from_u64(11);
-    let states: Vec<Vec<f64>> = (0..256).map(|_| crate::testing::random_state(&robot, &mut rng)).collect();
+    let states: Vec<Vec<f64>> = (0..256).map(|_| oxotica::testing::random_state(&robot, &mut rng)).collect();
     let evaluation = time_per_call(args.samples, args.batch, |i| {
         fixture.evaluate(black_box(&states[i % states.len()])).expect("valid states");
         black_box(fixture.problem.inequality_jacobian());
     });
     Ok(TaskMapsBenchReport {
         benchmark: "task_maps_spray_set",
-        maps: fixture.problem.tasks().iter().map(|t| t.map_name.clone()).collect(),
+        maps: fixture.problem.tasks().iter().map(|t| t.map_name().to_string()).collect(),
         history_points: args.points,
         rows: fixture.rows(),
         samples: args.samples,

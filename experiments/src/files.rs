@@ -1,22 +1,8 @@
-//! The paper's experiments as scenarios, and what their files have in common.
-
-pub mod grasp;
-pub mod spray;
+//! Reading the experiments' input files.
 
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
-use serde::de::DeserializeOwned;
-
-/// A scenario file; errors name the file and the YAML path.
-pub fn read_yaml<T: DeserializeOwned>(file: &Path) -> Result<T> {
-    let text = std::fs::read_to_string(file).with_context(|| format!("cannot read '{}'", file.display()))?;
-    let document = serde_yaml_ng::Deserializer::from_str(&text);
-    serde_path_to_error::deserialize(document).map_err(|e| {
-        let path = e.path().to_string();
-        anyhow::anyhow!("{}: {path}: {}", file.display(), e.into_inner())
-    })
-}
 
 /// CSV rows of `columns` finite numbers (`header` names them in errors); a first line with
 /// letters is a header and is skipped, as are blank and `#` lines.
@@ -42,11 +28,4 @@ pub fn read_csv_rows(file: &Path, columns: usize, header: &str) -> Result<Vec<Ve
         bail!("'{}' holds no row", file.display());
     }
     Ok(rows)
-}
-
-/// Mean and (population) standard deviation.
-pub fn mean_sd(values: &[f64]) -> (f64, f64) {
-    let n = values.len().max(1) as f64;
-    let mean = values.iter().sum::<f64>() / n;
-    (mean, (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt())
 }

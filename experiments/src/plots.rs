@@ -9,9 +9,9 @@ use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
 
-use crate::scenarios::spray::{Deposition, ModeRun, TimingSeries};
+use crate::spray::{Deposition, ModeRun, TimingSeries};
 
-const FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+const FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 fn register_font() {
     static ONCE: Once = Once::new();
@@ -167,7 +167,7 @@ where
 }
 
 /// Completion time per mode, mean and spread over the trials (paper Fig. 4).
-pub fn grasp_times(path: &Path, summaries: &[crate::scenarios::grasp::ModeSummary]) -> Result<()> {
+pub fn grasp_times(path: &Path, summaries: &[crate::grasp::ModeSummary]) -> Result<()> {
     register_font();
     let err = plot_error(path);
     let root = BitMapBackend::new(path, (520, 420)).into_drawing_area();
@@ -224,9 +224,9 @@ pub fn grasp_times(path: &Path, summaries: &[crate::scenarios::grasp::ModeSummar
 /// the posts (black) and the bin (grey).
 pub fn grasp_paths(
     path: &Path,
-    trials: &[&crate::scenarios::grasp::Trial],
-    state: &crate::scenarios::grasp::GraspState,
-    bin: &crate::scenarios::grasp::BinConfig,
+    trials: &[&crate::grasp::Trial],
+    state: &crate::grasp::GraspState,
+    bin: &crate::grasp::BinConfig,
 ) -> Result<()> {
     register_font();
     let err = plot_error(path);

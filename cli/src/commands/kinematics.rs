@@ -7,7 +7,7 @@ use anyhow::{Context, Result, bail};
 use nalgebra::Matrix6xX;
 use serde::Serialize;
 
-use crate::{FrameRequest, Kinematics, Robot};
+use oxotica::{FrameRequest, Kinematics, Robot};
 
 #[derive(Debug, clap::Args)]
 pub struct KinematicsArgs {

@@ -5,8 +5,8 @@ use std::sync::Arc;
 use anyhow::Result;
 use serde::Serialize;
 
-use crate::Robot;
-use crate::testing::{JACOBIAN_TOLERANCE, check_jacobian};
+use oxotica::Robot;
+use oxotica::testing::{JACOBIAN_TOLERANCE, check_jacobian};
 
 #[derive(Debug, clap::Args)]
 pub struct JacobiansArgs {
@@ -42,10 +42,10 @@ pub struct MapCheck {
 /// Runs the suite on the bundled LWR in the standard test environment.
 pub fn check(args: &JacobiansArgs) -> Result<Vec<MapCheck>> {
     let plugins = match &args.map {
-        Some(name) => vec![crate::task_map_plugin(name)?],
-        None => crate::task_map_plugins(),
+        Some(name) => vec![oxotica::task_map_plugin(name)?],
+        None => oxotica::task_map_plugins(),
     };
-    let robot = Arc::new(Robot::from_urdf_str(crate::KUKA_LWR_URDF)?);
+    let robot = Arc::new(Robot::from_urdf_str(oxotica::KUKA_LWR_URDF)?);
     let mut checks = Vec::with_capacity(plugins.len());
     for plugin in plugins {
         let failed = |failure: String| MapCheck {
@@ -58,7 +58,7 @@ pub fn check(args: &JacobiansArgs) -> Result<Vec<MapCheck>> {
             passed: false,
             failure: Some(failure),
         };
-        let mut map = match plugin.build_example() {
+        let mut map = match oxotica::problems::config::build_example(plugin) {
             Ok(map) => map,
             Err(e) => {
                 checks.push(failed(format!("example params: {e}")));

@@ -5,9 +5,11 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
 
-use crate::problems::config::GoalConfig;
-use crate::problems::{Composed, Config};
-use crate::solvers::{Problem, SolveResult, Status};
+use oxotica::problems::config::GoalConfig;
+use oxotica::problems::{Composed, Config, TaskKind};
+use oxotica::solvers::{Problem, SolveResult};
+use oxotica_experiments::ik::succeeded;
+use oxotica_experiments::stats::median;
 
 #[derive(Debug, clap::Args)]
 pub struct SolveArgs {
@@ -33,15 +35,11 @@ pub struct CheckArgs {
 
 /// Loads a config, with the solver swapped when asked.
 pub fn compose(config: &Path, solver: Option<&str>) -> Result<Composed> {
-    crate::link_plugins();
     let mut parsed = Config::from_file(config)?;
-    if let Some(name) = solver
-        && name != parsed.solver.kind
-    {
-        parsed.solver.kind = name.to_string();
-        parsed.solver.params = serde_yaml_ng::Value::Null;
+    if let Some(name) = solver {
+        parsed = parsed.with_solver(name);
     }
-    Ok(crate::problems::compose(parsed, config)?)
+    Ok(oxotica::problems::compose(parsed, config)?)
 }
 
 /// The report of `oxotica solve`.
@@ -85,10 +83,10 @@ pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
 
 fn set_goal(composed: &mut Composed, task: &str, goal: &GoalConfig) -> Result<()> {
     match goal {
-        GoalConfig::Values(values) => composed.problem.set_goal(task, oxotica_core::Goal::Values(values))?,
+        GoalConfig::Values(values) => composed.problem.set_goal(task, oxotica::model::Goal::Values(values))?,
         GoalConfig::Pose(pose) => {
             let isometry = pose.to_isometry().map_err(anyhow::Error::msg)?;
-            composed.problem.set_goal(task, oxotica_core::Goal::Pose(&isometry))?
+            composed.problem.set_goal(task, oxotica::model::Goal::Pose(&isometry))?
         }
     }
     Ok(())
@@ -102,20 +100,6 @@ fn read_goal_sets(path: &Path) -> Result<Vec<serde_json::Map<String, serde_json:
         bail!("'{}' holds no goal set", path.display());
     }
     Ok(sets)
-}
-
-/// A solve succeeds when it converged and meets the constraints.
-pub fn succeeded(result: &SolveResult) -> bool {
-    result.status == Status::Converged && result.max_violation <= 1e-6
-}
-
-pub fn median(values: &mut [f64]) -> f64 {
-    if values.is_empty() {
-        return f64::NAN;
-    }
-    values.sort_by(f64::total_cmp);
-    let mid = values.len() / 2;
-    if values.len() % 2 == 1 { values[mid] } else { 0.5 * (values[mid - 1] + values[mid]) }
 }
 
 fn summarise(solves: &[SolveResult]) -> Summary {
@@ -175,15 +159,22 @@ pub fn check(args: &CheckArgs) -> Result<String> {
         .collect();
     out += &format!("scene: {}\n", if objects.is_empty() { "(empty)".into() } else { objects.join(", ") });
     out += &format!(
-        "problem: {:?}, start cost {:.4e}, start violation {:.3e}\n",
-        problem.kind(),
+        "problem: {}, start cost {:.4e}, start violation {:.3e}\n",
+        problem.kind().name(),
         problem.cost(),
         problem.max_violation()
     );
     out += &format!("  {:<11} {:<20} {:<18} {:>5} {:>8}\n", "block", "task", "map", "rows", "rho");
     for (task, rows) in problem.tasks().iter().zip(problem.task_rows()) {
-        let rho = if task.kind == crate::problems::TaskKind::Cost { format!("{}", task.rho) } else { "-".into() };
-        out += &format!("  {:<11} {:<20} {:<18} {:>5} {:>8}\n", task.kind.label(), task.name, task.map_name, rows, rho);
+        let rho = if task.kind() == TaskKind::Cost { format!("{}", task.rho()) } else { "-".into() };
+        out += &format!(
+            "  {:<11} {:<20} {:<18} {:>5} {:>8}\n",
+            task.kind().label(),
+            task.name(),
+            task.map_name(),
+            rows,
+            rho
+        );
     }
     out += &format!("solver: {}", composed.solver_name);
     Ok(out)

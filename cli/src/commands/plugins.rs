@@ -1,5 +1,7 @@
 //! `oxotica plugins`: every registered plugin with its doc and example parameters.
 
+use oxotica::Plugin;
+use oxotica::problems::config::example_text;
 use serde::Serialize;
 
 #[derive(Debug, clap::Args)]
@@ -14,29 +16,19 @@ pub struct PluginInfo {
     pub kind: &'static str,
     pub name: &'static str,
     pub doc: &'static str,
-    /// YAML text of a parameter block that builds it on the bundled LWR.
-    pub example_params: &'static str,
+    /// YAML text of a parameter block that builds it on the bundled LWR (a solver's: its
+    /// defaults).
+    pub example_params: String,
+}
+
+fn info<P: Plugin>(kind: &'static str, plugin: &P) -> PluginInfo {
+    PluginInfo { kind, name: plugin.name(), doc: plugin.doc(), example_params: example_text(plugin) }
 }
 
 pub fn list() -> Vec<PluginInfo> {
-    let maps = crate::task_map_plugins().into_iter().map(|p| PluginInfo {
-        kind: "task_map",
-        name: p.name,
-        doc: p.doc,
-        example_params: p.example_params,
-    });
-    let solvers = crate::solver_plugins().into_iter().map(|p| PluginInfo {
-        kind: "solver",
-        name: p.name,
-        doc: p.doc,
-        example_params: p.example_params,
-    });
-    let shapers = crate::input_shaper_plugins().into_iter().map(|p| PluginInfo {
-        kind: "input_shaper",
-        name: p.name,
-        doc: p.doc,
-        example_params: p.example_params,
-    });
+    let maps = oxotica::task_map_plugins().into_iter().map(|p| info("task_map", p));
+    let solvers = oxotica::solver_plugins().into_iter().map(|p| info("solver", p));
+    let shapers = oxotica::input_shaper_plugins().into_iter().map(|p| info("input_shaper", p));
     maps.chain(solvers).chain(shapers).collect()
 }
 

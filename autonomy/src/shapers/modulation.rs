@@ -14,10 +14,12 @@
 
 use std::collections::HashMap;
 
-use oxotica_core::{FromShaperParams, InputShaper, InputShaperPlugin, ParamError};
+use oxotica_core::params::positive;
+use oxotica_core::{FromParams, ParamError};
 use serde::Deserialize;
 
-use crate::shapers::direct::{human_term, positive};
+use crate::input_shaper::{InputShaper, InputShaperPlugin};
+use crate::shapers::direct::{human_term, one};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -28,7 +30,6 @@ pub struct ModulationParams {
     /// `alpha_A > 0`.
     pub alpha_a: f64,
     /// The `beta` strategy: `{constant: b}` or `{kernel: {gain: b, radius: R}}`.
-    #[serde(with = "serde_yaml_ng::with::singleton_map")]
     pub beta: BetaStrategy,
     /// Kernel strategy: use the uniform-grid index (default true).
     #[serde(default = "yes")]
@@ -47,19 +48,139 @@ pub enum Around {
     Human,
 }
 
-fn one() -> f64 {
-    1.0
-}
-
 fn yes() -> bool {
     true
 }
 
+/// How `beta_tau` is chosen. In a parameter block a one-key map, `{constant: b}` or
+/// `{kernel: {gain: b, radius: R}}`, in any format.
 #[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
+#[serde(try_from = "BetaBlock")]
 pub enum BetaStrategy {
     Constant(f64),
     Kernel { gain: f64, radius: f64 },
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BetaBlock {
+    #[serde(default)]
+    constant: Option<f64>,
+    #[serde(default)]
+    kernel: Option<KernelBlock>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct KernelBlock {
+    gain: f64,
+    radius: f64,
+}
+
+impl TryFrom<BetaBlock> for BetaStrategy {
+    type Error = &'static str;
+    fn try_from(block: BetaBlock) -> Result<Self, Self::Error> {
+        match (block.constant, block.kernel) {
+            (Some(b), None) => Ok(BetaStrategy::Constant(b)),
+            (None, Some(KernelBlock { gain, radius })) => Ok(BetaStrategy::Kernel { gain, radius }),
+            _ => Err("give exactly one of `constant: b` or `kernel: {gain, radius}`"),
+        }
+    }
+}
+
+/// Environment points as a strategy reads them: a running sum (constant `beta`) or every point
+/// with a uniform grid of cell `R` over them (kernel).
+#[derive(Default)]
+struct PointSet {
+    /// Constant strategy: `sum_tau e_tau` and the count.
+    sum: Vec<f64>,
+    count: usize,
+    /// Kernel strategy: every point (flat, `dim` per point) and the grid over them.
+    points: Vec<f64>,
+    grid: HashMap<[i64; 3], Vec<usize>>,
+}
+
+impl PointSet {
+    fn reset(&mut self, dim: usize) {
+        self.sum = vec![0.0; dim];
+        self.count = 0;
+        self.points.clear();
+        self.grid.clear();
+    }
+
+    fn is_empty(&self) -> bool {
+        self.count == 0 && self.points.is_empty()
+    }
+
+    fn add(&mut self, point: &[f64], beta: BetaStrategy, dim: usize) {
+        match beta {
+            BetaStrategy::Constant(_) => {
+                for (s, p) in self.sum.iter_mut().zip(point) {
+                    *s += p;
+                }
+                self.count += 1;
+            }
+            BetaStrategy::Kernel { radius, .. } => {
+                let index = self.points.len() / dim.max(1);
+                self.points.extend_from_slice(point);
+                self.grid.entry(cell(point, radius)).or_default().push(index);
+            }
+        }
+    }
+
+    /// Adds `alpha_A sum_tau beta_tau (e_tau - centre)` over the set to `u`.
+    fn add_term(&self, m: &Modulation, centre: &[f64], u: &mut [f64]) {
+        match m.beta {
+            BetaStrategy::Constant(b) => {
+                // alpha_A b (sum e - N centre)
+                for k in 0..m.dim {
+                    u[k] += m.alpha_a * b * (self.sum[k] - self.count as f64 * centre[k]);
+                }
+            }
+            BetaStrategy::Kernel { gain, radius } => {
+                self.kernel_sum(m.dim, m.spatial_index, centre, radius, m.alpha_a * gain, u)
+            }
+        }
+    }
+
+    /// `scale sum_tau w_tau (e_tau - centre)` over the points within `radius` of `centre`.
+    fn kernel_sum(&self, dim: usize, spatial_index: bool, centre: &[f64], radius: f64, scale: f64, out: &mut [f64]) {
+        let mut add = |index: usize| {
+            let e = &self.points[index * dim..(index + 1) * dim];
+            let d2: f64 = e.iter().zip(centre).map(|(a, b)| (a - b) * (a - b)).sum();
+            let w = kernel_weight(d2, radius);
+            if w > 0.0 {
+                for k in 0..dim {
+                    out[k] += scale * w * (e[k] - centre[k]);
+                }
+            }
+        };
+        if !spatial_index {
+            (0..self.points.len() / dim.max(1)).for_each(add);
+            return;
+        }
+        // The cells within one cell of the centre's cover the radius (cell size = radius).
+        let middle = cell(centre, radius);
+        let reach: [i64; 3] = std::array::from_fn(|k| if k < dim { 1 } else { 0 });
+        for dx in -reach[0]..=reach[0] {
+            for dy in -reach[1]..=reach[1] {
+                for dz in -reach[2]..=reach[2] {
+                    if let Some(cell) = self.grid.get(&[middle[0] + dx, middle[1] + dy, middle[2] + dz]) {
+                        cell.iter().copied().for_each(&mut add);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The grid cell of a point (the first three coordinates).
+fn cell(point: &[f64], radius: f64) -> [i64; 3] {
+    let mut key = [0i64; 3];
+    for (k, &v) in point.iter().enumerate().take(3) {
+        key[k] = (v / radius).floor() as i64;
+    }
+    key
 }
 
 pub struct Modulation {
@@ -69,15 +190,13 @@ pub struct Modulation {
     spatial_index: bool,
     around: Around,
     dim: usize,
-    /// Constant strategy: `sum_tau e_tau` and the count.
-    sum: Vec<f64>,
-    count: usize,
-    /// Kernel strategy: every point (flat, `dim` per point) and the grid over them.
-    points: Vec<f64>,
-    grid: HashMap<[i64; 3], Vec<usize>>,
+    /// `e_{0:t}` as it became visible.
+    history: PointSet,
+    /// This cycle's points.
+    current: PointSet,
 }
 
-impl FromShaperParams for Modulation {
+impl FromParams for Modulation {
     type Params = ModulationParams;
     fn from_params(p: ModulationParams) -> Result<Self, ParamError> {
         let alpha_h = positive("alpha_h", p.alpha_h)?;
@@ -101,10 +220,8 @@ impl FromShaperParams for Modulation {
             spatial_index: p.spatial_index,
             around: p.around,
             dim: 0,
-            sum: Vec::new(),
-            count: 0,
-            points: Vec::new(),
-            grid: HashMap::new(),
+            history: PointSet::default(),
+            current: PointSet::default(),
         })
     }
 }
@@ -115,83 +232,30 @@ fn kernel_weight(distance_squared: f64, radius: f64) -> f64 {
     if s2 < 1.0 { (1.0 - s2) * (1.0 - s2) } else { 0.0 }
 }
 
-impl Modulation {
-    fn cell(&self, point: &[f64], radius: f64) -> [i64; 3] {
-        let mut key = [0i64; 3];
-        for (k, &v) in point.iter().enumerate().take(3) {
-            key[k] = (v / radius).floor() as i64;
-        }
-        key
-    }
-
-    /// `sum_tau w_tau (e_tau - phi)` over the points within `radius` of `phi`, added to `out`.
-    fn kernel_sum(&self, phi: &[f64], radius: f64, scale: f64, out: &mut [f64]) {
-        let mut add = |index: usize| {
-            let e = &self.points[index * self.dim..(index + 1) * self.dim];
-            let d2: f64 = e.iter().zip(phi).map(|(a, b)| (a - b) * (a - b)).sum();
-            let w = kernel_weight(d2, radius);
-            if w > 0.0 {
-                for k in 0..self.dim {
-                    out[k] += scale * w * (e[k] - phi[k]);
-                }
-            }
-        };
-        if !self.spatial_index {
-            (0..self.points.len() / self.dim.max(1)).for_each(add);
-            return;
-        }
-        // The cells within one cell of phi's cover the radius (cell size = radius).
-        let centre = self.cell(phi, radius);
-        let reach: [i64; 3] = std::array::from_fn(|k| if k < self.dim { 1 } else { 0 });
-        for dx in -reach[0]..=reach[0] {
-            for dy in -reach[1]..=reach[1] {
-                for dz in -reach[2]..=reach[2] {
-                    if let Some(cell) = self.grid.get(&[centre[0] + dx, centre[1] + dy, centre[2] + dz]) {
-                        cell.iter().copied().for_each(&mut add);
-                    }
-                }
-            }
-        }
-    }
-}
-
 impl InputShaper for Modulation {
     fn reset(&mut self, dim: usize) {
         self.dim = dim;
-        self.sum = vec![0.0; dim];
-        self.count = 0;
-        self.points.clear();
-        self.grid.clear();
+        self.history.reset(dim);
+        self.current.reset(dim);
     }
 
     fn observe(&mut self, point: &[f64]) {
-        match self.beta {
-            BetaStrategy::Constant(_) => {
-                for (s, p) in self.sum.iter_mut().zip(point) {
-                    *s += p;
-                }
-                self.count += 1;
-            }
-            BetaStrategy::Kernel { radius, .. } => {
-                let index = self.points.len() / self.dim.max(1);
-                self.points.extend_from_slice(point);
-                let key = self.cell(point, radius);
-                self.grid.entry(key).or_default().push(index);
-            }
+        self.history.add(point, self.beta, self.dim);
+    }
+
+    fn set_current(&mut self, points: &[f64]) {
+        self.current.reset(self.dim);
+        for point in points.chunks_exact(self.dim.max(1)) {
+            self.current.add(point, self.beta, self.dim);
         }
     }
 
     fn shape(&mut self, h: &[f64], phi: &[f64], u: &mut [f64]) {
         human_term(self.alpha_h, h, phi, u);
         let centre = if self.around == Around::Human { h } else { phi };
-        match self.beta {
-            BetaStrategy::Constant(b) => {
-                // alpha_A b (sum e - N centre)
-                for k in 0..self.dim {
-                    u[k] += self.alpha_a * b * (self.sum[k] - self.count as f64 * centre[k]);
-                }
-            }
-            BetaStrategy::Kernel { gain, radius } => self.kernel_sum(centre, radius, self.alpha_a * gain, u),
+        self.history.add_term(self, centre, u);
+        if !self.current.is_empty() {
+            self.current.add_term(self, centre, u);
         }
     }
 }
@@ -306,7 +370,8 @@ mod tests {
         .unwrap();
         assert_eq!(e.path, "beta.kernel.radius");
         let yaml: serde_yaml_ng::Value = serde_yaml_ng::from_str("alpha_a: 1\nbeta: {gaussian: 1}").unwrap();
-        let e = oxotica_core::task_map::parse_params::<ModulationParams>(&yaml).err().unwrap();
+        let mut params = <dyn oxotica_core::plugin::erased_serde::Deserializer>::erase(&yaml);
+        let e = oxotica_core::plugin::parse_params::<ModulationParams>(&mut params).err().unwrap();
         assert!(e.message.contains("gaussian") && e.message.contains("kernel"), "{e}");
     }
 }

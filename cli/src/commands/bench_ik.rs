@@ -1,0 +1,37 @@
+//! `oxotica bench ik`: the IK benchmark of `oxotica_experiments::ik` with its flags.
+
+use oxotica_experiments::ik::IkBenchSettings;
+
+#[derive(Debug, clap::Args)]
+pub struct IkBenchArgs {
+    /// The pose-reaching config whose `reach` task gets each target.
+    #[arg(long, default_value = "configs/problems/lwr_reach.yaml")]
+    pub config: std::path::PathBuf,
+    /// Random reachable targets per run.
+    #[arg(long, default_value_t = 200)]
+    pub targets: usize,
+    #[arg(long, default_value_t = 3)]
+    pub seed: u64,
+    /// AvoidLookAtSphere row counts for the SQP runs.
+    #[arg(long, value_delimiter = ',', default_value = "0,50,200,469")]
+    pub rows: Vec<usize>,
+    /// Random restarts the SQP may take after a local minimum ...
+    #[arg(long, default_value_t = 5)]
+    pub sqp_restarts: usize,
+    /// ... within this budget per solve, seconds.
+    #[arg(long, default_value_t = 0.05)]
+    pub sqp_budget: f64,
+}
+
+impl IkBenchArgs {
+    pub fn settings(&self) -> IkBenchSettings {
+        IkBenchSettings {
+            config: self.config.clone(),
+            targets: self.targets,
+            seed: self.seed,
+            rows: self.rows.clone(),
+            sqp_restarts: self.sqp_restarts,
+            sqp_budget: self.sqp_budget,
+        }
+    }
+}

@@ -1,0 +1,113 @@
+//! The grasping scenario file (`configs/scenarios/grasp.yaml`).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+use oxotica_problems::config::{PluginConfig, TaskConfig};
+use serde::Deserialize;
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraspConfig {
+    /// The problem (robot, scene, tasks, solver), relative to this file.
+    pub problem: PathBuf,
+    pub grasp_frame: String,
+    #[serde(default = "default_rate")]
+    pub rate: f64,
+    /// Seconds before a trial is called off.
+    pub time_limit: f64,
+    /// The EffPos task that takes `phi + u`, and the EffOri task that takes the grasp orientation.
+    pub reach_task: String,
+    pub orient_task: String,
+    pub objects: Vec<ObjectConfig>,
+    /// The operator's order (object names).
+    pub order: Vec<String>,
+    pub posts: Vec<String>,
+    pub bin: BinConfig,
+    pub tolerance: ToleranceConfig,
+    pub operator: OperatorConfig,
+    pub modes: Vec<GraspModeConfig>,
+}
+
+fn default_rate() -> f64 {
+    50.0
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectConfig {
+    /// A scene object of the problem.
+    pub name: String,
+    /// RGB, for the figures.
+    pub colour: [u8; 3],
+    /// The gripper's yaw for a grasp (rad); `symmetric: true` objects take any yaw.
+    #[serde(default)]
+    pub grasp_yaw: f64,
+    #[serde(default)]
+    pub symmetric: bool,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BinConfig {
+    pub centre: [f64; 2],
+    pub half_size: [f64; 2],
+    /// The gripper releases over the bin below this height.
+    pub release_height: f64,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ToleranceConfig {
+    pub position: f64,
+    pub yaw: f64,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OperatorConfig {
+    /// Top speed, m/s.
+    pub speed: f64,
+    /// Proportional gain towards the waypoint, 1/s.
+    pub gain: f64,
+    /// Standard deviation of the velocity noise, m/s.
+    pub noise: f64,
+    /// The operator sees the robot this late, s.
+    pub reaction_delay: f64,
+    /// Height crossed at when careful, m.
+    pub transit_height: f64,
+    /// Careful: full speed only this far from a post, m.
+    pub careful_clearance: f64,
+    /// Careful: how fast the operator turns the gripper, rad/s.
+    pub yaw_rate: f64,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraspModeConfig {
+    pub name: String,
+    pub shaper: PluginConfig,
+    /// Assisted: collision repulsion, intent prediction, the operator heads straight.
+    pub assisted: bool,
+    /// Extra cost terms for this mode (CollisionDistance).
+    #[serde(default)]
+    pub extra_costs: Vec<TaskConfig>,
+    /// Repulsion reach, m (assisted).
+    #[serde(default = "default_repulsion_radius")]
+    pub repulsion_radius: f64,
+    /// Replay recorded commands (CSV `vx,vy,vz,yaw` per cycle, as `oxotica grasp --record`
+    /// writes them, relative to the scenario file) instead of the synthetic operator.
+    #[serde(default)]
+    pub input: Option<PathBuf>,
+}
+
+fn default_repulsion_radius() -> f64 {
+    0.1
+}
+
+impl GraspConfig {
+    pub fn from_file(file: &Path) -> Result<Self> {
+        Ok(oxotica_problems::config::read_yaml(file)?)
+    }
+}
+

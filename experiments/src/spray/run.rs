@@ -1,0 +1,90 @@
+//! Running the spraying scenario: every mode's policy loop over the human input.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, bail};
+use oxotica_autonomy::{Cycle, InputShaperPlugin, PolicyLoop, RecordedInput};
+use oxotica_problems::config::{Config, PluginConfig};
+
+use super::config::SprayConfig;
+use super::deposition::{Deposition, mean_step, nominal_layer};
+use super::input::read_input;
+use super::metrics::{SprayMetrics, metrics};
+use super::wall::Wall;
+
+/// One mode run: its cycles, deposition and metrics.
+pub struct ModeRun {
+    pub metrics: SprayMetrics,
+    pub cycles: Vec<Cycle>,
+    pub deposition: Deposition,
+}
+
+/// A scenario file with its input and problem config read.
+pub struct Scenario {
+    pub file: PathBuf,
+    pub config: SprayConfig,
+    pub input: Vec<Vec<f64>>,
+    pub problem_file: PathBuf,
+    pub problem: Config,
+}
+
+impl Scenario {
+    pub fn load(file: &Path) -> Result<Self> {
+        let config = SprayConfig::from_file(file)?;
+        let folder = file.parent().unwrap_or(Path::new("."));
+        let input = read_input(&folder.join(&config.input))?;
+        let problem_file = folder.join(&config.problem);
+        let mut problem = Config::from_file(&problem_file)?;
+        if !(config.rate.is_finite() && config.rate > 0.0) {
+            bail!("{}: rate: must be a positive frequency in Hz, got {}", file.display(), config.rate);
+        }
+        // The control period is the scenario's: MotionSmooth differentiates over it.
+        problem.problem.dt = 1.0 / config.rate;
+        Ok(Scenario { file: file.to_path_buf(), config, input, problem_file, problem })
+    }
+
+    /// Runs the policy loop over the whole input with `shaper` on `problem`.
+    pub fn run_mode(
+        &self,
+        problem: &Config,
+        shaper: &PluginConfig,
+        label: &str,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<Vec<Cycle>> {
+        let composed = oxotica_problems::compose(problem.clone(), &self.problem_file)?;
+        let (_, shaper) = shaper.build::<InputShaperPlugin>().map_err(|e| {
+            anyhow::anyhow!("{}: mode '{label}': shaper.{}: {}", self.file.display(), e.path, e.message)
+        })?;
+        let wall = Wall::new(&self.config.wall, &self.config.nozzle_frame)?;
+        let start = composed.problem.start().to_vec();
+        let config = &self.config;
+        let mut policy = PolicyLoop::builder(composed.problem, composed.solver, shaper, wall)
+            .goal_tasks(&config.goal_tasks)
+            .history_delay(config.history_delay)
+            .build()?;
+        let mut source = RecordedInput { points: self.input.clone() };
+        let total = self.input.len();
+        Ok(policy.run(&mut source, &start, total, &mut |c| progress(c.t + 1, total))?)
+    }
+}
+
+/// Runs every mode of a scenario file on its input.
+pub fn run(file: &Path, progress: &mut dyn FnMut(&str, usize, usize)) -> Result<(Scenario, Vec<ModeRun>)> {
+    let scenario = Scenario::load(file)?;
+    let config = &scenario.config;
+    let layer_step = mean_step(&scenario.input);
+    let mut runs = Vec::with_capacity(config.modes.len());
+    for mode in &config.modes {
+        let cycles = scenario
+            .run_mode(&scenario.problem, &mode.shaper, &mode.name, &mut |t, total| progress(&mode.name, t, total))?;
+        let mut deposition = Deposition::new(config.wall.size, &config.deposition);
+        for c in &cycles {
+            deposition.deposit(&c.reached);
+        }
+        let layer = nominal_layer(deposition.sigma, layer_step);
+        let metrics = metrics(&mode.name, &cycles, &deposition, &config.target_area, layer);
+        runs.push(ModeRun { metrics, cycles, deposition });
+    }
+    Ok((scenario, runs))
+}
+
