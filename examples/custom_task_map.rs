@@ -17,6 +17,7 @@ use nalgebra::DMatrixViewMut;
 use oxotica::model::{
     EvalContext, FromParams, Goal, GoalError, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
 };
+use oxotica::problems::config::build_plugin;
 use oxotica::{FrameId, FrameRequest, Kinematics, Robot};
 use serde::Deserialize;
 
@@ -95,7 +96,7 @@ fn main() -> ExitCode {
     };
 
     let params = serde_yaml_ng::from_str("frame: lwr_link_4\nmin_height: 0.7\n").expect("valid YAML");
-    let mut map = (plugin.build)(&params).expect("valid params");
+    let mut map = build_plugin(plugin, &params).expect("valid params");
     let robot = Arc::new(Robot::from_urdf_str(oxotica::KUKA_LWR_URDF).expect("bundled model"));
     let report = oxotica::testing::check_jacobian(map.as_mut(), robot, 200, 1).expect("setup");
     println!(
@@ -107,7 +108,7 @@ fn main() -> ExitCode {
         if report.passed() { "ok" } else { "FAIL" }
     );
 
-    let typo = (plugin.build)(&serde_yaml_ng::from_str("min_hieght: 0.7").expect("valid YAML"));
+    let typo = build_plugin(plugin, &serde_yaml_ng::from_str("min_hieght: 0.7").expect("valid YAML"));
     if let Err(e) = typo {
         println!("a typo in the params is reported: {e}");
     }

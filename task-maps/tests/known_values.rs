@@ -5,7 +5,10 @@ use std::sync::Arc;
 
 use nalgebra::{DMatrix, Isometry3, Point3, Vector3};
 use oxotica_core::testing::TestEnvironment;
-use oxotica_core::{Geometry, Goal, Robot, TaskMap, TaskMapPlugin};
+use oxotica_core::{Geometry, Goal, Robot, TaskMap};
+
+mod support;
+use support::{build_yaml, plugin};
 
 const ZERO: [f64; 7] = [0.0; 7];
 const NOZZLE_Z: f64 = 1.1785 + 0.1;
@@ -15,13 +18,8 @@ fn env() -> TestEnvironment {
     TestEnvironment::new(Arc::new(Robot::from_urdf_file(urdf).unwrap()))
 }
 
-fn plugin(name: &str) -> &'static TaskMapPlugin {
-    oxotica_task_maps::link(); // keep the registrations of the crate under test linked
-    oxotica_core::task_map::task_map_plugin(name).unwrap()
-}
-
 fn build(name: &str, params: &str) -> Box<dyn TaskMap> {
-    (plugin(name).build)(&serde_yaml_ng::from_str(params).unwrap()).unwrap()
+    build_yaml(plugin(name), params).unwrap()
 }
 
 /// phi of `map` at `x` in `env`.
@@ -182,16 +180,16 @@ fn collision_distance_against_a_hand_computed_pair() {
 
 #[test]
 fn bad_params_name_the_key() {
-    let typo = (plugin("LookAt").build)(&serde_yaml_ng::from_str("frme: lwr_flange").unwrap()).err().unwrap();
+    let typo = build_yaml(plugin("LookAt"), "frme: lwr_flange").err().unwrap();
     assert!(typo.to_string().contains("frme") && typo.to_string().contains("frame"), "{typo}");
-    let wide = (plugin("GazeAt").build)(&serde_yaml_ng::from_str("frame: f\nhalf_angle: 2.0").unwrap()).err().unwrap();
+    let wide = build_yaml(plugin("GazeAt"), "frame: f\nhalf_angle: 2.0").err().unwrap();
     assert_eq!(wide.path, "half_angle");
     let smooth = plugin("MotionSmooth");
-    let negative = (smooth.build)(&serde_yaml_ng::from_str("weights: [1, -1, 0]").unwrap()).err().unwrap();
+    let negative = build_yaml(smooth, "weights: [1, -1, 0]").err().unwrap();
     assert_eq!(negative.path, "weights[1]");
-    let short = (smooth.build)(&serde_yaml_ng::from_str("weights: [1, 1]").unwrap()).err().unwrap();
+    let short = build_yaml(smooth, "weights: [1, 1]").err().unwrap();
     assert_eq!(short.path, "weights", "{short}");
-    let unknown = oxotica_core::task_map::task_map_plugin("LookAtt").err().unwrap().to_string();
+    let unknown = oxotica_core::TaskMapPlugin::find("LookAtt").err().unwrap().to_string();
     assert!(unknown.contains("LookAtt") && unknown.contains("EffPos"), "{unknown}");
 }
 

@@ -4,22 +4,21 @@
 use std::path::{Path, PathBuf};
 
 use nalgebra::Point3;
-use oxotica::scenarios::grasp::{self, GraspScenario, grasp_rotation, nearest_grasp_yaw, yaw_error, yaw_of};
+use oxotica_experiments::grasp::{self, GraspScenario, grasp_rotation, nearest_grasp_yaw, yaw_error, yaw_of};
 
 fn repo(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
 }
 
 #[test]
 fn the_repulsion_term_against_a_hand_computation() {
     // Modulation with a kernel, as the assisted mode runs it: one obstacle point 5 cm to the
     // +x side of the target point, radius 0.1, gain -1, alpha_A 0.5, alpha_H 1.
-    oxotica::link_plugins();
-    let plugin = oxotica::model::input_shaper::input_shaper_plugin("Modulation").unwrap();
+    let plugin = oxotica_autonomy::InputShaperPlugin::find("Modulation").unwrap();
     let params = serde_yaml_ng::from_str("{alpha_a: 0.5, beta: {kernel: {gain: -1.0, radius: 0.1}}}").unwrap();
-    let mut shaper = (plugin.build)(&params).unwrap();
+    let mut shaper = oxotica_problems::config::build_plugin(plugin, &params).unwrap();
     shaper.reset(3);
-    shaper.observe(&[0.55, 0.0, 0.3]);
+    shaper.set_current(&[0.55, 0.0, 0.3]); // an obstacle point of this cycle, as the hooks give it
     let (phi, h) = ([0.5, 0.0, 0.3], [0.5, 0.0, 0.3]);
     let mut u = [0.0; 3];
     shaper.shape(&h, &phi, &mut u);

@@ -1,13 +1,13 @@
-//! The registry-wide finite-difference suite: every registered task map, built from its
-//! example parameters on the bundled LWR, checked at 200 seeded random states.
-
-use std::sync::Arc;
+//! The registry-wide finite-difference suite, beside the maps: every registered task map,
+//! built from its example parameters on the bundled LWR, checked at 200 seeded random states.
 
 use nalgebra::DMatrixViewMut;
-use oxotica::model::task_map::set_row;
-use oxotica::model::{EvalContext, Scene, TaskMap, TaskMapError};
-use oxotica::testing::{JACOBIAN_TOLERANCE, check_jacobian};
-use oxotica::{Kinematics, Robot};
+use oxotica_core::task_map::set_row;
+use oxotica_core::testing::{JACOBIAN_TOLERANCE, check_jacobian};
+use oxotica_core::{EvalContext, FrameId, FrameRequest, Kinematics, Scene, TaskMap, TaskMapError, TaskMapPlugin};
+
+mod support;
+use support::{build_example, lwr, plugin};
 
 const EXPECTED: [&str; 14] = [
     "AvoidLookAtSphere",
@@ -26,13 +26,15 @@ const EXPECTED: [&str; 14] = [
     "StandoffDist",
 ];
 
-fn lwr() -> Arc<Robot> {
-    Arc::new(Robot::from_urdf_str(oxotica::KUKA_LWR_URDF).unwrap())
+/// Every registered map (the crate under test linked).
+fn registered() -> Vec<&'static TaskMapPlugin> {
+    oxotica_task_maps::link();
+    TaskMapPlugin::all()
 }
 
 #[test]
 fn every_expected_map_is_registered_exactly_once() {
-    let names: Vec<&str> = oxotica::task_map_plugins().iter().map(|p| p.name).collect();
+    let names: Vec<&str> = registered().iter().map(|p| p.name).collect();
     for expected in EXPECTED {
         assert_eq!(names.iter().filter(|&&n| n == expected).count(), 1, "{expected} in {names:?}");
     }
@@ -41,8 +43,8 @@ fn every_expected_map_is_registered_exactly_once() {
 #[test]
 fn every_registered_map_matches_finite_differences() {
     let mut failures = Vec::new();
-    for plugin in oxotica::task_map_plugins() {
-        let mut map = plugin.build_example().unwrap_or_else(|e| panic!("{}: example params: {e}", plugin.name));
+    for plugin in registered() {
+        let mut map = build_example(plugin).unwrap_or_else(|e| panic!("{}: example params: {e}", plugin.name));
         let report =
             check_jacobian(map.as_mut(), lwr(), 200, 2024).unwrap_or_else(|e| panic!("{}: setup: {e}", plugin.name));
         println!(
@@ -104,9 +106,9 @@ impl TaskMap for Broken {
 
 #[test]
 fn a_broken_jacobian_of_any_registered_map_is_caught() {
-    for plugin in oxotica::task_map_plugins() {
+    for plugin in registered() {
         for breakage in [Breakage::FlipSign, Breakage::Scale(1.0 + 1e-4), Breakage::DropLargestColumn] {
-            let mut broken = Broken { inner: plugin.build_example().unwrap(), breakage };
+            let mut broken = Broken { inner: build_example(plugin).unwrap(), breakage };
             let report = check_jacobian(&mut broken, lwr(), 50, 7).unwrap();
             assert!(!report.passed(), "{} with {breakage:?} passed: {report:?}", plugin.name);
         }
@@ -115,13 +117,13 @@ fn a_broken_jacobian_of_any_registered_map_is_caught() {
 
 /// LookAt written with the rotational term of `dp/dx = R^T ([t - o] J_w - J_v)` forgotten.
 struct LookAtWithoutRotation {
-    frame: Option<oxotica::FrameId>,
+    frame: Option<FrameId>,
     target: nalgebra::Point3<f64>,
 }
 
 impl TaskMap for LookAtWithoutRotation {
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
-        self.frame = Some(kinematics.add_frame(oxotica::FrameRequest::link("lwr_spray_nozzle"))?);
+        self.frame = Some(kinematics.add_frame(FrameRequest::link("lwr_spray_nozzle"))?);
         Ok(())
     }
     fn dim(&self, _ctx: &EvalContext) -> usize {
@@ -166,7 +168,7 @@ fn skipping_too_many_states_fails() {
             ctx.x[0] > 0.5 // about 40% of the LWR's joint-1 range
         }
     }
-    let mut map = NeverDifferentiable(oxotica::task_map_plugin("EffPos").unwrap().build_example().unwrap());
+    let mut map = NeverDifferentiable(build_example(plugin("EffPos")).unwrap());
     let report = check_jacobian(&mut map, lwr(), 100, 5).unwrap();
     assert!(report.skipped > 5 && report.max_rel_error <= JACOBIAN_TOLERANCE);
     assert!(!report.passed(), "{report:?}");

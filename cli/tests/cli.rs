@@ -6,11 +6,12 @@ use std::process::{Command, Output};
 use serde_json::Value;
 
 fn repo(path: &str) -> String {
-    format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))
+    format!("{}/../{path}", env!("CARGO_MANIFEST_DIR"))
 }
 
 fn oxotica(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_oxotica")).args(args).output().expect("the binary runs")
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+    Command::new(env!("CARGO_BIN_EXE_oxotica")).current_dir(root).args(args).output().expect("the binary runs")
 }
 
 fn lwr_args<'a>(lwr: &'a str, extra: &[&'a str]) -> Vec<&'a str> {

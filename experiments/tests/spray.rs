@@ -3,10 +3,10 @@
 
 use std::path::{Path, PathBuf};
 
-use oxotica::scenarios::spray::{self, Deposition, DepositionConfig};
+use oxotica_experiments::spray::{self, Deposition, DepositionConfig};
 
 fn repo(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
 }
 
 #[test]

@@ -4,8 +4,8 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use oxotica::commands::bench::{SPRAY_NOMINAL, SprayFixture};
-use oxotica::solvers::Problem;
+use oxotica_experiments::spray::{SPRAY_NOMINAL, SprayFixture};
+use oxotica_solvers::Problem;
 
 /// Counts the allocations of the current thread (tests run in parallel threads).
 struct Counting;
@@ -41,7 +41,7 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn evaluating_the_spraying_set_allocates_nothing() {
-    let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/problems/spray_tracking.yaml");
+    let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems/spray_tracking.yaml");
     let mut fixture = SprayFixture::new(&config, 469).unwrap();
     assert_eq!(fixture.problem.inequality().len(), 2 + 469, "GazeAt and one AvoidLookAtSphere row per point");
     fixture.evaluate(&SPRAY_NOMINAL).unwrap();
@@ -65,7 +65,7 @@ fn the_counter_sees_allocations() {
 }
 
 /// Allocations of one solve of `config` from `start`, and its iteration count.
-fn solve_allocations(composed: &mut oxotica::problems::Composed, start: &[f64]) -> (usize, usize) {
+fn solve_allocations(composed: &mut oxotica_problems::Composed, start: &[f64]) -> (usize, usize) {
     let before = allocations();
     let result = composed.solver.solve(&mut composed.problem, start);
     (allocations() - before, result.iterations)
@@ -75,11 +75,11 @@ fn solve_allocations(composed: &mut oxotica::problems::Composed, start: &[f64]) 
 /// but Clarabel's `solve` makes a few small allocations per QP, so it is not held to this.)
 #[test]
 fn solver_iterations_allocate_nothing() {
-    oxotica::link_plugins();
     {
         let solver = "LevenbergMarquardt";
-        let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/problems/lwr_reach.yaml");
-        let mut composed = oxotica::commands::solve::compose(&config, Some(solver)).unwrap();
+        let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems/lwr_reach.yaml");
+        let parsed = oxotica_problems::Config::from_file(&config).unwrap().with_solver(solver);
+        let mut composed = oxotica_problems::compose(parsed, &config).unwrap();
         let near = composed.problem.start().to_vec();
         let far = vec![1.0, -0.5, 1.0, 1.0, -1.0, -0.5, 1.0];
         solve_allocations(&mut composed, &near); // first solve sizes the buffers

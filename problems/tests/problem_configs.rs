@@ -3,17 +3,16 @@
 
 use std::path::{Path, PathBuf};
 
-use oxotica::problems::config::Config;
-use oxotica::problems::{ConfigError, compose};
-use oxotica::solvers::{Problem, Status};
+use oxotica_problems::config::Config;
+use oxotica_problems::{ConfigError, compose};
+use oxotica_solvers::{Problem, Status};
 
 fn repo(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
 }
 
 /// A config in configs/problems/ (so `../robots/` resolves), composed from text.
-fn compose_text(text: &str) -> Result<oxotica::problems::Composed, ConfigError> {
-    oxotica::link_plugins();
+fn compose_text(text: &str) -> Result<oxotica_problems::Composed, ConfigError> {
     let file = repo("configs/problems/inline-test.yaml");
     let config = Config::from_str(text, &file)?;
     compose(config, &file)
@@ -82,7 +81,7 @@ fn bad_solver_param() {
 
 #[test]
 fn missing_config_and_missing_urdf() {
-    let e = oxotica::problems::load(Path::new("/no/such/config.yaml")).err().unwrap();
+    let e = oxotica_problems::load(Path::new("/no/such/config.yaml")).err().unwrap();
     assert!(e.to_string().contains("/no/such/config.yaml") && e.message.contains("cannot read"), "{e}");
     let e = error(&format!("robot:\n  urdf: ../robots/nope.urdf\nproblem:\n{REACH}{SOLVER}"));
     assert_eq!(e.path, "robot.urdf");
@@ -185,7 +184,6 @@ fn yaml_syntax_errors_give_a_location() {
 
 #[test]
 fn every_bundled_config_solves() {
-    oxotica::link_plugins();
     let mut files: Vec<PathBuf> = std::fs::read_dir(repo("configs/problems"))
         .unwrap()
         .map(|entry| entry.unwrap().path())
@@ -195,7 +193,7 @@ fn every_bundled_config_solves() {
     assert!(files.len() >= 6, "{files:?}");
     for file in files {
         let name = file.display().to_string();
-        let mut composed = oxotica::problems::load(&file).unwrap();
+        let mut composed = oxotica_problems::load(&file).unwrap();
         let start = composed.problem.start().to_vec();
         let result = composed.solver.solve(&mut composed.problem, &start);
         assert_eq!(result.status, Status::Converged, "{name}: {result:?}");
@@ -209,8 +207,8 @@ fn every_bundled_config_solves() {
 #[test]
 fn swapping_the_solver_type_is_the_only_change() {
     for solver in ["LevenbergMarquardt", "ClarabelSqp"] {
-        let mut composed =
-            oxotica::commands::solve::compose(&repo("configs/problems/lwr_reach.yaml"), Some(solver)).unwrap();
+        let file = repo("configs/problems/lwr_reach.yaml");
+        let mut composed = compose(Config::from_file(&file).unwrap().with_solver(solver), &file).unwrap();
         assert_eq!(composed.solver_name, solver);
         let start = composed.problem.start().to_vec();
         let result = composed.solver.solve(&mut composed.problem, &start);
@@ -219,28 +217,11 @@ fn swapping_the_solver_type_is_the_only_change() {
     }
 }
 
-fn solve_text(text: &str) -> (oxotica::solvers::SolveResult, oxotica::problems::Composed) {
+fn solve_text(text: &str) -> (oxotica_solvers::SolveResult, oxotica_problems::Composed) {
     let mut composed = compose_text(text).unwrap();
     let start = composed.problem.start().to_vec();
     let result = composed.solver.solve(&mut composed.problem, &start);
     (result, composed)
-}
-
-#[test]
-fn both_solvers_reach_random_reachable_pose_targets() {
-    oxotica::link_plugins();
-    let file = repo("configs/problems/lwr_reach.yaml");
-    let base = Config::from_file(&file).unwrap();
-    let goals = oxotica::commands::bench_ik::targets(&base, &file, 30, 17).unwrap();
-    for (solver, required) in [("LevenbergMarquardt", 0.95), ("ClarabelSqp", 0.9)] {
-        let mut config = base.clone();
-        if config.solver.kind != solver {
-            config.solver.kind = solver.into(); // the config's own LM settings (restarts) otherwise
-            config.solver.params = serde_yaml_ng::Value::Null;
-        }
-        let run = oxotica::commands::bench_ik::run(&config, &file, &goals, 0, None).unwrap();
-        assert!(run.success_rate >= required, "{solver}: {run:?}");
-    }
 }
 
 #[test]
@@ -308,4 +289,30 @@ fn sqp_relaxed_start_skips_the_qps_when_the_cost_optimum_is_feasible_and_not_oth
     assert_eq!(active.status, Status::Converged, "{active:?}");
     composed.problem.evaluate(&active.x, false).unwrap();
     assert!(composed.problem.inequality()[0].abs() < 1e-4 && (active.cost - 0.01).abs() < 1e-4, "{active:?}");
+}
+
+#[test]
+fn composition_finds_the_built_in_maps_without_any_set_up_call() {
+    // Nothing in this test binary references oxotica-task-maps: compose links it itself.
+    let composed = compose_text(&with_problem(REACH)).unwrap();
+    assert_eq!(composed.problem.tasks()[0].map_name(), "EffPos");
+    assert!(oxotica_core::TaskMapPlugin::all().len() >= 14);
+}
+
+#[test]
+fn a_non_finite_task_value_names_the_task() {
+    // A goal far beyond f64 makes EffPos's residual infinite.
+    let mut composed = compose_text(&with_problem(REACH)).unwrap();
+    composed.problem.set_goal("reach", oxotica_core::Goal::Values(&[0.4, f64::MAX, 0.6])).unwrap();
+    composed.problem.set_rho("reach", 1e300).unwrap();
+    let start = composed.problem.start().to_vec();
+    let e = composed.problem.evaluate(&start, false).unwrap_err().to_string();
+    assert!(e.contains("'reach'") && e.contains("EffPos") && e.contains("row 1"), "{e}");
+}
+
+#[test]
+fn a_solve_says_why_it_stopped() {
+    let (result, _) = solve_text(&with_problem(REACH));
+    assert_eq!(result.status, Status::Converged);
+    assert!(result.reason.contains("tolerance"), "{result:?}");
 }

@@ -1,0 +1,71 @@
+//! The plugin registry of every kind, through the facade a user depends on: each expected
+//! plugin is registered exactly once, and every registered plugin builds from its own example
+//! parameters (for solvers: their defaults, so the example and the defaults cannot drift).
+
+use oxotica::problems::config::{build_example, example_value};
+
+const TASK_MAPS: [&str; 14] = [
+    "AvoidLookAtSphere",
+    "CollisionDistance",
+    "Distance",
+    "EffAxisAlign",
+    "EffFrame",
+    "EffOri",
+    "EffPos",
+    "GazeAt",
+    "JointLimit",
+    "JointPose",
+    "LookAt",
+    "MotionSmooth",
+    "PointToPlane",
+    "StandoffDist",
+];
+
+fn assert_once(kind: &str, names: &[&str], expected: &[&str]) {
+    for name in expected {
+        assert_eq!(names.iter().filter(|&n| n == name).count(), 1, "{kind} {name} in {names:?}");
+    }
+}
+
+#[test]
+fn every_kind_holds_its_expected_plugins_once() {
+    let maps: Vec<&str> = oxotica::task_map_plugins().iter().map(|p| p.name).collect();
+    assert_once("task map", &maps, &TASK_MAPS);
+    let solvers: Vec<&str> = oxotica::solver_plugins().iter().map(|p| p.name).collect();
+    assert_once("solver", &solvers, &["ClarabelSqp", "LevenbergMarquardt"]);
+    let shapers: Vec<&str> = oxotica::input_shaper_plugins().iter().map(|p| p.name).collect();
+    assert_once("input shaper", &shapers, &["Direct", "Modulation"]);
+}
+
+#[test]
+fn every_registered_plugin_builds_from_its_own_example() {
+    for plugin in oxotica::task_map_plugins() {
+        build_example(plugin).unwrap_or_else(|e| panic!("task map {}: {e}", plugin.name));
+    }
+    for plugin in oxotica::solver_plugins() {
+        let solver = build_example(plugin).unwrap_or_else(|e| panic!("solver {}: {e}", plugin.name));
+        assert_eq!(solver.name(), plugin.name);
+    }
+    for plugin in oxotica::input_shaper_plugins() {
+        build_example(plugin).unwrap_or_else(|e| panic!("input shaper {}: {e}", plugin.name));
+    }
+}
+
+#[test]
+fn a_solvers_example_is_its_defaults() {
+    let lm = oxotica::SolverPlugin::find("LevenbergMarquardt").unwrap();
+    let example = example_value(lm).unwrap();
+    let defaults = oxotica::solvers::levenberg_marquardt::LevenbergMarquardtSettings::default();
+    assert_eq!(example["max_iterations"].as_u64(), Some(defaults.max_iterations as u64));
+    assert_eq!(example["initial_damping"].as_f64(), Some(defaults.initial_damping));
+    let sqp = example_value(oxotica::SolverPlugin::find("ClarabelSqp").unwrap()).unwrap();
+    assert_eq!(sqp["relaxed_start"].as_bool(), Some(false));
+}
+
+#[test]
+fn an_unknown_plugin_names_its_kind_and_the_registered_ones() {
+    let e = oxotica::InputShaperPlugin::find("Telepathy").err().unwrap().to_string();
+    assert!(e.contains("unknown input shaper 'Telepathy'") && e.contains("Direct, Modulation"), "{e}");
+    let e = oxotica::SolverPlugin::find("Ipopt").err().unwrap().to_string();
+    assert!(e.contains("solver") && e.contains("ClarabelSqp"), "{e}");
+}
