@@ -1,5 +1,6 @@
 //! The scene: named objects with a pose, an optional shape and a collision flag, and the
-//! environment history `e_{0:t}` the shared-autonomy maps and shapers read.
+//! environment history `e_{0:t}` (plain data: points logged with a delay) that the
+//! shared-autonomy maps read and the policy loop feeds.
 
 use std::collections::VecDeque;
 
@@ -58,10 +59,11 @@ pub enum SceneError {
     Unknown { name: String, valid: String },
 }
 
-/// Named objects in world coordinates.
+/// Named objects in world coordinates, and the environment history.
 #[derive(Debug, Clone, Default)]
 pub struct Scene {
     objects: Vec<SceneObject>,
+    history: EnvironmentHistory,
 }
 
 impl Scene {
@@ -119,6 +121,20 @@ impl Scene {
 
     pub fn set_collides(&mut self, id: ObjectId, collides: bool) {
         self.objects[id.0].collides = collides;
+    }
+
+    /// The environment history `e_{0:t}`.
+    pub fn history(&self) -> &EnvironmentHistory {
+        &self.history
+    }
+
+    pub fn history_mut(&mut self) -> &mut EnvironmentHistory {
+        &mut self.history
+    }
+
+    /// Starts an empty history whose points become visible `delay` cycles after logging.
+    pub fn set_history_delay(&mut self, delay: usize) {
+        self.history = EnvironmentHistory::with_delay(delay);
     }
 }
 

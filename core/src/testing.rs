@@ -14,7 +14,7 @@ use rand::{RngExt, SeedableRng};
 
 use crate::kinematics::Kinematics;
 use crate::robot::{Geometry, Robot};
-use crate::scene::{EnvironmentHistory, Scene};
+use crate::scene::Scene;
 use crate::task_map::{EvalContext, RecentStates, TaskMap, TaskMapError};
 
 /// Relative tolerance per Jacobian entry.
@@ -24,12 +24,11 @@ pub const FD_STEP: f64 = 1e-6;
 /// Largest share of states a map may declare non-differentiable.
 pub const MAX_SKIPPED_SHARE: f64 = 0.05;
 
-/// A robot with its kinematics, a scene, an environment history and recent states: what a map
-/// needs to be evaluated outside a problem.
+/// A robot with its kinematics, a scene (with its environment history) and recent states: what
+/// a map needs to be evaluated outside a problem.
 pub struct TestEnvironment {
     pub kinematics: Kinematics,
     pub scene: Scene,
-    pub history: EnvironmentHistory,
     pub recent: RecentStates,
     pub dt: f64,
 }
@@ -41,7 +40,6 @@ impl TestEnvironment {
         TestEnvironment {
             kinematics: Kinematics::new(robot),
             scene: Scene::new(),
-            history: EnvironmentHistory::with_delay(0),
             recent,
             dt: 0.02,
         }
@@ -75,7 +73,7 @@ impl TestEnvironment {
         }
         for k in 0..40 {
             let (y, z) = (-0.6 + 0.03 * k as f64, 0.5 + 0.4 * (0.3 * k as f64).sin());
-            env.history.log(Point3::new(0.9, y, z));
+            env.scene.history_mut().log(Point3::new(0.9, y, z));
         }
         let mut rng = StdRng::seed_from_u64(99);
         for _ in 0..3 {
@@ -102,7 +100,7 @@ impl TestEnvironment {
             x: self.kinematics.state(),
             kinematics: &self.kinematics,
             scene: &self.scene,
-            history: self.history.points(),
+            history: self.scene.history().points(),
             recent: &self.recent,
             dt: self.dt,
         }

@@ -7,6 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use oxotica_core::params::positive;
 use oxotica_core::{Geometry, Goal, Robot, Scene, TaskMapPlugin};
 use oxotica_solvers::{Solver, SolverPlugin};
 
@@ -77,9 +78,7 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
 
     // Problem type and its blocks.
     let p = &config.problem;
-    if !(p.dt.is_finite() && p.dt > 0.0) {
-        return Err(err("problem.dt", format!("must be a positive time step in seconds, got {}", p.dt)));
-    }
+    positive("dt", p.dt).map_err(|e| err("problem.dt", format!("{} (a time step in seconds)", e.message)))?;
     if p.kind != ProblemType::EndPose {
         for (key, list) in [("equality", &p.equality), ("inequality", &p.inequality)] {
             if !list.is_empty() {
@@ -99,7 +98,7 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     ] {
         for (i, entry) in list.iter().enumerate() {
             let at = format!("problem.{key}[{i}]");
-            tasks.push(build_task(entry, kind).map_err(|(sub, message)| err(&format!("{at}{sub}"), message))?);
+            tasks.push(build_task(entry, kind, file, &at)?);
             paths.push(at);
         }
     }
@@ -130,28 +129,29 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     Ok(Composed { problem, solver, solver_name: plugin.name.to_string(), config, file: file.to_path_buf() })
 }
 
-/// Builds one task's map and sets its goal; errors carry the path below the entry
-/// (`.params.frame`) and the message. The map is set up by the problem.
-fn build_task(entry: &TaskConfig, kind: TaskKind) -> Result<Task, (String, String)> {
-    let plugin = TaskMapPlugin::find(&entry.map).map_err(|e| (".map".to_string(), e.message))?;
-    let mut map = build_plugin(plugin, &entry.params).map_err(|e| (format!(".{}", join_path("params", &e.path)), e.message))?;
+/// Builds the map of the entry at YAML path `at` and sets its goal; errors name the key below
+/// the entry (`problem.cost[2].params.frame`). The map is set up by the problem.
+fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Result<Task, ConfigError> {
+    let err = |key: &str, message: String| ConfigError::new(file, join_path(at, key), message);
+    let plugin = TaskMapPlugin::find(&entry.map).map_err(|e| err("map", e.message))?;
+    let mut map = build_plugin(plugin, &entry.params).map_err(|e| err(&join_path("params", &e.path), e.message))?;
     if let Some(goal) = &entry.goal {
         let isometry;
         let goal = match goal {
             GoalConfig::Values(values) => Goal::Values(values),
             GoalConfig::Pose(pose) => {
-                isometry = pose.to_isometry().map_err(|e| (".goal".to_string(), e))?;
+                isometry = pose.to_isometry().map_err(|e| err("goal", e))?;
                 Goal::Pose(&isometry)
             }
         };
-        map.set_goal(goal).map_err(|e| (".goal".to_string(), e.to_string()))?;
+        map.set_goal(goal).map_err(|e| err("goal", e.to_string()))?;
     }
     let name = entry.name.as_deref().unwrap_or(&entry.map);
     Ok(Task::new(name, plugin.name, kind, entry.rho.unwrap_or(1.0), map))
 }
 
 fn geometry(shape: &ShapeConfig) -> Result<Geometry, String> {
-    let positive = |name: &str, v: f64| oxotica_core::params::positive(name, v).map_err(|e| format!("{name} {}", e.message));
+    let positive = |name: &str, v: f64| positive(name, v).map_err(|e| format!("{name} {}", e.message));
     Ok(match *shape {
         ShapeConfig::Box { size } => {
             for v in size {

@@ -42,7 +42,6 @@ pub struct EndPoseProblem {
     kind: EndPoseKind,
     kinematics: Kinematics,
     scene: Scene,
-    history: EnvironmentHistory,
     recent: RecentStates,
     dt: f64,
     stack: TaskStack,
@@ -86,7 +85,6 @@ impl EndPoseProblem {
             kind,
             kinematics,
             scene,
-            history: EnvironmentHistory::with_delay(0),
             recent: RecentStates::at_rest(&start),
             dt,
             stack,
@@ -112,7 +110,7 @@ impl EndPoseProblem {
     }
     /// Starts an empty environment history whose points become visible `delay` cycles late.
     pub fn set_history_delay(&mut self, delay: usize) {
-        self.history = EnvironmentHistory::with_delay(delay);
+        self.scene.set_history_delay(delay);
     }
     pub fn scene(&self) -> &Scene {
         &self.scene
@@ -121,11 +119,12 @@ impl EndPoseProblem {
     pub fn scene_mut(&mut self) -> &mut Scene {
         &mut self.scene
     }
+    /// The scene's environment history.
     pub fn history_mut(&mut self) -> &mut EnvironmentHistory {
-        &mut self.history
+        self.scene.history_mut()
     }
     pub fn history(&self) -> &EnvironmentHistory {
-        &self.history
+        self.scene.history()
     }
     /// The last solutions, read by MotionSmooth; the policy loop pushes each new one.
     pub fn recent_mut(&mut self) -> &mut RecentStates {
@@ -177,7 +176,7 @@ impl Problem for EndPoseProblem {
             x,
             kinematics: &self.kinematics,
             scene: &self.scene,
-            history: self.history.points(),
+            history: self.scene.history().points(),
             recent: &self.recent,
             dt: self.dt,
         };

@@ -71,9 +71,9 @@ fn avoid_look_at_sphere_has_one_row_per_history_point() {
     let mut e = env();
     let mut map = build("AvoidLookAtSphere", "frame: lwr_spray_nozzle\nradius: 0.1");
     assert!(phi(&mut e, map.as_mut(), &ZERO).is_empty());
-    e.history.log(Point3::new(0.0, 0.0, 2.0)); // on the axis: r^2 - 0
-    e.history.log(Point3::new(0.3, 0.4, 2.0)); // 0.5 m off the axis
-    e.history.log(Point3::new(0.0, 0.05, 1.5));
+    e.scene.history_mut().log(Point3::new(0.0, 0.0, 2.0)); // on the axis: r^2 - 0
+    e.scene.history_mut().log(Point3::new(0.3, 0.4, 2.0)); // 0.5 m off the axis
+    e.scene.history_mut().log(Point3::new(0.0, 0.05, 1.5));
     let values = phi(&mut e, map.as_mut(), &ZERO);
     assert!(close(&values, &[0.01, 0.01 - 0.25, 0.01 - 0.0025], 1e-12), "{values:?}");
 }

@@ -7,6 +7,7 @@ use oxotica_autonomy::{Cycle, InputShaperPlugin, PolicyLoop};
 use oxotica_core::FrameRequest;
 use oxotica_core::collision::placed_shape;
 use oxotica_problems::EndPoseProblem;
+use oxotica_core::params::positive;
 use oxotica_problems::config::Config;
 use oxotica_solvers::Problem;
 
@@ -30,9 +31,7 @@ impl GraspScenario {
         let folder = file.parent().unwrap_or(Path::new("."));
         let problem_file = folder.join(&config.problem);
         let mut problem = Config::from_file(&problem_file)?;
-        if !(config.rate.is_finite() && config.rate > 0.0) {
-            bail!("{}: rate: must be a positive frequency in Hz", file.display());
-        }
+        positive("rate", config.rate).map_err(|e| anyhow::anyhow!("{}: {e} (a frequency in Hz)", file.display()))?;
         problem.problem.dt = 1.0 / config.rate;
         for name in config.order.iter().chain(config.posts.iter()) {
             if !problem.scene.iter().any(|o| &o.name == name) {
