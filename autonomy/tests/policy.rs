@@ -1,0 +1,176 @@
+//! The policy loop on the planar 3-link arm: the tip's (x, y) is the task space, an EffPos
+//! task takes the shaped goal. What the loop promises its scenarios: the input source and the
+//! hooks share one context, this cycle's environment points reach the shaper through their own
+//! channel, a swapped shaper starts over with the visible history, and Direct tracks the input.
+
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+use nalgebra::Point3;
+use oxotica_autonomy::{
+    BeforeShaping, CycleHooks, InputShaper, InputShaperPlugin, InputSource, PolicyLoop, RecordedInput, TaskSpace,
+};
+use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError};
+use oxotica_problems::config::{Config, PluginConfig};
+use oxotica_problems::{EndPoseProblem, compose};
+use oxotica_solvers::Solver;
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
+}
+
+/// The tip's position in the plane.
+struct TipXy {
+    tip: Option<FrameId>,
+}
+
+impl TaskSpace for TipXy {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn setup(&mut self, problem: &mut EndPoseProblem) -> Result<(), KinematicsError> {
+        self.tip = Some(problem.add_frame(FrameRequest::link("planar_tip"))?);
+        Ok(())
+    }
+    fn phi(&self, kinematics: &Kinematics, out: &mut [f64]) -> bool {
+        let p = kinematics.pose(self.tip.unwrap()).translation.vector;
+        out.copy_from_slice(&[p.x, p.y]);
+        true
+    }
+    fn task_to_world(&self, p: &[f64]) -> Point3<f64> {
+        Point3::new(p[0], p[1], 0.0)
+    }
+    fn world_to_task(&self, p: &Point3<f64>, out: &mut [f64]) {
+        out.copy_from_slice(&[p.x, p.y]);
+    }
+}
+
+fn problem() -> (EndPoseProblem, Box<dyn Solver>) {
+    let file = repo("configs/problems/inline-policy-test.yaml");
+    let text = "robot:\n  urdf: ../robots/planar_3link.urdf\n  start: [0.3, 0.6, 0.6]\nproblem:\n  type: BoundedEndPose\n  cost:\n    - {map: EffPos, name: tip, goal: [0.8, 0.4, 0.0], params: {frame: planar_tip}}\n    - {map: JointPose, name: posture, rho: 1.0e-6, params: {nominal: [0.3, 0.6, 0.6]}}\nsolver:\n  type: LevenbergMarquardt\n";
+    let composed = compose(Config::from_str(text, &file).unwrap(), &file).unwrap();
+    (composed.problem, composed.solver)
+}
+
+fn shaper(kind: &str) -> Box<dyn InputShaper> {
+    PluginConfig::new(kind).build::<InputShaperPlugin>().unwrap().1
+}
+
+/// A short path of reachable tip points.
+fn path(cycles: usize) -> Vec<Vec<f64>> {
+    (0..cycles).map(|t| vec![0.7 + 0.01 * t as f64, 0.5 - 0.01 * t as f64]).collect()
+}
+
+#[test]
+fn direct_control_tracks_the_human_input() {
+    let (problem, solver) = problem();
+    let mut policy = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
+        .goal_tasks(&["tip".to_string()])
+        .build()
+        .unwrap();
+    let start = policy.problem().start().to_vec();
+    let cycles = policy.run(&mut RecordedInput { points: path(10) }, &start, 100, &mut |_| {}).unwrap();
+    assert_eq!(cycles.len(), 10, "the input ends the run");
+    for c in &cycles {
+        assert!((c.reached[0] - c.h[0]).abs() < 1e-4 && (c.reached[1] - c.h[1]).abs() < 1e-4, "{c:?}");
+    }
+}
+
+/// What an input source and the hooks exchange.
+#[derive(Default)]
+struct Shared {
+    written: Vec<usize>,
+    read: Vec<usize>,
+}
+
+struct Source;
+
+impl InputSource<Shared> for Source {
+    fn next(&mut self, t: usize, phi: &[f64], shared: &mut Shared, h: &mut [f64]) -> bool {
+        shared.written.push(t);
+        h.copy_from_slice(phi);
+        t < 5
+    }
+}
+
+/// Gives one environment point on even cycles, none on odd ones; reads what the source wrote.
+struct EvenPoints;
+
+impl CycleHooks<Shared> for EvenPoints {
+    fn before_shaping(&mut self, cycle: BeforeShaping<'_>, shared: &mut Shared) {
+        assert!(cycle.environment.is_empty(), "the loop empties the channel every cycle");
+        shared.read.push(*shared.written.last().unwrap());
+        if cycle.t % 2 == 0 {
+            cycle.environment.extend_from_slice(&[cycle.t as f64, 0.0]);
+        }
+    }
+}
+
+/// Records what it is told.
+struct Recorder(Arc<Mutex<Vec<String>>>);
+
+impl InputShaper for Recorder {
+    fn reset(&mut self, dim: usize) {
+        self.0.lock().unwrap().push(format!("reset {dim}"));
+    }
+    fn observe(&mut self, point: &[f64]) {
+        self.0.lock().unwrap().push(format!("observe {point:?}"));
+    }
+    fn set_current(&mut self, points: &[f64]) {
+        self.0.lock().unwrap().push(format!("current {points:?}"));
+    }
+    fn shape(&mut self, _h: &[f64], _phi: &[f64], u: &mut [f64]) {
+        u.fill(0.0);
+    }
+}
+
+#[test]
+fn the_source_and_the_hooks_share_one_context_and_points_of_the_cycle_replace_the_last() {
+    let (problem, solver) = problem();
+    let log = Arc::new(Mutex::new(Vec::new()));
+    let mut policy = PolicyLoop::builder(problem, solver, Box::new(Recorder(log.clone())), TipXy { tip: None })
+        .log_history(false)
+        .build()
+        .unwrap();
+    let start = policy.problem().start().to_vec();
+    let mut shared = Shared::default();
+    let cycles = policy.run_with(&mut Source, &mut EvenPoints, &mut shared, &start, 100, &mut |_| {}).unwrap();
+    assert_eq!(cycles.len(), 5);
+    assert_eq!(shared.read, vec![0, 1, 2, 3, 4], "each cycle's hooks see what its input wrote");
+    let log = log.lock().unwrap().clone();
+    assert_eq!(log[0], "reset 2");
+    let current: Vec<&String> = log.iter().filter(|l| l.starts_with("current")).collect();
+    assert_eq!(current, ["current [0.0, 0.0]", "current []", "current [2.0, 0.0]", "current []", "current [4.0, 0.0]"]);
+    assert!(!log.iter().any(|l| l.starts_with("observe")), "no history logged");
+}
+
+#[test]
+fn a_swapped_shaper_starts_over_with_the_visible_history() {
+    let (problem, solver) = problem();
+    let mut policy = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
+        .goal_tasks(&["tip".to_string()])
+        .history_delay(2)
+        .build()
+        .unwrap();
+    let start = policy.problem().start().to_vec();
+    policy.run(&mut RecordedInput { points: path(6) }, &start, 100, &mut |_| {}).unwrap();
+    let visible = policy.problem().history().points().len();
+    assert_eq!(visible, 6 - 2, "six points logged, two still delayed");
+    let log = Arc::new(Mutex::new(Vec::new()));
+    policy.set_shaper(Box::new(Recorder(log.clone())));
+    let log = log.lock().unwrap().clone();
+    assert_eq!(log[0], "reset 2");
+    assert_eq!(log.iter().filter(|l| l.starts_with("observe")).count(), visible, "{log:?}");
+}
+
+#[test]
+fn an_unknown_goal_task_is_an_error_at_build() {
+    let (problem, solver) = problem();
+    let e = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
+        .goal_tasks(&["nozzle".to_string()])
+        .build()
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("nozzle") && e.contains("tip, posture"), "{e}");
+}

@@ -1,0 +1,247 @@
+//! Both solvers on their own, against problems whose answers are known in closed form: no
+//! robot, no task map. Each problem is residual, equality and inequality rows with their
+//! Jacobians, written out by hand.
+
+use nalgebra::DMatrix;
+use oxotica_solvers::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
+use oxotica_solvers::sqp::{ClarabelSqp, ClarabelSqpSettings};
+use oxotica_solvers::{EvaluationError, Problem, Solver, Status};
+
+/// The rows of one evaluation, filled by the problem's function.
+struct Rows {
+    r: Vec<f64>,
+    jr: DMatrix<f64>,
+    eq: Vec<f64>,
+    jeq: DMatrix<f64>,
+    ineq: Vec<f64>,
+    jin: DMatrix<f64>,
+}
+
+type Rule = fn(&[f64], &mut Rows) -> bool;
+
+/// A problem from a function that fills the rows (returning false where it cannot be evaluated).
+struct Analytic {
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    rows: Rows,
+    rule: Rule,
+}
+
+impl Analytic {
+    /// `n` variables, with `(cost, equality, inequality)` row counts.
+    fn new(n: usize, (nr, ne, ni): (usize, usize, usize), rule: Rule) -> Self {
+        Analytic {
+            lower: vec![f64::NEG_INFINITY; n],
+            upper: vec![f64::INFINITY; n],
+            rows: Rows {
+                r: vec![0.0; nr],
+                jr: DMatrix::zeros(nr, n),
+                eq: vec![0.0; ne],
+                jeq: DMatrix::zeros(ne, n),
+                ineq: vec![0.0; ni],
+                jin: DMatrix::zeros(ni, n),
+            },
+            rule,
+        }
+    }
+
+    fn bounded(mut self, lower: f64, upper: f64) -> Self {
+        self.lower.fill(lower);
+        self.upper.fill(upper);
+        self
+    }
+}
+
+impl Problem for Analytic {
+    fn dof(&self) -> usize {
+        self.lower.len()
+    }
+    fn bounds(&self) -> (&[f64], &[f64]) {
+        (&self.lower, &self.upper)
+    }
+    fn evaluate(&mut self, x: &[f64], _jacobians: bool) -> Result<(), EvaluationError> {
+        if (self.rule)(x, &mut self.rows) {
+            Ok(())
+        } else {
+            Err(EvaluationError::NonFinite { task: "f".into(), map: "analytic".into(), row: 0 })
+        }
+    }
+    fn cost_residual(&self) -> &[f64] {
+        &self.rows.r
+    }
+    fn cost_jacobian(&self) -> &DMatrix<f64> {
+        &self.rows.jr
+    }
+    fn equality(&self) -> &[f64] {
+        &self.rows.eq
+    }
+    fn equality_jacobian(&self) -> &DMatrix<f64> {
+        &self.rows.jeq
+    }
+    fn inequality(&self) -> &[f64] {
+        &self.rows.ineq
+    }
+    fn inequality_jacobian(&self) -> &DMatrix<f64> {
+        &self.rows.jin
+    }
+}
+
+/// `r = x - a` for a point `a`: the cost `|x - a|^2`.
+fn distance_to(a: &[f64], x: &[f64], rows: &mut Rows) {
+    for i in 0..a.len() {
+        rows.r[i] = x[i] - a[i];
+        rows.jr[(i, i)] = 1.0;
+    }
+}
+
+/// Rosenbrock as least squares: `r = [10 (x1 - x0^2), 1 - x0]`, minimum 0 at (1, 1).
+fn rosenbrock() -> Analytic {
+    Analytic::new(2, (2, 0, 0), |x, rows| {
+        rows.r[0] = 10.0 * (x[1] - x[0] * x[0]);
+        rows.r[1] = 1.0 - x[0];
+        rows.jr[(0, 0)] = -20.0 * x[0];
+        rows.jr[(0, 1)] = 10.0;
+        rows.jr[(1, 0)] = -1.0;
+        rows.jr[(1, 1)] = 0.0;
+        true
+    })
+}
+
+fn lm(settings: LevenbergMarquardtSettings) -> LevenbergMarquardt {
+    LevenbergMarquardt::new(settings)
+}
+
+fn sqp(settings: ClarabelSqpSettings) -> ClarabelSqp {
+    ClarabelSqp::new(settings)
+}
+
+fn both() -> [Box<dyn Solver>; 2] {
+    [
+        Box::new(lm(LevenbergMarquardtSettings { max_iterations: 500, ..Default::default() })),
+        Box::new(sqp(ClarabelSqpSettings { max_iterations: 500, ..Default::default() })),
+    ]
+}
+
+fn assert_near(x: &[f64], expected: &[f64], tolerance: f64, what: &str) {
+    let error = x.iter().zip(expected).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    assert!(error <= tolerance, "{what}: {x:?} vs {expected:?} (error {error:.2e})");
+}
+
+#[test]
+fn both_solvers_find_the_rosenbrock_minimum() {
+    for mut solver in both() {
+        let result = solver.solve(&mut rosenbrock(), &[-1.2, 1.0]);
+        assert_eq!(result.status, Status::Converged, "{}: {result:?}", solver.name());
+        assert_near(&result.x, &[1.0, 1.0], 1e-6, solver.name());
+        assert!(result.cost < 1e-12 && !result.reason.is_empty(), "{result:?}");
+    }
+}
+
+#[test]
+fn a_bound_active_least_squares_stops_on_its_bounds() {
+    // min |x - (2, -3, 0.5)|^2 within [-1, 1]^3: the projection (1, -1, 0.5).
+    let problem = || Analytic::new(3, (3, 0, 0), |x, rows| {
+        distance_to(&[2.0, -3.0, 0.5], x, rows);
+        true
+    });
+    for mut solver in both() {
+        let result = solver.solve(&mut problem().bounded(-1.0, 1.0), &[0.0, 0.0, 0.0]);
+        assert_eq!(result.status, Status::Converged, "{}: {result:?}", solver.name());
+        assert_near(&result.x, &[1.0, -1.0, 0.5], 1e-7, solver.name());
+        assert!((result.cost - (1.0 + 4.0)).abs() < 1e-6, "{result:?}");
+    }
+}
+
+#[test]
+fn sqp_reaches_the_kkt_point_of_a_nonlinear_equality() {
+    // min |x - (2, 0)|^2 on the unit circle: x* = (1, 0), cost 1, multiplier of
+    // grad f = 2 (x - a) = lambda grad c = lambda 2 x: lambda = -1.
+    let mut problem = Analytic::new(2, (2, 1, 0), |x, rows| {
+        distance_to(&[2.0, 0.0], x, rows);
+        rows.eq[0] = x[0] * x[0] + x[1] * x[1] - 1.0;
+        rows.jeq[(0, 0)] = 2.0 * x[0];
+        rows.jeq[(0, 1)] = 2.0 * x[1];
+        true
+    });
+    let result = sqp(Default::default()).solve(&mut problem, &[0.3, 0.8]);
+    assert_eq!(result.status, Status::Converged, "{result:?}");
+    assert_near(&result.x, &[1.0, 0.0], 1e-5, "circle");
+    assert!((result.cost - 1.0).abs() < 1e-5 && result.max_violation <= 1e-6, "{result:?}");
+}
+
+#[test]
+fn sqp_reaches_the_kkt_point_of_an_active_inequality() {
+    // min |x - (2, 2)|^2 inside the disc |x|^2 <= 2: x* = (1, 1), cost 2; from the centre.
+    let mut problem = Analytic::new(2, (2, 0, 1), |x, rows| {
+        distance_to(&[2.0, 2.0], x, rows);
+        rows.ineq[0] = x[0] * x[0] + x[1] * x[1] - 2.0;
+        rows.jin[(0, 0)] = 2.0 * x[0];
+        rows.jin[(0, 1)] = 2.0 * x[1];
+        true
+    });
+    let result = sqp(Default::default()).solve(&mut problem, &[0.0, 0.0]);
+    assert_eq!(result.status, Status::Converged, "{result:?}");
+    assert_near(&result.x, &[1.0, 1.0], 1e-5, "disc");
+    assert!((result.cost - 2.0).abs() < 1e-5 && result.max_violation <= 1e-6, "{result:?}");
+    // An inactive inequality changes nothing: the disc |x|^2 <= 10 holds the free optimum.
+    let mut loose = Analytic::new(2, (2, 0, 1), |x, rows| {
+        distance_to(&[2.0, 2.0], x, rows);
+        rows.ineq[0] = x[0] * x[0] + x[1] * x[1] - 10.0;
+        rows.jin[(0, 0)] = 2.0 * x[0];
+        rows.jin[(0, 1)] = 2.0 * x[1];
+        true
+    });
+    let free = sqp(Default::default()).solve(&mut loose, &[0.0, 0.0]);
+    assert_near(&free.x, &[2.0, 2.0], 1e-6, "inactive disc");
+}
+
+#[test]
+fn an_infeasible_constraint_set_ends_infeasible() {
+    // x0 >= 1 and x0 <= -1.
+    let mut problem = Analytic::new(1, (1, 0, 2), |x, rows| {
+        distance_to(&[0.0], x, rows);
+        rows.ineq[0] = 1.0 - x[0];
+        rows.jin[(0, 0)] = -1.0;
+        rows.ineq[1] = x[0] + 1.0;
+        rows.jin[(1, 0)] = 1.0;
+        true
+    });
+    let result = sqp(Default::default()).solve(&mut problem, &[0.0]);
+    assert_eq!(result.status, Status::Infeasible, "{result:?}");
+    assert!(result.max_violation >= 1.0 - 1e-9 && result.reason.contains("infeasible"), "{result:?}");
+}
+
+#[test]
+fn budgets_that_run_out_say_so() {
+    let few = lm(LevenbergMarquardtSettings { max_iterations: 2, ..Default::default() }).solve(&mut rosenbrock(), &[-1.2, 1.0]);
+    assert_eq!((few.status, few.iterations), (Status::IterationLimit, 2), "{few:?}");
+    assert_eq!(few.reason, "iteration limit");
+    let instant = LevenbergMarquardtSettings { time_budget: Some(1e-12), ..Default::default() };
+    let late = lm(instant).solve(&mut rosenbrock(), &[-1.2, 1.0]);
+    assert_eq!(late.status, Status::TimeLimit, "{late:?}");
+    let sqp_few = sqp(ClarabelSqpSettings { max_iterations: 1, ..Default::default() }).solve(&mut rosenbrock(), &[-1.2, 1.0]);
+    assert_eq!(sqp_few.status, Status::IterationLimit, "{sqp_few:?}");
+}
+
+#[test]
+fn a_start_that_cannot_be_evaluated_is_kept_and_explained() {
+    // Undefined beyond x0 = 5.
+    let mut problem = Analytic::new(1, (1, 0, 0), |x, rows| {
+        distance_to(&[0.0], x, rows);
+        x[0] <= 5.0
+    });
+    for mut solver in both() {
+        let result = solver.solve(&mut problem, &[7.0]);
+        assert_eq!(result.status, Status::NumericalFailure, "{}: {result:?}", solver.name());
+        assert_eq!(result.x, vec![7.0], "{}: the start, not a state never visited", solver.name());
+        assert!(result.reason.contains("start state") && result.reason.contains("'f'"), "{result:?}");
+    }
+}
+
+#[test]
+fn levenberg_marquardt_refuses_constraint_rows_and_names_the_solver_that_takes_them() {
+    let problem = Analytic::new(1, (1, 1, 0), |_, _| true);
+    let refusal = lm(Default::default()).supports(&problem).unwrap_err().to_string();
+    assert!(refusal.contains("equality") && refusal.contains("ClarabelSqp"), "{refusal}");
+    assert!(sqp(Default::default()).supports(&problem).is_ok());
+}
