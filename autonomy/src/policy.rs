@@ -134,16 +134,11 @@ pub struct PolicyLoop<S: TaskSpace> {
     log_history: bool,
 }
 
-/// Settings of a [`PolicyLoop`] beyond its parts, with their defaults.
+/// Builds a [`PolicyLoop`]: its parts with the settings' defaults, then what is changed.
 pub struct PolicyLoopBuilder<S: TaskSpace> {
-    problem: EndPoseProblem,
-    solver: Box<dyn Solver>,
-    shaper: Box<dyn InputShaper>,
-    space: S,
+    policy: PolicyLoop<S>,
     goal_tasks: Vec<String>,
     history_delay: usize,
-    accept_violation: f64,
-    log_history: bool,
 }
 
 impl<S: TaskSpace> PolicyLoopBuilder<S> {
@@ -160,34 +155,25 @@ impl<S: TaskSpace> PolicyLoopBuilder<S> {
     }
     /// Largest constraint violation of a solve that is still applied (default 1e-4).
     pub fn accept_violation(mut self, violation: f64) -> Self {
-        self.accept_violation = violation;
+        self.policy.accept_violation = violation;
         self
     }
     /// Log `phi(x_{t+1})` into the environment history each cycle (default on: spraying's
     /// sprayed points); off where the history means something else.
     pub fn log_history(mut self, log: bool) -> Self {
-        self.log_history = log;
+        self.policy.log_history = log;
         self
     }
 
     /// Registers the task space's frames, resolves the goal tasks, starts the history with its
     /// delay and resets the shaper.
     pub fn build(self) -> Result<PolicyLoop<S>, PolicyError> {
-        let PolicyLoopBuilder {
-            mut problem,
-            solver,
-            mut shaper,
-            mut space,
-            goal_tasks,
-            history_delay,
-            accept_violation,
-            log_history,
-        } = self;
-        space.setup(&mut problem)?;
-        let goal_tasks = goal_tasks.iter().map(|name| problem.task_id(name)).collect::<Result<_, _>>()?;
-        problem.set_history_delay(history_delay);
-        shaper.reset(space.dim());
-        Ok(PolicyLoop { problem, solver, shaper, space, goal_tasks, accept_violation, log_history })
+        let PolicyLoopBuilder { mut policy, goal_tasks, history_delay } = self;
+        policy.space.setup(&mut policy.problem)?;
+        policy.goal_tasks = goal_tasks.iter().map(|name| policy.problem.task_id(name)).collect::<Result<_, _>>()?;
+        policy.problem.set_history_delay(history_delay);
+        policy.shaper.reset(policy.space.dim());
+        Ok(policy)
     }
 }
 
@@ -198,16 +184,16 @@ impl<S: TaskSpace> PolicyLoop<S> {
         shaper: Box<dyn InputShaper>,
         space: S,
     ) -> PolicyLoopBuilder<S> {
-        PolicyLoopBuilder {
+        let policy = PolicyLoop {
             problem,
             solver,
             shaper,
             space,
             goal_tasks: Vec::new(),
-            history_delay: 0,
             accept_violation: 1e-4,
             log_history: true,
-        }
+        };
+        PolicyLoopBuilder { policy, goal_tasks: Vec::new(), history_delay: 0 }
     }
 
     pub fn problem(&self) -> &EndPoseProblem {

@@ -100,7 +100,7 @@ impl CycleHooks<Shared> for EvenPoints {
     fn before_shaping(&mut self, cycle: BeforeShaping<'_>, shared: &mut Shared) {
         assert!(cycle.environment.is_empty(), "the loop empties the channel every cycle");
         shared.read.push(*shared.written.last().unwrap());
-        if cycle.t % 2 == 0 {
+        if cycle.t.is_multiple_of(2) {
             cycle.environment.extend_from_slice(&[cycle.t as f64, 0.0]);
         }
     }

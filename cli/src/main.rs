@@ -142,12 +142,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             }
             let first: Vec<&oxotica_experiments::grasp::Trial> =
                 summaries.iter().filter_map(|s| trials.iter().find(|t| t.mode == s.mode)).collect();
-            plots::grasp_paths(
-                &out.join("paths.png"),
-                &first,
-                &scenario.initial_state()?,
-                &scenario.config.bin,
-            )?;
+            plots::grasp_paths(&out.join("paths.png"), &first, &scenario.initial_state()?, &scenario.config.bin)?;
             emit(&oxotica_experiments::grasp::table(&summaries));
             emit(&format!("wrote {}, completion_times.png and paths.png", path.display()));
         }

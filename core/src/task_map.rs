@@ -12,10 +12,10 @@
 //! ```
 //! where `EffPos: FromParams` builds it from its parameter block ([`crate::plugin`]).
 
-use nalgebra::{DMatrixViewMut, Isometry3, Matrix6xX, Point3, UnitQuaternion, Vector3};
 use crate::error::KinematicsError;
 use crate::kinematics::Kinematics;
 use crate::scene::{Scene, SceneError};
+use nalgebra::{DMatrixViewMut, Isometry3, Matrix6xX, Point3, UnitQuaternion, Vector3};
 
 /// Everything a map may read when it is evaluated. The kinematics are already updated at
 /// `x`, Jacobians included ([`Kinematics::frame_jacobian`]).

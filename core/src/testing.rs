@@ -37,12 +37,7 @@ impl TestEnvironment {
     /// Empty scene and history, the robot at rest at zero, 50 Hz.
     pub fn new(robot: Arc<Robot>) -> Self {
         let recent = RecentStates::at_rest(&vec![0.0; robot.dof()]);
-        TestEnvironment {
-            kinematics: Kinematics::new(robot),
-            scene: Scene::new(),
-            recent,
-            dt: 0.02,
-        }
+        TestEnvironment { kinematics: Kinematics::new(robot), scene: Scene::new(), recent, dt: 0.02 }
     }
 
     /// The environment the registry-wide suite uses: a few obstacles around an arm standing at

@@ -20,4 +20,3 @@ fn both_solvers_reach_random_reachable_pose_targets() {
         assert!(run.success_rate >= required, "{solver}: {run:?}");
     }
 }
-

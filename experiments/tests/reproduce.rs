@@ -41,7 +41,12 @@ fn spraying_gives_the_committed_metrics() {
     let (_, runs) = oxotica_experiments::spray::run(&repo("configs/scenarios/spray.yaml"), &mut |_, _, _| {}).unwrap();
     let metrics: Vec<_> = runs.iter().map(|r| &r.metrics).collect();
     let mut compared = 0;
-    assert_same_metrics(&committed("docs/figures/metrics.json"), &serde_json::to_value(metrics).unwrap(), "", &mut compared);
+    assert_same_metrics(
+        &committed("docs/figures/metrics.json"),
+        &serde_json::to_value(metrics).unwrap(),
+        "",
+        &mut compared,
+    );
     assert!(compared >= 3 * 8, "{compared} values compared");
 }
 

@@ -102,8 +102,8 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             paths.push(at);
         }
     }
-    let mut problem = EndPoseProblem::new(end_pose_kind(p.kind), robot, scene, tasks, start, p.dt).map_err(|e| {
-        match &e {
+    let mut problem =
+        EndPoseProblem::new(end_pose_kind(p.kind), robot, scene, tasks, start, p.dt).map_err(|e| match &e {
             ProblemError::DuplicateTask { index, .. } => err(&format!("{}.name", paths[*index]), e.to_string()),
             ProblemError::Setup { index, source, .. } => err(&format!("{}.params", paths[*index]), source.to_string()),
             ProblemError::Weight { index: Some(index), rho, .. } => {
@@ -114,8 +114,7 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
                 err("problem", "no tasks: give at least one entry in cost, equality or inequality".into())
             }
             _ => err("problem", e.to_string()),
-        }
-    })?;
+        })?;
     for (i, point) in p.history.iter().enumerate() {
         if !point.iter().all(|v| v.is_finite()) {
             return Err(err(&format!("problem.history[{i}]"), "must be finite".into()));
@@ -124,7 +123,8 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     }
 
     // Solver.
-    let (plugin, solver) = config.solver.build::<SolverPlugin>().map_err(|e| err(&join_path("solver", &e.path), e.message))?;
+    let (plugin, solver) =
+        config.solver.build::<SolverPlugin>().map_err(|e| err(&join_path("solver", &e.path), e.message))?;
     solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
     Ok(Composed { problem, solver, solver_name: plugin.name.to_string(), config, file: file.to_path_buf() })
 }

@@ -235,7 +235,8 @@ impl PluginConfig {
     /// Finds the plugin named by `type` and builds it from `params`.
     pub fn build<P: Plugin + inventory::Collect>(&self) -> Result<(&'static P, Box<P::Object>), ParamError> {
         let plugin = oxotica_core::plugin::find::<P>(&self.kind).map_err(|e| ParamError::at("type", e.message))?;
-        let built = build_plugin(plugin, &self.params).map_err(|e| ParamError::at(join_path("params", &e.path), e.message))?;
+        let built =
+            build_plugin(plugin, &self.params).map_err(|e| ParamError::at(join_path("params", &e.path), e.message))?;
         Ok((plugin, built))
     }
 }
@@ -258,7 +259,8 @@ pub fn build_plugin<P: Plugin>(plugin: &P, params: &serde_yaml_ng::Value) -> Res
 
 /// A plugin's example parameter block as YAML.
 pub fn example_value<P: Plugin>(plugin: &P) -> Result<serde_yaml_ng::Value, ParamError> {
-    let not_yaml = |e: serde_yaml_ng::Error| ParamError::at("", format!("example params of {} are not YAML: {e}", plugin.name()));
+    let not_yaml =
+        |e: serde_yaml_ng::Error| ParamError::at("", format!("example params of {} are not YAML: {e}", plugin.name()));
     match plugin.example() {
         ExampleParams::Text(text) => serde_yaml_ng::from_str(text).map_err(not_yaml),
         ExampleParams::Defaults(defaults) => serde_yaml_ng::to_value(&*defaults()).map_err(not_yaml),

@@ -129,14 +129,14 @@ impl TaskStack {
             if !(rho.is_finite() && rho > 0.0) {
                 return Err(ProblemError::Weight { task: name, index: Some(index), rho });
             }
-            tasks[index].map.setup(kinematics, scene).map_err(|source| ProblemError::Setup { task: name, index, source })?;
+            tasks[index].map.setup(kinematics, scene).map_err(|source| ProblemError::Setup {
+                task: name,
+                index,
+                source,
+            })?;
         }
         let n = kinematics.dof();
-        Ok(TaskStack {
-            rows: vec![0; tasks.len()],
-            tasks,
-            blocks: [Block::empty(n), Block::empty(n), Block::empty(n)],
-        })
+        Ok(TaskStack { rows: vec![0; tasks.len()], tasks, blocks: [Block::empty(n), Block::empty(n), Block::empty(n)] })
     }
 
     pub fn tasks(&self) -> &[Task] {

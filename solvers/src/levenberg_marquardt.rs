@@ -323,7 +323,12 @@ impl LevenbergMarquardt {
             };
             // The problem's buffers still hold x; evaluate the trial.
             if let Err(e) = problem.evaluate(&b.trial, true) {
-                return (Status::NumericalFailure, Cow::Owned(format!("evaluation failed: {e}")), iteration, 2.0 * cost);
+                return (
+                    Status::NumericalFailure,
+                    Cow::Owned(format!("evaluation failed: {e}")),
+                    iteration,
+                    2.0 * cost,
+                );
             }
             let trial_cost = half_cost(problem);
             let gain = if predicted > 0.0 { (cost - trial_cost) / predicted } else { -1.0 };

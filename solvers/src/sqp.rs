@@ -369,7 +369,14 @@ impl Solver for ClarabelSqp {
                 Ok(qp) => self.qp = Some(qp),
                 Err(e) => {
                     let why = Cow::Owned(format!("Clarabel set-up failed: {e}"));
-                    return finish(problem, x, (Status::NumericalFailure, why), 0, setup_start.elapsed(), Duration::ZERO);
+                    return finish(
+                        problem,
+                        x,
+                        (Status::NumericalFailure, why),
+                        0,
+                        setup_start.elapsed(),
+                        Duration::ZERO,
+                    );
                 }
             }
         }
@@ -408,7 +415,14 @@ impl Solver for ClarabelSqp {
             }
         }
         let (_, (status, reason), x) = best.expect("at least one attempt");
-        finish(problem, x, (status, Cow::Borrowed(reason)), relaxed_iterations + total_iterations, setup_time, relaxed_time + start.elapsed())
+        finish(
+            problem,
+            x,
+            (status, Cow::Borrowed(reason)),
+            relaxed_iterations + total_iterations,
+            setup_time,
+            relaxed_time + start.elapsed(),
+        )
     }
 }
 

@@ -140,10 +140,12 @@ fn both_solvers_find_the_rosenbrock_minimum() {
 #[test]
 fn a_bound_active_least_squares_stops_on_its_bounds() {
     // min |x - (2, -3, 0.5)|^2 within [-1, 1]^3: the projection (1, -1, 0.5).
-    let problem = || Analytic::new(3, (3, 0, 0), |x, rows| {
-        distance_to(&[2.0, -3.0, 0.5], x, rows);
-        true
-    });
+    let problem = || {
+        Analytic::new(3, (3, 0, 0), |x, rows| {
+            distance_to(&[2.0, -3.0, 0.5], x, rows);
+            true
+        })
+    };
     for mut solver in both() {
         let result = solver.solve(&mut problem().bounded(-1.0, 1.0), &[0.0, 0.0, 0.0]);
         assert_eq!(result.status, Status::Converged, "{}: {result:?}", solver.name());
@@ -213,13 +215,15 @@ fn an_infeasible_constraint_set_ends_infeasible() {
 
 #[test]
 fn budgets_that_run_out_say_so() {
-    let few = lm(LevenbergMarquardtSettings { max_iterations: 2, ..Default::default() }).solve(&mut rosenbrock(), &[-1.2, 1.0]);
+    let few = lm(LevenbergMarquardtSettings { max_iterations: 2, ..Default::default() })
+        .solve(&mut rosenbrock(), &[-1.2, 1.0]);
     assert_eq!((few.status, few.iterations), (Status::IterationLimit, 2), "{few:?}");
     assert_eq!(few.reason, "iteration limit");
     let instant = LevenbergMarquardtSettings { time_budget: Some(1e-12), ..Default::default() };
     let late = lm(instant).solve(&mut rosenbrock(), &[-1.2, 1.0]);
     assert_eq!(late.status, Status::TimeLimit, "{late:?}");
-    let sqp_few = sqp(ClarabelSqpSettings { max_iterations: 1, ..Default::default() }).solve(&mut rosenbrock(), &[-1.2, 1.0]);
+    let sqp_few =
+        sqp(ClarabelSqpSettings { max_iterations: 1, ..Default::default() }).solve(&mut rosenbrock(), &[-1.2, 1.0]);
     assert_eq!(sqp_few.status, Status::IterationLimit, "{sqp_few:?}");
 }
 

@@ -110,4 +110,3 @@ impl GraspConfig {
         Ok(oxotica_problems::config::read_yaml(file)?)
     }
 }
-

@@ -64,4 +64,3 @@ pub fn nearest_grasp_yaw(from: f64, yaw: f64) -> f64 {
     let period = std::f64::consts::FRAC_PI_2;
     yaw + ((from - yaw) / period).round() * period
 }
-

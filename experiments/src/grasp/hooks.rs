@@ -119,4 +119,3 @@ impl CycleHooks<GraspState> for Hooks {
         state.placed == state.objects.len() || t + 1 >= self.t_end
     }
 }
-

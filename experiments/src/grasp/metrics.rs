@@ -111,4 +111,3 @@ pub fn table(summaries: &[ModeSummary]) -> String {
     }
     out.trim_end().to_string()
 }
-

@@ -149,7 +149,6 @@ impl InputSource<GraspState> for Commands<'_> {
     }
 }
 
-
 /// Recorded operator commands: velocity (m/s) and gripper yaw (rad) per cycle.
 pub fn read_commands(file: &Path) -> Result<Vec<[f64; 4]>> {
     Ok(crate::files::read_csv_rows(file, 4, "vx,vy,vz,yaw")?.into_iter().map(|r| [r[0], r[1], r[2], r[3]]).collect())
@@ -163,4 +162,3 @@ pub fn commands_csv(commands: &[[f64; 4]]) -> String {
     }
     out
 }
-

@@ -6,8 +6,8 @@ use anyhow::{Context, Result, bail};
 use oxotica_autonomy::{Cycle, InputShaperPlugin, PolicyLoop};
 use oxotica_core::FrameRequest;
 use oxotica_core::collision::placed_shape;
-use oxotica_problems::EndPoseProblem;
 use oxotica_core::params::positive;
+use oxotica_problems::EndPoseProblem;
 use oxotica_problems::config::Config;
 use oxotica_solvers::Problem;
 
@@ -135,8 +135,15 @@ impl GraspScenario {
         let start_pose = *policy.problem().kinematics().pose(frame);
         state.grasp_pose = start_pose;
         state.operator_yaw = yaw_of(&start_pose.rotation);
-        let operator =
-            Operator::new(c.operator.clone(), c.bin.clone(), order, !mode.assisted, dt, seed, yaw_of(&start_pose.rotation));
+        let operator = Operator::new(
+            c.operator.clone(),
+            c.bin.clone(),
+            order,
+            !mode.assisted,
+            dt,
+            seed,
+            yaw_of(&start_pose.rotation),
+        );
         let cycles_max = (c.time_limit / dt).ceil() as usize;
         let mut hooks = Hooks {
             frame,

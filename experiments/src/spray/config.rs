@@ -86,4 +86,3 @@ impl SprayConfig {
         Ok(oxotica_problems::config::read_yaml(file)?)
     }
 }
-

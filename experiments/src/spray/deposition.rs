@@ -50,7 +50,6 @@ impl Deposition {
     }
 }
 
-
 /// Nominal layer: the centreline thickness of a straight stroke at step `ds`.
 pub fn nominal_layer(sigma: f64, ds: f64) -> f64 {
     1.0 / ((2.0 * std::f64::consts::PI).sqrt() * sigma * ds)

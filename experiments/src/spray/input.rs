@@ -68,4 +68,3 @@ fn resample(polyline: &[[f64; 2]], count: usize) -> Vec<Vec<f64>> {
     }
     out
 }
-

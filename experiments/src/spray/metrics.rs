@@ -74,7 +74,6 @@ pub fn metrics(mode: &str, cycles: &[Cycle], deposition: &Deposition, area: &Are
     }
 }
 
-
 pub fn table(runs: &[ModeRun]) -> String {
     let mut out = format!(
         "{:<22} {:>8} {:>8} {:>7} {:>11} {:>11} {:>10} {:>11} {:>9} {:>7}\n",
@@ -99,4 +98,3 @@ pub fn table(runs: &[ModeRun]) -> String {
     }
     out.trim_end().to_string()
 }
-

@@ -86,4 +86,3 @@ pub fn run(file: &Path, progress: &mut dyn FnMut(&str, usize, usize)) -> Result<
     }
     Ok((scenario, runs))
 }
-

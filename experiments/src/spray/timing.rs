@@ -90,4 +90,3 @@ pub fn timing_csv(series: &[TimingSeries]) -> String {
     }
     out
 }
-

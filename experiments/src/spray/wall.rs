@@ -76,4 +76,3 @@ impl TaskSpace for Wall {
         out[1] = (p - self.origin).dot(&self.v);
     }
 }
-
