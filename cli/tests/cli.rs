@@ -163,6 +163,7 @@ fn solve_every_bundled_config_and_check_prints_the_composition() {
         let report = json_of(&oxotica(&["solve", &config, "--json"]));
         assert_eq!(report["summary"]["success_rate"], 1.0, "{name}: {report}");
         assert_eq!(report["solves"][0]["status"], "Converged", "{name}");
+        assert!(report["solves"][0]["reason"].as_str().is_some_and(|r| r.contains("tolerance")), "{name}: {report}");
         let check = oxotica(&["check", &config]);
         let text = String::from_utf8_lossy(&check.stdout);
         assert!(check.status.success() && text.contains("solver: ") && text.contains("rows"), "{text}");

@@ -117,8 +117,9 @@ pub fn solve_text(report: &SolveReport) -> String {
     let mut out = format!("{} with {}\n", report.config, report.solver);
     for (i, s) in report.solves.iter().enumerate() {
         out += &format!(
-            "solve {i}: {:?} after {} iterations, cost {:.3e}, max violation {:.2e}, set-up {:.1} us, solve {:.1} us\n    x = [{}]\n",
+            "solve {i}: {:?} ({}) after {} iterations, cost {:.3e}, max violation {:.2e}, set-up {:.1} us, solve {:.1} us\n    x = [{}]\n",
             s.status,
+            s.reason,
             s.iterations,
             s.cost,
             s.max_violation,
