@@ -90,3 +90,30 @@ fn solver_iterations_allocate_nothing() {
         assert_eq!(short, long, "{solver}: {few} iterations allocated {short} times, {many} allocated {long}");
     }
 }
+
+/// Shaping a spraying cycle (no points of the cycle, a history of 469 points) allocates nothing,
+/// with either beta strategy.
+#[test]
+fn shaping_allocates_nothing() {
+    for params in
+        ["{alpha_a: 0.15, beta: {kernel: {gain: -1.0, radius: 0.12}}}", "{alpha_a: 3.0e-4, beta: {constant: -1.0}}"]
+    {
+        let plugin = oxotica_autonomy::InputShaperPlugin::find("Modulation").unwrap();
+        let mut shaper =
+            oxotica_problems::config::build_plugin(plugin, &serde_yaml_ng::from_str(params).unwrap()).unwrap();
+        shaper.reset(2);
+        for k in 0..469 {
+            let s = k as f64 / 469.0;
+            shaper.observe(&[s, 0.3 + 0.2 * (20.0 * s).sin()]);
+        }
+        let mut u = [0.0; 2];
+        let before = allocations();
+        for k in 0..100 {
+            let phi = [0.01 * k as f64, 0.4];
+            shaper.set_current(&[]);
+            shaper.shape(&[phi[0] + 0.01, phi[1]], &phi, &mut u);
+        }
+        assert_eq!(allocations() - before, 0, "{params}");
+        assert!(u.iter().all(|v| v.is_finite()));
+    }
+}

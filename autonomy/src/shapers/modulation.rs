@@ -101,8 +101,10 @@ struct PointSet {
 }
 
 impl PointSet {
+    /// Empties the set, keeping its buffers (no allocation once sized).
     fn reset(&mut self, dim: usize) {
-        self.sum = vec![0.0; dim];
+        self.sum.clear();
+        self.sum.resize(dim, 0.0);
         self.count = 0;
         self.points.clear();
         self.grid.clear();
@@ -244,6 +246,9 @@ impl InputShaper for Modulation {
     }
 
     fn set_current(&mut self, points: &[f64]) {
+        if points.is_empty() && self.current.is_empty() {
+            return; // nothing this cycle, nothing last cycle
+        }
         self.current.reset(self.dim);
         for point in points.chunks_exact(self.dim.max(1)) {
             self.current.add(point, self.beta, self.dim);
