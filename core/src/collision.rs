@@ -49,7 +49,7 @@ impl std::fmt::Debug for PlacedShape {
     }
 }
 
-/// Builds the parry shape of a geometry placed at `origin`; `None` for meshes (not loaded).
+/// Builds the parry shape of a geometry placed at `origin`; `None` for mesh files not loaded.
 pub fn placed_shape(geometry: &Geometry, origin: &Isometry3<f64>) -> Option<PlacedShape> {
     let z_from_y = || UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
     let (shape, radius, local) = match geometry {
@@ -65,6 +65,7 @@ pub fn placed_shape(geometry: &Geometry, origin: &Isometry3<f64>) -> Option<Plac
             (SharedShape::segment(-half, half), *radius, *origin)
         }
         Geometry::HalfSpace { normal } => (SharedShape::halfspace(to_parry_vector(&normal.normalize())), 0.0, *origin),
+        Geometry::Convex(mesh) => (mesh.shape.clone(), 0.0, *origin),
         Geometry::Mesh { .. } => return None,
     };
     Some(PlacedShape { shape, radius, local })

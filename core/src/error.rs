@@ -41,6 +41,8 @@ pub enum ModelError {
     NotControllable { name: String, why: String },
     #[error("joint '{name}' is listed twice among the controlled joints")]
     DuplicateControlled { name: String },
+    #[error("link '{link}' of '{}': {what}", urdf.display())]
+    Mesh { link: String, urdf: PathBuf, what: String },
     #[error("held value of joint '{name}' is not finite ({value})")]
     NonFiniteHeldValue { name: String, value: f64 },
 }

@@ -23,6 +23,8 @@
 pub mod collision;
 pub mod error;
 pub mod kinematics;
+pub mod mesh;
+pub mod package;
 pub mod params;
 pub mod plugin;
 pub mod robot;
@@ -33,7 +35,7 @@ pub mod testing;
 pub use error::{KinematicsError, ModelError, ParamError};
 pub use kinematics::{FrameId, FrameRequest, Kinematics};
 pub use plugin::{ExampleParams, FromParams, Plugin};
-pub use robot::{CollisionShape, Geometry, Joint, JointDrive, JointKind, Link, Mimic, Robot, RobotModel};
+pub use robot::{CollisionShape, Geometry, Joint, JointDrive, JointKind, Link, MeshOptions, Mimic, Robot, RobotModel};
 pub use scene::{EnvironmentHistory, ObjectId, Scene, SceneError, SceneObject};
 pub use task_map::{EvalContext, Goal, GoalError, RecentStates, TaskMap, TaskMapError, TaskMapPlugin};
 

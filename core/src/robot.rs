@@ -7,11 +7,14 @@
 //! ([`crate::Kinematics`]) share a `Robot` through an `Arc`.
 
 use std::collections::HashMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use crate::error::ModelError;
+use crate::mesh::{self, ConvexMesh, Convexity};
+use crate::package;
 
 /// Kind of a joint, as far as kinematics care.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -110,11 +113,14 @@ pub enum Geometry {
     Sphere {
         radius: f64,
     },
-    /// Kept by name only: kinematics never loads mesh files.
+    /// A mesh file as the URDF names it (`package://`, `file://`, a path), not loaded: what
+    /// kinematics keeps, and what [`RobotModel::with_meshes`] turns into [`Geometry::Convex`].
     Mesh {
         filename: String,
         scale: Vector3<f64>,
     },
+    /// A mesh loaded and made convex (hull or decomposition), scale applied.
+    Convex(Arc<ConvexMesh>),
     /// The half-space below the plane through the origin with this outward unit normal
     /// (scene objects only; URDF has no planes).
     HalfSpace {
@@ -162,8 +168,20 @@ pub struct RobotModel {
     topological_order: Vec<usize>,
 }
 
+/// How [`RobotModel::with_meshes`] finds and shapes a URDF's mesh files.
+#[derive(Debug, Clone, Default)]
+pub struct MeshOptions {
+    /// Folders searched first for `package://` names (see [`crate::package`]).
+    pub package_paths: Vec<PathBuf>,
+    /// How meshes become convex (default: their hull).
+    pub convexity: Convexity,
+    /// Links whose meshes get a convex decomposition instead.
+    pub decompose: Vec<String>,
+}
+
 impl RobotModel {
-    /// Reads and validates a URDF file. Mesh files it names are not opened.
+    /// Reads and validates a URDF file. Mesh files it names are not opened (see
+    /// [`RobotModel::with_meshes`]).
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
         let path = path.as_ref();
         let text =
@@ -180,6 +198,22 @@ impl RobotModel {
         let urdf = urdf_rs::read_from_string(text)
             .map_err(|e| ModelError::Parse { origin: origin.map(Path::to_path_buf), message: e.to_string() })?;
         Self::from_urdf(&urdf)
+    }
+
+    /// Loads the mesh files the collision geometry names (`urdf` is the file they are relative
+    /// to) as convex shapes; an error names the link, the URDF and every place searched.
+    pub fn with_meshes(mut self, urdf: &Path, options: &MeshOptions) -> Result<Self, ModelError> {
+        for link in &mut self.links {
+            let convexity = if options.decompose.contains(&link.name) { Convexity::Decomposition } else { options.convexity };
+            for collision in &mut link.collisions {
+                let Geometry::Mesh { filename, scale } = &collision.geometry else { continue };
+                let error = |what: String| ModelError::Mesh { link: link.name.clone(), urdf: urdf.to_path_buf(), what };
+                let path = package::resolve(filename, urdf, &options.package_paths).map_err(|e| error(e.to_string()))?;
+                let mesh = mesh::convex_mesh(&path, *scale, convexity).map_err(|e| error(e.to_string()))?;
+                collision.geometry = Geometry::Convex(mesh);
+            }
+        }
+        Ok(self)
     }
 
     /// Builds the tree from an already parsed `urdf_rs::Robot`.
@@ -495,9 +529,15 @@ impl Robot {
         robot
     }
 
-    /// Reads a URDF file; see [`Robot::new`] for the defaults.
+    /// Reads a URDF file, its meshes unloaded; see [`Robot::new`] for the defaults.
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
         Ok(Self::new(RobotModel::from_urdf_file(path)?))
+    }
+
+    /// Reads a URDF file and loads its collision meshes as convex shapes.
+    pub fn from_urdf_file_with_meshes(path: impl AsRef<Path>, options: &MeshOptions) -> Result<Self, ModelError> {
+        let path = path.as_ref();
+        Ok(Self::new(RobotModel::from_urdf_file(path)?.with_meshes(path, options)?))
     }
 
     /// Parses URDF text; see [`Robot::new`] for the defaults.

@@ -1,0 +1,255 @@
+//! Mesh files as collision geometry: STL (binary and ASCII), OBJ and COLLADA read through the
+//! `mesh-loader` crate, in metres with z up, the URDF's `scale` applied, and made convex for
+//! parry: the convex hull of the vertices, or an approximate convex decomposition (VHACD) for
+//! concave parts. Each `(file, scale, convex)` is loaded once and cached.
+//!
+//! COLLADA is corrected for what the loader leaves out: `<unit meter>` is applied to the whole
+//! document (the loader scales vertices but not node translations), and `<up_axis>` `Y_UP` /
+//! `X_UP` is turned to z up.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, LazyLock, Mutex};
+
+use nalgebra::{Point3, Vector3};
+use parry3d_f64::shape::SharedShape;
+use parry3d_f64::transformation::vhacd::VHACDParameters;
+
+use crate::collision::to_parry_vector;
+
+/// How a mesh becomes convex pieces for the distance queries.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Convexity {
+    /// One piece: the convex hull (exact distances outside the hull; concavities are filled).
+    #[default]
+    Hull,
+    /// Several convex pieces from VHACD (follows concavities; slower to load: tens of ms).
+    Decomposition,
+}
+
+/// A triangle mesh in metres, z up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshData {
+    pub vertices: Vec<Point3<f64>>,
+    pub triangles: Vec<[u32; 3]>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum MeshError {
+    #[error("cannot read mesh '{path}': {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("cannot parse mesh '{path}': {message}")]
+    Parse { path: PathBuf, message: String },
+    #[error("mesh '{path}': unsupported format (supported: .stl, .obj, .dae)")]
+    Unsupported { path: PathBuf },
+    #[error("mesh '{path}' has no triangles")]
+    Empty { path: PathBuf },
+    #[error("mesh '{path}': vertex {index} is not finite")]
+    NonFinite { path: PathBuf, index: usize },
+    #[error("mesh '{path}': scale {scale:?} must be finite and non-zero")]
+    Scale { path: PathBuf, scale: [f64; 3] },
+    #[error("mesh '{path}' is flat or degenerate: it has no convex volume")]
+    Degenerate { path: PathBuf },
+}
+
+/// The mesh file's format, from its extension (case-insensitive).
+fn format_of(path: &Path) -> Option<&'static str> {
+    let extension = path.extension()?.to_str()?.to_ascii_lowercase();
+    ["stl", "obj", "dae"].into_iter().find(|&e| e == extension)
+}
+
+/// Reads a mesh file: metres, z up, every vertex finite, at least one triangle.
+pub fn load_mesh(path: &Path) -> Result<MeshData, MeshError> {
+    let parse = |e: std::io::Error| MeshError::Parse { path: path.to_path_buf(), message: e.to_string() };
+    let format = format_of(path).ok_or_else(|| MeshError::Unsupported { path: path.to_path_buf() })?;
+    let bytes = std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
+    let loader = mesh_loader::Loader::default().merge_meshes(true);
+    let (scene, frame) = match format {
+        "stl" => (loader.load_stl_from_slice(&bytes, path).map_err(parse)?, DocumentFrame::default()),
+        "obj" => (loader.load_obj_from_slice(&bytes, path).map_err(parse)?, DocumentFrame::default()),
+        _ => {
+            let text = std::str::from_utf8(&bytes)
+                .map_err(|e| MeshError::Parse { path: path.to_path_buf(), message: format!("not UTF-8: {e}") })?;
+            let (frame, unit_free) = collada_frame(text).map_err(|message| MeshError::Parse { path: path.to_path_buf(), message })?;
+            (loader.load_collada_from_slice(unit_free.as_bytes(), path).map_err(parse)?, frame)
+        }
+    };
+    let mut mesh = MeshData { vertices: Vec::new(), triangles: Vec::new() };
+    for part in &scene.meshes {
+        let first = mesh.vertices.len() as u32;
+        mesh.vertices.extend(part.vertices.iter().map(|v| frame.to_metres_z_up(v)));
+        mesh.triangles.extend(part.faces.iter().map(|f| f.map(|i| first + i)));
+    }
+    if let Some(index) = mesh.vertices.iter().position(|v| !v.iter().all(|c| c.is_finite())) {
+        return Err(MeshError::NonFinite { path: path.to_path_buf(), index });
+    }
+    let count = mesh.vertices.len() as u32;
+    mesh.triangles.retain(|t| t.iter().all(|&i| i < count));
+    if mesh.triangles.is_empty() {
+        return Err(MeshError::Empty { path: path.to_path_buf() });
+    }
+    Ok(mesh)
+}
+
+/// A COLLADA document's unit (metres per unit) and up axis.
+#[derive(Debug, Clone, Copy)]
+struct DocumentFrame {
+    metres_per_unit: f64,
+    up: char,
+}
+
+impl Default for DocumentFrame {
+    fn default() -> Self {
+        DocumentFrame { metres_per_unit: 1.0, up: 'z' }
+    }
+}
+
+impl DocumentFrame {
+    fn to_metres_z_up(self, v: &[f32; 3]) -> Point3<f64> {
+        let [x, y, z] = v.map(|c| f64::from(c) * self.metres_per_unit);
+        match self.up {
+            'y' => Point3::new(x, -z, y), // a quarter turn about x takes y up to z up
+            'x' => Point3::new(-z, y, x), // a quarter turn about y takes x up to z up
+            _ => Point3::new(x, y, z),
+        }
+    }
+}
+
+/// Reads `<asset><unit meter>` and `<up_axis>`, and returns the document with its unit set to
+/// 1 so that the loader composes node transforms in document units (scaled back afterwards).
+fn collada_frame(text: &str) -> Result<(DocumentFrame, String), String> {
+    let doc = roxmltree::Document::parse(text).map_err(|e| e.to_string())?;
+    let mut frame = DocumentFrame::default();
+    let Some(asset) = doc.root_element().children().find(|n| n.has_tag_name("asset")) else {
+        return Ok((frame, text.to_string()));
+    };
+    let mut unit_free = text.to_string();
+    if let Some(unit) = asset.children().find(|n| n.has_tag_name("unit"))
+        && let Some(meter) = unit.attribute_node("meter")
+    {
+        frame.metres_per_unit = meter
+            .value()
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|m| m.is_finite() && *m > 0.0)
+            .ok_or_else(|| format!("<unit meter=\"{}\"> must be a positive number", meter.value()))?;
+        unit_free.replace_range(meter.range_value(), "1");
+    }
+    if let Some(up) = asset.children().find(|n| n.has_tag_name("up_axis")) {
+        frame.up = match up.text().unwrap_or("").trim() {
+            "X_UP" => 'x',
+            "Y_UP" => 'y',
+            "Z_UP" => 'z',
+            other => return Err(format!("<up_axis> must be X_UP, Y_UP or Z_UP, got '{other}'")),
+        };
+    }
+    Ok((frame, unit_free))
+}
+
+/// A mesh made convex for the distance queries, in the frame of the geometry that names it.
+pub struct ConvexMesh {
+    /// The file it was read from.
+    pub source: PathBuf,
+    pub scale: Vector3<f64>,
+    pub convexity: Convexity,
+    /// Vertices of the (scaled) mesh and its convex pieces, for bounds and inspection.
+    pub vertex_count: usize,
+    pub pieces: usize,
+    /// Radius of the smallest origin-centred sphere holding the mesh (pair culling).
+    pub bounding_radius: f64,
+    pub shape: SharedShape,
+}
+
+impl std::fmt::Debug for ConvexMesh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ConvexMesh")
+            .field("source", &self.source)
+            .field("scale", &self.scale)
+            .field("convexity", &self.convexity)
+            .field("vertex_count", &self.vertex_count)
+            .field("pieces", &self.pieces)
+            .finish()
+    }
+}
+
+impl PartialEq for ConvexMesh {
+    fn eq(&self, other: &Self) -> bool {
+        (&self.source, self.scale, self.convexity) == (&other.source, other.scale, other.convexity)
+    }
+}
+
+type CacheKey = (PathBuf, [u64; 3], Convexity);
+
+static CACHE: LazyLock<Mutex<HashMap<CacheKey, Arc<ConvexMesh>>>> = LazyLock::new(Default::default);
+
+/// The convex collision shape of the mesh at `path` scaled by `scale`, loaded once per
+/// `(file, scale, convexity)` for the whole process.
+pub fn convex_mesh(path: &Path, scale: Vector3<f64>, convexity: Convexity) -> Result<Arc<ConvexMesh>, MeshError> {
+    if !scale.iter().all(|s| s.is_finite() && *s != 0.0) {
+        return Err(MeshError::Scale { path: path.to_path_buf(), scale: scale.into() });
+    }
+    let source = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
+    let key = (source.clone(), scale.map(f64::to_bits).into(), convexity);
+    if let Some(mesh) = CACHE.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
+        return Ok(mesh.clone());
+    }
+    let data = load_mesh(path)?;
+    let vertices: Vec<_> = data.vertices.iter().map(|v| to_parry_vector(&v.coords.component_mul(&scale))).collect();
+    let degenerate = || MeshError::Degenerate { path: path.to_path_buf() };
+    let (shape, pieces) = match convexity {
+        Convexity::Hull => (SharedShape::convex_hull(&vertices).ok_or_else(degenerate)?, 1),
+        Convexity::Decomposition => {
+            let params = VHACDParameters { resolution: 32, ..Default::default() };
+            let decomposition = parry3d_f64::transformation::vhacd::VHACD::decompose(&params, &vertices, &data.triangles, true);
+            let parts: Vec<_> = decomposition
+                .compute_exact_convex_hulls(&vertices, &data.triangles)
+                .into_iter()
+                .filter_map(|(points, indices)| SharedShape::convex_mesh(points, &indices))
+                .map(|piece| (parry3d_f64::math::Pose::IDENTITY, piece))
+                .collect();
+            if parts.is_empty() {
+                return Err(degenerate());
+            }
+            let count = parts.len();
+            (SharedShape::compound(parts), count)
+        }
+    };
+    let bounding_radius = vertices.iter().map(|v| v.length()).fold(0.0, f64::max);
+    let mesh = Arc::new(ConvexMesh {
+        source,
+        scale,
+        convexity,
+        vertex_count: vertices.len(),
+        pieces,
+        bounding_radius,
+        shape,
+    });
+    CACHE.lock().unwrap_or_else(|e| e.into_inner()).insert(key, mesh.clone());
+    Ok(mesh)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn collada_frames_are_read_and_the_unit_is_taken_out() {
+        let doc = r#"<COLLADA><asset><unit name="cm" meter="0.01"/><up_axis>Y_UP</up_axis></asset></COLLADA>"#;
+        let (frame, unit_free) = collada_frame(doc).unwrap();
+        assert_eq!((frame.metres_per_unit, frame.up), (0.01, 'y'));
+        assert!(unit_free.contains(r#"meter="1""#), "{unit_free}");
+        // Y up: the document's y is our z, its z our -y.
+        assert_eq!(frame.to_metres_z_up(&[0.0, 100.0, 0.0]), Point3::new(0.0, 0.0, 1.0));
+        assert_eq!(frame.to_metres_z_up(&[0.0, 0.0, 100.0]), Point3::new(0.0, -1.0, 0.0));
+        let x_up = DocumentFrame { metres_per_unit: 1.0, up: 'x' };
+        assert_eq!(x_up.to_metres_z_up(&[1.0, 0.0, 0.0]), Point3::new(0.0, 0.0, 1.0));
+        assert!(collada_frame("<COLLADA><asset><unit meter=\"-2\"/></asset></COLLADA>").is_err());
+        assert!(collada_frame("<COLLADA><asset><up_axis>W_UP</up_axis></asset></COLLADA>").is_err());
+    }
+}

@@ -1,0 +1,168 @@
+//! Mesh geometry: every format of the same box and cylinder gives the distances of the
+//! primitive, COLLADA's unit and up axis are honoured, the URDF's scale too, concave meshes
+//! decompose, every broken file is an error naming it, and `package://` names resolve the way
+//! vendor layouts need.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use nalgebra::{Isometry3, Vector3};
+use oxotica_core::collision::{PlacedShape, placed_shape, separation};
+use oxotica_core::mesh::{Convexity, MeshError, convex_mesh, load_mesh};
+use oxotica_core::package::resolve;
+use oxotica_core::{Geometry, MeshOptions, ModelError, Robot};
+
+fn data(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data").join(path)
+}
+
+fn mesh_shape(file: &str, scale: [f64; 3], convexity: Convexity) -> PlacedShape {
+    let mesh = convex_mesh(&data(file), Vector3::from(scale), convexity).unwrap();
+    placed_shape(&Geometry::Convex(mesh), &Isometry3::identity()).unwrap()
+}
+
+fn primitive(geometry: Geometry) -> PlacedShape {
+    placed_shape(&geometry, &Isometry3::identity()).unwrap()
+}
+
+/// Signed distance from a small ball at `p` to `shape` at the origin.
+fn distance_to(shape: &PlacedShape, p: [f64; 3]) -> f64 {
+    let probe = primitive(Geometry::Sphere { radius: 0.01 });
+    separation(shape, &Isometry3::identity(), &probe, &Isometry3::translation(p[0], p[1], p[2])).unwrap().distance
+}
+
+const PROBES: [[f64; 3]; 6] =
+    [[0.3, 0.0, 0.0], [0.0, -0.25, 0.05], [0.05, 0.02, 0.4], [0.2, 0.2, 0.2], [-0.15, 0.0, -0.2], [0.0, 0.0, 0.1]];
+
+#[test]
+fn every_format_of_the_box_has_the_primitive_box_distances() {
+    let reference = primitive(Geometry::Box { size: Vector3::new(0.2, 0.1, 0.3) });
+    for file in ["meshes/box.stl", "meshes/box_ascii.stl", "meshes/box.obj", "meshes/box.dae"] {
+        let shape = mesh_shape(file, [1.0; 3], Convexity::Hull);
+        for p in PROBES {
+            let (d, expected) = (distance_to(&shape, p), distance_to(&reference, p));
+            // The files store f32 vertices: 0.1 is 0.1 + 1.5e-9.
+            assert!((d - expected).abs() < 1e-6, "{file} at {p:?}: {d} vs {expected}");
+        }
+    }
+}
+
+#[test]
+fn the_cylinder_mesh_matches_the_primitive_where_its_vertices_are() {
+    let reference = primitive(Geometry::Cylinder { radius: 0.05, length: 0.2 });
+    for file in ["meshes/cylinder.stl", "meshes/cylinder.obj", "meshes/cylinder.dae"] {
+        let shape = mesh_shape(file, [1.0; 3], Convexity::Hull);
+        // Along +x (a vertex of the 48-gon) and above the cap: the same surface.
+        for p in [[0.2, 0.0, 0.0], [0.0, 0.0, 0.3], [0.01, 0.01, -0.25]] {
+            assert!((distance_to(&shape, p) - distance_to(&reference, p)).abs() < 1e-6, "{file} at {p:?}");
+        }
+        // Midway between two vertices the polygon lies inside the circle by r (1 - cos(pi/48)).
+        let half_step = std::f64::consts::PI / 48.0;
+        let between = [0.2 * half_step.cos(), 0.2 * half_step.sin(), 0.0];
+        let gap = distance_to(&shape, between) - distance_to(&reference, between);
+        assert!((gap - 0.05 * (1.0 - half_step.cos())).abs() < 1e-6, "{file}: {gap}");
+    }
+}
+
+#[test]
+fn collada_units_up_axis_and_node_offsets_are_honoured() {
+    // The same box in centimetres with y up, its node 1 cm along the document's x.
+    let mesh = load_mesh(&data("meshes/box_cm_y_up.dae")).unwrap();
+    let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
+    for v in &mesh.vertices {
+        for k in 0..3 {
+            lo[k] = lo[k].min(v[k]);
+            hi[k] = hi[k].max(v[k]);
+        }
+    }
+    let expected_lo = [-0.09, -0.05, -0.15];
+    let expected_hi = [0.11, 0.05, 0.15];
+    for k in 0..3 {
+        assert!((lo[k] - expected_lo[k]).abs() < 1e-6 && (hi[k] - expected_hi[k]).abs() < 1e-6, "{lo:?} {hi:?}");
+    }
+}
+
+#[test]
+fn the_urdf_scale_is_applied_and_a_zero_scale_refused() {
+    let doubled = mesh_shape("meshes/box.stl", [2.0, 1.0, 1.0], Convexity::Hull);
+    // The box now spans x in [-0.2, 0.2]: a probe at x = 0.3 is 0.1 - 0.01 away.
+    assert!((distance_to(&doubled, [0.3, 0.0, 0.0]) - 0.09).abs() < 1e-6);
+    let e = convex_mesh(&data("meshes/box.stl"), Vector3::new(1.0, 0.0, 1.0), Convexity::Hull).unwrap_err();
+    assert!(matches!(e, MeshError::Scale { .. }) && e.to_string().contains("box.stl"), "{e}");
+}
+
+#[test]
+fn a_concave_mesh_decomposes_and_its_hull_fills_the_corner() {
+    // The L's inner corner region: outside both bars, inside their hull.
+    let corner = [0.02, 0.12, 0.0];
+    let hull = mesh_shape("meshes/l_shape.obj", [1.0; 3], Convexity::Hull);
+    let pieces = mesh_shape("meshes/l_shape.obj", [1.0; 3], Convexity::Decomposition);
+    assert!(distance_to(&hull, corner) < 0.0, "inside the hull");
+    let d = distance_to(&pieces, corner);
+    assert!(d > 0.0 && d < 0.1, "outside the bars: {d}");
+    // Away from the corner both agree with the bars.
+    assert!((distance_to(&hull, [0.4, 0.0, 0.0]) - distance_to(&pieces, [0.4, 0.0, 0.0])).abs() < 0.02);
+}
+
+#[test]
+fn a_mesh_is_loaded_once() {
+    let a = convex_mesh(&data("meshes/cylinder.obj"), Vector3::repeat(1.0), Convexity::Hull).unwrap();
+    let b = convex_mesh(&data("meshes/../meshes/cylinder.obj"), Vector3::repeat(1.0), Convexity::Hull).unwrap();
+    assert!(Arc::ptr_eq(&a, &b));
+    let c = convex_mesh(&data("meshes/cylinder.obj"), Vector3::repeat(2.0), Convexity::Hull).unwrap();
+    assert!(!Arc::ptr_eq(&a, &c), "another scale is another shape");
+}
+
+#[test]
+fn every_broken_mesh_is_an_error_naming_the_file() {
+    let cases: [(&str, fn(&MeshError) -> bool); 5] = [
+        ("meshes/truncated.stl", |e| matches!(e, MeshError::Parse { .. })),
+        ("meshes/empty.obj", |e| matches!(e, MeshError::Empty { .. })),
+        ("meshes/nan.obj", |e| matches!(e, MeshError::NonFinite { index: 2, .. })),
+        ("meshes/box.ply", |e| matches!(e, MeshError::Unsupported { .. })),
+        ("meshes/missing.stl", |e| matches!(e, MeshError::Io { .. })),
+    ];
+    for (file, expected) in cases {
+        let e = load_mesh(&data(file)).unwrap_err();
+        assert!(expected(&e), "{file}: {e:?}");
+        let name = Path::new(file).file_name().unwrap().to_str().unwrap();
+        assert!(e.to_string().contains(name), "{file}: {e}");
+    }
+}
+
+#[test]
+fn package_names_resolve_through_search_paths_and_the_folders_above_the_urdf() {
+    let urdf = data("vendor/toy_arm_description/urdf/toy_arm.urdf");
+    let name = "package://toy_arm_description/meshes/link.stl";
+    let expected = data("vendor/toy_arm_description/meshes/link.stl").canonicalize().unwrap();
+    // The URDF's own package, found above it by its package.xml.
+    assert_eq!(resolve(name, &urdf, &[]).unwrap().canonicalize().unwrap(), expected);
+    // A search path holding the package, for a URDF elsewhere.
+    let elsewhere = std::env::temp_dir().join("oxotica-elsewhere.urdf");
+    assert_eq!(resolve(name, &elsewhere, &[data("vendor")]).unwrap().canonicalize().unwrap(), expected);
+    // Relative and file:// names.
+    assert!(resolve("../meshes/base.obj", &urdf, &[]).is_ok());
+    let absolute = format!("file://{}", expected.display());
+    assert_eq!(resolve(&absolute, &urdf, &[]).unwrap(), expected);
+    // A package nobody has: every place tried is listed.
+    let e = resolve("package://no_such_description/meshes/x.stl", &urdf, &[data("vendor")]).unwrap_err();
+    assert!(e.searched.len() > 3 && e.to_string().contains("vendor/no_such_description/meshes/x.stl"), "{e}");
+}
+
+#[test]
+fn a_vendor_urdf_loads_with_its_meshes_and_errors_name_the_link() {
+    let urdf = data("vendor/toy_arm_description/urdf/toy_arm.urdf");
+    let robot = Robot::from_urdf_file_with_meshes(&urdf, &MeshOptions::default()).unwrap();
+    let model = robot.model();
+    let convex = model.links().iter().flat_map(|l| l.collisions()).filter(|c| matches!(c.geometry, Geometry::Convex(_)));
+    assert_eq!(convex.count(), 5, "every link's mesh is loaded");
+    // The millimetre DAE is the same 0.3 m link as the STL.
+    let link = |name: &str| &model.links()[model.link_index(name).unwrap()].collisions()[0].geometry;
+    let (Geometry::Convex(stl), Geometry::Convex(dae)) = (link("link_1"), link("link_2")) else { panic!() };
+    assert!((stl.bounding_radius - dae.bounding_radius).abs() < 1e-6, "{stl:?} {dae:?}");
+    // Kinematics alone never opens a mesh.
+    assert!(Robot::from_urdf_file(data("panda_with_meshes.urdf")).is_ok());
+    let e = Robot::from_urdf_file_with_meshes(data("panda_with_meshes.urdf"), &MeshOptions::default()).err().unwrap();
+    let ModelError::Mesh { link, .. } = &e else { panic!("{e}") };
+    assert!(!link.is_empty() && e.to_string().contains("panda_with_meshes.urdf") && e.to_string().contains("searched"), "{e}");
+}
