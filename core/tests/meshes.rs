@@ -115,7 +115,8 @@ fn a_mesh_is_loaded_once() {
 
 #[test]
 fn every_broken_mesh_is_an_error_naming_the_file() {
-    let cases: [(&str, fn(&MeshError) -> bool); 5] = [
+    type Expected = fn(&MeshError) -> bool;
+    let cases: [(&str, Expected); 5] = [
         ("meshes/truncated.stl", |e| matches!(e, MeshError::Parse { .. })),
         ("meshes/empty.obj", |e| matches!(e, MeshError::Empty { .. })),
         ("meshes/nan.obj", |e| matches!(e, MeshError::NonFinite { index: 2, .. })),
