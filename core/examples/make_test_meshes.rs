@@ -14,10 +14,19 @@ type Triangle = [[f64; 3]; 3];
 /// A box of full size `(x, y, z)` centred at the origin, outward-facing triangles.
 fn cuboid(size: [f64; 3]) -> Vec<Triangle> {
     let h = size.map(|s| s / 2.0);
-    let corner = |i: usize| [if i & 1 == 0 { -h[0] } else { h[0] }, if i & 2 == 0 { -h[1] } else { h[1] }, if i & 4 == 0 { -h[2] } else { h[2] }];
+    let corner = |i: usize| {
+        [
+            if i & 1 == 0 { -h[0] } else { h[0] },
+            if i & 2 == 0 { -h[1] } else { h[1] },
+            if i & 4 == 0 { -h[2] } else { h[2] },
+        ]
+    };
     // Faces as corner indices, counter-clockwise seen from outside.
     let faces = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
-    faces.iter().flat_map(|f| [[corner(f[0]), corner(f[1]), corner(f[2])], [corner(f[0]), corner(f[2]), corner(f[3])]]).collect()
+    faces
+        .iter()
+        .flat_map(|f| [[corner(f[0]), corner(f[1]), corner(f[2])], [corner(f[0]), corner(f[2]), corner(f[3])]])
+        .collect()
 }
 
 /// A cylinder of `radius` and `length` along z, centred at the origin, with `n` sides.
@@ -100,8 +109,11 @@ fn dae(triangles: &[Triangle], unit: f64, up: &str, offset: [f64; 3]) -> String 
         };
         v.map(|c| c / unit)
     };
-    let positions: Vec<String> =
-        triangles.iter().flat_map(|t| t.iter().map(|&v| to_doc(v))).map(|v| format!("{} {} {}", v[0], v[1], v[2])).collect();
+    let positions: Vec<String> = triangles
+        .iter()
+        .flat_map(|t| t.iter().map(|&v| to_doc(v)))
+        .map(|v| format!("{} {} {}", v[0], v[1], v[2]))
+        .collect();
     let count = 3 * triangles.len();
     let indices: Vec<String> = (0..count).map(|i| i.to_string()).collect();
     format!(
@@ -182,7 +194,10 @@ fn main() {
 
     // A vendor-style package: a 4-link arm whose links are meshes, with an SRDF.
     let package = Path::new("tests/data/vendor/toy_arm_description");
-    write(&package.join("package.xml"), "<?xml version=\"1.0\"?>\n<package format=\"3\">\n  <name>toy_arm_description</name>\n  <version>0.1.0</version>\n  <description>A toy arm with mesh links, for oxotica's tests.</description>\n  <maintainer email=\"dev@oxotica.invalid\">oxotica</maintainer>\n  <license>MIT</license>\n</package>\n");
+    write(
+        &package.join("package.xml"),
+        "<?xml version=\"1.0\"?>\n<package format=\"3\">\n  <name>toy_arm_description</name>\n  <version>0.1.0</version>\n  <description>A toy arm with mesh links, for oxotica's tests.</description>\n  <maintainer email=\"dev@oxotica.invalid\">oxotica</maintainer>\n  <license>MIT</license>\n</package>\n",
+    );
     let link = cylinder(0.04, 0.3, 24);
     write(&package.join("meshes/link.stl"), stl_binary(&link));
     write(&package.join("meshes/link.dae"), dae(&link, 0.001, "Z_UP", [0.0; 3]));

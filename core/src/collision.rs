@@ -49,6 +49,14 @@ impl std::fmt::Debug for PlacedShape {
     }
 }
 
+impl PlacedShape {
+    /// A sphere holding the solid: its centre in the owner's frame and its radius.
+    pub fn bounding_sphere(&self) -> (Point3<f64>, f64) {
+        let sphere = self.shape.compute_local_bounding_sphere();
+        (self.local * Point3::from(from_parry_vector(sphere.center)), sphere.radius + self.radius)
+    }
+}
+
 /// Builds the parry shape of a geometry placed at `origin`; `None` for mesh files not loaded.
 pub fn placed_shape(geometry: &Geometry, origin: &Isometry3<f64>) -> Option<PlacedShape> {
     let z_from_y = || UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
@@ -116,15 +124,56 @@ pub fn separation(
     })
 }
 
+/// A prediction beyond any distance in a workspace makes parry report separated pairs too.
+const PREDICTION: f64 = 1e6;
+
 fn contact(pose_a: &Pose, a: &PlacedShape, pose_b: &Pose, b: &PlacedShape) -> Option<Separation> {
-    // A prediction beyond any distance in a workspace makes parry report separated pairs too.
-    let contact = parry3d_f64::query::contact(pose_a, &*a.shape, pose_b, &*b.shape, 1e6).ok()??;
-    Some(Separation {
-        distance: contact.dist,
-        point_a: from_parry_vector(contact.point1).into(),
-        point_b: from_parry_vector(contact.point2).into(),
-        normal_a: from_parry_vector(contact.normal1),
-    })
+    let contact = parry3d_f64::query::contact(pose_a, &*a.shape, pose_b, &*b.shape, PREDICTION).ok()?;
+    // `query::contact` answers in world coordinates.
+    let found = contact.map(|c| Separation {
+        distance: c.dist,
+        point_a: from_parry_vector(c.point1).into(),
+        point_b: from_parry_vector(c.point2).into(),
+        normal_a: from_parry_vector(c.normal1),
+    });
+    match found {
+        Some(s) if s.distance.abs() > DEGENERATE => Some(s),
+        _ => deepest_overlap(pose_a, a, pose_b, b).or(found),
+    }
+}
+
+/// Below this, a distance between polytopes is re-examined (see [`deepest_overlap`]).
+const DEGENERATE: f64 = 1e-9;
+
+/// parry's GJK can stop on a degenerate simplex when two polytopes overlap deeply (links
+/// passing through each other) and report them touching, distance ~0, without handing over to
+/// EPA (or EPA fails and no contact is reported). The query is repeated from each axis
+/// direction and the deepest penetration found is kept: a wrong "touching" only ever
+/// overestimates the signed distance. Only convex (support-map) shapes; `None` otherwise.
+fn deepest_overlap(pose_a: &Pose, a: &PlacedShape, pose_b: &Pose, b: &PlacedShape) -> Option<Separation> {
+    use parry3d_f64::query::contact::contact_support_map_support_map_with_params;
+    use parry3d_f64::query::gjk::{GJKResult, VoronoiSimplex};
+    let (g1, g2) = (a.shape.as_support_map()?, b.shape.as_support_map()?);
+    let pos12 = pose_a.inv_mul(pose_b);
+    let mut best: Option<Separation> = None;
+    for direction in [Vector::X, Vector::Y, Vector::Z, -Vector::X, -Vector::Y, -Vector::Z] {
+        let mut simplex = VoronoiSimplex::new();
+        let result =
+            contact_support_map_support_map_with_params(&pos12, g1, g2, PREDICTION, &mut simplex, Some(direction));
+        // This one answers in the first shape's frame.
+        if let GJKResult::ClosestPoints(p1, p2_1, normal1) = result {
+            let candidate = Separation {
+                distance: (p2_1 - p1).dot(normal1),
+                point_a: from_parry_vector(pose_a.transform_point(p1)).into(),
+                point_b: from_parry_vector(pose_a.transform_point(p2_1)).into(),
+                normal_a: from_parry_vector(pose_a.rotation * normal1),
+            };
+            if best.is_none_or(|b| candidate.distance < b.distance) {
+                best = Some(candidate);
+            }
+        }
+    }
+    best
 }
 
 #[cfg(test)]

@@ -43,6 +43,8 @@ pub enum ModelError {
     DuplicateControlled { name: String },
     #[error("link '{link}' of '{}': {what}", urdf.display())]
     Mesh { link: String, urdf: PathBuf, what: String },
+    #[error("SRDF '{}': {what}", path.display())]
+    Srdf { path: PathBuf, what: String },
     #[error("held value of joint '{name}' is not finite ({value})")]
     NonFiniteHeldValue { name: String, value: f64 },
 }

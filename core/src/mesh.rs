@@ -75,7 +75,8 @@ pub fn load_mesh(path: &Path) -> Result<MeshData, MeshError> {
         _ => {
             let text = std::str::from_utf8(&bytes)
                 .map_err(|e| MeshError::Parse { path: path.to_path_buf(), message: format!("not UTF-8: {e}") })?;
-            let (frame, unit_free) = collada_frame(text).map_err(|message| MeshError::Parse { path: path.to_path_buf(), message })?;
+            let (frame, unit_free) =
+                collada_frame(text).map_err(|message| MeshError::Parse { path: path.to_path_buf(), message })?;
             (loader.load_collada_from_slice(unit_free.as_bytes(), path).map_err(parse)?, frame)
         }
     };
@@ -206,7 +207,8 @@ pub fn convex_mesh(path: &Path, scale: Vector3<f64>, convexity: Convexity) -> Re
         Convexity::Hull => (SharedShape::convex_hull(&vertices).ok_or_else(degenerate)?, 1),
         Convexity::Decomposition => {
             let params = VHACDParameters { resolution: 32, ..Default::default() };
-            let decomposition = parry3d_f64::transformation::vhacd::VHACD::decompose(&params, &vertices, &data.triangles, true);
+            let decomposition =
+                parry3d_f64::transformation::vhacd::VHACD::decompose(&params, &vertices, &data.triangles, true);
             let parts: Vec<_> = decomposition
                 .compute_exact_convex_hulls(&vertices, &data.triangles)
                 .into_iter()
@@ -221,15 +223,8 @@ pub fn convex_mesh(path: &Path, scale: Vector3<f64>, convexity: Convexity) -> Re
         }
     };
     let bounding_radius = vertices.iter().map(|v| v.length()).fold(0.0, f64::max);
-    let mesh = Arc::new(ConvexMesh {
-        source,
-        scale,
-        convexity,
-        vertex_count: vertices.len(),
-        pieces,
-        bounding_radius,
-        shape,
-    });
+    let mesh =
+        Arc::new(ConvexMesh { source, scale, convexity, vertex_count: vertices.len(), pieces, bounding_radius, shape });
     CACHE.lock().unwrap_or_else(|e| e.into_inner()).insert(key, mesh.clone());
     Ok(mesh)
 }

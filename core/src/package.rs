@@ -38,7 +38,8 @@ pub fn resolve(filename: &str, urdf: &Path, search: &[PathBuf]) -> Result<PathBu
         let (name, inner) = rest.split_once('/').unwrap_or((rest, ""));
         let ros = std::env::var_os("ROS_PACKAGE_PATH").map(|v| std::env::split_paths(&v).collect::<Vec<_>>());
         let above = urdf_folder.canonicalize().unwrap_or(urdf_folder.clone());
-        let folders = search.iter().cloned().chain(ros.unwrap_or_default()).chain(above.ancestors().map(Path::to_path_buf));
+        let folders =
+            search.iter().cloned().chain(ros.unwrap_or_default()).chain(above.ancestors().map(Path::to_path_buf));
         let mut hit = None;
         for folder in folders.filter(|f| !f.as_os_str().is_empty()) {
             if let Some(path) = found(folder.join(name).join(inner)) {

@@ -166,6 +166,9 @@ pub struct RobotModel {
     root_link: usize,
     /// Joint indices such that a parent joint always comes before its descendants.
     topological_order: Vec<usize>,
+    /// Link pairs never checked against each other (an SRDF's `<disable_collisions>`), each
+    /// as `(lower index, higher index)`, sorted.
+    disabled_collisions: Vec<(usize, usize)>,
 }
 
 /// How [`RobotModel::with_meshes`] finds and shapes a URDF's mesh files.
@@ -204,16 +207,57 @@ impl RobotModel {
     /// to) as convex shapes; an error names the link, the URDF and every place searched.
     pub fn with_meshes(mut self, urdf: &Path, options: &MeshOptions) -> Result<Self, ModelError> {
         for link in &mut self.links {
-            let convexity = if options.decompose.contains(&link.name) { Convexity::Decomposition } else { options.convexity };
+            let convexity =
+                if options.decompose.contains(&link.name) { Convexity::Decomposition } else { options.convexity };
             for collision in &mut link.collisions {
                 let Geometry::Mesh { filename, scale } = &collision.geometry else { continue };
                 let error = |what: String| ModelError::Mesh { link: link.name.clone(), urdf: urdf.to_path_buf(), what };
-                let path = package::resolve(filename, urdf, &options.package_paths).map_err(|e| error(e.to_string()))?;
+                let path =
+                    package::resolve(filename, urdf, &options.package_paths).map_err(|e| error(e.to_string()))?;
                 let mesh = mesh::convex_mesh(&path, *scale, convexity).map_err(|e| error(e.to_string()))?;
                 collision.geometry = Geometry::Convex(mesh);
             }
         }
         Ok(self)
+    }
+
+    /// Adds the `<disable_collisions>` pairs of an SRDF file (as MoveIt writes them); an
+    /// unknown link is an error naming the file.
+    pub fn with_srdf(mut self, srdf: &Path) -> Result<Self, ModelError> {
+        let error = |what: String| ModelError::Srdf { path: srdf.to_path_buf(), what };
+        let text = std::fs::read_to_string(srdf).map_err(|e| error(format!("cannot read: {e}")))?;
+        let doc = roxmltree::Document::parse(&text).map_err(|e| error(e.to_string()))?;
+        for pair in doc.root_element().children().filter(|n| n.has_tag_name("disable_collisions")) {
+            let link = |attribute: &str| {
+                let name = pair
+                    .attribute(attribute)
+                    .ok_or_else(|| error(format!("<disable_collisions> without {attribute}")))?;
+                self.link_index(name).ok_or_else(|| error(format!("unknown link '{name}' in <disable_collisions>")))
+            };
+            let (a, b) = (link("link1")?, link("link2")?);
+            self.disable_collisions(a, b);
+        }
+        Ok(self)
+    }
+
+    /// Never checks links `a` and `b` against each other.
+    pub fn disable_collisions(&mut self, a: usize, b: usize) {
+        let pair = (a.min(b), a.max(b));
+        if let Err(at) = self.disabled_collisions.binary_search(&pair) {
+            self.disabled_collisions.insert(at, pair);
+        }
+    }
+
+    /// Whether links `a` and `b` are checked against each other: not disabled, not the same
+    /// link, and not joined by a joint (adjacent links touch at the joint by construction).
+    pub fn collisions_checked(&self, a: usize, b: usize) -> bool {
+        let adjacent = |child: usize, parent: usize| {
+            self.links[child].parent_joint.is_some_and(|j| self.joints[j].parent_link == parent)
+        };
+        a != b
+            && !adjacent(a, b)
+            && !adjacent(b, a)
+            && self.disabled_collisions.binary_search(&(a.min(b), a.max(b))).is_err()
     }
 
     /// Builds the tree from an already parsed `urdf_rs::Robot`.
@@ -302,7 +346,14 @@ impl RobotModel {
         }
         let root_link = roots[0];
         let topological_order = topological_joint_order(&links, &joints, root_link)?;
-        let model = RobotModel { name: urdf.name.clone(), links, joints, root_link, topological_order };
+        let model = RobotModel {
+            name: urdf.name.clone(),
+            links,
+            joints,
+            root_link,
+            topological_order,
+            disabled_collisions: Vec::new(),
+        };
         for j in 0..model.joints.len() {
             model.resolve_mimic(j)?; // rejects mimic cycles up front
         }
@@ -532,6 +583,12 @@ impl Robot {
     /// Reads a URDF file, its meshes unloaded; see [`Robot::new`] for the defaults.
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
         Ok(Self::new(RobotModel::from_urdf_file(path)?))
+    }
+
+    /// The same robot with an SRDF's disabled collision pairs (see [`RobotModel::with_srdf`]).
+    pub fn with_srdf(mut self, srdf: &Path) -> Result<Self, ModelError> {
+        self.model = self.model.with_srdf(srdf)?;
+        Ok(self)
     }
 
     /// Reads a URDF file and loads its collision meshes as convex shapes.

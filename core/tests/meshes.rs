@@ -155,7 +155,8 @@ fn a_vendor_urdf_loads_with_its_meshes_and_errors_name_the_link() {
     let urdf = data("vendor/toy_arm_description/urdf/toy_arm.urdf");
     let robot = Robot::from_urdf_file_with_meshes(&urdf, &MeshOptions::default()).unwrap();
     let model = robot.model();
-    let convex = model.links().iter().flat_map(|l| l.collisions()).filter(|c| matches!(c.geometry, Geometry::Convex(_)));
+    let convex =
+        model.links().iter().flat_map(|l| l.collisions()).filter(|c| matches!(c.geometry, Geometry::Convex(_)));
     assert_eq!(convex.count(), 5, "every link's mesh is loaded");
     // The millimetre DAE is the same 0.3 m link as the STL.
     let link = |name: &str| &model.links()[model.link_index(name).unwrap()].collisions()[0].geometry;
@@ -165,5 +166,35 @@ fn a_vendor_urdf_loads_with_its_meshes_and_errors_name_the_link() {
     assert!(Robot::from_urdf_file(data("panda_with_meshes.urdf")).is_ok());
     let e = Robot::from_urdf_file_with_meshes(data("panda_with_meshes.urdf"), &MeshOptions::default()).err().unwrap();
     let ModelError::Mesh { link, .. } = &e else { panic!("{e}") };
-    assert!(!link.is_empty() && e.to_string().contains("panda_with_meshes.urdf") && e.to_string().contains("searched"), "{e}");
+    assert!(
+        !link.is_empty() && e.to_string().contains("panda_with_meshes.urdf") && e.to_string().contains("searched"),
+        "{e}"
+    );
+}
+
+#[test]
+fn links_passing_through_each_other_report_their_penetration() {
+    // The toy arm folded until link_4 passes through link_1 (beyond its joint limits): the
+    // hulls of the two 0.04 m cylinders cross through each other's axes, signed distance
+    // -0.08 m. Without the re-examination parry's GJK reports them touching at some of these
+    // poses (a jump of 8 cm within 1e-6 rad).
+    let urdf = data("vendor/toy_arm_description/urdf/toy_arm.urdf");
+    let robot = Arc::new(Robot::from_urdf_file_with_meshes(&urdf, &MeshOptions::default()).unwrap());
+    let mut kinematics = oxotica_core::Kinematics::new(robot.clone());
+    let model = robot.model();
+    let body = |name: &str| {
+        let c = &model.links()[model.link_index(name).unwrap()].collisions()[0];
+        placed_shape(&c.geometry, &c.origin).unwrap()
+    };
+    let (link_1, link_4) = (body("link_1"), body("link_4"));
+    let frame_1 = kinematics.add_frame(oxotica_core::FrameRequest::link("link_1")).unwrap();
+    let frame_4 = kinematics.add_frame(oxotica_core::FrameRequest::link("link_4")).unwrap();
+    let folded = [-0.3765349999937051, 1.9788368786265385, 2.743907384866367, 2.409691942548816];
+    for k in -3..=3 {
+        let mut x = folded;
+        x[3] += 1e-6 * k as f64;
+        kinematics.update(&x).unwrap();
+        let s = separation(&link_1, kinematics.pose(frame_1), &link_4, kinematics.pose(frame_4)).unwrap();
+        assert!((s.distance + 0.08).abs() < 1e-6, "{k}: {s:?}");
+    }
 }

@@ -21,6 +21,7 @@ pub mod joint_pose;
 pub mod look_at;
 pub mod motion_smooth;
 pub mod point_to_plane;
+pub mod self_collision;
 pub mod standoff_dist;
 
 /// Call (or reference) from a binary or test to keep this crate's registrations linked.

@@ -9,7 +9,7 @@ use oxotica_core::{EvalContext, FrameId, FrameRequest, Kinematics, Scene, TaskMa
 mod support;
 use support::{build_example, lwr, plugin};
 
-const EXPECTED: [&str; 14] = [
+const EXPECTED: [&str; 15] = [
     "AvoidLookAtSphere",
     "CollisionDistance",
     "Distance",
@@ -23,6 +23,7 @@ const EXPECTED: [&str; 14] = [
     "LookAt",
     "MotionSmooth",
     "PointToPlane",
+    "SelfCollision",
     "StandoffDist",
 ];
 
