@@ -248,16 +248,29 @@ impl RobotModel {
         }
     }
 
-    /// Whether links `a` and `b` are checked against each other: not disabled, not the same
-    /// link, and not joined by a joint (adjacent links touch at the joint by construction).
+    /// Whether links `a` and `b` are checked against each other. Links joined by fixed joints
+    /// move as one body; two bodies joined by a joint meet at it by construction. So a pair is
+    /// checked unless its links are on the same body, on adjacent bodies, or disabled.
     pub fn collisions_checked(&self, a: usize, b: usize) -> bool {
-        let adjacent = |child: usize, parent: usize| {
-            self.links[child].parent_joint.is_some_and(|j| self.joints[j].parent_link == parent)
+        let (body_a, body_b) = (self.rigid_body_root(a), self.rigid_body_root(b));
+        let adjacent = |root: usize, other: usize| {
+            self.links[root].parent_joint.is_some_and(|j| self.rigid_body_root(self.joints[j].parent_link) == other)
         };
-        a != b
-            && !adjacent(a, b)
-            && !adjacent(b, a)
+        body_a != body_b
+            && !adjacent(body_a, body_b)
+            && !adjacent(body_b, body_a)
             && self.disabled_collisions.binary_search(&(a.min(b), a.max(b))).is_err()
+    }
+
+    /// The link at the top of the fixed-joint chain that holds `link` (itself if its parent
+    /// joint moves): the links of one rigid body share it.
+    pub fn rigid_body_root(&self, mut link: usize) -> usize {
+        while let Some(j) = self.links[link].parent_joint
+            && self.joints[j].kind == JointKind::Fixed
+        {
+            link = self.joints[j].parent_link;
+        }
+        link
     }
 
     /// Builds the tree from an already parsed `urdf_rs::Robot`.

@@ -7,11 +7,15 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use oxotica_core::mesh::{self, Convexity};
+use oxotica_core::package;
 use oxotica_core::params::positive;
-use oxotica_core::{Geometry, Goal, Robot, Scene, TaskMapPlugin};
+use oxotica_core::{Geometry, Goal, MeshOptions, Robot, RobotModel, Scene, TaskMapPlugin};
 use oxotica_solvers::{Solver, SolverPlugin};
 
-use crate::config::{Config, ConfigError, GoalConfig, ProblemType, ShapeConfig, TaskConfig, build_plugin, join_path};
+use crate::config::{
+    Config, ConfigError, GoalConfig, MeshPolicy, ProblemType, ShapeConfig, TaskConfig, build_plugin, join_path,
+};
 use crate::end_pose::{EndPoseKind, EndPoseProblem};
 use crate::task_stack::{ProblemError, Task, TaskKind};
 
@@ -47,15 +51,33 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     let folder = file.parent().unwrap_or(Path::new("."));
 
     // Robot.
-    let urdf = folder.join(&config.robot.urdf);
-    let mut robot = Robot::from_urdf_file(&urdf).map_err(|e| err("robot.urdf", e.to_string()))?;
-    if let Some(joints) = &config.robot.joints {
+    let r = &config.robot;
+    let package_paths: Vec<PathBuf> = r.package_paths.iter().map(|p| folder.join(p)).collect();
+    let locate =
+        |key: &str, name: &str| package::resolve(name, file, &package_paths).map_err(|e| err(key, e.to_string()));
+    let urdf = locate("robot.urdf", &r.urdf)?;
+    let mut model = RobotModel::from_urdf_file(&urdf).map_err(|e| err("robot.urdf", e.to_string()))?;
+    if r.meshes != MeshPolicy::Ignore {
+        let convexity = if r.meshes == MeshPolicy::Decomposition { Convexity::Decomposition } else { Convexity::Hull };
+        let options = MeshOptions { package_paths: package_paths.clone(), convexity, decompose: r.decompose.clone() };
+        model = model.with_meshes(&urdf, &options).map_err(|e| err("robot.urdf", e.to_string()))?;
+    }
+    for (i, link) in r.decompose.iter().enumerate() {
+        if model.link_index(link).is_none() {
+            return Err(err(&format!("robot.decompose[{i}]"), format!("unknown link '{link}'")));
+        }
+    }
+    if let Some(srdf) = &r.srdf {
+        model = model.with_srdf(&locate("robot.srdf", srdf)?).map_err(|e| err("robot.srdf", e.to_string()))?;
+    }
+    let mut robot = Robot::new(model);
+    if let Some(joints) = &r.joints {
         robot = robot.with_controlled_joints(joints).map_err(|e| err("robot.joints", e.to_string()))?;
     }
-    for (name, &value) in &config.robot.held {
+    for (name, &value) in &r.held {
         robot = robot.with_held_value(name, value).map_err(|e| err(&format!("robot.held.{name}"), e.to_string()))?;
     }
-    if let Some(base) = &config.robot.base {
+    if let Some(base) = &r.base {
         robot = robot.with_base_pose(base.to_isometry().map_err(|e| err("robot.base", e))?);
     }
     let start = config.robot.start.clone().unwrap_or_else(|| vec![0.0; robot.dof()]);
@@ -65,13 +87,17 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     let robot = Arc::new(robot);
 
     // Scene.
+    let load_mesh = |name: &str, scale: [f64; 3], convex: Convexity| {
+        let path = package::resolve(name, file, &package_paths).map_err(|e| format!("mesh: {e}"))?;
+        Ok(Geometry::Convex(mesh::convex_mesh(&path, scale.into(), convex).map_err(|e| e.to_string())?))
+    };
     let mut scene = Scene::new();
     for (i, object) in config.scene.iter().enumerate() {
         let at = |key: &str| format!("scene[{i}]{key}");
         let pose = object.pose.to_isometry().map_err(|e| err(&at(".pose"), e))?;
         let geometry = match &object.shape {
             None => None,
-            Some(shape) => Some(geometry(shape).map_err(|e| err(&at(".shape"), e))?),
+            Some(shape) => Some(geometry(shape, &load_mesh).map_err(|e| err(&at(".shape"), e))?),
         };
         scene.add(&object.name, pose, geometry, object.collides).map_err(|e| err(&at(".name"), e.to_string()))?;
     }
@@ -150,7 +176,10 @@ fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Resu
     Ok(Task::new(name, plugin.name, kind, entry.rho.unwrap_or(1.0), map))
 }
 
-fn geometry(shape: &ShapeConfig) -> Result<Geometry, String> {
+/// A mesh file's convex shape, from its name, scale and convexity.
+type MeshLoader<'a> = &'a dyn Fn(&str, [f64; 3], Convexity) -> Result<Geometry, String>;
+
+fn geometry(shape: &ShapeConfig, load_mesh: MeshLoader) -> Result<Geometry, String> {
     let positive = |name: &str, v: f64| positive(name, v).map_err(|e| format!("{name} {}", e.message));
     Ok(match *shape {
         ShapeConfig::Box { size } => {
@@ -166,6 +195,7 @@ fn geometry(shape: &ShapeConfig) -> Result<Geometry, String> {
         ShapeConfig::Capsule { radius, length } => {
             Geometry::Capsule { radius: positive("radius", radius)?, length: positive("length", length)? }
         }
+        ShapeConfig::Mesh { ref file, scale, convex } => load_mesh(file, scale, convex)?,
         ShapeConfig::Plane { normal } => {
             let n = nalgebra::Vector3::from(normal);
             if !n.iter().all(|v| v.is_finite()) || n.norm() < 1e-9 {

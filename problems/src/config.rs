@@ -55,8 +55,22 @@ pub struct Config {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RobotConfig {
-    /// URDF path, relative to the config file.
-    pub urdf: PathBuf,
+    /// URDF: a path relative to the config file, or `package://NAME/...`.
+    pub urdf: String,
+    /// Folders holding ROS packages, for `package://` names (relative to the config file);
+    /// searched before `ROS_PACKAGE_PATH` and the folders above the URDF.
+    #[serde(default)]
+    pub package_paths: Vec<PathBuf>,
+    /// How collision meshes are used: `hull` (default), `decomposition` or `ignore` (not
+    /// loaded: kinematics only).
+    #[serde(default)]
+    pub meshes: MeshPolicy,
+    /// Links whose meshes get a convex decomposition (VHACD) instead of their hull.
+    #[serde(default)]
+    pub decompose: Vec<String>,
+    /// An SRDF whose `<disable_collisions>` pairs SelfCollision leaves out (path or `package://`).
+    #[serde(default)]
+    pub srdf: Option<String>,
     #[serde(default)]
     pub joints: Option<Vec<String>>,
     #[serde(default)]
@@ -65,6 +79,17 @@ pub struct RobotConfig {
     pub start: Option<Vec<f64>>,
     #[serde(default)]
     pub base: Option<PoseConfig>,
+}
+
+/// What a config does with the URDF's collision meshes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MeshPolicy {
+    #[default]
+    Hull,
+    Decomposition,
+    /// Not loaded: for kinematics alone (the collision maps see no mesh).
+    Ignore,
 }
 
 /// A pose: `position` plus either `rpy` (fixed-axis roll, pitch, yaw, rad) or `quaternion`
@@ -148,6 +173,18 @@ pub enum ShapeConfig {
     Plane {
         normal: [f64; 3],
     },
+    /// A mesh file (relative to the config file, or `package://`), made convex.
+    Mesh {
+        file: String,
+        #[serde(default = "unit_scale")]
+        scale: [f64; 3],
+        #[serde(default)]
+        convex: oxotica_core::mesh::Convexity,
+    },
+}
+
+fn unit_scale() -> [f64; 3] {
+    [1.0; 3]
 }
 
 /// The problem types a config can name (composition maps each to its domain type).
