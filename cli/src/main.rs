@@ -9,7 +9,7 @@ mod commands;
 mod gamepad;
 
 use clap::{Parser, Subcommand};
-use commands::{bench, bench_ik, emit, experiments, jacobians, kinematics, plugins, solve};
+use commands::{bench, bench_collision, bench_ik, emit, experiments, jacobians, kinematics, plugins, solve};
 
 #[derive(Parser)]
 #[command(name = "oxotica", version, about = "Optimisation-based robot motion and shared autonomy")]
@@ -61,6 +61,8 @@ enum BenchCommand {
     TaskMaps(bench::TaskMapsBenchArgs),
     /// Pose IK on random reachable targets with each solver, and SQP with K sphere rows.
     Ik(bench_ik::IkBenchArgs),
+    /// Self-collision and collision distances on capsules and mesh hulls, and mesh loading.
+    Collision(bench_collision::CollisionBenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -141,6 +143,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 emit(&serde_json::to_string_pretty(&runs)?);
             } else {
                 emit(&oxotica_experiments::ik::table(&runs));
+            }
+        }
+        Command::Bench { which: BenchCommand::Collision(args), json } => {
+            let report = bench_collision::collision(&args)?;
+            if json {
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                emit(&bench_collision::text(&report));
             }
         }
         Command::Bench { which: BenchCommand::TaskMaps(args), json } => {

@@ -29,6 +29,37 @@ fn cuboid(size: [f64; 3]) -> Vec<Triangle> {
         .collect()
 }
 
+/// A capsule of `radius` and segment `length` along z: a `n`-sided tube with hemispherical
+/// caps of `rings` rings each.
+fn capsule(radius: f64, length: f64, n: usize, rings: usize) -> Vec<Triangle> {
+    // Rings from the bottom pole to the top pole; each ring is n points.
+    let mut rings_z: Vec<(f64, f64)> = Vec::new(); // (ring radius, z)
+    for k in 1..=rings {
+        let a = -PI / 2.0 + PI / 2.0 * k as f64 / rings as f64;
+        rings_z.push((radius * a.cos(), -length / 2.0 + radius * a.sin()));
+    }
+    for k in 0..rings {
+        let a = PI / 2.0 * k as f64 / rings as f64;
+        rings_z.push((radius * a.cos(), length / 2.0 + radius * a.sin()));
+    }
+    let point = |(r, z): (f64, f64), k: usize| {
+        let a = 2.0 * PI * k as f64 / n as f64;
+        [r * a.cos(), r * a.sin(), z]
+    };
+    let (bottom, top) = ([0.0, 0.0, -length / 2.0 - radius], [0.0, 0.0, length / 2.0 + radius]);
+    let mut triangles = Vec::new();
+    for k in 0..n {
+        let j = (k + 1) % n;
+        triangles.push([bottom, point(rings_z[0], j), point(rings_z[0], k)]);
+        triangles.push([top, point(rings_z[rings_z.len() - 1], k), point(rings_z[rings_z.len() - 1], j)]);
+        for w in rings_z.windows(2) {
+            triangles.push([point(w[0], k), point(w[0], j), point(w[1], j)]);
+            triangles.push([point(w[0], k), point(w[1], j), point(w[1], k)]);
+        }
+    }
+    triangles
+}
+
 /// A cylinder of `radius` and `length` along z, centred at the origin, with `n` sides.
 fn cylinder(radius: f64, length: f64, n: usize) -> Vec<Triangle> {
     let rim = |k: usize, z: f64| {
@@ -202,4 +233,40 @@ fn main() {
     write(&package.join("meshes/link.stl"), stl_binary(&link));
     write(&package.join("meshes/link.dae"), dae(&link, 0.001, "Z_UP", [0.0; 3]));
     write(&package.join("meshes/base.obj"), obj(&cuboid([0.2, 0.2, 0.1])));
+
+    // The bundled LWR with every collision primitive as a mesh (capsules of ~300 vertices):
+    // a vendor-style package for the collision benchmarks.
+    let package = Path::new("configs/robots/lwr_meshes_description");
+    write(&package.join("package.xml"), "<?xml version=\"1.0\"?>\n<package format=\"3\">\n  <name>lwr_meshes_description</name>\n  <version>0.1.0</version>\n  <description>The bundled KUKA LWR 4 with mesh collision geometry, written by core/examples/make_test_meshes.rs.</description>\n  <maintainer email=\"dev@oxotica.invalid\">oxotica</maintainer>\n  <license>MIT</license>\n</package>\n");
+    let mut urdf = std::fs::read_to_string("configs/robots/kuka_lwr.urdf").unwrap();
+    let mut meshes = 0;
+    while let Some(start) = urdf.find("<collision>") {
+        let end = start + urdf[start..].find("</collision>").unwrap() + "</collision>".len();
+        let block = urdf[start..end].to_string();
+        let number = |key: &str| -> f64 {
+            let at = block.find(&format!("{key}=\"")).unwrap() + key.len() + 2;
+            block[at..at + block[at..].find('"').unwrap()].parse().unwrap()
+        };
+        let (name, triangles) = if block.contains("<capsule") {
+            (format!("capsule_{meshes}.stl"), capsule(number("radius"), number("length"), 24, 6))
+        } else if block.contains("<cylinder") {
+            (format!("cylinder_{meshes}.stl"), cylinder(number("radius"), number("length"), 32))
+        } else {
+            let at = block.find("size=\"").unwrap() + 6;
+            let size: Vec<f64> = block[at..at + block[at..].find('"').unwrap()].split(' ').map(|v| v.parse().unwrap()).collect();
+            (format!("box_{meshes}.stl"), cuboid([size[0], size[1], size[2]]))
+        };
+        write(&package.join("meshes").join(&name), stl_binary(&triangles));
+        let geometry_start = block.find("<geometry>").unwrap();
+        let geometry_end = block.find("</geometry>").unwrap() + "</geometry>".len();
+        let replaced = format!(
+            "<collision mesh=\"yes\">{}<geometry><mesh filename=\"package://lwr_meshes_description/meshes/{name}\"/></geometry>{}",
+            &block["<collision>".len()..geometry_start],
+            &block[geometry_end..]
+        );
+        urdf.replace_range(start..end, &replaced);
+        meshes += 1;
+    }
+    let urdf = urdf.replace("<collision mesh=\"yes\">", "<collision>").replace("name=\"kuka_lwr\"", "name=\"kuka_lwr_meshes\"");
+    write(&package.join("urdf/kuka_lwr_meshes.urdf"), urdf);
 }

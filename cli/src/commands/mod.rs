@@ -1,6 +1,7 @@
 //! What the `oxotica` subcommands do; `main.rs` only parses the command line and dispatches.
 
 pub mod bench;
+pub mod bench_collision;
 pub mod bench_ik;
 pub mod experiments;
 pub mod jacobians;
