@@ -10,7 +10,9 @@
 
 pub use oxotica_autonomy as autonomy;
 pub use oxotica_core as model;
-pub use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError, MeshOptions, ModelError, Robot, RobotModel};
+pub use oxotica_core::{
+    FrameId, FrameRequest, Kinematics, KinematicsError, MeshOptions, ModelError, Robot, RobotModel,
+};
 pub use oxotica_problems as problems;
 pub use oxotica_solvers as solvers;
 pub use oxotica_task_maps as task_maps;

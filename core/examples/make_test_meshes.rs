@@ -237,7 +237,10 @@ fn main() {
     // The bundled LWR with every collision primitive as a mesh (capsules of ~300 vertices):
     // a vendor-style package for the collision benchmarks.
     let package = Path::new("configs/robots/lwr_meshes_description");
-    write(&package.join("package.xml"), "<?xml version=\"1.0\"?>\n<package format=\"3\">\n  <name>lwr_meshes_description</name>\n  <version>0.1.0</version>\n  <description>The bundled KUKA LWR 4 with mesh collision geometry, written by core/examples/make_test_meshes.rs.</description>\n  <maintainer email=\"dev@oxotica.invalid\">oxotica</maintainer>\n  <license>MIT</license>\n</package>\n");
+    write(
+        &package.join("package.xml"),
+        "<?xml version=\"1.0\"?>\n<package format=\"3\">\n  <name>lwr_meshes_description</name>\n  <version>0.1.0</version>\n  <description>The bundled KUKA LWR 4 with mesh collision geometry, written by core/examples/make_test_meshes.rs.</description>\n  <maintainer email=\"dev@oxotica.invalid\">oxotica</maintainer>\n  <license>MIT</license>\n</package>\n",
+    );
     let mut urdf = std::fs::read_to_string("configs/robots/kuka_lwr.urdf").unwrap();
     let mut meshes = 0;
     while let Some(start) = urdf.find("<collision>") {
@@ -253,7 +256,8 @@ fn main() {
             (format!("cylinder_{meshes}.stl"), cylinder(number("radius"), number("length"), 32))
         } else {
             let at = block.find("size=\"").unwrap() + 6;
-            let size: Vec<f64> = block[at..at + block[at..].find('"').unwrap()].split(' ').map(|v| v.parse().unwrap()).collect();
+            let size: Vec<f64> =
+                block[at..at + block[at..].find('"').unwrap()].split(' ').map(|v| v.parse().unwrap()).collect();
             (format!("box_{meshes}.stl"), cuboid([size[0], size[1], size[2]]))
         };
         write(&package.join("meshes").join(&name), stl_binary(&triangles));
@@ -267,6 +271,8 @@ fn main() {
         urdf.replace_range(start..end, &replaced);
         meshes += 1;
     }
-    let urdf = urdf.replace("<collision mesh=\"yes\">", "<collision>").replace("name=\"kuka_lwr\"", "name=\"kuka_lwr_meshes\"");
+    let urdf = urdf
+        .replace("<collision mesh=\"yes\">", "<collision>")
+        .replace("name=\"kuka_lwr\"", "name=\"kuka_lwr_meshes\"");
     write(&package.join("urdf/kuka_lwr_meshes.urdf"), urdf);
 }

@@ -7,8 +7,11 @@
 
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use parry3d_f64::math::{Pose, Rotation, Vector};
-use parry3d_f64::shape::SharedShape;
+use parry3d_f64::shape::{SharedShape, SupportMap};
 
+use std::sync::Arc;
+
+use crate::mesh::HullSupport;
 use crate::robot::Geometry;
 
 pub fn to_parry_vector(v: &Vector3<f64>) -> Vector {
@@ -37,6 +40,8 @@ pub struct PlacedShape {
     /// Pose of the parry shape in the owner's frame (the geometry origin, plus parry's own
     /// axis convention where it differs from URDF's).
     pub local: Isometry3<f64>,
+    /// A mesh hull's fast support function (see [`crate::mesh::HullSupport`]).
+    pub support: Option<Arc<HullSupport>>,
 }
 
 impl std::fmt::Debug for PlacedShape {
@@ -73,10 +78,17 @@ pub fn placed_shape(geometry: &Geometry, origin: &Isometry3<f64>) -> Option<Plac
             (SharedShape::segment(-half, half), *radius, *origin)
         }
         Geometry::HalfSpace { normal } => (SharedShape::halfspace(to_parry_vector(&normal.normalize())), 0.0, *origin),
-        Geometry::Convex(mesh) => (mesh.shape.clone(), 0.0, *origin),
+        Geometry::Convex(mesh) => {
+            return Some(PlacedShape {
+                shape: mesh.shape.clone(),
+                radius: 0.0,
+                local: *origin,
+                support: mesh.support.clone(),
+            });
+        }
         Geometry::Mesh { .. } => return None,
     };
-    Some(PlacedShape { shape, radius, local })
+    Some(PlacedShape { shape, radius, local, support: None })
 }
 
 /// Closest points of two shapes, with the signed distance (negative when they overlap).
@@ -128,14 +140,20 @@ pub fn separation(
 const PREDICTION: f64 = 1e6;
 
 fn contact(pose_a: &Pose, a: &PlacedShape, pose_b: &Pose, b: &PlacedShape) -> Option<Separation> {
-    let contact = parry3d_f64::query::contact(pose_a, &*a.shape, pose_b, &*b.shape, PREDICTION).ok()?;
-    // `query::contact` answers in world coordinates.
-    let found = contact.map(|c| Separation {
-        distance: c.dist,
-        point_a: from_parry_vector(c.point1).into(),
-        point_b: from_parry_vector(c.point2).into(),
-        normal_a: from_parry_vector(c.normal1),
-    });
+    // A mesh hull goes through GJK with its own support function; every other pair through
+    // parry's dispatcher (which has exact special cases for primitives).
+    let found = if a.support.is_some() || b.support.is_some() {
+        gjk_contact(pose_a, a, pose_b, b, None)
+    } else {
+        // `query::contact` answers in world coordinates.
+        let contact = parry3d_f64::query::contact(pose_a, &*a.shape, pose_b, &*b.shape, PREDICTION).ok()?;
+        contact.map(|c| Separation {
+            distance: c.dist,
+            point_a: from_parry_vector(c.point1).into(),
+            point_b: from_parry_vector(c.point2).into(),
+            normal_a: from_parry_vector(c.normal1),
+        })
+    };
     match found {
         Some(s) if s.distance.abs() > DEGENERATE => Some(s),
         _ => deepest_overlap(pose_a, a, pose_b, b).or(found),
@@ -145,35 +163,50 @@ fn contact(pose_a: &Pose, a: &PlacedShape, pose_b: &Pose, b: &PlacedShape) -> Op
 /// Below this, a distance between polytopes is re-examined (see [`deepest_overlap`]).
 const DEGENERATE: f64 = 1e-9;
 
+/// The shape's support function: a mesh hull's own, or parry's for convex primitives.
+fn support_map(shape: &PlacedShape) -> Option<&dyn SupportMap> {
+    match &shape.support {
+        Some(hull) => Some(hull.as_ref()),
+        None => shape.shape.as_support_map(),
+    }
+}
+
+/// GJK (and EPA when they overlap) between two convex shapes, from `direction` (parry's
+/// choice, the line between them, when `None`).
+fn gjk_contact(
+    pose_a: &Pose,
+    a: &PlacedShape,
+    pose_b: &Pose,
+    b: &PlacedShape,
+    direction: Option<Vector>,
+) -> Option<Separation> {
+    use parry3d_f64::query::contact::contact_support_map_support_map_with_params;
+    use parry3d_f64::query::gjk::{GJKResult, VoronoiSimplex};
+    let (g1, g2) = (support_map(a)?, support_map(b)?);
+    let pos12 = pose_a.inv_mul(pose_b);
+    let mut simplex = VoronoiSimplex::new();
+    match contact_support_map_support_map_with_params(&pos12, g1, g2, PREDICTION, &mut simplex, direction) {
+        // This one answers in the first shape's frame.
+        GJKResult::ClosestPoints(p1, p2_1, normal1) => Some(Separation {
+            distance: (p2_1 - p1).dot(normal1),
+            point_a: from_parry_vector(pose_a.transform_point(p1)).into(),
+            point_b: from_parry_vector(pose_a.transform_point(p2_1)).into(),
+            normal_a: from_parry_vector(pose_a.rotation * normal1),
+        }),
+        _ => None,
+    }
+}
+
 /// parry's GJK can stop on a degenerate simplex when two polytopes overlap deeply (links
 /// passing through each other) and report them touching, distance ~0, without handing over to
 /// EPA (or EPA fails and no contact is reported). The query is repeated from each axis
 /// direction and the deepest penetration found is kept: a wrong "touching" only ever
 /// overestimates the signed distance. Only convex (support-map) shapes; `None` otherwise.
 fn deepest_overlap(pose_a: &Pose, a: &PlacedShape, pose_b: &Pose, b: &PlacedShape) -> Option<Separation> {
-    use parry3d_f64::query::contact::contact_support_map_support_map_with_params;
-    use parry3d_f64::query::gjk::{GJKResult, VoronoiSimplex};
-    let (g1, g2) = (a.shape.as_support_map()?, b.shape.as_support_map()?);
-    let pos12 = pose_a.inv_mul(pose_b);
-    let mut best: Option<Separation> = None;
-    for direction in [Vector::X, Vector::Y, Vector::Z, -Vector::X, -Vector::Y, -Vector::Z] {
-        let mut simplex = VoronoiSimplex::new();
-        let result =
-            contact_support_map_support_map_with_params(&pos12, g1, g2, PREDICTION, &mut simplex, Some(direction));
-        // This one answers in the first shape's frame.
-        if let GJKResult::ClosestPoints(p1, p2_1, normal1) = result {
-            let candidate = Separation {
-                distance: (p2_1 - p1).dot(normal1),
-                point_a: from_parry_vector(pose_a.transform_point(p1)).into(),
-                point_b: from_parry_vector(pose_a.transform_point(p2_1)).into(),
-                normal_a: from_parry_vector(pose_a.rotation * normal1),
-            };
-            if best.is_none_or(|b| candidate.distance < b.distance) {
-                best = Some(candidate);
-            }
-        }
-    }
-    best
+    [Vector::X, Vector::Y, Vector::Z, -Vector::X, -Vector::Y, -Vector::Z]
+        .into_iter()
+        .filter_map(|direction| gjk_contact(pose_a, a, pose_b, b, Some(direction)))
+        .min_by(|x, y| x.distance.total_cmp(&y.distance))
 }
 
 #[cfg(test)]

@@ -9,10 +9,12 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::{Arc, LazyLock, Mutex};
 
 use nalgebra::{Point3, Vector3};
-use parry3d_f64::shape::SharedShape;
+use parry3d_f64::math::Vector;
+use parry3d_f64::shape::{SharedShape, SupportMap};
 use parry3d_f64::transformation::vhacd::VHACDParameters;
 
 use crate::collision::to_parry_vector;
@@ -165,6 +167,114 @@ pub struct ConvexMesh {
     /// Radius of the smallest origin-centred sphere holding the mesh (pair culling).
     pub bounding_radius: f64,
     pub shape: SharedShape,
+    /// A hull's fast support function (`None` for a decomposition).
+    pub support: Option<Arc<HullSupport>>,
+}
+
+/// A convex hull's support function by hill climbing on its vertex graph: from the last
+/// answer, step to a neighbour further along the direction until none is. On a convex
+/// polytope a vertex no neighbour improves on is the farthest, so this is exact, and from a
+/// nearby direction it takes a few steps instead of a scan of every vertex (parry's
+/// `ConvexPolyhedron` scans them all: ~3 us a pair at 300 vertices).
+pub struct HullSupport {
+    vertices: Vec<Vector>,
+    /// Neighbours of vertex `i`: `neighbours[starts[i]..starts[i + 1]]`.
+    starts: Vec<u32>,
+    neighbours: Vec<u32>,
+    /// The farthest vertex along each of 26 directions (cube faces, edges and corners): a
+    /// climb starts from the best of these and the last answer.
+    landmarks: Vec<u32>,
+    /// Where the last climb ended.
+    last: AtomicU32,
+}
+
+impl HullSupport {
+    /// From a convex polyhedron's vertices and edges.
+    fn new(vertices: &[Vector], edges: impl Iterator<Item = [u32; 2]>) -> Self {
+        let mut adjacent = vec![Vec::new(); vertices.len()];
+        for [a, b] in edges {
+            adjacent[a as usize].push(b);
+            adjacent[b as usize].push(a);
+        }
+        let mut starts = vec![0u32];
+        let mut neighbours = Vec::new();
+        for list in &mut adjacent {
+            list.sort_unstable();
+            list.dedup();
+            neighbours.extend_from_slice(list);
+            starts.push(neighbours.len() as u32);
+        }
+        let mut landmarks = Vec::new();
+        for x in -1..=1 {
+            for y in -1..=1 {
+                for z in -1..=1 {
+                    if (x, y, z) == (0, 0, 0) {
+                        continue;
+                    }
+                    let dir = Vector::new(f64::from(x), f64::from(y), f64::from(z));
+                    let farthest =
+                        (0..vertices.len()).max_by(|&a, &b| vertices[a].dot(dir).total_cmp(&vertices[b].dot(dir)));
+                    landmarks.push(farthest.unwrap_or(0) as u32);
+                }
+            }
+        }
+        landmarks.sort_unstable();
+        landmarks.dedup();
+        HullSupport { vertices: vertices.to_vec(), starts, neighbours, landmarks, last: AtomicU32::new(0) }
+    }
+
+    pub fn vertex_count(&self) -> usize {
+        self.vertices.len()
+    }
+}
+
+impl SupportMap for HullSupport {
+    fn local_support_point(&self, dir: Vector) -> Vector {
+        let last = self.last.load(Ordering::Relaxed);
+        let (mut at, mut best) = std::iter::once(last)
+            .chain(self.landmarks.iter().copied())
+            .map(|v| (v as usize, self.vertices[v as usize].dot(dir)))
+            .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+        loop {
+            let (from, to) = (self.starts[at] as usize, self.starts[at + 1] as usize);
+            let step = self.neighbours[from..to]
+                .iter()
+                .map(|&n| (n as usize, self.vertices[n as usize].dot(dir)))
+                .filter(|&(_, d)| d > best)
+                .max_by(|a, b| a.1.total_cmp(&b.1));
+            match step {
+                Some((next, d)) => (at, best) = (next, d),
+                None => break,
+            }
+        }
+        self.last.store(at as u32, Ordering::Relaxed);
+        self.vertices[at]
+    }
+}
+
+#[cfg(test)]
+mod support_tests {
+    use super::*;
+
+    #[test]
+    fn hill_climbing_finds_the_farthest_vertex_from_anywhere() {
+        let points: Vec<Vector> = (0..400)
+            .map(|k| {
+                let (a, b) = (k as f64 * 2.399963, (k as f64 + 0.5) / 400.0);
+                let z = 1.0 - 2.0 * b;
+                let r = (1.0 - z * z).sqrt();
+                Vector::new(0.3 * r * a.cos(), 0.1 * r * a.sin(), 0.5 * z)
+            })
+            .collect();
+        let shape = SharedShape::convex_hull(&points).unwrap();
+        let hull = shape.as_convex_polyhedron().unwrap();
+        let support = HullSupport::new(hull.points(), hull.edges().iter().map(|e| e.vertices));
+        for k in 0..500 {
+            let dir = Vector::new((k as f64 * 0.7).sin(), (k as f64 * 1.3).cos(), (k as f64 * 0.3).sin() - 0.2);
+            let scan = hull.points().iter().map(|p| p.dot(dir)).fold(f64::NEG_INFINITY, f64::max);
+            assert!((support.local_support_point(dir).dot(dir) - scan).abs() < 1e-12, "{k}");
+        }
+    }
 }
 
 impl std::fmt::Debug for ConvexMesh {
@@ -223,8 +333,11 @@ pub fn convex_mesh(path: &Path, scale: Vector3<f64>, convexity: Convexity) -> Re
         }
     };
     let bounding_radius = vertices.iter().map(|v| v.length()).fold(0.0, f64::max);
-    let mesh =
-        Arc::new(ConvexMesh { source, scale, convexity, vertex_count: vertices.len(), pieces, bounding_radius, shape });
+    let support = shape
+        .as_convex_polyhedron()
+        .map(|hull| Arc::new(HullSupport::new(hull.points(), hull.edges().iter().map(|e| e.vertices))));
+    let vertex_count = vertices.len();
+    let mesh = Arc::new(ConvexMesh { source, scale, convexity, vertex_count, pieces, bounding_radius, shape, support });
     CACHE.lock().unwrap_or_else(|e| e.into_inner()).insert(key, mesh.clone());
     Ok(mesh)
 }

@@ -47,6 +47,7 @@ pub struct CollisionBenchReport {
 const MESH_ROBOT: &str = "robot:\n  urdf: package://lwr_meshes_description/urdf/kuka_lwr_meshes.urdf\n  package_paths: [../robots]\n  srdf: ../robots/kuka_lwr.srdf\n";
 const CAPSULE_ROBOT: &str = "robot:\n  urdf: ../robots/kuka_lwr.urdf\n  srdf: ../robots/kuka_lwr.srdf\n";
 const SELF: &str = "    - {map: SelfCollision, params: {margin: 0.01}}\n";
+const SELF_HINGE: &str = "    - {map: SelfCollision, params: {margin: 0.05, hinge: true}}\n";
 const AGAINST_OBSTACLES: &str = "    - {map: CollisionDistance, params: {links: [lwr_link_1, lwr_link_2, lwr_link_3, lwr_link_4, lwr_link_5, lwr_link_6, lwr_link_7], margin: 0.02}}\n";
 
 /// Ten mesh posts on a ring of 0.6 m around the base.
@@ -75,6 +76,8 @@ pub fn collision(args: &CollisionBenchArgs) -> Result<CollisionBenchReport> {
     let cases = [
         ("SelfCollision, LWR capsules", CAPSULE_ROBOT, String::new(), SELF),
         ("SelfCollision, LWR mesh hulls", MESH_ROBOT, String::new(), SELF),
+        ("SelfCollision hinge 5 cm (culled), LWR capsules", CAPSULE_ROBOT, String::new(), SELF_HINGE),
+        ("SelfCollision hinge 5 cm (culled), LWR mesh hulls", MESH_ROBOT, String::new(), SELF_HINGE),
         ("CollisionDistance, 7 capsule links vs 10 mesh posts", CAPSULE_ROBOT, obstacles(), AGAINST_OBSTACLES),
         ("CollisionDistance, 7 mesh links vs 10 mesh posts", MESH_ROBOT, obstacles(), AGAINST_OBSTACLES),
     ];
