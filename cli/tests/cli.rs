@@ -239,3 +239,24 @@ fn spray_writes_metrics_heatmaps_and_timing_files() {
     let missing = error_of(&["spray", "/no/such/scenario.yaml"]);
     assert!(missing.contains("/no/such/scenario.yaml"), "{missing}");
 }
+
+#[test]
+fn package_path_finds_a_vendor_robot_and_its_meshes() {
+    let dir = std::env::temp_dir().join(format!("oxotica-cli-package-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = dir.join("toy.yaml");
+    std::fs::write(
+        &config,
+        "robot:\n  urdf: package://toy_arm_description/urdf/toy_arm.urdf\n  srdf: package://toy_arm_description/urdf/toy_arm.srdf\nproblem:\n  type: EndPose\n  cost:\n    - {map: EffPos, name: reach, goal: [0.3, 0.0, 0.5], params: {frame: tool}}\n  inequality:\n    - {map: SelfCollision, params: {margin: 0.02}}\nsolver: {type: ClarabelSqp}\n",
+    )
+    .unwrap();
+    let config = config.to_str().unwrap();
+    let missing = error_of(&["check", config]);
+    assert!(missing.contains("robot.urdf") && missing.contains("searched"), "{missing}");
+    let found = oxotica(&["check", config, "--package-path", &repo("tests/data/vendor")]);
+    let text = String::from_utf8_lossy(&found.stdout);
+    assert!(found.status.success() && text.contains("SelfCollision          4"), "{text}");
+    let solved = json_of(&oxotica(&["solve", config, "--package-path", &repo("tests/data/vendor"), "--json"]));
+    assert_eq!(solved["solves"][0]["status"], "Converged", "{solved}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -25,20 +25,31 @@ pub struct SolveArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
+    /// A folder holding ROS packages for `package://` names, searched before the config's
+    /// `robot.package_paths` (repeatable).
+    #[arg(long = "package-path", value_name = "DIR")]
+    pub package_paths: Vec<PathBuf>,
 }
 
 #[derive(Debug, clap::Args)]
 pub struct CheckArgs {
     /// Problem configuration (YAML).
     pub config: PathBuf,
+    /// A folder holding ROS packages for `package://` names (repeatable).
+    #[arg(long = "package-path", value_name = "DIR")]
+    pub package_paths: Vec<PathBuf>,
 }
 
-/// Loads a config, with the solver swapped when asked.
-pub fn compose(config: &Path, solver: Option<&str>) -> Result<Composed> {
+/// Loads a config, with the solver swapped when asked and `package_paths` (relative to the
+/// working folder) searched first.
+pub fn compose(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -> Result<Composed> {
     let mut parsed = Config::from_file(config)?;
     if let Some(name) = solver {
         parsed = parsed.with_solver(name);
     }
+    let here = std::env::current_dir().context("cannot read the working folder")?;
+    let given = package_paths.iter().map(|p| here.join(p));
+    parsed.robot.package_paths = given.chain(parsed.robot.package_paths).collect();
     Ok(oxotica::problems::compose(parsed, config)?)
 }
 
@@ -61,7 +72,7 @@ pub struct Summary {
 }
 
 pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
-    let mut composed = compose(&args.config, args.solver.as_deref())?;
+    let mut composed = compose(&args.config, args.solver.as_deref(), &args.package_paths)?;
     let goal_sets = match &args.goals {
         None => vec![serde_json::Map::new()],
         Some(path) => read_goal_sets(path)?,
@@ -141,7 +152,7 @@ pub fn solve_text(report: &SolveReport) -> String {
 
 /// What `oxotica check` prints: the composed problem.
 pub fn check(args: &CheckArgs) -> Result<String> {
-    let mut composed = compose(&args.config, None)?;
+    let mut composed = compose(&args.config, None, &args.package_paths)?;
     let start = composed.problem.start().to_vec();
     composed.problem.evaluate(&start, false)?;
     let problem = &composed.problem;
