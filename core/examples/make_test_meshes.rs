@@ -222,6 +222,9 @@ fn main() {
     write(&meshes.join("empty.obj"), "# no vertices\n");
     write(&meshes.join("nan.obj"), "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
     write(&meshes.join("box.ply"), "ply\nformat ascii 1.0\nend_header\n");
+    write(&meshes.join("flat.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+    write(&meshes.join("point.obj"), "v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n");
+    write(&meshes.join("bad_index.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
 
     // A vendor-style package: a 4-link arm whose links are meshes, with an SRDF.
     let package = Path::new("tests/data/vendor/toy_arm_description");

@@ -198,3 +198,18 @@ fn links_passing_through_each_other_report_their_penetration() {
         assert!((s.distance + 0.08).abs() < 1e-6, "{k}: {s:?}");
     }
 }
+
+#[test]
+fn degenerate_meshes_are_errors_not_panics() {
+    for file in ["meshes/point.obj", "meshes/bad_index.obj"] {
+        for convexity in [Convexity::Hull, Convexity::Decomposition] {
+            let result = convex_mesh(&data(file), Vector3::repeat(1.0), convexity);
+            let e = result.err().unwrap_or_else(|| panic!("{file} {convexity:?} has no volume"));
+            assert!(e.to_string().contains(Path::new(file).file_name().unwrap().to_str().unwrap()), "{e}");
+        }
+    }
+    // A flat plate is a valid convex polygon: its hull measures distances.
+    let plate = mesh_shape("meshes/flat.obj", [1.0; 3], Convexity::Hull);
+    assert!((distance_to(&plate, [0.5, 0.5, 0.2]) - 0.19).abs() < 1e-9);
+    let _ = convex_mesh(&data("meshes/flat.obj"), Vector3::repeat(1.0), Convexity::Decomposition); // no panic
+}
