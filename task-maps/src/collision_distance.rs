@@ -7,7 +7,8 @@
 //! out of it (towards the object), moving the robot by `dx` changes `d` by `-n . J_v(p) dx`
 //! (the object is fixed), so `J = n^T J_v(p) = n . J_v + ((p - o) x n) . J_w` for the link
 //! frame at `o`. Not differentiable where the closest features switch or the shapes just
-//! touch; states where a pair touches are declared. Mesh geometry is not loaded and is left out.
+//! touch; states where a pair touches are declared. Meshes take part as their convex hulls (or
+//! decompositions); mesh files a config did not load (`robot.meshes: ignore`) are left out.
 //!
 //! As a cost, `margin - d` would pull every link towards `margin` from every object; set
 //! `hinge: true` for `phi = max(0, margin - d)` (zero, with a zero Jacobian row, for pairs
