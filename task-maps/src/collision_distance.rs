@@ -23,7 +23,7 @@ use oxotica_core::{
 };
 use serde::Deserialize;
 
-use crate::common::non_negative;
+use crate::common::{collision_row_differentiable, non_negative};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -53,9 +53,6 @@ pub struct CollisionDistance {
     link_shapes: Vec<LinkShape>,
     objects: Vec<ObjectId>,
 }
-
-/// Distance below which a pair counts as touching (not differentiable).
-const TOUCHING: f64 = 1e-7;
 
 impl FromParams for CollisionDistance {
     type Params = CollisionDistanceParams;
@@ -141,10 +138,8 @@ impl TaskMap for CollisionDistance {
         self.pairs().all(|(_, link, object)| {
             let object = ctx.scene.object(object);
             let shape = object.shape().expect("checked in setup");
-            separation(&link.shape, ctx.kinematics.pose(link.frame), shape, object.pose()).is_some_and(|s| {
-                let at_hinge = self.params.hinge && (s.distance - self.margin).abs() <= TOUCHING;
-                s.distance.abs() > TOUCHING && !at_hinge
-            })
+            separation(&link.shape, ctx.kinematics.pose(link.frame), shape, object.pose())
+                .is_some_and(|s| collision_row_differentiable(&s, self.margin, self.params.hinge))
         })
     }
 }

@@ -28,7 +28,7 @@ use oxotica_core::{
 };
 use serde::Deserialize;
 
-use crate::common::{non_negative, positive};
+use crate::common::{collision_row_differentiable, non_negative, positive};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -69,9 +69,6 @@ pub struct SelfCollision {
     pair_phi: Vec<f64>,
     pair_jacobian: DMatrix<f64>,
 }
-
-/// Distance below which a pair counts as touching (not differentiable).
-const TOUCHING: f64 = 1e-7;
 
 impl FromParams for SelfCollision {
     type Params = SelfCollisionParams;
@@ -242,10 +239,7 @@ impl TaskMap for SelfCollision {
 
     fn differentiable_at(&self, ctx: &EvalContext) -> bool {
         self.pairs.iter().all(|&pair| {
-            self.separation(ctx, pair).is_some_and(|s| {
-                let at_hinge = self.params.hinge && (s.distance - self.margin).abs() <= TOUCHING;
-                s.distance.abs() > TOUCHING && !at_hinge
-            })
+            self.separation(ctx, pair).is_some_and(|s| collision_row_differentiable(&s, self.margin, self.params.hinge))
         })
     }
 }
