@@ -47,6 +47,9 @@ pub struct CollisionBenchReport {
 const MESH_ROBOT: &str = "robot:\n  urdf: package://lwr_meshes_description/urdf/kuka_lwr_meshes.urdf\n  package_paths: [../robots]\n  srdf: ../robots/kuka_lwr.srdf\n";
 const CAPSULE_ROBOT: &str = "robot:\n  urdf: ../robots/kuka_lwr.urdf\n  srdf: ../robots/kuka_lwr.srdf\n";
 const SELF: &str = "    - {map: SelfCollision, params: {margin: 0.01}}\n";
+/// The same rows; the case's states are those where no pair overlaps (what a solver that
+/// keeps the constraint visits).
+const SELF_FREE: &str = "    - {map: SelfCollision, params: {margin: 0.0}}\n";
 const SELF_HINGE: &str = "    - {map: SelfCollision, params: {margin: 0.05, hinge: true}}\n";
 const AGAINST_OBSTACLES: &str = "    - {map: CollisionDistance, params: {links: [lwr_link_1, lwr_link_2, lwr_link_3, lwr_link_4, lwr_link_5, lwr_link_6, lwr_link_7], margin: 0.02}}\n";
 
@@ -76,6 +79,7 @@ pub fn collision(args: &CollisionBenchArgs) -> Result<CollisionBenchReport> {
     let cases = [
         ("SelfCollision, LWR capsules", CAPSULE_ROBOT, String::new(), SELF),
         ("SelfCollision, LWR mesh hulls", MESH_ROBOT, String::new(), SELF),
+        ("SelfCollision, LWR mesh hulls, self-collision-free states", MESH_ROBOT, String::new(), SELF_FREE),
         ("SelfCollision hinge 5 cm (culled), LWR capsules", CAPSULE_ROBOT, String::new(), SELF_HINGE),
         ("SelfCollision hinge 5 cm (culled), LWR mesh hulls", MESH_ROBOT, String::new(), SELF_HINGE),
         ("CollisionDistance, 7 capsule links vs 10 mesh posts", CAPSULE_ROBOT, obstacles(), AGAINST_OBSTACLES),
@@ -90,7 +94,14 @@ pub fn collision(args: &CollisionBenchArgs) -> Result<CollisionBenchReport> {
         let mut problem = oxotica::problems::compose(Config::from_str(&text, &file)?, &file)?.problem;
         let robot = problem.kinematics().robot().clone();
         let mut rng = StdRng::seed_from_u64(13);
-        let states: Vec<Vec<f64>> = (0..256).map(|_| oxotica::testing::random_state(&robot, &mut rng)).collect();
+        let mut states = Vec::new();
+        while states.len() < 256 {
+            let x = oxotica::testing::random_state(&robot, &mut rng);
+            problem.evaluate(&x, false)?;
+            if task != SELF_FREE || problem.inequality().iter().all(|&phi| phi < 0.0) {
+                states.push(x);
+            }
+        }
         problem.evaluate(&states[0], true)?;
         let rows = problem.inequality().len();
         let evaluation = time_per_call(args.samples, args.batch, |i| {
