@@ -35,7 +35,9 @@ pub mod testing;
 pub use error::{KinematicsError, ModelError, ParamError};
 pub use kinematics::{FrameId, FrameRequest, Kinematics};
 pub use plugin::{ExampleParams, FromParams, Plugin};
-pub use robot::{CollisionShape, Geometry, Joint, JointDrive, JointKind, Link, MeshOptions, Mimic, Robot, RobotModel};
+pub use robot::{
+    CollisionShape, Geometry, Joint, JointDrive, JointKind, Link, MeshOptions, Mimic, Robot, RobotModel, VisualShape,
+};
 pub use scene::{EnvironmentHistory, ObjectId, Scene, SceneError, SceneObject};
 pub use task_map::{EvalContext, Goal, GoalError, RecentStates, TaskMap, TaskMapError, TaskMapPlugin};
 

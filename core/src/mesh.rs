@@ -299,6 +299,25 @@ type CacheKey = (PathBuf, [u64; 3], Convexity);
 
 static CACHE: LazyLock<Mutex<HashMap<CacheKey, Arc<ConvexMesh>>>> = LazyLock::new(Default::default);
 
+static TRIANGLES: LazyLock<Mutex<HashMap<(PathBuf, [u64; 3]), Arc<MeshData>>>> = LazyLock::new(Default::default);
+
+/// The triangles of the mesh at `path` scaled by `scale` (for drawing), loaded once per
+/// `(file, scale)`.
+pub fn triangle_mesh(path: &Path, scale: Vector3<f64>) -> Result<Arc<MeshData>, MeshError> {
+    if !scale.iter().all(|s| s.is_finite() && *s != 0.0) {
+        return Err(MeshError::Scale { path: path.to_path_buf(), scale: scale.into() });
+    }
+    let key = (path.canonicalize().unwrap_or_else(|_| path.to_path_buf()), scale.map(f64::to_bits).into());
+    if let Some(mesh) = TRIANGLES.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
+        return Ok(mesh.clone());
+    }
+    let mut mesh = load_mesh(path)?;
+    mesh.vertices.iter_mut().for_each(|v| v.coords.component_mul_assign(&scale));
+    let mesh = Arc::new(mesh);
+    TRIANGLES.lock().unwrap_or_else(|e| e.into_inner()).insert(key, mesh.clone());
+    Ok(mesh)
+}
+
 /// The convex collision shape of the mesh at `path` scaled by `scale`, loaded once per
 /// `(file, scale, convexity)` for the whole process.
 pub fn convex_mesh(path: &Path, scale: Vector3<f64>, convexity: Convexity) -> Result<Arc<ConvexMesh>, MeshError> {

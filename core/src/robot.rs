@@ -13,7 +13,7 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use crate::error::ModelError;
-use crate::mesh::{self, ConvexMesh, Convexity};
+use crate::mesh::{self, ConvexMesh, Convexity, MeshData};
 use crate::package;
 
 /// Kind of a joint, as far as kinematics care.
@@ -136,12 +136,25 @@ pub struct CollisionShape {
     pub geometry: Geometry,
 }
 
+/// A shape drawn for a link (a viewer's, not the collision queries').
+#[derive(Debug, Clone)]
+pub struct VisualShape {
+    /// Pose of the shape in the link frame.
+    pub origin: Isometry3<f64>,
+    pub geometry: Geometry,
+    /// RGBA from the visual's material (or the robot's material of that name).
+    pub rgba: Option<[f64; 4]>,
+    /// The triangles of a mesh geometry, once loaded ([`MeshOptions::visuals`]).
+    pub mesh: Option<Arc<MeshData>>,
+}
+
 /// One URDF link.
 #[derive(Debug, Clone)]
 pub struct Link {
     name: String,
     parent_joint: Option<usize>,
     collisions: Vec<CollisionShape>,
+    visuals: Vec<VisualShape>,
 }
 
 impl Link {
@@ -154,6 +167,9 @@ impl Link {
     }
     pub fn collisions(&self) -> &[CollisionShape] {
         &self.collisions
+    }
+    pub fn visuals(&self) -> &[VisualShape] {
+        &self.visuals
     }
 }
 
@@ -180,6 +196,9 @@ pub struct MeshOptions {
     pub convexity: Convexity,
     /// Links whose meshes get a convex decomposition instead.
     pub decompose: Vec<String>,
+    /// Also load the visual meshes' triangles (for drawing; off by default: a collision
+    /// config should not fail on a missing visual file).
+    pub visuals: bool,
 }
 
 impl RobotModel {
@@ -216,6 +235,13 @@ impl RobotModel {
                     package::resolve(filename, urdf, &options.package_paths).map_err(|e| error(e.to_string()))?;
                 let mesh = mesh::convex_mesh(&path, *scale, convexity).map_err(|e| error(e.to_string()))?;
                 collision.geometry = Geometry::Convex(mesh);
+            }
+            for visual in link.visuals.iter_mut().filter(|_| options.visuals) {
+                let Geometry::Mesh { filename, scale } = &visual.geometry else { continue };
+                let error = |what: String| ModelError::Mesh { link: link.name.clone(), urdf: urdf.to_path_buf(), what };
+                let path =
+                    package::resolve(filename, urdf, &options.package_paths).map_err(|e| error(e.to_string()))?;
+                visual.mesh = Some(mesh::triangle_mesh(&path, *scale).map_err(|e| error(e.to_string()))?);
             }
         }
         Ok(self)
@@ -284,7 +310,12 @@ impl RobotModel {
             if link_index.insert(link.name.clone(), links.len()).is_some() {
                 return Err(ModelError::DuplicateName { kind: "link", name: link.name.clone() });
             }
-            links.push(Link { name: link.name.clone(), parent_joint: None, collisions: convert_collisions(link)? });
+            links.push(Link {
+                name: link.name.clone(),
+                parent_joint: None,
+                collisions: convert_collisions(link)?,
+                visuals: convert_visuals(link, &urdf.materials)?,
+            });
         }
 
         let mut joint_index = HashMap::new();
@@ -517,40 +548,65 @@ fn convert_collisions(link: &urdf_rs::Link) -> Result<Vec<CollisionShape>, Model
         .map(|c| {
             let origin =
                 finite_pose(&c.origin).ok_or_else(|| invalid("collision origin has non-finite values".into()))?;
-            let positive = |v: f64| v.is_finite() && v > 0.0;
-            let geometry = match &c.geometry {
-                urdf_rs::Geometry::Box { size } => {
-                    if !size.0.iter().all(|&v| positive(v)) {
-                        return Err(invalid(format!("box size {:?} must be positive", size.0)));
-                    }
-                    Geometry::Box { size: Vector3::from(size.0) }
-                }
-                &urdf_rs::Geometry::Cylinder { radius, length } => {
-                    if !positive(radius) || !positive(length) {
-                        return Err(invalid(format!("cylinder radius {radius} / length {length} must be positive")));
-                    }
-                    Geometry::Cylinder { radius, length }
-                }
-                &urdf_rs::Geometry::Capsule { radius, length } => {
-                    if !(positive(radius) && length.is_finite() && length >= 0.0) {
-                        return Err(invalid(format!("capsule radius {radius} / length {length} must be positive")));
-                    }
-                    Geometry::Capsule { radius, length }
-                }
-                &urdf_rs::Geometry::Sphere { radius } => {
-                    if !positive(radius) {
-                        return Err(invalid(format!("sphere radius {radius} must be positive")));
-                    }
-                    Geometry::Sphere { radius }
-                }
-                urdf_rs::Geometry::Mesh { filename, scale } => Geometry::Mesh {
-                    filename: filename.clone(),
-                    scale: scale.map(|s| Vector3::from(s.0)).unwrap_or_else(|| Vector3::repeat(1.0)),
-                },
-            };
-            Ok(CollisionShape { origin, geometry })
+            Ok(CollisionShape { origin, geometry: convert_geometry(&c.geometry).map_err(invalid)? })
         })
         .collect()
+}
+
+/// A link's visual shapes, their colour from the visual's material or the robot's named one.
+fn convert_visuals(link: &urdf_rs::Link, materials: &[urdf_rs::Material]) -> Result<Vec<VisualShape>, ModelError> {
+    let invalid = |what: String| ModelError::InvalidLink { link: link.name.clone(), what };
+    link.visual
+        .iter()
+        .map(|v| {
+            let origin = finite_pose(&v.origin).ok_or_else(|| invalid("visual origin has non-finite values".into()))?;
+            let geometry = convert_geometry(&v.geometry).map_err(|e| invalid(format!("visual {e}")))?;
+            let colour = v.material.as_ref().and_then(|m| {
+                let named = || materials.iter().find(|n| n.name == m.name).and_then(|n| n.color.as_ref());
+                m.color.as_ref().or_else(named).map(|c| c.rgba.0)
+            });
+            if let Some(rgba) = colour
+                && !rgba.iter().all(|c| c.is_finite())
+            {
+                return Err(invalid(format!("material colour {rgba:?} is not finite")));
+            }
+            Ok(VisualShape { origin, geometry, rgba: colour, mesh: None })
+        })
+        .collect()
+}
+
+fn convert_geometry(geometry: &urdf_rs::Geometry) -> Result<Geometry, String> {
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    Ok(match geometry {
+        urdf_rs::Geometry::Box { size } => {
+            if !size.0.iter().all(|&v| positive(v)) {
+                return Err(format!("box size {:?} must be positive", size.0));
+            }
+            Geometry::Box { size: Vector3::from(size.0) }
+        }
+        &urdf_rs::Geometry::Cylinder { radius, length } => {
+            if !positive(radius) || !positive(length) {
+                return Err(format!("cylinder radius {radius} / length {length} must be positive"));
+            }
+            Geometry::Cylinder { radius, length }
+        }
+        &urdf_rs::Geometry::Capsule { radius, length } => {
+            if !(positive(radius) && length.is_finite() && length >= 0.0) {
+                return Err(format!("capsule radius {radius} / length {length} must be positive"));
+            }
+            Geometry::Capsule { radius, length }
+        }
+        &urdf_rs::Geometry::Sphere { radius } => {
+            if !positive(radius) {
+                return Err(format!("sphere radius {radius} must be positive"));
+            }
+            Geometry::Sphere { radius }
+        }
+        urdf_rs::Geometry::Mesh { filename, scale } => Geometry::Mesh {
+            filename: filename.clone(),
+            scale: scale.map(|s| Vector3::from(s.0)).unwrap_or_else(|| Vector3::repeat(1.0)),
+        },
+    })
 }
 
 /// How one joint's value follows from the state: `q_j = multiplier * x[column] + offset`,

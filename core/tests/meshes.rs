@@ -213,3 +213,27 @@ fn degenerate_meshes_are_errors_not_panics() {
     assert!((distance_to(&plate, [0.5, 0.5, 0.2]) - 0.19).abs() < 1e-9);
     let _ = convex_mesh(&data("meshes/flat.obj"), Vector3::repeat(1.0), Convexity::Decomposition); // no panic
 }
+
+#[test]
+fn visual_shapes_keep_their_colour_and_load_their_meshes_when_asked() {
+    let urdf = data("vendor/toy_arm_description/urdf/toy_arm.urdf");
+    let visual = |robot: &Robot, link: &str| {
+        let model = robot.model();
+        model.links()[model.link_index(link).unwrap()].visuals()[0].clone()
+    };
+    let collision_only = Robot::from_urdf_file_with_meshes(&urdf, &MeshOptions::default()).unwrap();
+    let base = visual(&collision_only, "base");
+    assert_eq!(base.rgba, Some([0.6, 0.6, 0.65, 1.0]), "the robot's named material");
+    assert!(base.mesh.is_none() && matches!(base.geometry, Geometry::Mesh { .. }), "not loaded by default");
+    let drawn = Robot::from_urdf_file_with_meshes(&urdf, &MeshOptions { visuals: true, ..Default::default() }).unwrap();
+    let link_2 = visual(&drawn, "link_2");
+    assert_eq!(link_2.rgba, Some([1.0, 0.5, 0.0, 1.0]), "the visual's own material");
+    let mesh = link_2.mesh.expect("loaded");
+    // The 24-sided link cylinder: 4 triangles a side, in metres (the DAE is in millimetres).
+    assert_eq!(mesh.triangles.len(), 96);
+    let top = mesh.vertices.iter().map(|v| v.z).fold(f64::MIN, f64::max);
+    assert!((top - 0.15).abs() < 1e-6, "{top}");
+    // The LWR's visuals are primitives with their colours.
+    let lwr = Robot::from_urdf_file(data("../../configs/robots/kuka_lwr.urdf")).unwrap();
+    assert_eq!(visual(&lwr, "lwr_link_1").rgba, Some([1.0, 0.45, 0.0, 1.0]));
+}

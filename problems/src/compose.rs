@@ -59,7 +59,12 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     let mut model = RobotModel::from_urdf_file(&urdf).map_err(|e| err("robot.urdf", e.to_string()))?;
     if r.meshes != MeshPolicy::Ignore {
         let convexity = if r.meshes == MeshPolicy::Decomposition { Convexity::Decomposition } else { Convexity::Hull };
-        let options = MeshOptions { package_paths: package_paths.clone(), convexity, decompose: r.decompose.clone() };
+        let options = MeshOptions {
+            package_paths: package_paths.clone(),
+            convexity,
+            decompose: r.decompose.clone(),
+            visuals: false,
+        };
         model = model.with_meshes(&urdf, &options).map_err(|e| err("robot.urdf", e.to_string()))?;
     }
     for (i, link) in r.decompose.iter().enumerate() {
