@@ -295,40 +295,66 @@ impl PartialEq for ConvexMesh {
     }
 }
 
-type CacheKey = (PathBuf, [u64; 3], Convexity);
+/// Loaded meshes by file (canonical path), scale bits and what was made of them.
+type Cache<K, V> = LazyLock<Mutex<HashMap<K, Arc<V>>>>;
 
-static CACHE: LazyLock<Mutex<HashMap<CacheKey, Arc<ConvexMesh>>>> = LazyLock::new(Default::default);
+static CONVEX: Cache<(PathBuf, [u64; 3], Convexity), ConvexMesh> = LazyLock::new(Default::default);
+static TRIANGLES: Cache<(PathBuf, [u64; 3]), MeshData> = LazyLock::new(Default::default);
 
-static TRIANGLES: LazyLock<Mutex<HashMap<(PathBuf, [u64; 3]), Arc<MeshData>>>> = LazyLock::new(Default::default);
+/// The cached value for `key`, or `load`'s, cached. (A poisoned lock still holds whole meshes:
+/// a load that panicked inserted nothing.)
+fn cached<K: std::hash::Hash + Eq, V>(
+    cache: &Cache<K, V>,
+    key: K,
+    load: impl FnOnce() -> Result<V, MeshError>,
+) -> Result<Arc<V>, MeshError> {
+    if let Some(value) = cache.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
+        return Ok(value.clone());
+    }
+    let value = Arc::new(load()?);
+    cache.lock().unwrap_or_else(|e| e.into_inner()).insert(key, value.clone());
+    Ok(value)
+}
+
+fn check_scale(path: &Path, scale: &Vector3<f64>) -> Result<(), MeshError> {
+    if scale.iter().all(|s| s.is_finite() && *s != 0.0) {
+        Ok(())
+    } else {
+        Err(MeshError::Scale { path: path.to_path_buf(), scale: (*scale).into() })
+    }
+}
+
+fn canonical(path: &Path) -> PathBuf {
+    path.canonicalize().unwrap_or_else(|_| path.to_path_buf())
+}
 
 /// The triangles of the mesh at `path` scaled by `scale` (for drawing), loaded once per
 /// `(file, scale)`.
 pub fn triangle_mesh(path: &Path, scale: Vector3<f64>) -> Result<Arc<MeshData>, MeshError> {
-    if !scale.iter().all(|s| s.is_finite() && *s != 0.0) {
-        return Err(MeshError::Scale { path: path.to_path_buf(), scale: scale.into() });
-    }
-    let key = (path.canonicalize().unwrap_or_else(|_| path.to_path_buf()), scale.map(f64::to_bits).into());
-    if let Some(mesh) = TRIANGLES.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
-        return Ok(mesh.clone());
-    }
-    let mut mesh = load_mesh(path)?;
-    mesh.vertices.iter_mut().for_each(|v| v.coords.component_mul_assign(&scale));
-    let mesh = Arc::new(mesh);
-    TRIANGLES.lock().unwrap_or_else(|e| e.into_inner()).insert(key, mesh.clone());
-    Ok(mesh)
+    check_scale(path, &scale)?;
+    cached(&TRIANGLES, (canonical(path), scale.map(f64::to_bits).into()), || {
+        let mut mesh = load_mesh(path)?;
+        mesh.vertices.iter_mut().for_each(|v| v.coords.component_mul_assign(&scale));
+        Ok(mesh)
+    })
 }
 
 /// The convex collision shape of the mesh at `path` scaled by `scale`, loaded once per
 /// `(file, scale, convexity)` for the whole process.
 pub fn convex_mesh(path: &Path, scale: Vector3<f64>, convexity: Convexity) -> Result<Arc<ConvexMesh>, MeshError> {
-    if !scale.iter().all(|s| s.is_finite() && *s != 0.0) {
-        return Err(MeshError::Scale { path: path.to_path_buf(), scale: scale.into() });
-    }
-    let source = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
-    let key = (source.clone(), scale.map(f64::to_bits).into(), convexity);
-    if let Some(mesh) = CACHE.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
-        return Ok(mesh.clone());
-    }
+    check_scale(path, &scale)?;
+    let source = canonical(path);
+    cached(&CONVEX, (source.clone(), scale.map(f64::to_bits).into(), convexity), || {
+        build_convex(path, source, scale, convexity)
+    })
+}
+
+fn build_convex(
+    path: &Path,
+    source: PathBuf,
+    scale: Vector3<f64>,
+    convexity: Convexity,
+) -> Result<ConvexMesh, MeshError> {
     let data = load_mesh(path)?;
     let vertices: Vec<_> = data.vertices.iter().map(|v| to_parry_vector(&v.coords.component_mul(&scale))).collect();
     let degenerate = || MeshError::Degenerate { path: path.to_path_buf() };
@@ -356,9 +382,7 @@ pub fn convex_mesh(path: &Path, scale: Vector3<f64>, convexity: Convexity) -> Re
         .as_convex_polyhedron()
         .map(|hull| Arc::new(HullSupport::new(hull.points(), hull.edges().iter().map(|e| e.vertices))));
     let vertex_count = vertices.len();
-    let mesh = Arc::new(ConvexMesh { source, scale, convexity, vertex_count, pieces, bounding_radius, shape, support });
-    CACHE.lock().unwrap_or_else(|e| e.into_inner()).insert(key, mesh.clone());
-    Ok(mesh)
+    Ok(ConvexMesh { source, scale, convexity, vertex_count, pieces, bounding_radius, shape, support })
 }
 
 #[cfg(test)]
