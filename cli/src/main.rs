@@ -36,7 +36,7 @@ enum Command {
         #[arg(long, default_value = "configs/inputs/spray_path.csv")]
         out: std::path::PathBuf,
         /// Number of points.
-        #[arg(long, default_value_t = 469)]
+        #[arg(long, default_value_t = 469, value_parser = commands::at_least_two)]
         points: usize,
     },
     /// Check every registered task map's Jacobian against finite differences.

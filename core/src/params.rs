@@ -32,10 +32,12 @@ pub fn point(path: &str, p: [f64; 3]) -> Result<Point3<f64>, ParamError> {
 pub fn unit_vector(path: &str, v: [f64; 3]) -> Result<Vector3<f64>, ParamError> {
     finite(path, &v)?;
     let v = Vector3::from(v);
-    if v.norm() < 1e-9 {
+    // Scaled by its largest entry first, so that 1e300 does not overflow the norm to infinity.
+    let largest = v.amax();
+    if largest < 1e-9 {
         return Err(ParamError::at(path, "must be a non-zero direction"));
     }
-    Ok(v.normalize())
+    Ok((v / largest).normalize())
 }
 
 #[cfg(test)]
@@ -50,5 +52,6 @@ mod tests {
         assert!(non_negative("margin", -1e-9).is_err());
         assert!(unit_vector("axis", [0.0; 3]).is_err());
         assert_eq!(unit_vector("axis", [0.0, 0.0, 2.0]).unwrap(), Vector3::z());
+        assert_eq!(unit_vector("axis", [0.0, -1e300, 0.0]).unwrap(), -Vector3::y(), "no overflow");
     }
 }

@@ -3,6 +3,7 @@
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
+use oxotica_core::ParamError;
 
 /// CSV rows of `columns` finite numbers (`header` names them in errors); a first line with
 /// letters is a header and is skipped, as are blank and `#` lines.
@@ -28,4 +29,32 @@ pub fn read_csv_rows(file: &Path, columns: usize, header: &str) -> Result<Vec<Ve
         bail!("'{}' holds no row", file.display());
     }
     Ok(rows)
+}
+
+/// Names of modes become file names (`<mode>_cycles.json`): letters, digits, `_` and `-` only,
+/// each name once, at least one mode.
+pub fn check_mode_names<'a>(names: impl Iterator<Item = &'a str>) -> Result<(), ParamError> {
+    let mut seen = Vec::new();
+    for (i, name) in names.enumerate() {
+        let safe = !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+        if !safe {
+            return Err(ParamError::at(
+                format!("modes[{i}].name"),
+                format!("'{name}' must be letters, digits, _ or - (it names files)"),
+            ));
+        }
+        if seen.contains(&name) {
+            return Err(ParamError::at(format!("modes[{i}].name"), format!("mode '{name}' is given twice")));
+        }
+        seen.push(name);
+    }
+    if seen.is_empty() {
+        return Err(ParamError::at("modes", "give at least one mode"));
+    }
+    Ok(())
+}
+
+/// A scenario file's value error: `file: key: what`.
+pub fn in_file(file: &Path) -> impl Fn(ParamError) -> anyhow::Error + '_ {
+    move |e| anyhow::anyhow!("{}: {e}", file.display())
 }

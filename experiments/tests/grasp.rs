@@ -103,3 +103,29 @@ fn a_recorded_run_replays_to_the_same_result() {
     assert!(grasp::read_commands(&dir.join("bad.csv")).err().unwrap().to_string().contains("bad.csv:2"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn out_of_range_scenario_values_name_their_key() {
+    let dir = std::env::temp_dir().join(format!("oxotica-grasp-range-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let base = std::fs::read_to_string(repo("configs/scenarios/grasp.yaml")).unwrap().replace(
+        "problem: ../problems/grasp.yaml",
+        &format!("problem: {}", repo("configs/problems/grasp.yaml").display()),
+    );
+    assert!(base.contains("yaw_rate: "), "the bundled file names the keys the cases replace");
+    let yaw_rate = base.lines().find(|l| l.contains("yaw_rate:")).unwrap().trim().to_string();
+    let time_limit = base.lines().find(|l| l.trim_start().starts_with("time_limit:")).unwrap().trim().to_string();
+    let cases = [
+        (base.replace(&yaw_rate, "yaw_rate: -0.6"), "operator.yaw_rate"),
+        (base.replace(&yaw_rate, "yaw_rate: .nan"), "operator.yaw_rate"),
+        (base.replace(&time_limit, "time_limit: 1.0e12"), "time_limit"),
+    ];
+    for (k, (text, key)) in cases.iter().enumerate() {
+        let file = dir.join(format!("case{k}.yaml"));
+        std::fs::write(&file, text).unwrap();
+        let e = grasp::run(&file, 1, 1).err().unwrap().to_string();
+        assert!(e.contains(&format!("case{k}.yaml: {key}")), "{key}: {e}");
+    }
+    assert!(grasp::run(&repo("configs/scenarios/grasp.yaml"), 0, 1).err().unwrap().to_string().contains("trials"));
+    std::fs::remove_dir_all(&dir).ok();
+}

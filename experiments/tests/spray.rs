@@ -104,3 +104,36 @@ fn bad_scenario_files_name_what_is_wrong() {
     assert!(spray::read_input(&bad_json).err().unwrap().to_string().contains("JSON array"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn out_of_range_scenario_values_name_their_key() {
+    let dir = std::env::temp_dir().join(format!("oxotica-spray-range-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let base = std::fs::read_to_string(repo("tests/data/spray_short.yaml"))
+        .unwrap()
+        .replace(
+            "../../configs/problems/spray_tracking.yaml",
+            repo("configs/problems/spray_tracking.yaml").to_str().unwrap(),
+        )
+        .replace("input: spray_short.csv", &format!("input: {}", repo("tests/data/spray_short.csv").display()));
+    let modes_start = base.find("modes:").unwrap();
+    let modes_end = base.find("# `oxotica spray --timing`").unwrap();
+    let cases = [
+        (base.replace("cell: 0.01", "cell: 0"), "deposition.cell"),
+        (base.replace("cell: 0.01", "cell: 1.0e-6"), "deposition.cell"),
+        (base.replace("cone_half_angle: 0.2", "cone_half_angle: 1.6"), "deposition.cone_half_angle"),
+        (base.replace("rate: 50", "rate: .nan"), "rate"),
+        (base.replace("max: [0.88, 0.66]", "max: [0.1, 0.66]"), "target_area"),
+        (base.replace("history_delay: 15", "history_delay: 100000000"), "history_delay"),
+        (base.replace("name: direct", "name: ../../escape"), "modes[0].name"),
+        (base.replace("name: modulation_constant", "name: direct"), "modes[1].name"),
+        (format!("{}modes: []\n{}", &base[..modes_start], &base[modes_end..]), "modes"),
+    ];
+    for (k, (text, key)) in cases.iter().enumerate() {
+        let file = dir.join(format!("case{k}.yaml"));
+        std::fs::write(&file, text).unwrap();
+        let e = spray::run(&file, &mut |_, _, _| {}).err().unwrap().to_string();
+        assert!(e.contains(&format!("case{k}.yaml: {key}")), "{key}: {e}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -27,7 +27,9 @@ use rand::rngs::StdRng;
 use serde::{Deserialize, Serialize};
 
 use crate::problem::Problem;
-use crate::solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, random_state_within};
+use crate::solver::{
+    SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, deadline_after, random_state_within,
+};
 
 /// Settings, with the defaults `LevenbergMarquardt` uses when a key is absent.
 #[derive(Debug, Clone, Deserialize, Serialize)]
@@ -175,7 +177,7 @@ impl Solver for LevenbergMarquardt {
         let setup_time = setup_start.elapsed();
 
         let solve_start = Instant::now();
-        let deadline = self.settings.time_budget.map(|t| solve_start + Duration::from_secs_f64(t));
+        let deadline = deadline_after(solve_start, self.settings.time_budget);
         let mut total_iterations = 0;
         let mut best_cost = f64::INFINITY;
         let mut best_status = Status::NumericalFailure;

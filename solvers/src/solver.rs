@@ -66,6 +66,12 @@ oxotica_core::plugin_kind! {
     pub struct SolverPlugin for dyn Solver, kind "solver"
 }
 
+/// The instant `budget` seconds after `start`; `None` (no deadline) when there is no budget
+/// or it lies beyond what the clock can represent.
+pub fn deadline_after(start: std::time::Instant, budget: Option<f64>) -> Option<std::time::Instant> {
+    start.checked_add(Duration::try_from_secs_f64(budget?).ok()?)
+}
+
 /// Projects `x` onto `[lower, upper]`.
 pub fn clamp_into(x: &mut [f64], lower: &[f64], upper: &[f64]) {
     for ((v, &lo), &hi) in x.iter_mut().zip(lower).zip(upper) {

@@ -40,7 +40,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
 use crate::problem::Problem;
-use crate::solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, random_state_within};
+use crate::solver::{
+    SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, deadline_after, random_state_within,
+};
 
 /// Settings, with the defaults used when a key is absent.
 #[derive(Debug, Clone, Deserialize, Serialize)]
@@ -383,7 +385,7 @@ impl Solver for ClarabelSqp {
         let setup_time = setup_start.elapsed();
 
         let start = Instant::now();
-        let deadline = s.time_budget.map(|t| start + Duration::from_secs_f64(t));
+        let deadline = deadline_after(start, s.time_budget);
         let qp = self.qp.as_mut().expect("built above");
         let mut best: Option<(f64, (Status, &'static str), Vec<f64>)> = None;
         let mut total_iterations = 0;

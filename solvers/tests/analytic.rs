@@ -249,3 +249,11 @@ fn levenberg_marquardt_refuses_constraint_rows_and_names_the_solver_that_takes_t
     assert!(refusal.contains("equality") && refusal.contains("ClarabelSqp"), "{refusal}");
     assert!(sqp(Default::default()).supports(&problem).is_ok());
 }
+
+#[test]
+fn a_budget_beyond_the_clock_is_no_budget() {
+    let huge = LevenbergMarquardtSettings { time_budget: Some(1e30), ..Default::default() };
+    assert_eq!(lm(huge).solve(&mut rosenbrock(), &[-1.2, 1.0]).status, Status::Converged);
+    let huge = ClarabelSqpSettings { time_budget: Some(1e300), max_iterations: 500, ..Default::default() };
+    assert_eq!(sqp(huge).solve(&mut rosenbrock(), &[-1.2, 1.0]).status, Status::Converged);
+}

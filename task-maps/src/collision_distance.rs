@@ -87,10 +87,17 @@ impl TaskMap for CollisionDistance {
         self.link_shapes.clear();
         for link in links {
             let frame = kinematics.add_frame(FrameRequest::link(model.links()[link].name()))?;
+            let before = self.link_shapes.len();
             for c in model.links()[link].collisions() {
                 if let Some(shape) = placed_shape(&c.geometry, &c.origin) {
                     self.link_shapes.push(LinkShape { frame, shape });
                 }
+            }
+            if self.params.links.is_some() && self.link_shapes.len() == before {
+                return Err(TaskMapError::Invalid(format!(
+                    "link '{}' has no collision geometry to check (none in the URDF, or its meshes were not loaded)",
+                    model.links()[link].name()
+                )));
             }
         }
         self.objects = match &self.params.objects {

@@ -162,11 +162,18 @@ impl TaskMap for SelfCollision {
         self.bodies.clear();
         for link in links {
             let frame = kinematics.add_frame(FrameRequest::link(model.links()[link].name()))?;
+            let before = self.bodies.len();
             for c in model.links()[link].collisions() {
                 if let Some(shape) = placed_shape(&c.geometry, &c.origin) {
                     let (centre, radius) = shape.bounding_sphere();
                     self.bodies.push(Body { link, frame, shape, centre, radius });
                 }
+            }
+            if self.params.links.is_some() && self.bodies.len() == before {
+                return Err(TaskMapError::Invalid(format!(
+                    "link '{}' has no collision geometry to check (none in the URDF, or its meshes were not loaded)",
+                    model.links()[link].name()
+                )));
             }
         }
         self.pairs.clear();

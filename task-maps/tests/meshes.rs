@@ -121,3 +121,13 @@ fn bad_self_collision_params_name_the_key() {
     let e = TestEnvironment::new(lwr()).setup(map.as_mut()).err().unwrap().to_string();
     assert!(e.contains("lwr_elbow") && e.contains("lwr_link_4"), "{e}");
 }
+
+#[test]
+fn a_listed_link_without_collision_geometry_is_an_error() {
+    for map in ["CollisionDistance", "SelfCollision"] {
+        let mut env = TestEnvironment::standard(lwr());
+        let mut built = build_yaml(plugin(map), "links: [lwr_link_4, lwr_flange]\nmargin: 0.01").unwrap();
+        let e = env.setup(built.as_mut()).err().unwrap().to_string();
+        assert!(e.contains("lwr_flange") && e.contains("no collision geometry"), "{map}: {e}");
+    }
+}

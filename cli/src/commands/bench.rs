@@ -28,10 +28,10 @@ pub struct KinematicsBenchArgs {
     #[arg(long)]
     pub frame: Option<String>,
     /// Number of timed batches.
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
     pub samples: usize,
     /// Calls per batch.
-    #[arg(long, default_value_t = 2000)]
+    #[arg(long, default_value_t = 2000, value_parser = crate::commands::at_least_one)]
     pub batch: usize,
 }
 
@@ -123,9 +123,9 @@ pub struct TaskMapsBenchArgs {
     /// Points in the environment history (AvoidLookAtSphere rows).
     #[arg(long, default_value_t = 469)]
     pub points: usize,
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
     pub samples: usize,
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
     pub batch: usize,
 }
 

@@ -8,7 +8,7 @@ pub struct IkBenchArgs {
     #[arg(long, default_value = "configs/problems/lwr_reach.yaml")]
     pub config: std::path::PathBuf,
     /// Random reachable targets per run.
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
     pub targets: usize,
     #[arg(long, default_value_t = 3)]
     pub seed: u64,

@@ -17,7 +17,7 @@ pub struct SprayArgs {
     #[arg(long)]
     pub timing: bool,
     /// Repetitions of each formulation for --timing.
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value_t = 20, value_parser = crate::commands::at_least_one)]
     pub reps: usize,
     /// Also write every cycle of every mode (`<mode>_cycles.json`).
     #[arg(long)]
@@ -29,7 +29,7 @@ pub struct GraspArgs {
     /// Scenario file.
     #[arg(default_value = "configs/scenarios/grasp.yaml")]
     pub config: std::path::PathBuf,
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, value_parser = crate::commands::at_least_one)]
     pub trials: usize,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,

@@ -30,3 +30,21 @@ pub fn write_file(path: &std::path::Path, contents: impl AsRef<[u8]>) -> anyhow:
 pub fn create_dir(path: &std::path::Path) -> anyhow::Result<()> {
     std::fs::create_dir_all(path).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", path.display()))
 }
+
+/// A count flag that must be at least 1 (clap reports anything else, naming the flag).
+pub fn at_least_one(text: &str) -> Result<usize, String> {
+    match text.parse::<usize>() {
+        Ok(0) => Err("must be at least 1".into()),
+        Ok(n) => Ok(n),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
+/// A count flag that must be at least 2.
+pub fn at_least_two(text: &str) -> Result<usize, String> {
+    match text.parse::<usize>() {
+        Ok(n) if n >= 2 => Ok(n),
+        Ok(_) => Err("must be at least 2".into()),
+        Err(e) => Err(e.to_string()),
+    }
+}

@@ -3,6 +3,8 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
+use oxotica_core::ParamError;
+use oxotica_core::params::{finite, non_negative, positive};
 use oxotica_problems::config::{PluginConfig, TaskConfig};
 use serde::Deserialize;
 
@@ -105,8 +107,44 @@ fn default_repulsion_radius() -> f64 {
     0.1
 }
 
+/// The longest trial, seconds.
+pub const MAX_TIME_LIMIT: f64 = 86_400.0;
+
 impl GraspConfig {
+    /// Reads and checks a scenario file: every number in range, errors naming the key.
     pub fn from_file(file: &Path) -> Result<Self> {
-        Ok(oxotica_problems::config::read_yaml(file)?)
+        let config: GraspConfig = oxotica_problems::config::read_yaml(file)?;
+        config.check().map_err(crate::files::in_file(file))?;
+        Ok(config)
+    }
+
+    fn check(&self) -> Result<(), ParamError> {
+        positive("rate", self.rate)?;
+        positive("time_limit", self.time_limit)?;
+        if self.time_limit > MAX_TIME_LIMIT {
+            return Err(ParamError::at("time_limit", format!("at most {MAX_TIME_LIMIT} s")));
+        }
+        let o = &self.operator;
+        positive("operator.speed", o.speed)?;
+        positive("operator.gain", o.gain)?;
+        non_negative("operator.noise", o.noise)?;
+        non_negative("operator.reaction_delay", o.reaction_delay)?;
+        finite("operator.transit_height", &[o.transit_height])?;
+        positive("operator.careful_clearance", o.careful_clearance)?;
+        positive("operator.yaw_rate", o.yaw_rate)?;
+        positive("tolerance.position", self.tolerance.position)?;
+        positive("tolerance.yaw", self.tolerance.yaw)?;
+        finite("bin.centre", &self.bin.centre)?;
+        for (k, &h) in self.bin.half_size.iter().enumerate() {
+            positive(&format!("bin.half_size[{k}]"), h)?;
+        }
+        finite("bin.release_height", &[self.bin.release_height])?;
+        for (i, mode) in self.modes.iter().enumerate() {
+            positive(&format!("modes[{i}].repulsion_radius"), mode.repulsion_radius)?;
+        }
+        for (i, object) in self.objects.iter().enumerate() {
+            finite(&format!("objects[{i}].grasp_yaw"), &[object.grasp_yaw])?;
+        }
+        crate::files::check_mode_names(self.modes.iter().map(|m| m.name.as_str()))
     }
 }

@@ -6,7 +6,6 @@ use anyhow::{Context, Result, bail};
 use oxotica_autonomy::{Cycle, InputShaperPlugin, PolicyLoop};
 use oxotica_core::FrameRequest;
 use oxotica_core::collision::placed_shape;
-use oxotica_core::params::positive;
 use oxotica_problems::EndPoseProblem;
 use oxotica_problems::config::Config;
 use oxotica_solvers::Problem;
@@ -31,7 +30,6 @@ impl GraspScenario {
         let folder = file.parent().unwrap_or(Path::new("."));
         let problem_file = folder.join(&config.problem);
         let mut problem = Config::from_file(&problem_file)?;
-        positive("rate", config.rate).map_err(|e| anyhow::anyhow!("{}: {e} (a frequency in Hz)", file.display()))?;
         problem.problem.dt = 1.0 / config.rate;
         for name in config.order.iter().chain(config.posts.iter()) {
             if !problem.scene.iter().any(|o| &o.name == name) {
@@ -168,12 +166,15 @@ impl GraspScenario {
 
 /// Runs `trials` trials of every mode (seeds `seed`, `seed + 1`, ...).
 pub fn run(file: &Path, trials: usize, seed: u64) -> Result<(GraspScenario, Vec<Trial>, Vec<ModeSummary>)> {
+    if trials == 0 {
+        bail!("trials: give at least 1");
+    }
     let scenario = GraspScenario::load(file)?;
     let mut all = Vec::new();
     let mut summaries = Vec::new();
     for mode in &scenario.config.modes {
         let mut runs = Vec::new();
-        for k in 0..trials.max(1) {
+        for k in 0..trials {
             runs.push(scenario.trial(mode, seed + k as u64)?.0);
         }
         summaries.push(summarise(&mode.name, &runs));

@@ -3,6 +3,8 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
+use oxotica_core::ParamError;
+use oxotica_core::params::{finite, positive};
 use oxotica_problems::config::{PluginConfig, TaskConfig};
 use serde::Deserialize;
 
@@ -81,8 +83,50 @@ pub struct ModeConfig {
     pub shaper: PluginConfig,
 }
 
+/// The largest deposition grid, cells: past it a grid takes gigabytes.
+pub const MAX_GRID_CELLS: f64 = 1e7;
+/// The longest history delay, cycles.
+pub const MAX_HISTORY_DELAY: usize = 1_000_000;
+
 impl SprayConfig {
+    /// Reads and checks a scenario file: every number in range, errors naming the key.
     pub fn from_file(file: &Path) -> Result<Self> {
-        Ok(oxotica_problems::config::read_yaml(file)?)
+        let config: SprayConfig = oxotica_problems::config::read_yaml(file)?;
+        config.check().map_err(crate::files::in_file(file))?;
+        Ok(config)
+    }
+
+    fn check(&self) -> Result<(), ParamError> {
+        positive("rate", self.rate)?;
+        finite("wall.origin", &self.wall.origin)?;
+        for (k, &size) in self.wall.size.iter().enumerate() {
+            positive(&format!("wall.size[{k}]"), size)?;
+        }
+        let d = &self.deposition;
+        positive("deposition.cell", d.cell)?;
+        positive("deposition.standoff", d.standoff)?;
+        positive("deposition.cone_half_angle", d.cone_half_angle)?;
+        if d.cone_half_angle >= std::f64::consts::FRAC_PI_2 {
+            return Err(ParamError::at("deposition.cone_half_angle", "must be below pi/2 (rad)"));
+        }
+        let cells = (self.wall.size[0] / d.cell).ceil() * (self.wall.size[1] / d.cell).ceil();
+        if cells > MAX_GRID_CELLS {
+            return Err(ParamError::at(
+                "deposition.cell",
+                format!(
+                    "the wall would take {cells:.3e} cells; at most {MAX_GRID_CELLS:.0e} (a larger cell or a smaller wall)"
+                ),
+            ));
+        }
+        let a = &self.target_area;
+        finite("target_area.min", &a.min)?;
+        finite("target_area.max", &a.max)?;
+        if !(a.min[0] < a.max[0] && a.min[1] < a.max[1]) {
+            return Err(ParamError::at("target_area", "min must be below max on both axes"));
+        }
+        if self.history_delay > MAX_HISTORY_DELAY {
+            return Err(ParamError::at("history_delay", format!("at most {MAX_HISTORY_DELAY} cycles")));
+        }
+        crate::files::check_mode_names(self.modes.iter().map(|m| m.name.as_str()))
     }
 }

@@ -4,7 +4,6 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use oxotica_autonomy::{Cycle, InputShaperPlugin, PolicyLoop, RecordedInput};
-use oxotica_core::params::positive;
 use oxotica_problems::config::{Config, PluginConfig};
 
 use super::config::SprayConfig;
@@ -36,7 +35,6 @@ impl Scenario {
         let input = read_input(&folder.join(&config.input))?;
         let problem_file = folder.join(&config.problem);
         let mut problem = Config::from_file(&problem_file)?;
-        positive("rate", config.rate).map_err(|e| anyhow::anyhow!("{}: {e} (a frequency in Hz)", file.display()))?;
         // The control period is the scenario's: MotionSmooth differentiates over it.
         problem.problem.dt = 1.0 / config.rate;
         Ok(Scenario { file: file.to_path_buf(), config, input, problem_file, problem })

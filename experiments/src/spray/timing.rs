@@ -26,6 +26,9 @@ pub struct TimingSeries {
 /// Paper Fig. 7: the inequality formulation (an AvoidLookAtSphere row per logged point, direct
 /// input) against the modulation formulation, `reps` times each.
 pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, usize)) -> Result<Vec<TimingSeries>> {
+    if reps == 0 {
+        bail!("reps: give at least 1");
+    }
     let scenario = Scenario::load(file)?;
     let Some(timing) = &scenario.config.timing else {
         bail!("{}: no `timing` section", file.display());
@@ -47,7 +50,7 @@ pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, us
             (vec![Vec::new(); cycles], vec![Vec::new(); cycles], vec![Vec::new(); cycles]);
         let mut points = vec![0; cycles];
         let mut all_iterations = Vec::new();
-        for rep in 0..reps.max(1) {
+        for rep in 0..reps {
             let run = scenario
                 .run_mode(problem, shaper, label, &mut |t, total| progress(label, rep * total + t, reps * total))?;
             for c in &run {
