@@ -57,6 +57,11 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
         |key: &str, name: &str| package::resolve(name, file, &package_paths).map_err(|e| err(key, e.to_string()));
     let urdf = locate("robot.urdf", &r.urdf)?;
     let mut model = RobotModel::from_urdf_file(&urdf).map_err(|e| err("robot.urdf", e.to_string()))?;
+    for (i, link) in r.decompose.iter().enumerate() {
+        if model.link_index(link).is_none() {
+            return Err(err(&format!("robot.decompose[{i}]"), format!("unknown link '{link}'")));
+        }
+    }
     if r.meshes != MeshPolicy::Ignore {
         let convexity = if r.meshes == MeshPolicy::Decomposition { Convexity::Decomposition } else { Convexity::Hull };
         let options = MeshOptions {
@@ -66,11 +71,6 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             visuals: false,
         };
         model = model.with_meshes(&urdf, &options).map_err(|e| err("robot.urdf", e.to_string()))?;
-    }
-    for (i, link) in r.decompose.iter().enumerate() {
-        if model.link_index(link).is_none() {
-            return Err(err(&format!("robot.decompose[{i}]"), format!("unknown link '{link}'")));
-        }
     }
     if let Some(srdf) = &r.srdf {
         model = model.with_srdf(&locate("robot.srdf", srdf)?).map_err(|e| err("robot.srdf", e.to_string()))?;
