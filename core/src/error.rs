@@ -45,6 +45,8 @@ pub enum ModelError {
     Mesh { link: String, urdf: PathBuf, what: String },
     #[error("SRDF '{}': {what}", path.display())]
     Srdf { path: PathBuf, what: String },
+    #[error("joint '{name}' is controlled: held values are for the joints left out of the state")]
+    HeldControlled { name: String },
     #[error("held value of joint '{name}' is not finite ({value})")]
     NonFiniteHeldValue { name: String, value: f64 },
 }

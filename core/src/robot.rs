@@ -217,9 +217,24 @@ impl RobotModel {
     }
 
     fn parse(text: &str, origin: Option<&Path>) -> Result<Self, ModelError> {
-        let urdf = urdf_rs::read_from_string(text)
-            .map_err(|e| ModelError::Parse { origin: origin.map(Path::to_path_buf), message: e.to_string() })?;
-        Self::from_urdf(&urdf)
+        let text = text.trim_start_matches('\u{feff}'); // a byte-order mark is not XML
+        let parse_error = |message: String| ModelError::Parse { origin: origin.map(Path::to_path_buf), message };
+        let missing_limits = scan_urdf(text).map_err(parse_error)?;
+        let urdf = urdf_rs::read_from_string(text).map_err(|e| parse_error(e.to_string()))?;
+        let mut model = Self::from_urdf(&urdf)?;
+        // urdf-rs reads an absent `lower` / `upper` as 0; the URDF means "no limit given".
+        for (joint, lower, upper) in missing_limits {
+            if let Some(j) = model.joint_index(&joint) {
+                let joint = &mut model.joints[j];
+                if lower {
+                    joint.lower = f64::NEG_INFINITY;
+                }
+                if upper {
+                    joint.upper = f64::INFINITY;
+                }
+            }
+        }
+        Ok(model)
     }
 
     /// Loads the mesh files the collision geometry names (`urdf` is the file they are relative
@@ -609,6 +624,82 @@ fn convert_geometry(geometry: &urdf_rs::Geometry) -> Result<Geometry, String> {
     })
 }
 
+/// Deepest element nesting a URDF may have: a real one nests about five deep, and the URDF
+/// parser recurses per level (tens of thousands would overflow the stack).
+pub const MAX_URDF_DEPTH: usize = 64;
+
+/// Checks the URDF's XML before it is parsed (well-formed, at most [`MAX_URDF_DEPTH`] deep) and
+/// lists the joints whose `<limit>` leaves out `lower` or `upper`: `(joint, lower, upper)`,
+/// true where absent.
+fn scan_urdf(text: &str) -> Result<Vec<(String, bool, bool)>, String> {
+    // Before any XML parser: they recurse per level too.
+    if let Some(at) = too_deep(text, MAX_URDF_DEPTH) {
+        return Err(format!(
+            "elements nest deeper than {MAX_URDF_DEPTH} at byte {at}; a URDF nests at most {MAX_URDF_DEPTH}"
+        ));
+    }
+    let doc = roxmltree::Document::parse(text).map_err(|e| e.to_string())?;
+    let mut missing = Vec::new();
+    for node in doc.descendants().filter(|n| n.is_element()) {
+        if node.has_tag_name("joint")
+            && let Some(limit) = node.children().find(|c| c.has_tag_name("limit"))
+        {
+            let (lower, upper) = (limit.attribute("lower").is_none(), limit.attribute("upper").is_none());
+            if lower || upper {
+                missing.push((node.attribute("name").unwrap_or_default().to_string(), lower, upper));
+            }
+        }
+    }
+    Ok(missing)
+}
+
+/// The byte at which element nesting first exceeds `limit`, by a linear scan of the tags
+/// (comments, declarations, processing instructions and quoted attribute values skipped);
+/// malformed XML is left for the parser to report.
+fn too_deep(text: &str, limit: usize) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let (mut depth, mut i) = (0usize, 0usize);
+    let skip_past = |from: usize, end: &str| text[from..].find(end).map_or(bytes.len(), |k| from + k + end.len());
+    while let Some(k) = text[i..].find('<') {
+        let at = i + k;
+        let rest = &text[at..];
+        if rest.starts_with("<!--") {
+            i = skip_past(at, "-->");
+        } else if rest.starts_with("<![CDATA[") {
+            i = skip_past(at, "]]>");
+        } else if rest.starts_with("<?") {
+            i = skip_past(at, "?>");
+        } else if rest.starts_with("<!") || rest.starts_with("</") {
+            depth = depth.saturating_sub(usize::from(rest.starts_with("</")));
+            i = skip_past(at, ">");
+        } else {
+            // An opening tag: find its end outside quotes; `/>` closes it at once.
+            let mut j = at + 1;
+            let mut quote = None;
+            while j < bytes.len() {
+                match (quote, bytes[j]) {
+                    (None, b'"' | b'\'') => quote = Some(bytes[j]),
+                    (Some(q), c) if c == q => quote = None,
+                    (None, b'>') => break,
+                    _ => {}
+                }
+                j += 1;
+            }
+            if bytes.get(j.wrapping_sub(1)) != Some(&b'/') {
+                depth += 1;
+                if depth > limit {
+                    return Some(at);
+                }
+            }
+            i = j + 1;
+        }
+        if i >= bytes.len() {
+            break;
+        }
+    }
+    None
+}
+
 /// How one joint's value follows from the state: `q_j = multiplier * x[column] + offset`,
 /// or `q_j = offset` when no controlled joint drives it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -704,6 +795,9 @@ impl Robot {
             return Err(ModelError::NonFiniteHeldValue { name: name.into(), value });
         }
         let j = self.find_joint(name)?;
+        if self.controlled.contains(&j) {
+            return Err(ModelError::HeldControlled { name: name.into() });
+        }
         self.held[j] = value;
         self.drives = self.compute_drives();
         Ok(self)
@@ -786,5 +880,18 @@ impl Robot {
                 lo + u * (hi - lo)
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod depth_tests {
+    use super::too_deep;
+
+    #[test]
+    fn nesting_is_counted_through_comments_quotes_and_empty_elements() {
+        let text = r#"<?xml version="1.0"?><!-- <a><a><a> --><r a="x>y/"><b/><c><d>t</d></c><![CDATA[<e><e>]]></r>"#;
+        assert_eq!(too_deep(text, 3), None);
+        assert_eq!(too_deep(text, 2), Some(text.find("<d>").unwrap()));
+        assert_eq!(too_deep("<a><b><c/></b></a>", 2), None);
     }
 }

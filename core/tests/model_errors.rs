@@ -174,3 +174,32 @@ fn kinematics_request_and_state_errors() {
     let nan = kin.update(&[0.0, 0.0, f64::INFINITY, 0.0, 0.0]).unwrap_err();
     assert!(matches!(&nan, KinematicsError::NonFiniteState { index: 2, joint, .. } if joint == "mx_shoulder"), "{nan}");
 }
+
+#[test]
+fn deeply_nested_xml_is_an_error_not_a_stack_overflow() {
+    let depth = 50_000;
+    let text =
+        format!("<robot name=\"t\"><link name=\"a\">{}{}</link></robot>", "<x>".repeat(depth), "</x>".repeat(depth));
+    let e = error_of(&text).to_string();
+    assert!(e.contains("nest") && e.contains("64"), "{e}");
+}
+
+#[test]
+fn a_limit_without_bounds_means_no_bound_and_a_bom_is_not_xml() {
+    let open = "<joint name=\"j2\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><axis xyz=\"0 1 0\"/><limit effort=\"1\" velocity=\"1\"/></joint>";
+    let robot = Robot::from_urdf_str(&urdf_with(open, "")).unwrap();
+    let (lower, upper) = robot.position_limits();
+    assert_eq!((lower[0], upper[0]), (-1.0, 1.0));
+    assert_eq!((lower[1], upper[1]), (f64::NEG_INFINITY, f64::INFINITY), "not [0, 0]");
+    let half = open.replace("<limit effort", "<limit lower=\"-0.5\" effort");
+    let (lower, upper) = Robot::from_urdf_str(&urdf_with(&half, "")).unwrap().position_limits();
+    assert_eq!((lower[1], upper[1]), (-0.5, f64::INFINITY));
+    let bom = format!("\u{feff}{}", urdf_with(open, ""));
+    assert!(Robot::from_urdf_str(&bom).is_ok());
+}
+
+#[test]
+fn a_held_value_for_a_controlled_joint_is_an_error() {
+    let e = mixed().with_held_value("mx_shoulder", 0.2).unwrap_err();
+    assert!(matches!(&e, ModelError::HeldControlled { name } if name == "mx_shoulder"), "{e}");
+}

@@ -72,10 +72,22 @@ impl EndPoseProblem {
         if let Some(i) = start.iter().position(|v| !v.is_finite()) {
             return Err(ProblemError::Start(format!("value {i} is not finite")));
         }
+        if n == 0 {
+            return Err(ProblemError::Start("the robot controls no joint: there is nothing to solve for".into()));
+        }
         let (lower, upper) = match kind {
             EndPoseKind::Unconstrained => (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n]),
             EndPoseKind::Bounded | EndPoseKind::Constrained => robot.position_limits(),
         };
+        if let Some(i) = (0..n).find(|&i| !(lower[i] <= start[i] && start[i] <= upper[i])) {
+            return Err(ProblemError::Start(format!(
+                "value {i} (joint '{}') is {}, outside its limits [{}, {}]",
+                robot.controlled_joint_names()[i],
+                start[i],
+                lower[i],
+                upper[i]
+            )));
+        }
         let mut kinematics = Kinematics::new(robot);
         let stack = TaskStack::new(tasks, &mut kinematics, &scene)?;
         if kind != EndPoseKind::Constrained && (stack.has(TaskKind::Equality) || stack.has(TaskKind::Inequality)) {

@@ -65,7 +65,7 @@ fn meshes_ignore_keeps_kinematics_only() {
     let e = compose_text(&text).err().unwrap();
     assert!(e.path == "problem.inequality[0].params" && e.message.contains("no pair"), "{e}");
     // The panda's meshes do not exist: ignored, it composes; loaded, the error names the link.
-    let panda = "robot:\n  urdf: data/panda_with_meshes.urdf\n  meshes: ignore\nproblem:\n  type: BoundedEndPose\n  cost:\n    - {map: JointPose, params: {nominal: [0, 0, 0, 0, 0, 0, 0]}}\nsolver:\n  type: LevenbergMarquardt\n".replace("data/", "");
+    let panda = "robot:\n  urdf: data/panda_with_meshes.urdf\n  meshes: ignore\n  start: [0, 0, 0, -1.5, 0, 1.5, 0]\nproblem:\n  type: BoundedEndPose\n  cost:\n    - {map: JointPose, params: {nominal: [0, 0, 0, 0, 0, 0, 0]}}\nsolver:\n  type: LevenbergMarquardt\n".replace("data/", "");
     assert!(compose_text(&panda).is_ok());
     let e = compose_text(&panda.replace("  meshes: ignore\n", "")).err().unwrap();
     assert_eq!(e.path, "robot.urdf");

@@ -316,3 +316,21 @@ fn a_solve_says_why_it_stopped() {
     assert_eq!(result.status, Status::Converged);
     assert!(result.reason.contains("tolerance"), "{result:?}");
 }
+
+#[test]
+fn a_start_outside_the_limits_or_no_joint_at_all_is_refused() {
+    let outside = format!("{ROBOT}  start: [0, 0, 0, 2.5, 0, 0, 0]\nproblem:\n{REACH}{SOLVER}");
+    let e = error(&outside);
+    assert!(e.path == "robot.start" && e.message.contains("lwr_a4") && e.message.contains("outside"), "{e}");
+    // Unconstrained problems have no limits to be outside of.
+    assert!(compose_text(&outside.replace("BoundedEndPose", "UnconstrainedEndPose")).is_ok());
+    let none = format!("{ROBOT}  joints: []\nproblem:\n{REACH}{SOLVER}");
+    let e = error(&none);
+    assert!(e.path == "robot.start" && e.message.contains("no joint"), "{e}");
+}
+
+#[test]
+fn a_held_value_for_a_controlled_joint_names_it() {
+    let e = error(&format!("{ROBOT}  held: {{lwr_a2: 0.3}}\nproblem:\n{REACH}{SOLVER}"));
+    assert!(e.path == "robot.held.lwr_a2" && e.message.contains("controlled"), "{e}");
+}
