@@ -4,6 +4,8 @@
 //! 3. set-up phase: the hooks move the scene and set other goals, this cycle's environment
 //!    points reach the shaper, the input shaper gives `u_t`, and the named tasks get the goal
 //!    `phi_t + u_t` (mapped to the world);
+//!    A human input that is not finite (a dropped sample, a broken device) keeps the last good
+//!    goal and is counted in the cycle (`input_rejected`); it never reaches the solver.
 //! 4. solve phase: `x_{t+1} = argmin f(x; x_t, u_t, e_{0:t})`, warm-started at `x_t`; a failed
 //!    solve keeps `x_t` and is counted;
 //! 5. log `e_t = phi(x_{t+1})` into the environment history (visible after the delay, to the
@@ -110,6 +112,9 @@ pub struct Cycle {
     pub accepted: bool,
     /// History points visible to the maps and the shaper during this cycle.
     pub history_points: usize,
+    /// The human input (or the goal shaped from it) was not finite: the last good goal was
+    /// kept instead (`phi_t` before any).
+    pub input_rejected: bool,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -245,6 +250,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
         let (mut h, mut phi, mut u, mut goal, mut reached, mut seen) =
             (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
         let mut environment = Vec::new();
+        let (mut last_goal, mut has_last_goal) = (vec![0.0; d], false);
         let mut x = x0.to_vec();
         self.problem.recent_mut().reset(&x);
         let mut cycles = Vec::with_capacity(max_cycles.min(100_000));
@@ -262,9 +268,21 @@ impl<S: TaskSpace> PolicyLoop<S> {
             let cycle = BeforeShaping { t, phi: &phi, problem: &mut self.problem, environment: &mut environment };
             hooks.before_shaping(cycle, context);
             self.shaper.set_current(&environment);
-            self.shaper.shape(&h, &phi, &mut u);
-            for k in 0..d {
-                goal[k] = phi[k] + u[k];
+            let input_finite = h.iter().all(|v| v.is_finite());
+            if input_finite {
+                self.shaper.shape(&h, &phi, &mut u);
+                for k in 0..d {
+                    goal[k] = phi[k] + u[k];
+                }
+            }
+            // A NaN from the operator (or from shaping it) never reaches the solver.
+            let input_rejected = !(input_finite && goal.iter().all(|v| v.is_finite()));
+            if input_rejected {
+                goal.copy_from_slice(if has_last_goal { &last_goal } else { &phi });
+                u.iter_mut().zip(goal.iter().zip(&phi)).for_each(|(u, (g, p))| *u = g - p);
+            } else {
+                last_goal.copy_from_slice(&goal);
+                has_last_goal = true;
             }
             let target = self.space.task_to_world(&goal);
             for &task in &self.goal_tasks {
@@ -304,6 +322,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
                 status: result.status,
                 accepted: usable,
                 history_points,
+                input_rejected,
             };
             progress(&cycle);
             cycles.push(cycle);

@@ -174,3 +174,24 @@ fn an_unknown_goal_task_is_an_error_at_build() {
         .to_string();
     assert!(e.contains("nozzle") && e.contains("tip, posture"), "{e}");
 }
+
+#[test]
+fn a_non_finite_human_input_keeps_the_last_good_goal() {
+    let (problem, solver) = problem();
+    let mut policy = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
+        .goal_tasks(&["tip".to_string()])
+        .build()
+        .unwrap();
+    let start = policy.problem().start().to_vec();
+    let mut points = path(6);
+    points[2] = vec![f64::NAN, 0.5];
+    points[3] = vec![0.7, f64::INFINITY];
+    let cycles = policy.run(&mut RecordedInput { points }, &start, 100, &mut |_| {}).unwrap();
+    let rejected: Vec<bool> = cycles.iter().map(|c| c.input_rejected).collect();
+    assert_eq!(rejected, [false, false, true, true, false, false]);
+    for c in &cycles[2..4] {
+        assert_eq!(c.goal, cycles[1].goal, "the last good goal");
+        assert!(c.x.iter().all(|v| v.is_finite()) && c.accepted, "{c:?}");
+    }
+    assert!((cycles[4].reached[0] - 0.74).abs() < 1e-4, "tracking resumes: {:?}", cycles[4]);
+}
