@@ -260,3 +260,30 @@ fn package_path_finds_a_vendor_robot_and_its_meshes() {
     assert_eq!(solved["solves"][0]["status"], "Converged", "{solved}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn an_overflowing_pose_is_an_error_and_huge_limits_benchmark() {
+    let dir = std::env::temp_dir().join(format!("oxotica-cli-huge-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let urdf = dir.join("huge.urdf");
+    let slide = |name: &str, parent: &str, child: &str| {
+        format!(
+            "<joint name=\"{name}\" type=\"prismatic\"><parent link=\"{parent}\"/><child link=\"{child}\"/><axis xyz=\"1 0 0\"/><limit lower=\"-1e308\" upper=\"1e308\" effort=\"1\" velocity=\"1\"/></joint>"
+        )
+    };
+    std::fs::write(
+        &urdf,
+        format!(
+            "<robot name=\"huge\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>{}{}</robot>",
+            slide("s1", "a", "b"),
+            slide("s2", "b", "c")
+        ),
+    )
+    .unwrap();
+    let urdf = urdf.to_str().unwrap();
+    let e = error_of(&["kinematics", "--urdf", urdf, "--frame", "c", "--q", "1e308,1e308"]);
+    assert!(e.contains("overflows") && e.contains("'c'"), "{e}");
+    let bench = oxotica(&["bench", "kinematics", "--urdf", urdf, "--frame", "c", "--samples", "2", "--batch", "10"]);
+    assert!(bench.status.success(), "{}", String::from_utf8_lossy(&bench.stderr));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -872,10 +872,11 @@ impl Robot {
             .zip(unit)
             .map(|(&j, &u)| {
                 let (lo, hi) = self.model.joints[j].position_limits();
-                let (lo, hi) = if lo.is_finite() && hi.is_finite() {
+                // Unbounded, or so wide that the span overflows: a turn around zero, within the limits.
+                let (lo, hi) = if (hi - lo).is_finite() {
                     (lo, hi)
                 } else {
-                    (-std::f64::consts::PI, std::f64::consts::PI)
+                    (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI))
                 };
                 lo + u * (hi - lo)
             })

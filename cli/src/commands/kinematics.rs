@@ -72,6 +72,9 @@ pub fn run(args: &KinematicsArgs) -> Result<String> {
         kin.update(&q).with_context(context)?;
         kin.jacobian(frame, &mut jacobian);
         let pose = kin.pose(frame);
+        if !(pose.to_homogeneous().iter().chain(jacobian.iter()).all(|v| v.is_finite())) {
+            bail!("{}: the pose of '{}' overflows (joint values too large for the model)", context(), args.frame);
+        }
         let r = pose.rotation.to_rotation_matrix();
         reports.push(FrameReport {
             position: pose.translation.vector.into(),
