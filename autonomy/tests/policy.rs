@@ -61,13 +61,18 @@ fn path(cycles: usize) -> Vec<Vec<f64>> {
     (0..cycles).map(|t| vec![0.7 + 0.01 * t as f64, 0.5 - 0.01 * t as f64]).collect()
 }
 
-#[test]
-fn direct_control_tracks_the_human_input() {
+/// Direct control of the tip: the goal of `tip` is the human's point.
+fn direct_loop() -> PolicyLoop<TipXy> {
     let (problem, solver) = problem();
-    let mut policy = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
+    PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
         .goal_tasks(&["tip".to_string()])
         .build()
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn direct_control_tracks_the_human_input() {
+    let mut policy = direct_loop();
     let start = policy.problem().start().to_vec();
     let cycles = policy.run(&mut RecordedInput { points: path(10) }, &start, 100, &mut |_| {}).unwrap();
     assert_eq!(cycles.len(), 10, "the input ends the run");
@@ -177,11 +182,7 @@ fn an_unknown_goal_task_is_an_error_at_build() {
 
 #[test]
 fn a_non_finite_human_input_keeps_the_last_good_goal() {
-    let (problem, solver) = problem();
-    let mut policy = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
-        .goal_tasks(&["tip".to_string()])
-        .build()
-        .unwrap();
+    let mut policy = direct_loop();
     let start = policy.problem().start().to_vec();
     let mut points = path(6);
     points[2] = vec![f64::NAN, 0.5];

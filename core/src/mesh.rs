@@ -222,10 +222,6 @@ impl HullSupport {
         landmarks.dedup();
         HullSupport { vertices: vertices.to_vec(), starts, neighbours, landmarks, last: AtomicU32::new(0) }
     }
-
-    pub fn vertex_count(&self) -> usize {
-        self.vertices.len()
-    }
 }
 
 impl SupportMap for HullSupport {

@@ -23,9 +23,8 @@ use nalgebra::{DMatrixViewMut, Isometry3, Matrix6xX, Point3, UnitQuaternion, Vec
 pub struct EvalContext<'a> {
     pub x: &'a [f64],
     pub kinematics: &'a Kinematics,
+    /// The scene, its environment history `e_{0:t}` included (`scene.history().points()`).
     pub scene: &'a Scene,
-    /// The visible environment history `e_{0:t}`, oldest first.
-    pub history: &'a [Point3<f64>],
     /// The last solutions `x_t, x_{t-1}, x_{t-2}`.
     pub recent: &'a RecentStates,
     /// Control period, seconds.

@@ -95,7 +95,6 @@ impl TestEnvironment {
             x: self.kinematics.state(),
             kinematics: &self.kinematics,
             scene: &self.scene,
-            history: self.scene.history().points(),
             recent: &self.recent,
             dt: self.dt,
         }

@@ -110,16 +110,6 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     // Problem type and its blocks.
     let p = &config.problem;
     positive("dt", p.dt).map_err(|e| err("problem.dt", format!("{} (a time step in seconds)", e.message)))?;
-    if p.kind != ProblemType::EndPose {
-        for (key, list) in [("equality", &p.equality), ("inequality", &p.inequality)] {
-            if !list.is_empty() {
-                return Err(err(
-                    &format!("problem.{key}"),
-                    format!("{:?} takes no constraints; use type EndPose", p.kind),
-                ));
-            }
-        }
-    }
     let mut tasks = Vec::new();
     let mut paths = Vec::new();
     for (key, kind, list) in [
@@ -141,6 +131,9 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
                 err(&format!("{}.rho", paths[*index]), format!("must be a positive weight, got {rho}"))
             }
             ProblemError::Start(what) => err("robot.start", what.clone()),
+            ProblemError::Constraints { .. } => {
+                err(if p.equality.is_empty() { "problem.inequality" } else { "problem.equality" }, e.to_string())
+            }
             ProblemError::NoTasks => {
                 err("problem", "no tasks: give at least one entry in cost, equality or inequality".into())
             }

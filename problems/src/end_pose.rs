@@ -184,14 +184,8 @@ impl Problem for EndPoseProblem {
         if jacobians {
             self.kinematics.update_jacobians();
         }
-        let ctx = EvalContext {
-            x,
-            kinematics: &self.kinematics,
-            scene: &self.scene,
-            history: self.scene.history().points(),
-            recent: &self.recent,
-            dt: self.dt,
-        };
+        let ctx =
+            EvalContext { x, kinematics: &self.kinematics, scene: &self.scene, recent: &self.recent, dt: self.dt };
         self.stack.evaluate(&ctx, jacobians)
     }
 

@@ -334,3 +334,15 @@ fn a_held_value_for_a_controlled_joint_names_it() {
     let e = error(&format!("{ROBOT}  held: {{lwr_a2: 0.3}}\nproblem:\n{REACH}{SOLVER}"));
     assert!(e.path == "robot.held.lwr_a2" && e.message.contains("controlled"), "{e}");
 }
+
+#[test]
+fn constraints_in_a_type_without_them_name_the_block() {
+    let text = format!(
+        "{ROBOT}problem:\n{REACH}  inequality:\n    - {{map: PointToPlane, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.6], normal: [0, 0, -1]}}}}\n{SOLVER}"
+    );
+    let e = error(&text);
+    assert!(
+        e.path == "problem.inequality" && e.message.contains("BoundedEndPose") && e.message.contains("EndPose"),
+        "{e}"
+    );
+}

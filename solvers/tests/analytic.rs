@@ -94,6 +94,14 @@ fn distance_to(a: &[f64], x: &[f64], rows: &mut Rows) {
     }
 }
 
+/// Row 0 of a constraint block: `|x|^2 - limit` and its gradient `2 x`.
+fn norm_squared_row(x: &[f64], limit: f64, value: &mut [f64], jacobian: &mut DMatrix<f64>) {
+    value[0] = x.iter().map(|v| v * v).sum::<f64>() - limit;
+    for (k, v) in x.iter().enumerate() {
+        jacobian[(0, k)] = 2.0 * v;
+    }
+}
+
 /// Rosenbrock as least squares: `r = [10 (x1 - x0^2), 1 - x0]`, minimum 0 at (1, 1).
 fn rosenbrock() -> Analytic {
     Analytic::new(2, (2, 0, 0), |x, rows| {
@@ -160,9 +168,7 @@ fn sqp_reaches_the_kkt_point_of_a_nonlinear_equality() {
     // grad f = 2 (x - a) = lambda grad c = lambda 2 x: lambda = -1.
     let mut problem = Analytic::new(2, (2, 1, 0), |x, rows| {
         distance_to(&[2.0, 0.0], x, rows);
-        rows.eq[0] = x[0] * x[0] + x[1] * x[1] - 1.0;
-        rows.jeq[(0, 0)] = 2.0 * x[0];
-        rows.jeq[(0, 1)] = 2.0 * x[1];
+        norm_squared_row(x, 1.0, &mut rows.eq, &mut rows.jeq);
         true
     });
     let result = sqp(Default::default()).solve(&mut problem, &[0.3, 0.8]);
@@ -176,9 +182,7 @@ fn sqp_reaches_the_kkt_point_of_an_active_inequality() {
     // min |x - (2, 2)|^2 inside the disc |x|^2 <= 2: x* = (1, 1), cost 2; from the centre.
     let mut problem = Analytic::new(2, (2, 0, 1), |x, rows| {
         distance_to(&[2.0, 2.0], x, rows);
-        rows.ineq[0] = x[0] * x[0] + x[1] * x[1] - 2.0;
-        rows.jin[(0, 0)] = 2.0 * x[0];
-        rows.jin[(0, 1)] = 2.0 * x[1];
+        norm_squared_row(x, 2.0, &mut rows.ineq, &mut rows.jin);
         true
     });
     let result = sqp(Default::default()).solve(&mut problem, &[0.0, 0.0]);
@@ -188,9 +192,7 @@ fn sqp_reaches_the_kkt_point_of_an_active_inequality() {
     // An inactive inequality changes nothing: the disc |x|^2 <= 10 holds the free optimum.
     let mut loose = Analytic::new(2, (2, 0, 1), |x, rows| {
         distance_to(&[2.0, 2.0], x, rows);
-        rows.ineq[0] = x[0] * x[0] + x[1] * x[1] - 10.0;
-        rows.jin[(0, 0)] = 2.0 * x[0];
-        rows.jin[(0, 1)] = 2.0 * x[1];
+        norm_squared_row(x, 10.0, &mut rows.ineq, &mut rows.jin);
         true
     });
     let free = sqp(Default::default()).solve(&mut loose, &[0.0, 0.0]);

@@ -42,14 +42,14 @@ impl TaskMap for AvoidLookAtSphere {
     }
 
     fn dim(&self, ctx: &EvalContext) -> usize {
-        ctx.history.len()
+        ctx.scene.history().points().len()
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], mut jacobian: Option<DMatrixViewMut<'_, f64>>) {
         let frame = self.frame.id();
         let pose = ctx.kinematics.pose(frame);
         let jac = ctx.kinematics.frame_jacobian(frame);
-        for (k, point) in ctx.history.iter().enumerate() {
+        for (k, point) in ctx.scene.history().points().iter().enumerate() {
             let (p, r) = target_in_frame(pose, point);
             phi[k] = self.radius_squared - p.x * p.x - p.y * p.y;
             if let Some(j) = jacobian.as_mut() {
