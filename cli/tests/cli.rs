@@ -287,3 +287,28 @@ fn an_overflowing_pose_is_an_error_and_huge_limits_benchmark() {
     assert!(bench.status.success(), "{}", String::from_utf8_lossy(&bench.stderr));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_experiment_and_bench_commands_write_what_they_say() {
+    let out = std::env::temp_dir().join(format!("oxotica-cli-commands-{}", std::process::id()));
+    let dir = |name: &str| out.join(name).to_str().unwrap().to_string();
+    let grasp = oxotica(&["grasp", "--trials", "1", "--record", "--out", &dir("grasp")]);
+    assert!(grasp.status.success(), "{}", String::from_utf8_lossy(&grasp.stderr));
+    for file in ["metrics.json", "completion_times.png", "paths.png", "direct_input.csv", "modulation_input.csv"] {
+        assert!(out.join("grasp").join(file).is_file(), "grasp wrote {file}");
+    }
+    let spray = oxotica(&["spray", &repo("tests/data/spray_short.yaml"), "--cycles", "--out", &dir("spray")]);
+    assert!(spray.status.success(), "{}", String::from_utf8_lossy(&spray.stderr));
+    assert!(out.join("spray/direct_cycles.json").is_file() && out.join("spray/heatmaps.png").is_file());
+    let path = out.join("path.csv");
+    assert!(oxotica(&["spray-input", "--points", "12", "--out", path.to_str().unwrap()]).status.success());
+    assert_eq!(std::fs::read_to_string(&path).unwrap().lines().count(), 13, "a header and 12 points");
+    let collision = json_of(&oxotica(&["bench", "collision", "--samples", "1", "--batch", "1", "--json"]));
+    assert_eq!(collision["cases"].as_array().unwrap().len(), 7);
+    assert!(collision["mesh_load_cold_ms"].as_f64().unwrap() > 0.0);
+    let maps = json_of(&oxotica(&["bench", "task-maps", "--samples", "1", "--batch", "1", "--json"]));
+    assert_eq!(maps["rows"], 505, "{maps}");
+    let ik = json_of(&oxotica(&["bench", "ik", "--targets", "2", "--rows", "0", "--json"]));
+    assert_eq!(ik.as_array().unwrap().len(), 2, "LM and the plain SQP");
+    std::fs::remove_dir_all(&out).ok();
+}
