@@ -36,7 +36,7 @@ enum Command {
         #[arg(long, default_value = "configs/inputs/spray_path.csv")]
         out: std::path::PathBuf,
         /// Number of points.
-        #[arg(long, default_value_t = 469, value_parser = commands::at_least_two)]
+        #[arg(long, default_value_t = 469, value_parser = commands::count::<2, 1_000_000>)]
         points: usize,
     },
     /// Check every registered task map's Jacobian against finite differences.
@@ -69,10 +69,27 @@ fn main() -> ExitCode {
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("error: {err:#}");
+            eprintln!("error: {}", error_text(&err));
             ExitCode::FAILURE
         }
     }
+}
+
+/// The error and its causes as `context: error: cause`, each text once: oxotica's error types
+/// already print their source, which anyhow's chain would print again.
+fn error_text(err: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in err.chain() {
+        let part = cause.to_string();
+        if text.contains(&part) {
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(": ");
+        }
+        text.push_str(&part);
+    }
+    text
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {

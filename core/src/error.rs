@@ -49,6 +49,13 @@ pub enum ModelError {
     HeldControlled { name: String },
     #[error("held value of joint '{name}' is not finite ({value})")]
     NonFiniteHeldValue { name: String, value: f64 },
+    /// Any of the above, found in the URDF file `path`.
+    #[error("URDF '{}': {source}", path.display())]
+    InFile {
+        path: PathBuf,
+        #[source]
+        source: Box<ModelError>,
+    },
 }
 
 fn origin_suffix(origin: &Option<PathBuf>) -> String {

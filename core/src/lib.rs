@@ -31,6 +31,7 @@ pub mod robot;
 pub mod scene;
 pub mod task_map;
 pub mod testing;
+mod urdf_scan;
 
 pub use error::{KinematicsError, ModelError, ParamError};
 pub use kinematics::{FrameId, FrameRequest, Kinematics};

@@ -15,6 +15,8 @@ use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 use crate::error::ModelError;
 use crate::mesh::{self, ConvexMesh, Convexity, MeshData};
 use crate::package;
+use crate::urdf_scan;
+pub use crate::urdf_scan::{MAX_ORIGIN_COORDINATE, MAX_URDF_DEPTH};
 
 /// Kind of a joint, as far as kinematics care.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -128,6 +130,52 @@ pub enum Geometry {
     },
 }
 
+/// The largest extent a shape may have, m: far beyond any robot's scene, and the range in which
+/// the collision queries (GJK/EPA) stay accurate; past about 1e100 they fail outright.
+pub const MAX_SHAPE_SIZE: f64 = 1e3;
+
+impl Geometry {
+    /// Sizes positive (a capsule's length may be 0), finite and at most [`MAX_SHAPE_SIZE`];
+    /// a mesh scale finite, non-zero and at most as large; a plane normal a unit vector.
+    pub fn check(&self) -> Result<(), String> {
+        let size = |what: &str, v: f64, zero_ok: bool| {
+            if v.is_finite() && (v > 0.0 || (zero_ok && v == 0.0)) && v <= MAX_SHAPE_SIZE {
+                Ok(())
+            } else {
+                Err(format!("{what} must be positive and at most {MAX_SHAPE_SIZE} m, got {}", crate::params::show(v)))
+            }
+        };
+        match self {
+            Geometry::Box { size: s } => s.iter().try_for_each(|&v| size("box size", v, false)),
+            &Geometry::Cylinder { radius, length } => {
+                size("cylinder radius", radius, false).and(size("cylinder length", length, false))
+            }
+            &Geometry::Capsule { radius, length } => {
+                size("capsule radius", radius, false).and(size("capsule length", length, true))
+            }
+            &Geometry::Sphere { radius } => size("sphere radius", radius, false),
+            Geometry::Mesh { scale, .. } => scale.iter().try_for_each(|&v| {
+                if v.is_finite() && v != 0.0 && v.abs() <= MAX_SHAPE_SIZE {
+                    Ok(())
+                } else {
+                    Err(format!(
+                        "mesh scale must be finite, non-zero and at most {MAX_SHAPE_SIZE}, got {}",
+                        crate::params::show(v)
+                    ))
+                }
+            }),
+            Geometry::Convex(_) => Ok(()),
+            Geometry::HalfSpace { normal } => {
+                if normal.iter().all(|v| v.is_finite()) && (normal.norm() - 1.0).abs() < 1e-9 {
+                    Ok(())
+                } else {
+                    Err(format!("a plane normal must be a unit vector, got {normal:?}"))
+                }
+            }
+        }
+    }
+}
+
 /// A collision shape rigidly attached to a link.
 #[derive(Debug, Clone)]
 pub struct CollisionShape {
@@ -219,9 +267,12 @@ impl RobotModel {
     fn parse(text: &str, origin: Option<&Path>) -> Result<Self, ModelError> {
         let text = text.trim_start_matches('\u{feff}'); // a byte-order mark is not XML
         let parse_error = |message: String| ModelError::Parse { origin: origin.map(Path::to_path_buf), message };
-        let missing_limits = scan_urdf(text).map_err(parse_error)?;
+        let missing_limits = urdf_scan::scan_urdf(text).map_err(parse_error)?;
         let urdf = urdf_rs::read_from_string(text).map_err(|e| parse_error(e.to_string()))?;
-        let mut model = Self::from_urdf(&urdf)?;
+        let mut model = Self::from_urdf(&urdf).map_err(|source| match origin {
+            Some(path) => ModelError::InFile { path: path.to_path_buf(), source: Box::new(source) },
+            None => source,
+        })?;
         // urdf-rs reads an absent `lower` / `upper` as 0; the URDF means "no limit given".
         for (joint, lower, upper) in missing_limits {
             if let Some(j) = model.joint_index(&joint) {
@@ -591,113 +642,18 @@ fn convert_visuals(link: &urdf_rs::Link, materials: &[urdf_rs::Material]) -> Res
 }
 
 fn convert_geometry(geometry: &urdf_rs::Geometry) -> Result<Geometry, String> {
-    let positive = |v: f64| v.is_finite() && v > 0.0;
-    Ok(match geometry {
-        urdf_rs::Geometry::Box { size } => {
-            if !size.0.iter().all(|&v| positive(v)) {
-                return Err(format!("box size {:?} must be positive", size.0));
-            }
-            Geometry::Box { size: Vector3::from(size.0) }
-        }
-        &urdf_rs::Geometry::Cylinder { radius, length } => {
-            if !positive(radius) || !positive(length) {
-                return Err(format!("cylinder radius {radius} / length {length} must be positive"));
-            }
-            Geometry::Cylinder { radius, length }
-        }
-        &urdf_rs::Geometry::Capsule { radius, length } => {
-            if !(positive(radius) && length.is_finite() && length >= 0.0) {
-                return Err(format!("capsule radius {radius} / length {length} must be positive"));
-            }
-            Geometry::Capsule { radius, length }
-        }
-        &urdf_rs::Geometry::Sphere { radius } => {
-            if !positive(radius) {
-                return Err(format!("sphere radius {radius} must be positive"));
-            }
-            Geometry::Sphere { radius }
-        }
+    let geometry = match geometry {
+        urdf_rs::Geometry::Box { size } => Geometry::Box { size: Vector3::from(size.0) },
+        &urdf_rs::Geometry::Cylinder { radius, length } => Geometry::Cylinder { radius, length },
+        &urdf_rs::Geometry::Capsule { radius, length } => Geometry::Capsule { radius, length },
+        &urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius },
         urdf_rs::Geometry::Mesh { filename, scale } => Geometry::Mesh {
             filename: filename.clone(),
             scale: scale.map(|s| Vector3::from(s.0)).unwrap_or_else(|| Vector3::repeat(1.0)),
         },
-    })
-}
-
-/// Deepest element nesting a URDF may have: a real one nests about five deep, and the URDF
-/// parser recurses per level (tens of thousands would overflow the stack).
-pub const MAX_URDF_DEPTH: usize = 64;
-
-/// Checks the URDF's XML before it is parsed (well-formed, at most [`MAX_URDF_DEPTH`] deep) and
-/// lists the joints whose `<limit>` leaves out `lower` or `upper`: `(joint, lower, upper)`,
-/// true where absent.
-fn scan_urdf(text: &str) -> Result<Vec<(String, bool, bool)>, String> {
-    // Before any XML parser: they recurse per level too.
-    if let Some(at) = too_deep(text, MAX_URDF_DEPTH) {
-        return Err(format!(
-            "elements nest deeper than {MAX_URDF_DEPTH} at byte {at}; a URDF nests at most {MAX_URDF_DEPTH}"
-        ));
-    }
-    let doc = roxmltree::Document::parse(text).map_err(|e| e.to_string())?;
-    let mut missing = Vec::new();
-    for node in doc.descendants().filter(|n| n.is_element()) {
-        if node.has_tag_name("joint")
-            && let Some(limit) = node.children().find(|c| c.has_tag_name("limit"))
-        {
-            let (lower, upper) = (limit.attribute("lower").is_none(), limit.attribute("upper").is_none());
-            if lower || upper {
-                missing.push((node.attribute("name").unwrap_or_default().to_string(), lower, upper));
-            }
-        }
-    }
-    Ok(missing)
-}
-
-/// The byte at which element nesting first exceeds `limit`, by a linear scan of the tags
-/// (comments, declarations, processing instructions and quoted attribute values skipped);
-/// malformed XML is left for the parser to report.
-fn too_deep(text: &str, limit: usize) -> Option<usize> {
-    let bytes = text.as_bytes();
-    let (mut depth, mut i) = (0usize, 0usize);
-    let skip_past = |from: usize, end: &str| text[from..].find(end).map_or(bytes.len(), |k| from + k + end.len());
-    while let Some(k) = text[i..].find('<') {
-        let at = i + k;
-        let rest = &text[at..];
-        if rest.starts_with("<!--") {
-            i = skip_past(at, "-->");
-        } else if rest.starts_with("<![CDATA[") {
-            i = skip_past(at, "]]>");
-        } else if rest.starts_with("<?") {
-            i = skip_past(at, "?>");
-        } else if rest.starts_with("<!") || rest.starts_with("</") {
-            depth = depth.saturating_sub(usize::from(rest.starts_with("</")));
-            i = skip_past(at, ">");
-        } else {
-            // An opening tag: find its end outside quotes; `/>` closes it at once.
-            let mut j = at + 1;
-            let mut quote = None;
-            while j < bytes.len() {
-                match (quote, bytes[j]) {
-                    (None, b'"' | b'\'') => quote = Some(bytes[j]),
-                    (Some(q), c) if c == q => quote = None,
-                    (None, b'>') => break,
-                    _ => {}
-                }
-                j += 1;
-            }
-            if bytes.get(j.wrapping_sub(1)) != Some(&b'/') {
-                depth += 1;
-                if depth > limit {
-                    return Some(at);
-                }
-            }
-            i = j + 1;
-        }
-        if i >= bytes.len() {
-            break;
-        }
-    }
-    None
+    };
+    geometry.check()?;
+    Ok(geometry)
 }
 
 /// How one joint's value follows from the state: `q_j = multiplier * x[column] + offset`,
@@ -881,18 +837,5 @@ impl Robot {
                 lo + u * (hi - lo)
             })
             .collect()
-    }
-}
-
-#[cfg(test)]
-mod depth_tests {
-    use super::too_deep;
-
-    #[test]
-    fn nesting_is_counted_through_comments_quotes_and_empty_elements() {
-        let text = r#"<?xml version="1.0"?><!-- <a><a><a> --><r a="x>y/"><b/><c><d>t</d></c><![CDATA[<e><e>]]></r>"#;
-        assert_eq!(too_deep(text, 3), None);
-        assert_eq!(too_deep(text, 2), Some(text.find("<d>").unwrap()));
-        assert_eq!(too_deep("<a><b><c/></b></a>", 2), None);
     }
 }

@@ -75,6 +75,37 @@ fn malformed_xml_and_numbers_are_parse_errors() {
         "",
     ));
     assert!(matches!(bad_number, ModelError::Parse { .. }), "{bad_number}");
+    let message = bad_number.to_string();
+    assert!(message.contains("joint 'j2'") && message.contains(r#"<limit lower="abc">"#), "{message}");
+}
+
+#[test]
+fn urdf_elements_are_checked_naming_element_and_attribute() {
+    let joint = |body: &str| format!(r#"<joint name="j2" type="revolute">{body}</joint>"#);
+    let ends = r#"<parent link="b"/><child link="c"/>"#;
+    let cases = [
+        (joint(r#"<child link="c"/>"#), "no <parent"),
+        (joint(r#"<parent link="b"/><child/>"#), "<child> has no link attribute"),
+        (r#"<joint name="j2" type="ball"><parent link="b"/><child link="c"/></joint>"#.into(), "type 'ball'"),
+        (r#"<joint name="j2"><parent link="b"/><child link="c"/></joint>"#.into(), "no type attribute"),
+        (joint(&format!(r#"{ends}<origin xyz="0 0"/>"#)), "expected 3 numbers, got 2"),
+        (joint(&format!(r#"{ends}<origin xyz="0 0 1e300"/>"#)), "at most 1e6 m"),
+        (joint(&format!(r#"{ends}<axis xyz="x y z"/>"#)), r#"<axis xyz="x y z">"#),
+    ];
+    for (second, what) in cases {
+        let message = error_of(&urdf_with(&second, "")).to_string();
+        assert!(message.contains("joint 'j2'") && message.contains(what), "{what}: {message}");
+    }
+    let link =
+        error_of(&urdf_with("", r#"<link name="d"><visual><geometry><box size="1 1"/></geometry></visual></link>"#));
+    assert!(link.to_string().contains("link 'd': <box size=\"1 1\">"), "{link}");
+    let root = error_of("<robots><link name='a'/></robots>");
+    assert!(root.to_string().contains("<robots>"), "{root}");
+    // A <transmission>'s <joint> is not a kinematic joint: it has no type, parent or child.
+    let transmission =
+        r#"<transmission name="t1"><joint name="j1"><hardwareInterface>x</hardwareInterface></joint></transmission>"#;
+    let second = format!(r#"<joint name="j2" type="fixed">{ends}</joint>"#);
+    assert!(Robot::from_urdf_str(&urdf_with(&second, transmission)).is_ok());
 }
 
 #[test]

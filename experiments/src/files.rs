@@ -15,15 +15,11 @@ pub fn read_csv_rows(file: &Path, columns: usize, header: &str) -> Result<Vec<Ve
         if line.is_empty() || line.starts_with('#') || (n == 0 && line.chars().any(|c| c.is_alphabetic())) {
             continue;
         }
-        let values: Vec<f64> = line
-            .split(',')
-            .map(|v| v.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .with_context(|| format!("{}:{}: expected '{header}'", file.display(), n + 1))?;
-        if values.len() != columns || !values.iter().all(|v| v.is_finite()) {
-            bail!("{}:{}: expected {columns} finite numbers '{header}', got '{line}'", file.display(), n + 1);
+        let values: Option<Vec<f64>> = line.split(',').map(|v| v.trim().parse::<f64>().ok()).collect();
+        match values {
+            Some(values) if values.len() == columns && values.iter().all(|v| v.is_finite()) => rows.push(values),
+            _ => bail!("{}:{}: expected {columns} finite numbers '{header}', got '{line}'", file.display(), n + 1),
         }
-        rows.push(values);
     }
     if rows.is_empty() {
         bail!("'{}' holds no row", file.display());

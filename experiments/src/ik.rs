@@ -172,19 +172,29 @@ pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
             let mut config = base.clone();
             config.problem.kind = oxotica_problems::ProblemType::EndPose;
             config.problem.history = sphere_points(rows, args.seed + 1);
-            config.problem.inequality.push(TaskConfig {
-                map: "AvoidLookAtSphere".into(),
-                name: Some("spheres".into()),
-                rho: None,
-                goal: None,
-                params: serde_yaml_ng::from_str("{frame: lwr_grasp_frame, radius: 0.05}")?,
-            });
+            config.problem.inequality.push(
+                TaskConfig {
+                    map: "AvoidLookAtSphere".into(),
+                    name: Some("spheres".into()),
+                    rho: None,
+                    goal: None,
+                    params: serde_yaml_ng::from_str("{frame: lwr_grasp_frame, radius: 0.05}")?,
+                    origin: None,
+                }
+                .injected_from(
+                    Path::new("oxotica bench ik"),
+                    format!("--rows {rows} (AvoidLookAtSphere rows on lwr_grasp_frame)"),
+                ),
+            );
             config.solver.kind = "ClarabelSqp".into();
-            let screening = cap.map_or(String::new(), |c| format!(", max_qp_inequalities: {c}"));
-            config.solver.params = serde_yaml_ng::from_str(&format!(
-                "{{restarts: {}, time_budget: {}, relaxed_start: {relaxed}{screening}}}",
-                args.sqp_restarts, args.sqp_budget
-            ))?;
+            let mut params = serde_yaml_ng::Mapping::new();
+            params.insert("restarts".into(), args.sqp_restarts.into());
+            params.insert("time_budget".into(), args.sqp_budget.into());
+            params.insert("relaxed_start".into(), relaxed.into());
+            if let Some(cap) = cap {
+                params.insert("max_qp_inequalities".into(), cap.into());
+            }
+            config.solver.params = params.into();
             let mut result = run(&config, &args.config, &goals, rows, cap)?;
             result.relaxed_start = relaxed;
             runs.push(result);

@@ -12,5 +12,6 @@ pub mod grasp;
 pub mod ik;
 #[cfg(feature = "plots")]
 pub mod plots;
+pub mod scenario;
 pub mod spray;
 pub mod stats;

@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use oxotica_core::mesh::{self, Convexity};
 use oxotica_core::package;
-use oxotica_core::params::positive;
+use oxotica_core::params::{positive, unit_vector};
 use oxotica_core::{Geometry, Goal, MeshOptions, Robot, RobotModel, Scene, TaskMapPlugin};
 use oxotica_solvers::{Solver, SolverPlugin};
 
@@ -111,24 +111,32 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     let p = &config.problem;
     positive("dt", p.dt).map_err(|e| err("problem.dt", format!("{} (a time step in seconds)", e.message)))?;
     let mut tasks = Vec::new();
-    let mut paths = Vec::new();
+    // Where each task was read: this file's block and index, or an injected entry's origin.
+    let mut origins: Vec<(&Path, String)> = Vec::new();
     for (key, kind, list) in [
         ("cost", TaskKind::Cost, &p.cost),
         ("equality", TaskKind::Equality, &p.equality),
         ("inequality", TaskKind::Inequality, &p.inequality),
     ] {
         for (i, entry) in list.iter().enumerate() {
-            let at = format!("problem.{key}[{i}]");
-            tasks.push(build_task(entry, kind, file, &at)?);
-            paths.push(at);
+            let (entry_file, at) = match &entry.origin {
+                Some(origin) => (origin.file.as_path(), origin.key.clone()),
+                None => (file, format!("problem.{key}[{i}]")),
+            };
+            tasks.push(build_task(entry, kind, entry_file, &at)?);
+            origins.push((entry_file, at));
         }
     }
+    let task_err = |index: usize, key: &str, message: String| {
+        let (entry_file, at) = &origins[index];
+        ConfigError::new(entry_file, join_path(at, key), message)
+    };
     let mut problem =
         EndPoseProblem::new(end_pose_kind(p.kind), robot, scene, tasks, start, p.dt).map_err(|e| match &e {
-            ProblemError::DuplicateTask { index, .. } => err(&format!("{}.name", paths[*index]), e.to_string()),
-            ProblemError::Setup { index, source, .. } => err(&format!("{}.params", paths[*index]), source.to_string()),
+            ProblemError::DuplicateTask { index, .. } => task_err(*index, "name", e.to_string()),
+            ProblemError::Setup { index, source, .. } => task_err(*index, "params", source.to_string()),
             ProblemError::Weight { index: Some(index), rho, .. } => {
-                err(&format!("{}.rho", paths[*index]), format!("must be a positive weight, got {rho}"))
+                task_err(*index, "rho", format!("must be a positive weight, got {rho}"))
             }
             ProblemError::Start(what) => err("robot.start", what.clone()),
             ProblemError::Constraints { .. } => {
@@ -153,6 +161,12 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     Ok(Composed { problem, solver, solver_name: plugin.name.to_string(), config, file: file.to_path_buf() })
 }
 
+/// Checks a task entry that another file (a scenario) adds to a problem: its map exists and
+/// takes its parameters and goal. Errors name `file` and the key below `at`.
+pub fn check_task(entry: &TaskConfig, file: &Path, at: &str) -> Result<(), ConfigError> {
+    build_task(entry, TaskKind::Cost, file, at).map(drop)
+}
+
 /// Builds the map of the entry at YAML path `at` and sets its goal; errors name the key below
 /// the entry (`problem.cost[2].params.frame`). The map is set up by the problem.
 fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Result<Task, ConfigError> {
@@ -170,36 +184,26 @@ fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Resu
         };
         map.set_goal(goal).map_err(|e| err("goal", e.to_string()))?;
     }
-    let name = entry.name.as_deref().unwrap_or(&entry.map);
-    Ok(Task::new(name, plugin.name, kind, entry.rho.unwrap_or(1.0), map))
+    Ok(Task::new(entry.task_name(), plugin.name, kind, entry.rho.unwrap_or(1.0), map))
 }
 
 /// A mesh file's convex shape, from its name, scale and convexity.
 type MeshLoader<'a> = &'a dyn Fn(&str, [f64; 3], Convexity) -> Result<Geometry, String>;
 
 fn geometry(shape: &ShapeConfig, load_mesh: MeshLoader) -> Result<Geometry, String> {
-    let positive = |name: &str, v: f64| positive(name, v).map_err(|e| format!("{name} {}", e.message));
-    Ok(match *shape {
-        ShapeConfig::Box { size } => {
-            for v in size {
-                positive("box size", v)?;
-            }
-            Geometry::Box { size: size.into() }
+    let geometry = match *shape {
+        ShapeConfig::Box { size } => Geometry::Box { size: size.into() },
+        ShapeConfig::Sphere { radius } => Geometry::Sphere { radius },
+        ShapeConfig::Cylinder { radius, length } => Geometry::Cylinder { radius, length },
+        ShapeConfig::Capsule { radius, length } => Geometry::Capsule { radius, length },
+        ShapeConfig::Mesh { ref file, scale, convex } => {
+            Geometry::Mesh { filename: file.clone(), scale: scale.into() }.check()?;
+            load_mesh(file, scale, convex)?
         }
-        ShapeConfig::Sphere { radius } => Geometry::Sphere { radius: positive("radius", radius)? },
-        ShapeConfig::Cylinder { radius, length } => {
-            Geometry::Cylinder { radius: positive("radius", radius)?, length: positive("length", length)? }
-        }
-        ShapeConfig::Capsule { radius, length } => {
-            Geometry::Capsule { radius: positive("radius", radius)?, length: positive("length", length)? }
-        }
-        ShapeConfig::Mesh { ref file, scale, convex } => load_mesh(file, scale, convex)?,
-        ShapeConfig::Plane { normal } => {
-            let n = nalgebra::Vector3::from(normal);
-            if !n.iter().all(|v| v.is_finite()) || n.norm() < 1e-9 {
-                return Err("plane normal must be a finite non-zero vector".into());
-            }
-            Geometry::HalfSpace { normal: n.normalize() }
-        }
-    })
+        ShapeConfig::Plane { normal } => Geometry::HalfSpace {
+            normal: unit_vector("normal", normal).map_err(|e| format!("plane normal {}", e.message))?,
+        },
+    };
+    geometry.check()?;
+    Ok(geometry)
 }

@@ -237,6 +237,30 @@ pub struct TaskConfig {
     /// The map's own parameters.
     #[serde(default)]
     pub params: serde_yaml_ng::Value,
+    /// Set when another file (a scenario, a benchmark) adds this entry to a problem: errors
+    /// about it then name that file and key, not the problem file.
+    #[serde(skip)]
+    pub origin: Option<EntryOrigin>,
+}
+
+/// The file and YAML key an injected entry was read from.
+#[derive(Debug, Clone)]
+pub struct EntryOrigin {
+    pub file: PathBuf,
+    pub key: String,
+}
+
+impl TaskConfig {
+    /// The name goals and weights are set by: `name`, else the map's.
+    pub fn task_name(&self) -> &str {
+        self.name.as_deref().unwrap_or(&self.map)
+    }
+
+    /// The same entry, marked as read at `key` of `file`.
+    pub fn injected_from(mut self, file: &Path, key: impl Into<String>) -> Self {
+        self.origin = Some(EntryOrigin { file: file.to_path_buf(), key: key.into() });
+        self
+    }
 }
 
 /// A goal in YAML or JSON: a list of numbers, or a pose `{position, rpy | quaternion}`.
@@ -331,6 +355,12 @@ impl Config {
         read_yaml(file)
     }
 
+    /// The names of every task (cost, equality and inequality), in file order.
+    pub fn task_names(&self) -> impl Iterator<Item = &str> {
+        let p = &self.problem;
+        p.cost.iter().chain(&p.equality).chain(&p.inequality).map(TaskConfig::task_name)
+    }
+
     /// The same config with solver `name` at its default settings (unchanged if it already
     /// names that solver).
     pub fn with_solver(mut self, name: &str) -> Config {
@@ -343,12 +373,26 @@ impl Config {
 
 /// Parses YAML text into any config type; `file` names it in errors, with the YAML path.
 pub fn parse_yaml<T: serde::de::DeserializeOwned>(text: &str, file: &Path) -> Result<T, ConfigError> {
+    // A UTF-8 byte-order mark (editors on Windows write one) is not part of the document.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let document = serde_yaml_ng::Deserializer::from_str(text);
     serde_path_to_error::deserialize(document).map_err(|e| {
         let path = e.path().to_string();
-        let path = if path == "." { String::new() } else { path };
+        let path = if path == "." { String::new() } else { shorten_path(path) };
         ConfigError::new(file, path, e.into_inner().to_string())
     })
+}
+
+/// A YAML path of a deeply nested document, cut to its first levels: the error must stay
+/// readable when the nesting is what is wrong.
+fn shorten_path(path: String) -> String {
+    const KEEP: usize = 120;
+    if path.len() <= KEEP {
+        return path;
+    }
+    let cut = (0..=KEEP).rev().find(|&i| path.is_char_boundary(i)).unwrap_or(0);
+    let levels = path.matches(['.', '[']).count();
+    format!("{}... ({levels} levels deep)", &path[..cut])
 }
 
 /// Reads and parses a YAML file into any config type (a problem, a scenario).

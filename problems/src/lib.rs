@@ -10,7 +10,7 @@ pub mod config;
 pub mod end_pose;
 pub mod task_stack;
 
-pub use compose::{Composed, compose, load};
+pub use compose::{Composed, check_task, compose, load};
 pub use config::{Config, ConfigError, PluginConfig, ProblemType};
 pub use end_pose::{EndPoseKind, EndPoseProblem};
 pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskStack};

@@ -28,10 +28,10 @@ pub struct KinematicsBenchArgs {
     #[arg(long)]
     pub frame: Option<String>,
     /// Number of timed batches.
-    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::count::<1, 10_000>)]
     pub samples: usize,
     /// Calls per batch.
-    #[arg(long, default_value_t = 2000, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 2000, value_parser = crate::commands::count::<1, 100_000>)]
     pub batch: usize,
 }
 
@@ -121,11 +121,11 @@ pub struct TaskMapsBenchArgs {
     #[arg(long, default_value = "configs/problems/spray_tracking.yaml")]
     pub config: std::path::PathBuf,
     /// Points in the environment history (AvoidLookAtSphere rows).
-    #[arg(long, default_value_t = 469)]
+    #[arg(long, default_value_t = 469, value_parser = crate::commands::count::<0, 100_000>)]
     pub points: usize,
-    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::count::<1, 10_000>)]
     pub samples: usize,
-    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::count::<1, 100_000>)]
     pub batch: usize,
 }
 

@@ -19,9 +19,9 @@ use super::bench::{Timing, time_per_call};
 
 #[derive(Debug, clap::Args)]
 pub struct CollisionBenchArgs {
-    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::count::<1, 10_000>)]
     pub samples: usize,
-    #[arg(long, default_value_t = 100, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 100, value_parser = crate::commands::count::<1, 100_000>)]
     pub batch: usize,
 }
 

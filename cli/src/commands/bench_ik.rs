@@ -8,18 +8,18 @@ pub struct IkBenchArgs {
     #[arg(long, default_value = "configs/problems/lwr_reach.yaml")]
     pub config: std::path::PathBuf,
     /// Random reachable targets per run.
-    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::count::<1, 100_000>)]
     pub targets: usize,
     #[arg(long, default_value_t = 3)]
     pub seed: u64,
     /// AvoidLookAtSphere row counts for the SQP runs.
-    #[arg(long, value_delimiter = ',', default_value = "0,50,200,469")]
+    #[arg(long, value_delimiter = ',', default_value = "0,50,200,469", value_parser = crate::commands::count::<0, 100_000>)]
     pub rows: Vec<usize>,
     /// Random restarts the SQP may take after a local minimum ...
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, value_parser = crate::commands::count::<0, 1000>)]
     pub sqp_restarts: usize,
     /// ... within this budget per solve, seconds.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = 0.05, value_parser = crate::commands::seconds)]
     pub sqp_budget: f64,
 }
 

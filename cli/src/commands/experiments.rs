@@ -17,7 +17,7 @@ pub struct SprayArgs {
     #[arg(long)]
     pub timing: bool,
     /// Repetitions of each formulation for --timing.
-    #[arg(long, default_value_t = 20, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 20, value_parser = crate::commands::count::<1, 1000>)]
     pub reps: usize,
     /// Also write every cycle of every mode (`<mode>_cycles.json`).
     #[arg(long)]
@@ -29,7 +29,7 @@ pub struct GraspArgs {
     /// Scenario file.
     #[arg(default_value = "configs/scenarios/grasp.yaml")]
     pub config: std::path::PathBuf,
-    #[arg(long, default_value_t = 5, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 5, value_parser = crate::commands::count::<1, 10_000>)]
     pub trials: usize,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,

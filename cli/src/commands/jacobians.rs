@@ -14,7 +14,7 @@ pub struct JacobiansArgs {
     #[arg(long)]
     pub map: Option<String>,
     /// Random states per map.
-    #[arg(long, default_value_t = 200, value_parser = crate::commands::at_least_one)]
+    #[arg(long, default_value_t = 200, value_parser = crate::commands::count::<1, 1_000_000>)]
     pub samples: usize,
     /// Seed of the random states.
     #[arg(long, default_value_t = 2024)]

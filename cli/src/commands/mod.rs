@@ -31,20 +31,23 @@ pub fn create_dir(path: &std::path::Path) -> anyhow::Result<()> {
     std::fs::create_dir_all(path).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", path.display()))
 }
 
-/// A count flag that must be at least 1 (clap reports anything else, naming the flag).
-pub fn at_least_one(text: &str) -> Result<usize, String> {
+/// A count flag in `MIN..=MAX` (clap reports anything else, naming the flag): counts decide
+/// allocations and run times, so each has a stated ceiling instead of running out of memory or
+/// for days.
+pub fn count<const MIN: usize, const MAX: usize>(text: &str) -> Result<usize, String> {
     match text.parse::<usize>() {
-        Ok(0) => Err("must be at least 1".into()),
-        Ok(n) => Ok(n),
+        Ok(n) if (MIN..=MAX).contains(&n) => Ok(n),
+        Ok(_) => Err(format!("must be in {MIN}..={MAX}")),
         Err(e) => Err(e.to_string()),
     }
 }
 
-/// A count flag that must be at least 2.
-pub fn at_least_two(text: &str) -> Result<usize, String> {
-    match text.parse::<usize>() {
-        Ok(n) if n >= 2 => Ok(n),
-        Ok(_) => Err("must be at least 2".into()),
+/// A duration flag, seconds: positive, finite, at most an hour.
+pub fn seconds(text: &str) -> Result<f64, String> {
+    const MAX_SECONDS: f64 = 3600.0;
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 && v <= MAX_SECONDS => Ok(v),
+        Ok(_) => Err(format!("must be a positive number of seconds, at most {MAX_SECONDS}")),
         Err(e) => Err(e.to_string()),
     }
 }

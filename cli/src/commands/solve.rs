@@ -81,10 +81,13 @@ pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
     let mut solves = Vec::with_capacity(goal_sets.len());
     for (i, set) in goal_sets.iter().enumerate() {
         for (task, goal) in set {
+            let file = args.goals.as_deref().unwrap_or(Path::new("--goals")).display();
             let goal: GoalConfig = serde_json::from_value(goal.clone()).with_context(|| {
-                format!("goal set {i}, task '{task}': a list of numbers or a pose {{position, rpy | quaternion}}")
+                format!(
+                    "{file}: goal set {i}, task '{task}': a list of numbers or a pose {{position, rpy | quaternion}}"
+                )
             })?;
-            set_goal(&mut composed, task, &goal).with_context(|| format!("goal set {i}"))?;
+            set_goal(&mut composed, task, &goal).with_context(|| format!("{file}: goal set {i}"))?;
         }
         solves.push(composed.solver.solve(&mut composed.problem, &start));
     }

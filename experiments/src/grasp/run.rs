@@ -16,6 +16,7 @@ use super::hooks::Hooks;
 use super::metrics::{ModeSummary, Trial, summarise};
 use super::objects::{GraspState, TrackedObject};
 use super::operator::{Commands, LiveInput, Operator, read_commands};
+use crate::scenario::{check_injected_task, check_shaper, check_task_name};
 
 pub struct GraspScenario {
     pub file: PathBuf,
@@ -31,9 +32,25 @@ impl GraspScenario {
         let problem_file = folder.join(&config.problem);
         let mut problem = Config::from_file(&problem_file)?;
         problem.problem.dt = 1.0 / config.rate;
-        for name in config.order.iter().chain(config.posts.iter()) {
+        let objects = config.objects.iter().enumerate().map(|(i, o)| (format!("objects[{i}].name"), &o.name));
+        let order = config.order.iter().enumerate().map(|(i, name)| (format!("order[{i}]"), name));
+        let posts = config.posts.iter().enumerate().map(|(i, name)| (format!("posts[{i}]"), name));
+        for (key, name) in objects.chain(order.clone()).chain(posts) {
             if !problem.scene.iter().any(|o| &o.name == name) {
-                bail!("{}: '{name}' is not a scene object of '{}'", file.display(), problem_file.display());
+                bail!("{}: {key}: '{name}' is not a scene object of '{}'", file.display(), problem_file.display());
+            }
+        }
+        for (key, name) in order {
+            if !config.objects.iter().any(|o| &o.name == name) {
+                bail!("{}: {key}: '{name}' is not one of `objects`", file.display());
+            }
+        }
+        check_task_name(file, "reach_task", &config.reach_task, &problem, &problem_file)?;
+        check_task_name(file, "orient_task", &config.orient_task, &problem, &problem_file)?;
+        for (i, mode) in config.modes.iter().enumerate() {
+            check_shaper(file, &format!("modes[{i}].shaper"), &mode.shaper)?;
+            for (j, task) in mode.extra_costs.iter().enumerate() {
+                check_injected_task(file, &format!("modes[{i}].extra_costs[{j}]"), task)?;
             }
         }
         Ok(GraspScenario { file: file.to_path_buf(), config, problem_file, problem })
@@ -90,7 +107,16 @@ impl GraspScenario {
     ) -> Result<(Trial, Vec<Cycle>)> {
         let c = &self.config;
         let mut problem_config = self.problem.clone();
-        problem_config.problem.cost.extend(mode.extra_costs.iter().cloned());
+        let mode_key = match c.modes.iter().position(|m| m.name == mode.name) {
+            Some(i) => format!("modes[{i}]"),
+            None => format!("mode '{}'", mode.name),
+        };
+        problem_config.problem.cost.extend(
+            mode.extra_costs
+                .iter()
+                .enumerate()
+                .map(|(j, task)| task.clone().injected_from(&self.file, format!("{mode_key}.extra_costs[{j}]"))),
+        );
         let composed = oxotica_problems::compose(problem_config, &self.problem_file)?;
         let mut problem = composed.problem;
         let dt = 1.0 / c.rate;

@@ -3,8 +3,9 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
+use nalgebra::Vector3;
 use oxotica_core::ParamError;
-use oxotica_core::params::{finite, positive};
+use oxotica_core::params::{finite, positive, unit_vector};
 use oxotica_problems::config::{PluginConfig, TaskConfig};
 use serde::Deserialize;
 
@@ -58,6 +59,18 @@ pub struct WallConfig {
     pub size: [f64; 2],
 }
 
+impl WallConfig {
+    /// The wall's unit axes: finite, non-zero and orthogonal.
+    pub fn unit_axes(&self) -> Result<(Vector3<f64>, Vector3<f64>), ParamError> {
+        let u = unit_vector("wall.u_axis", self.u_axis)?;
+        let v = unit_vector("wall.v_axis", self.v_axis)?;
+        if u.dot(&v).abs() > 1e-6 {
+            return Err(ParamError::at("wall.v_axis", "must be orthogonal to u_axis"));
+        }
+        Ok((u, v))
+    }
+}
+
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AreaConfig {
@@ -99,6 +112,7 @@ impl SprayConfig {
     fn check(&self) -> Result<(), ParamError> {
         positive("rate", self.rate)?;
         finite("wall.origin", &self.wall.origin)?;
+        self.wall.unit_axes()?;
         for (k, &size) in self.wall.size.iter().enumerate() {
             positive(&format!("wall.size[{k}]"), size)?;
         }

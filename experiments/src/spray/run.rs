@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use anyhow::{Result, bail};
 use oxotica_autonomy::{Cycle, InputShaperPlugin, PolicyLoop, RecordedInput};
 use oxotica_problems::config::{Config, PluginConfig};
 
@@ -11,6 +11,7 @@ use super::deposition::{Deposition, mean_step, nominal_layer};
 use super::input::read_input;
 use super::metrics::{SprayMetrics, metrics};
 use super::wall::Wall;
+use crate::scenario::{check_injected_task, check_shaper, check_task_name};
 
 /// One mode run: its cycles, deposition and metrics.
 pub struct ModeRun {
@@ -37,6 +38,13 @@ impl Scenario {
         let mut problem = Config::from_file(&problem_file)?;
         // The control period is the scenario's: MotionSmooth differentiates over it.
         problem.problem.dt = 1.0 / config.rate;
+        check_against_problem(file, &config, &problem, &problem_file)?;
+        if mean_step(&input) <= 0.0 {
+            bail!(
+                "'{}': the input never moves (the metrics' nominal layer needs a stroke: at least two distinct points)",
+                folder.join(&config.input).display()
+            );
+        }
         Ok(Scenario { file: file.to_path_buf(), config, input, problem_file, problem })
     }
 
@@ -63,6 +71,24 @@ impl Scenario {
         let total = self.input.len();
         Ok(policy.run(&mut source, &start, total, &mut |c| progress(c.t + 1, total))?)
     }
+}
+
+/// What the scenario adds to its problem (goal task names, modes' shapers, the timing task)
+/// is checked at load, so errors name the scenario file and key.
+fn check_against_problem(file: &Path, config: &SprayConfig, problem: &Config, problem_file: &Path) -> Result<()> {
+    for (i, name) in config.goal_tasks.iter().enumerate() {
+        check_task_name(file, &format!("goal_tasks[{i}]"), name, problem, problem_file)?;
+    }
+    for (i, mode) in config.modes.iter().enumerate() {
+        check_shaper(file, &format!("modes[{i}].shaper"), &mode.shaper)?;
+    }
+    if let Some(timing) = &config.timing {
+        check_injected_task(file, "timing.inequality", &timing.inequality)?;
+        if !config.modes.iter().any(|m| m.name == timing.modulation_mode) {
+            bail!("{}: timing.modulation_mode: '{}' is not a mode", file.display(), timing.modulation_mode);
+        }
+    }
+    Ok(())
 }
 
 /// Runs every mode of a scenario file on its input.

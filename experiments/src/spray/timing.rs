@@ -34,7 +34,7 @@ pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, us
         bail!("{}: no `timing` section", file.display());
     };
     let mut inequality = scenario.problem.clone();
-    inequality.problem.inequality.push(timing.inequality.clone());
+    inequality.problem.inequality.push(timing.inequality.clone().injected_from(file, "timing.inequality"));
     let direct = PluginConfig::new("Direct");
     let modulation = scenario.config.modes.iter().find(|m| m.name == timing.modulation_mode).with_context(|| {
         format!("{}: timing.modulation_mode '{}' is not a mode", file.display(), timing.modulation_mode)

@@ -1,7 +1,7 @@
 //! The wall as the task space: 2-D wall coordinates `(a, b)` along the wall's `u` and `v` axes
 //! from its origin; `phi(x)` is where the nozzle's approach axis (+z) meets the wall plane.
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use nalgebra::{Point3, Vector3};
 use oxotica_autonomy::TaskSpace;
 use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError};
@@ -21,11 +21,7 @@ pub struct Wall {
 
 impl Wall {
     pub fn new(config: &WallConfig, nozzle_frame: &str) -> Result<Self> {
-        let (u, v) = (Vector3::from(config.u_axis), Vector3::from(config.v_axis));
-        if u.norm() < 1e-9 || v.norm() < 1e-9 || u.normalize().dot(&v.normalize()).abs() > 1e-6 {
-            bail!("wall: u_axis and v_axis must be non-zero and orthogonal");
-        }
-        let (u, v) = (u.normalize(), v.normalize());
+        let (u, v) = config.unit_axes().map_err(|e| anyhow::anyhow!("{e}"))?;
         Ok(Wall {
             origin: Point3::from(config.origin),
             u,
