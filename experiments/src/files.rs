@@ -9,6 +9,11 @@ use oxotica_core::ParamError;
 /// letters is a header and is skipped, as are blank and `#` lines.
 pub fn read_csv_rows(file: &Path, columns: usize, header: &str) -> Result<Vec<Vec<f64>>> {
     let text = std::fs::read_to_string(file).with_context(|| format!("cannot read '{}'", file.display()))?;
+    parse_csv_rows(&text, file, columns, header)
+}
+
+/// [`read_csv_rows`] of text already read; `file` names it in errors.
+pub fn parse_csv_rows(text: &str, file: &Path, columns: usize, header: &str) -> Result<Vec<Vec<f64>>> {
     let mut rows = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let line = line.trim();

@@ -397,6 +397,10 @@ fn shorten_path(path: String) -> String {
 
 /// Reads and parses a YAML file into any config type (a problem, a scenario).
 pub fn read_yaml<T: serde::de::DeserializeOwned>(file: &Path) -> Result<T, ConfigError> {
-    let text = std::fs::read_to_string(file).map_err(|e| ConfigError::new(file, "", format!("cannot read: {e}")))?;
-    parse_yaml(&text, file)
+    parse_yaml(&read_text(file)?, file)
+}
+
+/// A config file's text; the error names the file.
+pub fn read_text(file: &Path) -> Result<String, ConfigError> {
+    std::fs::read_to_string(file).map_err(|e| ConfigError::new(file, "", format!("cannot read: {e}")))
 }

@@ -91,9 +91,9 @@
 
 # Goal sets for `solve --goals`.
 - args: [solve, configs/problems/lwr_reach.yaml, --goals, "{dir}/goals_wrong_length.json"]
-  expect: [goals_wrong_length.json, "goal set 0", "task 'reach'", "needs a pose goal"]
+  expect: [goals_wrong_length.json, "[0].reach", "needs a pose goal"]
 - args: [solve, configs/problems/lwr_reach.yaml, --goals, "{dir}/goals_unknown_task.json"]
-  expect: [goals_unknown_task.json, "goal set 0", "no task named 'grasp'"]
+  expect: [goals_unknown_task.json, "[0].grasp", "no task named 'grasp'"]
 - args: [solve, configs/problems/lwr_reach.yaml, --goals, "{dir}/goals_not_an_array.json"]
   expect: [goals_not_an_array.json, "JSON array of goal sets"]
 - args: [solve, configs/problems/lwr_reach.yaml, --goals, "{dir}/goals_overflowing_number.json"]

@@ -2,10 +2,10 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use serde::Serialize;
 
-use oxotica::problems::config::GoalConfig;
+use oxotica::problems::goals::{GoalSet, apply_goal_set, parse_goal_sets};
 use oxotica::problems::{Composed, Config, TaskKind};
 use oxotica::solvers::{Problem, SolveResult};
 use oxotica_experiments::ik::succeeded;
@@ -73,47 +73,22 @@ pub struct Summary {
 
 pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
     let mut composed = compose(&args.config, args.solver.as_deref(), &args.package_paths)?;
-    let goal_sets = match &args.goals {
-        None => vec![serde_json::Map::new()],
-        Some(path) => read_goal_sets(path)?,
+    let (goals_file, goal_sets) = match &args.goals {
+        None => (Path::new("--goals"), vec![GoalSet::new()]),
+        Some(path) => {
+            let text =
+                std::fs::read_to_string(path).with_context(|| format!("cannot read --goals '{}'", path.display()))?;
+            (path.as_path(), parse_goal_sets(&text, path)?)
+        }
     };
     let start = composed.problem.start().to_vec();
     let mut solves = Vec::with_capacity(goal_sets.len());
     for (i, set) in goal_sets.iter().enumerate() {
-        for (task, goal) in set {
-            let file = args.goals.as_deref().unwrap_or(Path::new("--goals")).display();
-            let goal: GoalConfig = serde_json::from_value(goal.clone()).with_context(|| {
-                format!(
-                    "{file}: goal set {i}, task '{task}': a list of numbers or a pose {{position, rpy | quaternion}}"
-                )
-            })?;
-            set_goal(&mut composed, task, &goal).with_context(|| format!("{file}: goal set {i}"))?;
-        }
+        apply_goal_set(&mut composed.problem, set, goals_file, i)?;
         solves.push(composed.solver.solve(&mut composed.problem, &start));
     }
     let summary = summarise(&solves);
     Ok(SolveReport { config: args.config.display().to_string(), solver: composed.solver_name.clone(), solves, summary })
-}
-
-fn set_goal(composed: &mut Composed, task: &str, goal: &GoalConfig) -> Result<()> {
-    match goal {
-        GoalConfig::Values(values) => composed.problem.set_goal(task, oxotica::model::Goal::Values(values))?,
-        GoalConfig::Pose(pose) => {
-            let isometry = pose.to_isometry().map_err(anyhow::Error::msg)?;
-            composed.problem.set_goal(task, oxotica::model::Goal::Pose(&isometry))?
-        }
-    }
-    Ok(())
-}
-
-fn read_goal_sets(path: &Path) -> Result<Vec<serde_json::Map<String, serde_json::Value>>> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read --goals '{}'", path.display()))?;
-    let sets: Vec<serde_json::Map<String, serde_json::Value>> = serde_json::from_str(&text)
-        .with_context(|| format!("'{}' must hold a JSON array of goal sets ({{\"task\": goal}})", path.display()))?;
-    if sets.is_empty() {
-        bail!("'{}' holds no goal set", path.display());
-    }
-    Ok(sets)
 }
 
 fn summarise(solves: &[SolveResult]) -> Summary {

@@ -113,7 +113,12 @@ pub const MAX_TIME_LIMIT: f64 = 86_400.0;
 impl GraspConfig {
     /// Reads and checks a scenario file: every number in range, errors naming the key.
     pub fn from_file(file: &Path) -> Result<Self> {
-        let config: GraspConfig = oxotica_problems::config::read_yaml(file)?;
+        Self::from_str(&oxotica_problems::config::read_text(file)?, file)
+    }
+
+    /// [`Self::from_file`] of text already read; `file` names it in errors.
+    pub fn from_str(text: &str, file: &Path) -> Result<Self> {
+        let config: GraspConfig = oxotica_problems::config::parse_yaml(text, file)?;
         config.check().map_err(crate::files::in_file(file))?;
         Ok(config)
     }

@@ -7,9 +7,15 @@ use anyhow::{Context, Result, bail};
 /// Reads the human input: CSV rows `a,b` (a header line is allowed), or, for a `.json` file, an
 /// array of `[a, b]` points.
 pub fn read_input(file: &Path) -> Result<Vec<Vec<f64>>> {
+    let text = std::fs::read_to_string(file).with_context(|| format!("cannot read input '{}'", file.display()))?;
+    parse_input(&text, file)
+}
+
+/// [`read_input`] of text already read; `file` names it in errors and its extension picks
+/// the format.
+pub fn parse_input(text: &str, file: &Path) -> Result<Vec<Vec<f64>>> {
     if file.extension().is_some_and(|e| e == "json") {
-        let text = std::fs::read_to_string(file).with_context(|| format!("cannot read input '{}'", file.display()))?;
-        let points: Vec<[f64; 2]> = serde_json::from_str(&text)
+        let points: Vec<[f64; 2]> = serde_json::from_str(text)
             .with_context(|| format!("'{}' must hold a JSON array of [a, b] points", file.display()))?;
         if let Some(i) = points.iter().position(|p| !p.iter().all(|v| v.is_finite())) {
             bail!("'{}': point {i} is not finite", file.display());
@@ -19,7 +25,7 @@ pub fn read_input(file: &Path) -> Result<Vec<Vec<f64>>> {
         }
         return Ok(points.into_iter().map(|p| p.to_vec()).collect());
     }
-    crate::files::read_csv_rows(file, 2, "a,b")
+    crate::files::parse_csv_rows(text, file, 2, "a,b")
 }
 
 /// The bundled human path, deterministic, shaped like the paper's Fig. 5: a coarse serpentine
