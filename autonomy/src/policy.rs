@@ -115,6 +115,9 @@ pub struct Cycle {
     /// The human input (or the goal shaped from it) was not finite: the last good goal was
     /// kept instead (`phi_t` before any).
     pub input_rejected: bool,
+    /// `phi(x_t)` was undefined or not finite (the nozzle turned away from the wall): the last
+    /// defined task value stands in for it, and the cycle goes on from `x_t`.
+    pub task_value_undefined: bool,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -254,11 +257,24 @@ impl<S: TaskSpace> PolicyLoop<S> {
         let mut x = x0.to_vec();
         self.problem.recent_mut().reset(&x);
         let mut cycles = Vec::with_capacity(max_cycles.min(100_000));
+        let (mut last_phi, mut phi_defined_before) = (vec![0.0; d], false);
         for t in 0..max_cycles {
             self.problem.evaluate(&x, false).map_err(|e| PolicyError::Cycle { t, what: e.to_string() })?;
-            if !self.space.phi(self.problem.kinematics(), &mut phi) {
-                return Err(PolicyError::Cycle { t, what: "the task value is undefined at the current state".into() });
+            // An undefined task value keeps the last defined one (still in `phi`); without one,
+            // at the start, there is nothing to shape the input against.
+            last_phi.copy_from_slice(&phi);
+            let task_value_undefined =
+                !(self.space.phi(self.problem.kinematics(), &mut phi) && phi.iter().all(|v| v.is_finite()));
+            if task_value_undefined {
+                if !phi_defined_before {
+                    return Err(PolicyError::Cycle {
+                        t,
+                        what: "the task value is undefined at the start state".into(),
+                    });
+                }
+                phi.copy_from_slice(&last_phi);
             }
+            phi_defined_before = true;
             if !input.next(t, &phi, context, &mut h) {
                 break;
             }
@@ -299,7 +315,8 @@ impl<S: TaskSpace> PolicyLoop<S> {
             }
             self.problem.recent_mut().push(&x);
             self.problem.evaluate(&x, false).map_err(|e| PolicyError::Cycle { t, what: e.to_string() })?;
-            let defined = self.space.phi(self.problem.kinematics(), &mut reached);
+            let defined =
+                self.space.phi(self.problem.kinematics(), &mut reached) && reached.iter().all(|v| v.is_finite());
             let done = hooks.after_solve(t, &mut self.problem, &reached, context);
             if defined && self.log_history {
                 let sprayed = self.space.task_to_world(&reached);
@@ -323,6 +340,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
                 accepted: usable,
                 history_points,
                 input_rejected,
+                task_value_undefined,
             };
             progress(&cycle);
             cycles.push(cycle);

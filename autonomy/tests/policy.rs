@@ -20,8 +20,12 @@ fn repo(path: &str) -> PathBuf {
 }
 
 /// The tip's position in the plane.
+#[derive(Default)]
 struct TipXy {
     tip: Option<FrameId>,
+    /// Tip x in this band: the task value is undefined (`false`), or NaN with `nan_in_band`.
+    blind_band: Option<(f64, f64)>,
+    nan_in_band: bool,
 }
 
 impl TaskSpace for TipXy {
@@ -35,7 +39,14 @@ impl TaskSpace for TipXy {
     fn phi(&self, kinematics: &Kinematics, out: &mut [f64]) -> bool {
         let p = kinematics.pose(self.tip.unwrap()).translation.vector;
         out.copy_from_slice(&[p.x, p.y]);
-        true
+        match self.blind_band {
+            Some((from, to)) if from < p.x && p.x < to && self.nan_in_band => {
+                out[0] = f64::NAN;
+                true
+            }
+            Some((from, to)) => !(from < p.x && p.x < to),
+            None => true,
+        }
     }
     fn task_to_world(&self, p: &[f64]) -> Point3<f64> {
         Point3::new(p[0], p[1], 0.0)
@@ -64,7 +75,7 @@ fn path(cycles: usize) -> Vec<Vec<f64>> {
 /// Direct control of the tip: the goal of `tip` is the human's point.
 fn direct_loop() -> PolicyLoop<TipXy> {
     let (problem, solver) = problem();
-    PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
+    PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy::default())
         .goal_tasks(&["tip".to_string()])
         .build()
         .unwrap()
@@ -133,7 +144,7 @@ impl InputShaper for Recorder {
 fn the_source_and_the_hooks_share_one_context_and_points_of_the_cycle_replace_the_last() {
     let (problem, solver) = problem();
     let log = Arc::new(Mutex::new(Vec::new()));
-    let mut policy = PolicyLoop::builder(problem, solver, Box::new(Recorder(log.clone())), TipXy { tip: None })
+    let mut policy = PolicyLoop::builder(problem, solver, Box::new(Recorder(log.clone())), TipXy::default())
         .log_history(false)
         .build()
         .unwrap();
@@ -152,7 +163,7 @@ fn the_source_and_the_hooks_share_one_context_and_points_of_the_cycle_replace_th
 #[test]
 fn a_swapped_shaper_starts_over_with_the_visible_history() {
     let (problem, solver) = problem();
-    let mut policy = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
+    let mut policy = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy::default())
         .goal_tasks(&["tip".to_string()])
         .history_delay(2)
         .build()
@@ -171,7 +182,7 @@ fn a_swapped_shaper_starts_over_with_the_visible_history() {
 #[test]
 fn an_unknown_goal_task_is_an_error_at_build() {
     let (problem, solver) = problem();
-    let e = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy { tip: None })
+    let e = PolicyLoop::builder(problem, solver, shaper("Direct"), TipXy::default())
         .goal_tasks(&["nozzle".to_string()])
         .build()
         .err()
@@ -195,4 +206,35 @@ fn a_non_finite_human_input_keeps_the_last_good_goal() {
         assert!(c.x.iter().all(|v| v.is_finite()) && c.accepted, "{c:?}");
     }
     assert!((cycles[4].reached[0] - 0.74).abs() < 1e-4, "tracking resumes: {:?}", cycles[4]);
+}
+
+#[test]
+fn an_undefined_task_value_keeps_the_last_one_and_the_loop_goes_on() {
+    for nan_in_band in [false, true] {
+        let (problem, solver) = problem();
+        // The tip reaches x = 0.72 after cycle 2: phi is undefined at cycle 3 only.
+        let space = TipXy { blind_band: Some((0.715, 0.725)), nan_in_band, ..TipXy::default() };
+        let mut policy = PolicyLoop::builder(problem, solver, shaper("Direct"), space)
+            .goal_tasks(&["tip".to_string()])
+            .build()
+            .unwrap();
+        let start = policy.problem().start().to_vec();
+        let cycles = policy.run(&mut RecordedInput { points: path(6) }, &start, 100, &mut |_| {}).unwrap();
+        let undefined: Vec<bool> = cycles.iter().map(|c| c.task_value_undefined).collect();
+        assert_eq!(undefined, [false, false, false, true, false, false], "nan: {nan_in_band}");
+        assert_eq!(cycles[3].phi, cycles[2].phi, "the last defined task value stands in");
+        assert!(cycles.iter().all(|c| c.goal.iter().all(|v| v.is_finite()) && c.accepted));
+        assert!((cycles[3].reached[0] - 0.73).abs() < 1e-4, "tracking goes on: {:?}", cycles[3]);
+    }
+}
+
+#[test]
+fn an_undefined_task_value_at_the_start_is_an_error() {
+    let (problem, solver) = problem();
+    let space = TipXy { blind_band: Some((-10.0, 10.0)), ..TipXy::default() };
+    let mut policy =
+        PolicyLoop::builder(problem, solver, shaper("Direct"), space).goal_tasks(&["tip".to_string()]).build().unwrap();
+    let start = policy.problem().start().to_vec();
+    let error = policy.run(&mut RecordedInput { points: path(3) }, &start, 100, &mut |_| {}).unwrap_err();
+    assert!(error.to_string().contains("undefined at the start state"), "{error}");
 }

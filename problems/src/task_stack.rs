@@ -8,7 +8,7 @@
 
 use nalgebra::DMatrix;
 use oxotica_core::{EvalContext, Goal, GoalError, Kinematics, Scene, TaskMap, TaskMapError};
-use oxotica_solvers::EvaluationError;
+use oxotica_solvers::{EvaluationError, MAX_DENSE_ENTRIES};
 
 /// Which block of a problem a task belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -190,6 +190,10 @@ impl TaskStack {
         for (task, rows) in self.tasks.iter().zip(self.rows.iter_mut()) {
             *rows = task.map.dim(ctx);
             totals[task.kind as usize] += *rows;
+        }
+        let rows: usize = totals.iter().sum();
+        if rows.saturating_mul(n) > MAX_DENSE_ENTRIES {
+            return Err(EvaluationError::TooLarge { rows, dof: n });
         }
         for (block, &total) in self.blocks.iter_mut().zip(&totals) {
             if block.values.len() != total {

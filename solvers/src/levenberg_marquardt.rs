@@ -28,7 +28,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::problem::Problem;
 use crate::solver::{
-    SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, deadline_after, random_state_within,
+    SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
+    random_state_within,
 };
 
 /// Settings, with the defaults `LevenbergMarquardt` uses when a key is absent.
@@ -145,6 +146,7 @@ impl Solver for LevenbergMarquardt {
     }
 
     fn supports(&self, problem: &dyn Problem) -> Result<(), Unsupported> {
+        check_dense_size("LevenbergMarquardt", problem)?;
         let (eq, ineq) = problem.constraint_blocks();
         if eq || ineq {
             let kinds = match (eq, ineq) {

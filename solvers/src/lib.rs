@@ -10,5 +10,5 @@ pub mod problem;
 pub mod solver;
 pub mod sqp;
 
-pub use problem::{CscView, EvaluationError, Problem, SparseJacobians};
+pub use problem::{CscView, EvaluationError, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, Problem, SparseJacobians};
 pub use solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported};

@@ -84,4 +84,17 @@ pub enum EvaluationError {
     /// A task produced NaN or an infinity.
     #[error("cannot evaluate the problem: task '{task}' ({map}) gave a non-finite value in its row {row}")]
     NonFinite { task: String, map: String, row: usize },
+    /// The dense Jacobian blocks would pass [`MAX_DENSE_ENTRIES`].
+    #[error(
+        "cannot evaluate the problem: its {rows} rows x {dof} joints pass the limit of {MAX_DENSE_ENTRIES} dense Jacobian entries (a shorter history, fewer collision pairs or joints)"
+    )]
+    TooLarge { rows: usize, dof: usize },
 }
+
+/// The most joints a problem may control: the solvers' systems are dense `n x n` (at the
+/// limit, 32 MB each, and a factorisation of some 10^9 operations per iteration).
+pub const MAX_DENSE_VARIABLES: usize = 2000;
+
+/// The most entries the dense Jacobian blocks of a problem may hold together (rows x joints;
+/// 400 MB of doubles).
+pub const MAX_DENSE_ENTRIES: usize = 50_000_000;

@@ -5,7 +5,7 @@ use std::time::Duration;
 
 use serde::Serialize;
 
-use crate::problem::Problem;
+use crate::problem::{MAX_DENSE_VARIABLES, Problem};
 
 /// How a solve ended. A solver that did not converge still returns its best state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -50,6 +50,18 @@ fn seconds<S: serde::Serializer>(d: &Duration, s: S) -> Result<S::Ok, S::Error> 
 pub struct Unsupported {
     pub solver: &'static str,
     pub why: String,
+}
+
+/// Refuses a problem with more joints than the dense systems take ([`MAX_DENSE_VARIABLES`]).
+pub fn check_dense_size(solver: &'static str, problem: &dyn Problem) -> Result<(), Unsupported> {
+    let n = problem.dof();
+    if n > MAX_DENSE_VARIABLES {
+        return Err(Unsupported {
+            solver,
+            why: format!("it controls {n} joints; the dense solvers take at most {MAX_DENSE_VARIABLES}"),
+        });
+    }
+    Ok(())
 }
 
 pub trait Solver: Send {

@@ -41,7 +41,8 @@ use serde::{Deserialize, Serialize};
 use crate::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
 use crate::problem::Problem;
 use crate::solver::{
-    SolveResult, Solver, SolverPlugin, Status, Unsupported, clamp_into, deadline_after, random_state_within,
+    SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
+    random_state_within,
 };
 
 /// Settings, with the defaults used when a key is absent.
@@ -324,8 +325,8 @@ impl Solver for ClarabelSqp {
         "ClarabelSqp"
     }
 
-    fn supports(&self, _problem: &dyn Problem) -> Result<(), Unsupported> {
-        Ok(())
+    fn supports(&self, problem: &dyn Problem) -> Result<(), Unsupported> {
+        check_dense_size("ClarabelSqp", problem)
     }
 
     fn solve(&mut self, problem: &mut dyn Problem, x0: &[f64]) -> SolveResult {
