@@ -22,6 +22,7 @@
 
 pub mod collision;
 pub mod error;
+pub mod files;
 pub mod kinematics;
 pub mod mesh;
 pub mod package;

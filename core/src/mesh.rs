@@ -69,7 +69,7 @@ fn format_of(path: &Path) -> Option<&'static str> {
 pub fn load_mesh(path: &Path) -> Result<MeshData, MeshError> {
     let parse = |e: std::io::Error| MeshError::Parse { path: path.to_path_buf(), message: e.to_string() };
     let format = format_of(path).ok_or_else(|| MeshError::Unsupported { path: path.to_path_buf() })?;
-    let bytes = std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
+    let bytes = crate::files::read_bytes(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
     let loader = mesh_loader::Loader::default().merge_meshes(true);
     let (scene, frame) = match format {
         "stl" => (loader.load_stl_from_slice(&bytes, path).map_err(parse)?, DocumentFrame::default()),

@@ -255,7 +255,7 @@ impl RobotModel {
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
         let path = path.as_ref();
         let text =
-            std::fs::read_to_string(path).map_err(|source| ModelError::Io { path: path.to_path_buf(), source })?;
+            crate::files::read_text(path).map_err(|source| ModelError::Io { path: path.to_path_buf(), source })?;
         Self::parse(&text, Some(path))
     }
 
@@ -317,7 +317,7 @@ impl RobotModel {
     /// unknown link is an error naming the file.
     pub fn with_srdf(mut self, srdf: &Path) -> Result<Self, ModelError> {
         let error = |what: String| ModelError::Srdf { path: srdf.to_path_buf(), what };
-        let text = std::fs::read_to_string(srdf).map_err(|e| error(format!("cannot read: {e}")))?;
+        let text = crate::files::read_text(srdf).map_err(|e| error(format!("cannot read: {e}")))?;
         let doc = roxmltree::Document::parse(&text).map_err(|e| error(e.to_string()))?;
         for pair in doc.root_element().children().filter(|n| n.has_tag_name("disable_collisions")) {
             let link = |attribute: &str| {

@@ -8,7 +8,7 @@ use oxotica_core::ParamError;
 /// CSV rows of `columns` finite numbers (`header` names them in errors); a first line with
 /// letters is a header and is skipped, as are blank and `#` lines.
 pub fn read_csv_rows(file: &Path, columns: usize, header: &str) -> Result<Vec<Vec<f64>>> {
-    let text = std::fs::read_to_string(file).with_context(|| format!("cannot read '{}'", file.display()))?;
+    let text = oxotica_core::files::read_text(file).with_context(|| format!("cannot read '{}'", file.display()))?;
     parse_csv_rows(&text, file, columns, header)
 }
 

@@ -402,5 +402,5 @@ pub fn read_yaml<T: serde::de::DeserializeOwned>(file: &Path) -> Result<T, Confi
 
 /// A config file's text; the error names the file.
 pub fn read_text(file: &Path) -> Result<String, ConfigError> {
-    std::fs::read_to_string(file).map_err(|e| ConfigError::new(file, "", format!("cannot read: {e}")))
+    oxotica_core::files::read_text(file).map_err(|e| ConfigError::new(file, "", format!("cannot read: {e}")))
 }

@@ -154,3 +154,11 @@
   expect: ["unknown task map 'Nope'"]
 - args: [bench, kinematics, --batch, "0"]
   expect: ["--batch", "must be in 1..=100000"]
+
+# Paths that are not regular files: refused before any read (which would never end).
+- args: [solve, /dev/zero]
+  expect: ["/dev/zero", "not a regular file"]
+- args: [kinematics, --urdf, /dev/zero, --frame, a, --q, "0"]
+  expect: ["/dev/zero", "not a regular file"]
+- args: [spray, "{dir}"]
+  expect: ["tests/bad_inputs", "not a regular file"]

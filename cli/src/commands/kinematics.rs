@@ -107,7 +107,8 @@ pub fn parse_q(text: &str) -> Result<Vec<f64>> {
 }
 
 fn read_q_file(path: &Path) -> Result<Vec<Vec<f64>>> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read --q-file '{}'", path.display()))?;
+    let text =
+        oxotica::model::files::read_text(path).with_context(|| format!("cannot read --q-file '{}'", path.display()))?;
     let configurations: Vec<Vec<f64>> = serde_json::from_str(&text).with_context(|| {
         format!("'{}' must hold a JSON array of configurations (arrays of numbers)", path.display())
     })?;

@@ -76,8 +76,8 @@ pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
     let (goals_file, goal_sets) = match &args.goals {
         None => (Path::new("--goals"), vec![GoalSet::new()]),
         Some(path) => {
-            let text =
-                std::fs::read_to_string(path).with_context(|| format!("cannot read --goals '{}'", path.display()))?;
+            let text = oxotica::model::files::read_text(path)
+                .with_context(|| format!("cannot read --goals '{}'", path.display()))?;
             (path.as_path(), parse_goal_sets(&text, path)?)
         }
     };

@@ -7,7 +7,8 @@ use anyhow::{Context, Result, bail};
 /// Reads the human input: CSV rows `a,b` (a header line is allowed), or, for a `.json` file, an
 /// array of `[a, b]` points.
 pub fn read_input(file: &Path) -> Result<Vec<Vec<f64>>> {
-    let text = std::fs::read_to_string(file).with_context(|| format!("cannot read input '{}'", file.display()))?;
+    let text =
+        oxotica_core::files::read_text(file).with_context(|| format!("cannot read input '{}'", file.display()))?;
     parse_input(&text, file)
 }
 
