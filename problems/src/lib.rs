@@ -9,6 +9,7 @@ pub mod compose;
 pub mod config;
 pub mod end_pose;
 pub mod goals;
+pub mod jacobian_suite;
 pub mod task_stack;
 
 pub use compose::{Composed, check_task, compose, load};

@@ -3,10 +3,9 @@
 use std::sync::Arc;
 
 use anyhow::Result;
-use serde::Serialize;
-
 use oxotica::Robot;
-use oxotica::testing::{JACOBIAN_TOLERANCE, check_jacobian};
+use oxotica::problems::jacobian_suite::{MapCheck, check_plugins};
+use oxotica::testing::JACOBIAN_TOLERANCE;
 
 #[derive(Debug, clap::Args)]
 pub struct JacobiansArgs {
@@ -24,21 +23,6 @@ pub struct JacobiansArgs {
     pub json: bool,
 }
 
-/// One map's line of the suite.
-#[derive(Debug, Serialize)]
-pub struct MapCheck {
-    pub map: String,
-    pub rows: usize,
-    pub samples: usize,
-    pub skipped: usize,
-    pub max_abs_error: f64,
-    pub max_rel_error: f64,
-    pub passed: bool,
-    /// Why it failed, when it did.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub failure: Option<String>,
-}
-
 /// Runs the suite on the bundled LWR in the standard test environment.
 pub fn check(args: &JacobiansArgs) -> Result<Vec<MapCheck>> {
     let plugins = match &args.map {
@@ -46,53 +30,7 @@ pub fn check(args: &JacobiansArgs) -> Result<Vec<MapCheck>> {
         None => oxotica::task_map_plugins(),
     };
     let robot = Arc::new(Robot::from_urdf_str(oxotica::KUKA_LWR_URDF)?);
-    let mut checks = Vec::with_capacity(plugins.len());
-    for plugin in plugins {
-        let failed = |failure: String| MapCheck {
-            map: plugin.name.to_string(),
-            rows: 0,
-            samples: args.samples,
-            skipped: 0,
-            max_abs_error: f64::NAN,
-            max_rel_error: f64::NAN,
-            passed: false,
-            failure: Some(failure),
-        };
-        let mut map = match oxotica::problems::config::build_example(plugin) {
-            Ok(map) => map,
-            Err(e) => {
-                checks.push(failed(format!("example params: {e}")));
-                continue;
-            }
-        };
-        let report = match check_jacobian(map.as_mut(), robot.clone(), args.samples, args.seed) {
-            Ok(report) => report,
-            Err(e) => {
-                checks.push(failed(format!("setup: {e}")));
-                continue;
-            }
-        };
-        let passed = report.passed();
-        let failure = (!passed).then(|| match (&report.inconsistencies.first(), &report.worst) {
-            (Some(problem), _) => problem.to_string(),
-            (None, Some(w)) if report.max_rel_error > JACOBIAN_TOLERANCE => format!(
-                "J[{}, {}] = {:e}, finite differences {:e}, at x = {:?}",
-                w.row, w.column, w.analytic, w.numeric, w.state
-            ),
-            _ => format!("{} of {} states skipped as non-differentiable", report.skipped, report.samples),
-        });
-        checks.push(MapCheck {
-            map: plugin.name.to_string(),
-            rows: report.rows,
-            samples: report.samples,
-            skipped: report.skipped,
-            max_abs_error: report.max_abs_error,
-            max_rel_error: report.max_rel_error,
-            passed,
-            failure,
-        });
-    }
-    Ok(checks)
+    Ok(check_plugins(&plugins, robot, args.samples, args.seed))
 }
 
 /// The human-readable table.
