@@ -1,0 +1,57 @@
+//! numpy at the boundary: arrays in (any numeric dtype, any strides: converted, copied where
+//! the layout differs) checked for shape and finiteness with errors naming the argument, and
+//! row-major arrays out.
+
+use nalgebra::{Dim, Isometry3, Matrix, RawStorage};
+use numpy::ndarray::Array2;
+use numpy::{AllowTypeChange, IntoPyArray, PyArray2, PyArrayLike1, PyArrayLike2};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+
+/// A 1-D array of numbers of length `len` (when given), every value finite.
+pub fn vector(obj: &Bound<'_, PyAny>, what: &str, len: Option<usize>) -> PyResult<Vec<f64>> {
+    let array: PyArrayLike1<'_, f64, AllowTypeChange> = obj
+        .extract()
+        .map_err(|_| PyTypeError::new_err(format!("{what} must be a 1-D array or sequence of numbers")))?;
+    let values: Vec<f64> = array.as_array().iter().copied().collect();
+    if let Some(len) = len
+        && values.len() != len
+    {
+        return Err(PyValueError::new_err(format!("{what} has {} values, expected {len}", values.len())));
+    }
+    if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+        return Err(PyValueError::new_err(format!("{what}[{i}] is not finite ({})", values[i])));
+    }
+    Ok(values)
+}
+
+/// A 2-D array of numbers with `cols` columns, every value finite: its rows.
+pub fn rows(obj: &Bound<'_, PyAny>, what: &str, cols: usize) -> PyResult<Vec<Vec<f64>>> {
+    let array: PyArrayLike2<'_, f64, AllowTypeChange> = obj
+        .extract()
+        .map_err(|_| PyTypeError::new_err(format!("{what} must be a 2-D array of numbers (one row per state)")))?;
+    let view = array.as_array();
+    if view.ncols() != cols {
+        return Err(PyValueError::new_err(format!("{what} has {} columns, expected {cols}", view.ncols())));
+    }
+    let rows: Vec<Vec<f64>> = view.rows().into_iter().map(|r| r.iter().copied().collect()).collect();
+    for (i, row) in rows.iter().enumerate() {
+        if let Some(j) = row.iter().position(|v| !v.is_finite()) {
+            return Err(PyValueError::new_err(format!("{what}[{i}, {j}] is not finite ({})", row[j])));
+        }
+    }
+    Ok(rows)
+}
+
+/// A 4x4 homogeneous matrix, row-major.
+pub fn pose_array<'py>(py: Python<'py>, pose: &Isometry3<f64>) -> Bound<'py, PyArray2<f64>> {
+    matrix_array(py, &pose.to_homogeneous())
+}
+
+/// Any nalgebra matrix as a row-major numpy array (nalgebra is column-major: copied).
+pub fn matrix_array<'py, R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+    py: Python<'py>,
+    m: &Matrix<f64, R, C, S>,
+) -> Bound<'py, PyArray2<f64>> {
+    Array2::from_shape_fn((m.nrows(), m.ncols()), |(i, j)| m[(i, j)]).into_pyarray(py)
+}
