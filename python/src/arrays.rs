@@ -4,16 +4,23 @@
 
 use nalgebra::{Dim, Isometry3, Matrix, RawStorage};
 use numpy::ndarray::Array2;
-use numpy::{AllowTypeChange, IntoPyArray, PyArray2, PyArrayLike1, PyArrayLike2};
+use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArrayLike1, PyArrayLike2, PyArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 /// A 1-D array of numbers of length `len` (when given), every value finite.
 pub fn vector(obj: &Bound<'_, PyAny>, what: &str, len: Option<usize>) -> PyResult<Vec<f64>> {
-    let array: PyArrayLike1<'_, f64, AllowTypeChange> = obj
-        .extract()
-        .map_err(|_| PyTypeError::new_err(format!("{what} must be a 1-D array or sequence of numbers")))?;
-    let values: Vec<f64> = array.as_array().iter().copied().collect();
+    // A float64 array is read in place (any strides); anything else goes through numpy's
+    // conversion (lists, integer arrays), which costs a microsecond more.
+    let values: Vec<f64> = match obj.cast::<PyArray1<f64>>() {
+        Ok(array) => array.readonly().as_array().iter().copied().collect(),
+        Err(_) => {
+            let array: PyArrayLike1<'_, f64, AllowTypeChange> = obj
+                .extract()
+                .map_err(|_| PyTypeError::new_err(format!("{what} must be a 1-D array or sequence of numbers")))?;
+            array.as_array().iter().copied().collect()
+        }
+    };
     if let Some(len) = len
         && values.len() != len
     {
