@@ -17,6 +17,7 @@ use crate::config::{
     Config, ConfigError, GoalConfig, MeshPolicy, ProblemType, ShapeConfig, TaskConfig, build_plugin, join_path,
 };
 use crate::end_pose::{EndPoseKind, EndPoseProblem};
+use crate::runtime_maps;
 use crate::task_stack::{ProblemError, Task, TaskKind};
 
 /// A problem ready to solve, with the solver its config names.
@@ -171,8 +172,23 @@ pub fn check_task(entry: &TaskConfig, file: &Path, at: &str) -> Result<(), Confi
 /// the entry (`problem.cost[2].params.frame`). The map is set up by the problem.
 fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Result<Task, ConfigError> {
     let err = |key: &str, message: String| ConfigError::new(file, join_path(at, key), message);
-    let plugin = TaskMapPlugin::find(&entry.map).map_err(|e| err("map", e.message))?;
-    let mut map = build_plugin(plugin, &entry.params).map_err(|e| err(&join_path("params", &e.path), e.message))?;
+    let params_error = |e: oxotica_core::ParamError| err(&join_path("params", &e.path), e.message);
+    let (map_name, mut map) = match TaskMapPlugin::find(&entry.map) {
+        Ok(plugin) => (plugin.name.to_string(), build_plugin(plugin, &entry.params).map_err(params_error)?),
+        Err(e) => match runtime_maps::find(&entry.map) {
+            Some(factory) => {
+                let empty = serde_yaml_ng::Value::Mapping(Default::default());
+                let params = if entry.params.is_null() { &empty } else { &entry.params };
+                (entry.map.clone(), factory(params).map_err(params_error)?)
+            }
+            None => {
+                let runtime = runtime_maps::names();
+                let also =
+                    if runtime.is_empty() { String::new() } else { format!("; run-time maps: {}", runtime.join(", ")) };
+                return Err(err("map", format!("{}{also}", e.message)));
+            }
+        },
+    };
     if let Some(goal) = &entry.goal {
         let isometry;
         let goal = match goal {
@@ -184,7 +200,7 @@ fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Resu
         };
         map.set_goal(goal).map_err(|e| err("goal", e.to_string()))?;
     }
-    Ok(Task::new(entry.task_name(), plugin.name, kind, entry.rho.unwrap_or(1.0), map))
+    Ok(Task::new(entry.task_name(), &map_name, kind, entry.rho.unwrap_or(1.0), map))
 }
 
 /// A mesh file's convex shape, from its name, scale and convexity.

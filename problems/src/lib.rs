@@ -10,6 +10,7 @@ pub mod config;
 pub mod end_pose;
 pub mod goals;
 pub mod jacobian_suite;
+pub mod runtime_maps;
 pub mod task_stack;
 
 pub use compose::{Composed, check_task, compose, load};
