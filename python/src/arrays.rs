@@ -10,17 +10,7 @@ use pyo3::prelude::*;
 
 /// A 1-D array of numbers of length `len` (when given), every value finite.
 pub fn vector(obj: &Bound<'_, PyAny>, what: &str, len: Option<usize>) -> PyResult<Vec<f64>> {
-    // A float64 array is read in place (any strides); anything else goes through numpy's
-    // conversion (lists, integer arrays), which costs a microsecond more.
-    let values: Vec<f64> = match obj.cast::<PyArray1<f64>>() {
-        Ok(array) => array.readonly().as_array().iter().copied().collect(),
-        Err(_) => {
-            let array: PyArrayLike1<'_, f64, AllowTypeChange> = obj
-                .extract()
-                .map_err(|_| PyTypeError::new_err(format!("{what} must be a 1-D array or sequence of numbers")))?;
-            array.as_array().iter().copied().collect()
-        }
-    };
+    let values = vector_unchecked(obj, what)?;
     if let Some(len) = len
         && values.len() != len
     {
@@ -32,8 +22,35 @@ pub fn vector(obj: &Bound<'_, PyAny>, what: &str, len: Option<usize>) -> PyResul
     Ok(values)
 }
 
+/// The numbers of a 1-D array or sequence, whatever their count and values.
+pub fn vector_unchecked(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
+    // A float64 array is read in place (any strides); anything else goes through numpy's
+    // conversion (lists, integer arrays), which costs a microsecond more.
+    let values: Vec<f64> = match obj.cast::<PyArray1<f64>>() {
+        Ok(array) => array.readonly().as_array().iter().copied().collect(),
+        Err(_) => {
+            let array: PyArrayLike1<'_, f64, AllowTypeChange> = obj
+                .extract()
+                .map_err(|_| PyTypeError::new_err(format!("{what} must be a 1-D array or sequence of numbers")))?;
+            array.as_array().iter().copied().collect()
+        }
+    };
+    Ok(values)
+}
+
 /// A 2-D array of numbers with `cols` columns, every value finite: its rows.
 pub fn rows(obj: &Bound<'_, PyAny>, what: &str, cols: usize) -> PyResult<Vec<Vec<f64>>> {
+    let rows = rows_unchecked(obj, what, cols)?;
+    for (i, row) in rows.iter().enumerate() {
+        if let Some(j) = row.iter().position(|v| !v.is_finite()) {
+            return Err(PyValueError::new_err(format!("{what}[{i}, {j}] is not finite ({})", row[j])));
+        }
+    }
+    Ok(rows)
+}
+
+/// The rows of a 2-D array with `cols` columns, whatever their values.
+pub fn rows_unchecked(obj: &Bound<'_, PyAny>, what: &str, cols: usize) -> PyResult<Vec<Vec<f64>>> {
     let array: PyArrayLike2<'_, f64, AllowTypeChange> = obj
         .extract()
         .map_err(|_| PyTypeError::new_err(format!("{what} must be a 2-D array of numbers (one row per state)")))?;
@@ -41,13 +58,7 @@ pub fn rows(obj: &Bound<'_, PyAny>, what: &str, cols: usize) -> PyResult<Vec<Vec
     if view.ncols() != cols {
         return Err(PyValueError::new_err(format!("{what} has {} columns, expected {cols}", view.ncols())));
     }
-    let rows: Vec<Vec<f64>> = view.rows().into_iter().map(|r| r.iter().copied().collect()).collect();
-    for (i, row) in rows.iter().enumerate() {
-        if let Some(j) = row.iter().position(|v| !v.is_finite()) {
-            return Err(PyValueError::new_err(format!("{what}[{i}, {j}] is not finite ({})", row[j])));
-        }
-    }
-    Ok(rows)
+    Ok(view.rows().into_iter().map(|r| r.iter().copied().collect()).collect())
 }
 
 /// A 4x4 homogeneous matrix, row-major.

@@ -9,7 +9,12 @@ create_exception!(_oxotica, OxoticaError, PyException, "Base class of every oxot
 create_exception!(_oxotica, ConfigError, OxoticaError, "A problem or scenario file is invalid (file: key: what).");
 create_exception!(_oxotica, UrdfError, OxoticaError, "A URDF cannot be read or is invalid.");
 create_exception!(_oxotica, KinematicsError, OxoticaError, "An unknown frame or a bad state.");
-create_exception!(_oxotica, ProblemError, OxoticaError, "An unknown task, a bad goal or weight, or an unevaluable state.");
+create_exception!(
+    _oxotica,
+    ProblemError,
+    OxoticaError,
+    "An unknown task, a bad goal or weight, or an unevaluable state."
+);
 create_exception!(_oxotica, ExperimentError, OxoticaError, "An experiment could not run.");
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

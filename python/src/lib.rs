@@ -10,6 +10,7 @@ mod errors;
 mod problem;
 mod registry;
 mod robot;
+mod task_map;
 
 #[pymodule]
 fn _oxotica(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -25,6 +26,9 @@ fn _oxotica(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(registry::check_jacobians, m)?)?;
     m.add_function(wrap_pyfunction!(registry::spray_json, m)?)?;
     m.add_function(wrap_pyfunction!(registry::grasp_json, m)?)?;
+    m.add_function(wrap_pyfunction!(task_map::register_task_map, m)?)?;
+    m.add_function(wrap_pyfunction!(task_map::check_task_map, m)?)?;
+    m.add_class::<task_map::MapContext>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -105,10 +105,13 @@ fn homogeneous(m: &[Vec<f64>]) -> Result<Isometry3<f64>, String> {
 
 /// A goal set from Python: `{task: goal}`, in the dict's order.
 fn goal_set_from(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Vec<(String, StoredGoal)>> {
-    let dict = obj.cast::<PyDict>().map_err(|_| PyTypeError::new_err(format!("goals[{index}] must be a dict {{task: goal}}")))?;
+    let dict = obj
+        .cast::<PyDict>()
+        .map_err(|_| PyTypeError::new_err(format!("goals[{index}] must be a dict {{task: goal}}")))?;
     dict.iter()
         .map(|(k, v)| {
-            let name: String = k.extract().map_err(|_| PyTypeError::new_err(format!("goals[{index}]: task names are strings")))?;
+            let name: String =
+                k.extract().map_err(|_| PyTypeError::new_err(format!("goals[{index}]: task names are strings")))?;
             let goal = goal_from(&v, &format!("goals[{index}]['{name}']"))?;
             Ok((name, goal))
         })
@@ -128,7 +131,20 @@ impl Problem {
         Ok(Problem { source, state: Mutex::new(ProblemState { composed, goals: Vec::new(), rhos: Vec::new() }) })
     }
 
-    fn lock(&self) -> std::sync::MutexGuard<'_, ProblemState> {
+    /// The state, waiting with the GIL released while another thread holds it: a solve holds
+    /// the lock without the GIL, and a Python task map inside it needs the GIL back.
+    fn lock(&self, py: Python<'_>) -> std::sync::MutexGuard<'_, ProblemState> {
+        loop {
+            match self.state.try_lock() {
+                Ok(guard) => return guard,
+                Err(std::sync::TryLockError::Poisoned(p)) => return p.into_inner(),
+                Err(std::sync::TryLockError::WouldBlock) => py.detach(std::thread::yield_now),
+            }
+        }
+    }
+
+    /// The state, from code that runs without the GIL.
+    fn lock_detached(&self) -> std::sync::MutexGuard<'_, ProblemState> {
         self.state.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
     }
 
@@ -138,6 +154,15 @@ impl Problem {
             None => Ok(state.composed.problem.start().to_vec()),
         }
     }
+}
+
+/// Evaluates with Jacobians; a Python map's error joins the problem's message.
+fn evaluate(problem: &mut oxotica::problems::EndPoseProblem, x: &[f64]) -> PyResult<()> {
+    crate::task_map::take_last_error();
+    problem.evaluate(x, true).map_err(|e| match crate::task_map::take_last_error() {
+        Some(map_error) => crate::errors::ProblemError::new_err(format!("{e} ({map_error})")),
+        None => problem_error(e),
+    })
 }
 
 fn solver_named(name: &str, composed: &Composed) -> PyResult<Box<dyn Solver>> {
@@ -157,8 +182,8 @@ impl Problem {
     #[pyo3(signature = (path, solver=None, package_paths=None))]
     fn from_yaml(path: &str, solver: Option<String>, package_paths: Option<Vec<String>>) -> PyResult<Self> {
         let file = std::path::absolute(path).map_err(|e| ConfigError::new_err(format!("{path}: {e}")))?;
-        let text =
-            oxotica::model::files::read_text(&file).map_err(|e| ConfigError::new_err(format!("{path}: cannot read: {e}")))?;
+        let text = oxotica::model::files::read_text(&file)
+            .map_err(|e| ConfigError::new_err(format!("{path}: cannot read: {e}")))?;
         let package_paths = package_paths.unwrap_or_default().into_iter().map(PathBuf::from).collect();
         Self::from_source(ProblemSource { text, file, package_paths, solver })
     }
@@ -174,53 +199,58 @@ impl Problem {
     ) -> PyResult<Self> {
         let dir = std::path::absolute(base_dir).map_err(|e| ConfigError::new_err(format!("{base_dir}: {e}")))?;
         let package_paths = package_paths.unwrap_or_default().into_iter().map(PathBuf::from).collect();
-        Self::from_source(ProblemSource { text: text.to_string(), file: dir.join("<string>.yaml"), package_paths, solver })
+        Self::from_source(ProblemSource {
+            text: text.to_string(),
+            file: dir.join("<string>.yaml"),
+            package_paths,
+            solver,
+        })
     }
 
     /// Number of controlled joints (the length of `x`).
     #[getter]
-    fn dof(&self) -> usize {
-        self.lock().composed.problem.dof()
+    fn dof(&self, py: Python<'_>) -> usize {
+        self.lock(py).composed.problem.dof()
     }
 
     /// The config's start state.
     #[getter]
     fn start<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        self.lock().composed.problem.start().to_vec().into_pyarray(py)
+        self.lock(py).composed.problem.start().to_vec().into_pyarray(py)
     }
 
     /// Lower and upper bounds of `x` (the joint limits; infinite for unconstrained problems).
     #[getter]
     fn bounds<'py>(&self, py: Python<'py>) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
-        let state = self.lock();
+        let state = self.lock(py);
         let (lo, hi) = state.composed.problem.bounds();
         (lo.to_vec().into_pyarray(py), hi.to_vec().into_pyarray(py))
     }
 
     /// The tasks' names, in config order.
     #[getter]
-    fn task_names(&self) -> Vec<String> {
-        self.lock().composed.problem.tasks().iter().map(|t| t.name().to_string()).collect()
+    fn task_names(&self, py: Python<'_>) -> Vec<String> {
+        self.lock(py).composed.problem.tasks().iter().map(|t| t.name().to_string()).collect()
     }
 
     /// The controlled joints' names, in state order.
     #[getter]
-    fn joints(&self) -> Vec<String> {
-        let state = self.lock();
+    fn joints(&self, py: Python<'_>) -> Vec<String> {
+        let state = self.lock(py);
         state.composed.problem.kinematics().robot().controlled_joint_names().into_iter().map(String::from).collect()
     }
 
     /// The registered name of the problem's solver.
     #[getter]
-    fn solver_name(&self) -> String {
-        self.lock().composed.solver_name.clone()
+    fn solver_name(&self, py: Python<'_>) -> String {
+        self.lock(py).composed.solver_name.clone()
     }
 
     /// Sets the goal of task `name`: numbers (a point, a direction, joint values), a 4x4
     /// pose, or `{"position": [...], "rpy" | "quaternion": [...]}`.
-    fn set_goal(&self, name: &str, goal: &Bound<'_, PyAny>) -> PyResult<()> {
+    fn set_goal(&self, py: Python<'_>, name: &str, goal: &Bound<'_, PyAny>) -> PyResult<()> {
         let goal = goal_from(goal, "goal")?;
-        let mut state = self.lock();
+        let mut state = self.lock(py);
         set_goal(&mut state.composed, name, &goal)?;
         state.goals.retain(|(n, _)| n != name);
         state.goals.push((name.to_string(), goal));
@@ -228,8 +258,8 @@ impl Problem {
     }
 
     /// Sets the weight `rho` of cost task `name` (positive, finite).
-    fn set_rho(&self, name: &str, rho: f64) -> PyResult<()> {
-        let mut state = self.lock();
+    fn set_rho(&self, py: Python<'_>, name: &str, rho: f64) -> PyResult<()> {
+        let mut state = self.lock(py);
         state.composed.problem.set_rho(name, rho).map_err(problem_error)?;
         state.rhos.retain(|(n, _)| n != name);
         state.rhos.push((name.to_string(), rho));
@@ -242,20 +272,20 @@ impl Problem {
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
-        let mut state = self.lock();
+        let mut state = self.lock(py);
         let x = vector(x, "x", Some(state.composed.problem.dof()))?;
         let p = &mut state.composed.problem;
-        p.evaluate(&x, true).map_err(problem_error)?;
+        evaluate(p, &x)?;
         Ok((p.cost_residual().to_vec().into_pyarray(py), matrix_array(py, p.cost_jacobian())))
     }
 
     /// Every block at `x`: `cost`, `cost_jacobian`, `equality`, `equality_jacobian`,
     /// `inequality` (feasible where <= 0), `inequality_jacobian`.
     fn evaluate_all<'py>(&self, py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
-        let mut state = self.lock();
+        let mut state = self.lock(py);
         let x = vector(x, "x", Some(state.composed.problem.dof()))?;
         let p = &mut state.composed.problem;
-        p.evaluate(&x, true).map_err(problem_error)?;
+        evaluate(p, &x)?;
         let out = PyDict::new(py);
         out.set_item("cost", p.cost_residual().to_vec().into_pyarray(py))?;
         out.set_item("cost_jacobian", matrix_array(py, p.cost_jacobian()))?;
@@ -270,20 +300,22 @@ impl Problem {
     /// registered solver `solver` at its defaults. The GIL is released while it runs.
     #[pyo3(signature = (x0=None, solver=None))]
     fn solve(&self, py: Python<'_>, x0: Option<&Bound<'_, PyAny>>, solver: Option<&str>) -> PyResult<SolveResult> {
-        let x0 = self.start_or(&self.lock(), x0)?;
+        let x0 = self.start_or(&self.lock(py), x0)?;
         let mut other = match solver {
-            Some(name) => Some(solver_named(name, &self.lock().composed)?),
+            Some(name) => Some(solver_named(name, &self.lock(py).composed)?),
             None => None,
         };
-        let result = py.detach(|| {
-            let mut state = self.lock();
+        let (result, map_error) = py.detach(|| {
+            crate::task_map::take_last_error();
+            let mut state = self.lock_detached();
             let Composed { problem, solver, .. } = &mut state.composed;
-            match other.as_mut() {
+            let result = match other.as_mut() {
                 Some(s) => s.solve(problem, &x0),
                 None => solver.solve(problem, &x0),
-            }
+            };
+            (result, crate::task_map::take_last_error())
         });
-        Ok(SolveResult::from(result))
+        Ok(SolveResult::from(result).with_map_error(map_error))
     }
 
     /// Solves one problem per goal set (`[{task: goal}, ...]`, every set naming the same
@@ -304,7 +336,7 @@ impl Problem {
             .map(|(i, set)| goal_set_from(&set?, i))
             .collect::<PyResult<_>>()?;
         let (x0, base_goals, rhos, tasks) = {
-            let state = self.lock();
+            let state = self.lock(py);
             let tasks: BTreeSet<String> = state.composed.problem.tasks().iter().map(|t| t.name().to_string()).collect();
             (self.start_or(&state, x0)?, state.goals.clone(), state.rhos.clone(), tasks)
         };
@@ -318,7 +350,9 @@ impl Problem {
                     )));
                 }
                 if let Some(unknown) = these.iter().find(|n| !tasks.contains(**n)) {
-                    return Err(PyValueError::new_err(format!("goals[{i}]: no task named '{unknown}'; tasks: {tasks:?}")));
+                    return Err(PyValueError::new_err(format!(
+                        "goals[{i}]: no task named '{unknown}'; tasks: {tasks:?}"
+                    )));
                 }
             }
         }
@@ -358,17 +392,22 @@ impl Problem {
         Ok(results.into_iter().map(SolveResult::from).collect())
     }
 
-    fn __repr__(&self) -> String {
-        let state = self.lock();
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let state = self.lock(py);
         let tasks: Vec<&str> = state.composed.problem.tasks().iter().map(|t| t.name()).collect();
-        format!("Problem(file={:?}, dof={}, tasks={tasks:?}, solver={})", self.source.file, state.composed.problem.dof(), state.composed.solver_name)
+        format!(
+            "Problem(file={:?}, dof={}, tasks={tasks:?}, solver={})",
+            self.source.file,
+            state.composed.problem.dof(),
+            state.composed.solver_name
+        )
     }
 
     /// Pickled by its YAML text and file (for relative paths), solver and package paths, and
     /// the goals and weights set since.
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let restore = py.import("oxotica._oxotica")?.getattr("restore_problem")?;
-        let state = self.lock();
+        let state = self.lock(py);
         let goals: Vec<(String, Vec<f64>, bool)> = state
             .goals
             .iter()
@@ -382,8 +421,8 @@ impl Problem {
             .collect();
         let s = &self.source;
         let paths: Vec<String> = s.package_paths.iter().map(|p| p.display().to_string()).collect();
-        let args =
-            (s.text.clone(), s.file.display().to_string(), s.solver.clone(), paths, goals, state.rhos.clone()).into_pyobject(py)?;
+        let args = (s.text.clone(), s.file.display().to_string(), s.solver.clone(), paths, goals, state.rhos.clone())
+            .into_pyobject(py)?;
         Ok((restore, args))
     }
 }
@@ -406,7 +445,7 @@ pub fn restore_problem(
     };
     let problem = Problem::from_source(source)?;
     {
-        let mut state = problem.lock();
+        let mut state = problem.lock_detached();
         for (name, v, pose) in goals {
             let goal = if pose && v.len() == 7 {
                 let rotation = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(v[6], v[3], v[4], v[5]));
@@ -456,6 +495,18 @@ impl From<oxotica::solvers::SolveResult> for SolveResult {
             reason: r.reason.into_owned(),
             x_values: r.x,
         }
+    }
+}
+
+impl SolveResult {
+    /// A Python task map's error, when one made the solve fail, joins the reason.
+    fn with_map_error(mut self, error: Option<String>) -> Self {
+        if let Some(error) = error
+            && self.status != "Converged"
+        {
+            self.reason = format!("{} ({error})", self.reason);
+        }
+        self
     }
 }
 

@@ -56,12 +56,19 @@ pub fn plugins<'py>(py: Python<'py>, kind: Option<&str>) -> PyResult<Vec<Bound<'
 /// `max_rel_error`, `passed`, `failure`).
 #[pyfunction]
 #[pyo3(signature = (map=None, samples=200, seed=2024))]
-pub fn check_jacobians<'py>(py: Python<'py>, map: Option<&str>, samples: usize, seed: u64) -> PyResult<Vec<Bound<'py, PyDict>>> {
+pub fn check_jacobians<'py>(
+    py: Python<'py>,
+    map: Option<&str>,
+    samples: usize,
+    seed: u64,
+) -> PyResult<Vec<Bound<'py, PyDict>>> {
     if samples == 0 {
         return Err(pyo3::exceptions::PyValueError::new_err("samples must be at least 1"));
     }
     let plugins = match map {
-        Some(name) => vec![oxotica::task_map_plugin(name).map_err(|e| pyo3::exceptions::PyValueError::new_err(e.message))?],
+        Some(name) => {
+            vec![oxotica::task_map_plugin(name).map_err(|e| pyo3::exceptions::PyValueError::new_err(e.message))?]
+        }
         None => oxotica::task_map_plugins(),
     };
     let robot = Arc::new(oxotica::Robot::from_urdf_str(oxotica::KUKA_LWR_URDF).map_err(urdf_error)?);

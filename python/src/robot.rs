@@ -143,7 +143,12 @@ impl Robot {
 
     /// The 6 x n geometric Jacobian of link `frame` at `q`: rows 0-2 linear velocity of the
     /// frame's origin, rows 3-5 angular velocity, both in world coordinates.
-    fn jacobian<'py>(&self, py: Python<'py>, frame: &str, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &str,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         Ok(self.pose_and_jacobian(py, frame, q)?.1)
     }
 
@@ -178,7 +183,12 @@ impl Robot {
     }
 
     /// Jacobians of `frame` at every row of `qs` (k x n): a k x 6 x n array.
-    fn jacobians<'py>(&self, py: Python<'py>, frame: &str, qs: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    fn jacobians<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &str,
+        qs: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let n = self.robot.dof();
         let states = rows(qs, "qs", n)?;
         let mut guard = self.frames.lock().expect("not poisoned");
