@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import json
 import os
-from typing import Any, Dict, List
+from typing import Any, Callable, Dict, List, Optional, Sequence
 
-from ._oxotica import grasp_json, spray_json
+import numpy as np
+
+from ._oxotica import grasp_json, spray_json, spray_loop_json
 
 
 def spray(config: "str | os.PathLike[str]") -> List[Dict[str, Any]]:
@@ -28,4 +30,22 @@ def grasp(config: "str | os.PathLike[str]", trials: int = 5, seed: int = 1) -> L
     return json.loads(grasp_json(os.fspath(config), trials, seed))
 
 
-__all__ = ["grasp", "spray"]
+def spray_loop(
+    config: "str | os.PathLike[str]",
+    mode: str,
+    input: Callable[[int, np.ndarray], Optional[Sequence[float]]],
+    cycles: int = 100_000,
+) -> Dict[str, Any]:
+    """Runs one mode of a spraying scenario with ``input`` as the human: each cycle
+    ``input(t, phi)`` gets the cycle and where the nozzle points now (wall coordinates
+    ``[a, b]``, m) and returns the human's point ``[a, b]``, or ``None`` to stop. The shaper
+    modulates it, the solver tracks it; returns ``{"metrics": {...}, "cycles": [...]}``, each
+    cycle with ``h``, ``phi``, ``u``, ``goal``, ``reached``, ``x``, timings and flags. A NaN from
+    ``input`` is rejected by the loop (the last good goal kept); an exception stops it and is
+    raised here."""
+    if cycles < 1:
+        raise ValueError("cycles must be at least 1")
+    return json.loads(spray_loop_json(os.fspath(config), mode, input, cycles))
+
+
+__all__ = ["grasp", "spray", "spray_loop"]

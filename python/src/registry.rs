@@ -3,6 +3,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
+use numpy::IntoPyArray;
 use oxotica::Plugin;
 use oxotica::problems::config::example_text;
 use oxotica::problems::jacobian_suite::check_plugins;
@@ -115,4 +116,60 @@ pub fn grasp_json(py: Python<'_>, config: &str, trials: usize, seed: u64) -> PyR
         Ok(serde_json::to_string(&summaries)?)
     });
     summaries.map_err(experiment_error)
+}
+
+/// A Python callable as the human: `input(t, phi) -> [a, b]` (wall coordinates, m), or `None`
+/// to stop. An exception stops the loop and is raised again to the caller.
+struct PythonInput {
+    callable: Py<PyAny>,
+    error: Option<PyErr>,
+}
+
+impl oxotica::autonomy::InputSource<()> for PythonInput {
+    fn next(&mut self, t: usize, phi: &[f64], _context: &mut (), h: &mut [f64]) -> bool {
+        Python::attach(|py| {
+            let phi = phi.to_vec().into_pyarray(py);
+            let answer = self.callable.bind(py).call1((t, phi)).and_then(|value| {
+                if value.is_none() {
+                    return Ok(None);
+                }
+                crate::arrays::vector_unchecked(&value, "the input's point").map(Some)
+            });
+            match answer {
+                Ok(Some(point)) if point.len() == h.len() => {
+                    // Non-finite values are the loop's to reject (it keeps the last good goal).
+                    h.copy_from_slice(&point);
+                    true
+                }
+                Ok(Some(point)) => {
+                    self.error = Some(pyo3::exceptions::PyValueError::new_err(format!(
+                        "the input gave {} values at cycle {t}; the wall takes [a, b]",
+                        point.len()
+                    )));
+                    false
+                }
+                Ok(None) => false,
+                Err(e) => {
+                    self.error = Some(e);
+                    false
+                }
+            }
+        })
+    }
+}
+
+/// One mode of a spraying scenario with a Python callable as the human, for at most `cycles`
+/// cycles: `{"metrics": {...}, "cycles": [...]}` as JSON text.
+#[pyfunction]
+pub fn spray_loop_json(py: Python<'_>, config: &str, mode: &str, input: Py<PyAny>, cycles: usize) -> PyResult<String> {
+    let scenario =
+        py.detach(|| oxotica_experiments::spray::Scenario::load(Path::new(config))).map_err(experiment_error)?;
+    let mut source = PythonInput { callable: input, error: None };
+    let run = py.detach(|| scenario.run_mode_with(mode, &mut source, cycles));
+    if let Some(error) = source.error {
+        return Err(error);
+    }
+    let run = run.map_err(experiment_error)?;
+    let out = serde_json::json!({"metrics": run.metrics, "cycles": run.cycles});
+    Ok(out.to_string())
 }

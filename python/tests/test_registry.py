@@ -42,3 +42,34 @@ def test_the_grasping_experiment_returns_each_modes_summary(root):
     assert all(s["trials"] == 1 for s in summaries)
     with pytest.raises(ValueError, match="trials must be at least 1"):
         oxotica.experiments.grasp(root / "configs/scenarios/grasp.yaml", trials=0)
+
+
+def test_the_spraying_loop_driven_from_python(root):
+    seen = []
+
+    def stroke(t, phi):
+        seen.append(phi.copy())
+        return None if t == 40 else [0.2 + 0.01 * t, 0.4]
+
+    run = oxotica.experiments.spray_loop(root / "tests/data/spray_short.yaml", "direct", stroke)
+    cycles = run["cycles"]
+    assert len(cycles) == 40 and len(seen) == 41
+    assert all(c["accepted"] for c in cycles)
+    # Direct control tracks the person's point; phi is where the nozzle pointed before the cycle.
+    assert max(abs(c["reached"][0] - c["h"][0]) + abs(c["reached"][1] - c["h"][1]) for c in cycles[5:]) < 0.004
+    assert abs(seen[10][0] - cycles[9]["reached"][0]) < 1e-9
+    assert run["metrics"]["mode"] == "direct" and run["metrics"]["cycles"] == 40
+    shaped = oxotica.experiments.spray_loop(root / "tests/data/spray_short.yaml", "modulation_kernel", stroke, cycles=10)
+    assert len(shaped["cycles"]) == 10
+
+    def broken(t, phi):
+        raise KeyError("the person left")
+
+    with pytest.raises(KeyError, match="the person left"):
+        oxotica.experiments.spray_loop(root / "tests/data/spray_short.yaml", "direct", broken)
+    with pytest.raises(ValueError, match="gave 3 values"):
+        oxotica.experiments.spray_loop(root / "tests/data/spray_short.yaml", "direct", lambda t, phi: [0.1, 0.2, 0.3])
+    with pytest.raises(oxotica.ExperimentError, match="no mode named 'manual'; modes: direct"):
+        oxotica.experiments.spray_loop(root / "tests/data/spray_short.yaml", "manual", stroke)
+    nan = oxotica.experiments.spray_loop(root / "tests/data/spray_short.yaml", "direct", lambda t, phi: [float("nan"), 0.4], cycles=3)
+    assert [c["input_rejected"] for c in nan["cycles"]] == [True, True, True]

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
-use oxotica_autonomy::{Cycle, InputShaperPlugin, PolicyLoop, RecordedInput};
+use oxotica_autonomy::{Cycle, InputShaperPlugin, InputSource, PolicyLoop, RecordedInput};
 use oxotica_problems::config::{Config, PluginConfig};
 
 use super::config::SprayConfig;
@@ -48,6 +48,21 @@ impl Scenario {
         Ok(Scenario { file: file.to_path_buf(), config, input, problem_file, problem })
     }
 
+    /// The policy loop of `shaper` on `problem` over the wall, and its start state.
+    fn policy(&self, problem: &Config, shaper: &PluginConfig, label: &str) -> Result<(PolicyLoop<Wall>, Vec<f64>)> {
+        let composed = oxotica_problems::compose(problem.clone(), &self.problem_file)?;
+        let (_, shaper) = shaper.build::<InputShaperPlugin>().map_err(|e| {
+            anyhow::anyhow!("{}: mode '{label}': shaper.{}: {}", self.file.display(), e.path, e.message)
+        })?;
+        let wall = Wall::new(&self.config.wall, &self.config.nozzle_frame)?;
+        let start = composed.problem.start().to_vec();
+        let policy = PolicyLoop::builder(composed.problem, composed.solver, shaper, wall)
+            .goal_tasks(&self.config.goal_tasks)
+            .history_delay(self.config.history_delay)
+            .build()?;
+        Ok((policy, start))
+    }
+
     /// Runs the policy loop over the whole input with `shaper` on `problem`.
     pub fn run_mode(
         &self,
@@ -56,20 +71,35 @@ impl Scenario {
         label: &str,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Vec<Cycle>> {
-        let composed = oxotica_problems::compose(problem.clone(), &self.problem_file)?;
-        let (_, shaper) = shaper.build::<InputShaperPlugin>().map_err(|e| {
-            anyhow::anyhow!("{}: mode '{label}': shaper.{}: {}", self.file.display(), e.path, e.message)
-        })?;
-        let wall = Wall::new(&self.config.wall, &self.config.nozzle_frame)?;
-        let start = composed.problem.start().to_vec();
-        let config = &self.config;
-        let mut policy = PolicyLoop::builder(composed.problem, composed.solver, shaper, wall)
-            .goal_tasks(&config.goal_tasks)
-            .history_delay(config.history_delay)
-            .build()?;
-        let mut source = RecordedInput { points: self.input.clone() };
+        let (mut policy, start) = self.policy(problem, shaper, label)?;
         let total = self.input.len();
-        Ok(policy.run(&mut source, &start, total, &mut |c| progress(c.t + 1, total))?)
+        let mut input = RecordedInput { points: self.input.clone() };
+        Ok(policy.run(&mut input, &start, total, &mut |c| progress(c.t + 1, total))?)
+    }
+
+    /// Runs mode `mode` (a name of the scenario's `modes`) for at most `cycles` cycles with
+    /// the human input from `input` (a live source: a person, a script) instead of the file's.
+    pub fn run_mode_with(&self, mode: &str, input: &mut dyn InputSource<()>, cycles: usize) -> Result<ModeRun> {
+        let Some(m) = self.config.modes.iter().find(|m| m.name == mode) else {
+            let names: Vec<&str> = self.config.modes.iter().map(|m| m.name.as_str()).collect();
+            bail!("{}: no mode named '{mode}'; modes: {}", self.file.display(), names.join(", "));
+        };
+        let (mut policy, start) = self.policy(&self.problem, &m.shaper, mode)?;
+        let cycles = policy.run(input, &start, cycles, &mut |_| {})?;
+        // The nominal layer is the file input's: the same yardstick for every run of the scenario.
+        Ok(self.scored(mode, cycles))
+    }
+
+    /// A mode's cycles with their deposition and metrics.
+    pub fn scored(&self, mode: &str, cycles: Vec<Cycle>) -> ModeRun {
+        let config = &self.config;
+        let mut deposition = Deposition::new(config.wall.size, &config.deposition);
+        for c in &cycles {
+            deposition.deposit(&c.reached);
+        }
+        let layer = nominal_layer(deposition.sigma, mean_step(&self.input));
+        let metrics = metrics(mode, &cycles, &deposition, &config.target_area, layer);
+        ModeRun { metrics, cycles, deposition }
     }
 }
 
@@ -94,19 +124,11 @@ fn check_against_problem(file: &Path, config: &SprayConfig, problem: &Config, pr
 /// Runs every mode of a scenario file on its input.
 pub fn run(file: &Path, progress: &mut dyn FnMut(&str, usize, usize)) -> Result<(Scenario, Vec<ModeRun>)> {
     let scenario = Scenario::load(file)?;
-    let config = &scenario.config;
-    let layer_step = mean_step(&scenario.input);
-    let mut runs = Vec::with_capacity(config.modes.len());
-    for mode in &config.modes {
+    let mut runs = Vec::with_capacity(scenario.config.modes.len());
+    for mode in &scenario.config.modes {
         let cycles = scenario
             .run_mode(&scenario.problem, &mode.shaper, &mode.name, &mut |t, total| progress(&mode.name, t, total))?;
-        let mut deposition = Deposition::new(config.wall.size, &config.deposition);
-        for c in &cycles {
-            deposition.deposit(&c.reached);
-        }
-        let layer = nominal_layer(deposition.sigma, layer_step);
-        let metrics = metrics(&mode.name, &cycles, &deposition, &config.target_area, layer);
-        runs.push(ModeRun { metrics, cycles, deposition });
+        runs.push(scenario.scored(&mode.name, cycles));
     }
     Ok((scenario, runs))
 }
