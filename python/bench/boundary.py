@@ -19,6 +19,7 @@ import os
 import statistics
 import sys
 import time
+import timeit
 from pathlib import Path
 
 import numpy as np
@@ -28,15 +29,10 @@ import oxotica
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def per_call(fn, calls: int, reps: int) -> float:
-    """Median over `reps` batches of the seconds per call."""
-    samples = []
-    for _ in range(reps):
-        start = time.perf_counter()
-        for _ in range(calls):
-            fn()
-        samples.append((time.perf_counter() - start) / calls)
-    return statistics.median(samples)
+def per_call(stmt: str, names: dict, calls: int, reps: int) -> float:
+    """Median over `reps` batches of the seconds per call of `stmt` (timeit: no wrapper call
+    is timed with it)."""
+    return statistics.median(t / calls for t in timeit.repeat(stmt, globals=names, number=calls, repeat=reps))
 
 
 def main() -> None:
@@ -62,18 +58,18 @@ def main() -> None:
         rust.append(batch_rust / 200)
     solve_overhead, solve_rust = statistics.median(overheads), statistics.median(rust)
 
-    x = problem.start
-    evaluate = per_call(lambda: problem.evaluate(x), 2000, args.reps)
-    fk_j = per_call(lambda: robot.pose_and_jacobian("lwr_flange", q), 5000, args.reps)
-    qs = robot.random_states(1000, seed=4)
-    fk_j_batch = per_call(lambda: robot.jacobians("lwr_flange", qs), 5, args.reps) / 1000
-    pose_batch = per_call(lambda: robot.poses("lwr_flange", qs), 5, args.reps) / 1000
+    names = {"problem": problem, "robot": robot, "q": q, "x": problem.start, "qs": robot.random_states(1000, seed=4)}
+    evaluate = per_call("problem.evaluate(x)", names, 2000, args.reps)
+    fk_j = per_call("robot.pose_and_jacobian('lwr_flange', q)", names, 5000, args.reps)
+    fk_j_batch = per_call("robot.jacobians('lwr_flange', qs)", names, 5, args.reps) / 1000
+    pose_batch = per_call("robot.poses('lwr_flange', qs)", names, 5, args.reps) / 1000
 
     goals = [{"reach": {"position": robot.pose("lwr_grasp_frame", s)[:3, 3], "quaternion": [0, 0, 0, 1]}} for s in robot.random_states(400, seed=6)]
     cores = os.cpu_count() or 1
     rates = {}
     for threads in sorted({1, cores}):
-        wall = per_call(lambda: problem.solve_many(goals, threads=threads), 1, max(3, args.reps // 3))
+        names.update(goals=goals, threads=threads)
+        wall = per_call("problem.solve_many(goals, threads=threads)", names, 1, max(5, args.reps // 3))
         rates[threads] = len(goals) / wall
 
     report = {

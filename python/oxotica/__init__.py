@@ -18,6 +18,7 @@ from ._oxotica import (
     ConfigError,
     MapContext,
     ExperimentError,
+    InputShaper,
     KinematicsError,
     OxoticaError,
     Problem,
@@ -86,6 +87,7 @@ def check_task_map(map: TaskMap, samples: int = 200, seed: int = 2024, urdf: Opt
 __all__ = [
     "ConfigError",
     "ExperimentError",
+    "InputShaper",
     "KinematicsError",
     "MapContext",
     "TaskMap",

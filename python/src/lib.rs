@@ -10,6 +10,7 @@ mod errors;
 mod problem;
 mod registry;
 mod robot;
+mod shaper;
 mod task_map;
 
 #[pymodule]
@@ -20,6 +21,7 @@ fn _oxotica(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<robot::Robot>()?;
     m.add_class::<problem::Problem>()?;
     m.add_class::<problem::SolveResult>()?;
+    m.add_class::<shaper::InputShaper>()?;
     m.add_function(wrap_pyfunction!(robot::restore_robot, m)?)?;
     m.add_function(wrap_pyfunction!(problem::restore_problem, m)?)?;
     m.add_function(wrap_pyfunction!(registry::plugins, m)?)?;

@@ -1,5 +1,7 @@
 """The plugin registry, the finite-difference suite and the experiments from Python."""
 
+import numpy as np
+
 import oxotica
 import pytest
 
@@ -73,3 +75,26 @@ def test_the_spraying_loop_driven_from_python(root):
         oxotica.experiments.spray_loop(root / "tests/data/spray_short.yaml", "manual", stroke)
     nan = oxotica.experiments.spray_loop(root / "tests/data/spray_short.yaml", "direct", lambda t, phi: [float("nan"), 0.4], cycles=3)
     assert [c["input_rejected"] for c in nan["cycles"]] == [True, True, True]
+
+
+def test_input_shapers_from_python():
+    direct = oxotica.InputShaper("Direct", 2)
+    np.testing.assert_allclose(direct.shape([0.5, 0.4], [0.3, 0.1]), [0.2, 0.3])
+    params = {"alpha_h": 1.0, "alpha_a": 0.15, "beta": {"kernel": {"gain": -1.0, "radius": 0.1}}}
+    shaper = oxotica.InputShaper("Modulation", 2, params)
+    free = shaper.shape([0.5, 0.4], [0.45, 0.4])
+    for a in np.linspace(0.45, 0.55, 11):
+        shaper.observe([a, 0.42])  # sprayed just above the path
+    pushed = shaper.shape([0.5, 0.4], [0.45, 0.4])
+    assert pushed[1] < free[1] - 1e-3, (free, pushed)  # pushed away from the sprayed points
+    shaper.reset()
+    np.testing.assert_allclose(shaper.shape([0.5, 0.4], [0.45, 0.4]), free)
+    shaper.set_current(np.zeros((0, 2)))
+    with pytest.raises(oxotica.ConfigError, match="unknown input shaper 'Magic'"):
+        oxotica.InputShaper("Magic", 2)
+    with pytest.raises(oxotica.ConfigError, match="params.alpha_a: must be positive"):
+        oxotica.InputShaper("Modulation", 2, dict(params, alpha_a=-1.0))
+    with pytest.raises(oxotica.ConfigError, match="missing field `beta`"):
+        oxotica.InputShaper("Modulation", 2, {"alpha_a": 0.1})
+    with pytest.raises(ValueError, match="h has 3 values, expected 2"):
+        direct.shape([0, 0, 0], [0, 0])
