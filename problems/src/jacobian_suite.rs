@@ -37,7 +37,7 @@ pub fn check_plugins(
         let failed = |failure: String| MapCheck {
             map: plugin.name.to_string(),
             rows: 0,
-            samples: samples,
+            samples,
             skipped: 0,
             max_abs_error: f64::NAN,
             max_rel_error: f64::NAN,

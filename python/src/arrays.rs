@@ -8,6 +8,10 @@ use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArrayLike1, PyAr
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
+/// A float64 vector and matrix handed to Python.
+pub type NpVector<'py> = Bound<'py, PyArray1<f64>>;
+pub type NpMatrix<'py> = Bound<'py, PyArray2<f64>>;
+
 /// A 1-D array of numbers of length `len` (when given), every value finite.
 pub fn vector(obj: &Bound<'_, PyAny>, what: &str, len: Option<usize>) -> PyResult<Vec<f64>> {
     let values = vector_unchecked(obj, what)?;

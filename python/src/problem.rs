@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::sync::Mutex;
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
-use numpy::{IntoPyArray, PyArray1, PyArray2};
+use numpy::{IntoPyArray, PyArray1};
 use oxotica::model::Goal;
 use oxotica::problems::{Composed, Config, compose};
 use oxotica::solvers::{Problem as _, Solver, SolverPlugin};
@@ -15,7 +15,7 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
-use crate::arrays::{matrix_array, vector};
+use crate::arrays::{NpMatrix, NpVector, matrix_array, vector};
 use crate::errors::{ConfigError, config_error, problem_error};
 
 /// A goal as set from Python, kept to rebuild a pickled problem.
@@ -267,11 +267,7 @@ impl Problem {
     }
 
     /// The stacked, weighted cost residual `phi` (sqrt(rho_i) phi_i) and its Jacobian at `x`.
-    fn evaluate<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn evaluate<'py>(&self, py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<(NpVector<'py>, NpMatrix<'py>)> {
         let mut state = self.lock(py);
         let x = vector(x, "x", Some(state.composed.problem.dof()))?;
         let p = &mut state.composed.problem;

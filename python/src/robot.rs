@@ -11,7 +11,7 @@ use oxotica::model::{FrameId, FrameRequest, Kinematics, RobotModel};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::arrays::{matrix_array, pose_array, rows, vector};
+use crate::arrays::{NpMatrix, matrix_array, pose_array, rows, vector};
 use crate::errors::{kinematics_error, urdf_error};
 
 /// What the robot was built from: enough to build it again (pickling).
@@ -136,7 +136,7 @@ impl Robot {
     /// The 4x4 pose of link `frame` in the world at state `q`.
     fn pose<'py>(&self, py: Python<'py>, frame: &str, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let q = self.state(q)?;
-        let mut frames = self.frames.lock().expect("not poisoned");
+        let mut frames = self.frames.lock().unwrap_or_else(|p| p.into_inner());
         let id = frames.at(frame, &q)?;
         Ok(pose_array(py, frames.kinematics.pose(id)))
     }
@@ -158,9 +158,9 @@ impl Robot {
         py: Python<'py>,
         frame: &str,
         q: &Bound<'py, PyAny>,
-    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+    ) -> PyResult<(NpMatrix<'py>, NpMatrix<'py>)> {
         let q = self.state(q)?;
-        let mut guard = self.frames.lock().expect("not poisoned");
+        let mut guard = self.frames.lock().unwrap_or_else(|p| p.into_inner());
         let frames = &mut *guard;
         let id = frames.at(frame, &q)?;
         frames.kinematics.jacobian(id, &mut frames.jacobian);
@@ -170,7 +170,7 @@ impl Robot {
     /// Poses of `frame` at every row of `qs` (k x n): a k x 4 x 4 array.
     fn poses<'py>(&self, py: Python<'py>, frame: &str, qs: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let states = rows(qs, "qs", self.robot.dof())?;
-        let mut frames = self.frames.lock().expect("not poisoned");
+        let mut frames = self.frames.lock().unwrap_or_else(|p| p.into_inner());
         let mut out = Array3::zeros((states.len(), 4, 4));
         for (k, q) in states.iter().enumerate() {
             let id = frames.at(frame, q)?;
@@ -191,7 +191,7 @@ impl Robot {
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let n = self.robot.dof();
         let states = rows(qs, "qs", n)?;
-        let mut guard = self.frames.lock().expect("not poisoned");
+        let mut guard = self.frames.lock().unwrap_or_else(|p| p.into_inner());
         let frames = &mut *guard;
         let mut out = Array3::zeros((states.len(), 6, n));
         for (k, q) in states.iter().enumerate() {

@@ -41,20 +41,20 @@ impl InputShaper {
 
     /// Starts over: no environment points.
     fn reset(&self) {
-        self.shaper.lock().expect("not poisoned").reset(self.dim);
+        self.shaper.lock().unwrap_or_else(|p| p.into_inner()).reset(self.dim);
     }
 
     /// A history point became visible (`dim` values).
     fn observe(&self, point: &Bound<'_, PyAny>) -> PyResult<()> {
         let point = vector(point, "point", Some(self.dim))?;
-        self.shaper.lock().expect("not poisoned").observe(&point);
+        self.shaper.lock().unwrap_or_else(|p| p.into_inner()).observe(&point);
         Ok(())
     }
 
     /// This cycle's environment points (k x dim), replacing the last cycle's.
     fn set_current(&self, points: &Bound<'_, PyAny>) -> PyResult<()> {
         let flat: Vec<f64> = rows(points, "points", self.dim)?.into_iter().flatten().collect();
-        self.shaper.lock().expect("not poisoned").set_current(&flat);
+        self.shaper.lock().unwrap_or_else(|p| p.into_inner()).set_current(&flat);
         Ok(())
     }
 
@@ -68,7 +68,7 @@ impl InputShaper {
         let h = vector(h, "h", Some(self.dim))?;
         let phi = vector(phi, "phi", Some(self.dim))?;
         let mut u = vec![0.0; self.dim];
-        self.shaper.lock().expect("not poisoned").shape(&h, &phi, &mut u);
+        self.shaper.lock().unwrap_or_else(|p| p.into_inner()).shape(&h, &phi, &mut u);
         Ok(u.into_pyarray(py))
     }
 }
