@@ -64,7 +64,8 @@ def main() -> None:
     fk_j_batch = per_call("robot.jacobians('lwr_flange', qs)", names, 5, args.reps) / 1000
     pose_batch = per_call("robot.poses('lwr_flange', qs)", names, 5, args.reps) / 1000
 
-    goals = [{"reach": {"position": robot.pose("lwr_grasp_frame", s)[:3, 3], "quaternion": [0, 0, 0, 1]}} for s in robot.random_states(400, seed=6)]
+    # Reachable pose targets (the grasp frame at random states), as in `oxotica bench ik`.
+    goals = [{"reach": robot.pose("lwr_grasp_frame", s)} for s in robot.random_states(2000, seed=6)]
     cores = os.cpu_count() or 1
     rates = {}
     for threads in sorted({1, cores}):

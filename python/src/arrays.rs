@@ -3,8 +3,7 @@
 //! row-major arrays out.
 
 use nalgebra::{Dim, Isometry3, Matrix, RawStorage};
-use numpy::ndarray::Array2;
-use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArrayLike1, PyArrayLike2, PyArrayMethods};
+use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayLike2, PyArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -31,7 +30,9 @@ pub fn vector_unchecked(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>
     // A float64 array is read in place (any strides); anything else goes through numpy's
     // conversion (lists, integer arrays), which costs a microsecond more.
     let values: Vec<f64> = match obj.cast::<PyArray1<f64>>() {
-        Ok(array) => array.readonly().as_array().iter().copied().collect(),
+        // SAFETY: read and copied at once with the GIL held, so no Python code can write to
+        // the array meanwhile (this skips the borrow registry of `readonly`, ~0.3 us a call).
+        Ok(array) => unsafe { array.as_array() }.iter().copied().collect(),
         Err(_) => {
             let array: PyArrayLike1<'_, f64, AllowTypeChange> = obj
                 .extract()
@@ -75,5 +76,13 @@ pub fn matrix_array<'py, R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
     py: Python<'py>,
     m: &Matrix<f64, R, C, S>,
 ) -> Bound<'py, PyArray2<f64>> {
-    Array2::from_shape_fn((m.nrows(), m.ncols()), |(i, j)| m[(i, j)]).into_pyarray(py)
+    let out = PyArray2::<f64>::zeros(py, [m.nrows(), m.ncols()], false);
+    // SAFETY: the array was just created, C-contiguous, and no one else holds it yet.
+    let data = unsafe { out.as_slice_mut() }.expect("a new array is contiguous");
+    for i in 0..m.nrows() {
+        for j in 0..m.ncols() {
+            data[i * m.ncols() + j] = m[(i, j)];
+        }
+    }
+    out
 }

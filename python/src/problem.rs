@@ -357,8 +357,10 @@ impl Problem {
             .clamp(1, sets.len().max(1));
         let source = self.source.clone();
         let results = py.detach(|| -> PyResult<Vec<oxotica::solvers::SolveResult>> {
-            let chunk = sets.len().div_ceil(threads).max(1);
-            let worker = |sets: &[Vec<(String, StoredGoal)>]| -> PyResult<Vec<oxotica::solvers::SolveResult>> {
+            // Sets are handed out one at a time (solve times differ by orders of magnitude
+            // between a target reached at once and one that exhausts its restarts).
+            let next = std::sync::atomic::AtomicUsize::new(0);
+            let worker = || -> PyResult<Vec<(usize, oxotica::solvers::SolveResult)>> {
                 let mut composed = source.compose()?;
                 for (name, goal) in &base_goals {
                     set_goal(&mut composed, name, goal)?;
@@ -366,23 +368,25 @@ impl Problem {
                 for (name, rho) in &rhos {
                     composed.problem.set_rho(name, *rho).map_err(problem_error)?;
                 }
-                let mut out = Vec::with_capacity(sets.len());
-                for set in sets {
+                let mut out = Vec::new();
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(set) = sets.get(i) else { return Ok(out) };
                     for (name, goal) in set {
                         set_goal(&mut composed, name, goal)?;
                     }
                     let Composed { problem, solver, .. } = &mut composed;
-                    out.push(solver.solve(problem, &x0));
+                    out.push((i, solver.solve(problem, &x0)));
                 }
-                Ok(out)
             };
             std::thread::scope(|scope| {
-                let handles: Vec<_> = sets.chunks(chunk).map(|part| scope.spawn(move || worker(part))).collect();
+                let handles: Vec<_> = (0..threads).map(|_| scope.spawn(worker)).collect();
                 let mut all = Vec::with_capacity(sets.len());
                 for handle in handles {
                     all.extend(handle.join().map_err(|_| problem_error(std::fmt::Error))??);
                 }
-                Ok(all)
+                all.sort_by_key(|(i, _)| *i);
+                Ok(all.into_iter().map(|(_, r)| r).collect())
             })
         })?;
         Ok(results.into_iter().map(SolveResult::from).collect())
