@@ -61,6 +61,8 @@ def main() -> None:
     names = {"problem": problem, "robot": robot, "q": q, "x": problem.start, "qs": robot.random_states(1000, seed=4)}
     evaluate = per_call("problem.evaluate(x)", names, 2000, args.reps)
     fk_j = per_call("robot.pose_and_jacobian('lwr_flange', q)", names, 5000, args.reps)
+    names.update(P=np.empty((4, 4)), J=np.empty((6, robot.dof)))
+    fk_j_into = per_call("robot.pose_and_jacobian_into('lwr_flange', q, P, J)", names, 5000, args.reps)
     fk_j_batch = per_call("robot.jacobians('lwr_flange', qs)", names, 5, args.reps) / 1000
     pose_batch = per_call("robot.poses('lwr_flange', qs)", names, 5, args.reps) / 1000
 
@@ -78,6 +80,7 @@ def main() -> None:
         "solve_python_overhead_us": solve_overhead * 1e6,
         "evaluate_us": evaluate * 1e6,
         "fk_jacobian_us": fk_j * 1e6,
+        "fk_jacobian_into_us": fk_j_into * 1e6,
         "fk_jacobian_batch_us_per_state": fk_j_batch * 1e6,
         "pose_batch_us_per_state": pose_batch * 1e6,
         "solve_many_per_s": {str(k): v for k, v in rates.items()},
@@ -90,7 +93,7 @@ def main() -> None:
         return
     print(f"solve: Rust {report['solve_rust_us']:.1f} us, Python boundary +{report['solve_python_overhead_us']:.2f} us per solve")
     print(f"evaluate (phi, J): {report['evaluate_us']:.2f} us per call")
-    print(f"FK+J one frame: {report['fk_jacobian_us']:.2f} us per call, batch {report['fk_jacobian_batch_us_per_state']:.2f} us per state (poses only {report['pose_batch_us_per_state']:.2f})")
+    print(f"FK+J one frame: {report['fk_jacobian_us']:.2f} us per call, into the caller's arrays {report['fk_jacobian_into_us']:.2f} us, batch {report['fk_jacobian_batch_us_per_state']:.2f} us per state (poses only {report['pose_batch_us_per_state']:.2f})")
     print("solve_many: " + ", ".join(f"{k} thread(s) {v:.0f} solves/s" for k, v in rates.items()) + f", speed-up {report['solve_many_speedup']:.2f}x on {cores} cores")
 
 

@@ -42,6 +42,8 @@ class Robot:
     def jacobian(self, frame: str, q: ArrayLike) -> FloatArray:
         """6 x n geometric Jacobian of ``frame`` at ``q``: [linear; angular], world frame."""
     def pose_and_jacobian(self, frame: str, q: ArrayLike) -> Tuple[FloatArray, FloatArray]: ...
+    def pose_and_jacobian_into(self, frame: str, q: ArrayLike, pose: FloatArray, jacobian: FloatArray) -> None:
+        """Writes into the caller's float64 C-contiguous 4x4 and 6 x n arrays: no array is created."""
     def poses(self, frame: str, qs: ArrayLike) -> FloatArray:
         """k x 4 x 4 poses at the k rows of ``qs``."""
     def jacobians(self, frame: str, qs: ArrayLike) -> FloatArray:

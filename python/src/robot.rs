@@ -6,8 +6,9 @@ use std::sync::{Arc, Mutex};
 
 use nalgebra::Matrix6xX;
 use numpy::ndarray::{Array2, Array3};
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyUntypedArrayMethods};
 use oxotica::model::{FrameId, FrameRequest, Kinematics, RobotModel};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -165,6 +166,46 @@ impl Robot {
         let id = frames.at(frame, &q)?;
         frames.kinematics.jacobian(id, &mut frames.jacobian);
         Ok((pose_array(py, frames.kinematics.pose(id)), matrix_array(py, &frames.jacobian)))
+    }
+
+    /// [`Robot::pose_and_jacobian`] written into the caller's float64 C-contiguous arrays
+    /// `pose` (4 x 4) and `jacobian` (6 x n): no array is created (for tight loops).
+    fn pose_and_jacobian_into<'py>(
+        &self,
+        frame: &str,
+        q: &Bound<'py, PyAny>,
+        pose: &Bound<'py, PyArray2<f64>>,
+        jacobian: &Bound<'py, PyArray2<f64>>,
+    ) -> PyResult<()> {
+        let n = self.robot.dof();
+        if pose.shape() != [4, 4] || jacobian.shape() != [6, n] {
+            return Err(PyValueError::new_err(format!(
+                "pose must be 4 x 4 and jacobian 6 x {n}, got {:?} and {:?}",
+                pose.shape(),
+                jacobian.shape()
+            )));
+        }
+        let q = self.state(q)?;
+        let mut guard = self.frames.lock().unwrap_or_else(|p| p.into_inner());
+        let frames = &mut *guard;
+        let id = frames.at(frame, &q)?;
+        frames.kinematics.jacobian(id, &mut frames.jacobian);
+        let m = frames.kinematics.pose(id).to_homogeneous();
+        let bad = || PyValueError::new_err("pose and jacobian must be C-contiguous, writeable float64 arrays");
+        let (mut pose, mut jacobian) =
+            (pose.try_readwrite().map_err(|_| bad())?, jacobian.try_readwrite().map_err(|_| bad())?);
+        let (p, j) = (pose.as_slice_mut().map_err(|_| bad())?, jacobian.as_slice_mut().map_err(|_| bad())?);
+        for r in 0..4 {
+            for c in 0..4 {
+                p[r * 4 + c] = m[(r, c)];
+            }
+        }
+        for r in 0..6 {
+            for c in 0..n {
+                j[r * n + c] = frames.jacobian[(r, c)];
+            }
+        }
+        Ok(())
     }
 
     /// Poses of `frame` at every row of `qs` (k x n): a k x 4 x 4 array.

@@ -95,3 +95,23 @@ def test_pickle_round_trip(lwr_urdf):
     copy = pickle.loads(pickle.dumps(robot))
     assert copy.joints == robot.joints
     np.testing.assert_array_equal(copy.pose("lwr_flange", [0.2, 0.4]), robot.pose("lwr_flange", [0.2, 0.4]))
+
+
+def test_pose_and_jacobian_into_the_callers_arrays(lwr_urdf):
+    robot = oxotica.Robot.from_urdf(lwr_urdf)
+    q = robot.random_states(1, seed=8)[0]
+    pose, jac = np.empty((4, 4)), np.empty((6, 7))
+    assert robot.pose_and_jacobian_into("lwr_flange", q, pose, jac) is None
+    expected_pose, expected_jac = robot.pose_and_jacobian("lwr_flange", q)
+    np.testing.assert_array_equal(pose, expected_pose)
+    np.testing.assert_array_equal(jac, expected_jac)
+    with pytest.raises(ValueError, match="jacobian 6 x 7"):
+        robot.pose_and_jacobian_into("lwr_flange", q, pose, np.empty((6, 6)))
+    read_only = np.empty((4, 4))
+    read_only.flags.writeable = False
+    with pytest.raises(ValueError, match="writeable"):
+        robot.pose_and_jacobian_into("lwr_flange", q, read_only, jac)
+    with pytest.raises(ValueError, match="C-contiguous"):
+        robot.pose_and_jacobian_into("lwr_flange", q, np.empty((4, 8))[:, ::2], jac)
+    with pytest.raises(TypeError):
+        robot.pose_and_jacobian_into("lwr_flange", q, np.empty((4, 4), dtype=np.float32), jac)
