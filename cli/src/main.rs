@@ -69,27 +69,10 @@ fn main() -> ExitCode {
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
-            eprintln!("error: {}", error_text(&err));
+            eprintln!("error: {}", oxotica::model::error::chain_text(err.as_ref()));
             ExitCode::FAILURE
         }
     }
-}
-
-/// The error and its causes as `context: error: cause`, each text once: oxotica's error types
-/// already print their source, which anyhow's chain would print again.
-fn error_text(err: &anyhow::Error) -> String {
-    let mut text = String::new();
-    for cause in err.chain() {
-        let part = cause.to_string();
-        if text.contains(&part) {
-            continue;
-        }
-        if !text.is_empty() {
-            text.push_str(": ");
-        }
-        text.push_str(&part);
-    }
-    text
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {

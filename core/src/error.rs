@@ -90,3 +90,21 @@ impl ParamError {
         ParamError { path: path.into(), message: message.into() }
     }
 }
+
+/// An error and its causes as `context: error: cause`, each text once: oxotica's errors print
+/// their source in their own message, which a plain walk of the chain would print again.
+pub fn chain_text(err: &(dyn std::error::Error + 'static)) -> String {
+    let mut text = String::new();
+    let mut cause = Some(err);
+    while let Some(e) = cause {
+        let part = e.to_string();
+        if !text.contains(&part) {
+            if !text.is_empty() {
+                text.push_str(": ");
+            }
+            text.push_str(&part);
+        }
+        cause = e.source();
+    }
+    text
+}

@@ -6,8 +6,28 @@ use std::path::Path;
 
 use anyhow::{Result, bail};
 use oxotica_autonomy::InputShaperPlugin;
+use oxotica_core::ParamError;
 use oxotica_problems::config::{PluginConfig, TaskConfig};
 use oxotica_problems::{Config, check_task};
+
+/// A scenario file's config (spraying, grasping): parsed with YAML paths in its errors, then
+/// checked value by value.
+pub trait ScenarioConfig: serde::de::DeserializeOwned {
+    /// Every number in range; the error names the key.
+    fn check(&self) -> Result<(), ParamError>;
+
+    /// Reads and checks a scenario file.
+    fn from_file(file: &Path) -> Result<Self> {
+        Self::from_str(&oxotica_problems::config::read_text(file)?, file)
+    }
+
+    /// [`ScenarioConfig::from_file`] of text already read; `file` names it in errors.
+    fn from_str(text: &str, file: &Path) -> Result<Self> {
+        let config: Self = oxotica_problems::config::parse_yaml(text, file)?;
+        config.check().map_err(crate::files::in_file(file))?;
+        Ok(config)
+    }
+}
 
 /// `name`, read at `key` of `file`, is a task of `problem` (read from `problem_file`).
 pub fn check_task_name(file: &Path, key: &str, name: &str, problem: &Config, problem_file: &Path) -> Result<()> {

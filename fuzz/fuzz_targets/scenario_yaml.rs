@@ -6,6 +6,7 @@ use std::path::Path;
 
 use libfuzzer_sys::fuzz_target;
 use oxotica_experiments::grasp::GraspConfig;
+use oxotica_experiments::scenario::ScenarioConfig;
 use oxotica_experiments::spray::SprayConfig;
 
 fuzz_target!(|data: &[u8]| {

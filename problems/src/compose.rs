@@ -15,6 +15,7 @@ use oxotica_solvers::{Solver, SolverPlugin};
 
 use crate::config::{
     Config, ConfigError, GoalConfig, MeshPolicy, ProblemType, ShapeConfig, TaskConfig, build_plugin, join_path,
+    params_or_empty,
 };
 use crate::end_pose::{EndPoseKind, EndPoseProblem};
 use crate::runtime_maps;
@@ -176,11 +177,7 @@ fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Resu
     let (map_name, mut map) = match TaskMapPlugin::find(&entry.map) {
         Ok(plugin) => (plugin.name.to_string(), build_plugin(plugin, &entry.params).map_err(params_error)?),
         Err(e) => match runtime_maps::find(&entry.map) {
-            Some(factory) => {
-                let empty = serde_yaml_ng::Value::Mapping(Default::default());
-                let params = if entry.params.is_null() { &empty } else { &entry.params };
-                (entry.map.clone(), factory(params).map_err(params_error)?)
-            }
+            Some(factory) => (entry.map.clone(), factory(&params_or_empty(&entry.params)).map_err(params_error)?),
             None => {
                 let runtime = runtime_maps::names();
                 let also =

@@ -313,9 +313,16 @@ pub fn join_path(prefix: &str, path: &str) -> String {
 
 /// Builds a plugin from a YAML parameter block (absent or `null`: every key at its default).
 pub fn build_plugin<P: Plugin>(plugin: &P, params: &serde_yaml_ng::Value) -> Result<Box<P::Object>, ParamError> {
-    let empty = serde_yaml_ng::Value::Mapping(Default::default());
-    let params = if params.is_null() { &empty } else { params };
-    plugin.build(&mut <dyn erased_serde::Deserializer>::erase(params))
+    plugin.build(&mut <dyn erased_serde::Deserializer>::erase(&*params_or_empty(params)))
+}
+
+/// A parameter block as plugins read it: an absent one (`params:` left out) is empty.
+pub fn params_or_empty(params: &serde_yaml_ng::Value) -> std::borrow::Cow<'_, serde_yaml_ng::Value> {
+    if params.is_null() {
+        std::borrow::Cow::Owned(serde_yaml_ng::Value::Mapping(Default::default()))
+    } else {
+        std::borrow::Cow::Borrowed(params)
+    }
 }
 
 /// A plugin's example parameter block as YAML.

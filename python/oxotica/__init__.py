@@ -78,7 +78,8 @@ def register_task_map(cls: Optional[_T] = None, *, name: Optional[str] = None) -
 def check_task_map(map: TaskMap, samples: int = 200, seed: int = 2024, urdf: Optional[str] = None) -> Dict[str, Any]:
     """The finite-difference suite on one Python map instance, at ``samples`` seeded random
     states of the bundled KUKA LWR (or of ``urdf``): ``passed``, ``max_rel_error``, the worst
-    entry ``(row, column, analytic, numeric)``, and the Python ``error`` if ``update`` raised."""
+    entry ``(row, column, analytic, numeric)``, ``failure`` (why it failed: a set-up error such
+    as an unknown frame, the worst entry) and the Python ``error`` if ``update`` raised."""
     if not isinstance(map, TaskMap):
         raise TypeError("check_task_map takes a TaskMap instance")
     return _check_task_map(map, samples, seed, urdf)

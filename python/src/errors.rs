@@ -28,22 +28,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
-/// The error and its causes as `context: error: cause`, each text once (as the CLI prints it).
-pub fn chain_text(err: &(dyn std::error::Error + 'static)) -> String {
-    let mut text = String::new();
-    let mut cause = Some(err);
-    while let Some(e) = cause {
-        let part = e.to_string();
-        if !text.contains(&part) {
-            if !text.is_empty() {
-                text.push_str(": ");
-            }
-            text.push_str(&part);
-        }
-        cause = e.source();
-    }
-    text
-}
+pub use oxotica::model::error::chain_text;
 
 pub fn config_error(e: oxotica::problems::ConfigError) -> PyErr {
     ConfigError::new_err(e.to_string())

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use numpy::IntoPyArray;
 use oxotica::Plugin;
 use oxotica::problems::config::example_text;
-use oxotica::problems::jacobian_suite::check_plugins;
+use oxotica::problems::jacobian_suite::{MapCheck, check_plugins};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -74,21 +74,22 @@ pub fn check_jacobians<'py>(
     };
     let robot = Arc::new(oxotica::Robot::from_urdf_str(oxotica::KUKA_LWR_URDF).map_err(urdf_error)?);
     let checks = py.detach(|| check_plugins(&plugins, robot, samples, seed));
-    checks
-        .into_iter()
-        .map(|c| {
-            let d = PyDict::new(py);
-            d.set_item("map", c.map)?;
-            d.set_item("rows", c.rows)?;
-            d.set_item("samples", c.samples)?;
-            d.set_item("skipped", c.skipped)?;
-            d.set_item("max_abs_error", c.max_abs_error)?;
-            d.set_item("max_rel_error", c.max_rel_error)?;
-            d.set_item("passed", c.passed)?;
-            d.set_item("failure", c.failure)?;
-            Ok(d)
-        })
-        .collect()
+    checks.into_iter().map(|c| map_check_dict(py, c)).collect()
+}
+
+/// One line of the finite-difference suite as a dict.
+pub fn map_check_dict(py: Python<'_>, c: MapCheck) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("map", c.map)?;
+    d.set_item("rows", c.rows)?;
+    d.set_item("samples", c.samples)?;
+    d.set_item("skipped", c.skipped)?;
+    d.set_item("max_abs_error", c.max_abs_error)?;
+    d.set_item("max_rel_error", c.max_rel_error)?;
+    d.set_item("passed", c.passed)?;
+    d.set_item("worst", c.worst)?;
+    d.set_item("failure", c.failure)?;
+    Ok(d)
 }
 
 fn experiment_error(e: anyhow::Error) -> PyErr {

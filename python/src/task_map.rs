@@ -254,19 +254,8 @@ pub fn check_task_map<'py>(
     .map_err(crate::errors::urdf_error)?;
     let mut wrapped = PyTaskMap::new(&name, map);
     take_last_error();
-    let report = oxotica::testing::check_jacobian(&mut wrapped, Arc::new(robot), samples, seed)
-        .map_err(|e| crate::errors::ProblemError::new_err(format!("setup: {e}")))?;
-    let d = PyDict::new(py);
-    d.set_item("map", &name)?;
-    d.set_item("rows", report.rows)?;
-    d.set_item("samples", report.samples)?;
-    d.set_item("skipped", report.skipped)?;
-    d.set_item("max_abs_error", report.max_abs_error)?;
-    d.set_item("max_rel_error", report.max_rel_error)?;
-    d.set_item("passed", report.passed())?;
+    let check = oxotica::problems::jacobian_suite::check_map(&name, &mut wrapped, Arc::new(robot), samples, seed);
+    let d = crate::registry::map_check_dict(py, check)?;
     d.set_item("error", take_last_error())?;
-    if let Some(w) = &report.worst {
-        d.set_item("worst", (w.row, w.column, w.analytic, w.numeric))?;
-    }
     Ok(d)
 }

@@ -69,6 +69,8 @@ def test_the_finite_difference_suite_passes_a_right_jacobian_and_catches_a_wrong
     assert not wrong["passed"] and wrong["max_rel_error"] > 0.1, wrong
     row, column, analytic, numeric = wrong["worst"]
     assert row == 0 and abs(analytic - 2 * numeric) < 1e-6
+    unknown = oxotica.check_task_map(FrameHeight("lwr_hand"), samples=3)
+    assert not unknown["passed"] and "unknown frame 'lwr_hand'" in unknown["failure"], unknown
     with pytest.raises(TypeError, match="TaskMap instance"):
         oxotica.check_task_map("FrameHeight")
 

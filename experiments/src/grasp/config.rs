@@ -1,8 +1,8 @@
 //! The grasping scenario file (`configs/scenarios/grasp.yaml`).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::Result;
+use crate::scenario::ScenarioConfig;
 use oxotica_core::ParamError;
 use oxotica_core::params::{finite, non_negative, positive};
 use oxotica_problems::config::{PluginConfig, TaskConfig};
@@ -110,19 +110,7 @@ fn default_repulsion_radius() -> f64 {
 /// The longest trial, seconds.
 pub const MAX_TIME_LIMIT: f64 = 86_400.0;
 
-impl GraspConfig {
-    /// Reads and checks a scenario file: every number in range, errors naming the key.
-    pub fn from_file(file: &Path) -> Result<Self> {
-        Self::from_str(&oxotica_problems::config::read_text(file)?, file)
-    }
-
-    /// [`Self::from_file`] of text already read; `file` names it in errors.
-    pub fn from_str(text: &str, file: &Path) -> Result<Self> {
-        let config: GraspConfig = oxotica_problems::config::parse_yaml(text, file)?;
-        config.check().map_err(crate::files::in_file(file))?;
-        Ok(config)
-    }
-
+impl ScenarioConfig for GraspConfig {
     fn check(&self) -> Result<(), ParamError> {
         positive("rate", self.rate)?;
         positive("time_limit", self.time_limit)?;

@@ -16,6 +16,7 @@ use super::hooks::Hooks;
 use super::metrics::{ModeSummary, Trial, summarise};
 use super::objects::{GraspState, TrackedObject};
 use super::operator::{Commands, LiveInput, Operator, read_commands};
+use crate::scenario::ScenarioConfig as _;
 use crate::scenario::{check_injected_task, check_shaper, check_task_name};
 
 pub struct GraspScenario {

@@ -1,8 +1,8 @@
 //! The spraying scenario file (`configs/scenarios/spray.yaml`).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::Result;
+use crate::scenario::ScenarioConfig;
 use nalgebra::Vector3;
 use oxotica_core::ParamError;
 use oxotica_core::params::{finite, positive, unit_vector};
@@ -101,19 +101,7 @@ pub const MAX_GRID_CELLS: f64 = 1e7;
 /// The longest history delay, cycles.
 pub const MAX_HISTORY_DELAY: usize = 1_000_000;
 
-impl SprayConfig {
-    /// Reads and checks a scenario file: every number in range, errors naming the key.
-    pub fn from_file(file: &Path) -> Result<Self> {
-        Self::from_str(&oxotica_problems::config::read_text(file)?, file)
-    }
-
-    /// [`Self::from_file`] of text already read; `file` names it in errors.
-    pub fn from_str(text: &str, file: &Path) -> Result<Self> {
-        let config: SprayConfig = oxotica_problems::config::parse_yaml(text, file)?;
-        config.check().map_err(crate::files::in_file(file))?;
-        Ok(config)
-    }
-
+impl ScenarioConfig for SprayConfig {
     fn check(&self) -> Result<(), ParamError> {
         positive("rate", self.rate)?;
         finite("wall.origin", &self.wall.origin)?;

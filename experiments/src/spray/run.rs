@@ -11,6 +11,7 @@ use super::deposition::{Deposition, mean_step, nominal_layer};
 use super::input::read_input;
 use super::metrics::{SprayMetrics, metrics};
 use super::wall::Wall;
+use crate::scenario::ScenarioConfig as _;
 use crate::scenario::{check_injected_task, check_shaper, check_task_name};
 
 /// One mode run: its cycles, deposition and metrics.
