@@ -9,7 +9,7 @@ mod commands;
 mod gamepad;
 
 use clap::{Parser, Subcommand};
-use commands::{bench, bench_collision, bench_ik, emit, experiments, jacobians, kinematics, plugins, solve};
+use commands::{bench, bench_collision, bench_ik, emit, experiments, jacobians, kinematics, plugins, solve, view};
 
 #[derive(Parser)]
 #[command(name = "oxotica", version, about = "Optimisation-based robot motion and shared autonomy")]
@@ -30,6 +30,8 @@ enum Command {
     Spray(experiments::SprayArgs),
     /// Run the grasping scenario: every mode over several trials, metrics and table.
     Grasp(experiments::GraspArgs),
+    /// Write a run file as a self-contained HTML replay (opens from disk, no network).
+    View(view::ViewArgs),
     /// Write the bundled spraying input path (deterministic) as CSV.
     SprayInput {
         /// Output file.
@@ -88,6 +90,10 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Check(args) => emit(&solve::check(&args)?),
         Command::Spray(args) => experiments::spray(&args)?,
+        Command::View(args) => {
+            let out = view::view(&args)?;
+            emit(&format!("wrote {}", out.display()));
+        }
         Command::Grasp(args) => experiments::grasp(&args)?,
         Command::SprayInput { out, points } => {
             let path = oxotica_experiments::spray::generate_path(points);

@@ -12,6 +12,7 @@ pub mod grasp;
 pub mod ik;
 #[cfg(feature = "plots")]
 pub mod plots;
+pub mod run_file;
 pub mod scenario;
 pub mod spray;
 pub mod stats;

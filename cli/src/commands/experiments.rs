@@ -22,6 +22,10 @@ pub struct SprayArgs {
     /// Also write every cycle of every mode (`<mode>_cycles.json`).
     #[arg(long)]
     pub cycles: bool,
+    /// Also write the run file (`run.json`) and its replay page (`replay.html`, opens from
+    /// disk) of every mode.
+    #[arg(long)]
+    pub view: bool,
 }
 
 #[derive(clap::Args)]
@@ -40,6 +44,10 @@ pub struct GraspArgs {
     /// a mode's `input:` key).
     #[arg(long)]
     pub record: bool,
+    /// Also write the run file (`run.json`) of each mode's first trial and its replay page
+    /// (`replay.html`, opens from disk).
+    #[arg(long)]
+    pub view: bool,
     /// Drive one trial of this mode live with a connected gamepad (feature `gamepad`).
     #[arg(long, value_name = "MODE")]
     pub gamepad: Option<String>,
@@ -65,6 +73,18 @@ pub fn grasp(args: &GraspArgs) -> anyhow::Result<()> {
         summaries.iter().filter_map(|s| trials.iter().find(|t| t.mode == s.mode)).collect();
     plots::grasp_paths(&args.out.join("paths.png"), &first, &scenario.initial_state()?, &scenario.config.bin)?;
     emit(&oxotica_experiments::grasp::table(&summaries));
+    if args.view {
+        // The first trial of each mode again, now keeping its cycles (trials are deterministic
+        // per seed: the same trial as in metrics.json).
+        let replays = scenario
+            .config
+            .modes
+            .iter()
+            .map(|mode| scenario.trial(mode, args.seed))
+            .collect::<anyhow::Result<Vec<_>>>()?;
+        let (json, page) = super::view::write_run(&args.out, &scenario.run_file(&replays)?)?;
+        emit(&format!("wrote {} and {}", json.display(), page.display()));
+    }
     emit(&format!("wrote {}, completion_times.png and paths.png", path.display()));
     Ok(())
 }
@@ -125,6 +145,10 @@ pub fn spray(args: &SprayArgs) -> anyhow::Result<()> {
     plots::spray_heatmaps(&heatmaps, &runs, &scenario.input, scenario.config.wall.size, layer)?;
     emit(&spray::table(&runs));
     emit(&format!("wrote {} and {}", args.out.join("metrics.json").display(), heatmaps.display()));
+    if args.view {
+        let (json, page) = super::view::write_run(&args.out, &scenario.run_file(&runs)?)?;
+        emit(&format!("wrote {} and {}", json.display(), page.display()));
+    }
     Ok(())
 }
 

@@ -8,6 +8,7 @@ pub mod jacobians;
 pub mod kinematics;
 pub mod plugins;
 pub mod solve;
+pub mod view;
 
 /// Prints one block of output; a closed pipe (`oxotica plugins | head`) ends quietly.
 pub fn emit(text: &str) {

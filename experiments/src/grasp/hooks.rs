@@ -74,6 +74,7 @@ impl CycleHooks<GraspState> for Hooks {
                         state.held = Some(i);
                         state.held_offset = offset;
                         state.attach_times.push(t as f64 * self.dt);
+                        state.events.push((t, format!("attach {}", state.objects[i].name)));
                     }
                 }
             }
@@ -81,6 +82,7 @@ impl CycleHooks<GraspState> for Hooks {
                 let carried = pose * state.held_offset;
                 state.objects[i].pose = carried;
                 problem.scene_mut().set_pose(state.objects[i].id, carried);
+                state.moves.push((t, i, carried));
                 let over = (p.x - self.bin.centre[0]).abs() < self.bin.half_size[0]
                     && (p.y - self.bin.centre[1]).abs() < self.bin.half_size[1]
                     && p.z < self.bin.release_height;
@@ -88,9 +90,10 @@ impl CycleHooks<GraspState> for Hooks {
                     let id = state.objects[i].id;
                     state.objects[i].in_bin = true;
                     problem.scene_mut().set_collides(id, false);
-                    problem
-                        .scene_mut()
-                        .set_pose(id, Isometry3::translation(self.bin.centre[0], self.bin.centre[1], 0.05));
+                    let in_bin = Isometry3::translation(self.bin.centre[0], self.bin.centre[1], 0.05);
+                    problem.scene_mut().set_pose(id, in_bin);
+                    state.moves.push((t, i, in_bin));
+                    state.events.push((t, format!("release {} in the bin", state.objects[i].name)));
                     state.held = None;
                     state.placed += 1;
                 }

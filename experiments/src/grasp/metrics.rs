@@ -30,6 +30,12 @@ pub struct Trial {
     /// The operator's commands, `vx,vy,vz,yaw` per cycle (for `--record`).
     #[serde(skip)]
     pub commands: Vec<[f64; 4]>,
+    /// For the viewer: `(cycle, object index, pose)` of each object move.
+    #[serde(skip)]
+    pub moves: Vec<(usize, usize, nalgebra::Isometry3<f64>)>,
+    /// For the viewer: `(cycle, event)`.
+    #[serde(skip)]
+    pub events: Vec<(usize, String)>,
 }
 
 /// Per-mode summary over the trials.
@@ -67,6 +73,8 @@ impl Trial {
             median_cycle_time_us: median(&mut times),
             path: cycles.iter().map(|c| [c.reached[0], c.reached[1]]).collect(),
             commands,
+            moves: state.moves.clone(),
+            events: state.events.clone(),
         }
     }
 }

@@ -23,6 +23,7 @@ mod metrics;
 mod objects;
 mod operator;
 mod run;
+mod view;
 
 pub use config::{BinConfig, GraspConfig, GraspModeConfig, ObjectConfig, OperatorConfig, ToleranceConfig};
 pub use grasp_frame::{GraspPoint, grasp_rotation, nearest_grasp_yaw, yaw_error, yaw_of};

@@ -21,6 +21,10 @@ pub struct GraspState {
     /// Per cycle: the smallest signed distance between the robot and the scene (m).
     pub clearance: Vec<f64>,
     pub attach_times: Vec<f64>,
+    /// For the viewer: `(cycle, object index, new pose)` whenever an object moves.
+    pub moves: Vec<(usize, usize, Isometry3<f64>)>,
+    /// For the viewer: `(cycle, what happened)` (attach, release).
+    pub events: Vec<(usize, String)>,
     /// The operator's gripper yaw command (what the unassisted mode's orientation goal follows).
     pub operator_yaw: f64,
 }
@@ -57,6 +61,8 @@ impl GraspState {
                 .expect("a sphere has a shape"),
             clearance: Vec::new(),
             attach_times: Vec::new(),
+            moves: Vec::new(),
+            events: Vec::new(),
             operator_yaw: 0.0,
         }
     }

@@ -20,6 +20,7 @@ mod input;
 mod metrics;
 mod run;
 mod timing;
+mod view;
 mod wall;
 
 pub use config::{AreaConfig, DepositionConfig, ModeConfig, SprayConfig, TimingConfig, WallConfig};

@@ -1,0 +1,44 @@
+//! `oxotica view`: a run file as a self-contained HTML replay; and writing a run's file and
+//! page for `spray --view` / `grasp --view`.
+
+use std::path::{Path, PathBuf};
+
+use oxotica_experiments::run_file::RunFile;
+use oxotica_viewer::page::{PageMode, html};
+
+use super::{create_dir, write_file};
+
+#[derive(clap::Args)]
+pub struct ViewArgs {
+    /// A run file (`spray --view`, `grasp --view`, `solve --run-file` or `serve` write them).
+    pub run: PathBuf,
+    /// The HTML file to write (default: the run file's name with `.html`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// Reads and checks a run file; errors name the file and the key.
+pub fn read_run_file(path: &Path) -> anyhow::Result<RunFile> {
+    let text = oxotica::model::files::read_text(path)
+        .map_err(|e| anyhow::anyhow!("cannot read run file '{}': {e}", path.display()))?;
+    RunFile::from_json(&text).map_err(|e| anyhow::anyhow!("'{}': {e}", path.display()))
+}
+
+pub fn view(args: &ViewArgs) -> anyhow::Result<PathBuf> {
+    let run = read_run_file(&args.run)?;
+    let out = args.out.clone().unwrap_or_else(|| args.run.with_extension("html"));
+    if out == args.run {
+        anyhow::bail!("--out: '{}' is the run file itself", out.display());
+    }
+    write_file(&out, html(&run, PageMode::Replay)?)?;
+    Ok(out)
+}
+
+/// Writes `run.json` and `replay.html` into `folder`; returns their paths.
+pub fn write_run(folder: &Path, run: &RunFile) -> anyhow::Result<(PathBuf, PathBuf)> {
+    create_dir(folder)?;
+    let (json, page) = (folder.join("run.json"), folder.join("replay.html"));
+    write_file(&json, serde_json::to_string(run)?)?;
+    write_file(&page, html(run, PageMode::Replay)?)?;
+    Ok((json, page))
+}

@@ -1,0 +1,59 @@
+//! Self-contained viewer pages: `web/page.html` with the bundled script and a run file inline.
+
+use oxotica_experiments::run_file::RunFile;
+
+/// The page template (`{{TITLE}}`, `{{MODE}}`, `{{RUN_JSON}}`, `{{SCRIPT}}`).
+const TEMPLATE: &str = include_str!("../web/page.html");
+/// three.js and the viewer's code, one minified script (`npm run build` in `viewer/`).
+const SCRIPT: &str = include_str!("../web/dist/viewer.js");
+
+/// Whether the page replays its runs or drives a live session.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PageMode {
+    Replay,
+    Live,
+}
+
+/// The HTML page showing `run`.
+pub fn html(run: &RunFile, mode: PageMode) -> Result<String, serde_json::Error> {
+    let json = serde_json::to_string(run)?;
+    let title = escape_html(&run.title);
+    // `<` only occurs inside JSON strings, where `\u003c` means the same; so the data can
+    // never close its <script> element.
+    let json = json.replace('<', "\\u003c");
+    let mode = match mode {
+        PageMode::Replay => "replay",
+        PageMode::Live => "live",
+    };
+    // The placeholders are the template's own: a value is never searched for more of them.
+    let mut page = String::with_capacity(TEMPLATE.len() + SCRIPT.len() + json.len());
+    let mut rest = TEMPLATE;
+    while let Some(start) = rest.find("{{") {
+        let end = start + rest[start..].find("}}").expect("the template's placeholders are closed");
+        page.push_str(&rest[..start]);
+        page.push_str(match &rest[start + 2..end] {
+            "TITLE" => &title,
+            "MODE" => mode,
+            "RUN_JSON" => &json,
+            "SCRIPT" => SCRIPT,
+            other => panic!("unknown placeholder {other} in web/page.html"),
+        });
+        rest = &rest[end + 2..];
+    }
+    page.push_str(rest);
+    Ok(page)
+}
+
+fn escape_html(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_script_cannot_end_its_element_early() {
+        assert!(!SCRIPT.contains("</script"), "the bundle must not contain </script");
+    }
+}
