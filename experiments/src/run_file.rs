@@ -214,7 +214,7 @@ pub fn geometry(g: &Geometry, mesh: Option<&oxotica_core::mesh::MeshData>) -> Op
         Geometry::Mesh { .. } | Geometry::Convex(_) => {
             let mesh = mesh?;
             GeometryView::Mesh {
-                vertices: mesh.vertices.iter().flat_map(|p| point(p)).collect(),
+                vertices: mesh.vertices.iter().flat_map(point).collect(),
                 triangles: mesh.triangles.iter().flatten().copied().collect(),
             }
         }
