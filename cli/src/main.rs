@@ -32,6 +32,9 @@ enum Command {
     Grasp(experiments::GraspArgs),
     /// Write a run file as a self-contained HTML replay (opens from disk, no network).
     View(view::ViewArgs),
+    /// Run the spraying loop live in real time, driven from a browser page (keyboard, gamepad,
+    /// dragging on the wall); records the session as a run file.
+    Serve(view::ServeArgs),
     /// Write the bundled spraying input path (deterministic) as CSV.
     SprayInput {
         /// Output file.
@@ -90,6 +93,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Check(args) => emit(&solve::check(&args)?),
         Command::Spray(args) => experiments::spray(&args)?,
+        Command::Serve(args) => view::serve(&args)?,
         Command::View(args) => {
             let out = view::view(&args)?;
             emit(&format!("wrote {}", out.display()));

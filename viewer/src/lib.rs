@@ -4,3 +4,4 @@
 //! shared-autonomy loop live and streams it to the page over a WebSocket.
 
 pub mod page;
+pub mod serve;

@@ -42,3 +42,50 @@ pub fn write_run(folder: &Path, run: &RunFile) -> anyhow::Result<(PathBuf, PathB
     write_file(&page, html(run, PageMode::Replay)?)?;
     Ok((json, page))
 }
+
+#[derive(clap::Args)]
+pub struct ServeArgs {
+    /// Spraying scenario file.
+    #[arg(default_value = "configs/scenarios/spray.yaml")]
+    pub scenario: PathBuf,
+    /// Address to serve on (loopback by default: anyone who reaches the port drives the robot).
+    #[arg(long, default_value = "127.0.0.1:8080")]
+    pub bind: std::net::SocketAddr,
+    /// Folder for the session's recording (run.json, replay.html, each run's input CSV).
+    #[arg(long, default_value = "out/serve")]
+    pub out: PathBuf,
+    /// Mode to start in (default: the scenario's first).
+    #[arg(long)]
+    pub mode: Option<String>,
+    /// End the session after this many seconds (default: at Ctrl-C).
+    #[arg(long, value_parser = crate::commands::seconds)]
+    pub seconds: Option<f64>,
+}
+
+pub fn serve(args: &ServeArgs) -> anyhow::Result<()> {
+    use oxotica_viewer::serve::{ServeOptions, serve};
+    let options = ServeOptions {
+        scenario: args.scenario.clone(),
+        bind: args.bind,
+        out: args.out.clone(),
+        mode: args.mode.clone(),
+        seconds: args.seconds,
+    };
+    let summary = serve(&options, &mut |address| {
+        super::emit(&format!("serving http://{address}/ (open it in a browser; Ctrl-C ends the session)"));
+    })?;
+    super::emit(&format!(
+        "{} runs, {} cycles at {} Hz: cycles started late by median {:.0} us, p99 {:.0} us, max {:.0} us; \
+         cycle work median {:.0} us; wrote {} and {} input file(s)",
+        summary.runs,
+        summary.cycles,
+        summary.rate,
+        summary.median_lateness_us,
+        summary.p99_lateness_us,
+        summary.max_lateness_us,
+        summary.median_cycle_us,
+        summary.run_file.display(),
+        summary.inputs.len()
+    ));
+    Ok(())
+}

@@ -6,7 +6,7 @@ use anyhow::{Result, bail};
 use oxotica_autonomy::{Cycle, InputShaperPlugin, InputSource, PolicyLoop, RecordedInput};
 use oxotica_problems::config::{Config, PluginConfig};
 
-use super::config::SprayConfig;
+use super::config::{ModeConfig, SprayConfig};
 use super::deposition::{Deposition, mean_step, nominal_layer};
 use super::input::read_input;
 use super::metrics::{SprayMetrics, metrics};
@@ -81,14 +81,31 @@ impl Scenario {
     /// Runs mode `mode` (a name of the scenario's `modes`) for at most `cycles` cycles with
     /// the human input from `input` (a live source: a person, a script) instead of the file's.
     pub fn run_mode_with(&self, mode: &str, input: &mut dyn InputSource<()>, cycles: usize) -> Result<ModeRun> {
+        self.run_mode_live(mode, input, cycles, &mut |_| {})
+    }
+
+    /// [`Scenario::run_mode_with`], calling `progress` after every cycle (a live view).
+    pub fn run_mode_live(
+        &self,
+        mode: &str,
+        input: &mut dyn InputSource<()>,
+        cycles: usize,
+        progress: &mut dyn FnMut(&Cycle),
+    ) -> Result<ModeRun> {
+        let m = self.mode(mode)?;
+        let (mut policy, start) = self.policy(&self.problem, &m.shaper, mode)?;
+        let cycles = policy.run(input, &start, cycles, progress)?;
+        // The nominal layer is the file input's: the same yardstick for every run of the scenario.
+        Ok(self.scored(mode, cycles))
+    }
+
+    /// The mode of that name; the error lists the modes.
+    pub fn mode(&self, mode: &str) -> Result<&ModeConfig> {
         let Some(m) = self.config.modes.iter().find(|m| m.name == mode) else {
             let names: Vec<&str> = self.config.modes.iter().map(|m| m.name.as_str()).collect();
             bail!("{}: no mode named '{mode}'; modes: {}", self.file.display(), names.join(", "));
         };
-        let (mut policy, start) = self.policy(&self.problem, &m.shaper, mode)?;
-        let cycles = policy.run(input, &start, cycles, &mut |_| {})?;
-        // The nominal layer is the file input's: the same yardstick for every run of the scenario.
-        Ok(self.scored(mode, cycles))
+        Ok(m)
     }
 
     /// A mode's cycles with their deposition and metrics.

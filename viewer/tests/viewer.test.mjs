@@ -1,0 +1,219 @@
+// Browser tests of the viewer in headless Chromium: the replay pages `spray --view` and
+// `grasp --view` write, and the live page of `oxotica serve` driven with the keyboard.
+//
+// Needs the release binary (`cargo build --release`; or $OXOTICA_BIN) and Chromium
+// (/usr/bin/chromium or $CHROMIUM). With $OXOTICA_SCREENSHOTS set to a folder, the pages'
+// screenshots for the README are written there. Measurements (frame times, live cycle
+// lateness, run file sizes) are printed as `measured: {...}` lines.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { execFileSync, spawn } from "node:child_process";
+import { mkdtempSync, readFileSync, statSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join, resolve } from "node:path";
+import pngjs from "pngjs";
+import { launch, openPage } from "./browser.mjs";
+
+const root = resolve(import.meta.dirname, "../..");
+const bin = process.env.OXOTICA_BIN || join(root, "target/release/oxotica");
+const shots = process.env.OXOTICA_SCREENSHOTS;
+const work = mkdtempSync(join(tmpdir(), "oxotica-viewer-test-"));
+let browser;
+
+function oxotica(...args) {
+  return execFileSync(bin, args, { cwd: root, encoding: "utf8", stdio: ["ignore", "pipe", "pipe"] });
+}
+
+function measured(what) {
+  console.log(`measured: ${JSON.stringify(what)}`);
+}
+
+/// Share of pixels that differ (any channel by more than 24) between two PNG screenshots.
+function difference(a, b) {
+  const [x, y] = [pngjs.PNG.sync.read(a), pngjs.PNG.sync.read(b)];
+  assert.equal(x.width, y.width);
+  let differing = 0;
+  for (let i = 0; i < x.data.length; i += 4) {
+    if (Math.max(...[0, 1, 2].map((k) => Math.abs(x.data[i + k] - y.data[i + k]))) > 24) differing++;
+  }
+  return differing / (x.width * x.height);
+}
+
+async function screenshot(page, name) {
+  const image = await page.screenshot();
+  if (shots) await page.screenshot({ path: join(shots, name) });
+  return image;
+}
+
+before(async () => {
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+});
+
+test("the spraying replay shows the arm, moves it along the timeline and paints the wall", async () => {
+  const out = join(work, "spray");
+  oxotica("spray", "--view", "--out", out);
+  const run = JSON.parse(readFileSync(join(out, "run.json"), "utf8"));
+  const metrics = JSON.parse(readFileSync(join(out, "metrics.json"), "utf8"));
+  assert.deepEqual(run.runs.map((r) => r.name), metrics.map((m) => m.mode));
+  const cycles = run.runs.reduce((n, r) => n + r.cycles.length, 0);
+  measured({ spray_run_file_bytes: statSync(join(out, "run.json")).size, cycles, bytes_per_cycle: statSync(join(out, "run.json")).size / cycles });
+
+  const page = await openPage(browser, `file://${join(out, "replay.html")}`);
+  await page.waitForFunction(() => window.oxotica?.state.cycle >= 0);
+  // Playing at 1x for 4 s: the frame times while it plays.
+  await page.waitForTimeout(4000);
+  const frames = await page.evaluate(() => window.oxotica.frameStats());
+  measured({ replay_frame_ms: frames, viewport: "1200x800", renderer: "SwiftShader (software GL, no GPU)" });
+  assert.ok(frames.frames > 10, "frames are drawn");
+
+  await page.evaluate(() => {
+    window.oxotica.state.playing = false;
+    window.oxotica.show(0);
+  });
+  const start = await screenshot(page, "replay_spray_start.png");
+  await page.evaluate(() => window.oxotica.stage.robot.links.forEach((l) => (l.visible = false)));
+  const noArm = await screenshot(page, "replay_spray_no_arm.png");
+  await page.evaluate(() => window.oxotica.stage.robot.links.forEach((l) => (l.visible = true)));
+  const armShare = difference(start, noArm);
+  assert.ok(armShare > 0.02, `the arm covers ${(100 * armShare).toFixed(2)} % of the view`);
+
+  // Scrubbing: the timeline's input event moves the arm and paints up to that cycle.
+  const slider = page.locator("#timeline");
+  await slider.fill("300");
+  const later = await screenshot(page, "replay_spray.png");
+  assert.ok(difference(start, later) > 0.01, "stepping the timeline moves the arm and the paint");
+  const at300 = await page.evaluate(() => window.oxotica.paintCoverage());
+  await slider.fill("100");
+  const at100 = await page.evaluate(() => window.oxotica.paintCoverage());
+  assert.ok(at300.coverage > at100.coverage + 0.1, `the paint grows: ${at100.coverage} -> ${at300.coverage}`);
+
+  // Every mode to its end: the page's deposition is the heat maps' (same coverage, overlap).
+  for (let r = 0; r < run.runs.length; r++) {
+    const end = await page.evaluate((r) => {
+      window.oxotica.selectRun(r);
+      window.oxotica.show(1e9);
+      return window.oxotica.paintCoverage();
+    }, r);
+    assert.ok(Math.abs(end.coverage - metrics[r].coverage) < 1e-3, `${metrics[r].mode}: coverage ${end.coverage} vs ${metrics[r].coverage}`);
+    assert.ok(Math.abs(end.overlap - metrics[r].overlap) < 1e-3, `${metrics[r].mode}: overlap ${end.overlap} vs ${metrics[r].overlap}`);
+  }
+  await screenshot(page, "replay_spray_end.png");
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test("the grasping replay moves the objects it carries", async () => {
+  const out = join(work, "grasp");
+  oxotica("grasp", "--view", "--trials", "1", "--out", out);
+  const run = JSON.parse(readFileSync(join(out, "run.json"), "utf8"));
+  const cycles = run.runs.reduce((n, r) => n + r.cycles.length, 0);
+  measured({ grasp_run_file_bytes: statSync(join(out, "run.json")).size, cycles });
+  const firstMove = run.runs[0].cycles.findIndex((c) => c.moved);
+  assert.ok(firstMove > 0, "a grasping run moves objects");
+  assert.ok(run.runs[0].cycles.some((c) => c.events?.some((e) => e.startsWith("attach"))));
+
+  const page = await openPage(browser, `file://${join(out, "replay.html")}`);
+  await page.waitForFunction(() => window.oxotica?.state.cycle >= 0);
+  const [index] = run.runs[0].cycles[firstMove].moved[0];
+  const position = (k) =>
+    page.evaluate(
+      ([k, index]) => {
+        window.oxotica.state.playing = false;
+        window.oxotica.show(k);
+        const m = window.oxotica.stage.objects[index].matrix.elements;
+        return [m[12], m[13], m[14]];
+      },
+      [k, index],
+    );
+  const before = await position(firstMove - 1);
+  const carried = await position(firstMove + 100);
+  assert.ok(Math.hypot(...carried.map((v, i) => v - before[i])) > 0.01, `the held object moves: ${before} -> ${carried}`);
+  await screenshot(page, "replay_grasp.png");
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test("the live page drives the spraying loop with the keyboard; garbage gets an error", async () => {
+  const out = join(work, "serve");
+  const server = spawn(bin, ["serve", "--bind", "127.0.0.1:0", "--seconds", "60", "--out", out], { cwd: root });
+  let log = "";
+  server.stdout.on("data", (d) => (log += d));
+  server.stderr.on("data", (d) => (log += d));
+  const exited = new Promise((done) => server.on("exit", done));
+  try {
+    const url = await new Promise((done, fail) => {
+      const timer = setInterval(() => {
+        const m = log.match(/serving (http:\/\/\S+)/);
+        if (m) {
+          clearInterval(timer);
+          done(m[1]);
+        }
+      }, 50);
+      server.on("exit", () => fail(new Error(`serve exited: ${log}`)));
+    });
+    const page = await openPage(browser, url);
+    await page.waitForFunction(() => window.oxotica.live.received > 10, null, { timeout: 10000 });
+    const read = () =>
+      page.evaluate(() => {
+        const c = window.oxotica.run.runs[0].cycles.at(-1);
+        return { human: c.human, x: c.x, paint: window.oxotica.paintCoverage(), cycles: window.oxotica.run.runs[0].cycles.length };
+      });
+    const before = await read();
+    await page.keyboard.down("ArrowRight");
+    await page.waitForTimeout(1500);
+    await page.keyboard.up("ArrowRight");
+    await page.keyboard.down("ArrowUp");
+    await page.waitForTimeout(800);
+    await page.keyboard.up("ArrowUp");
+    await page.waitForTimeout(300);
+    const after = await read();
+    assert.ok(after.human[1] - before.human[1] > 0.2, `the key moves the person's point along the wall: ${before.human} -> ${after.human}`);
+    assert.ok(after.human[2] - before.human[2] > 0.05, `up moves it up: ${before.human} -> ${after.human}`);
+    assert.ok(Math.max(...after.x.map((v, i) => Math.abs(v - before.x[i]))) > 0.05, "the streamed joint state changes");
+    assert.ok(after.paint.coverage > before.paint.coverage + 0.02, `the wall is sprayed: ${before.paint.coverage} -> ${after.paint.coverage}`);
+    await screenshot(page, "live_spray.png");
+
+    // Hostile messages: each answered with an error, none changes the session.
+    const replies = await page.evaluate(async () => {
+      const live = window.oxotica.live;
+      const sent = ["garbage{", '{"type":"mode","name":"nope"}', '{"type":"point","value":[1e300,0]}', '{"type":"velocity","value":[1]}', '{"type":"launch"}'];
+      for (const text of sent) live.socket.send(text);
+      await new Promise((r) => setTimeout(r, 500));
+      return { errors: live.errors, open: live.socket.readyState === WebSocket.OPEN };
+    });
+    assert.equal(replies.errors.length, 5, JSON.stringify(replies.errors));
+    assert.ok(replies.open, "the socket stays open");
+    const still = await read();
+    assert.ok(still.cycles > after.cycles, "the loop goes on");
+
+    // A second page that goes away stops nothing.
+    const other = await openPage(browser, url);
+    await other.waitForFunction(() => window.oxotica.live.received > 5, null, { timeout: 10000 });
+    await other.close();
+    const n = (await read()).cycles;
+    await page.waitForTimeout(500);
+    assert.ok((await read()).cycles > n + 10, "the loop goes on after a client leaves");
+
+    // Switching mode starts a new run of that mode.
+    await page.selectOption("#live-mode", "modulation_kernel");
+    await page.waitForFunction(() => window.oxotica.run.runs[0].name === "modulation_kernel" && window.oxotica.run.runs[0].cycles.length > 5);
+    assert.deepEqual(page.problems, []);
+    await page.close();
+  } finally {
+    server.kill("SIGINT");
+  }
+  assert.equal(await exited, 0, log);
+  const summary = log.match(/(\d+) runs, (\d+) cycles at .* median (\d+) us, p99 (\d+) us, max (\d+) us; cycle work median (\d+) us/);
+  assert.ok(summary, log);
+  measured({ live_runs: +summary[1], live_cycles: +summary[2], lateness_median_us: +summary[3], lateness_p99_us: +summary[4], lateness_max_us: +summary[5], cycle_work_median_us: +summary[6] });
+  // Ctrl-C ended it and the recording is whole: both runs, replayable input.
+  const recording = JSON.parse(readFileSync(join(out, "run.json"), "utf8"));
+  assert.equal(recording.runs.length, 2);
+  const input = readFileSync(join(out, "0_direct_input.csv"), "utf8").trim().split("\n");
+  assert.equal(input[0], "a,b");
+  assert.equal(input.length - 1, recording.runs[0].cycles.length);
+  oxotica("view", join(out, "run.json"), "--out", join(out, "again.html"));
+});
