@@ -162,3 +162,28 @@
   expect: ["/dev/zero", "not a regular file"]
 - args: [spray, "{dir}"]
   expect: ["tests/bad_inputs", "not a regular file"]
+
+# Run files for `oxotica view`.
+- args: [view, "{dir}/run_wrong_format.json", --out, "{out}/page.html"]
+  expect: [run_wrong_format.json, "not an oxotica run file", "something-else"]
+- args: [view, "{dir}/run_wrong_version.json", --out, "{out}/page.html"]
+  expect: [run_wrong_version.json, "run file version Some(7)", "reads version 1"]
+- args: [view, "{dir}/run_bad_joint_index.json", --out, "{out}/page.html"]
+  expect: [run_bad_joint_index.json, "robot.joints[0]", "not a link (there are 2)"]
+- args: [view, "{dir}/run_bad_state_length.json", --out, "{out}/page.html"]
+  expect: [run_bad_state_length.json, "runs[0].cycles[0].x: 2 values for 1 state columns"]
+- args: [view, "{dir}/run_short_point.json", --out, "{out}/page.html"]
+  expect: [run_short_point.json, "runs[0].cycles[0].human", "expected an array of length 3"]
+- args: [view, "{dir}/run_truncated.json", --out, "{out}/page.html"]
+  expect: [run_truncated.json, "EOF while parsing"]
+- args: [view, "{dir}/run_valid.json", --out, "{out}/page.html"]
+  valid: true
+- args: [view, "{dir}/run_valid.json", --out, "{dir}/run_valid.json"]
+  expect: ["--out", "is the run file itself"]
+# `oxotica serve`.
+- args: [serve, --mode, nope, --out, "{out}"]
+  expect: [spray.yaml, "no mode named 'nope'", "modes: direct, modulation_constant, modulation_kernel"]
+- args: [serve, --bind, "localhost-ish", --out, "{out}"]
+  expect: ["--bind", "invalid socket address"]
+- args: [serve, --seconds, "0", --out, "{out}"]
+  expect: ["--seconds", "must be a positive number of seconds"]

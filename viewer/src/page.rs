@@ -56,4 +56,21 @@ mod tests {
     fn the_script_cannot_end_its_element_early() {
         assert!(!SCRIPT.contains("</script"), "the bundle must not contain </script");
     }
+
+    #[test]
+    fn a_hostile_title_stays_text_and_the_run_round_trips() {
+        let robot = oxotica_core::Robot::from_urdf_file("../configs/robots/planar_3link.urdf").expect("the robot");
+        let title = "</script><script>alert(1)</script> {{SCRIPT}}";
+        let run = RunFile::new("solve", title, 50.0, &robot, &oxotica_core::Scene::new());
+        let page = html(&run, PageMode::Replay).expect("a page");
+        // Only the page's own two script elements close.
+        assert_eq!(page.matches("</script>").count(), 2);
+        assert!(page.contains("<title>&lt;/script&gt;&lt;script&gt;alert(1)&lt;/script&gt; {{SCRIPT}}</title>"));
+        let start = page.find(r#"id="oxotica-run">"#).expect("the data element") + r#"id="oxotica-run">"#.len();
+        let end = start + page[start..].find("</script>").expect("closed");
+        let back = RunFile::from_json(&page[start..end]).expect("the embedded run file reads back");
+        assert_eq!(back.title, title);
+        assert_eq!(back.robot.joints.len(), robot.model().joints().len());
+        assert!(page.contains(r#"data-mode="replay""#));
+    }
 }

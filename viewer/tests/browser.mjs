@@ -11,7 +11,7 @@ export async function launch() {
   return chromium.launchPersistentContext(userDataDir, {
     executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
     headless: true,
-    viewport: { width: 1200, height: 800 },
+    viewport: { width: Number(process.env.VIEWPORT_WIDTH || 1200), height: Number(process.env.VIEWPORT_HEIGHT || 800) },
     args: [
       "--no-sandbox",
       "--disable-gpu",

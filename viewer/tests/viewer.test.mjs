@@ -68,6 +68,17 @@ test("the spraying replay shows the arm, moves it along the timeline and paints 
   const frames = await page.evaluate(() => window.oxotica.frameStats());
   measured({ replay_frame_ms: frames, viewport: "1200x800", renderer: "SwiftShader (software GL, no GPU)" });
   assert.ok(frames.frames > 10, "frames are drawn");
+  // Software GL is fill-bound: the same replay in a smaller window.
+  await page.setViewportSize({ width: 640, height: 400 });
+  await page.evaluate(() => {
+    window.oxotica.selectRun(0);
+    window.oxotica.state.playing = true;
+    window.oxotica.state.frameTimes.length = 0;
+    window.oxotica.state.workTimes.length = 0;
+  });
+  await page.waitForTimeout(3000);
+  measured({ replay_frame_ms: await page.evaluate(() => window.oxotica.frameStats()), viewport: "640x400", renderer: "SwiftShader (software GL, no GPU)" });
+  await page.setViewportSize({ width: 1200, height: 800 });
 
   await page.evaluate(() => {
     window.oxotica.state.playing = false;
@@ -89,6 +100,27 @@ test("the spraying replay shows the arm, moves it along the timeline and paints 
   await slider.fill("100");
   const at100 = await page.evaluate(() => window.oxotica.paintCoverage());
   assert.ok(at300.coverage > at100.coverage + 0.1, `the paint grows: ${at100.coverage} -> ${at300.coverage}`);
+
+  // The page's own forward kinematics agree with oxotica's: the nozzle's +z axis, placed by
+  // the page at a cycle's state, meets the wall where the run file says it sprayed.
+  const kinematicsError = await page.evaluate(() => {
+    const { run, stage, show } = window.oxotica;
+    const wall = run.wall;
+    let worst = 0;
+    for (const k of [0, 57, 123, 250, 400]) {
+      show(k);
+      const m = stage.robot.linkMatrix(wall.nozzle_link).elements;
+      const [o, z] = [[m[12], m[13], m[14]], [m[8], m[9], m[10]]];
+      const n = [wall.u[1] * wall.v[2] - wall.u[2] * wall.v[1], wall.u[2] * wall.v[0] - wall.u[0] * wall.v[2], wall.u[0] * wall.v[1] - wall.u[1] * wall.v[0]];
+      const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      const s = dot([0, 1, 2].map((i) => wall.origin[i] - o[i]), n) / dot(z, n);
+      const hit = [0, 1, 2].map((i) => o[i] + s * z[i]);
+      const reached = run.runs[0].cycles[k].reached;
+      worst = Math.max(worst, Math.hypot(...hit.map((v, i) => v - reached[i])));
+    }
+    return worst;
+  });
+  assert.ok(kinematicsError < 1e-4, `the page's kinematics are off by ${kinematicsError} m`);
 
   // Every mode to its end: the page's deposition is the heat maps' (same coverage, overlap).
   for (let r = 0; r < run.runs.length; r++) {

@@ -30,6 +30,9 @@ pub fn view(args: &ViewArgs) -> anyhow::Result<PathBuf> {
     if out == args.run {
         anyhow::bail!("--out: '{}' is the run file itself", out.display());
     }
+    if let Some(folder) = out.parent().filter(|f| !f.as_os_str().is_empty()) {
+        create_dir(folder)?;
+    }
     write_file(&out, html(&run, PageMode::Replay)?)?;
     Ok(out)
 }

@@ -10,7 +10,7 @@ const mode = document.body.dataset.mode || "replay";
 const $ = (id) => document.getElementById(id);
 
 const stage = new Stage(run, $("view"));
-const state = { run: 0, cycle: -1, playing: mode === "replay", speed: 1, clock: 0, frameTimes: [] };
+const state = { run: 0, cycle: -1, playing: mode === "replay", speed: 1, clock: 0, frameTimes: [], workTimes: [] };
 
 function cycles() {
   return run.runs[state.run]?.cycles || [];
@@ -80,6 +80,8 @@ function frame(now) {
   $("play").textContent = state.playing ? "pause" : "play";
   live?.poll(elapsed);
   stage.render();
+  state.workTimes.push(performance.now() - now);
+  if (state.workTimes.length > 600) state.workTimes.shift();
   requestAnimationFrame(frame);
 }
 
@@ -108,11 +110,15 @@ window.oxotica = {
   live,
   show,
   selectRun,
-  /// Median and 95th percentile of the last frames' durations, ms.
+  /// The last frames' intervals (`median`, `p95`) and the page's own work in each (`work_*`:
+  /// the cycle's update and the render call), ms.
   frameStats() {
-    const sorted = [...state.frameTimes].sort((a, b) => a - b);
-    const at = (q) => sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))];
-    return { frames: sorted.length, median: at(0.5), p95: at(0.95) };
+    const quantile = (values, q) => {
+      const sorted = [...values].sort((a, b) => a - b);
+      return sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))];
+    };
+    const [f, w] = [state.frameTimes, state.workTimes];
+    return { frames: f.length, median: quantile(f, 0.5), p95: quantile(f, 0.95), work_median: quantile(w, 0.5), work_p95: quantile(w, 0.95) };
   },
   paintCoverage: () => stage.paint?.coverage(),
 };
