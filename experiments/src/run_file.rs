@@ -172,9 +172,11 @@ pub struct CycleView {
     pub t: usize,
     /// The state after the cycle.
     pub x: Vec<f64>,
-    /// The human's point and the shaped target, world coordinates.
-    pub human: [f64; 3],
-    pub target: [f64; 3],
+    /// The human's point and the shaped target, world coordinates (absent for a plain solve).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub human: Option<[f64; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target: Option<[f64; 3]>,
     /// Where the task value landed after the cycle (the sprayed point, the grasp point);
     /// absent where it was undefined.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -383,8 +385,8 @@ pub fn cycle_view(c: &oxotica_autonomy::Cycle, to_world: &dyn Fn(&[f64]) -> Poin
     CycleView {
         t: c.t,
         x: c.x.iter().copied().map(round6).collect(),
-        human: point(&to_world(&c.h)),
-        target: point(&to_world(&c.goal)),
+        human: Some(point(&to_world(&c.h))),
+        target: Some(point(&to_world(&c.goal))),
         reached: defined.then(|| point(&to_world(&c.reached))),
         moved: Vec::new(),
         events,

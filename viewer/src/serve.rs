@@ -8,7 +8,7 @@
 //! - The loop runs on its own thread at the scenario's rate: each cycle waits for its slot
 //!   (`start + t / rate`), reads the person's input, shapes, solves and streams. Switching mode
 //!   or resetting ends the current run and starts the chosen mode from the start state.
-//! - Every run is recorded: the session's run file (`run.json`, with `replay.html`) and each
+//! - Every run is recorded: the session's run file (`run.json`, with its replay page `run.html`) and each
 //!   run's input (`<k>_<mode>_input.csv`, `a,b` per cycle: a spraying scenario's `input:`)
 //!   are written when the run ends, and so when the session ends (`--seconds`, Ctrl-C).
 
@@ -254,7 +254,8 @@ fn run_session(
     loop {
         let mode = shared.mode();
         let _ = shared.cycles.send(to_json(&ServerMessage::Reset { mode: &mode }));
-        let mut input = BrowserInput { shared, start: Instant::now(), dt, h: [0.0; 2], lateness_us: Vec::new(), stop_at };
+        let mut input =
+            BrowserInput { shared, start: Instant::now(), dt, h: [0.0; 2], lateness_us: Vec::new(), stop_at };
         let mut stream = |c: &oxotica_autonomy::Cycle| {
             let cycle = cycle_view(c, &|p| wall.task_to_world(p));
             // No receiver (no page open) is fine: the loop runs regardless.
@@ -315,7 +316,7 @@ fn write_recording(run: &RunFile, path: &Path) -> Result<()> {
         std::fs::rename(&partial, path).with_context(|| format!("cannot write '{}'", path.display()))
     };
     write(path, serde_json::to_string(run)?)?;
-    write(&path.with_file_name("replay.html"), html(run, PageMode::Replay)?)
+    write(&path.with_extension("html"), html(run, PageMode::Replay)?)
 }
 
 async fn page(State(shared): State<Arc<Shared>>) -> Html<String> {

@@ -61,7 +61,7 @@ test("the spraying replay shows the arm, moves it along the timeline and paints 
   const cycles = run.runs.reduce((n, r) => n + r.cycles.length, 0);
   measured({ spray_run_file_bytes: statSync(join(out, "run.json")).size, cycles, bytes_per_cycle: statSync(join(out, "run.json")).size / cycles });
 
-  const page = await openPage(browser, `file://${join(out, "replay.html")}`);
+  const page = await openPage(browser, `file://${join(out, "run.html")}`);
   await page.waitForFunction(() => window.oxotica?.state.cycle >= 0);
   // Playing at 1x for 4 s: the frame times while it plays.
   await page.waitForTimeout(4000);
@@ -147,7 +147,7 @@ test("the grasping replay moves the objects it carries", async () => {
   assert.ok(firstMove > 0, "a grasping run moves objects");
   assert.ok(run.runs[0].cycles.some((c) => c.events?.some((e) => e.startsWith("attach"))));
 
-  const page = await openPage(browser, `file://${join(out, "replay.html")}`);
+  const page = await openPage(browser, `file://${join(out, "run.html")}`);
   await page.waitForFunction(() => window.oxotica?.state.cycle >= 0);
   const [index] = run.runs[0].cycles[firstMove].moved[0];
   const position = (k) =>

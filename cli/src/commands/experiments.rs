@@ -22,8 +22,8 @@ pub struct SprayArgs {
     /// Also write every cycle of every mode (`<mode>_cycles.json`).
     #[arg(long)]
     pub cycles: bool,
-    /// Also write the run file (`run.json`) and its replay page (`replay.html`, opens from
-    /// disk) of every mode.
+    /// Also write the run file (`run.json`) and its replay page (`run.html`, opens from disk)
+    /// of every mode.
     #[arg(long)]
     pub view: bool,
 }
@@ -45,7 +45,7 @@ pub struct GraspArgs {
     #[arg(long)]
     pub record: bool,
     /// Also write the run file (`run.json`) of each mode's first trial and its replay page
-    /// (`replay.html`, opens from disk).
+    /// (`run.html`, opens from disk).
     #[arg(long)]
     pub view: bool,
     /// Drive one trial of this mode live with a connected gamepad (feature `gamepad`).
@@ -82,7 +82,8 @@ pub fn grasp(args: &GraspArgs) -> anyhow::Result<()> {
             .iter()
             .map(|mode| scenario.trial(mode, args.seed))
             .collect::<anyhow::Result<Vec<_>>>()?;
-        let (json, page) = super::view::write_run(&args.out, &scenario.run_file(&replays)?)?;
+        let json = args.out.join("run.json");
+        let page = super::view::write_run(&json, &scenario.run_file(&replays)?)?;
         emit(&format!("wrote {} and {}", json.display(), page.display()));
     }
     emit(&format!("wrote {}, completion_times.png and paths.png", path.display()));
@@ -146,7 +147,8 @@ pub fn spray(args: &SprayArgs) -> anyhow::Result<()> {
     emit(&spray::table(&runs));
     emit(&format!("wrote {} and {}", args.out.join("metrics.json").display(), heatmaps.display()));
     if args.view {
-        let (json, page) = super::view::write_run(&args.out, &scenario.run_file(&runs)?)?;
+        let json = args.out.join("run.json");
+        let page = super::view::write_run(&json, &scenario.run_file(&runs)?)?;
         emit(&format!("wrote {} and {}", json.display(), page.display()));
     }
     Ok(())

@@ -29,6 +29,10 @@ pub struct SolveArgs {
     /// `robot.package_paths` (repeatable).
     #[arg(long = "package-path", value_name = "DIR")]
     pub package_paths: Vec<PathBuf>,
+    /// Also write a run file of the start state and each solve's result (and its replay page
+    /// beside it, `.html`) for the viewer.
+    #[arg(long, value_name = "FILE.json")]
+    pub run_file: Option<PathBuf>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -87,8 +91,43 @@ pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
         apply_goal_set(&mut composed.problem, set, goals_file, i)?;
         solves.push(composed.solver.solve(&mut composed.problem, &start));
     }
+    if let Some(path) = &args.run_file {
+        write_run_file(path, &args.config, &composed, &start, &solves)?;
+    }
     let summary = summarise(&solves);
     Ok(SolveReport { config: args.config.display().to_string(), solver: composed.solver_name.clone(), solves, summary })
+}
+
+/// The start state, then each solve's result, one cycle each (replayed at two a second).
+fn write_run_file(
+    path: &Path,
+    config: &Path,
+    composed: &Composed,
+    start: &[f64],
+    solves: &[SolveResult],
+) -> Result<()> {
+    use oxotica_experiments::run_file::{CycleView, RunFile, RunView, round6};
+    let problem = &composed.problem;
+    let title = format!("solve: {}", config.display());
+    let mut run = RunFile::new("solve", &title, 2.0, problem.kinematics().robot(), problem.scene());
+    let cycle = |t: usize, x: &[f64], event: String, seconds: f64| CycleView {
+        t,
+        x: x.iter().copied().map(round6).collect(),
+        human: None,
+        target: None,
+        reached: None,
+        moved: Vec::new(),
+        events: vec![event],
+        cycle_us: round6(seconds * 1e6),
+    };
+    let mut cycles = vec![cycle(0, start, "start state".into(), 0.0)];
+    for (i, s) in solves.iter().enumerate() {
+        let event = format!("goal set {i}: {:?} after {} iterations ({})", s.status, s.iterations, s.reason);
+        cycles.push(cycle(i + 1, &s.x, event, s.solve_time.as_secs_f64()));
+    }
+    run.runs.push(RunView { name: composed.solver_name.clone(), cycles, metrics: serde_json::Value::Null });
+    super::view::write_run(path, &run)?;
+    Ok(())
 }
 
 fn summarise(solves: &[SolveResult]) -> Summary {

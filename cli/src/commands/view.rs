@@ -37,13 +37,16 @@ pub fn view(args: &ViewArgs) -> anyhow::Result<PathBuf> {
     Ok(out)
 }
 
-/// Writes `run.json` and `replay.html` into `folder`; returns their paths.
-pub fn write_run(folder: &Path, run: &RunFile) -> anyhow::Result<(PathBuf, PathBuf)> {
-    create_dir(folder)?;
-    let (json, page) = (folder.join("run.json"), folder.join("replay.html"));
-    write_file(&json, serde_json::to_string(run)?)?;
+/// Writes a run file and its replay page beside it (the same name with `.html`), creating the
+/// folder; returns the page's path.
+pub fn write_run(path: &Path, run: &RunFile) -> anyhow::Result<PathBuf> {
+    if let Some(folder) = path.parent().filter(|f| !f.as_os_str().is_empty()) {
+        create_dir(folder)?;
+    }
+    let page = path.with_extension("html");
+    write_file(path, serde_json::to_string(run)?)?;
     write_file(&page, html(run, PageMode::Replay)?)?;
-    Ok((json, page))
+    Ok(page)
 }
 
 #[derive(clap::Args)]
@@ -54,7 +57,7 @@ pub struct ServeArgs {
     /// Address to serve on (loopback by default: anyone who reaches the port drives the robot).
     #[arg(long, default_value = "127.0.0.1:8080")]
     pub bind: std::net::SocketAddr,
-    /// Folder for the session's recording (run.json, replay.html, each run's input CSV).
+    /// Folder for the session's recording (run.json, run.html, each run's input CSV).
     #[arg(long, default_value = "out/serve")]
     pub out: PathBuf,
     /// Mode to start in (default: the scenario's first).

@@ -26,17 +26,19 @@ class Trail {
   /// Shows the first `count` points of `points(i)` (the last one as the marker), each moved
   /// by `offset` (off the wall, so the paint does not hide them).
   show(count, points, offset) {
-    count = Math.min(count, TRAIL_CAPACITY);
-    for (let i = 0; i < count; i++) {
+    let n = 0;
+    for (let i = 0; i < count && n < TRAIL_CAPACITY; i++) {
       const p = points(i);
-      this.positions[3 * i] = p[0] + offset.x;
-      this.positions[3 * i + 1] = p[1] + offset.y;
-      this.positions[3 * i + 2] = p[2] + offset.z;
+      if (!p) continue; // a cycle without this point (a plain solve)
+      this.positions[3 * n] = p[0] + offset.x;
+      this.positions[3 * n + 1] = p[1] + offset.y;
+      this.positions[3 * n + 2] = p[2] + offset.z;
+      n++;
     }
     this.geometry.attributes.position.needsUpdate = true;
-    this.geometry.setDrawRange(0, count);
-    this.marker.visible = count > 0;
-    if (count > 0) this.marker.position.fromArray(this.positions, 3 * (count - 1));
+    this.geometry.setDrawRange(0, n);
+    this.marker.visible = n > 0;
+    if (n > 0) this.marker.position.fromArray(this.positions, 3 * (n - 1));
   }
 }
 

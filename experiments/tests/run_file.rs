@@ -1,0 +1,87 @@
+//! Run files: what the viewer replays is what ran. The robot's joint views, composed as the
+//! viewer composes them (`parent * origin * motion(q)`), give oxotica's link poses; a spraying
+//! run's file reads back; grasping files carry the objects' moves and events.
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::{Isometry3, Quaternion, Translation3, Unit, UnitQuaternion, Vector3};
+use oxotica_autonomy::RecordedInput;
+use oxotica_core::{FrameRequest, Kinematics};
+use oxotica_experiments::run_file::{Pose, RunFile, RunView};
+use oxotica_experiments::spray::Scenario;
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
+}
+
+fn isometry(p: &Pose) -> Isometry3<f64> {
+    let q = UnitQuaternion::from_quaternion(Quaternion::new(p[6], p[3], p[4], p[5]));
+    Isometry3::from_parts(Translation3::new(p[0], p[1], p[2]), q)
+}
+
+/// The viewer's forward kinematics, in Rust.
+fn link_poses(run: &RunFile, x: &[f64]) -> Vec<Isometry3<f64>> {
+    let robot = &run.robot;
+    let mut world = vec![Isometry3::identity(); robot.links.len()];
+    world[robot.root] = isometry(&robot.base);
+    for joint in &robot.joints {
+        let q = joint.column.map_or(joint.offset, |c| joint.multiplier * x[c] + joint.offset);
+        let axis = Unit::new_normalize(Vector3::from(joint.axis));
+        let motion = match joint.kind.as_str() {
+            "revolute" => Isometry3::from_parts(Translation3::identity(), UnitQuaternion::from_axis_angle(&axis, q)),
+            "prismatic" => Isometry3::translation(axis.x * q, axis.y * q, axis.z * q),
+            _ => Isometry3::identity(),
+        };
+        world[joint.child] = world[joint.parent] * isometry(&joint.origin) * motion;
+    }
+    world
+}
+
+#[test]
+fn a_spraying_run_file_reads_back_and_its_kinematics_are_oxoticas() {
+    let scenario = Scenario::load(&repo("configs/scenarios/spray.yaml")).unwrap();
+    let mut input = RecordedInput { points: scenario.input[..40].to_vec() };
+    let run = scenario.run_mode_with("modulation_kernel", &mut input, 1000).unwrap();
+    assert_eq!(run.cycles.len(), 40);
+    let file = scenario.run_file(std::slice::from_ref(&run)).unwrap();
+    let back = RunFile::from_json(&serde_json::to_string(&file).unwrap()).unwrap();
+    let RunView { cycles, metrics, .. } = &back.runs[0];
+    assert_eq!(cycles.len(), 40);
+    assert_eq!(metrics["mode"], "modulation_kernel");
+    assert!(back.wall.is_some());
+
+    let composed = oxotica_problems::compose(scenario.problem.clone(), &scenario.problem_file).unwrap();
+    let robot = composed.problem.kinematics().robot().clone();
+    let mut kinematics = Kinematics::new(robot.clone());
+    let frames: Vec<_> =
+        robot.model().links().iter().map(|l| kinematics.add_frame(FrameRequest::link(l.name())).unwrap()).collect();
+    let mut worst: f64 = 0.0;
+    for cycle in cycles.iter().step_by(7) {
+        kinematics.update(&cycle.x).unwrap();
+        for (pose, &frame) in link_poses(&back, &cycle.x).iter().zip(&frames) {
+            let expected = kinematics.pose(frame);
+            worst = worst.max((pose.translation.vector - expected.translation.vector).norm());
+            worst = worst.max(pose.rotation.angle_to(&expected.rotation));
+        }
+    }
+    // Poses and states are rounded to 1e-6 in the file.
+    assert!(worst < 1e-5, "the run file's kinematics are off by {worst}");
+}
+
+#[test]
+fn a_grasping_run_file_carries_the_moves_and_events() {
+    let scenario = oxotica_experiments::grasp::GraspScenario::load(&repo("configs/scenarios/grasp.yaml")).unwrap();
+    let mode = &scenario.config.modes[1];
+    let trial = scenario.trial(mode, 1).unwrap();
+    let file = scenario.run_file(std::slice::from_ref(&trial)).unwrap();
+    let cycles = &file.runs[0].cycles;
+    assert_eq!(cycles.len(), trial.1.len());
+    let attaches = cycles.iter().flat_map(|c| &c.events).filter(|e| e.starts_with("attach")).count();
+    assert_eq!(attaches, trial.0.attach_times.len());
+    let releases = cycles.iter().flat_map(|c| &c.events).filter(|e| e.starts_with("release")).count();
+    assert_eq!(releases, trial.0.placed);
+    // The objects' colours come from the scenario, and every move names a drawn object.
+    assert!(file.scene.iter().filter(|s| s.rgba.is_some()).count() >= scenario.config.objects.len());
+    assert!(cycles.iter().flat_map(|c| &c.moved).all(|(i, _)| *i < file.scene.len()));
+    RunFile::from_json(&serde_json::to_string(&file).unwrap()).unwrap();
+}
