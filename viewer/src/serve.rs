@@ -149,10 +149,11 @@ struct BrowserInput<'a> {
 
 impl InputSource for BrowserInput<'_> {
     fn next(&mut self, t: usize, phi: &[f64], _: &mut (), h: &mut [f64]) -> bool {
-        let due = self.start + Duration::from_secs_f64(t as f64 * self.dt);
-        if let Some(wait) = due.checked_duration_since(Instant::now()) {
-            std::thread::sleep(wait);
+        if t == 0 {
+            self.start = Instant::now(); // the run's clock starts once its problem is composed
         }
+        let due = self.start + Duration::from_secs_f64(t as f64 * self.dt);
+        wait_until(due);
         self.lateness_us.push(Instant::now().duration_since(due).as_secs_f64() * 1e6);
         if self.stop_at.is_some_and(|end| Instant::now() >= end) {
             self.shared.control().stop = true;
@@ -174,6 +175,18 @@ impl InputSource for BrowserInput<'_> {
         }
         h.copy_from_slice(&self.h);
         true
+    }
+}
+
+/// Sleeps until shortly before `due`, then spins: a sleep alone wakes 50-150 us late (timer
+/// slack, the scheduler), the last half millisecond of spinning costs 2.5 % of a core at 50 Hz.
+fn wait_until(due: Instant) {
+    const SPIN: Duration = Duration::from_micros(500);
+    if let Some(wait) = due.checked_duration_since(Instant::now()).and_then(|w| w.checked_sub(SPIN)) {
+        std::thread::sleep(wait);
+    }
+    while Instant::now() < due {
+        std::hint::spin_loop();
     }
 }
 

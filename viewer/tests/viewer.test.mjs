@@ -8,7 +8,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { execFileSync, spawn } from "node:child_process";
-import { mkdtempSync, readFileSync, statSync } from "node:fs";
+import { mkdtempSync, readFileSync, statSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
 import pngjs from "pngjs";
@@ -39,9 +39,10 @@ function difference(a, b) {
   return differing / (x.width * x.height);
 }
 
+/// A screenshot; with a `name`, also written to $OXOTICA_SCREENSHOTS for the README.
 async function screenshot(page, name) {
   const image = await page.screenshot();
-  if (shots) await page.screenshot({ path: join(shots, name) });
+  if (shots && name) writeFileSync(join(shots, name), image);
   return image;
 }
 
@@ -84,9 +85,9 @@ test("the spraying replay shows the arm, moves it along the timeline and paints 
     window.oxotica.state.playing = false;
     window.oxotica.show(0);
   });
-  const start = await screenshot(page, "replay_spray_start.png");
+  const start = await screenshot(page);
   await page.evaluate(() => window.oxotica.stage.robot.links.forEach((l) => (l.visible = false)));
-  const noArm = await screenshot(page, "replay_spray_no_arm.png");
+  const noArm = await screenshot(page);
   await page.evaluate(() => window.oxotica.stage.robot.links.forEach((l) => (l.visible = true)));
   const armShare = difference(start, noArm);
   assert.ok(armShare > 0.02, `the arm covers ${(100 * armShare).toFixed(2)} % of the view`);
@@ -248,4 +249,16 @@ test("the live page drives the spraying loop with the keyboard; garbage gets an 
   assert.equal(input[0], "a,b");
   assert.equal(input.length - 1, recording.runs[0].cycles.length);
   oxotica("view", join(out, "run.json"), "--out", join(out, "again.html"));
+
+  // The recorded input replays through the experiment (a scenario's `input:`) to the same run.
+  const scenario = readFileSync(join(root, "configs/scenarios/spray.yaml"), "utf8")
+    .replace("problem: ../problems/spray_tracking.yaml", `problem: ${join(root, "configs/problems/spray_tracking.yaml")}`)
+    .replace("input: ../inputs/spray_path.csv", "input: 0_direct_input.csv");
+  writeFileSync(join(out, "replay.yaml"), scenario);
+  oxotica("spray", join(out, "replay.yaml"), "--view", "--out", join(out, "replayed"));
+  const replayed = JSON.parse(readFileSync(join(out, "replayed", "run.json"), "utf8")).runs.find((r) => r.name === "direct");
+  const live = recording.runs[0].cycles;
+  assert.equal(replayed.cycles.length, live.length);
+  const worst = Math.max(...live.map((c, k) => Math.max(...c.x.map((v, i) => Math.abs(v - replayed.cycles[k].x[i])))));
+  assert.ok(worst < 1e-4, `the replayed run's states differ from the live run's by ${worst} rad`);
 });

@@ -45,6 +45,7 @@ function show(k) {
 
 function selectRun(index) {
   state.run = index;
+  if (mode === "replay") $("run").value = String(index);
   state.clock = 0;
   show(-1);
 }
@@ -67,6 +68,7 @@ function setUpReplay() {
 
 let last = performance.now();
 function frame(now) {
+  const began = performance.now();
   const elapsed = (now - last) / 1000;
   last = now;
   state.frameTimes.push(elapsed * 1000);
@@ -80,7 +82,7 @@ function frame(now) {
   $("play").textContent = state.playing ? "pause" : "play";
   live?.poll(elapsed);
   stage.render();
-  state.workTimes.push(performance.now() - now);
+  state.workTimes.push(performance.now() - began);
   if (state.workTimes.length > 600) state.workTimes.shift();
   requestAnimationFrame(frame);
 }
