@@ -171,6 +171,33 @@ pub struct ConvexMesh {
     pub support: Option<Arc<HullSupport>>,
 }
 
+impl ConvexMesh {
+    /// The convex pieces' surfaces as one triangle mesh, in the mesh's frame: what a viewer
+    /// draws for a link that has collision geometry but no drawable visual.
+    pub fn surface(&self) -> MeshData {
+        let mut out = MeshData { vertices: Vec::new(), triangles: Vec::new() };
+        let mut add = |pose: Option<&parry3d_f64::math::Pose>, piece: &parry3d_f64::shape::ConvexPolyhedron| {
+            let (points, triangles) = piece.to_trimesh();
+            let base = out.vertices.len() as u32;
+            out.vertices.extend(points.into_iter().map(|p| {
+                let p = pose.map_or(p, |pose| pose.transform_point(p));
+                Point3::from(crate::collision::from_parry_vector(p))
+            }));
+            out.triangles.extend(triangles.into_iter().map(|t| t.map(|i| i + base)));
+        };
+        if let Some(hull) = self.shape.as_convex_polyhedron() {
+            add(None, hull);
+        } else if let Some(compound) = self.shape.as_compound() {
+            for (pose, part) in compound.shapes() {
+                if let Some(piece) = part.as_convex_polyhedron() {
+                    add(Some(pose), piece);
+                }
+            }
+        }
+        out
+    }
+}
+
 /// A convex hull's support function by hill climbing on its vertex graph: from the last
 /// answer, step to a neighbour further along the direction until none is. On a convex
 /// polytope a vertex no neighbour improves on is the farthest, so this is exact, and from a

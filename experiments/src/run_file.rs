@@ -223,15 +223,17 @@ pub fn geometry(g: &Geometry, mesh: Option<&oxotica_core::mesh::MeshData>) -> Op
     })
 }
 
-/// The robot's links, visual shapes and joints.
+/// The robot's links, visual shapes and joints. A link none of whose visuals can be drawn (no
+/// `<visual>`, or meshes whose triangles were not loaded) is drawn by its collision shapes, in
+/// grey: the arm never shows gaps.
 pub fn robot_view(robot: &Robot) -> RobotView {
+    const COLLISION_GREY: [f64; 4] = [0.62, 0.64, 0.67, 1.0];
     let model = robot.model();
     let links = model
         .links()
         .iter()
-        .map(|link| LinkView {
-            name: link.name().to_string(),
-            visuals: link
+        .map(|link| {
+            let mut visuals: Vec<ShapeView> = link
                 .visuals()
                 .iter()
                 .filter_map(|v| {
@@ -242,7 +244,26 @@ pub fn robot_view(robot: &Robot) -> RobotView {
                         rgba: v.rgba,
                     })
                 })
-                .collect(),
+                .collect();
+            if visuals.is_empty() {
+                visuals = link
+                    .collisions()
+                    .iter()
+                    .filter_map(|c| {
+                        let surface = match &c.geometry {
+                            Geometry::Convex(mesh) => Some(mesh.surface()),
+                            _ => None,
+                        };
+                        Some(ShapeView {
+                            name: String::new(),
+                            pose: pose(&c.origin),
+                            geometry: geometry(&c.geometry, surface.as_ref())?,
+                            rgba: Some(COLLISION_GREY),
+                        })
+                    })
+                    .collect();
+            }
+            LinkView { name: link.name().to_string(), visuals }
         })
         .collect();
     let joints = model

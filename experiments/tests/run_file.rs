@@ -85,3 +85,46 @@ fn a_grasping_run_file_carries_the_moves_and_events() {
     assert!(cycles.iter().flat_map(|c| &c.moved).all(|(i, _)| *i < file.scene.len()));
     RunFile::from_json(&serde_json::to_string(&file).unwrap()).unwrap();
 }
+
+/// The vendor-style toy arm (mesh visuals on some links, none on others) as a run file.
+fn toy_arm_view(visual_meshes: bool) -> oxotica_experiments::run_file::RobotView {
+    let file = repo("tests/data/inline.yaml");
+    let text = format!(
+        "robot:\n  urdf: package://toy_arm_description/urdf/toy_arm.urdf\n  package_paths: [vendor]\n  visual_meshes: {visual_meshes}\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [0.3, 0.0, 0.5], params: {{frame: tool}}}}\nsolver: {{type: LevenbergMarquardt}}\n"
+    );
+    let composed =
+        oxotica_problems::compose(oxotica_problems::config::Config::from_str(&text, &file).unwrap(), &file).unwrap();
+    oxotica_experiments::run_file::robot_view(composed.problem.kinematics().robot())
+}
+
+fn mesh_triangles(view: &oxotica_experiments::run_file::ShapeView) -> Option<usize> {
+    match &view.geometry {
+        oxotica_experiments::run_file::GeometryView::Mesh { vertices, triangles } => {
+            assert!(triangles.iter().all(|&i| (i as usize) < vertices.len() / 3), "indices within the vertices");
+            Some(triangles.len() / 3)
+        }
+        _ => None,
+    }
+}
+
+#[test]
+fn links_show_their_visual_meshes_or_else_their_collision_hulls() {
+    let link = |view: &oxotica_experiments::run_file::RobotView, name: &str| {
+        view.links.iter().find(|l| l.name == name).unwrap().visuals.clone()
+    };
+    let loaded = toy_arm_view(true);
+    // base: its OBJ visual, in the URDF's steel; link_2: its COLLADA visual, orange.
+    let base = link(&loaded, "base");
+    assert_eq!(base.len(), 1);
+    assert!(mesh_triangles(&base[0]).unwrap() >= 12);
+    assert_eq!(base[0].rgba, Some([0.6, 0.6, 0.65, 1.0]));
+    assert_eq!(link(&loaded, "link_2")[0].rgba, Some([1.0, 0.5, 0.0, 1.0]));
+    // link_1 has no <visual>: its collision hull, grey.
+    let link_1 = link(&loaded, "link_1");
+    assert!(mesh_triangles(&link_1[0]).unwrap() >= 4);
+    assert_eq!(link_1[0].rgba, Some([0.62, 0.64, 0.67, 1.0]));
+    // Without the visual meshes loaded, base falls back to its collision hull as well.
+    let unloaded = toy_arm_view(false);
+    assert_eq!(link(&unloaded, "base")[0].rgba, Some([0.62, 0.64, 0.67, 1.0]));
+    assert!(unloaded.links.iter().all(|l| !l.visuals.is_empty() || l.name == "tool"), "no link left undrawn");
+}

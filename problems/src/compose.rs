@@ -64,13 +64,16 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             return Err(err(&format!("robot.decompose[{i}]"), format!("unknown link '{link}'")));
         }
     }
+    if r.visual_meshes && r.meshes == MeshPolicy::Ignore {
+        return Err(err("robot.visual_meshes", "needs the meshes loaded; `meshes: ignore` loads none".into()));
+    }
     if r.meshes != MeshPolicy::Ignore {
         let convexity = if r.meshes == MeshPolicy::Decomposition { Convexity::Decomposition } else { Convexity::Hull };
         let options = MeshOptions {
             package_paths: package_paths.clone(),
             convexity,
             decompose: r.decompose.clone(),
-            visuals: false,
+            visuals: r.visual_meshes,
         };
         model = model.with_meshes(&urdf, &options).map_err(|e| err("robot.urdf", e.to_string()))?;
     }

@@ -68,6 +68,10 @@ pub struct RobotConfig {
     /// Links whose meshes get a convex decomposition (VHACD) instead of their hull.
     #[serde(default)]
     pub decompose: Vec<String>,
+    /// Also load the visual meshes' triangles, for the viewer's run files (off by default: a
+    /// problem should not fail on a missing visual file it never uses).
+    #[serde(default)]
+    pub visual_meshes: bool,
     /// An SRDF whose `<disable_collisions>` pairs SelfCollision leaves out (path or `package://`).
     #[serde(default)]
     pub srdf: Option<String>,

@@ -62,6 +62,10 @@
   expect: [grasp_duplicate_mode.yaml, "modes[1].name: mode 'direct' is given twice"]
 
 # Problem configs.
+- args: [solve, "{dir}/problem_visual_meshes_ignored.yaml"]
+  expect: [problem_visual_meshes_ignored.yaml, "robot.visual_meshes", "meshes: ignore"]
+- args: [solve, "{dir}/problem_visual_meshes_valid.yaml", --run-file, "{out}/toy/run.json"]
+  valid: true
 - args: [solve, "{dir}/problem_sqp_bad_param.yaml"]
   expect: [problem_sqp_bad_param.yaml, "solver.params.initial_trust_radius: must be positive"]
 - args: [solve, "{dir}/problem_empty_joints.yaml"]

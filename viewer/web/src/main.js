@@ -10,6 +10,11 @@ const mode = document.body.dataset.mode || "replay";
 const $ = (id) => document.getElementById(id);
 
 const stage = new Stage(run, $("view"));
+// The legend names what this run draws.
+const hasPoints = mode === "live" || run.runs.some((r) => r.cycles.some((c) => c.human));
+document.querySelector("#legend .points").hidden = !hasPoints;
+document.querySelector("#legend .paint").hidden = !run.wall;
+$("legend").hidden = !hasPoints && !run.wall;
 const state = { run: 0, cycle: -1, playing: mode === "replay", speed: 1, clock: 0, frameTimes: [], workTimes: [] };
 
 function cycles() {
