@@ -209,6 +209,32 @@ test("the live page drives the spraying loop with the keyboard; garbage gets an 
     assert.ok(after.paint.coverage > before.paint.coverage + 0.02, `the wall is sprayed: ${before.paint.coverage} -> ${after.paint.coverage}`);
     await screenshot(page, "live_spray.png");
 
+    // Dragging on the wall puts the person's point where the pointer is.
+    const spot = await page.evaluate(() => {
+      const { stage } = window.oxotica;
+      const wall = window.oxotica.run.wall;
+      const world = [0, 1, 2].map((i) => wall.origin[i] + 0.3 * wall.u[i] + 0.6 * wall.v[i]);
+      const p = new stage.camera.position.constructor(...world).project(stage.camera);
+      const box = stage.renderer.domElement.getBoundingClientRect();
+      return { world, x: box.left + ((p.x + 1) / 2) * box.width, y: box.top + ((1 - p.y) / 2) * box.height };
+    });
+    await page.mouse.move(spot.x, spot.y);
+    await page.mouse.down();
+    await page.waitForTimeout(300);
+    await page.mouse.up();
+    const dragged = (await read()).human;
+    assert.ok(Math.hypot(...dragged.map((v, i) => v - spot.world[i])) < 0.01, `dragging puts the point there: ${dragged} vs ${spot.world}`);
+
+    // A gamepad's left stick (the Gamepad API, here a stand-in pad pushed down) moves it too.
+    await page.evaluate(() => {
+      navigator.getGamepads = () => [{ axes: [0, 1, 0, 0], buttons: [], connected: true }];
+    });
+    await page.waitForTimeout(800);
+    await page.evaluate(() => (navigator.getGamepads = () => []));
+    await page.waitForTimeout(200);
+    const padded = (await read()).human;
+    assert.ok(dragged[2] - padded[2] > 0.05, `the stick pushed down moves the point down: ${dragged} -> ${padded}`);
+
     // Hostile messages: each answered with an error, none changes the session.
     const replies = await page.evaluate(async () => {
       const live = window.oxotica.live;
