@@ -236,10 +236,11 @@ impl<S: TaskSpace> PolicyLoop<S> {
         max_cycles: usize,
         progress: &mut dyn FnMut(&Cycle),
     ) -> Result<Vec<Cycle>, PolicyError> {
-        self.run_with(input, &mut NoHooks, &mut (), x0, max_cycles, progress)
+        self.run_with(input, &mut NoHooks, &mut (), x0, max_cycles, &mut |cycle, _| progress(cycle))
     }
 
-    /// [`PolicyLoop::run`] with a scenario's hooks, sharing `context` with its input source.
+    /// [`PolicyLoop::run`] with a scenario's hooks, sharing `context` with its input source;
+    /// `progress` sees each cycle with the context as the hooks left it.
     pub fn run_with<C>(
         &mut self,
         input: &mut dyn InputSource<C>,
@@ -247,7 +248,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
         context: &mut C,
         x0: &[f64],
         max_cycles: usize,
-        progress: &mut dyn FnMut(&Cycle),
+        progress: &mut dyn FnMut(&Cycle, &C),
     ) -> Result<Vec<Cycle>, PolicyError> {
         let d = self.space.dim();
         let (mut h, mut phi, mut u, mut goal, mut reached, mut seen) =
@@ -342,7 +343,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
                 input_rejected,
                 task_value_undefined,
             };
-            progress(&cycle);
+            progress(&cycle, context);
             cycles.push(cycle);
             if done {
                 break;

@@ -150,7 +150,7 @@ fn the_source_and_the_hooks_share_one_context_and_points_of_the_cycle_replace_th
         .unwrap();
     let start = policy.problem().start().to_vec();
     let mut shared = Shared::default();
-    let cycles = policy.run_with(&mut Source, &mut EvenPoints, &mut shared, &start, 100, &mut |_| {}).unwrap();
+    let cycles = policy.run_with(&mut Source, &mut EvenPoints, &mut shared, &start, 100, &mut |_, _| {}).unwrap();
     assert_eq!(cycles.len(), 5);
     assert_eq!(shared.read, vec![0, 1, 2, 3, 4], "each cycle's hooks see what its input wrote");
     let log = log.lock().unwrap().clone();

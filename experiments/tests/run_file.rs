@@ -128,3 +128,22 @@ fn links_show_their_visual_meshes_or_else_their_collision_hulls() {
     assert_eq!(link(&unloaded, "base")[0].rgba, Some([0.62, 0.64, 0.67, 1.0]));
     assert!(unloaded.links.iter().all(|l| !l.visuals.is_empty() || l.name == "tool"), "no link left undrawn");
 }
+
+#[test]
+fn a_grasping_trial_streamed_cycle_by_cycle_is_its_run_file() {
+    let scenario = oxotica_experiments::grasp::GraspScenario::load(&repo("configs/scenarios/grasp.yaml")).unwrap();
+    let (_, shape_of) = scenario.run_file_header("live").unwrap();
+    let mode = &scenario.config.modes[1];
+    let mut streamed = Vec::new();
+    let (trial, cycles) = scenario
+        .trial_with(mode, 1, None, &mut |cycle, state| streamed.push(scenario.live_cycle_view(cycle, state, &shape_of)))
+        .unwrap();
+    let recorded = scenario.run_view(&trial, &cycles, &shape_of).unwrap();
+    assert_eq!(streamed.len(), recorded.cycles.len());
+    for (live, file) in streamed.iter().zip(&recorded.cycles) {
+        assert_eq!(live.moved, file.moved, "cycle {}", live.t);
+        assert_eq!(live.events, file.events, "cycle {}", live.t);
+        assert_eq!(live.x, file.x);
+    }
+    assert!(streamed.iter().any(|c| c.moved.len() == 2), "a release moves the object twice in its cycle");
+}

@@ -1,40 +1,41 @@
-//! `oxotica serve`: the spraying shared-autonomy loop in real time, driven from a browser.
+//! `oxotica serve`: a shared-autonomy scenario (spraying or grasping) in real time, driven
+//! from a browser.
 //!
 //! - An HTTP server (axum, loopback by default) serves the live page at `/` and a WebSocket at
-//!   `/ws`. Each client gets a `hello` (the modes, the current one, the rate, the input speed),
-//!   then every cycle as it happens; its messages (the person's velocity or wall point, a mode
-//!   switch, a reset) change what the loop reads next. A bad message gets an `error` reply and
+//!   `/ws`. Each client gets a `hello` (the scenario kind, the modes, the current one, the rate,
+//!   the input's size and speed), then every cycle as it happens; its messages (the person's
+//!   velocity, a wall point for spraying, a mode switch, a reset) change what the loop reads
+//!   next. A bad message gets an `error` reply and
 //!   changes nothing; a client that goes away stops nothing else.
 //! - The loop runs on its own thread at the scenario's rate: each cycle waits for its slot
 //!   (`start + t / rate`), reads the person's input, shapes, solves and streams. Switching mode
-//!   or resetting ends the current run and starts the chosen mode from the start state.
-//! - Every run is recorded: the session's run file (`run.json`, with its replay page `run.html`) and each
-//!   run's input (`<k>_<mode>_input.csv`, `a,b` per cycle: a spraying scenario's `input:`)
-//!   are written when the run ends, and so when the session ends (`--seconds`, Ctrl-C).
+//!   or resetting ends the current run and starts the chosen mode from the start state (so
+//!   does a grasping trial that clears the table or runs out of time).
+//! - Every run is recorded: the session's run file (`run.json`, with its replay page
+//!   `run.html`) and each run's input (`<k>_<mode>_input.csv`: `a,b` per cycle for spraying,
+//!   `vx,vy,vz,yaw` for grasping, what a mode's or scenario's `input:` key replays) are written
+//!   when the run ends, and so when the session ends (`--seconds`, Ctrl-C).
 
 use std::net::SocketAddr;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use axum::Router;
 use axum::extract::State;
 use axum::extract::ws::{Message, WebSocket, WebSocketUpgrade};
 use axum::response::{Html, IntoResponse};
 use axum::routing::get;
-use oxotica_autonomy::{InputSource, TaskSpace};
-use oxotica_experiments::run_file::{RunFile, cycle_view};
-use oxotica_experiments::spray::{Scenario, Wall, mean_step};
+use oxotica_experiments::run_file::{CycleView, RunFile, RunView};
 use serde::{Deserialize, Serialize};
 use tokio::sync::broadcast;
 
+use crate::live::{LiveScenario, load_scenario};
 use crate::page::{PageMode, html};
 
 /// The largest message a client may send, bytes (the page's are under 100).
 const MAX_MESSAGE_BYTES: usize = 4096;
-/// The longest a single run may last, cycles (an hour at 50 Hz): the recording stays bounded.
-const MAX_RUN_CYCLES: usize = 180_000;
 
 pub struct ServeOptions {
     pub scenario: PathBuf,
@@ -65,29 +66,31 @@ pub struct SessionSummary {
 
 /// What the person asks for, read by the loop each cycle.
 #[derive(Default)]
-struct Control {
-    /// m/s along the wall's axes (keys, a gamepad).
-    velocity: [f64; 2],
-    /// A wall point to jump to (a drag), taken by the next cycle.
-    point: Option<[f64; 2]>,
+pub(crate) struct Control {
+    /// The person's velocity command (the scenario's axes; see [`LiveScenario::axes`]).
+    pub velocity: Vec<f64>,
+    /// A wall point to jump to (a drag while spraying), taken by the next cycle.
+    pub point: Option<[f64; 2]>,
     /// A mode to switch to, or the current one again for a reset.
-    restart: Option<String>,
-    stop: bool,
+    pub restart: Option<String>,
+    pub stop: bool,
 }
 
-struct Shared {
+pub(crate) struct Shared {
     control: Mutex<Control>,
     cycles: broadcast::Sender<String>,
+    kind: &'static str,
     modes: Vec<String>,
     mode: Mutex<String>,
     rate: f64,
-    speed: f64,
-    wall_size: [f64; 2],
+    /// Top speed of each velocity axis, and whether the page may send wall points.
+    speeds: Vec<f64>,
+    wall_size: Option<[f64; 2]>,
     page: String,
 }
 
 impl Shared {
-    fn control(&self) -> MutexGuard<'_, Control> {
+    pub(crate) fn control(&self) -> MutexGuard<'_, Control> {
         // A panicked holder cannot leave a Control half-written: every field stands alone.
         self.control.lock().unwrap_or_else(|e| e.into_inner())
     }
@@ -100,7 +103,7 @@ impl Shared {
 #[derive(Debug, Deserialize)]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
 enum ClientMessage {
-    Velocity { value: [f64; 2] },
+    Velocity { value: Vec<f64> },
     Point { value: [f64; 2] },
     Mode { name: String },
     Reset,
@@ -109,23 +112,30 @@ enum ClientMessage {
 /// Applies a client's message; `Err` is the reply (nothing changed).
 fn apply(shared: &Shared, text: &str) -> Result<(), String> {
     let message: ClientMessage = serde_json::from_str(text).map_err(|e| format!("bad message: {e}"))?;
-    let finite = |v: &[f64; 2]| v.iter().all(|x| x.is_finite());
     let mut control = shared.control();
     match message {
-        ClientMessage::Velocity { value } if finite(&value) => {
-            // At most the scenario's speed, in any direction.
-            let norm = value[0].hypot(value[1]);
-            let scale = if norm > shared.speed { shared.speed / norm } else { 1.0 };
-            control.velocity = value.map(|v| v * scale);
+        ClientMessage::Velocity { value } => {
+            if value.len() != shared.speeds.len() {
+                return Err(format!("velocity: {} values; this scenario takes {}", value.len(), shared.speeds.len()));
+            }
+            if !value.iter().all(|v| v.is_finite()) {
+                return Err("velocity: values must be finite".into());
+            }
+            // Each axis at most its top speed.
+            control.velocity = value.iter().zip(&shared.speeds).map(|(v, top)| v.clamp(-top, *top)).collect();
         }
-        ClientMessage::Point { value } if finite(&value) => {
-            let [w, h] = shared.wall_size;
+        ClientMessage::Point { value } => {
+            let Some([w, h]) = shared.wall_size else {
+                return Err("point: this scenario has no wall; send velocities".into());
+            };
+            if !value.iter().all(|v| v.is_finite()) {
+                return Err("point: values must be finite".into());
+            }
             if !(0.0..=w).contains(&value[0]) || !(0.0..=h).contains(&value[1]) {
                 return Err(format!("point {value:?} is off the wall (0..{w}, 0..{h})"));
             }
             control.point = Some(value);
         }
-        ClientMessage::Velocity { .. } | ClientMessage::Point { .. } => return Err("values must be finite".into()),
         ClientMessage::Mode { name } => {
             if !shared.modes.contains(&name) {
                 return Err(format!("no mode '{name}'; modes: {}", shared.modes.join(", ")));
@@ -137,44 +147,38 @@ fn apply(shared: &Shared, text: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// The person at the browser as the loop's input source, paced to real time.
-struct BrowserInput<'a> {
-    shared: &'a Shared,
+/// Paces a run to real time and hands the loop what the person asks for.
+pub(crate) struct Pacer<'a> {
+    pub shared: &'a Shared,
     start: Instant,
     dt: f64,
-    h: [f64; 2],
     lateness_us: Vec<f64>,
     stop_at: Option<Instant>,
 }
 
-impl InputSource for BrowserInput<'_> {
-    fn next(&mut self, t: usize, phi: &[f64], _: &mut (), h: &mut [f64]) -> bool {
+impl<'a> Pacer<'a> {
+    /// Waits for cycle `t`'s slot and returns the person's command, or `None` when the run
+    /// should end (a mode switch, a reset, the session's end).
+    pub(crate) fn next(&mut self, t: usize) -> Option<MutexGuard<'a, Control>> {
         if t == 0 {
             self.start = Instant::now(); // the run's clock starts once its problem is composed
         }
         let due = self.start + Duration::from_secs_f64(t as f64 * self.dt);
         wait_until(due);
         self.lateness_us.push(Instant::now().duration_since(due).as_secs_f64() * 1e6);
+        let shared: &'a Shared = self.shared;
+        let mut control = shared.control();
         if self.stop_at.is_some_and(|end| Instant::now() >= end) {
-            self.shared.control().stop = true;
+            control.stop = true;
         }
-        let mut control = self.shared.control();
         if control.stop || control.restart.is_some() {
-            return false;
+            return None;
         }
-        if t == 0 {
-            self.h = [phi[0], phi[1]]; // the person starts where the nozzle points
-        }
-        match control.point.take() {
-            Some(p) => self.h = p,
-            None => {
-                for k in 0..2 {
-                    self.h[k] = (self.h[k] + control.velocity[k] * self.dt).clamp(0.0, self.shared.wall_size[k]);
-                }
-            }
-        }
-        h.copy_from_slice(&self.h);
-        true
+        Some(control)
+    }
+
+    pub(crate) fn dt(&self) -> f64 {
+        self.dt
     }
 }
 
@@ -193,9 +197,9 @@ fn wait_until(due: Instant) {
 #[derive(Serialize)]
 #[serde(tag = "type", rename_all = "lowercase")]
 enum ServerMessage<'a> {
-    Hello { modes: &'a [String], mode: &'a str, rate: f64, speed: f64 },
+    Hello { kind: &'a str, modes: &'a [String], mode: &'a str, rate: f64, speeds: &'a [f64] },
     Reset { mode: &'a str },
-    Cycle { mode: &'a str, cycle: oxotica_experiments::run_file::CycleView },
+    Cycle { mode: &'a str, cycle: &'a CycleView },
     Error { message: &'a str },
 }
 
@@ -203,25 +207,33 @@ fn to_json(message: &ServerMessage<'_>) -> String {
     serde_json::to_string(message).expect("server messages serialise")
 }
 
+/// A finished run: its view for the recording and its input as CSV text.
+pub(crate) struct FinishedRun {
+    pub view: RunView,
+    pub input_csv: String,
+    pub cycle_us: Vec<f64>,
+}
+
 /// Runs the session until `--seconds` or Ctrl-C; `ready` gets the bound address once the page
 /// is served.
 pub fn serve(options: &ServeOptions, ready: &mut dyn FnMut(SocketAddr)) -> Result<SessionSummary> {
-    let scenario = Scenario::load(&options.scenario)?;
-    let modes: Vec<String> = scenario.config.modes.iter().map(|m| m.name.clone()).collect();
+    let scenario = load_scenario(&options.scenario)?;
+    let modes = scenario.modes();
     let first = match &options.mode {
-        Some(mode) => scenario.mode(mode)?.name.clone(),
+        Some(mode) if modes.contains(mode) => mode.clone(),
+        Some(mode) => bail!("{}: no mode named '{mode}'; modes: {}", options.scenario.display(), modes.join(", ")),
         None => modes.first().cloned().context("the scenario has no modes")?,
     };
-    let header = scenario.run_file_header("live")?;
+    let header = scenario.header()?;
     let shared = Arc::new(Shared {
-        control: Mutex::new(Control::default()),
+        control: Mutex::new(Control { velocity: vec![0.0; scenario.speeds().len()], ..Control::default() }),
         cycles: broadcast::channel(1024).0,
+        kind: scenario.kind(),
         modes,
         mode: Mutex::new(first),
-        rate: scenario.config.rate,
-        // The bundled path's own pace: how fast the scenario's person moves.
-        speed: mean_step(&scenario.input) * scenario.config.rate,
-        wall_size: scenario.config.wall.size,
+        rate: header.rate,
+        speeds: scenario.speeds(),
+        wall_size: header.wall.as_ref().map(|w| w.size),
         page: html(&header, PageMode::Live)?,
     });
     std::fs::create_dir_all(&options.out).with_context(|| format!("cannot create '{}'", options.out.display()))?;
@@ -248,47 +260,40 @@ pub fn serve(options: &ServeOptions, ready: &mut dyn FnMut(SocketAddr)) -> Resul
     ready(address);
     let stop_at = options.seconds.map(|s| Instant::now() + Duration::from_secs_f64(s));
     // The loop runs here; the server's tasks run on the runtime's worker.
-    let summary = run_session(&scenario, &shared, header, &options.out, stop_at);
+    let summary = run_session(scenario.as_ref(), &shared, header, &options.out, stop_at);
     runtime.shutdown_timeout(Duration::from_millis(200));
     summary
 }
 
 fn run_session(
-    scenario: &Scenario,
+    scenario: &dyn LiveScenario,
     shared: &Shared,
     mut recording: RunFile,
     out: &Path,
     stop_at: Option<Instant>,
 ) -> Result<SessionSummary> {
-    let wall = Wall::new(&scenario.config.wall, &scenario.config.nozzle_frame)?;
-    let dt = 1.0 / scenario.config.rate;
     let (mut lateness, mut cycle_us, mut inputs) = (Vec::new(), Vec::new(), Vec::new());
     let run_file = out.join("run.json");
     loop {
         let mode = shared.mode();
         let _ = shared.cycles.send(to_json(&ServerMessage::Reset { mode: &mode }));
-        let mut input =
-            BrowserInput { shared, start: Instant::now(), dt, h: [0.0; 2], lateness_us: Vec::new(), stop_at };
-        let mut stream = |c: &oxotica_autonomy::Cycle| {
-            let cycle = cycle_view(c, &|p| wall.task_to_world(p));
+        shared.control().velocity.iter_mut().for_each(|v| *v = 0.0);
+        let mut pacer =
+            Pacer { shared, start: Instant::now(), dt: 1.0 / shared.rate, lateness_us: Vec::new(), stop_at };
+        let mut stream = |cycle: &CycleView| {
             // No receiver (no page open) is fine: the loop runs regardless.
             let _ = shared.cycles.send(to_json(&ServerMessage::Cycle { mode: &mode, cycle }));
         };
-        let run = scenario.run_mode_live(&mode, &mut input, MAX_RUN_CYCLES, &mut stream)?;
-        lateness.extend(input.lateness_us);
-        cycle_us.extend(run.cycles.iter().map(|c| (c.setup_time + c.solve_time) * 1e6));
-        if !run.cycles.is_empty() {
+        let finished = scenario.run(&mode, &mut pacer, &mut stream)?;
+        lateness.extend(pacer.lateness_us);
+        if let Some(mut run) = finished {
             let k = recording.runs.len();
             let csv = out.join(format!("{k}_{mode}_input.csv"));
-            let mut text = String::from("a,b\n");
-            for c in &run.cycles {
-                text += &format!("{:.6},{:.6}\n", c.h[0], c.h[1]);
-            }
-            std::fs::write(&csv, text).with_context(|| format!("cannot write '{}'", csv.display()))?;
+            std::fs::write(&csv, run.input_csv).with_context(|| format!("cannot write '{}'", csv.display()))?;
             inputs.push(csv);
-            let mut view = scenario.run_view(&run)?;
-            view.name = format!("{k}: {mode}");
-            recording.runs.push(view);
+            cycle_us.extend(run.cycle_us);
+            run.view.name = format!("{k}: {}", run.view.name);
+            recording.runs.push(run.view);
             write_recording(&recording, &run_file)?;
         }
         let mut control = shared.control();
@@ -310,7 +315,7 @@ fn run_session(
     Ok(SessionSummary {
         runs: recording.runs.len(),
         cycles,
-        rate: scenario.config.rate,
+        rate: shared.rate,
         median_lateness_us,
         p99_lateness_us,
         max_lateness_us,
@@ -345,7 +350,13 @@ async fn socket(upgrade: WebSocketUpgrade, State(shared): State<Arc<Shared>>) ->
 async fn client(mut socket: WebSocket, shared: Arc<Shared>) {
     let mut cycles = shared.cycles.subscribe();
     let mode = shared.mode();
-    let hello = ServerMessage::Hello { modes: &shared.modes, mode: &mode, rate: shared.rate, speed: shared.speed };
+    let hello = ServerMessage::Hello {
+        kind: shared.kind,
+        modes: &shared.modes,
+        mode: &mode,
+        rate: shared.rate,
+        speeds: &shared.speeds,
+    };
     if socket.send(Message::Text(to_json(&hello).into())).await.is_err() {
         return;
     }

@@ -46,6 +46,29 @@ async function screenshot(page, name) {
   return image;
 }
 
+/// `oxotica serve SCENARIO` on a free loopback port for a minute at most.
+function startServer(scenario, out) {
+  const server = spawn(bin, ["serve", scenario, "--bind", "127.0.0.1:0", "--seconds", "60", "--out", out], { cwd: root });
+  let log = "";
+  server.stdout.on("data", (d) => (log += d));
+  server.stderr.on("data", (d) => (log += d));
+  const exited = new Promise((done) => server.on("exit", done));
+  const url = new Promise((done, fail) => {
+    const timer = setInterval(() => {
+      const m = log.match(/serving (http:\/\/\S+)/);
+      if (m) {
+        clearInterval(timer);
+        done(m[1]);
+      }
+    }, 50);
+    server.on("exit", () => {
+      clearInterval(timer);
+      fail(new Error(`serve exited: ${log}`));
+    });
+  });
+  return { server, url, log: () => log, exited };
+}
+
 before(async () => {
   browser = await launch();
 });
@@ -171,22 +194,9 @@ test("the grasping replay moves the objects it carries", async () => {
 
 test("the live page drives the spraying loop with the keyboard; garbage gets an error", async () => {
   const out = join(work, "serve");
-  const server = spawn(bin, ["serve", "--bind", "127.0.0.1:0", "--seconds", "60", "--out", out], { cwd: root });
-  let log = "";
-  server.stdout.on("data", (d) => (log += d));
-  server.stderr.on("data", (d) => (log += d));
-  const exited = new Promise((done) => server.on("exit", done));
+  const { server, url: served, log, exited } = startServer("configs/scenarios/spray.yaml", out);
   try {
-    const url = await new Promise((done, fail) => {
-      const timer = setInterval(() => {
-        const m = log.match(/serving (http:\/\/\S+)/);
-        if (m) {
-          clearInterval(timer);
-          done(m[1]);
-        }
-      }, 50);
-      server.on("exit", () => fail(new Error(`serve exited: ${log}`)));
-    });
+    const url = await served;
     const page = await openPage(browser, url);
     await page.waitForFunction(() => window.oxotica.live.received > 10, null, { timeout: 10000 });
     const read = () =>
@@ -264,9 +274,9 @@ test("the live page drives the spraying loop with the keyboard; garbage gets an 
   } finally {
     server.kill("SIGINT");
   }
-  assert.equal(await exited, 0, log);
-  const summary = log.match(/(\d+) runs, (\d+) cycles at .* median (\d+) us, p99 (\d+) us, max (\d+) us; cycle work median (\d+) us/);
-  assert.ok(summary, log);
+  assert.equal(await exited, 0, log());
+  const summary = log().match(/(\d+) runs, (\d+) cycles at .* median (\d+) us, p99 (\d+) us, max (\d+) us; cycle work median (\d+) us/);
+  assert.ok(summary, log());
   measured({ live_runs: +summary[1], live_cycles: +summary[2], lateness_median_us: +summary[3], lateness_p99_us: +summary[4], lateness_max_us: +summary[5], cycle_work_median_us: +summary[6] });
   // Ctrl-C ended it and the recording is whole: both runs, replayable input.
   const recording = JSON.parse(readFileSync(join(out, "run.json"), "utf8"));
@@ -287,4 +297,49 @@ test("the live page drives the spraying loop with the keyboard; garbage gets an 
   assert.equal(replayed.cycles.length, live.length);
   const worst = Math.max(...live.map((c, k) => Math.max(...c.x.map((v, i) => Math.abs(v - replayed.cycles[k].x[i])))));
   assert.ok(worst < 1e-4, `the replayed run's states differ from the live run's by ${worst} rad`);
+});
+
+test("the live grasping page moves and turns the gripper with the keyboard", async () => {
+  const out = join(work, "serve-grasp");
+  const { server, url: served, log, exited } = startServer("configs/scenarios/grasp.yaml", out);
+  try {
+    const page = await openPage(browser, await served);
+    await page.waitForFunction(() => window.oxotica.live.received > 10, null, { timeout: 10000 });
+    const read = () => page.evaluate(() => window.oxotica.run.runs[0].cycles.at(-1));
+    const hold = async (key, ms) => {
+      await page.keyboard.down(key);
+      await page.waitForTimeout(ms);
+      await page.keyboard.up(key);
+      await page.waitForTimeout(200);
+    };
+    const start = await read();
+    await hold("ArrowUp", 800);
+    const forward = await read();
+    assert.ok(forward.reached[0] - start.reached[0] > 0.05, `up moves the gripper away from the robot (+x): ${start.reached} -> ${forward.reached}`);
+    await hold("KeyW", 600);
+    const raised = await read();
+    assert.ok(raised.reached[2] - forward.reached[2] > 0.04, `W raises it: ${forward.reached} -> ${raised.reached}`);
+    await hold("KeyA", 800);
+    const turned = await read();
+    assert.ok(Math.abs(turned.x[6] - raised.x[6]) > 0.1, `A turns the gripper (the last joint): ${raised.x[6]} -> ${turned.x[6]}`);
+    await screenshot(page, "live_grasp.png");
+    const errors = await page.evaluate(async () => {
+      const live = window.oxotica.live;
+      live.socket.send('{"type":"point","value":[0.1,0.1]}');
+      live.socket.send('{"type":"velocity","value":[0.1,0.1]}');
+      await new Promise((r) => setTimeout(r, 300));
+      return live.errors;
+    });
+    assert.deepEqual(errors, ["point: this scenario has no wall; send velocities", "velocity: 2 values; this scenario takes 4"]);
+    assert.deepEqual(page.problems, []);
+    await page.close();
+  } finally {
+    server.kill("SIGINT");
+  }
+  assert.equal(await exited, 0, log());
+  const recording = JSON.parse(readFileSync(join(out, "run.json"), "utf8"));
+  assert.equal(recording.runs.length, 1);
+  const input = readFileSync(join(out, "0_direct_input.csv"), "utf8").trim().split("\n");
+  assert.equal(input[0], "vx,vy,vz,yaw");
+  assert.equal(input.length - 1, recording.runs[0].cycles.length);
 });

@@ -161,7 +161,7 @@ fn grasp_live(config: &std::path::Path, mode: &str, out: &std::path::Path) -> an
     let mode =
         scenario.config.modes.iter().find(|m| m.name == mode).ok_or_else(|| anyhow::anyhow!("no mode '{mode}'"))?;
     let (dt, operator) = (1.0 / scenario.config.rate, &scenario.config.operator);
-    let mut pad = crate::gamepad::Gamepad::connect(operator.speed, operator.yaw_rate, 0.0)?;
+    let mut pad = crate::gamepad::Gamepad::connect(operator.speed, operator.yaw_rate, scenario.start_yaw()?)?;
     let start = std::time::Instant::now();
     let mut live = |t: usize| {
         // Real time: wait for this cycle's slot.
@@ -172,7 +172,7 @@ fn grasp_live(config: &std::path::Path, mode: &str, out: &std::path::Path) -> an
         let v = pad.read(dt);
         Some([v[0], v[1], v[2], pad.yaw])
     };
-    let (trial, _) = scenario.trial_with(mode, 0, Some(&mut live))?;
+    let (trial, _) = scenario.trial_with(mode, 0, Some(&mut live), &mut |_, _| {})?;
     create_dir(out)?;
     let file = out.join(format!("{}_gamepad_input.csv", trial.mode));
     write_file(&file, grasp::commands_csv(&trial.commands))?;

@@ -143,8 +143,11 @@ impl InputSource<GraspState> for Commands<'_> {
             }
         };
         state.operator_yaw = self.operator.yaw;
-        let v: [f64; 3] = std::array::from_fn(|k| (h[k] - phi[k]) / self.dt);
-        self.commands.push([v[0], v[1], v[2], self.operator.yaw]);
+        if more {
+            // Only cycles that run are recorded: a replay of the file runs exactly these.
+            let v: [f64; 3] = std::array::from_fn(|k| (h[k] - phi[k]) / self.dt);
+            self.commands.push([v[0], v[1], v[2], self.operator.yaw]);
+        }
         more
     }
 }

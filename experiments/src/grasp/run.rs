@@ -93,18 +93,29 @@ impl GraspScenario {
         self.build_state(&composed.problem)
     }
 
-    /// One trial of one mode with the operator's noise seeded by `seed`.
-    pub fn trial(&self, mode: &GraspModeConfig, seed: u64) -> Result<(Trial, Vec<Cycle>)> {
-        self.trial_with(mode, seed, None)
+    /// The gripper's yaw at the start state (where a live operator's yaw command starts).
+    pub fn start_yaw(&self) -> Result<f64> {
+        let mut problem = oxotica_problems::compose(self.problem.clone(), &self.problem_file)?.problem;
+        let frame = problem.add_frame(FrameRequest::link(&self.config.grasp_frame))?;
+        let start = problem.start().to_vec();
+        problem.evaluate(&start, false)?;
+        Ok(yaw_of(&problem.kinematics().pose(frame).rotation))
     }
 
-    /// A trial driven live: `live(t)` gives cycle `t`'s `[vx, vy, vz, yaw]` (a gamepad, paced
-    /// by the caller), `None` to stop.
+    /// One trial of one mode with the operator's noise seeded by `seed`.
+    pub fn trial(&self, mode: &GraspModeConfig, seed: u64) -> Result<(Trial, Vec<Cycle>)> {
+        self.trial_with(mode, seed, None, &mut |_, _| {})
+    }
+
+    /// A trial driven live: `live(t)` gives cycle `t`'s `[vx, vy, vz, yaw]` (a gamepad, a
+    /// browser, paced by the caller), `None` to stop; `progress` sees every cycle with the
+    /// objects as it left them.
     pub fn trial_with(
         &self,
         mode: &GraspModeConfig,
         seed: u64,
         live: Option<LiveInput<'_>>,
+        progress: &mut dyn FnMut(&Cycle, &GraspState),
     ) -> Result<(Trial, Vec<Cycle>)> {
         let c = &self.config;
         let mut problem_config = self.problem.clone();
@@ -186,7 +197,7 @@ impl GraspScenario {
             None => None,
         };
         let mut input = Commands { operator, replay, live, dt, commands: Vec::new() };
-        let cycles = policy.run_with(&mut input, &mut hooks, &mut state, &start, cycles_max, &mut |_| {})?;
+        let cycles = policy.run_with(&mut input, &mut hooks, &mut state, &start, cycles_max, progress)?;
         Ok((Trial::new(&mode.name, seed, &state, &cycles, dt, input.commands), cycles))
     }
 }

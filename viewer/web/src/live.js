@@ -1,22 +1,29 @@
 // The live page's side of `oxotica serve`: a WebSocket to /ws, the person's input sent to it,
 // the streamed cycles shown as they come.
 //
-// Server -> page: {type: "hello", modes, mode, rate, speed}, {type: "cycle", mode, cycle},
-// {type: "reset", mode}, {type: "error", message}.
-// Page -> server: {type: "velocity", value: [va, vb]} (keys, gamepad: m/s along the wall's
-// axes), {type: "point", value: [a, b]} (dragging on the wall), {type: "mode", name},
+// Server -> page: {type: "hello", kind, modes, mode, rate, speeds}, {type: "cycle", mode,
+// cycle}, {type: "reset", mode}, {type: "error", message}.
+// Page -> server: {type: "velocity", value: [...]} (one value per axis of `speeds`: for
+// spraying [va, vb] along the wall's axes, m/s; for grasping [vx, vy, vz, yaw rate] in world
+// axes), {type: "point", value: [a, b]} (spraying: dragging on the wall), {type: "mode", name},
 // {type: "reset"}.
 import * as THREE from "three";
 
+// Each key adds a unit along an axis of the velocity command.
 const KEYS = {
-  ArrowLeft: [-1, 0],
-  KeyA: [-1, 0],
-  ArrowRight: [1, 0],
-  KeyD: [1, 0],
-  ArrowUp: [0, 1],
-  KeyW: [0, 1],
-  ArrowDown: [0, -1],
-  KeyS: [0, -1],
+  spray: {
+    ArrowLeft: [0, -1], KeyA: [0, -1], ArrowRight: [0, 1], KeyD: [0, 1],
+    ArrowUp: [1, 1], KeyW: [1, 1], ArrowDown: [1, -1], KeyS: [1, -1],
+  },
+  // Arrows: horizontal (up = away from the robot, +x; left = +y); W/S: up and down; A/D: turn.
+  grasp: {
+    ArrowUp: [0, 1], ArrowDown: [0, -1], ArrowLeft: [1, 1], ArrowRight: [1, -1],
+    KeyW: [2, 1], KeyS: [2, -1], KeyA: [3, 1], KeyD: [3, -1],
+  },
+};
+const HELP = {
+  spray: "drive: arrow keys / WASD, a gamepad's left stick, or drag on the wall.",
+  grasp: "drive: arrows move the gripper over the table, W/S up and down, A/D turn it; a gamepad's left stick, right stick (up/down) and shoulder buttons (turn). Objects attach and release by themselves.",
 };
 const DEAD_ZONE = 0.15;
 
@@ -25,7 +32,8 @@ export class LiveSession {
     this.run = run;
     this.stage = stage;
     this.on = on;
-    this.speed = 0.3;
+    this.kind = "spray";
+    this.speeds = [0.3, 0.3];
     this.pressed = new Set();
     this.sent = "";
     this.sinceSend = 0;
@@ -45,7 +53,9 @@ export class LiveSession {
 
   receive(message) {
     if (message.type === "hello") {
-      this.speed = message.speed;
+      this.kind = message.kind;
+      this.speeds = message.speeds;
+      document.getElementById("live-help").textContent = HELP[this.kind];
       const select = document.getElementById("live-mode");
       select.replaceChildren(...message.modes.map((m) => new Option(m, m)));
       select.value = message.mode;
@@ -69,7 +79,7 @@ export class LiveSession {
 
   listen() {
     const held = (event, down) => {
-      if (!KEYS[event.code] || event.target.tagName === "SELECT") return;
+      if (!KEYS[this.kind][event.code] || event.target.tagName === "SELECT") return;
       event.preventDefault();
       if (down) this.pressed.add(event.code);
       else this.pressed.delete(event.code);
@@ -109,24 +119,29 @@ export class LiveSession {
     });
   }
 
-  /// The velocity from the keys and the first gamepad's left stick, m/s.
+  /// The velocity command from the keys and the first gamepad, each axis at most its speed.
   velocity() {
-    let [a, b] = [0, 0];
+    const axes = this.speeds.map(() => 0);
     for (const code of this.pressed) {
-      a += KEYS[code][0];
-      b += KEYS[code][1];
+      const [axis, sign] = KEYS[this.kind][code];
+      axes[axis] += sign;
     }
-    for (const pad of navigator.getGamepads ? navigator.getGamepads() : []) {
-      if (!pad) continue;
-      const [x, y] = [pad.axes[0] || 0, pad.axes[1] || 0];
-      if (Math.hypot(x, y) > DEAD_ZONE) {
-        a += x;
-        b -= y;
+    const pad = (navigator.getGamepads ? [...navigator.getGamepads()] : []).find((p) => p);
+    if (pad) {
+      const stick = (i) => (Math.abs(pad.axes[i] || 0) > DEAD_ZONE ? pad.axes[i] : 0);
+      const pressed = (i) => (pad.buttons[i]?.pressed ? 1 : 0);
+      if (this.kind === "spray") {
+        axes[0] += stick(0);
+        axes[1] -= stick(1);
+      } else {
+        // The standard mapping: left stick, right stick vertical, shoulder buttons 4 and 5.
+        axes[0] -= stick(1);
+        axes[1] -= stick(0);
+        axes[2] -= stick(3);
+        axes[3] += pressed(4) - pressed(5);
       }
-      break;
     }
-    const norm = Math.hypot(a, b);
-    return norm > 1 ? [(a / norm) * this.speed, (b / norm) * this.speed] : [a * this.speed, b * this.speed];
+    return axes.map((v, i) => Math.max(-1, Math.min(1, v)) * this.speeds[i]);
   }
 
   /// Called every frame: sends the velocity when it changes (and twice a second regardless).
