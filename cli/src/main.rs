@@ -101,11 +101,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Grasp(args) => experiments::grasp(&args)?,
         Command::SprayInput { out, points } => {
             let path = oxotica_experiments::spray::generate_path(points);
-            let mut text = String::from("a,b\n");
-            for p in &path {
-                text += &format!("{:.6},{:.6}\n", p[0], p[1]);
-            }
-            commands::write_file(&out, text)?;
+            commands::write_file(&out, oxotica_experiments::spray::input_csv(path.iter().map(Vec::as_slice)))?;
             emit(&format!("wrote {} points to {}", path.len(), out.display()));
         }
         Command::Jacobians(args) => {

@@ -9,7 +9,7 @@ use anyhow::{Context, Result, bail};
 use oxotica_autonomy::{InputSource, TaskSpace};
 use oxotica_experiments::grasp::GraspScenario;
 use oxotica_experiments::run_file::{CycleView, RunFile, cycle_view};
-use oxotica_experiments::spray::{Scenario, Wall, mean_step};
+use oxotica_experiments::spray::{Scenario, Wall, input_csv, mean_step};
 
 use crate::serve::{FinishedRun, Pacer};
 
@@ -112,10 +112,7 @@ impl LiveScenario for SprayLive {
         if run.cycles.is_empty() {
             return Ok(None);
         }
-        let mut input_csv = String::from("a,b\n");
-        for c in &run.cycles {
-            input_csv += &format!("{:.6},{:.6}\n", c.h[0], c.h[1]);
-        }
+        let input_csv = input_csv(run.cycles.iter().map(|c| c.h.as_slice()));
         let cycle_us = run.cycles.iter().map(|c| (c.setup_time + c.solve_time) * 1e6).collect();
         Ok(Some(FinishedRun { view: self.scenario.run_view(&run)?, input_csv, cycle_us }))
     }

@@ -29,6 +29,15 @@ pub fn parse_input(text: &str, file: &Path) -> Result<Vec<Vec<f64>>> {
     crate::files::parse_csv_rows(text, file, 2, "a,b")
 }
 
+/// Human input points as the CSV [`read_input`] reads (`a,b` per line, micrometres).
+pub fn input_csv<'a>(points: impl IntoIterator<Item = &'a [f64]>) -> String {
+    let mut text = String::from("a,b\n");
+    for p in points {
+        text += &format!("{:.6},{:.6}\n", p[0], p[1]);
+    }
+    text
+}
+
 /// The bundled human path, deterministic, shaped like the paper's Fig. 5: a coarse serpentine
 /// whose strokes are too close together (two pairs much too close) and stop short of the top of
 /// the target area, wobbling like a hand, then a diagonal stroke back across all of them;

@@ -26,7 +26,7 @@ mod wall;
 pub use config::{AreaConfig, DepositionConfig, ModeConfig, SprayConfig, TimingConfig, WallConfig};
 pub use deposition::{Deposition, mean_step, nominal_layer};
 pub use fixture::{SPRAY_NOMINAL, SprayFixture};
-pub use input::{generate_path, parse_input, read_input};
+pub use input::{generate_path, input_csv, parse_input, read_input};
 pub use metrics::{SprayMetrics, metrics, table};
 pub use run::{ModeRun, Scenario, run};
 pub use timing::{TimingSeries, timing, timing_csv};
