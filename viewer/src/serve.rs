@@ -67,7 +67,7 @@ pub struct SessionSummary {
 /// What the person asks for, read by the loop each cycle.
 #[derive(Default)]
 pub(crate) struct Control {
-    /// The person's velocity command (the scenario's axes; see [`LiveScenario::axes`]).
+    /// The person's velocity command, one value per axis of [`LiveScenario::speeds`].
     pub velocity: Vec<f64>,
     /// A wall point to jump to (a drag while spraying), taken by the next cycle.
     pub point: Option<[f64; 2]>,
@@ -83,8 +83,9 @@ pub(crate) struct Shared {
     modes: Vec<String>,
     mode: Mutex<String>,
     rate: f64,
-    /// Top speed of each velocity axis, and whether the page may send wall points.
+    /// Top speed of each velocity axis.
     speeds: Vec<f64>,
+    /// The wall's size where the page may send wall points (spraying).
     wall_size: Option<[f64; 2]>,
     page: String,
 }
@@ -149,7 +150,7 @@ fn apply(shared: &Shared, text: &str) -> Result<(), String> {
 
 /// Paces a run to real time and hands the loop what the person asks for.
 pub(crate) struct Pacer<'a> {
-    pub shared: &'a Shared,
+    shared: &'a Shared,
     start: Instant,
     dt: f64,
     lateness_us: Vec<f64>,

@@ -38,14 +38,12 @@ export function shapeMesh(shape, fallbackColour) {
   if (!geometry) return null;
   const rgba = shape.rgba;
   const plane = !!shape.geometry.plane;
-  const material = new THREE.MeshStandardMaterial({
-    color: rgba ? new THREE.Color(rgba[0], rgba[1], rgba[2]) : fallbackColour,
-    opacity: plane ? 0.15 : rgba ? rgba[3] : 1,
-    transparent: plane || (rgba && rgba[3] < 1),
-    side: plane ? THREE.DoubleSide : THREE.FrontSide,
-    roughness: 0.6,
-    metalness: 0.1,
-  });
+  const colour = rgba ? new THREE.Color(rgba[0], rgba[1], rgba[2]) : new THREE.Color(fallbackColour);
+  // Lambert shading: a fraction of the standard material's cost per pixel, which is what
+  // counts under software WebGL; planes unlit and faint.
+  const material = plane
+    ? new THREE.MeshBasicMaterial({ color: colour, opacity: 0.12, transparent: true, side: THREE.DoubleSide, depthWrite: false })
+    : new THREE.MeshLambertMaterial({ color: colour, opacity: rgba ? rgba[3] : 1, transparent: !!rgba && rgba[3] < 1 });
   const mesh = new THREE.Mesh(geometry, material);
   mesh.name = shape.name || "";
   mesh.matrixAutoUpdate = false;

@@ -61,12 +61,14 @@ export class Stage {
     const sun = new THREE.DirectionalLight(0xffffff, 1.5);
     sun.position.set(-1, -2, 3);
     this.scene.add(sun);
-    const grid = new THREE.GridHelper(4, 40, 0x99a3ad, 0xbfc7cf);
+    const grid = new THREE.GridHelper(3, 15, 0x99a3ad, 0xbfc7cf);
     grid.rotateX(Math.PI / 2);
     this.scene.add(grid);
 
     this.robot = new RobotView(run.robot, this.scene);
     this.objects = run.scene.map((shape) => {
+      // A spraying run's wall plane is drawn by its paint layer.
+      if (run.wall && shape.geometry.plane) return null;
       const mesh = shapeMesh(shape, 0x8c96a0);
       if (mesh) this.scene.add(mesh);
       return mesh;
