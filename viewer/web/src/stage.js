@@ -53,10 +53,7 @@ export class Stage {
     this.scene.background = new THREE.Color(0xdfe6ee);
     this.camera = new THREE.PerspectiveCamera(45, container.clientWidth / container.clientHeight, 0.01, 100);
     this.camera.up.set(0, 0, 1);
-    this.camera.position.set(-1.2, -1.6, 1.4);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    this.controls.target.set(0.4, 0, 0.5);
-    this.controls.update();
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.5);
     sun.position.set(-1, -2, 3);
@@ -82,10 +79,27 @@ export class Stage {
       this.cone.visible = false;
       this.scene.add(this.cone);
     }
+    this.frame(run);
     // Points on the wall are drawn 4 mm in front of it.
     this.trailOffset = this.paint ? this.paint.normal.clone().multiplyScalar(-0.004) : new THREE.Vector3();
     this.painted = { cycles: null, count: 0 };
     window.addEventListener("resize", () => this.resize(container));
+  }
+
+  /// Points the camera at what the run shows: the robot at its first state, the drawn scene
+  /// objects and the wall, seen from behind the robot's left shoulder.
+  frame(run) {
+    const first = run.runs.find((r) => r.cycles.length)?.cycles[0];
+    this.robot.setState(first ? first.x : run.robot.state.map(() => 0));
+    this.scene.updateMatrixWorld(true);
+    const box = new THREE.Box3();
+    for (const object of [...this.robot.links, ...this.objects, this.paint?.board]) if (object) box.expandByObject(object);
+    if (box.isEmpty()) box.set(new THREE.Vector3(-0.5, -0.5, 0), new THREE.Vector3(0.5, 0.5, 1));
+    const centre = box.getCenter(new THREE.Vector3());
+    const size = Math.max(box.getSize(new THREE.Vector3()).length(), 0.3);
+    this.controls.target.copy(centre);
+    this.camera.position.copy(centre).addScaledVector(new THREE.Vector3(-0.55, -0.7, 0.45).normalize(), 1.25 * size);
+    this.controls.update();
   }
 
   resize(container) {
