@@ -66,6 +66,8 @@
   expect: [problem_visual_meshes_ignored.yaml, "robot.visual_meshes", "meshes: ignore"]
 - args: [solve, "{dir}/problem_visual_meshes_valid.yaml", --run-file, "{out}/toy/run.json"]
   valid: true
+- args: [solve, "{dir}/problem_visual_meshes_valid.yaml", --run-file, "{out}/run.html"]
+  expect: [run.html, "give the run file a .json name"]
 - args: [solve, "{dir}/problem_sqp_bad_param.yaml"]
   expect: [problem_sqp_bad_param.yaml, "solver.params.initial_trust_radius: must be positive"]
 - args: [solve, "{dir}/problem_empty_joints.yaml"]
@@ -191,3 +193,7 @@
   expect: ["--bind", "invalid socket address"]
 - args: [serve, --seconds, "0", --out, "{out}"]
   expect: ["--seconds", "must be a positive number of seconds"]
+- args: [serve, "{dir}/problem_visual_meshes_valid.yaml", --out, "{out}"]
+  expect: [problem_visual_meshes_valid.yaml, "neither a spraying scenario", "nor a grasping one"]
+- args: [serve, "{dir}/spray_nan_rate.yaml", --out, "{out}"]
+  expect: [spray_nan_rate.yaml, "rate: must be positive, got NaN"]

@@ -44,6 +44,9 @@ pub fn write_run(path: &Path, run: &RunFile) -> anyhow::Result<PathBuf> {
         create_dir(folder)?;
     }
     let page = path.with_extension("html");
+    if page == path {
+        anyhow::bail!("'{}': give the run file a .json name (its page goes beside it as .html)", path.display());
+    }
     write_file(path, serde_json::to_string(run)?)?;
     write_file(&page, html(run, PageMode::Replay)?)?;
     Ok(page)
@@ -51,7 +54,7 @@ pub fn write_run(path: &Path, run: &RunFile) -> anyhow::Result<PathBuf> {
 
 #[derive(clap::Args)]
 pub struct ServeArgs {
-    /// Spraying scenario file.
+    /// Scenario file: spraying (the default) or grasping.
     #[arg(default_value = "configs/scenarios/spray.yaml")]
     pub scenario: PathBuf,
     /// Address to serve on (loopback by default: anyone who reaches the port drives the robot).
