@@ -12,6 +12,8 @@ linear velocity of the frame's origin, rows 3-5 angular velocity, world coordina
 
 from typing import Any, Dict, Optional, Sequence, Tuple, Type, TypeVar
 
+import os
+
 import numpy as np
 
 from ._oxotica import (
@@ -32,6 +34,7 @@ from ._oxotica import (
 )
 from ._oxotica import check_task_map as _check_task_map
 from ._oxotica import register_task_map as _register_task_map
+from ._oxotica import view_page as _view_page
 from . import experiments
 
 
@@ -85,6 +88,19 @@ def check_task_map(map: TaskMap, samples: int = 200, seed: int = 2024, urdf: Opt
     return _check_task_map(map, samples, seed, urdf)
 
 
+def view(run_file: "str | os.PathLike[str]", out: "Optional[str | os.PathLike[str]]" = None) -> str:
+    """Writes the 3-D replay page of a run file (what ``experiments.spray(view=...)``,
+    ``oxotica spray --view`` or ``oxotica serve`` write): one HTML file that opens from disk
+    with no network. ``out`` defaults to the run file's name with ``.html``; returns the page's
+    path. A file that is not a run file raises ``ExperimentError`` naming the key at fault."""
+    run_file = os.fspath(run_file)
+    page = os.fspath(out) if out is not None else os.path.splitext(run_file)[0] + ".html"
+    if os.path.abspath(page) == os.path.abspath(run_file):
+        raise ValueError(f"out: '{page}' is the run file itself")
+    _view_page(run_file, page)
+    return page
+
+
 __all__ = [
     "ConfigError",
     "ExperimentError",
@@ -104,4 +120,5 @@ __all__ = [
     "check_jacobians",
     "experiments",
     "plugins",
+    "view",
 ]

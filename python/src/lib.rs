@@ -29,6 +29,7 @@ fn _oxotica(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(registry::spray_json, m)?)?;
     m.add_function(wrap_pyfunction!(registry::grasp_json, m)?)?;
     m.add_function(wrap_pyfunction!(registry::spray_loop_json, m)?)?;
+    m.add_function(wrap_pyfunction!(registry::view_page, m)?)?;
     m.add_function(wrap_pyfunction!(task_map::register_task_map, m)?)?;
     m.add_function(wrap_pyfunction!(task_map::check_task_map, m)?)?;
     m.add_class::<task_map::MapContext>()?;

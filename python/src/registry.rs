@@ -1,6 +1,6 @@
 //! The plugin registry, the finite-difference Jacobian suite and the experiments, for Python.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use numpy::IntoPyArray;
@@ -98,13 +98,32 @@ fn experiment_error(e: anyhow::Error) -> PyErr {
 
 /// The spraying experiment of a scenario file: every mode's metrics, as JSON text.
 #[pyfunction]
-pub fn spray_json(py: Python<'_>, config: &str) -> PyResult<String> {
+#[pyo3(signature = (config, view=None))]
+pub fn spray_json(py: Python<'_>, config: &str, view: Option<PathBuf>) -> PyResult<String> {
     let metrics = py.detach(|| -> anyhow::Result<String> {
-        let (_, runs) = oxotica_experiments::spray::run(Path::new(config), &mut |_, _, _| {})?;
+        let (scenario, runs) = oxotica_experiments::spray::run(Path::new(config), &mut |_, _, _| {})?;
+        if let Some(path) = &view {
+            write_run(&scenario.run_file(&runs)?, path)?;
+        }
         let metrics: Vec<_> = runs.iter().map(|r| &r.metrics).collect();
         Ok(serde_json::to_string(&metrics)?)
     });
     metrics.map_err(experiment_error)
+}
+
+/// Writes a run file (`path`, JSON) and its replay page beside it (`.html`).
+fn write_run(run: &oxotica_experiments::run_file::RunFile, path: &Path) -> anyhow::Result<()> {
+    let page = path.with_extension("html");
+    anyhow::ensure!(page != path, "view: give the run file a .json name (its page goes beside it as .html)");
+    oxotica_viewer::page::write_run_page(run, &page)?;
+    std::fs::write(path, serde_json::to_string(run)?)
+        .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))
+}
+
+/// A run file's replay page, written to `out`.
+#[pyfunction]
+pub fn view_page(py: Python<'_>, run_file: PathBuf, out: PathBuf) -> PyResult<()> {
+    py.detach(|| oxotica_viewer::page::write_page(&run_file, &out)).map_err(experiment_error)
 }
 
 /// The grasping experiment of a scenario file over `trials` trials: every mode's summary, as
@@ -162,7 +181,15 @@ impl oxotica::autonomy::InputSource<()> for PythonInput {
 /// One mode of a spraying scenario with a Python callable as the human, for at most `cycles`
 /// cycles: `{"metrics": {...}, "cycles": [...]}` as JSON text.
 #[pyfunction]
-pub fn spray_loop_json(py: Python<'_>, config: &str, mode: &str, input: Py<PyAny>, cycles: usize) -> PyResult<String> {
+#[pyo3(signature = (config, mode, input, cycles, view=None))]
+pub fn spray_loop_json(
+    py: Python<'_>,
+    config: &str,
+    mode: &str,
+    input: Py<PyAny>,
+    cycles: usize,
+    view: Option<PathBuf>,
+) -> PyResult<String> {
     let scenario =
         py.detach(|| oxotica_experiments::spray::Scenario::load(Path::new(config))).map_err(experiment_error)?;
     let mut source = PythonInput { callable: input, error: None };
@@ -171,6 +198,9 @@ pub fn spray_loop_json(py: Python<'_>, config: &str, mode: &str, input: Py<PyAny
         return Err(error);
     }
     let run = run.map_err(experiment_error)?;
+    if let Some(path) = &view {
+        py.detach(|| write_run(&scenario.run_file(std::slice::from_ref(&run))?, path)).map_err(experiment_error)?;
+    }
     let out = serde_json::json!({"metrics": run.metrics, "cycles": run.cycles});
     Ok(out.to_string())
 }

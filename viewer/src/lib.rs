@@ -4,6 +4,8 @@
 //! shared-autonomy loop live (spraying or grasping, `live`) and streams it to the page over a
 //! WebSocket.
 
+#[cfg(feature = "serve")]
 mod live;
 pub mod page;
+#[cfg(feature = "serve")]
 pub mod serve;

@@ -44,6 +44,24 @@ pub fn html(run: &RunFile, mode: PageMode) -> Result<String, serde_json::Error> 
     Ok(page)
 }
 
+/// Reads a run file's text, checks it and writes its replay page to `out`; errors name the
+/// run file or the page.
+pub fn write_page(run_file: &std::path::Path, out: &std::path::Path) -> anyhow::Result<()> {
+    let text = oxotica_core::files::read_text(run_file)
+        .map_err(|e| anyhow::anyhow!("cannot read run file '{}': {e}", run_file.display()))?;
+    let run = RunFile::from_json(&text).map_err(|e| anyhow::anyhow!("'{}': {e}", run_file.display()))?;
+    write_run_page(&run, out)
+}
+
+/// Writes the replay page of `run` to `out`, creating its folder.
+pub fn write_run_page(run: &RunFile, out: &std::path::Path) -> anyhow::Result<()> {
+    if let Some(folder) = out.parent().filter(|f| !f.as_os_str().is_empty()) {
+        std::fs::create_dir_all(folder).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", folder.display()))?;
+    }
+    std::fs::write(out, html(run, PageMode::Replay)?)
+        .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", out.display()))
+}
+
 fn escape_html(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }

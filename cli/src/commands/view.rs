@@ -4,9 +4,9 @@
 use std::path::{Path, PathBuf};
 
 use oxotica_experiments::run_file::RunFile;
-use oxotica_viewer::page::{PageMode, html};
+use oxotica_viewer::page::{write_page, write_run_page};
 
-use super::{create_dir, write_file};
+use super::write_file;
 
 #[derive(clap::Args)]
 pub struct ViewArgs {
@@ -17,38 +17,24 @@ pub struct ViewArgs {
     pub out: Option<PathBuf>,
 }
 
-/// Reads and checks a run file; errors name the file and the key.
-pub fn read_run_file(path: &Path) -> anyhow::Result<RunFile> {
-    let text = oxotica::model::files::read_text(path)
-        .map_err(|e| anyhow::anyhow!("cannot read run file '{}': {e}", path.display()))?;
-    RunFile::from_json(&text).map_err(|e| anyhow::anyhow!("'{}': {e}", path.display()))
-}
-
 pub fn view(args: &ViewArgs) -> anyhow::Result<PathBuf> {
-    let run = read_run_file(&args.run)?;
     let out = args.out.clone().unwrap_or_else(|| args.run.with_extension("html"));
     if out == args.run {
         anyhow::bail!("--out: '{}' is the run file itself", out.display());
     }
-    if let Some(folder) = out.parent().filter(|f| !f.as_os_str().is_empty()) {
-        create_dir(folder)?;
-    }
-    write_file(&out, html(&run, PageMode::Replay)?)?;
+    write_page(&args.run, &out)?;
     Ok(out)
 }
 
 /// Writes a run file and its replay page beside it (the same name with `.html`), creating the
 /// folder; returns the page's path.
 pub fn write_run(path: &Path, run: &RunFile) -> anyhow::Result<PathBuf> {
-    if let Some(folder) = path.parent().filter(|f| !f.as_os_str().is_empty()) {
-        create_dir(folder)?;
-    }
     let page = path.with_extension("html");
     if page == path {
         anyhow::bail!("'{}': give the run file a .json name (its page goes beside it as .html)", path.display());
     }
+    write_run_page(run, &page)?;
     write_file(path, serde_json::to_string(run)?)?;
-    write_file(&page, html(run, PageMode::Replay)?)?;
     Ok(page)
 }
 
