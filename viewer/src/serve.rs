@@ -14,7 +14,7 @@
 //! - Every run is recorded: the session's run file (`run.json`, with its replay page
 //!   `run.html`) and each run's input (`<k>_<mode>_input.csv`: `a,b` per cycle for spraying,
 //!   `vx,vy,vz,yaw` for grasping, what a mode's or scenario's `input:` key replays) are written
-//!   when the run ends, and so when the session ends (`--seconds`, Ctrl-C).
+//!   when the run ends, and so when the session ends (`--seconds`, Ctrl-C, SIGTERM).
 
 use std::net::SocketAddr;
 use std::path::{Path, PathBuf};
@@ -252,10 +252,29 @@ pub fn serve(options: &ServeOptions, ready: &mut dyn FnMut(SocketAddr)) -> Resul
     runtime.spawn(async move { axum::serve(listener, app).await });
     {
         let shared = shared.clone();
+        // Ctrl-C or a SIGTERM ends the session the same way: the current run is recorded.
         runtime.spawn(async move {
-            if tokio::signal::ctrl_c().await.is_ok() {
-                shared.control().stop = true;
+            let interrupt = async {
+                if tokio::signal::ctrl_c().await.is_err() {
+                    std::future::pending::<()>().await;
+                }
+            };
+            #[cfg(unix)]
+            let terminate = async {
+                match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+                    Ok(mut signal) => {
+                        signal.recv().await;
+                    }
+                    Err(_) => std::future::pending::<()>().await,
+                }
+            };
+            #[cfg(not(unix))]
+            let terminate = std::future::pending::<()>();
+            tokio::select! {
+                _ = interrupt => {}
+                _ = terminate => {}
             }
+            shared.control().stop = true;
         });
     }
     ready(address);
