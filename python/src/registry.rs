@@ -103,21 +103,12 @@ pub fn spray_json(py: Python<'_>, config: &str, view: Option<PathBuf>) -> PyResu
     let metrics = py.detach(|| -> anyhow::Result<String> {
         let (scenario, runs) = oxotica_experiments::spray::run(Path::new(config), &mut |_, _, _| {})?;
         if let Some(path) = &view {
-            write_run(&scenario.run_file(&runs)?, path)?;
+            oxotica_viewer::page::write_run_file(&scenario.run_file(&runs)?, path)?;
         }
         let metrics: Vec<_> = runs.iter().map(|r| &r.metrics).collect();
         Ok(serde_json::to_string(&metrics)?)
     });
     metrics.map_err(experiment_error)
-}
-
-/// Writes a run file (`path`, JSON) and its replay page beside it (`.html`).
-fn write_run(run: &oxotica_experiments::run_file::RunFile, path: &Path) -> anyhow::Result<()> {
-    let page = path.with_extension("html");
-    anyhow::ensure!(page != path, "view: give the run file a .json name (its page goes beside it as .html)");
-    oxotica_viewer::page::write_run_page(run, &page)?;
-    std::fs::write(path, serde_json::to_string(run)?)
-        .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))
 }
 
 /// A run file's replay page, written to `out`.
@@ -199,7 +190,8 @@ pub fn spray_loop_json(
     }
     let run = run.map_err(experiment_error)?;
     if let Some(path) = &view {
-        py.detach(|| write_run(&scenario.run_file(std::slice::from_ref(&run))?, path)).map_err(experiment_error)?;
+        py.detach(|| oxotica_viewer::page::write_run_file(&scenario.run_file(std::slice::from_ref(&run))?, path))
+            .map_err(experiment_error)?;
     }
     let out = serde_json::json!({"metrics": run.metrics, "cycles": run.cycles});
     Ok(out.to_string())

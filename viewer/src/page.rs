@@ -62,6 +62,19 @@ pub fn write_run_page(run: &RunFile, out: &std::path::Path) -> anyhow::Result<()
         .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", out.display()))
 }
 
+/// Writes a run file (`path`, JSON) and its replay page beside it (the same name with
+/// `.html`), creating the folder; returns the page's path.
+pub fn write_run_file(run: &RunFile, path: &std::path::Path) -> anyhow::Result<std::path::PathBuf> {
+    let page = path.with_extension("html");
+    if page == path {
+        anyhow::bail!("'{}': give the run file a .json name (its page goes beside it as .html)", path.display());
+    }
+    write_run_page(run, &page)?;
+    std::fs::write(path, serde_json::to_string(run)?)
+        .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
+    Ok(page)
+}
+
 fn escape_html(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }

@@ -83,7 +83,7 @@ pub fn grasp(args: &GraspArgs) -> anyhow::Result<()> {
             .map(|mode| scenario.trial(mode, args.seed))
             .collect::<anyhow::Result<Vec<_>>>()?;
         let json = args.out.join("run.json");
-        let page = super::view::write_run(&json, &scenario.run_file(&replays)?)?;
+        let page = oxotica_viewer::page::write_run_file(&scenario.run_file(&replays)?, &json)?;
         emit(&format!("wrote {} and {}", json.display(), page.display()));
     }
     emit(&format!("wrote {}, completion_times.png and paths.png", path.display()));
@@ -148,7 +148,7 @@ pub fn spray(args: &SprayArgs) -> anyhow::Result<()> {
     emit(&format!("wrote {} and {}", args.out.join("metrics.json").display(), heatmaps.display()));
     if args.view {
         let json = args.out.join("run.json");
-        let page = super::view::write_run(&json, &scenario.run_file(&runs)?)?;
+        let page = oxotica_viewer::page::write_run_file(&scenario.run_file(&runs)?, &json)?;
         emit(&format!("wrote {} and {}", json.display(), page.display()));
     }
     Ok(())

@@ -126,7 +126,7 @@ fn write_run_file(
         cycles.push(cycle(i + 1, &s.x, event, s.solve_time.as_secs_f64()));
     }
     run.runs.push(RunView { name: composed.solver_name.clone(), cycles, metrics: serde_json::Value::Null });
-    super::view::write_run(path, &run)?;
+    oxotica_viewer::page::write_run_file(&run, path)?;
     Ok(())
 }
 

@@ -1,12 +1,9 @@
-//! `oxotica view`: a run file as a self-contained HTML replay; and writing a run's file and
-//! page for `spray --view` / `grasp --view`.
+//! `oxotica view` (a run file as a self-contained HTML replay) and `oxotica serve` (the live
+//! page).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use oxotica_experiments::run_file::RunFile;
-use oxotica_viewer::page::{write_page, write_run_page};
-
-use super::write_file;
+use oxotica_viewer::page::write_page;
 
 #[derive(clap::Args)]
 pub struct ViewArgs {
@@ -24,18 +21,6 @@ pub fn view(args: &ViewArgs) -> anyhow::Result<PathBuf> {
     }
     write_page(&args.run, &out)?;
     Ok(out)
-}
-
-/// Writes a run file and its replay page beside it (the same name with `.html`), creating the
-/// folder; returns the page's path.
-pub fn write_run(path: &Path, run: &RunFile) -> anyhow::Result<PathBuf> {
-    let page = path.with_extension("html");
-    if page == path {
-        anyhow::bail!("'{}': give the run file a .json name (its page goes beside it as .html)", path.display());
-    }
-    write_run_page(run, &page)?;
-    write_file(path, serde_json::to_string(run)?)?;
-    Ok(page)
 }
 
 #[derive(clap::Args)]
