@@ -157,6 +157,20 @@ test("the spraying replay shows the arm, moves it along the timeline and paints 
     assert.ok(Math.abs(end.overlap - metrics[r].overlap) < 1e-3, `${metrics[r].mode}: overlap ${end.overlap} vs ${metrics[r].overlap}`);
   }
   await screenshot(page, "replay_spray_end.png");
+
+  // Side by side: every mode's paint at the same time, each ending at its metrics.
+  await page.locator("#compare-runs input").check();
+  const sideBySide = await page.evaluate(() => {
+    window.oxotica.show(1e9);
+    return window.oxotica.compare.coverages();
+  });
+  sideBySide.forEach((c, r) => {
+    assert.ok(Math.abs(c.coverage - metrics[r].coverage) < 1e-3 && Math.abs(c.overlap - metrics[r].overlap) < 1e-3, `${metrics[r].mode} side by side: ${JSON.stringify(c)}`);
+  });
+  await page.evaluate(() => window.oxotica.show(299));
+  const midway = await page.evaluate(() => window.oxotica.compare.coverages());
+  assert.ok(midway.every((c, r) => c.coverage < sideBySide[r].coverage), "scrubbing back repaints every run");
+  await screenshot(page, "replay_spray_compare.png");
   assert.deepEqual(page.problems, []);
   await page.close();
 });

@@ -4,6 +4,7 @@
 // `window.oxotica` exposes the state the browser tests read (frame times, cycle, paint).
 import { Stage } from "./stage.js";
 import { LiveSession } from "./live.js";
+import { ComparePanel } from "./compare.js";
 
 const run = JSON.parse(document.getElementById("oxotica-run").textContent);
 const mode = document.body.dataset.mode || "replay";
@@ -15,6 +16,8 @@ const hasPoints = mode === "live" || run.runs.some((r) => r.cycles.some((c) => c
 document.querySelector("#legend .points").hidden = !hasPoints;
 document.querySelector("#legend .paint").hidden = !run.wall;
 $("legend").hidden = !hasPoints && !run.wall;
+// Spraying runs side by side, painted to the same time (replays of several runs).
+const compare = mode === "replay" && run.wall && run.runs.length > 1 ? new ComparePanel(run, $("view")) : null;
 const state = { run: 0, cycle: -1, playing: mode === "replay", speed: 1, clock: 0, frameTimes: [], workTimes: [] };
 
 function cycles() {
@@ -30,7 +33,7 @@ function describe(cycle) {
   if (metrics.completion_time !== undefined) {
     lines.push(`placed ${metrics.placed} in ${metrics.completion_time.toFixed(1)} s, ${metrics.collision_cycles} collision cycles`);
   }
-  if (stage.paint && stage.painted.count > 0) {
+  if (stage.paint && stage.paint.painted.count > 0) {
     const now = stage.paint.coverage();
     lines.push(`now: coverage ${(100 * now.coverage).toFixed(1)} %, overlap ${(100 * now.overlap).toFixed(1)} %`);
   }
@@ -46,6 +49,7 @@ function show(k) {
   $("timeline").value = String(Math.max(state.cycle, 0));
   $("clock").textContent = `${((state.cycle + 1) / run.rate).toFixed(2)} s / ${(list.length / run.rate).toFixed(2)} s`;
   $("info").textContent = describe(list[state.cycle]);
+  compare?.show(state.cycle + 1);
 }
 
 function selectRun(index) {
@@ -65,6 +69,11 @@ function setUpReplay() {
     state.clock = state.cycle + 1;
   });
   $("speed").addEventListener("change", () => (state.speed = Number($("speed").value)));
+  $("compare-runs").hidden = !compare;
+  $("compare-runs").querySelector("input").addEventListener("change", (event) => {
+    compare.visible = event.target.checked;
+    show(state.cycle);
+  });
   $("timeline").addEventListener("input", () => {
     state.playing = false;
     show(Number($("timeline").value));
@@ -128,4 +137,5 @@ window.oxotica = {
     return { frames: f.length, median: quantile(f, 0.5), p95: quantile(f, 0.95), work_median: quantile(w, 0.5), work_p95: quantile(w, 0.95) };
   },
   paintCoverage: () => stage.paint?.coverage(),
+  compare,
 };

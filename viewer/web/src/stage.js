@@ -82,7 +82,6 @@ export class Stage {
     this.frame(run);
     // Points on the wall are drawn 4 mm in front of it.
     this.trailOffset = this.paint ? this.paint.normal.clone().multiplyScalar(-0.004) : new THREE.Vector3();
-    this.painted = { cycles: null, count: 0 };
     window.addEventListener("resize", () => this.resize(container));
   }
 
@@ -116,7 +115,7 @@ export class Stage {
     this.target.show(count, (i) => cycles[i].target, this.trailOffset);
     this.placeObjects(cycles, count);
     if (this.paint) {
-      this.paintUpTo(cycles, count);
+      this.paint.paintUpTo(cycles, count);
       this.placeCone(count > 0 ? cycles[k] : null);
     }
   }
@@ -126,18 +125,6 @@ export class Stage {
     for (let i = 0; i < count; i++) {
       for (const [index, pose] of cycles[i].moved || []) this.objects[index]?.matrix.copy(poseMatrix(pose));
     }
-  }
-
-  /// Deposits forward from what is painted, or again from the start when going back.
-  paintUpTo(cycles, count) {
-    if (this.painted.cycles !== cycles || count < this.painted.count) {
-      this.paint.clear();
-      this.painted = { cycles, count: 0 };
-    }
-    if (count === this.painted.count) return;
-    for (let i = this.painted.count; i < count; i++) if (cycles[i].reached) this.paint.deposit(cycles[i].reached);
-    this.painted.count = count;
-    this.paint.draw();
   }
 
   /// The spray cone from the nozzle's origin to where its axis meets the wall.
