@@ -15,7 +15,7 @@
 use crate::error::KinematicsError;
 use crate::kinematics::Kinematics;
 use crate::scene::{Scene, SceneError};
-use nalgebra::{DMatrixViewMut, Isometry3, Matrix6xX, Point3, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, DMatrixViewMut, Isometry3, Matrix6xX, Point3, UnitQuaternion, Vector3};
 
 /// Everything a map may read when it is evaluated. The kinematics are already updated at
 /// `x`, Jacobians included ([`Kinematics::frame_jacobian`]).
@@ -165,6 +165,18 @@ pub trait TaskMap: Send {
         let _ = ctx;
         true
     }
+
+    /// Adds `sum_k weights[k] G_k` to `hessian` (`n x n`), `G_k` the curvature of row `k` the
+    /// SQP puts in its Lagrangian's Hessian (an active constraint row's weight is its
+    /// multiplier). A row `h(p(x))` quadratic in a frame-bound point `p` gives it cheaply:
+    /// `G = J_p^T (d^2 h / dp^2) J_p`, the kinematics' own second derivative left out as
+    /// Gauss–Newton leaves it out of the cost (see AvoidLookAtSphere). Called after `update`
+    /// with Jacobians in the same context; rows whose weight is zero cost nothing. Returns false,
+    /// adding nothing, when the map models no curvature (the default).
+    fn add_curvature(&mut self, ctx: &EvalContext, weights: &[f64], hessian: &mut DMatrix<f64>) -> bool {
+        let _ = (ctx, weights, hessian);
+        false
+    }
 }
 
 crate::plugin_kind! {
@@ -190,6 +202,23 @@ pub fn set_row(
     for (k, column) in jac.column_iter().enumerate() {
         out[(row, k)] =
             a.x * column[0] + a.y * column[1] + a.z * column[2] + b.x * column[3] + b.y * column[4] + b.z * column[5];
+    }
+}
+
+/// [`set_row`] into a slice: `out[k] = a . J_v[:, k] + b . J_w[:, k]`.
+#[inline]
+pub fn row_into(out: &mut [f64], jac: &Matrix6xX<f64>, a: &Vector3<f64>, b: &Vector3<f64>) {
+    for (o, column) in out.iter_mut().zip(jac.column_iter()) {
+        *o = a.x * column[0] + a.y * column[1] + a.z * column[2] + b.x * column[3] + b.y * column[4] + b.z * column[5];
+    }
+}
+
+/// `hessian += scale * v v^T`.
+pub fn add_outer(hessian: &mut DMatrix<f64>, scale: f64, v: &[f64]) {
+    for (c, &vc) in v.iter().enumerate() {
+        for (r, &vr) in v.iter().enumerate() {
+            hessian[(r, c)] += scale * vr * vc;
+        }
     }
 }
 

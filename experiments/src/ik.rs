@@ -30,6 +30,8 @@ pub struct IkBenchSettings {
     pub sqp_restarts: usize,
     /// ... within this budget per solve, seconds.
     pub sqp_budget: f64,
+    /// Further ClarabelSqp settings for every SQP run (`qp_solver: clarabel`, `hessian: ...`).
+    pub sqp_settings: Vec<(String, serde_yaml_ng::Value)>,
 }
 
 /// A solve succeeds when it converged and meets the constraints.
@@ -53,6 +55,8 @@ pub struct IkRun {
     pub qp_inequality_cap: Option<usize>,
     /// Whether the SQP first solved the cost alone (`relaxed_start`).
     pub relaxed_start: bool,
+    /// The further SQP settings of the run (`key=value`, comma-separated; empty for defaults).
+    pub settings: String,
     pub targets: usize,
     pub success_rate: f64,
     /// Share of targets whose exact pose satisfies the constraints (its generating state does).
@@ -146,6 +150,7 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
         sphere_rows,
         qp_inequality_cap: cap,
         relaxed_start: false,
+        settings: String::new(),
         targets: goals.len(),
         success_rate: successes as f64 / n,
         attainable_rate: attainable as f64 / n,
@@ -194,13 +199,22 @@ pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
             if let Some(cap) = cap {
                 params.insert("max_qp_inequalities".into(), cap.into());
             }
+            for (key, value) in &args.sqp_settings {
+                params.insert(key.as_str().into(), value.clone());
+            }
             config.solver.params = params.into();
             let mut result = run(&config, &args.config, &goals, rows, cap)?;
             result.relaxed_start = relaxed;
+            result.settings = settings_label(&args.sqp_settings);
             runs.push(result);
         }
     }
     Ok(runs)
+}
+
+fn settings_label(settings: &[(String, serde_yaml_ng::Value)]) -> String {
+    let value = |v: &serde_yaml_ng::Value| serde_yaml_ng::to_string(v).unwrap_or_default().trim().to_string();
+    settings.iter().map(|(k, v)| format!("{k}={}", value(v))).collect::<Vec<_>>().join(",")
 }
 
 pub fn table(runs: &[IkRun]) -> String {
@@ -233,6 +247,9 @@ pub fn table(runs: &[IkRun]) -> String {
             r.p90_time_us,
             r.median_iterations
         );
+        if !r.settings.is_empty() {
+            out.insert_str(out.len() - 1, &format!("  {}", r.settings));
+        }
     }
     out.trim_end().to_string()
 }

@@ -20,3 +20,42 @@ fn both_solvers_reach_random_reachable_pose_targets() {
         assert!(run.success_rate >= required, "{solver}: {run:?}");
     }
 }
+
+/// The bundled collision reach (EffPos + EffAxisAlign against a post and a ball, 12
+/// CollisionDistance rows) with one ClarabelSqp setting changed: the result and its iterations.
+fn collision_reach(key: &str, value: serde_yaml_ng::Value) -> oxotica_solvers::SolveResult {
+    let file = repo("configs/problems/lwr_collision_reach.yaml");
+    let mut config = Config::from_file(&file).unwrap();
+    let serde_yaml_ng::Value::Mapping(params) = &mut config.solver.params else { panic!("params are a mapping") };
+    params.insert(key.into(), value);
+    let mut composed = oxotica_problems::compose(config, &file).unwrap();
+    let start = composed.problem.start().to_vec();
+    composed.solver.solve(&mut composed.problem, &start)
+}
+
+#[test]
+fn the_second_order_correction_stops_the_crawl_along_the_obstacles() {
+    // Two collision rows end active; each Gauss–Newton step runs past their curved surfaces and
+    // is cut by the merit (the Maratos effect). Corrected, the steps stay whole.
+    let corrected = collision_reach("second_order_correction", true.into());
+    let plain = collision_reach("second_order_correction", false.into());
+    assert_eq!(corrected.status, oxotica_solvers::Status::Converged, "{corrected:?}");
+    assert!(corrected.max_violation <= 1e-6 && corrected.cost <= plain.cost + 1e-9, "{corrected:?} vs {plain:?}");
+    assert!(
+        2 * corrected.iterations < plain.iterations,
+        "{} iterations corrected, {} without",
+        corrected.iterations,
+        plain.iterations
+    );
+}
+
+#[test]
+fn both_qp_solvers_reach_the_same_constrained_optimum() {
+    let dense = collision_reach("qp_solver", "dense".into());
+    let clarabel = collision_reach("qp_solver", "clarabel".into());
+    for result in [&dense, &clarabel] {
+        assert_eq!(result.status, oxotica_solvers::Status::Converged, "{result:?}");
+        assert!(result.max_violation <= 1e-6, "{result:?}");
+    }
+    assert!((dense.cost - clarabel.cost).abs() <= 1e-3 * clarabel.cost, "{dense:?} vs {clarabel:?}");
+}

@@ -71,23 +71,31 @@ fn solve_allocations(composed: &mut oxotica_problems::Composed, start: &[f64]) -
     (allocations() - before, result.iterations)
 }
 
-/// LevenbergMarquardt's iterations allocate nothing. (ClarabelSqp's own code does not either,
-/// but Clarabel's `solve` makes a few small allocations per QP, so it is not held to this.)
+/// Neither solver's iterations allocate: LevenbergMarquardt, and ClarabelSqp with its dense QP
+/// solver (the default at this size), second-order correction included, with and without
+/// constraint rows. (With `qp_solver: clarabel`, Clarabel's `solve` makes a few small
+/// allocations per QP: that path is not held to this.)
 #[test]
 fn solver_iterations_allocate_nothing() {
-    {
-        let solver = "LevenbergMarquardt";
-        let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems/lwr_reach.yaml");
+    let far = vec![1.0, -0.5, 1.0, 1.0, -1.0, -0.5, 1.0];
+    for (solver, file) in [
+        ("LevenbergMarquardt", "lwr_reach.yaml"),
+        ("ClarabelSqp", "lwr_reach.yaml"),
+        ("ClarabelSqp", "lwr_collision_reach.yaml"),
+    ] {
+        let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems").join(file);
         let parsed = oxotica_problems::Config::from_file(&config).unwrap().with_solver(solver);
         let mut composed = oxotica_problems::compose(parsed, &config).unwrap();
         let near = composed.problem.start().to_vec();
-        let far = vec![1.0, -0.5, 1.0, 1.0, -1.0, -0.5, 1.0];
         solve_allocations(&mut composed, &near); // first solve sizes the buffers
         let (short, few) = solve_allocations(&mut composed, &near);
         let (long, many) = solve_allocations(&mut composed, &far);
-        assert!(many > few, "{solver}: the far start takes more iterations ({many} vs {few})");
+        assert!(many > few, "{solver} on {file}: the far start takes more iterations ({many} vs {few})");
         // Set-up and result allocate a fixed amount; the iterations add nothing.
-        assert_eq!(short, long, "{solver}: {few} iterations allocated {short} times, {many} allocated {long}");
+        assert_eq!(
+            short, long,
+            "{solver} on {file}: {few} iterations allocated {short} times, {many} allocated {long}"
+        );
     }
 }
 

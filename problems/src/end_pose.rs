@@ -189,6 +189,21 @@ impl Problem for EndPoseProblem {
         self.stack.evaluate(&ctx, jacobians)
     }
 
+    fn add_constraint_curvature(&mut self, multipliers: &[f64], hessian: &mut DMatrix<f64>) -> bool {
+        let equalities = self.stack.values(TaskKind::Equality).len();
+        let ctx = EvalContext {
+            x: self.kinematics.state(),
+            kinematics: &self.kinematics,
+            scene: &self.scene,
+            recent: &self.recent,
+            dt: self.dt,
+        };
+        let (eq, ineq) = multipliers.split_at(equalities);
+        let a = self.stack.add_curvature(&ctx, TaskKind::Equality, eq, hessian);
+        let b = self.stack.add_curvature(&ctx, TaskKind::Inequality, ineq, hessian);
+        a || b
+    }
+
     fn constraint_blocks(&self) -> (bool, bool) {
         (self.stack.has(TaskKind::Equality), self.stack.has(TaskKind::Inequality))
     }

@@ -227,6 +227,31 @@ impl TaskStack {
         Ok(())
     }
 
+    /// Adds `sum_k weights[k] G_k` over the rows of `kind`'s block (`weights` one per row, in
+    /// the block's order) to `hessian`, from every map that models its curvature
+    /// ([`TaskMap::add_curvature`]); `ctx` the last evaluation's, with Jacobians. Whether any did.
+    pub fn add_curvature(
+        &mut self,
+        ctx: &EvalContext,
+        kind: TaskKind,
+        weights: &[f64],
+        hessian: &mut DMatrix<f64>,
+    ) -> bool {
+        let mut offset = 0;
+        let mut any = false;
+        for (task, &m) in self.tasks.iter_mut().zip(&self.rows) {
+            if task.kind != kind {
+                continue;
+            }
+            let rows = &weights[offset..offset + m];
+            if rows.iter().any(|&w| w != 0.0) {
+                any |= task.map.add_curvature(ctx, rows, hessian);
+            }
+            offset += m;
+        }
+        any
+    }
+
     /// The stacked values of a block at the last evaluation (cost rows weighted by `sqrt(rho)`).
     pub fn values(&self, kind: TaskKind) -> &[f64] {
         &self.blocks[kind as usize].values

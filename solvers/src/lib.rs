@@ -5,10 +5,14 @@
 //! maps or file formats: a [`Problem`] is residual and constraint rows with their Jacobians,
 //! so `solvers/tests/` tests both solvers on analytic problems.
 
+pub mod clarabel_qp;
+pub mod curvature;
+pub mod dense_qp;
 pub mod levenberg_marquardt;
 pub mod problem;
 pub mod solver;
 pub mod sqp;
+pub mod subproblem;
 
 pub use problem::{CscView, EvaluationError, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, Problem, SparseJacobians};
 pub use solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported};

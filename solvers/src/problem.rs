@@ -38,6 +38,15 @@ pub trait Problem {
         None
     }
 
+    /// Adds `sum_i lambda_i G_i` over the constraint rows to `hessian` (`multipliers`: the
+    /// equality rows, then the inequality rows), `G_i` row `i`'s curvature where the problem
+    /// models it (task maps' `add_curvature`), at the last evaluation (with Jacobians). False,
+    /// adding nothing, when it models none (the default).
+    fn add_constraint_curvature(&mut self, multipliers: &[f64], hessian: &mut DMatrix<f64>) -> bool {
+        let _ = (multipliers, hessian);
+        false
+    }
+
     /// Whether the problem has equality and inequality rows at all (known before the first
     /// evaluation, when the blocks are still empty).
     fn constraint_blocks(&self) -> (bool, bool) {

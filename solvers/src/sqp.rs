@@ -1,36 +1,41 @@
-//! ClarabelSqp: sequential quadratic programming with Clarabel solving each subproblem.
+//! ClarabelSqp: sequential quadratic programming, each subproblem solved by our dense
+//! active-set QP solver (small problems) or by Clarabel (large ones).
 //!
 //! At `x`, with the weighted residual `r`, `J = dr/dx`, and the constraint rows `c_eq`, `c_in`
 //! with their Jacobians, the step `d` solves the QP
 //! ```text
-//! min 1/2 d^T (J^T J + lambda I) d + (J^T r)^T d
-//! s.t. J_eq d = -c_eq,            (zero cone)
-//!      J_in d <= -c_in,           (non-negative cone)
+//! min 1/2 d^T (J^T J + C + lambda I) d + (J^T r)^T d
+//! s.t. J_eq d = -c_eq,  J_in d <= -c_in,
 //!      max(lower - x, -D) <= d <= min(upper - x, D)   (bounds and the trust region D)
 //! ```
-//! The Gauss–Newton Hessian `J^T J` keeps the QP convex; the damping `lambda` is adapted as in
-//! Levenberg–Marquardt, from the ratio of the merit's actual to predicted decrease (a third
-//! after a good full step, doubled after a poor or cut one). The QP is built
-//! once per problem size with its full sparsity pattern (structural zeros kept, presolve off)
-//! and then only updated in place (`update_P/q/A/b`). The step is accepted by a backtracking
-//! line search on the l1 merit `1/2 |r|^2 + nu (|c_eq|_1 + |max(c_in, 0)|_1)`, with `nu` kept
-//! above the QP's constraint multipliers. The trust region grows after full steps that reach
-//! it and shrinks after cut steps. Stops on a step below `step_tolerance` with the constraints
-//! satisfied to `feasibility_tolerance` (or a feasible step that lowers the merit by less than
-//! `relative_decrease_tolerance`), the iteration limit or the time budget; an infeasible
-//! QP at the largest trust region ends as `Infeasible`.
+//! `C` is the constraints' curvature when modelled (`hessian`, see [`crate::curvature`]; none
+//! by default: Gauss–Newton). The damping `lambda` is adapted as in Levenberg–Marquardt, from
+//! the ratio of the merit's actual to predicted decrease (a third after a good full step,
+//! doubled after a poor or cut one). The step is accepted by a backtracking line search on the
+//! l1 merit `1/2 |r|^2 + nu (|c_eq|_1 + |max(c_in, 0)|_1)`, with `nu` kept above the QP's
+//! constraint multipliers; when the full step is rejected and made the constraints worse (their
+//! curvature along `d`: the Maratos effect), a second-order correction is tried first: the QP
+//! once more with `c(x + d) - J d` in place of `c(x)`. The trust region grows after full steps
+//! that reach it and shrinks after cut steps. Stops on a step below `step_tolerance` with the
+//! constraints satisfied to `feasibility_tolerance` (or a feasible step that lowers the merit by
+//! less than `relative_decrease_tolerance`), the iteration limit or the time budget; an
+//! infeasible QP at the largest trust region ends as `Infeasible`.
+//!
+//! The QP solver (`qp_solver`): up to [`DENSE_QP_MAX_VARIABLES`] joints our Goldfarb–Idnani
+//! dual active-set method ([`crate::dense_qp`]), exact, warm-started from the previous QP's
+//! active set (from one iteration to the next and from one solve, a control cycle, to the
+//! next), allocation-free, its work growing with the rows that become active; beyond, Clarabel,
+//! its pattern built once per size and updated in place. The last QP's multipliers are kept
+//! between solves too (the curvature model of a cycle's first QP uses them).
 //!
 //! `max_qp_inequalities` screens inequality rows: when there are more, the QP takes only the
-//! rows closest to active (largest `c_in`); the merit function and the final check keep them all,
-//! so a row left out that the step would violate is caught and enters the next QP.
+//! rows closest to active (largest `c_in`), and with the dense solver every violated row
+//! beyond that; the merit function and the final check keep them all, so a row left out that
+//! the step would violate is caught and enters the next QP.
 
 use std::borrow::Cow;
 use std::time::{Duration, Instant};
 
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
-};
 use nalgebra::{DMatrix, DVector};
 use oxotica_core::params::positive;
 use oxotica_core::{FromParams, ParamError};
@@ -38,12 +43,16 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use serde::{Deserialize, Serialize};
 
+use crate::clarabel_qp::ClarabelQp;
+use crate::curvature::{HessianChoice, QuasiNewton};
+use crate::dense_qp::{DenseQp, cholesky_lower};
 use crate::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
 use crate::problem::Problem;
 use crate::solver::{
     SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
     random_state_within,
 };
+use crate::subproblem::{QpBackend, QpOutcome, Subproblem};
 
 /// Settings, with the defaults used when a key is absent.
 #[derive(Debug, Clone, Deserialize, Serialize)]
@@ -64,10 +73,22 @@ pub struct ClarabelSqpSettings {
     pub max_trust_radius: f64,
     /// Initial damping `lambda`, relative to the largest diagonal entry of `J^T J`.
     pub initial_damping: f64,
-    /// At most this many inequality rows enter each QP (the ones closest to active); all rows
-    /// when absent.
+    /// At most this many inequality rows enter each QP (the ones closest to active, and with
+    /// the dense QP solver every violated one); all rows when absent.
     pub max_qp_inequalities: Option<usize>,
-    /// Interior-point iterations per QP.
+    /// The QP Hessian: `gauss_newton` (`J^T J`), `constraints` (plus the task maps' analytic
+    /// constraint curvature) or `damped_bfgs` (plus Powell's damped BFGS model of it); see
+    /// [`crate::curvature`].
+    pub hessian: HessianChoice,
+    /// When a full step is rejected and made the constraints worse, solve the QP once more with
+    /// the constraint values at its end (a second-order correction) before cutting the step.
+    pub second_order_correction: bool,
+    /// The QP solver: `auto` (the dense active-set solver up to 64 joints, Clarabel beyond),
+    /// `dense` or `clarabel`.
+    pub qp_solver: QpSolverChoice,
+    /// The dense solver starts from the previous QP's active set.
+    pub qp_warm_start: bool,
+    /// Clarabel's interior-point iterations per QP.
     pub qp_max_iterations: u32,
     /// Random restarts after a solve that does not converge feasibly to a cost below
     /// `restart_above`, within the time budget (seeded).
@@ -94,6 +115,10 @@ impl Default for ClarabelSqpSettings {
             max_trust_radius: 2.0,
             initial_damping: 1e-3,
             max_qp_inequalities: None,
+            qp_solver: QpSolverChoice::Auto,
+            qp_warm_start: true,
+            hessian: HessianChoice::GaussNewton,
+            second_order_correction: true,
             qp_max_iterations: 50,
             restarts: 0,
             restart_above: 1e-10,
@@ -105,7 +130,7 @@ impl Default for ClarabelSqpSettings {
 
 pub struct ClarabelSqp {
     settings: ClarabelSqpSettings,
-    qp: Option<QpWorkspace>,
+    qp: Option<Workspace>,
     rng: StdRng,
     /// The cost-only solver of `relaxed_start`.
     relaxed_solver: Option<LevenbergMarquardt>,
@@ -135,182 +160,251 @@ impl ClarabelSqp {
     }
 }
 
-/// The QP in Clarabel form, its pattern fixed for one problem size.
-struct QpWorkspace {
+/// The largest problem (joints) whose QPs `qp_solver: auto` gives the dense solver.
+pub const DENSE_QP_MAX_VARIABLES: usize = 64;
+
+/// Which QP solver takes the subproblems.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum QpSolverChoice {
+    /// The dense active-set solver up to [`DENSE_QP_MAX_VARIABLES`] joints, Clarabel beyond.
+    Auto,
+    Dense,
+    Clarabel,
+}
+
+/// The SQP's buffers and QP solver, for one problem size (the dense solver's also follow a
+/// changing number of inequality rows in place).
+struct Workspace {
     n: usize,
     equalities: usize,
-    /// Inequality rows the QP holds (all, or the screening cap).
+    /// Inequality rows the QP holds (all, or the screening cap) ...
     qp_inequalities: usize,
+    /// ... and the last QP's count (the dense solver adds the violated rows beyond the cap).
+    qp_rows: usize,
     /// Inequality rows of the problem.
     inequalities: usize,
-    solver: DefaultSolver<f64>,
-    p_values: Vec<f64>,
-    q: Vec<f64>,
-    a_values: Vec<f64>,
-    b: Vec<f64>,
+    backend: QpBackend,
+    hessian_choice: HessianChoice,
+    /// `J^T J` of the cost.
+    gauss_newton: DMatrix<f64>,
+    quasi_newton: QuasiNewton,
+    /// Cholesky scratch for the positive-definiteness check.
+    factor: DMatrix<f64>,
+    /// The QP's Hessian: `J^T J`, the constraints' curvature when modelled, the damping.
     hessian: DMatrix<f64>,
     gradient: DVector<f64>,
     /// Problem rows in the QP's inequality block, closest to active first.
     selected: Vec<usize>,
+    /// Bounds on the step: the state bounds and the trust region.
+    step_lower: Vec<f64>,
+    step_upper: Vec<f64>,
+    /// The last QP's multipliers (equalities, then every inequality row), kept from one solve to
+    /// the next: the first QP of a control cycle gets the curvature of the last one's answer.
+    multipliers: Vec<f64>,
     x: Vec<f64>,
     trial: Vec<f64>,
     step: Vec<f64>,
+    /// The accepted step (after the line search and the bounds).
+    step_taken: Vec<f64>,
+    /// The second-order correction's constraint values `c(x + d) - J d`, and its step.
+    corrected_equality: Vec<f64>,
+    corrected_inequality: Vec<f64>,
+    correction: Vec<f64>,
+    saved_equality_jacobian: DMatrix<f64>,
+    saved_inequality_jacobian: DMatrix<f64>,
 }
 
-fn qp_settings(max_iter: u32) -> DefaultSettings<f64> {
-    DefaultSettingsBuilder::default()
-        .verbose(false)
-        .presolve_enable(false)
-        .input_sparse_dropzeros(false)
-        .iterative_refinement_enable(false)
-        .max_iter(max_iter)
-        .build()
-        .expect("valid Clarabel settings")
-}
-
-impl QpWorkspace {
-    /// Builds the pattern: P the dense upper triangle; A = [J_eq; J_in(selected); I; -I] dense
-    /// in the Jacobian blocks.
+impl Workspace {
     fn new(
         n: usize,
-        equalities: usize,
-        inequalities: usize,
-        qp_inequalities: usize,
-        max_iter: u32,
+        (equalities, inequalities, qp_inequalities): (usize, usize, usize),
+        s: &ClarabelSqpSettings,
     ) -> Result<Self, String> {
-        let (mut colptr, mut rowval) = (vec![0], Vec::new());
-        for j in 0..n {
-            rowval.extend(0..=j);
-            colptr.push(rowval.len());
-        }
-        let p_values = vec![0.0; rowval.len()];
-        let p = CscMatrix::new(n, n, colptr, rowval, p_values.clone());
-
-        let jacobian_rows = equalities + qp_inequalities;
-        let rows = jacobian_rows + 2 * n;
-        let (mut colptr, mut rowval) = (vec![0], Vec::new());
-        for j in 0..n {
-            rowval.extend(0..jacobian_rows);
-            rowval.push(jacobian_rows + j);
-            rowval.push(jacobian_rows + n + j);
-            colptr.push(rowval.len());
-        }
-        // Start from a valid, nonsingular problem; the real values come before each solve.
-        let mut a_values = vec![0.0; rowval.len()];
-        for j in 0..n {
-            let end = colptr[j + 1];
-            a_values[end - 2] = 1.0;
-            a_values[end - 1] = -1.0;
-        }
-        let a = CscMatrix::new(rows, n, colptr, rowval, a_values.clone());
-        let q = vec![0.0; n];
-        let b = vec![1.0; rows];
-        let mut cones = Vec::new();
-        if equalities > 0 {
-            cones.push(SupportedConeT::ZeroConeT(equalities));
-        }
-        cones.push(SupportedConeT::NonnegativeConeT(qp_inequalities + 2 * n));
-        let mut p_start = p.clone();
-        for j in 0..n {
-            // diagonal entry of column j is its last
-            p_start.nzval[p.colptr[j + 1] - 1] = 1.0;
-        }
-        let solver =
-            DefaultSolver::new(&p_start, &q, &a, &b, &cones, qp_settings(max_iter)).map_err(|e| e.to_string())?;
-        Ok(QpWorkspace {
+        let dense = match s.qp_solver {
+            QpSolverChoice::Auto => n <= DENSE_QP_MAX_VARIABLES,
+            QpSolverChoice::Dense => true,
+            QpSolverChoice::Clarabel => false,
+        };
+        let backend = if dense {
+            let mut qp = DenseQp::new(n);
+            qp.resize(n, equalities, qp_inequalities);
+            qp.warm_start = s.qp_warm_start;
+            QpBackend::Dense(Box::new(qp))
+        } else {
+            QpBackend::Clarabel(Box::new(ClarabelQp::new(n, equalities, qp_inequalities, s.qp_max_iterations)?))
+        };
+        Ok(Workspace {
             n,
             equalities,
             qp_inequalities,
+            qp_rows: qp_inequalities,
             inequalities,
-            solver,
-            p_values,
-            q,
-            a_values,
-            b,
+            backend,
+            hessian_choice: s.hessian,
+            gauss_newton: DMatrix::zeros(n, n),
+            quasi_newton: QuasiNewton::new(n, s.hessian),
+            factor: DMatrix::zeros(n, n),
             hessian: DMatrix::zeros(n, n),
             gradient: DVector::zeros(n),
             selected: (0..inequalities).collect(),
+            step_lower: vec![0.0; n],
+            step_upper: vec![0.0; n],
+            multipliers: vec![0.0; equalities + inequalities],
             x: vec![0.0; n],
             trial: vec![0.0; n],
             step: vec![0.0; n],
+            step_taken: vec![0.0; n],
+            corrected_equality: vec![0.0; equalities],
+            corrected_inequality: vec![0.0; inequalities],
+            correction: vec![0.0; n],
+            saved_equality_jacobian: DMatrix::zeros(equalities, n),
+            saved_inequality_jacobian: DMatrix::zeros(inequalities, n),
         })
     }
 
-    fn fits(&self, n: usize, equalities: usize, inequalities: usize, qp_inequalities: usize) -> bool {
-        self.n == n
-            && self.equalities == equalities
-            && self.inequalities == inequalities
-            && self.qp_inequalities == qp_inequalities
+    /// Whether this workspace takes the sizes, adapting its row buffers when it can.
+    fn fit(&mut self, n: usize, equalities: usize, inequalities: usize, qp_inequalities: usize) -> bool {
+        if self.n != n || self.equalities != equalities {
+            return false;
+        }
+        if (self.inequalities, self.qp_inequalities) == (inequalities, qp_inequalities) {
+            return true;
+        }
+        if !matches!(self.backend, QpBackend::Dense(_)) {
+            return false; // Clarabel's pattern is fixed
+        }
+        // Rows are appended (a growing history): keep the multipliers of the rows that stay.
+        self.multipliers.resize(equalities + inequalities, 0.0);
+        self.corrected_inequality.resize(inequalities, 0.0);
+        self.selected.clear();
+        self.selected.extend(0..inequalities);
+        self.inequalities = inequalities;
+        self.qp_inequalities = qp_inequalities;
+        true
     }
 
-    /// Fills the QP at the problem's current evaluation (state `self.x`) and solves it.
-    /// Returns the QP status; the step is in `self.step`, the largest constraint multiplier is
-    /// returned alongside.
+    /// Fills the QP at the problem's current evaluation (state `self.x`) and solves it; the step
+    /// is in `self.step`, the multipliers in `self.multipliers`.
     fn solve_step(
         &mut self,
-        problem: &dyn Problem,
+        problem: &mut dyn Problem,
         lower: &[f64],
         upper: &[f64],
         trust: f64,
         mu: f64,
-    ) -> (SolverStatus, f64) {
+    ) -> QpOutcome {
         let n = self.n;
         let (r, j) = (problem.cost_residual(), problem.cost_jacobian());
         j.tr_mul_to(&nalgebra::DVectorView::from_slice(r, r.len()), &mut self.gradient);
-        j.tr_mul_to(j, &mut self.hessian);
-        let mut k = 0;
-        for col in 0..n {
-            for row in 0..=col {
-                self.p_values[k] = self.hessian[(row, col)] + if row == col { mu } else { 0.0 };
-                k += 1;
+        j.tr_mul_to(j, &mut self.gauss_newton);
+        self.hessian.copy_from(&self.gauss_newton);
+        let curved = match self.hessian_choice {
+            HessianChoice::GaussNewton => false,
+            HessianChoice::Constraints => problem.add_constraint_curvature(&self.multipliers, &mut self.hessian),
+            HessianChoice::DampedBfgs => {
+                self.hessian += &self.quasi_newton.matrix;
+                true
             }
-            self.q[col] = self.gradient[col];
+        };
+        // The dense solver needs H positive definite: a floor under the damping, raised until
+        // the factorisation succeeds where the curvature made H indefinite.
+        let largest = (0..n).map(|i| self.gauss_newton[(i, i)]).fold(0.0, f64::max);
+        let floor = 1e-10 * largest + 1e-14;
+        let mut shift = if matches!(self.backend, QpBackend::Dense(_)) { mu.max(floor) } else { mu };
+        for i in 0..n {
+            self.hessian[(i, i)] += shift;
         }
-
-        // Screening: the QP takes the inequality rows with the largest c_in.
+        if curved {
+            for _ in 0..60 {
+                if cholesky_lower(&self.hessian, &mut self.factor) {
+                    break;
+                }
+                let more = shift.max(floor);
+                for i in 0..n {
+                    self.hessian[(i, i)] += more;
+                }
+                shift += more;
+            }
+        }
+        // Screening: the QP takes the inequality rows with the largest c_in; the dense solver
+        // also takes every violated row beyond the cap (its size may change from QP to QP).
         let c_in = problem.inequality();
+        self.qp_rows = self.qp_inequalities;
         if self.qp_inequalities < self.inequalities {
             self.selected.sort_unstable_by(|&a, &b| c_in[b].total_cmp(&c_in[a]));
-        }
-        let (j_eq, j_in) = (problem.equality_jacobian(), problem.inequality_jacobian());
-        let mut k = 0;
-        for col in 0..n {
-            for row in 0..self.equalities {
-                self.a_values[k] = j_eq[(row, col)];
-                k += 1;
+            if matches!(self.backend, QpBackend::Dense(_)) {
+                self.qp_rows = self.qp_rows.max(c_in.iter().filter(|&&v| v > 0.0).count());
             }
-            for &row in &self.selected[..self.qp_inequalities] {
-                self.a_values[k] = j_in[(row, col)];
-                k += 1;
-            }
-            self.a_values[k] = 1.0;
-            self.a_values[k + 1] = -1.0;
-            k += 2;
         }
-        let c_eq = problem.equality();
-        for (i, v) in c_eq.iter().enumerate() {
-            self.b[i] = -v;
-        }
-        for (i, &row) in self.selected[..self.qp_inequalities].iter().enumerate() {
-            self.b[self.equalities + i] = -c_in[row];
-        }
-        let offset = self.equalities + self.qp_inequalities;
         for i in 0..n {
-            self.b[offset + i] = (upper[i] - self.x[i]).min(trust);
-            self.b[offset + n + i] = (self.x[i] - lower[i]).min(trust);
+            self.step_upper[i] = (upper[i] - self.x[i]).min(trust);
+            self.step_lower[i] = (lower[i] - self.x[i]).max(-trust);
         }
-        let updated = self.solver.update_P(&self.p_values).is_ok()
-            && self.solver.update_q(&self.q).is_ok()
-            && self.solver.update_A(&self.a_values).is_ok()
-            && self.solver.update_b(&self.b).is_ok();
-        if !updated {
-            return (SolverStatus::NumericalError, 0.0);
+        let sub = Subproblem {
+            hessian: &self.hessian,
+            gradient: self.gradient.as_slice(),
+            equality: problem.equality(),
+            equality_jacobian: problem.equality_jacobian(),
+            inequality: c_in,
+            inequality_jacobian: problem.inequality_jacobian(),
+            selected: &self.selected[..self.qp_rows],
+            lower: &self.step_lower,
+            upper: &self.step_upper,
+        };
+        self.backend.solve(&sub, &mut self.step, &mut self.multipliers)
+    }
+
+    /// Keeps the constraint Jacobians at `x` for a second-order correction (the line search's
+    /// evaluations overwrite the problem's); reallocates only when a size changes.
+    fn save_constraint_jacobians(&mut self, problem: &dyn Problem) {
+        for (saved, current) in [
+            (&mut self.saved_equality_jacobian, problem.equality_jacobian()),
+            (&mut self.saved_inequality_jacobian, problem.inequality_jacobian()),
+        ] {
+            if saved.shape() != current.shape() {
+                *saved = current.clone();
+            } else {
+                saved.copy_from(current);
+            }
         }
-        self.solver.solve();
-        let solution = &self.solver.solution;
-        self.step.copy_from_slice(&solution.x);
-        let multiplier = solution.z[..offset].iter().fold(0.0f64, |m, z| m.max(z.abs()));
-        (solution.status, multiplier)
+    }
+
+    /// The second-order correction of the step `self.step` rejected at `x + d` (where the
+    /// problem was just evaluated): the same QP from `x` with the constraint values `c(x + d) -
+    /// J d` in place of `c(x)` (`J` the Jacobians saved at `x`), whose step also meets the
+    /// constraints' curvature along `d` (Fletcher; Nocedal & Wright, 18.3). The step goes to
+    /// `self.correction`; false when the QP fails.
+    fn second_order_correction(&mut self, problem: &dyn Problem) -> bool {
+        self.corrected_equality.copy_from_slice(problem.equality());
+        self.corrected_inequality.copy_from_slice(problem.inequality());
+        let d = nalgebra::DVectorView::from_slice(&self.step, self.n);
+        let rows = self.corrected_equality.len();
+        nalgebra::DVectorViewMut::from_slice(&mut self.corrected_equality, rows).gemv(
+            -1.0,
+            &self.saved_equality_jacobian,
+            &d,
+            1.0,
+        );
+        let rows = self.corrected_inequality.len();
+        nalgebra::DVectorViewMut::from_slice(&mut self.corrected_inequality, rows).gemv(
+            -1.0,
+            &self.saved_inequality_jacobian,
+            &d,
+            1.0,
+        );
+        let sub = Subproblem {
+            hessian: &self.hessian,
+            gradient: self.gradient.as_slice(),
+            equality: &self.corrected_equality,
+            equality_jacobian: &self.saved_equality_jacobian,
+            inequality: &self.corrected_inequality,
+            inequality_jacobian: &self.saved_inequality_jacobian,
+            selected: &self.selected[..self.qp_rows],
+            lower: &self.step_lower,
+            upper: &self.step_upper,
+        };
+        self.backend.solve(&sub, &mut self.correction, &mut self.multipliers) == QpOutcome::Solved
     }
 }
 
@@ -367,8 +461,8 @@ impl Solver for ClarabelSqp {
         }
         let (equalities, inequalities) = (problem.equality().len(), problem.inequality().len());
         let qp_inequalities = s.max_qp_inequalities.map_or(inequalities, |cap| cap.min(inequalities));
-        if !self.qp.as_ref().is_some_and(|qp| qp.fits(n, equalities, inequalities, qp_inequalities)) {
-            match QpWorkspace::new(n, equalities, inequalities, qp_inequalities, s.qp_max_iterations) {
+        if !self.qp.as_mut().is_some_and(|qp| qp.fit(n, equalities, inequalities, qp_inequalities)) {
+            match Workspace::new(n, (equalities, inequalities, qp_inequalities), &s) {
                 Ok(qp) => self.qp = Some(qp),
                 Err(e) => {
                     let why = Cow::Owned(format!("Clarabel set-up failed: {e}"));
@@ -432,7 +526,7 @@ impl Solver for ClarabelSqp {
 /// SQP iterations from `qp.x` (where the problem is evaluated, Jacobians included); leaves the
 /// last accepted state in `qp.x`. Returns the status with why it stopped, and the iterations.
 fn iterate(
-    qp: &mut QpWorkspace,
+    qp: &mut Workspace,
     problem: &mut dyn Problem,
     s: &ClarabelSqpSettings,
     lower: &[f64],
@@ -440,7 +534,7 @@ fn iterate(
     deadline: Option<Instant>,
 ) -> ((Status, &'static str), usize) {
     let n = qp.n;
-
+    qp.quasi_newton.reset();
     let mut trust = s.initial_trust_radius;
     let mut penalty: f64 = 1.0;
     let largest_curvature = problem.cost_jacobian().column_iter().map(|c| c.norm_squared()).fold(0.0, f64::max);
@@ -459,22 +553,23 @@ fn iterate(
             status = (Status::Converged, "cost below cost_tolerance, constraints met");
             break;
         }
-        let (qp_status, multiplier) = qp.solve_step(problem, lower, upper, trust, damping);
-        match qp_status {
-            SolverStatus::Solved | SolverStatus::AlmostSolved => {}
-            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible if trust < s.max_trust_radius => {
+        match qp.solve_step(problem, lower, upper, trust, damping) {
+            QpOutcome::Solved => {}
+            QpOutcome::Infeasible if trust < s.max_trust_radius => {
                 trust = s.max_trust_radius; // the linearised constraints may need a longer step
                 continue;
             }
-            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+            QpOutcome::Infeasible => {
                 status = (Status::Infeasible, "the QP is infeasible at the largest trust region");
                 break;
             }
-            _ => {
+            QpOutcome::Failed => {
                 status = (Status::NumericalFailure, "the QP solve failed");
                 break;
             }
         }
+        let multiplier = qp.multipliers.iter().fold(0.0f64, |m, z| m.max(z.abs()));
+        qp.quasi_newton.before_step(problem, &qp.multipliers);
         let step_size = qp.step.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if step_size <= s.step_tolerance && max_violation <= s.feasibility_tolerance {
             status = (Status::Converged, "step below step_tolerance, constraints met");
@@ -487,10 +582,13 @@ fn iterate(
         let slope = linear - penalty * violation;
         // The merit's decrease the Gauss–Newton model predicts for the full step.
         let curvature: f64 =
-            (0..n).map(|i| qp.step[i] * (0..n).map(|k| qp.hessian[(i, k)] * qp.step[k]).sum::<f64>()).sum();
+            (0..n).map(|i| qp.step[i] * (0..n).map(|k| qp.gauss_newton[(i, k)] * qp.step[k]).sum::<f64>()).sum();
         let predicted = -(linear + 0.5 * curvature) + penalty * violation;
         let mut alpha = 1.0;
         let mut accepted = false;
+        if s.second_order_correction {
+            qp.save_constraint_jacobians(problem);
+        }
         for _ in 0..12 {
             for i in 0..n {
                 qp.trial[i] = (qp.x[i] + alpha * qp.step[i]).clamp(lower[i], upper[i]);
@@ -503,9 +601,31 @@ fn iterate(
                 accepted = true;
                 break;
             }
+            // The full step made the constraints worse (their curvature, the Maratos effect):
+            // correct it once before cutting it.
+            if alpha == 1.0
+                && s.second_order_correction
+                && l1_violation(problem) > violation
+                && qp.second_order_correction(problem)
+            {
+                for i in 0..n {
+                    qp.trial[i] = (qp.x[i] + qp.correction[i]).clamp(lower[i], upper[i]);
+                }
+                if problem.evaluate(&qp.trial, true).is_ok() {
+                    let corrected_merit = 0.5 * problem.cost() + penalty * l1_violation(problem);
+                    if corrected_merit <= merit + 1e-4 * slope.min(0.0) {
+                        accepted = true;
+                        break;
+                    }
+                }
+            }
             alpha *= 0.5;
         }
         if accepted {
+            for i in 0..n {
+                qp.step_taken[i] = qp.trial[i] - qp.x[i];
+            }
+            qp.quasi_newton.after_step(problem, &qp.multipliers, &qp.step_taken);
             qp.x.copy_from_slice(&qp.trial);
             let new_merit = 0.5 * problem.cost() + penalty * l1_violation(problem);
             if merit - new_merit <= s.relative_decrease_tolerance * merit.max(1e-300)
@@ -567,4 +687,4 @@ fn finish(
     }
 }
 
-inventory::submit! { SolverPlugin::with_defaults::<ClarabelSqp>("ClarabelSqp", "SQP with Gauss-Newton Hessian, trust region and l1 merit line search; QPs by Clarabel.") }
+inventory::submit! { SolverPlugin::with_defaults::<ClarabelSqp>("ClarabelSqp", "SQP: Gauss-Newton Hessian, trust region, l1 merit line search with a second-order correction; QPs by our dense active-set solver (small) or Clarabel (large).") }

@@ -3,8 +3,9 @@
 //! Jacobians, written out by hand.
 
 use nalgebra::DMatrix;
+use oxotica_solvers::curvature::HessianChoice;
 use oxotica_solvers::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
-use oxotica_solvers::sqp::{ClarabelSqp, ClarabelSqpSettings};
+use oxotica_solvers::sqp::{ClarabelSqp, ClarabelSqpSettings, QpSolverChoice};
 use oxotica_solvers::{EvaluationError, Problem, Solver, Status};
 
 /// The rows of one evaluation, filled by the problem's function.
@@ -123,11 +124,31 @@ fn sqp(settings: ClarabelSqpSettings) -> ClarabelSqp {
     ClarabelSqp::new(settings)
 }
 
-fn both() -> [Box<dyn Solver>; 2] {
-    [
+/// The SQP's pieces in every combination the analytic problems can tell apart: each QP
+/// solver, with and without the second-order correction, and the damped BFGS curvature.
+fn sqp_variants(base: ClarabelSqpSettings) -> Vec<(String, ClarabelSqpSettings)> {
+    let mut out = Vec::new();
+    for qp_solver in [QpSolverChoice::Dense, QpSolverChoice::Clarabel] {
+        for second_order_correction in [true, false] {
+            for hessian in [HessianChoice::GaussNewton, HessianChoice::DampedBfgs] {
+                let label = format!("ClarabelSqp({qp_solver:?}, soc {second_order_correction}, {hessian:?})");
+                out.push((label, ClarabelSqpSettings { qp_solver, second_order_correction, hessian, ..base.clone() }));
+            }
+        }
+    }
+    out
+}
+
+/// LevenbergMarquardt and every SQP variant, with their labels.
+fn both() -> Vec<(String, Box<dyn Solver>)> {
+    let mut out: Vec<(String, Box<dyn Solver>)> = vec![(
+        "LevenbergMarquardt".into(),
         Box::new(lm(LevenbergMarquardtSettings { max_iterations: 500, ..Default::default() })),
-        Box::new(sqp(ClarabelSqpSettings { max_iterations: 500, ..Default::default() })),
-    ]
+    )];
+    for (label, settings) in sqp_variants(ClarabelSqpSettings { max_iterations: 500, ..Default::default() }) {
+        out.push((label, Box::new(sqp(settings))));
+    }
+    out
 }
 
 fn assert_near(x: &[f64], expected: &[f64], tolerance: f64, what: &str) {
@@ -137,10 +158,10 @@ fn assert_near(x: &[f64], expected: &[f64], tolerance: f64, what: &str) {
 
 #[test]
 fn both_solvers_find_the_rosenbrock_minimum() {
-    for mut solver in both() {
+    for (name, mut solver) in both() {
         let result = solver.solve(&mut rosenbrock(), &[-1.2, 1.0]);
-        assert_eq!(result.status, Status::Converged, "{}: {result:?}", solver.name());
-        assert_near(&result.x, &[1.0, 1.0], 1e-6, solver.name());
+        assert_eq!(result.status, Status::Converged, "{name}: {result:?}");
+        assert_near(&result.x, &[1.0, 1.0], 1e-6, &name);
         assert!(result.cost < 1e-12 && !result.reason.is_empty(), "{result:?}");
     }
 }
@@ -154,10 +175,10 @@ fn a_bound_active_least_squares_stops_on_its_bounds() {
             true
         })
     };
-    for mut solver in both() {
+    for (name, mut solver) in both() {
         let result = solver.solve(&mut problem().bounded(-1.0, 1.0), &[0.0, 0.0, 0.0]);
-        assert_eq!(result.status, Status::Converged, "{}: {result:?}", solver.name());
-        assert_near(&result.x, &[1.0, -1.0, 0.5], 1e-7, solver.name());
+        assert_eq!(result.status, Status::Converged, "{name}: {result:?}");
+        assert_near(&result.x, &[1.0, -1.0, 0.5], 1e-7, &name);
         assert!((result.cost - (1.0 + 4.0)).abs() < 1e-6, "{result:?}");
     }
 }
@@ -171,10 +192,43 @@ fn sqp_reaches_the_kkt_point_of_a_nonlinear_equality() {
         norm_squared_row(x, 1.0, &mut rows.eq, &mut rows.jeq);
         true
     });
-    let result = sqp(Default::default()).solve(&mut problem, &[0.3, 0.8]);
-    assert_eq!(result.status, Status::Converged, "{result:?}");
-    assert_near(&result.x, &[1.0, 0.0], 1e-5, "circle");
-    assert!((result.cost - 1.0).abs() < 1e-5 && result.max_violation <= 1e-6, "{result:?}");
+    for (name, settings) in sqp_variants(Default::default()) {
+        let result = sqp(settings).solve(&mut problem, &[0.3, 0.8]);
+        assert_eq!(result.status, Status::Converged, "{name}: {result:?}");
+        assert_near(&result.x, &[1.0, 0.0], 1e-5, &name);
+        assert!((result.cost - 1.0).abs() < 1e-5 && result.max_violation <= 1e-6, "{name}: {result:?}");
+    }
+}
+
+#[test]
+fn constraint_curvature_turns_the_overshoot_along_a_circle_into_convergence() {
+    // The same circle from far round it. Along the circle the Lagrangian's curvature is twice
+    // the cost's (the multiplier times the circle's own), so every Gauss–Newton step lands
+    // about as far past x* as it started before it: the merit cuts it and the iterations crawl.
+    // The damped BFGS model learns the missing curvature from the constraint gradients.
+    let circle = || {
+        Analytic::new(2, (2, 1, 0), |x, rows| {
+            distance_to(&[2.0, 0.0], x, rows);
+            norm_squared_row(x, 1.0, &mut rows.eq, &mut rows.jeq);
+            true
+        })
+    };
+    let start = [(2.5f64).cos(), (2.5f64).sin()];
+    for qp_solver in [QpSolverChoice::Dense, QpSolverChoice::Clarabel] {
+        let solve = |hessian| {
+            let settings = ClarabelSqpSettings { qp_solver, hessian, max_iterations: 200, ..Default::default() };
+            sqp(settings).solve(&mut circle(), &start)
+        };
+        let (curved, plain) = (solve(HessianChoice::DampedBfgs), solve(HessianChoice::GaussNewton));
+        assert_eq!(curved.status, Status::Converged, "{qp_solver:?}: {curved:?}");
+        assert_near(&curved.x, &[1.0, 0.0], 1e-6, "circle");
+        assert!(
+            curved.iterations <= 15 && 2 * curved.iterations < plain.iterations,
+            "{qp_solver:?}: {} iterations with the curvature, {} without",
+            curved.iterations,
+            plain.iterations
+        );
+    }
 }
 
 #[test]
@@ -185,10 +239,12 @@ fn sqp_reaches_the_kkt_point_of_an_active_inequality() {
         norm_squared_row(x, 2.0, &mut rows.ineq, &mut rows.jin);
         true
     });
-    let result = sqp(Default::default()).solve(&mut problem, &[0.0, 0.0]);
-    assert_eq!(result.status, Status::Converged, "{result:?}");
-    assert_near(&result.x, &[1.0, 1.0], 1e-5, "disc");
-    assert!((result.cost - 2.0).abs() < 1e-5 && result.max_violation <= 1e-6, "{result:?}");
+    for (name, settings) in sqp_variants(Default::default()) {
+        let result = sqp(settings).solve(&mut problem, &[0.0, 0.0]);
+        assert_eq!(result.status, Status::Converged, "{name}: {result:?}");
+        assert_near(&result.x, &[1.0, 1.0], 1e-5, &name);
+        assert!((result.cost - 2.0).abs() < 1e-5 && result.max_violation <= 1e-6, "{name}: {result:?}");
+    }
     // An inactive inequality changes nothing: the disc |x|^2 <= 10 holds the free optimum.
     let mut loose = Analytic::new(2, (2, 0, 1), |x, rows| {
         distance_to(&[2.0, 2.0], x, rows);
@@ -210,9 +266,11 @@ fn an_infeasible_constraint_set_ends_infeasible() {
         rows.jin[(1, 0)] = 1.0;
         true
     });
-    let result = sqp(Default::default()).solve(&mut problem, &[0.0]);
-    assert_eq!(result.status, Status::Infeasible, "{result:?}");
-    assert!(result.max_violation >= 1.0 - 1e-9 && result.reason.contains("infeasible"), "{result:?}");
+    for (name, settings) in sqp_variants(Default::default()) {
+        let result = sqp(settings).solve(&mut problem, &[0.0]);
+        assert_eq!(result.status, Status::Infeasible, "{name}: {result:?}");
+        assert!(result.max_violation >= 1.0 - 1e-9 && result.reason.contains("infeasible"), "{name}: {result:?}");
+    }
 }
 
 #[test]
@@ -236,10 +294,10 @@ fn a_start_that_cannot_be_evaluated_is_kept_and_explained() {
         distance_to(&[0.0], x, rows);
         x[0] <= 5.0
     });
-    for mut solver in both() {
+    for (name, mut solver) in both() {
         let result = solver.solve(&mut problem, &[7.0]);
-        assert_eq!(result.status, Status::NumericalFailure, "{}: {result:?}", solver.name());
-        assert_eq!(result.x, vec![7.0], "{}: the start, not a state never visited", solver.name());
+        assert_eq!(result.status, Status::NumericalFailure, "{name}: {result:?}");
+        assert_eq!(result.x, vec![7.0], "{name}: the start, not a state never visited");
         assert!(result.reason.contains("start state") && result.reason.contains("'f'"), "{result:?}");
     }
 }

@@ -125,11 +125,30 @@ pub fn spray(args: &SprayArgs) -> anyhow::Result<()> {
                 s.solve_us[0]
             ));
         }
+        emit("what each formulation gets done (first repetition):");
+        for s in &series {
+            let m = &s.metrics;
+            emit(&format!(
+                "{:<11} coverage {:.1}%, overlap {:.1}%, CV {:.3}, tracking {:.1} mm, cycle median {:.1} us / max {:.1} us",
+                s.formulation,
+                100.0 * m.coverage,
+                100.0 * m.overlap,
+                m.thickness_cv,
+                1e3 * m.mean_tracking_distance,
+                m.median_cycle_time_us,
+                m.max_cycle_time_us
+            ));
+        }
+        let metrics_path = args.out.join("timing_metrics.json");
+        write_file(
+            &metrics_path,
+            serde_json::to_string_pretty(&series.iter().map(|s| &s.metrics).collect::<Vec<_>>())?,
+        )?;
         for phase in ["setup", "solve"] {
             let png = args.out.join(format!("timing_{phase}.png"));
             plots::timing_plot(&png, &series, phase)?;
         }
-        emit(&format!("wrote {} and timing_setup.png, timing_solve.png", path.display()));
+        emit(&format!("wrote {}, {} and timing_setup.png, timing_solve.png", path.display(), metrics_path.display()));
         return Ok(());
     }
     let (scenario, runs) = spray::run(&args.config, &mut progress)?;

@@ -30,6 +30,8 @@ pub struct SprayMetrics {
     pub max_setup_time_us: f64,
     pub median_solve_time_us: f64,
     pub max_solve_time_us: f64,
+    /// A cycle: shaping, goals and the solve.
+    pub median_cycle_time_us: f64,
     pub max_cycle_time_us: f64,
     pub mean_iterations: f64,
     pub sd_iterations: f64,
@@ -46,6 +48,7 @@ pub fn metrics(mode: &str, cycles: &[Cycle], deposition: &Deposition, area: &Are
             / cycles.len().max(1) as f64;
     let mut setup: Vec<f64> = cycles.iter().map(|c| c.setup_time * 1e6).collect();
     let mut solve: Vec<f64> = cycles.iter().map(|c| c.solve_time * 1e6).collect();
+    let cycle: Vec<f64> = cycles.iter().map(|c| (c.setup_time + c.solve_time) * 1e6).collect();
     let iterations: Vec<f64> = cycles.iter().map(|c| c.iterations as f64).collect();
     let (mean_it, sd_it) = mean_sd(&iterations);
     SprayMetrics {
@@ -65,7 +68,8 @@ pub fn metrics(mode: &str, cycles: &[Cycle], deposition: &Deposition, area: &Are
             / cycles.len().saturating_sub(2).max(1) as f64,
         max_setup_time_us: setup.iter().copied().fold(0.0, f64::max),
         max_solve_time_us: solve.iter().copied().fold(0.0, f64::max),
-        max_cycle_time_us: cycles.iter().map(|c| (c.setup_time + c.solve_time) * 1e6).fold(0.0, f64::max),
+        median_cycle_time_us: median(&mut cycle.clone()),
+        max_cycle_time_us: cycle.iter().copied().fold(0.0, f64::max),
         median_setup_time_us: median(&mut setup),
         median_solve_time_us: median(&mut solve),
         mean_iterations: mean_it,

@@ -6,6 +6,7 @@ use anyhow::{Context, Result, bail};
 use oxotica_problems::config::PluginConfig;
 use serde::Serialize;
 
+use super::metrics::SprayMetrics;
 use super::run::Scenario;
 use crate::stats::{mean_sd, median};
 
@@ -21,6 +22,9 @@ pub struct TimingSeries {
     /// Over every cycle of every repetition.
     pub mean_iterations: f64,
     pub sd_iterations: f64,
+    /// The first repetition's spraying metrics (coverage, overlap, ...): what each formulation
+    /// gets done, beside what it costs.
+    pub metrics: SprayMetrics,
 }
 
 /// Paper Fig. 7: the inequality formulation (an AvoidLookAtSphere row per logged point, direct
@@ -50,6 +54,7 @@ pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, us
             (vec![Vec::new(); cycles], vec![Vec::new(); cycles], vec![Vec::new(); cycles]);
         let mut points = vec![0; cycles];
         let mut all_iterations = Vec::new();
+        let mut scored = None;
         for rep in 0..reps {
             let run = scenario
                 .run_mode(problem, shaper, label, &mut |t, total| progress(label, rep * total + t, reps * total))?;
@@ -59,6 +64,9 @@ pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, us
                 iterations[c.t].push(c.iterations as f64);
                 points[c.t] = c.history_points;
                 all_iterations.push(c.iterations as f64);
+            }
+            if rep == 0 {
+                scored = Some(scenario.scored(label, run).metrics);
             }
         }
         let medians = |samples: &mut Vec<Vec<f64>>| samples.iter_mut().map(|v| median(v)).collect::<Vec<f64>>();
@@ -72,6 +80,7 @@ pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, us
             iterations,
             mean_iterations,
             sd_iterations,
+            metrics: scored.expect("reps >= 1"),
         });
     }
     Ok(series)

@@ -1,0 +1,136 @@
+//! The SQP's subproblem in Clarabel (an interior-point conic solver), for large or sparse QPs:
+//! built once per size with its full pattern (structural zeros kept, presolve off), then
+//! updated in place (`update_P/q/A/b`) before each solve.
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
+
+use crate::subproblem::{QpOutcome, Subproblem};
+
+pub struct ClarabelQp {
+    solver: DefaultSolver<f64>,
+    p_values: Vec<f64>,
+    q: Vec<f64>,
+    a_values: Vec<f64>,
+    b: Vec<f64>,
+}
+
+fn qp_settings(max_iter: u32) -> DefaultSettings<f64> {
+    DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .input_sparse_dropzeros(false)
+        .iterative_refinement_enable(false)
+        .max_iter(max_iter)
+        .build()
+        .expect("valid Clarabel settings")
+}
+
+impl ClarabelQp {
+    /// Builds the pattern: P the dense upper triangle; A = [J_eq; J_in(selected); I; -I] dense
+    /// in the Jacobian blocks.
+    pub fn new(n: usize, equalities: usize, qp_inequalities: usize, max_iter: u32) -> Result<Self, String> {
+        let (mut colptr, mut rowval) = (vec![0], Vec::new());
+        for j in 0..n {
+            rowval.extend(0..=j);
+            colptr.push(rowval.len());
+        }
+        let p_values = vec![0.0; rowval.len()];
+        let p = CscMatrix::new(n, n, colptr, rowval, p_values.clone());
+
+        let jacobian_rows = equalities + qp_inequalities;
+        let rows = jacobian_rows + 2 * n;
+        let (mut colptr, mut rowval) = (vec![0], Vec::new());
+        for j in 0..n {
+            rowval.extend(0..jacobian_rows);
+            rowval.push(jacobian_rows + j);
+            rowval.push(jacobian_rows + n + j);
+            colptr.push(rowval.len());
+        }
+        // Start from a valid, nonsingular problem; the real values come before each solve.
+        let mut a_values = vec![0.0; rowval.len()];
+        for j in 0..n {
+            let end = colptr[j + 1];
+            a_values[end - 2] = 1.0;
+            a_values[end - 1] = -1.0;
+        }
+        let a = CscMatrix::new(rows, n, colptr, rowval, a_values.clone());
+        let q = vec![0.0; n];
+        let b = vec![1.0; rows];
+        let mut cones = Vec::new();
+        if equalities > 0 {
+            cones.push(SupportedConeT::ZeroConeT(equalities));
+        }
+        cones.push(SupportedConeT::NonnegativeConeT(qp_inequalities + 2 * n));
+        let mut p_start = p.clone();
+        for j in 0..n {
+            // diagonal entry of column j is its last
+            p_start.nzval[p.colptr[j + 1] - 1] = 1.0;
+        }
+        let solver =
+            DefaultSolver::new(&p_start, &q, &a, &b, &cones, qp_settings(max_iter)).map_err(|e| e.to_string())?;
+        Ok(ClarabelQp { solver, p_values, q, a_values, b })
+    }
+
+    /// Solves the subproblem (its row counts those of `new`); the step goes to `step`, the
+    /// rows' multipliers to `multipliers` (problem order, zero for rows left out).
+    pub fn solve(&mut self, sub: &Subproblem, step: &mut [f64], multipliers: &mut [f64]) -> QpOutcome {
+        let n = step.len();
+        let mut k = 0;
+        for col in 0..n {
+            for row in 0..=col {
+                self.p_values[k] = sub.hessian[(row, col)];
+                k += 1;
+            }
+            self.q[col] = sub.gradient[col];
+        }
+        let equalities = sub.equality.len();
+        let mut k = 0;
+        for col in 0..n {
+            for row in 0..equalities {
+                self.a_values[k] = sub.equality_jacobian[(row, col)];
+                k += 1;
+            }
+            for &row in sub.selected {
+                self.a_values[k] = sub.inequality_jacobian[(row, col)];
+                k += 1;
+            }
+            self.a_values[k] = 1.0;
+            self.a_values[k + 1] = -1.0;
+            k += 2;
+        }
+        for (i, v) in sub.equality.iter().enumerate() {
+            self.b[i] = -v;
+        }
+        for (i, &row) in sub.selected.iter().enumerate() {
+            self.b[equalities + i] = -sub.inequality[row];
+        }
+        let offset = equalities + sub.selected.len();
+        for i in 0..n {
+            self.b[offset + i] = sub.upper[i];
+            self.b[offset + n + i] = -sub.lower[i];
+        }
+        let updated = self.solver.update_P(&self.p_values).is_ok()
+            && self.solver.update_q(&self.q).is_ok()
+            && self.solver.update_A(&self.a_values).is_ok()
+            && self.solver.update_b(&self.b).is_ok();
+        if !updated {
+            return QpOutcome::Failed;
+        }
+        self.solver.solve();
+        let solution = &self.solver.solution;
+        step.copy_from_slice(&solution.x);
+        multipliers.fill(0.0);
+        multipliers[..equalities].copy_from_slice(&solution.z[..equalities]);
+        for (i, &row) in sub.selected.iter().enumerate() {
+            multipliers[equalities + row] = solution.z[equalities + i];
+        }
+        match solution.status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => QpOutcome::Solved,
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => QpOutcome::Infeasible,
+            _ => QpOutcome::Failed,
+        }
+    }
+}

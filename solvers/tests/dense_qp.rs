@@ -1,0 +1,160 @@
+//! The dense QP solver against the optimality (KKT) conditions, which for a positive definite
+//! `H` single out the one minimum: random QPs with equalities, inequalities and bounds, warm
+//! and cold, and the cases that must be refused.
+
+use nalgebra::DMatrix;
+use oxotica_solvers::dense_qp::{DenseQp, DenseQpStatus};
+use rand::rngs::StdRng;
+use rand::{RngExt, SeedableRng};
+
+/// A random QP: `H = M^T M + I/10`, rows through a random point `d0` that meets them all
+/// (`b_i = a_i^T d0 + slack`, slack 0 for equalities), bounds around `d0` (some infinite).
+fn random_qp(rng: &mut StdRng, qp: &mut DenseQp, n: usize, equalities: usize, inequalities: usize) {
+    qp.resize(n, equalities, inequalities);
+    let m = DMatrix::from_fn(n, n, |_, _| rng.random::<f64>() - 0.5);
+    qp.hessian = m.transpose() * &m + DMatrix::identity(n, n) * 0.1;
+    let d0: Vec<f64> = (0..n).map(|_| rng.random::<f64>() - 0.5).collect();
+    for g in &mut qp.gradient {
+        *g = 4.0 * (rng.random::<f64>() - 0.5);
+    }
+    for i in 0..equalities + inequalities {
+        let a: Vec<f64> = (0..n).map(|_| rng.random::<f64>() - 0.5).collect();
+        let slack = if i < equalities { 0.0 } else { 0.3 * rng.random::<f64>() };
+        let b = a.iter().zip(&d0).map(|(a, d)| a * d).sum::<f64>() + slack;
+        qp.set_row(i, &a, b);
+    }
+    for (i, &center) in d0.iter().enumerate() {
+        qp.lower[i] = if rng.random::<f64>() < 0.2 { f64::NEG_INFINITY } else { center - 0.05 - rng.random::<f64>() };
+        qp.upper[i] = if rng.random::<f64>() < 0.2 { f64::INFINITY } else { center + 0.05 + rng.random::<f64>() };
+    }
+}
+
+/// Primal feasibility, non-negative multipliers, complementarity and stationarity
+/// `H d + g + sum lambda_i a_i + mu_up - mu_low = 0`.
+fn assert_kkt(qp: &DenseQp, equalities: usize, inequalities: usize, rows: &[(Vec<f64>, f64)], at: &str) {
+    let n = qp.variables();
+    let d = &qp.solution;
+    let mut stationarity: Vec<f64> =
+        (0..n).map(|i| (0..n).map(|k| qp.hessian[(i, k)] * d[k]).sum::<f64>() + qp.gradient[i]).collect();
+    for (i, (a, b)) in rows.iter().enumerate() {
+        let value = a.iter().zip(d).map(|(a, d)| a * d).sum::<f64>() - b;
+        let lambda = qp.row_multipliers()[i];
+        if i < equalities {
+            assert!(value.abs() < 1e-9, "{at}: equality {i} off by {value}");
+        } else {
+            assert!(value < 1e-9, "{at}: inequality {i} violated by {value}");
+            assert!(lambda >= 0.0, "{at}: inequality {i} multiplier {lambda}");
+            assert!((lambda * value).abs() < 1e-9, "{at}: inequality {i}: multiplier {lambda} at slack {value}");
+        }
+        for k in 0..n {
+            stationarity[k] += lambda * a[k];
+        }
+    }
+    for i in 0..n {
+        let (up, low) = (qp.bound_multipliers[i], qp.bound_multipliers[n + i]);
+        assert!(d[i] <= qp.upper[i] + 1e-9 && d[i] >= qp.lower[i] - 1e-9, "{at}: bound {i}");
+        assert!(up >= 0.0 && low >= 0.0, "{at}: bound multipliers {up}, {low}");
+        let gap = |multiplier: f64, slack: f64| if multiplier == 0.0 { 0.0 } else { (multiplier * slack).abs() };
+        assert!(
+            gap(up, d[i] - qp.upper[i]) < 1e-9 && gap(low, qp.lower[i] - d[i]) < 1e-9,
+            "{at}: bound {i} complementarity"
+        );
+        stationarity[i] += up - low;
+    }
+    let largest = stationarity.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(largest < 1e-8, "{at}: stationarity residual {largest}");
+    assert!(equalities + inequalities == rows.len());
+}
+
+fn rows_of(qp: &mut DenseQp, count: usize) -> Vec<(Vec<f64>, f64)> {
+    let n = qp.variables();
+    let columns: Vec<Vec<f64>> = (0..n).map(|c| qp.column_mut(c).to_vec()).collect();
+    let rhs = qp.rhs_mut().to_vec();
+    (0..count).map(|i| ((0..n).map(|c| columns[c][i]).collect(), rhs[i])).collect()
+}
+
+#[test]
+fn random_qps_end_at_their_kkt_point() {
+    let mut rng = StdRng::seed_from_u64(7);
+    let mut qp = DenseQp::new(1);
+    let mut active_somewhere = 0;
+    for case in 0..2000 {
+        let n = 1 + case % 12;
+        let equalities = rng.random_range(0..=n.min(3)).min(n - 1);
+        let inequalities = rng.random_range(0..40);
+        random_qp(&mut rng, &mut qp, n, equalities, inequalities);
+        qp.cold_start();
+        assert_eq!(qp.solve(), DenseQpStatus::Solved, "case {case}");
+        let rows = rows_of(&mut qp, equalities + inequalities);
+        assert_kkt(&qp, equalities, inequalities, &rows, &format!("case {case}"));
+        active_somewhere += usize::from(qp.row_multipliers()[equalities..].iter().any(|&l| l > 0.0));
+    }
+    // The cases exercise the active-set logic, not just the unconstrained minimum.
+    assert!(active_somewhere > 1000, "{active_somewhere} cases with an active inequality");
+}
+
+#[test]
+fn a_warm_start_reaches_the_same_answer_in_fewer_steps() {
+    let mut rng = StdRng::seed_from_u64(11);
+    let mut qp = DenseQp::new(1);
+    let (mut warm_iterations, mut cold_iterations) = (0, 0);
+    for case in 0..300 {
+        let n = 7;
+        random_qp(&mut rng, &mut qp, n, 1, 60);
+        qp.cold_start();
+        assert_eq!(qp.solve(), DenseQpStatus::Solved);
+        // A nearby QP (the next SQP iteration): the gradient moves a little.
+        for g in &mut qp.gradient {
+            *g += 0.01 * (rng.random::<f64>() - 0.5);
+        }
+        qp.warm_start = true;
+        assert_eq!(qp.solve(), DenseQpStatus::Solved);
+        let warm = qp.solution.clone();
+        warm_iterations += qp.iterations;
+        qp.warm_start = false;
+        assert_eq!(qp.solve(), DenseQpStatus::Solved);
+        cold_iterations += qp.iterations;
+        let rows = rows_of(&mut qp, 61);
+        assert_kkt(&qp, 1, 60, &rows, &format!("case {case}"));
+        for (w, c) in warm.iter().zip(&qp.solution) {
+            assert!((w - c).abs() < 1e-9, "case {case}: warm {w} cold {c}");
+        }
+    }
+    assert!(warm_iterations <= cold_iterations, "warm {warm_iterations} vs cold {cold_iterations} steps");
+}
+
+#[test]
+fn contradicting_rows_are_infeasible() {
+    let mut qp = DenseQp::new(2);
+    qp.resize(2, 0, 2);
+    qp.hessian = DMatrix::identity(2, 2);
+    // d_0 <= -1 and -d_0 <= -1 (d_0 >= 1).
+    qp.set_row(0, &[1.0, 0.0], -1.0);
+    qp.set_row(1, &[-1.0, 0.0], -1.0);
+    assert_eq!(qp.solve(), DenseQpStatus::Infeasible);
+    // A row against a bound.
+    qp.resize(2, 0, 1);
+    qp.hessian = DMatrix::identity(2, 2);
+    qp.set_row(0, &[0.0, 1.0], -2.0);
+    qp.lower[1] = -1.0;
+    assert_eq!(qp.solve(), DenseQpStatus::Infeasible);
+    // Two parallel equalities with different right-hand sides.
+    qp.resize(2, 2, 0);
+    qp.hessian = DMatrix::identity(2, 2);
+    qp.set_row(0, &[1.0, 1.0], 1.0);
+    qp.set_row(1, &[2.0, 2.0], 3.0);
+    assert_eq!(qp.solve(), DenseQpStatus::Infeasible);
+    // The same equality twice is consistent: kept once.
+    qp.set_row(1, &[2.0, 2.0], 2.0);
+    assert_eq!(qp.solve(), DenseQpStatus::Solved);
+    assert!((qp.solution[0] - 0.5).abs() < 1e-12 && (qp.solution[1] - 0.5).abs() < 1e-12, "{:?}", qp.solution);
+}
+
+#[test]
+fn a_hessian_that_is_not_positive_definite_is_refused() {
+    let mut qp = DenseQp::new(2);
+    qp.hessian = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 2.0, 1.0]);
+    assert_eq!(qp.solve(), DenseQpStatus::Failed);
+    qp.hessian[(0, 0)] = f64::NAN;
+    assert_eq!(qp.solve(), DenseQpStatus::Failed);
+}
