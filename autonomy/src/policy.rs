@@ -107,6 +107,8 @@ pub struct Cycle {
     pub setup_time: f64,
     pub solve_time: f64,
     pub iterations: usize,
+    /// The QP solver's iterations in the solve (see `SolveResult::qp_iterations`).
+    pub qp_iterations: usize,
     pub status: Status,
     /// Whether the solve was kept (a failed one keeps the previous state).
     pub accepted: bool,
@@ -337,6 +339,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
                 setup_time: setup_time.as_secs_f64(),
                 solve_time: result.solve_time.as_secs_f64(),
                 iterations: result.iterations,
+                qp_iterations: result.qp_iterations,
                 status: result.status,
                 accepted: usable,
                 history_points,

@@ -66,6 +66,8 @@ pub struct IkRun {
     pub median_time_us: f64,
     pub p90_time_us: f64,
     pub median_iterations: f64,
+    /// The QP solver's iterations per SQP iteration, over every solve.
+    pub qp_iterations_per_iteration: f64,
     /// Share of solves that also satisfy every inequality row (for the K-row runs).
     pub feasible_rate: f64,
 }
@@ -120,6 +122,7 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
     let start = composed.problem.start().to_vec();
     let reach = composed.problem.task_id("reach")?;
     let (mut times, mut iterations) = (Vec::new(), Vec::new());
+    let mut qp_iterations = 0;
     let (mut successes, mut feasible, mut attainable, mut attained) = (0, 0, 0, 0);
     let frame = composed.problem.kinematics().frame_id("lwr_grasp_frame").expect("the reach task's frame");
     for target in goals {
@@ -143,6 +146,7 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
         }
         times.push(result.solve_time.as_secs_f64() * 1e6);
         iterations.push(result.iterations as f64);
+        qp_iterations += result.qp_iterations;
     }
     let n = goals.len() as f64;
     Ok(IkRun {
@@ -157,6 +161,7 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
         success_on_attainable: attained as f64 / attainable.max(1) as f64,
         median_time_us: median(&mut times.clone()),
         p90_time_us: quantile(&mut times, 0.9),
+        qp_iterations_per_iteration: qp_iterations as f64 / iterations.iter().sum::<f64>().max(1.0),
         median_iterations: median(&mut iterations),
         feasible_rate: feasible as f64 / n,
     })
@@ -219,7 +224,7 @@ fn settings_label(settings: &[(String, serde_yaml_ng::Value)]) -> String {
 
 pub fn table(runs: &[IkRun]) -> String {
     let mut out = format!(
-        "{:<20} {:>6} {:>7} {:>8} {:>8} {:>9} {:>11} {:>11} {:>11} {:>10} {:>10}\n",
+        "{:<20} {:>6} {:>7} {:>8} {:>8} {:>9} {:>11} {:>11} {:>11} {:>10} {:>10} {:>8}\n",
         "solver",
         "rows",
         "qp cap",
@@ -230,11 +235,12 @@ pub fn table(runs: &[IkRun]) -> String {
         "succ./att.",
         "median us",
         "p90 us",
-        "median it"
+        "median it",
+        "QP it/it"
     );
     for r in runs {
         out += &format!(
-            "{:<20} {:>6} {:>7} {:>8} {:>8} {:>8.1}% {:>10.1}% {:>10.1}% {:>11.1} {:>10.1} {:>10}\n",
+            "{:<20} {:>6} {:>7} {:>8} {:>8} {:>8.1}% {:>10.1}% {:>10.1}% {:>11.1} {:>10.1} {:>10} {:>8.2}\n",
             r.solver,
             r.sphere_rows,
             r.qp_inequality_cap.map_or("all".to_string(), |c| c.to_string()),
@@ -245,7 +251,8 @@ pub fn table(runs: &[IkRun]) -> String {
             100.0 * r.success_on_attainable,
             r.median_time_us,
             r.p90_time_us,
-            r.median_iterations
+            r.median_iterations,
+            r.qp_iterations_per_iteration
         );
         if !r.settings.is_empty() {
             out.insert_str(out.len() - 1, &format!("  {}", r.settings));

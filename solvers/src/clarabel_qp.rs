@@ -74,6 +74,11 @@ impl ClarabelQp {
         Ok(ClarabelQp { solver, p_values, q, a_values, b })
     }
 
+    /// The last solve's interior-point iterations.
+    pub fn iterations(&self) -> usize {
+        self.solver.info.iterations as usize
+    }
+
     /// Solves the subproblem (its row counts those of `new`); the step goes to `step`, the
     /// rows' multipliers to `multipliers` (problem order, zero for rows left out).
     pub fn solve(&mut self, sub: &Subproblem, step: &mut [f64], multipliers: &mut [f64]) -> QpOutcome {

@@ -25,6 +25,9 @@ pub struct SolveResult {
     pub x: Vec<f64>,
     pub status: Status,
     pub iterations: usize,
+    /// The QP solver's own iterations summed over the solve (the dense solver's active-set
+    /// changes, Clarabel's interior-point iterations); 0 for a solver without QPs.
+    pub qp_iterations: usize,
     /// `sum_i rho_i ||phi_i||^2` at `x`.
     pub cost: f64,
     /// `max(|c_eq|, max(c_in, 0))` at `x`.

@@ -207,6 +207,8 @@ struct Workspace {
     step: Vec<f64>,
     /// The accepted step (after the line search and the bounds).
     step_taken: Vec<f64>,
+    /// The QP solver's iterations in this solve.
+    qp_iterations: usize,
     /// The second-order correction's constraint values `c(x + d) - J d`, and its step.
     corrected_equality: Vec<f64>,
     corrected_inequality: Vec<f64>,
@@ -255,6 +257,7 @@ impl Workspace {
             trial: vec![0.0; n],
             step: vec![0.0; n],
             step_taken: vec![0.0; n],
+            qp_iterations: 0,
             corrected_equality: vec![0.0; equalities],
             corrected_inequality: vec![0.0; inequalities],
             correction: vec![0.0; n],
@@ -352,7 +355,9 @@ impl Workspace {
             lower: &self.step_lower,
             upper: &self.step_upper,
         };
-        self.backend.solve(&sub, &mut self.step, &mut self.multipliers)
+        let outcome = self.backend.solve(&sub, &mut self.step, &mut self.multipliers);
+        self.qp_iterations += self.backend.iterations();
+        outcome
     }
 
     /// Keeps the constraint Jacobians at `x` for a second-order correction (the line search's
@@ -404,7 +409,9 @@ impl Workspace {
             lower: &self.step_lower,
             upper: &self.step_upper,
         };
-        self.backend.solve(&sub, &mut self.correction, &mut self.multipliers) == QpOutcome::Solved
+        let outcome = self.backend.solve(&sub, &mut self.correction, &mut self.multipliers);
+        self.qp_iterations += self.backend.iterations();
+        outcome == QpOutcome::Solved
     }
 }
 
@@ -457,7 +464,7 @@ impl Solver for ClarabelSqp {
         }
         if let Err(e) = problem.evaluate(&x, true) {
             let why = Cow::Owned(format!("the start state cannot be evaluated: {e}"));
-            return finish(problem, x, (Status::NumericalFailure, why), 0, setup_start.elapsed(), Duration::ZERO);
+            return finish(problem, x, (Status::NumericalFailure, why), (0, 0), setup_start.elapsed(), Duration::ZERO);
         }
         let (equalities, inequalities) = (problem.equality().len(), problem.inequality().len());
         let qp_inequalities = s.max_qp_inequalities.map_or(inequalities, |cap| cap.min(inequalities));
@@ -470,7 +477,7 @@ impl Solver for ClarabelSqp {
                         problem,
                         x,
                         (Status::NumericalFailure, why),
-                        0,
+                        (0, 0),
                         setup_start.elapsed(),
                         Duration::ZERO,
                     );
@@ -482,6 +489,7 @@ impl Solver for ClarabelSqp {
         let start = Instant::now();
         let deadline = deadline_after(start, s.time_budget);
         let qp = self.qp.as_mut().expect("built above");
+        qp.qp_iterations = 0;
         let mut best: Option<(f64, (Status, &'static str), Vec<f64>)> = None;
         let mut total_iterations = 0;
         let mut restart = x.clone();
@@ -516,7 +524,7 @@ impl Solver for ClarabelSqp {
             problem,
             x,
             (status, Cow::Borrowed(reason)),
-            relaxed_iterations + total_iterations,
+            (relaxed_iterations + total_iterations, qp.qp_iterations),
             setup_time,
             relaxed_time + start.elapsed(),
         )
@@ -670,7 +678,7 @@ fn finish(
     problem: &mut dyn Problem,
     x: Vec<f64>,
     (status, reason): (Status, Cow<'static, str>),
-    iterations: usize,
+    (iterations, qp_iterations): (usize, usize),
     setup_time: Duration,
     solve_time: Duration,
 ) -> SolveResult {
@@ -681,6 +689,7 @@ fn finish(
         x,
         status,
         iterations,
+        qp_iterations,
         setup_time,
         solve_time,
         reason,

@@ -46,11 +46,12 @@ impl QpBackend {
         }
     }
 
-    /// The dense solver's additions and removals in its last solve (0 for Clarabel).
-    pub fn active_set_changes(&self) -> usize {
+    /// The last solve's iterations: the dense solver's additions and removals of active rows,
+    /// Clarabel's interior-point iterations.
+    pub fn iterations(&self) -> usize {
         match self {
             QpBackend::Dense(qp) => qp.iterations,
-            QpBackend::Clarabel(_) => 0,
+            QpBackend::Clarabel(qp) => qp.iterations(),
         }
     }
 }

@@ -114,10 +114,11 @@ pub fn spray(args: &SprayArgs) -> anyhow::Result<()> {
         for s in &series {
             let last = s.points.len().saturating_sub(1);
             emit(&format!(
-                "{:<11} iterations {:.2} ± {:.2}; at {} points: set-up {:.2} us, solve {:.1} us (first cycle: {:.2} us, {:.1} us)",
+                "{:<11} iterations {:.2} ± {:.2} ({:.2} QP iterations each); at {} points: set-up {:.2} us, solve {:.1} us (first cycle: {:.2} us, {:.1} us)",
                 s.formulation,
                 s.mean_iterations,
                 s.sd_iterations,
+                s.qp_iterations_per_iteration,
                 s.points[last],
                 s.setup_us[last],
                 s.solve_us[last],

@@ -22,6 +22,8 @@ pub struct TimingSeries {
     /// Over every cycle of every repetition.
     pub mean_iterations: f64,
     pub sd_iterations: f64,
+    /// The QP solver's iterations per SQP iteration, over every cycle of every repetition.
+    pub qp_iterations_per_iteration: f64,
     /// The first repetition's spraying metrics (coverage, overlap, ...): what each formulation
     /// gets done, beside what it costs.
     pub metrics: SprayMetrics,
@@ -54,6 +56,7 @@ pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, us
             (vec![Vec::new(); cycles], vec![Vec::new(); cycles], vec![Vec::new(); cycles]);
         let mut points = vec![0; cycles];
         let mut all_iterations = Vec::new();
+        let mut qp_iterations = 0;
         let mut scored = None;
         for rep in 0..reps {
             let run = scenario
@@ -64,6 +67,7 @@ pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, us
                 iterations[c.t].push(c.iterations as f64);
                 points[c.t] = c.history_points;
                 all_iterations.push(c.iterations as f64);
+                qp_iterations += c.qp_iterations;
             }
             if rep == 0 {
                 scored = Some(scenario.scored(label, run).metrics);
@@ -80,6 +84,7 @@ pub fn timing(file: &Path, reps: usize, progress: &mut dyn FnMut(&str, usize, us
             iterations,
             mean_iterations,
             sd_iterations,
+            qp_iterations_per_iteration: qp_iterations as f64 / all_iterations.iter().sum::<f64>().max(1.0),
             metrics: scored.expect("reps >= 1"),
         });
     }
