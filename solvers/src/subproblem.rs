@@ -64,12 +64,13 @@ fn solve_dense(qp: &mut DenseQp, sub: &Subproblem, step: &mut [f64], multipliers
     qp.gradient.copy_from_slice(sub.gradient);
     qp.lower.copy_from_slice(sub.lower);
     qp.upper.copy_from_slice(sub.upper);
+    let in_order = sub.selected.len() == sub.inequality.len() && sub.selected.iter().enumerate().all(|(i, &r)| i == r);
     for c in 0..n {
         let column = qp.column_mut(c);
         let (eq, ineq) = column.split_at_mut(equalities);
         eq.copy_from_slice(sub.equality_jacobian.column(c).as_slice());
         let j_in = sub.inequality_jacobian.column(c);
-        if sub.selected.len() == sub.inequality.len() {
+        if in_order {
             ineq.copy_from_slice(j_in.as_slice()); // every row, in order
         } else {
             for (out, &row) in ineq.iter_mut().zip(sub.selected) {

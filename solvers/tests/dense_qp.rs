@@ -158,3 +158,57 @@ fn a_hessian_that_is_not_positive_definite_is_refused() {
     qp.hessian[(0, 0)] = f64::NAN;
     assert_eq!(qp.solve(), DenseQpStatus::Failed);
 }
+
+#[test]
+fn both_qp_solvers_take_the_same_step_whichever_rows_are_selected() {
+    use oxotica_solvers::clarabel_qp::ClarabelQp;
+    use oxotica_solvers::subproblem::{QpBackend, QpOutcome, Subproblem};
+    let mut rng = StdRng::seed_from_u64(3);
+    let (n, equalities, inequalities) = (5, 1, 12);
+    let mut solved = 0;
+    for case in 0..50 {
+        let m = DMatrix::from_fn(n, n, |_, _| rng.random::<f64>() - 0.5);
+        let hessian = m.transpose() * &m + DMatrix::identity(n, n) * 0.1;
+        let gradient: Vec<f64> = (0..n).map(|_| 4.0 * (rng.random::<f64>() - 0.5)).collect();
+        let equality_jacobian = DMatrix::from_fn(equalities, n, |_, _| rng.random::<f64>() - 0.5);
+        let equality: Vec<f64> = (0..equalities).map(|_| 0.1 * (rng.random::<f64>() - 0.5)).collect();
+        let inequality_jacobian = DMatrix::from_fn(inequalities, n, |_, _| rng.random::<f64>() - 0.5);
+        // c_in > 0 at d = 0 for some rows: the QP must move to meet them.
+        let inequality: Vec<f64> = (0..inequalities).map(|_| 0.3 * rng.random::<f64>() - 0.2).collect();
+        let (lower, upper) = (vec![-1.0; n], vec![1.0; n]);
+        // Every row in order, the rows reversed, and the first half.
+        let orders: [Vec<usize>; 3] =
+            [(0..inequalities).collect(), (0..inequalities).rev().collect(), (0..inequalities / 2).collect()];
+        for selected in &orders {
+            let sub = Subproblem {
+                hessian: &hessian,
+                gradient: &gradient,
+                equality: &equality,
+                equality_jacobian: &equality_jacobian,
+                inequality: &inequality,
+                inequality_jacobian: &inequality_jacobian,
+                selected,
+                lower: &lower,
+                upper: &upper,
+            };
+            let mut dense = QpBackend::Dense(Box::new(DenseQp::new(n)));
+            let mut clarabel =
+                QpBackend::Clarabel(Box::new(ClarabelQp::new(n, equalities, selected.len(), 100).unwrap()));
+            let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+            let (mut la, mut lb) = (vec![0.0; equalities + inequalities], vec![0.0; equalities + inequalities]);
+            let outcomes = (dense.solve(&sub, &mut a, &mut la), clarabel.solve(&sub, &mut b, &mut lb));
+            assert_eq!(outcomes.0, outcomes.1, "case {case}: the two disagree on feasibility");
+            if outcomes.0 != QpOutcome::Solved {
+                continue;
+            }
+            solved += 1;
+            for (x, y) in a.iter().zip(&b) {
+                assert!((x - y).abs() < 1e-6, "case {case}, {} rows: dense {a:?} vs Clarabel {b:?}", selected.len());
+            }
+            for (x, y) in la.iter().zip(&lb) {
+                assert!((x - y).abs() < 1e-5 * (1.0 + y.abs()), "case {case}: multipliers {la:?} vs {lb:?}");
+            }
+        }
+    }
+    assert!(solved >= 60, "{solved} of 150 subproblems feasible");
+}
