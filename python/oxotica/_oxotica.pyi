@@ -53,6 +53,7 @@ class Robot:
 class SolveResult:
     status: str
     iterations: int
+    qp_iterations: int
     cost: float
     max_violation: float
     setup_time: float

@@ -470,6 +470,9 @@ pub struct SolveResult {
     /// `Converged`, `IterationLimit`, `TimeLimit`, `Infeasible` or `NumericalFailure`.
     status: String,
     iterations: usize,
+    /// The QP solver's own iterations (ClarabelSqp: active-set changes of its dense QP solver,
+    /// or Clarabel's interior-point iterations); 0 for LevenbergMarquardt.
+    qp_iterations: usize,
     /// `sum_i rho_i ||phi_i||^2` at `x`.
     cost: f64,
     /// `max(|c_eq|, max(c_in, 0))` at `x`.
@@ -488,6 +491,7 @@ impl From<oxotica::solvers::SolveResult> for SolveResult {
         SolveResult {
             status: format!("{:?}", r.status),
             iterations: r.iterations,
+            qp_iterations: r.qp_iterations,
             cost: r.cost,
             max_violation: r.max_violation,
             setup_time: r.setup_time.as_secs_f64(),

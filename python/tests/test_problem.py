@@ -116,6 +116,8 @@ def test_a_solver_swap_and_constrained_problems(root):
         constrained.solve(solver="LevenbergMarquardt")
     result = constrained.solve()
     assert result.max_violation <= 1e-6, result
+    # The SQP's QPs (dense here): two collision rows end active, so rows were added.
+    assert result.qp_iterations >= 2 and problem.solve().qp_iterations == 0
 
 
 def test_config_errors_carry_the_cli_message(root):

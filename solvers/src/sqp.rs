@@ -384,20 +384,13 @@ impl Workspace {
         self.corrected_equality.copy_from_slice(problem.equality());
         self.corrected_inequality.copy_from_slice(problem.inequality());
         let d = nalgebra::DVectorView::from_slice(&self.step, self.n);
-        let rows = self.corrected_equality.len();
-        nalgebra::DVectorViewMut::from_slice(&mut self.corrected_equality, rows).gemv(
-            -1.0,
-            &self.saved_equality_jacobian,
-            &d,
-            1.0,
-        );
-        let rows = self.corrected_inequality.len();
-        nalgebra::DVectorViewMut::from_slice(&mut self.corrected_inequality, rows).gemv(
-            -1.0,
-            &self.saved_inequality_jacobian,
-            &d,
-            1.0,
-        );
+        for (values, jacobian) in [
+            (&mut self.corrected_equality, &self.saved_equality_jacobian),
+            (&mut self.corrected_inequality, &self.saved_inequality_jacobian),
+        ] {
+            let rows = values.len();
+            nalgebra::DVectorViewMut::from_slice(values, rows).gemv(-1.0, jacobian, &d, 1.0);
+        }
         let sub = Subproblem {
             hessian: &self.hessian,
             gradient: self.gradient.as_slice(),
