@@ -20,7 +20,10 @@
 //! method, so the answer is the same; what changes is that the rows that end active go in
 //! first, and fewer are added only to be dropped again.
 //!
-//! Nothing is allocated after [`DenseQp::resize`].
+//! A `Solved` answer is checked once before it is returned (finite, every row and bound met to
+//! a thousand times the rounding threshold): data too badly scaled for the method ends
+//! `Failed` instead (found by the `dense_qp` fuzz target: a gradient of 1e300). Nothing is
+//! allocated after [`DenseQp::resize`].
 
 use nalgebra::DMatrix;
 
@@ -31,7 +34,8 @@ pub enum DenseQpStatus {
     /// No point meets the constraints (a violated row cannot be added, or the equalities are
     /// inconsistent).
     Infeasible,
-    /// `H` is not numerically positive definite, or the iteration limit was reached.
+    /// `H` is not numerically positive definite, the data is not finite, or the iteration
+    /// limit was reached.
     Failed,
 }
 
@@ -273,14 +277,16 @@ impl DenseQp {
         }
     }
 
-    /// Violation threshold of constraint `id`: rounding of `a^T d` and `b`.
+    /// Violation threshold of constraint `id`: the rounding of `a^T d` and `b` for a row, of the
+    /// bound for a bound.
     fn tolerance(&self, id: usize) -> f64 {
         let n = self.n;
         let scale = if id >= 2 * n {
             let k = id - 2 * n;
             (0..n).map(|c| (self.at(k, c) * self.solution[c]).abs()).sum::<f64>() + self.rhs[k].abs()
         } else {
-            self.solution[id % n].abs() + 1.0
+            let bound = if id < n { self.upper[id] } else { self.lower[id - n] };
+            if bound.is_finite() { bound.abs() + 1.0 } else { 1.0 }
         };
         1e-12 * scale + 1e-15
     }
@@ -314,6 +320,14 @@ impl DenseQp {
         let n = self.n;
         self.iterations = 0;
         self.active_reset();
+        for (&lower, &upper) in self.lower.iter().zip(&self.upper) {
+            if lower.is_nan() || upper.is_nan() {
+                return DenseQpStatus::Failed;
+            }
+            if lower > upper || lower == f64::INFINITY || upper == f64::NEG_INFINITY {
+                return DenseQpStatus::Infeasible;
+            }
+        }
         if !self.factorize() {
             return DenseQpStatus::Failed;
         }
@@ -414,8 +428,28 @@ impl DenseQp {
                 }
             }
         }
+        if !self.verified() {
+            return DenseQpStatus::Failed; // non-finite or badly scaled data
+        }
         self.finish(q);
         DenseQpStatus::Solved
+    }
+
+    /// Whether the answer is finite and meets every row and bound to `1e3` times the
+    /// violation threshold (active ones included): what `Solved` promises, checked once.
+    fn verified(&mut self) -> bool {
+        if !self.solution.iter().all(|v| v.is_finite()) {
+            return false;
+        }
+        let n = self.n;
+        self.update_products();
+        let rows = (0..self.equalities + self.inequalities).map(|k| (2 * n + k, self.rhs[k] - self.products[k]));
+        let bounds =
+            (0..n).flat_map(|i| [(i, self.upper[i] - self.solution[i]), (n + i, self.solution[i] - self.lower[i])]);
+        rows.chain(bounds).all(|(id, slack)| {
+            let allowed = 1e3 * self.tolerance(id);
+            if self.is_equality(id) { slack.abs() <= allowed } else { slack >= -allowed }
+        })
     }
 
     fn active_reset(&mut self) {

@@ -212,3 +212,22 @@ fn both_qp_solvers_take_the_same_step_whichever_rows_are_selected() {
     }
     assert!(solved >= 60, "{solved} of 150 subproblems feasible");
 }
+
+#[test]
+fn bounds_that_admit_nothing_are_infeasible_and_nan_ones_fail() {
+    let mut qp = DenseQp::new(2);
+    qp.hessian = DMatrix::identity(2, 2);
+    for (lower, upper, expected) in [
+        (1.0, 0.0, DenseQpStatus::Infeasible),
+        (f64::NEG_INFINITY, f64::NEG_INFINITY, DenseQpStatus::Infeasible),
+        (f64::INFINITY, f64::INFINITY, DenseQpStatus::Infeasible),
+        (f64::NAN, 1.0, DenseQpStatus::Failed),
+        (f64::NEG_INFINITY, f64::INFINITY, DenseQpStatus::Solved),
+        (0.5, 0.5, DenseQpStatus::Solved),
+    ] {
+        qp.lower[1] = lower;
+        qp.upper[1] = upper;
+        assert_eq!(qp.solve(), expected, "bounds [{lower}, {upper}]");
+    }
+    assert_eq!(qp.solution[1], 0.5, "a bound that pins the variable holds it");
+}
