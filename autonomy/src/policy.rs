@@ -122,6 +122,13 @@ pub struct Cycle {
     pub task_value_undefined: bool,
 }
 
+impl Cycle {
+    /// The cycle's time in microseconds: shaping, goals and the solve.
+    pub fn time_us(&self) -> f64 {
+        (self.setup_time + self.solve_time) * 1e6
+    }
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum PolicyError {
     #[error(transparent)]

@@ -411,6 +411,6 @@ pub fn cycle_view(c: &oxotica_autonomy::Cycle, to_world: &dyn Fn(&[f64]) -> Poin
         reached: defined.then(|| point(&to_world(&c.reached))),
         moved: Vec::new(),
         events,
-        cycle_us: round6((c.setup_time + c.solve_time) * 1e6),
+        cycle_us: round6(c.time_us()),
     }
 }

@@ -113,7 +113,7 @@ impl LiveScenario for SprayLive {
             return Ok(None);
         }
         let input_csv = input_csv(run.cycles.iter().map(|c| c.h.as_slice()));
-        let cycle_us = run.cycles.iter().map(|c| (c.setup_time + c.solve_time) * 1e6).collect();
+        let cycle_us = run.cycles.iter().map(|c| c.time_us()).collect();
         Ok(Some(FinishedRun { view: self.scenario.run_view(&run)?, input_csv, cycle_us }))
     }
 }
@@ -161,7 +161,7 @@ impl LiveScenario for GraspLive {
         if cycles.is_empty() {
             return Ok(None);
         }
-        let cycle_us = cycles.iter().map(|c| (c.setup_time + c.solve_time) * 1e6).collect();
+        let cycle_us = cycles.iter().map(|c| c.time_us()).collect();
         let view = self.scenario.run_view(&trial, &cycles, &self.shape_of)?;
         let input_csv = oxotica_experiments::grasp::commands_csv(&trial.commands);
         Ok(Some(FinishedRun { view, input_csv, cycle_us }))

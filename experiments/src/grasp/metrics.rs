@@ -58,7 +58,7 @@ impl Trial {
         let collision_cycles = state.clearance.iter().filter(|&&d| d < 0.0).count();
         let contact_events = state.clearance.windows(2).filter(|w| w[0] >= 0.0 && w[1] < 0.0).count()
             + usize::from(state.clearance.first().is_some_and(|&d| d < 0.0));
-        let mut times: Vec<f64> = cycles.iter().map(|c| (c.setup_time + c.solve_time) * 1e6).collect();
+        let mut times: Vec<f64> = cycles.iter().map(|c| c.time_us()).collect();
         Trial {
             mode: mode.to_string(),
             seed,

@@ -48,7 +48,7 @@ pub fn metrics(mode: &str, cycles: &[Cycle], deposition: &Deposition, area: &Are
             / cycles.len().max(1) as f64;
     let mut setup: Vec<f64> = cycles.iter().map(|c| c.setup_time * 1e6).collect();
     let mut solve: Vec<f64> = cycles.iter().map(|c| c.solve_time * 1e6).collect();
-    let cycle: Vec<f64> = cycles.iter().map(|c| (c.setup_time + c.solve_time) * 1e6).collect();
+    let cycle: Vec<f64> = cycles.iter().map(|c| c.time_us()).collect();
     let iterations: Vec<f64> = cycles.iter().map(|c| c.iterations as f64).collect();
     let (mean_it, sd_it) = mean_sd(&iterations);
     SprayMetrics {
