@@ -199,16 +199,18 @@ pub fn set_row(
     a: &Vector3<f64>,
     b: &Vector3<f64>,
 ) {
-    for (k, column) in jac.column_iter().enumerate() {
-        out[(row, k)] =
-            a.x * column[0] + a.y * column[1] + a.z * column[2] + b.x * column[3] + b.y * column[4] + b.z * column[5];
-    }
+    fill_row(out.row_mut(row).iter_mut(), jac, a, b);
 }
 
 /// [`set_row`] into a slice: `out[k] = a . J_v[:, k] + b . J_w[:, k]`.
 #[inline]
 pub fn row_into(out: &mut [f64], jac: &Matrix6xX<f64>, a: &Vector3<f64>, b: &Vector3<f64>) {
-    for (o, column) in out.iter_mut().zip(jac.column_iter()) {
+    fill_row(out.iter_mut(), jac, a, b);
+}
+
+#[inline]
+fn fill_row<'a>(out: impl Iterator<Item = &'a mut f64>, jac: &Matrix6xX<f64>, a: &Vector3<f64>, b: &Vector3<f64>) {
+    for (o, column) in out.zip(jac.column_iter()) {
         *o = a.x * column[0] + a.y * column[1] + a.z * column[2] + b.x * column[3] + b.y * column[4] + b.z * column[5];
     }
 }

@@ -36,7 +36,7 @@ pub enum HessianChoice {
     DampedBfgs,
 }
 
-/// The quasi-Newton `S` of `damped_bfgs`.
+/// The QP Hessian's model (`choice`) and the quasi-Newton `S` of `damped_bfgs`.
 pub struct QuasiNewton {
     pub choice: HessianChoice,
     /// `S`.

@@ -185,7 +185,6 @@ struct Workspace {
     /// Inequality rows of the problem.
     inequalities: usize,
     backend: QpBackend,
-    hessian_choice: HessianChoice,
     /// `J^T J` of the cost.
     gauss_newton: DMatrix<f64>,
     quasi_newton: QuasiNewton,
@@ -243,7 +242,6 @@ impl Workspace {
             qp_rows: qp_inequalities,
             inequalities,
             backend,
-            hessian_choice: s.hessian,
             gauss_newton: DMatrix::zeros(n, n),
             quasi_newton: QuasiNewton::new(n, s.hessian),
             factor: DMatrix::zeros(n, n),
@@ -302,7 +300,7 @@ impl Workspace {
         j.tr_mul_to(&nalgebra::DVectorView::from_slice(r, r.len()), &mut self.gradient);
         j.tr_mul_to(j, &mut self.gauss_newton);
         self.hessian.copy_from(&self.gauss_newton);
-        let curved = match self.hessian_choice {
+        let curved = match self.quasi_newton.choice {
             HessianChoice::GaussNewton => false,
             HessianChoice::Constraints => problem.add_constraint_curvature(&self.multipliers, &mut self.hessian),
             HessianChoice::DampedBfgs => {

@@ -317,3 +317,25 @@ fn a_budget_beyond_the_clock_is_no_budget() {
     let huge = ClarabelSqpSettings { time_budget: Some(1e300), max_iterations: 500, ..Default::default() };
     assert_eq!(sqp(huge).solve(&mut rosenbrock(), &[-1.2, 1.0]).status, Status::Converged);
 }
+
+#[test]
+fn auto_gives_small_problems_the_dense_qp_solver_and_large_ones_clarabel() {
+    // min |x - 0.1|^2 from 0: the step stays inside the trust region, so the dense solver adds
+    // no row (0 QP iterations) while Clarabel's interior point always iterates.
+    let shifted = |n| {
+        Analytic::new(n, (n, 0, 0), |x, rows| {
+            for (i, v) in x.iter().enumerate() {
+                rows.r[i] = v - 0.1;
+                rows.jr[(i, i)] = 1.0;
+            }
+            true
+        })
+    };
+    let dense_limit = oxotica_solvers::sqp::DENSE_QP_MAX_VARIABLES;
+    for (n, dense) in [(7, true), (dense_limit, true), (dense_limit + 1, false)] {
+        let result = sqp(Default::default()).solve(&mut shifted(n), &vec![0.0; n]);
+        assert_eq!(result.status, Status::Converged, "{n} variables: {result:?}");
+        assert_near(&result.x, &vec![0.1; n], 1e-8, "shifted");
+        assert_eq!(result.qp_iterations == 0, dense, "{n} variables: {} QP iterations", result.qp_iterations);
+    }
+}
