@@ -12,7 +12,7 @@ use oxotica_core::{
     EnvironmentHistory, EvalContext, FrameId, FrameRequest, Goal, Kinematics, KinematicsError, RecentStates, Robot,
     Scene,
 };
-use oxotica_solvers::{EvaluationError, Problem};
+use oxotica_solvers::{DenseJacobians, EvaluationError, Jacobians, Problem};
 
 use crate::task_stack::{ProblemError, Task, TaskId, TaskKind, TaskStack};
 
@@ -62,32 +62,12 @@ impl EndPoseProblem {
         dt: f64,
     ) -> Result<Self, ProblemError> {
         let n = robot.dof();
-        if start.len() != n {
-            return Err(ProblemError::Start(format!(
-                "{} values given, the robot controls {n} joints ({})",
-                start.len(),
-                robot.controlled_joint_names().join(", ")
-            )));
-        }
-        if let Some(i) = start.iter().position(|v| !v.is_finite()) {
-            return Err(ProblemError::Start(format!("value {i} is not finite")));
-        }
-        if n == 0 {
-            return Err(ProblemError::Start("the robot controls no joint: there is nothing to solve for".into()));
-        }
+        check_start(&robot, &start)?;
         let (lower, upper) = match kind {
             EndPoseKind::Unconstrained => (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n]),
             EndPoseKind::Bounded | EndPoseKind::Constrained => robot.position_limits(),
         };
-        if let Some(i) = (0..n).find(|&i| !(lower[i] <= start[i] && start[i] <= upper[i])) {
-            return Err(ProblemError::Start(format!(
-                "value {i} (joint '{}') is {}, outside its limits [{}, {}]",
-                robot.controlled_joint_names()[i],
-                start[i],
-                lower[i],
-                upper[i]
-            )));
-        }
+        check_within_limits(&robot, &start, &lower, &upper)?;
         let mut kinematics = Kinematics::new(robot);
         let stack = TaskStack::new(tasks, &mut kinematics, &scene)?;
         if kind != EndPoseKind::Constrained && (stack.has(TaskKind::Equality) || stack.has(TaskKind::Inequality)) {
@@ -168,6 +148,56 @@ impl EndPoseProblem {
     pub fn set_rho(&mut self, name: &str, rho: f64) -> Result<(), ProblemError> {
         self.stack.set_rho(name, rho)
     }
+
+    /// `dr/dx`, `cost rows x dof`, at the last evaluation with Jacobians.
+    pub fn cost_jacobian(&self) -> &DMatrix<f64> {
+        self.stack.jacobian(TaskKind::Cost)
+    }
+    pub fn equality_jacobian(&self) -> &DMatrix<f64> {
+        self.stack.jacobian(TaskKind::Equality)
+    }
+    pub fn inequality_jacobian(&self) -> &DMatrix<f64> {
+        self.stack.jacobian(TaskKind::Inequality)
+    }
+}
+
+/// Checks that `start` is a state of `robot`: one finite value per controlled joint, and at
+/// least one joint.
+pub(crate) fn check_start(robot: &Robot, start: &[f64]) -> Result<(), ProblemError> {
+    let n = robot.dof();
+    if start.len() != n {
+        return Err(ProblemError::Start(format!(
+            "{} values given, the robot controls {n} joints ({})",
+            start.len(),
+            robot.controlled_joint_names().join(", ")
+        )));
+    }
+    if let Some(i) = start.iter().position(|v| !v.is_finite()) {
+        return Err(ProblemError::Start(format!("value {i} is not finite")));
+    }
+    if n == 0 {
+        return Err(ProblemError::Start("the robot controls no joint: there is nothing to solve for".into()));
+    }
+    Ok(())
+}
+
+/// Checks that `start` lies within `[lower, upper]`, naming the joint that does not.
+pub(crate) fn check_within_limits(
+    robot: &Robot,
+    start: &[f64],
+    lower: &[f64],
+    upper: &[f64],
+) -> Result<(), ProblemError> {
+    if let Some(i) = (0..start.len()).find(|&i| !(lower[i] <= start[i] && start[i] <= upper[i])) {
+        return Err(ProblemError::Start(format!(
+            "value {i} (joint '{}') is {}, outside its limits [{}, {}]",
+            robot.controlled_joint_names()[i],
+            start[i],
+            lower[i],
+            upper[i]
+        )));
+    }
+    Ok(())
 }
 
 impl Problem for EndPoseProblem {
@@ -211,19 +241,17 @@ impl Problem for EndPoseProblem {
     fn cost_residual(&self) -> &[f64] {
         self.stack.values(TaskKind::Cost)
     }
-    fn cost_jacobian(&self) -> &DMatrix<f64> {
-        self.stack.jacobian(TaskKind::Cost)
-    }
     fn equality(&self) -> &[f64] {
         self.stack.values(TaskKind::Equality)
-    }
-    fn equality_jacobian(&self) -> &DMatrix<f64> {
-        self.stack.jacobian(TaskKind::Equality)
     }
     fn inequality(&self) -> &[f64] {
         self.stack.values(TaskKind::Inequality)
     }
-    fn inequality_jacobian(&self) -> &DMatrix<f64> {
-        self.stack.jacobian(TaskKind::Inequality)
+    fn jacobians(&self) -> Jacobians<'_> {
+        Jacobians::Dense(DenseJacobians {
+            cost: self.cost_jacobian(),
+            equality: self.equality_jacobian(),
+            inequality: self.inequality_jacobian(),
+        })
     }
 }

@@ -1,4 +1,4 @@
-//! oxotica-problems: the problem types (end-pose today; time-indexed ones share the same
+//! oxotica-problems: the problem types (end-pose and time-indexed, sharing one
 //! [`TaskStack`]), the YAML configuration, and composition of a problem and its solver from it.
 //!
 //! It owns the config format: YAML is read here and nowhere below (core, task maps and solvers
@@ -12,8 +12,10 @@ pub mod goals;
 pub mod jacobian_suite;
 pub mod runtime_maps;
 pub mod task_stack;
+pub mod time_indexed;
 
 pub use compose::{Composed, check_task, compose, load};
 pub use config::{Config, ConfigError, PluginConfig, ProblemType};
 pub use end_pose::{EndPoseKind, EndPoseProblem};
 pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskStack};
+pub use time_indexed::{StepGoal, TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};

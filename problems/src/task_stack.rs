@@ -56,11 +56,27 @@ impl Task {
     pub fn rho(&self) -> f64 {
         self.rho
     }
+    /// The same task with another weight (a time-indexed problem keeps its weights per step
+    /// and gives the stack 1).
+    pub fn with_rho(mut self, rho: f64) -> Self {
+        self.rho = rho;
+        self
+    }
 }
 
 /// Handle of a task, for allocation-free goal setting in a loop.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct TaskId(usize);
+
+impl TaskId {
+    /// The task's position in the stack (file order: cost, equality, inequality).
+    pub fn index(self) -> usize {
+        self.0
+    }
+    pub(crate) fn from_index(index: usize) -> Self {
+        TaskId(index)
+    }
+}
 
 #[derive(Debug, thiserror::Error)]
 pub enum ProblemError {
@@ -90,6 +106,11 @@ pub enum ProblemError {
     Constraints { kind: &'static str },
     #[error("no tasks: give at least one cost, equality or inequality task")]
     NoTasks,
+    #[error("task '{task}': step {step} is past the trajectory's last ({} steps, numbered from 0)", steps)]
+    Step { task: String, step: usize, steps: usize },
+    /// A bad trajectory setting (`steps`, `tau`, the transition weights, velocity limits).
+    #[error("{key}: {why}")]
+    Trajectory { key: &'static str, why: String },
 }
 
 /// Stacked rows of one block and their Jacobian.

@@ -1,13 +1,15 @@
 //! The SQP's subproblem in Clarabel (an interior-point conic solver), for large or sparse QPs:
 //! built once per size with its full pattern (structural zeros kept, presolve off), then
-//! updated in place (`update_P/q/A/b`) before each solve.
+//! updated in place (`update_P/q/A/b`) before each solve. Dense QPs get dense blocks; a
+//! sparse problem's QP keeps its Jacobians' and `J^T J`'s patterns.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
 
-use crate::subproblem::{QpOutcome, Subproblem};
+use crate::problem::CscView;
+use crate::subproblem::{QpMatrices, QpOutcome, Subproblem};
 
 pub struct ClarabelQp {
     solver: DefaultSolver<f64>,
@@ -37,38 +39,65 @@ impl ClarabelQp {
             rowval.extend(0..=j);
             colptr.push(rowval.len());
         }
-        let p_values = vec![0.0; rowval.len()];
-        let p = CscMatrix::new(n, n, colptr, rowval, p_values.clone());
-
         let jacobian_rows = equalities + qp_inequalities;
-        let rows = jacobian_rows + 2 * n;
-        let (mut colptr, mut rowval) = (vec![0], Vec::new());
+        let (mut a_colptr, mut a_rowval) = (vec![0], Vec::new());
         for j in 0..n {
-            rowval.extend(0..jacobian_rows);
-            rowval.push(jacobian_rows + j);
-            rowval.push(jacobian_rows + n + j);
-            colptr.push(rowval.len());
+            a_rowval.extend(0..jacobian_rows);
+            a_rowval.push(jacobian_rows + j);
+            a_rowval.push(jacobian_rows + n + j);
+            a_colptr.push(a_rowval.len());
         }
-        // Start from a valid, nonsingular problem; the real values come before each solve.
-        let mut a_values = vec![0.0; rowval.len()];
+        Self::build(n, (colptr, rowval), (a_colptr, a_rowval), (equalities, qp_inequalities), max_iter)
+    }
+
+    /// For a sparse problem: P in the pattern of `hessian` (an upper triangle, the diagonal last
+    /// in each column), A = [J_eq; J_in; I; -I] in the Jacobians' patterns, every inequality row.
+    pub fn sparse(hessian: CscView, equality: CscView, inequality: CscView, max_iter: u32) -> Result<Self, String> {
+        let n = hessian.columns;
+        let jacobian_rows = equality.rows + inequality.rows;
+        let (mut a_colptr, mut a_rowval) = (vec![0], Vec::new());
         for j in 0..n {
-            let end = colptr[j + 1];
+            a_rowval.extend_from_slice(&equality.row_indices[equality.column_starts[j]..equality.column_starts[j + 1]]);
+            let rows = &inequality.row_indices[inequality.column_starts[j]..inequality.column_starts[j + 1]];
+            a_rowval.extend(rows.iter().map(|r| equality.rows + r));
+            a_rowval.push(jacobian_rows + j);
+            a_rowval.push(jacobian_rows + n + j);
+            a_colptr.push(a_rowval.len());
+        }
+        let p = (hessian.column_starts.to_vec(), hessian.row_indices.to_vec());
+        Self::build(n, p, (a_colptr, a_rowval), (equality.rows, inequality.rows), max_iter)
+    }
+
+    /// The solver for the patterns of P (upper, diagonal last per column) and A (each column's
+    /// bound rows `I`, `-I` last), over `rows` equality and inequality rows.
+    fn build(
+        n: usize,
+        (colptr, rowval): (Vec<usize>, Vec<usize>),
+        (a_colptr, a_rowval): (Vec<usize>, Vec<usize>),
+        (equalities, inequalities): (usize, usize),
+        max_iter: u32,
+    ) -> Result<Self, String> {
+        let p_values = vec![0.0; rowval.len()];
+        // Start from a valid, nonsingular problem; the real values come before each solve.
+        let mut p_start = CscMatrix::new(n, n, colptr, rowval, p_values.clone());
+        for j in 0..n {
+            p_start.nzval[p_start.colptr[j + 1] - 1] = 1.0;
+        }
+        let mut a_values = vec![0.0; a_rowval.len()];
+        for j in 0..n {
+            let end = a_colptr[j + 1];
             a_values[end - 2] = 1.0;
             a_values[end - 1] = -1.0;
         }
-        let a = CscMatrix::new(rows, n, colptr, rowval, a_values.clone());
+        let rows = equalities + inequalities + 2 * n;
+        let a = CscMatrix::new(rows, n, a_colptr, a_rowval, a_values.clone());
         let q = vec![0.0; n];
         let b = vec![1.0; rows];
         let mut cones = Vec::new();
         if equalities > 0 {
             cones.push(SupportedConeT::ZeroConeT(equalities));
         }
-        cones.push(SupportedConeT::NonnegativeConeT(qp_inequalities + 2 * n));
-        let mut p_start = p.clone();
-        for j in 0..n {
-            // diagonal entry of column j is its last
-            p_start.nzval[p.colptr[j + 1] - 1] = 1.0;
-        }
+        cones.push(SupportedConeT::NonnegativeConeT(inequalities + 2 * n));
         let solver =
             DefaultSolver::new(&p_start, &q, &a, &b, &cones, qp_settings(max_iter)).map_err(|e| e.to_string())?;
         Ok(ClarabelQp { solver, p_values, q, a_values, b })
@@ -83,28 +112,45 @@ impl ClarabelQp {
     /// rows' multipliers to `multipliers` (problem order, zero for rows left out).
     pub fn solve(&mut self, sub: &Subproblem, step: &mut [f64], multipliers: &mut [f64]) -> QpOutcome {
         let n = step.len();
-        let mut k = 0;
-        for col in 0..n {
-            for row in 0..=col {
-                self.p_values[k] = sub.hessian[(row, col)];
-                k += 1;
-            }
-            self.q[col] = sub.gradient[col];
-        }
+        self.q.copy_from_slice(sub.gradient);
         let equalities = sub.equality.len();
         let mut k = 0;
-        for col in 0..n {
-            for row in 0..equalities {
-                self.a_values[k] = sub.equality_jacobian[(row, col)];
-                k += 1;
+        match sub.matrices {
+            QpMatrices::Dense { hessian, equality_jacobian, inequality_jacobian } => {
+                for col in 0..n {
+                    for row in 0..=col {
+                        self.p_values[k] = hessian[(row, col)];
+                        k += 1;
+                    }
+                }
+                k = 0;
+                for col in 0..n {
+                    for row in 0..equalities {
+                        self.a_values[k] = equality_jacobian[(row, col)];
+                        k += 1;
+                    }
+                    for &row in sub.selected {
+                        self.a_values[k] = inequality_jacobian[(row, col)];
+                        k += 1;
+                    }
+                    self.a_values[k] = 1.0;
+                    self.a_values[k + 1] = -1.0;
+                    k += 2;
+                }
             }
-            for &row in sub.selected {
-                self.a_values[k] = sub.inequality_jacobian[(row, col)];
-                k += 1;
+            QpMatrices::Sparse { hessian, equality_jacobian, inequality_jacobian } => {
+                self.p_values.copy_from_slice(hessian.values);
+                for col in 0..n {
+                    for jacobian in [equality_jacobian, inequality_jacobian] {
+                        let values = &jacobian.values[jacobian.column_starts[col]..jacobian.column_starts[col + 1]];
+                        self.a_values[k..k + values.len()].copy_from_slice(values);
+                        k += values.len();
+                    }
+                    self.a_values[k] = 1.0;
+                    self.a_values[k + 1] = -1.0;
+                    k += 2;
+                }
             }
-            self.a_values[k] = 1.0;
-            self.a_values[k + 1] = -1.0;
-            k += 2;
         }
         for (i, v) in sub.equality.iter().enumerate() {
             self.b[i] = -v;

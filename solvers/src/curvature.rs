@@ -123,7 +123,10 @@ impl QuasiNewton {
 fn constraint_gradient(problem: &dyn Problem, multipliers: &[f64], out: &mut DVector<f64>) {
     out.fill(0.0);
     let equalities = problem.equality().len();
-    let (j_eq, j_in) = (problem.equality_jacobian(), problem.inequality_jacobian());
+    let Some(jacobians) = problem.dense_jacobians() else {
+        return; // the curvature models are dense; sparse problems take Gauss–Newton's Hessian
+    };
+    let (j_eq, j_in) = (jacobians.equality, jacobians.inequality);
     for (row, &lambda) in multipliers.iter().enumerate() {
         if lambda == 0.0 {
             continue;

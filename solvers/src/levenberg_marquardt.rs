@@ -4,8 +4,9 @@
 //! bound-constrained problems; equality and inequality rows belong to ClarabelSqp).
 //! Each iteration, with `g = J^T r` and `H = J^T J`:
 //! * active set: a variable on a bound whose gradient pushes it outwards is held fixed;
-//! * step: `(H + lambda I) d = -g` on the free variables (Cholesky, in place), then the trial
-//!   point `x + d` projected onto the bounds;
+//! * step: `(H + lambda I) d = -g` on the free variables (Cholesky: dense, or faer's sparse one
+//!   with its symbolic factorisation done once for a time-indexed problem's banded `H`, see
+//!   [`crate::normal_equations`]), then the trial point `x + d` projected onto the bounds;
 //! * gain ratio `q = (F(x) - F(x_new)) / (1/2 |r|^2 - 1/2 |r + J s|^2)` with `s` the projected
 //!   step; accept when `q > 0` and shrink `lambda` by `max(1/3, 1 - (2q - 1)^3)`, otherwise grow it
 //!   by `nu` and double `nu` (Nielsen's update, as in Madsen, Nielsen & Tingleff 2004);
@@ -19,13 +20,14 @@ use std::time::{Duration, Instant};
 
 use std::borrow::Cow;
 
-use nalgebra::{Cholesky, DMatrix, DVector};
+use nalgebra::DVector;
 use oxotica_core::params::{non_negative, positive};
 use oxotica_core::{FromParams, ParamError};
 use rand::SeedableRng;
 use rand::rngs::StdRng;
 use serde::{Deserialize, Serialize};
 
+use crate::normal_equations::{NormalEquations, linearised_cost};
 use crate::problem::Problem;
 use crate::solver::{
     SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
@@ -85,27 +87,35 @@ struct Buffers {
     trial: Vec<f64>,
     best: Vec<f64>,
     gradient: DVector<f64>,
-    hessian: DMatrix<f64>,
-    system: DMatrix<f64>,
+    /// `J^T J` and its damped solve, in the problem's Jacobian form.
+    normal: Option<NormalEquations>,
     step: DVector<f64>,
     free: Vec<bool>,
+    /// `r + J s`, for the predicted decrease.
+    linearised: Vec<f64>,
 }
 
 impl Buffers {
-    /// Sizes for `n` variables; allocates only when that changes.
-    fn size(&mut self, n: usize) {
+    /// Sizes for the problem as evaluated; allocates only when its size or Jacobian pattern
+    /// changes.
+    fn size(&mut self, problem: &dyn Problem) -> Result<(), String> {
+        let n = problem.dof();
         if self.x.len() != n {
             *self = Buffers {
                 x: vec![0.0; n],
                 trial: vec![0.0; n],
                 best: vec![0.0; n],
                 gradient: DVector::zeros(n),
-                hessian: DMatrix::zeros(n, n),
-                system: DMatrix::zeros(n, n),
+                normal: None,
                 step: DVector::zeros(n),
                 free: vec![true; n],
+                linearised: Vec::new(),
             };
         }
+        if !self.normal.as_ref().is_some_and(|normal| normal.fits(problem)) {
+            self.normal = Some(NormalEquations::for_problem(problem)?);
+        }
+        Ok(())
     }
 }
 
@@ -164,7 +174,6 @@ impl Solver for LevenbergMarquardt {
 
     fn solve(&mut self, problem: &mut dyn Problem, x0: &[f64]) -> SolveResult {
         let setup_start = Instant::now();
-        let n = problem.dof();
         let (lower, upper) = {
             let (lo, hi) = problem.bounds();
             (lo.to_vec(), hi.to_vec())
@@ -175,7 +184,9 @@ impl Solver for LevenbergMarquardt {
         if let Err(e) = problem.evaluate(&start, true) {
             return failed(start, setup_start.elapsed(), format!("the start state cannot be evaluated: {e}"));
         }
-        self.buffers.size(n);
+        if let Err(e) = self.buffers.size(problem) {
+            return failed(start, setup_start.elapsed(), e);
+        }
         let setup_time = setup_start.elapsed();
 
         let solve_start = Instant::now();
@@ -258,8 +269,9 @@ impl LevenbergMarquardt {
             return (Status::NumericalFailure, Cow::Owned(format!("evaluation failed: {e}")), 0, f64::INFINITY);
         }
         let mut cost = half_cost(problem);
-        gauss_newton_terms(problem, &mut b.gradient, &mut b.hessian);
-        let max_diagonal = (0..n).map(|i| b.hessian[(i, i)]).fold(0.0f64, f64::max);
+        let normal = b.normal.as_mut().expect("sized with the problem");
+        normal.assemble(problem, &mut b.gradient);
+        let max_diagonal = (0..n).map(|i| normal.diagonal(i)).fold(0.0f64, f64::max);
         let mut damping = s.initial_damping * max_diagonal.max(1e-12);
         let mut growth = 2.0;
 
@@ -286,18 +298,9 @@ impl LevenbergMarquardt {
 
             // (H + lambda I) d = -g on the free variables; fixed ones get d = 0.
             for j in 0..n {
-                for i in 0..n {
-                    b.system[(i, j)] = if b.free[i] && b.free[j] { b.hessian[(i, j)] } else { 0.0 };
-                }
-                b.system[(j, j)] += if b.free[j] { damping } else { 1.0 };
-                b.step[j] = if b.free[j] { -b.gradient[j] } else { 0.0 };
+                b.step[j] = -b.gradient[j];
             }
-            let factor = Cholesky::new_unchecked(std::mem::take(&mut b.system));
-            let factored = (0..n).all(|i| factor.l_dirty()[(i, i)].is_finite() && factor.l_dirty()[(i, i)] > 0.0);
-            if factored {
-                factor.solve_mut(&mut b.step);
-            }
-            b.system = factor.unpack_dirty();
+            let factored = normal.solve(&b.free, damping, &mut b.step);
             if !factored || !b.step.iter().all(|v| v.is_finite()) {
                 damping *= growth;
                 growth *= 2.0;
@@ -315,18 +318,7 @@ impl LevenbergMarquardt {
                 return stop(Status::Converged, "step below step_tolerance", iteration, 2.0 * cost);
             }
             // Predicted decrease of the linear model: 1/2 |r|^2 - 1/2 |r + J s|^2.
-            let predicted = {
-                let (r, j) = (problem.cost_residual(), problem.cost_jacobian());
-                let mut after = 0.0;
-                for (row, &ri) in r.iter().enumerate() {
-                    let mut v = ri;
-                    for k in 0..n {
-                        v += j[(row, k)] * b.step[k];
-                    }
-                    after += v * v;
-                }
-                cost - 0.5 * after
-            };
+            let predicted = cost - 0.5 * linearised_cost(problem, b.step.as_slice(), &mut b.linearised);
             // The problem's buffers still hold x; evaluate the trial.
             if let Err(e) = problem.evaluate(&b.trial, true) {
                 return (
@@ -342,7 +334,7 @@ impl LevenbergMarquardt {
                 let decrease = cost - trial_cost;
                 b.x.copy_from_slice(&b.trial);
                 cost = trial_cost;
-                gauss_newton_terms(problem, &mut b.gradient, &mut b.hessian);
+                normal.assemble(problem, &mut b.gradient);
                 damping *= f64::max(1.0 / 3.0, 1.0 - (2.0 * gain - 1.0).powi(3));
                 growth = 2.0;
                 if decrease <= s.relative_decrease_tolerance * (cost + decrease) {
@@ -364,14 +356,6 @@ impl LevenbergMarquardt {
         }
         stop(Status::IterationLimit, "iteration limit", s.max_iterations, 2.0 * cost)
     }
-}
-
-/// `g = J^T r` and `H = J^T J` from the problem's current cost rows.
-fn gauss_newton_terms(problem: &dyn Problem, gradient: &mut DVector<f64>, hessian: &mut DMatrix<f64>) {
-    let (r, j) = (problem.cost_residual(), problem.cost_jacobian());
-    let r = nalgebra::DVectorView::from_slice(r, r.len());
-    j.tr_mul_to(&r, gradient);
-    j.tr_mul_to(j, hessian);
 }
 
 inventory::submit! { SolverPlugin::with_defaults::<LevenbergMarquardt>("LevenbergMarquardt", "Bounded Levenberg-Marquardt on the weighted cost residual (no constraint rows).") }

@@ -9,10 +9,14 @@ pub mod clarabel_qp;
 pub mod curvature;
 pub mod dense_qp;
 pub mod levenberg_marquardt;
+pub mod normal_equations;
 pub mod problem;
 pub mod solver;
 pub mod sqp;
 pub mod subproblem;
 
-pub use problem::{CscView, EvaluationError, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, Problem, SparseJacobians};
+pub use problem::{
+    CscView, DenseJacobians, EvaluationError, Jacobians, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, Problem,
+    SparseJacobians,
+};
 pub use solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported};

@@ -6,9 +6,9 @@
 //! cost is `sum_i rho_i ||phi_i||^2`). Buffers live in the problem, allocated once; a solver reads
 //! them after each [`Problem::evaluate`].
 //!
-//! Problems whose Jacobians are mostly zeros (time-indexed trajectories) can also hand them
-//! over in compressed-column form through [`Problem::sparse_jacobians`]; the dense accessors
-//! stay the reference every solver can read.
+//! The Jacobians come dense (end-pose problems: a few rows by a few joints) or in
+//! compressed-column form (time-indexed trajectories, whose `T n` columns each touch a few
+//! steps' rows): [`Problem::jacobians`]. Each solver takes both.
 
 use nalgebra::DMatrix;
 use oxotica_core::KinematicsError;
@@ -23,19 +23,28 @@ pub trait Problem {
     fn evaluate(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError>;
     /// Weighted cost residual `r`; the cost is `|r|^2`.
     fn cost_residual(&self) -> &[f64];
-    /// `dr/dx`, `cost rows x dof`.
-    fn cost_jacobian(&self) -> &DMatrix<f64>;
     /// `c_eq(x)`, driven to 0.
     fn equality(&self) -> &[f64];
-    fn equality_jacobian(&self) -> &DMatrix<f64>;
     /// `c_in(x)`, kept `<= 0`.
     fn inequality(&self) -> &[f64];
-    fn inequality_jacobian(&self) -> &DMatrix<f64>;
+    /// `dr/dx`, `dc_eq/dx`, `dc_in/dx` at the last evaluation with Jacobians: dense or sparse,
+    /// always the same form for one problem.
+    fn jacobians(&self) -> Jacobians<'_>;
 
-    /// The Jacobians in compressed-column form, for problems that keep them sparse; `None`
-    /// (the default) when only the dense blocks are available. Same evaluation, same values.
+    /// The dense Jacobians, `None` for a sparse problem.
+    fn dense_jacobians(&self) -> Option<DenseJacobians<'_>> {
+        match self.jacobians() {
+            Jacobians::Dense(dense) => Some(dense),
+            Jacobians::Sparse(_) => None,
+        }
+    }
+
+    /// The sparse Jacobians, `None` for a dense problem.
     fn sparse_jacobians(&self) -> Option<SparseJacobians<'_>> {
-        None
+        match self.jacobians() {
+            Jacobians::Sparse(sparse) => Some(sparse),
+            Jacobians::Dense(_) => None,
+        }
     }
 
     /// Adds `sum_i lambda_i G_i` over the constraint rows to `hessian` (`multipliers`: the
@@ -65,6 +74,21 @@ pub trait Problem {
     }
 }
 
+/// The three Jacobian blocks of a problem, in the form the problem keeps them.
+#[derive(Debug, Clone, Copy)]
+pub enum Jacobians<'a> {
+    Dense(DenseJacobians<'a>),
+    Sparse(SparseJacobians<'a>),
+}
+
+/// The three Jacobian blocks, dense: `rows x dof` each.
+#[derive(Debug, Clone, Copy)]
+pub struct DenseJacobians<'a> {
+    pub cost: &'a DMatrix<f64>,
+    pub equality: &'a DMatrix<f64>,
+    pub inequality: &'a DMatrix<f64>,
+}
+
 /// A matrix in compressed-column form: the row indices and values of column `j` are at
 /// `column_starts[j]..column_starts[j + 1]`, row indices ascending within a column.
 #[derive(Debug, Clone, Copy)]
@@ -74,6 +98,50 @@ pub struct CscView<'a> {
     pub column_starts: &'a [usize],
     pub row_indices: &'a [usize],
     pub values: &'a [f64],
+}
+
+impl<'a> CscView<'a> {
+    /// `out += alpha * self * v`.
+    pub fn mul_add(&self, alpha: f64, v: &[f64], out: &mut [f64]) {
+        for (j, &vj) in v.iter().enumerate() {
+            let scaled = alpha * vj;
+            for k in self.column_starts[j]..self.column_starts[j + 1] {
+                out[self.row_indices[k]] += self.values[k] * scaled;
+            }
+        }
+    }
+
+    /// The same pattern with other values (a saved copy of this matrix's).
+    pub fn with_values<'b>(&self, values: &'b [f64]) -> CscView<'b>
+    where
+        'a: 'b,
+    {
+        CscView { values, ..*self }
+    }
+
+    /// The largest squared column norm.
+    pub fn largest_column_norm_squared(&self) -> f64 {
+        (0..self.columns)
+            .map(|j| self.values[self.column_starts[j]..self.column_starts[j + 1]].iter().map(|v| v * v).sum::<f64>())
+            .fold(0.0, f64::max)
+    }
+
+    /// `out = self^T v`.
+    pub fn tr_mul(&self, v: &[f64], out: &mut [f64]) {
+        for (j, o) in out.iter_mut().enumerate() {
+            let range = self.column_starts[j]..self.column_starts[j + 1];
+            *o = self.row_indices[range.clone()].iter().zip(&self.values[range]).map(|(&r, &a)| a * v[r]).sum();
+        }
+    }
+
+    /// Entry `(row, column)` (0 outside the pattern); a binary search down the column.
+    pub fn get(&self, row: usize, column: usize) -> f64 {
+        let range = self.column_starts[column]..self.column_starts[column + 1];
+        match self.row_indices[range.clone()].binary_search(&row) {
+            Ok(k) => self.values[range.start + k],
+            Err(_) => 0.0,
+        }
+    }
 }
 
 /// The three Jacobian blocks of a problem, sparse.

@@ -55,10 +55,11 @@ pub struct Unsupported {
     pub why: String,
 }
 
-/// Refuses a problem with more joints than the dense systems take ([`MAX_DENSE_VARIABLES`]).
+/// Refuses a dense problem with more joints than the dense systems take
+/// ([`MAX_DENSE_VARIABLES`]); sparse problems have no dense system.
 pub fn check_dense_size(solver: &'static str, problem: &dyn Problem) -> Result<(), Unsupported> {
     let n = problem.dof();
-    if n > MAX_DENSE_VARIABLES {
+    if n > MAX_DENSE_VARIABLES && problem.sparse_jacobians().is_none() {
         return Err(Unsupported {
             solver,
             why: format!("it controls {n} joints; the dense solvers take at most {MAX_DENSE_VARIABLES}"),

@@ -47,12 +47,13 @@ use crate::clarabel_qp::ClarabelQp;
 use crate::curvature::{HessianChoice, QuasiNewton};
 use crate::dense_qp::{DenseQp, cholesky_lower};
 use crate::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
-use crate::problem::Problem;
+use crate::normal_equations::SparseNormal;
+use crate::problem::{Jacobians, Problem, SparseJacobians};
 use crate::solver::{
     SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
     random_state_within,
 };
-use crate::subproblem::{QpBackend, QpOutcome, Subproblem};
+use crate::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
 
 /// Settings, with the defaults used when a key is absent.
 #[derive(Debug, Clone, Deserialize, Serialize)]
@@ -214,6 +215,28 @@ struct Workspace {
     correction: Vec<f64>,
     saved_equality_jacobian: DMatrix<f64>,
     saved_inequality_jacobian: DMatrix<f64>,
+    /// A sparse problem's pieces (then the dense matrices above stay empty).
+    sparse: Option<SparseAlgebra>,
+}
+
+/// The QP of a sparse problem (a trajectory): `J^T J` assembled in its fixed pattern, the QP's
+/// Hessian values in it, the constraint Jacobians' values saved for a correction. Its QPs go to
+/// Clarabel, every inequality row in each, Gauss–Newton's Hessian.
+struct SparseAlgebra {
+    normal: SparseNormal,
+    hessian: Vec<f64>,
+    saved_equality: Vec<f64>,
+    saved_inequality: Vec<f64>,
+    /// `J d`, for the model's curvature `|J d|^2`.
+    linearised: Vec<f64>,
+    /// The constraint Jacobians' sizes and entry counts the QP was built for.
+    constraint_shape: [usize; 4],
+}
+
+/// Rows and entries of the equality and inequality Jacobians.
+fn constraint_shape(jacobians: &SparseJacobians) -> [usize; 4] {
+    let (eq, ineq) = (jacobians.equality, jacobians.inequality);
+    [eq.rows, eq.row_indices.len(), ineq.rows, ineq.row_indices.len()]
 }
 
 impl Workspace {
@@ -221,7 +244,11 @@ impl Workspace {
         n: usize,
         (equalities, inequalities, qp_inequalities): (usize, usize, usize),
         s: &ClarabelSqpSettings,
+        problem: &dyn Problem,
     ) -> Result<Self, String> {
+        if let Some(jacobians) = problem.sparse_jacobians() {
+            return Self::sparse(n, &jacobians, s);
+        }
         let dense = match s.qp_solver {
             QpSolverChoice::Auto => n <= DENSE_QP_MAX_VARIABLES,
             QpSolverChoice::Dense => true,
@@ -261,13 +288,66 @@ impl Workspace {
             correction: vec![0.0; n],
             saved_equality_jacobian: DMatrix::zeros(equalities, n),
             saved_inequality_jacobian: DMatrix::zeros(inequalities, n),
+            sparse: None,
+        })
+    }
+
+    /// The workspace of a sparse problem: Clarabel on its patterns, no dense matrix.
+    fn sparse(n: usize, jacobians: &SparseJacobians, s: &ClarabelSqpSettings) -> Result<Self, String> {
+        let normal = SparseNormal::new(jacobians.cost)?;
+        let hessian = vec![0.0; normal.values.len()];
+        let (equalities, inequalities) = (jacobians.equality.rows, jacobians.inequality.rows);
+        let qp =
+            ClarabelQp::sparse(normal.view(&hessian), jacobians.equality, jacobians.inequality, s.qp_max_iterations)?;
+        let algebra = SparseAlgebra {
+            constraint_shape: constraint_shape(jacobians),
+            saved_equality: jacobians.equality.values.to_vec(),
+            saved_inequality: jacobians.inequality.values.to_vec(),
+            linearised: vec![0.0; jacobians.cost.rows],
+            hessian,
+            normal,
+        };
+        Ok(Workspace {
+            n,
+            equalities,
+            qp_inequalities: inequalities,
+            qp_rows: inequalities,
+            inequalities,
+            backend: QpBackend::Clarabel(Box::new(qp)),
+            gauss_newton: DMatrix::zeros(0, 0),
+            quasi_newton: QuasiNewton::new(0, HessianChoice::GaussNewton),
+            factor: DMatrix::zeros(0, 0),
+            hessian: DMatrix::zeros(0, 0),
+            gradient: DVector::zeros(n),
+            selected: (0..inequalities).collect(),
+            step_lower: vec![0.0; n],
+            step_upper: vec![0.0; n],
+            multipliers: vec![0.0; equalities + inequalities],
+            x: vec![0.0; n],
+            trial: vec![0.0; n],
+            step: vec![0.0; n],
+            step_taken: vec![0.0; n],
+            qp_iterations: 0,
+            corrected_equality: vec![0.0; equalities],
+            corrected_inequality: vec![0.0; inequalities],
+            correction: vec![0.0; n],
+            saved_equality_jacobian: DMatrix::zeros(0, 0),
+            saved_inequality_jacobian: DMatrix::zeros(0, 0),
+            sparse: Some(algebra),
         })
     }
 
     /// Whether this workspace takes the sizes, adapting its row buffers when it can.
-    fn fit(&mut self, n: usize, equalities: usize, inequalities: usize, qp_inequalities: usize) -> bool {
-        if self.n != n || self.equalities != equalities {
+    fn fit(&mut self, problem: &dyn Problem, equalities: usize, inequalities: usize, qp_inequalities: usize) -> bool {
+        if self.n != problem.dof() || self.equalities != equalities {
             return false;
+        }
+        match (&self.sparse, problem.sparse_jacobians()) {
+            (None, None) => {}
+            (Some(sparse), Some(jacobians)) => {
+                return sparse.normal.fits(jacobians.cost) && sparse.constraint_shape == constraint_shape(&jacobians);
+            }
+            _ => return false,
         }
         if (self.inequalities, self.qp_inequalities) == (inequalities, qp_inequalities) {
             return true;
@@ -296,7 +376,17 @@ impl Workspace {
         mu: f64,
     ) -> QpOutcome {
         let n = self.n;
-        let (r, j) = (problem.cost_residual(), problem.cost_jacobian());
+        for i in 0..n {
+            self.step_upper[i] = (upper[i] - self.x[i]).min(trust);
+            self.step_lower[i] = (lower[i] - self.x[i]).max(-trust);
+        }
+        if self.sparse.is_some() {
+            return self.solve_sparse_step(problem, mu);
+        }
+        let Some(jacobians) = problem.dense_jacobians() else {
+            return QpOutcome::Failed; // a problem does not change its Jacobians' form
+        };
+        let (r, j) = (problem.cost_residual(), jacobians.cost);
         j.tr_mul_to(&nalgebra::DVectorView::from_slice(r, r.len()), &mut self.gradient);
         j.tr_mul_to(j, &mut self.gauss_newton);
         self.hessian.copy_from(&self.gauss_newton);
@@ -330,6 +420,9 @@ impl Workspace {
         }
         // Screening: the QP takes the inequality rows with the largest c_in; the dense solver
         // also takes every violated row beyond the cap (its size may change from QP to QP).
+        let Some(jacobians) = problem.dense_jacobians() else {
+            return QpOutcome::Failed;
+        };
         let c_in = problem.inequality();
         self.qp_rows = self.qp_inequalities;
         if self.qp_inequalities < self.inequalities {
@@ -338,17 +431,15 @@ impl Workspace {
                 self.qp_rows = self.qp_rows.max(c_in.iter().filter(|&&v| v > 0.0).count());
             }
         }
-        for i in 0..n {
-            self.step_upper[i] = (upper[i] - self.x[i]).min(trust);
-            self.step_lower[i] = (lower[i] - self.x[i]).max(-trust);
-        }
         let sub = Subproblem {
-            hessian: &self.hessian,
+            matrices: QpMatrices::Dense {
+                hessian: &self.hessian,
+                equality_jacobian: jacobians.equality,
+                inequality_jacobian: jacobians.inequality,
+            },
             gradient: self.gradient.as_slice(),
             equality: problem.equality(),
-            equality_jacobian: problem.equality_jacobian(),
             inequality: c_in,
-            inequality_jacobian: problem.inequality_jacobian(),
             selected: &self.selected[..self.qp_rows],
             lower: &self.step_lower,
             upper: &self.step_upper,
@@ -358,12 +449,62 @@ impl Workspace {
         outcome
     }
 
+    /// `solve_step` for a sparse problem: `H = J^T J + mu I` in its pattern, every row, Clarabel.
+    fn solve_sparse_step(&mut self, problem: &dyn Problem, mu: f64) -> QpOutcome {
+        let (Some(sparse), Some(jacobians)) = (&mut self.sparse, problem.sparse_jacobians()) else {
+            return QpOutcome::Failed;
+        };
+        jacobians.cost.tr_mul(problem.cost_residual(), self.gradient.as_mut_slice());
+        sparse.normal.assemble(jacobians.cost);
+        sparse.hessian.copy_from_slice(&sparse.normal.values);
+        for c in 0..self.n {
+            sparse.hessian[sparse.normal.diagonal_index(c)] += mu;
+        }
+        let sub = Subproblem {
+            matrices: QpMatrices::Sparse {
+                hessian: sparse.normal.view(&sparse.hessian),
+                equality_jacobian: jacobians.equality,
+                inequality_jacobian: jacobians.inequality,
+            },
+            gradient: self.gradient.as_slice(),
+            equality: problem.equality(),
+            inequality: problem.inequality(),
+            selected: &self.selected,
+            lower: &self.step_lower,
+            upper: &self.step_upper,
+        };
+        let outcome = self.backend.solve(&sub, &mut self.step, &mut self.multipliers);
+        self.qp_iterations += self.backend.iterations();
+        outcome
+    }
+
+    /// `d^T J^T J d` for the QP's step `d`: the Gauss–Newton model's curvature along it.
+    fn model_curvature(&mut self, problem: &dyn Problem) -> f64 {
+        let n = self.n;
+        match (&mut self.sparse, problem.sparse_jacobians()) {
+            (Some(sparse), Some(jacobians)) => {
+                sparse.linearised.fill(0.0);
+                jacobians.cost.mul_add(1.0, &self.step, &mut sparse.linearised);
+                sparse.linearised.iter().map(|v| v * v).sum()
+            }
+            _ => (0..n)
+                .map(|i| self.step[i] * (0..n).map(|k| self.gauss_newton[(i, k)] * self.step[k]).sum::<f64>())
+                .sum(),
+        }
+    }
+
     /// Keeps the constraint Jacobians at `x` for a second-order correction (the line search's
     /// evaluations overwrite the problem's); reallocates only when a size changes.
     fn save_constraint_jacobians(&mut self, problem: &dyn Problem) {
+        if let (Some(sparse), Some(jacobians)) = (&mut self.sparse, problem.sparse_jacobians()) {
+            sparse.saved_equality.copy_from_slice(jacobians.equality.values);
+            sparse.saved_inequality.copy_from_slice(jacobians.inequality.values);
+            return;
+        }
+        let Some(jacobians) = problem.dense_jacobians() else { return };
         for (saved, current) in [
-            (&mut self.saved_equality_jacobian, problem.equality_jacobian()),
-            (&mut self.saved_inequality_jacobian, problem.inequality_jacobian()),
+            (&mut self.saved_equality_jacobian, jacobians.equality),
+            (&mut self.saved_inequality_jacobian, jacobians.inequality),
         ] {
             if saved.shape() != current.shape() {
                 *saved = current.clone();
@@ -381,6 +522,28 @@ impl Workspace {
     fn second_order_correction(&mut self, problem: &dyn Problem) -> bool {
         self.corrected_equality.copy_from_slice(problem.equality());
         self.corrected_inequality.copy_from_slice(problem.inequality());
+        if let (Some(sparse), Some(jacobians)) = (&self.sparse, problem.sparse_jacobians()) {
+            let equality = jacobians.equality.with_values(&sparse.saved_equality);
+            let inequality = jacobians.inequality.with_values(&sparse.saved_inequality);
+            equality.mul_add(-1.0, &self.step, &mut self.corrected_equality);
+            inequality.mul_add(-1.0, &self.step, &mut self.corrected_inequality);
+            let sub = Subproblem {
+                matrices: QpMatrices::Sparse {
+                    hessian: sparse.normal.view(&sparse.hessian),
+                    equality_jacobian: equality,
+                    inequality_jacobian: inequality,
+                },
+                gradient: self.gradient.as_slice(),
+                equality: &self.corrected_equality,
+                inequality: &self.corrected_inequality,
+                selected: &self.selected,
+                lower: &self.step_lower,
+                upper: &self.step_upper,
+            };
+            let outcome = self.backend.solve(&sub, &mut self.correction, &mut self.multipliers);
+            self.qp_iterations += self.backend.iterations();
+            return outcome == QpOutcome::Solved;
+        }
         let d = nalgebra::DVectorView::from_slice(&self.step, self.n);
         for (values, jacobian) in [
             (&mut self.corrected_equality, &self.saved_equality_jacobian),
@@ -390,12 +553,14 @@ impl Workspace {
             nalgebra::DVectorViewMut::from_slice(values, rows).gemv(-1.0, jacobian, &d, 1.0);
         }
         let sub = Subproblem {
-            hessian: &self.hessian,
+            matrices: QpMatrices::Dense {
+                hessian: &self.hessian,
+                equality_jacobian: &self.saved_equality_jacobian,
+                inequality_jacobian: &self.saved_inequality_jacobian,
+            },
             gradient: self.gradient.as_slice(),
             equality: &self.corrected_equality,
-            equality_jacobian: &self.saved_equality_jacobian,
             inequality: &self.corrected_inequality,
-            inequality_jacobian: &self.saved_inequality_jacobian,
             selected: &self.selected[..self.qp_rows],
             lower: &self.step_lower,
             upper: &self.step_upper,
@@ -418,7 +583,23 @@ impl Solver for ClarabelSqp {
     }
 
     fn supports(&self, problem: &dyn Problem) -> Result<(), Unsupported> {
-        check_dense_size("ClarabelSqp", problem)
+        check_dense_size("ClarabelSqp", problem)?;
+        if problem.sparse_jacobians().is_some() {
+            let s = &self.settings;
+            let refuse = |why: &str| {
+                Err(Unsupported { solver: "ClarabelSqp", why: format!("it is sparse (time-indexed): {why}") })
+            };
+            if s.qp_solver == QpSolverChoice::Dense {
+                return refuse("its QPs go to Clarabel; use qp_solver: auto or clarabel");
+            }
+            if s.hessian != HessianChoice::GaussNewton {
+                return refuse("its QPs take the Gauss-Newton Hessian only; use hessian: gauss_newton");
+            }
+            if s.max_qp_inequalities.is_some() {
+                return refuse("every inequality row enters its QPs; leave max_qp_inequalities out");
+            }
+        }
+        Ok(())
     }
 
     fn solve(&mut self, problem: &mut dyn Problem, x0: &[f64]) -> SolveResult {
@@ -459,8 +640,8 @@ impl Solver for ClarabelSqp {
         }
         let (equalities, inequalities) = (problem.equality().len(), problem.inequality().len());
         let qp_inequalities = s.max_qp_inequalities.map_or(inequalities, |cap| cap.min(inequalities));
-        if !self.qp.as_mut().is_some_and(|qp| qp.fit(n, equalities, inequalities, qp_inequalities)) {
-            match Workspace::new(n, (equalities, inequalities, qp_inequalities), &s) {
+        if !self.qp.as_mut().is_some_and(|qp| qp.fit(problem, equalities, inequalities, qp_inequalities)) {
+            match Workspace::new(n, (equalities, inequalities, qp_inequalities), &s, problem) {
                 Ok(qp) => self.qp = Some(qp),
                 Err(e) => {
                     let why = Cow::Owned(format!("Clarabel set-up failed: {e}"));
@@ -536,7 +717,10 @@ fn iterate(
     qp.quasi_newton.reset();
     let mut trust = s.initial_trust_radius;
     let mut penalty: f64 = 1.0;
-    let largest_curvature = problem.cost_jacobian().column_iter().map(|c| c.norm_squared()).fold(0.0, f64::max);
+    let largest_curvature = match problem.jacobians() {
+        Jacobians::Dense(dense) => dense.cost.column_iter().map(|c| c.norm_squared()).fold(0.0, f64::max),
+        Jacobians::Sparse(sparse) => sparse.cost.largest_column_norm_squared(),
+    };
     let mut damping = s.initial_damping * largest_curvature.max(1e-12);
     let mut status = (Status::IterationLimit, "iteration limit");
     let mut iterations = 0;
@@ -580,8 +764,7 @@ fn iterate(
         let linear = qp.gradient.iter().zip(&qp.step).map(|(g, d)| g * d).sum::<f64>();
         let slope = linear - penalty * violation;
         // The merit's decrease the Gauss–Newton model predicts for the full step.
-        let curvature: f64 =
-            (0..n).map(|i| qp.step[i] * (0..n).map(|k| qp.gauss_newton[(i, k)] * qp.step[k]).sum::<f64>()).sum();
+        let curvature = qp.model_curvature(problem);
         let predicted = -(linear + 0.5 * curvature) + penalty * violation;
         let mut alpha = 1.0;
         let mut accepted = false;

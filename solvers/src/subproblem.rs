@@ -5,21 +5,37 @@ use nalgebra::DMatrix;
 
 use crate::clarabel_qp::ClarabelQp;
 use crate::dense_qp::{DenseQp, DenseQpStatus};
+use crate::problem::CscView;
 
 /// `min 1/2 d^T H d + g^T d` s.t. `J_eq d = -c_eq`, `J_in[selected] d <= -c_in[selected]`,
 /// `lower <= d <= upper`.
 pub struct Subproblem<'a> {
-    /// Full symmetric `H`.
-    pub hessian: &'a DMatrix<f64>,
+    pub matrices: QpMatrices<'a>,
     pub gradient: &'a [f64],
     pub equality: &'a [f64],
-    pub equality_jacobian: &'a DMatrix<f64>,
     pub inequality: &'a [f64],
-    pub inequality_jacobian: &'a DMatrix<f64>,
-    /// The inequality rows the QP takes.
+    /// The inequality rows the QP takes (every row, in order, for sparse matrices).
     pub selected: &'a [usize],
     pub lower: &'a [f64],
     pub upper: &'a [f64],
+}
+
+/// `H` and the constraint Jacobians of a subproblem.
+#[derive(Clone, Copy)]
+pub enum QpMatrices<'a> {
+    Dense {
+        /// Full symmetric `H`.
+        hessian: &'a DMatrix<f64>,
+        equality_jacobian: &'a DMatrix<f64>,
+        inequality_jacobian: &'a DMatrix<f64>,
+    },
+    /// A sparse problem's (Clarabel only).
+    Sparse {
+        /// `H`'s upper triangle, in the pattern the Clarabel workspace was built with.
+        hessian: CscView<'a>,
+        equality_jacobian: CscView<'a>,
+        inequality_jacobian: CscView<'a>,
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -57,10 +73,13 @@ impl QpBackend {
 }
 
 fn solve_dense(qp: &mut DenseQp, sub: &Subproblem, step: &mut [f64], multipliers: &mut [f64]) -> QpOutcome {
+    let QpMatrices::Dense { hessian, equality_jacobian, inequality_jacobian } = sub.matrices else {
+        return QpOutcome::Failed; // the dense solver is never given a sparse problem's QP
+    };
     let n = step.len();
     let equalities = sub.equality.len();
     qp.resize(n, equalities, sub.selected.len());
-    qp.hessian.copy_from(sub.hessian);
+    qp.hessian.copy_from(hessian);
     qp.gradient.copy_from_slice(sub.gradient);
     qp.lower.copy_from_slice(sub.lower);
     qp.upper.copy_from_slice(sub.upper);
@@ -68,8 +87,8 @@ fn solve_dense(qp: &mut DenseQp, sub: &Subproblem, step: &mut [f64], multipliers
     for c in 0..n {
         let column = qp.column_mut(c);
         let (eq, ineq) = column.split_at_mut(equalities);
-        eq.copy_from_slice(sub.equality_jacobian.column(c).as_slice());
-        let j_in = sub.inequality_jacobian.column(c);
+        eq.copy_from_slice(equality_jacobian.column(c).as_slice());
+        let j_in = inequality_jacobian.column(c);
         if in_order {
             ineq.copy_from_slice(j_in.as_slice()); // every row, in order
         } else {

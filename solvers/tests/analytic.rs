@@ -6,7 +6,7 @@ use nalgebra::DMatrix;
 use oxotica_solvers::curvature::HessianChoice;
 use oxotica_solvers::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
 use oxotica_solvers::sqp::{ClarabelSqp, ClarabelSqpSettings, QpSolverChoice};
-use oxotica_solvers::{EvaluationError, Problem, Solver, Status};
+use oxotica_solvers::{DenseJacobians, EvaluationError, Jacobians, Problem, Solver, Status};
 
 /// The rows of one evaluation, filled by the problem's function.
 struct Rows {
@@ -70,20 +70,14 @@ impl Problem for Analytic {
     fn cost_residual(&self) -> &[f64] {
         &self.rows.r
     }
-    fn cost_jacobian(&self) -> &DMatrix<f64> {
-        &self.rows.jr
-    }
     fn equality(&self) -> &[f64] {
         &self.rows.eq
-    }
-    fn equality_jacobian(&self) -> &DMatrix<f64> {
-        &self.rows.jeq
     }
     fn inequality(&self) -> &[f64] {
         &self.rows.ineq
     }
-    fn inequality_jacobian(&self) -> &DMatrix<f64> {
-        &self.rows.jin
+    fn jacobians(&self) -> Jacobians<'_> {
+        Jacobians::Dense(DenseJacobians { cost: &self.rows.jr, equality: &self.rows.jeq, inequality: &self.rows.jin })
     }
 }
 

@@ -162,7 +162,7 @@ fn a_hessian_that_is_not_positive_definite_is_refused() {
 #[test]
 fn both_qp_solvers_take_the_same_step_whichever_rows_are_selected() {
     use oxotica_solvers::clarabel_qp::ClarabelQp;
-    use oxotica_solvers::subproblem::{QpBackend, QpOutcome, Subproblem};
+    use oxotica_solvers::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
     let mut rng = StdRng::seed_from_u64(3);
     let (n, equalities, inequalities) = (5, 1, 12);
     let mut solved = 0;
@@ -181,12 +181,14 @@ fn both_qp_solvers_take_the_same_step_whichever_rows_are_selected() {
             [(0..inequalities).collect(), (0..inequalities).rev().collect(), (0..inequalities / 2).collect()];
         for selected in &orders {
             let sub = Subproblem {
-                hessian: &hessian,
+                matrices: QpMatrices::Dense {
+                    hessian: &hessian,
+                    equality_jacobian: &equality_jacobian,
+                    inequality_jacobian: &inequality_jacobian,
+                },
                 gradient: &gradient,
                 equality: &equality,
-                equality_jacobian: &equality_jacobian,
                 inequality: &inequality,
-                inequality_jacobian: &inequality_jacobian,
                 selected,
                 lower: &lower,
                 upper: &upper,
@@ -208,9 +210,64 @@ fn both_qp_solvers_take_the_same_step_whichever_rows_are_selected() {
             for (x, y) in la.iter().zip(&lb) {
                 assert!((x - y).abs() < 1e-5 * (1.0 + y.abs()), "case {case}: multipliers {la:?} vs {lb:?}");
             }
+            if selected.len() == inequalities && selected.iter().enumerate().all(|(i, &r)| i == r) {
+                // The same QP in compressed columns (a sparse problem's) gives the same answer.
+                let (h, e, i) = (Csc::upper(&hessian), Csc::full(&equality_jacobian), Csc::full(&inequality_jacobian));
+                let sparse = Subproblem {
+                    matrices: QpMatrices::Sparse {
+                        hessian: h.view(),
+                        equality_jacobian: e.view(),
+                        inequality_jacobian: i.view(),
+                    },
+                    ..sub
+                };
+                let mut qp = ClarabelQp::sparse(h.view(), e.view(), i.view(), 100).unwrap();
+                let (mut c, mut lc) = (vec![0.0; n], vec![0.0; equalities + inequalities]);
+                assert_eq!(qp.solve(&sparse, &mut c, &mut lc), QpOutcome::Solved, "case {case}: sparse");
+                for (x, y) in c.iter().zip(&b) {
+                    assert!((x - y).abs() < 1e-7, "case {case}: sparse {c:?} vs dense Clarabel {b:?}");
+                }
+            }
         }
     }
     assert!(solved >= 60, "{solved} of 150 subproblems feasible");
+}
+
+/// A dense matrix in compressed columns (every entry kept), for the sparse QP path.
+struct Csc {
+    rows: usize,
+    starts: Vec<usize>,
+    indices: Vec<usize>,
+    values: Vec<f64>,
+}
+
+impl Csc {
+    fn from_columns(m: &DMatrix<f64>, rows_of: impl Fn(usize) -> std::ops::Range<usize>) -> Csc {
+        let (mut starts, mut indices, mut values) = (vec![0], Vec::new(), Vec::new());
+        for c in 0..m.ncols() {
+            for r in rows_of(c) {
+                indices.push(r);
+                values.push(m[(r, c)]);
+            }
+            starts.push(indices.len());
+        }
+        Csc { rows: m.nrows(), starts, indices, values }
+    }
+    fn full(m: &DMatrix<f64>) -> Csc {
+        Csc::from_columns(m, |_| 0..m.nrows())
+    }
+    fn upper(m: &DMatrix<f64>) -> Csc {
+        Csc::from_columns(m, |c| 0..c + 1)
+    }
+    fn view(&self) -> oxotica_solvers::CscView<'_> {
+        oxotica_solvers::CscView {
+            rows: self.rows,
+            columns: self.starts.len() - 1,
+            column_starts: &self.starts,
+            row_indices: &self.indices,
+            values: &self.values,
+        }
+    }
 }
 
 #[test]

@@ -1,0 +1,675 @@
+//! Time-indexed problems, as EXOTica has them: a trajectory `x_1 .. x_T` of `T` states `tau`
+//! seconds apart, from a fixed start `x_0`, minimising
+//! ```text
+//! sum_t sum_i rho_i,t |phi_i(x_t)|^2                           (the tasks, per step)
+//!   + sum_{t=1}^{T} (x_t - x_{t-1})^T W (x_t - x_{t-1}) / tau^2     (the transition cost)
+//!   + sum_{t=1}^{T-1} |x_{t+1} - 2 x_t + x_{t-1}|^2_A / tau^4       (optional acceleration cost)
+//! ```
+//! (`W`, `A` diagonal, one weight per joint) — `TimeIndexed`; within the joint limits at every
+//! step — `BoundedTimeIndexed`; and subject to each step's equality and inequality tasks and
+//! joint velocity limits `|x_t - x_{t-1}| <= v_max tau` as linear rows —
+//! `ConstrainedTimeIndexed`.
+//!
+//! Every task map works unchanged: the one [`TaskStack`] is evaluated at each step's state, its
+//! goal set to that step's (when the schedule gives one) and its rows weighted by that step's
+//! `sqrt(rho)` (0 leaves a step out; a constraint task can be inactive at a step, its rows then
+//! `0 = 0` or `-1 <= 0`).
+//!
+//! The Jacobians are sparse and handed over in compressed-column form: step `t`'s task rows
+//! touch its own `n` columns, a transition row two steps, an acceleration row three. The
+//! pattern is built once (and again only when a map's row count changes); each evaluation
+//! writes the values in the order the pattern was generated, through a slot table. Nothing is
+//! dense in `T n`.
+
+use std::sync::Arc;
+
+use nalgebra::{DMatrix, Isometry3};
+use oxotica_core::{EnvironmentHistory, EvalContext, Goal, Kinematics, RecentStates, Robot, Scene};
+use oxotica_solvers::{CscView, EvaluationError, Jacobians, Problem, SparseJacobians};
+
+use crate::task_stack::{ProblemError, Task, TaskId, TaskKind, TaskStack};
+
+/// The three time-indexed problem types.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TimeIndexedKind {
+    /// Cost tasks and the transition cost; no bounds (EXOTica's TimeIndexed... unbounded).
+    Unconstrained,
+    /// Within the joint limits at every step (BoundedTimeIndexed).
+    Bounded,
+    /// Plus each step's equality and inequality tasks and velocity limits
+    /// (ConstrainedTimeIndexed).
+    Constrained,
+}
+
+impl TimeIndexedKind {
+    /// The type's name in a config.
+    pub fn name(self) -> &'static str {
+        match self {
+            TimeIndexedKind::Unconstrained => "TimeIndexed",
+            TimeIndexedKind::Bounded => "BoundedTimeIndexed",
+            TimeIndexedKind::Constrained => "ConstrainedTimeIndexed",
+        }
+    }
+}
+
+/// The trajectory's shape and its transition terms.
+#[derive(Debug, Clone)]
+pub struct TrajectorySettings {
+    /// `T`, the states solved for (the start `x_0` is fixed).
+    pub steps: usize,
+    /// Seconds between steps.
+    pub tau: f64,
+    /// `W`'s diagonal: one weight per joint (zeros: no transition cost).
+    pub velocity_weight: Vec<f64>,
+    /// `A`'s diagonal (zeros: no acceleration cost).
+    pub acceleration_weight: Vec<f64>,
+    /// Joint speed limits, rad/s or m/s (ConstrainedTimeIndexed only).
+    pub velocity_limits: Option<Vec<f64>>,
+}
+
+/// A goal one task holds at one step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepGoal {
+    Values(Vec<f64>),
+    Pose(Isometry3<f64>),
+}
+
+impl StepGoal {
+    pub fn as_goal(&self) -> Goal<'_> {
+        match self {
+            StepGoal::Values(values) => Goal::Values(values),
+            StepGoal::Pose(pose) => Goal::Pose(pose),
+        }
+    }
+}
+
+/// One task's schedule: its weight (cost) or whether it holds (constraints), and its goal,
+/// at each step.
+#[derive(Debug, Clone)]
+struct Schedule {
+    rho: Vec<f64>,
+    active: Vec<bool>,
+    /// `None`: the goal the map already holds.
+    goals: Vec<Option<StepGoal>>,
+}
+
+/// One block's rows and their sparse Jacobian.
+#[derive(Default)]
+struct SparseBlock {
+    values: Vec<f64>,
+    column_starts: Vec<usize>,
+    row_indices: Vec<usize>,
+    jacobian: Vec<f64>,
+    /// The position in `jacobian` of each entry in the order the evaluation writes them.
+    slot: Vec<usize>,
+}
+
+impl SparseBlock {
+    /// The block whose entries are `entries` `(row, column)` in writing order.
+    fn from_entries(rows: usize, columns: usize, entries: &[(usize, usize)]) -> SparseBlock {
+        let mut order: Vec<usize> = (0..entries.len()).collect();
+        order.sort_unstable_by_key(|&k| (entries[k].1, entries[k].0));
+        let mut slot = vec![0; entries.len()];
+        let mut column_starts = vec![0usize; columns + 1];
+        let mut row_indices = Vec::with_capacity(entries.len());
+        for (position, &k) in order.iter().enumerate() {
+            slot[k] = position;
+            row_indices.push(entries[k].0);
+            column_starts[entries[k].1 + 1] += 1;
+        }
+        for c in 0..columns {
+            column_starts[c + 1] += column_starts[c];
+        }
+        SparseBlock {
+            values: vec![0.0; rows],
+            column_starts,
+            row_indices,
+            jacobian: vec![0.0; entries.len()],
+            slot,
+        }
+    }
+
+    fn view(&self) -> CscView<'_> {
+        CscView {
+            rows: self.values.len(),
+            columns: self.column_starts.len() - 1,
+            column_starts: &self.column_starts,
+            row_indices: &self.row_indices,
+            values: &self.jacobian,
+        }
+    }
+}
+
+/// Rows per step of each block: the tasks' (cost, equality, inequality) and the transition's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+struct StepRows {
+    tasks: [usize; 3],
+}
+
+pub struct TimeIndexedProblem {
+    kind: TimeIndexedKind,
+    kinematics: Kinematics,
+    scene: Scene,
+    recent: RecentStates,
+    stack: TaskStack,
+    settings: TrajectorySettings,
+    start: Vec<f64>,
+    schedules: Vec<Schedule>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    /// Indexed by `TaskKind as usize`.
+    blocks: [SparseBlock; 3],
+    /// The task rows the pattern was built for.
+    rows: StepRows,
+    /// `sqrt(rho)` of each task cost row at the step being copied.
+    row_weights: Vec<f64>,
+}
+
+impl TimeIndexedProblem {
+    /// A trajectory problem over `robot` in `scene` from `start`: checks the settings, sets
+    /// every task's map up, and builds the sparse pattern from one evaluation at the start.
+    pub fn new(
+        kind: TimeIndexedKind,
+        robot: Arc<Robot>,
+        scene: Scene,
+        tasks: Vec<Task>,
+        start: Vec<f64>,
+        settings: TrajectorySettings,
+    ) -> Result<Self, ProblemError> {
+        let n = robot.dof();
+        crate::end_pose::check_start(&robot, &start)?;
+        check_settings(kind, n, &settings)?;
+        let (joint_lower, joint_upper) = match kind {
+            TimeIndexedKind::Unconstrained => (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n]),
+            _ => robot.position_limits(),
+        };
+        if kind != TimeIndexedKind::Unconstrained {
+            crate::end_pose::check_within_limits(&robot, &start, &joint_lower, &joint_upper)?;
+        }
+        let steps = settings.steps;
+        let schedules = tasks
+            .iter()
+            .map(|task| Schedule {
+                rho: vec![task.rho(); steps],
+                active: vec![true; steps],
+                goals: vec![None; steps],
+            })
+            .collect();
+        let tasks = tasks.into_iter().map(|task| task.with_rho(1.0)).collect();
+        let mut kinematics = Kinematics::new(robot);
+        let stack = TaskStack::new(tasks, &mut kinematics, &scene)?;
+        if kind != TimeIndexedKind::Constrained && (stack.has(TaskKind::Equality) || stack.has(TaskKind::Inequality)) {
+            return Err(ProblemError::Constraints { kind: kind.name() });
+        }
+        let mut problem = TimeIndexedProblem {
+            kind,
+            kinematics,
+            scene,
+            recent: RecentStates::at_rest(&start),
+            stack,
+            lower: joint_lower.repeat(steps),
+            upper: joint_upper.repeat(steps),
+            settings,
+            start,
+            schedules,
+            blocks: Default::default(),
+            rows: StepRows { tasks: [usize::MAX; 3] },
+            row_weights: Vec::new(),
+        };
+        let at_rest = problem.start.repeat(steps);
+        problem.evaluate(&at_rest, true).map_err(|e| ProblemError::Start(e.to_string()))?;
+        Ok(problem)
+    }
+
+    pub fn kind(&self) -> TimeIndexedKind {
+        self.kind
+    }
+    pub fn steps(&self) -> usize {
+        self.settings.steps
+    }
+    pub fn tau(&self) -> f64 {
+        self.settings.tau
+    }
+    pub fn settings(&self) -> &TrajectorySettings {
+        &self.settings
+    }
+    /// Joints per step.
+    pub fn joints(&self) -> usize {
+        self.kinematics.dof()
+    }
+    pub fn start(&self) -> &[f64] {
+        &self.start
+    }
+    pub fn tasks(&self) -> &[Task] {
+        self.stack.tasks()
+    }
+    pub fn kinematics(&self) -> &Kinematics {
+        &self.kinematics
+    }
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+    pub fn history_mut(&mut self) -> &mut EnvironmentHistory {
+        self.scene.history_mut()
+    }
+    pub fn task_id(&self, name: &str) -> Result<TaskId, ProblemError> {
+        self.stack.task_id(name)
+    }
+
+    /// A new start state `x_0` (the trajectory's fixed first state).
+    pub fn set_start(&mut self, start: &[f64]) -> Result<(), ProblemError> {
+        crate::end_pose::check_start(self.kinematics.robot(), start)?;
+        self.start.copy_from_slice(start);
+        Ok(())
+    }
+
+    /// A start trajectory: `x_0` held at every step.
+    pub fn hold_start(&self) -> Vec<f64> {
+        self.start.repeat(self.settings.steps)
+    }
+
+    /// Sets a task's goal at every step.
+    pub fn set_goal(&mut self, name: &str, goal: Goal<'_>) -> Result<(), ProblemError> {
+        for step in 0..self.settings.steps {
+            self.set_goal_at(name, step, goal)?;
+        }
+        Ok(())
+    }
+
+    /// Sets a task's goal at one step (0-based: step 0 is `x_1`), checked against its map.
+    pub fn set_goal_at(&mut self, name: &str, step: usize, goal: Goal<'_>) -> Result<(), ProblemError> {
+        let id = self.stack.task_id(name)?;
+        self.check_step(name, step)?;
+        self.stack.set_goal_of(id, goal)?;
+        self.schedules[id.index()].goals[step] = Some(match goal {
+            Goal::Values(values) => StepGoal::Values(values.to_vec()),
+            Goal::Pose(pose) => StepGoal::Pose(*pose),
+        });
+        Ok(())
+    }
+
+    /// Sets a cost task's weight at every step.
+    pub fn set_rho(&mut self, name: &str, rho: f64) -> Result<(), ProblemError> {
+        for step in 0..self.settings.steps {
+            self.set_rho_at(name, step, rho)?;
+        }
+        Ok(())
+    }
+
+    /// Sets a cost task's weight at one step; 0 leaves the step out.
+    pub fn set_rho_at(&mut self, name: &str, step: usize, rho: f64) -> Result<(), ProblemError> {
+        let id = self.stack.task_id(name)?;
+        self.check_step(name, step)?;
+        if !(rho.is_finite() && rho >= 0.0) {
+            return Err(ProblemError::Weight { task: name.into(), index: None, rho });
+        }
+        self.schedules[id.index()].rho[step] = rho;
+        Ok(())
+    }
+
+    /// Whether a task holds at one step (a constraint's rows are left out where it does not; a
+    /// cost task's weight is 0 there).
+    pub fn set_active_at(&mut self, name: &str, step: usize, active: bool) -> Result<(), ProblemError> {
+        let id = self.stack.task_id(name)?;
+        self.check_step(name, step)?;
+        self.schedules[id.index()].active[step] = active;
+        Ok(())
+    }
+
+    /// A task's weight at a step (0 where it is inactive).
+    pub fn rho_at(&self, id: TaskId, step: usize) -> f64 {
+        let schedule = &self.schedules[id.index()];
+        if schedule.active[step] { schedule.rho[step] } else { 0.0 }
+    }
+
+    fn check_step(&self, name: &str, step: usize) -> Result<(), ProblemError> {
+        if step >= self.settings.steps {
+            return Err(ProblemError::Step { task: name.into(), step, steps: self.settings.steps });
+        }
+        Ok(())
+    }
+
+    /// Step `t`'s state in a trajectory (`t = 0` the start `x_0`, `1..=T` the solved ones).
+    pub fn state<'a>(&'a self, trajectory: &'a [f64], t: usize) -> &'a [f64] {
+        let n = self.joints();
+        if t == 0 { &self.start } else { &trajectory[(t - 1) * n..t * n] }
+    }
+
+    /// Builds the three blocks' patterns for `rows` task rows per step.
+    fn build_pattern(&mut self, rows: StepRows) {
+        let (n, steps) = (self.joints(), self.settings.steps);
+        let columns = n * steps;
+        let velocity = self.settings.velocity_weight.iter().any(|&w| w > 0.0);
+        let acceleration = self.settings.acceleration_weight.iter().any(|&w| w > 0.0);
+        let limits = self.settings.velocity_limits.is_some();
+        let [cost_rows, equality_rows, inequality_rows] = rows.tasks;
+        let mut entries: [Vec<(usize, usize)>; 3] = Default::default();
+        let mut totals = [0usize; 3];
+        for s in 0..steps {
+            let column = |j: usize, step: usize| step * n + j;
+            // Task rows: dense in this step's columns, written column by column.
+            for (block, &m) in [cost_rows, equality_rows, inequality_rows].iter().enumerate() {
+                for j in 0..n {
+                    for i in 0..m {
+                        entries[block].push((totals[block] + i, column(j, s)));
+                    }
+                }
+                totals[block] += m;
+            }
+            let cost = &mut entries[TaskKind::Cost as usize];
+            if velocity {
+                for j in 0..n {
+                    cost.push((totals[0] + j, column(j, s)));
+                    if s > 0 {
+                        cost.push((totals[0] + j, column(j, s - 1)));
+                    }
+                }
+                totals[0] += n;
+            }
+            if acceleration && s + 1 < steps {
+                for j in 0..n {
+                    if s > 0 {
+                        cost.push((totals[0] + j, column(j, s - 1)));
+                    }
+                    cost.push((totals[0] + j, column(j, s)));
+                    cost.push((totals[0] + j, column(j, s + 1)));
+                }
+                totals[0] += n;
+            }
+            if limits {
+                let inequality = &mut entries[TaskKind::Inequality as usize];
+                for side in 0..2 {
+                    for j in 0..n {
+                        inequality.push((totals[2] + side * n + j, column(j, s)));
+                        if s > 0 {
+                            inequality.push((totals[2] + side * n + j, column(j, s - 1)));
+                        }
+                    }
+                }
+                totals[2] += 2 * n;
+            }
+        }
+        for (block, list) in entries.iter().enumerate() {
+            self.blocks[block] = SparseBlock::from_entries(totals[block], columns, list);
+        }
+        self.rows = rows;
+        self.row_weights = vec![0.0; cost_rows];
+    }
+
+    /// Writes step `s`'s task rows (the stack just evaluated at `x_s`) into the blocks at
+    /// `offsets` and `cursors`, weighted by the step's schedule.
+    fn copy_task_rows(&mut self, s: usize, offsets: &mut [usize; 3], cursors: &mut [usize; 3], jacobians: bool) {
+        let n = self.joints();
+        // sqrt(rho) of every cost row, and whether every constraint task holds at this step.
+        let mut row = 0;
+        for ((task, &m), schedule) in self.stack.tasks().iter().zip(self.stack.task_rows()).zip(&self.schedules) {
+            if task.kind() == TaskKind::Cost {
+                let weight = if schedule.active[s] { schedule.rho[s].sqrt() } else { 0.0 };
+                self.row_weights[row..row + m].fill(weight);
+                row += m;
+            }
+        }
+        for kind in [TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality] {
+            let b = kind as usize;
+            let m = self.rows.tasks[b];
+            let values = self.stack.values(kind);
+            let block = &mut self.blocks[b];
+            let out = &mut block.values[offsets[b]..offsets[b] + m];
+            out.copy_from_slice(values);
+            if kind == TaskKind::Cost {
+                out.iter_mut().zip(&self.row_weights).for_each(|(v, w)| *v *= w);
+            } else {
+                self.mask_inactive(kind, s, b, offsets[b]);
+            }
+            if jacobians {
+                let block = &mut self.blocks[b];
+                let jacobian = self.stack.jacobian(kind);
+                for j in 0..n {
+                    for i in 0..m {
+                        let weight = if kind == TaskKind::Cost { self.row_weights[i] } else { 1.0 };
+                        block.jacobian[block.slot[cursors[b]]] = weight * jacobian[(i, j)];
+                        cursors[b] += 1;
+                    }
+                }
+                if kind != TaskKind::Cost {
+                    self.mask_inactive_jacobian(kind, s, b, cursors[b] - n * m);
+                }
+            }
+            offsets[b] += m;
+        }
+    }
+
+    /// Rows of constraint tasks inactive at step `s`: `0 = 0`, `-1 <= 0`.
+    fn mask_inactive(&mut self, kind: TaskKind, s: usize, b: usize, offset: usize) {
+        let mut row = offset;
+        let idle = if kind == TaskKind::Equality { 0.0 } else { -1.0 };
+        for ((task, &m), schedule) in self.stack.tasks().iter().zip(self.stack.task_rows()).zip(&self.schedules) {
+            if task.kind() == kind {
+                if !schedule.active[s] {
+                    self.blocks[b].values[row..row + m].fill(idle);
+                }
+                row += m;
+            }
+        }
+    }
+
+    /// Zeroes the Jacobian entries of the constraint rows inactive at step `s` (written from
+    /// `first`, column by column, `m` rows each).
+    fn mask_inactive_jacobian(&mut self, kind: TaskKind, s: usize, b: usize, first: usize) {
+        let (n, m) = (self.joints(), self.rows.tasks[b]);
+        let mut row = 0;
+        for ((task, &rows), schedule) in self.stack.tasks().iter().zip(self.stack.task_rows()).zip(&self.schedules) {
+            if task.kind() == kind {
+                if !schedule.active[s] {
+                    let block = &mut self.blocks[b];
+                    for j in 0..n {
+                        for i in row..row + rows {
+                            block.jacobian[block.slot[first + j * m + i]] = 0.0;
+                        }
+                    }
+                }
+                row += rows;
+            }
+        }
+    }
+
+    /// Writes step `s`'s transition rows (velocity, acceleration, velocity limits).
+    fn copy_transition_rows(
+        &mut self,
+        x: &[f64],
+        s: usize,
+        offsets: &mut [usize; 3],
+        cursors: &mut [usize; 3],
+        jacobians: bool,
+    ) {
+        let (n, steps, tau) = (self.joints(), self.settings.steps, self.settings.tau);
+        let state = |t: usize| -> &[f64] { if t == 0 { &self.start } else { &x[(t - 1) * n..t * n] } };
+        // Step s solves x_{s+1}: its velocity row is x_{s+1} - x_s.
+        let (current, previous) = (state(s + 1), state(s));
+        let settings = &self.settings;
+        let velocity = settings.velocity_weight.iter().any(|&w| w > 0.0);
+        let acceleration = settings.acceleration_weight.iter().any(|&w| w > 0.0);
+        let cost = &mut self.blocks[TaskKind::Cost as usize];
+        if velocity {
+            for j in 0..n {
+                let w = settings.velocity_weight[j].sqrt() / tau;
+                cost.values[offsets[0] + j] = w * (current[j] - previous[j]);
+                if jacobians {
+                    cost.jacobian[cost.slot[cursors[0]]] = w;
+                    cursors[0] += 1;
+                    if s > 0 {
+                        cost.jacobian[cost.slot[cursors[0]]] = -w;
+                        cursors[0] += 1;
+                    }
+                }
+            }
+            offsets[0] += n;
+        }
+        if acceleration && s + 1 < steps {
+            let next = state(s + 2);
+            for j in 0..n {
+                let w = settings.acceleration_weight[j].sqrt() / (tau * tau);
+                cost.values[offsets[0] + j] = w * (next[j] - 2.0 * current[j] + previous[j]);
+                if jacobians {
+                    let coefficients: &[f64] = if s > 0 { &[1.0, -2.0, 1.0] } else { &[-2.0, 1.0] };
+                    for &c in coefficients {
+                        cost.jacobian[cost.slot[cursors[0]]] = c * w;
+                        cursors[0] += 1;
+                    }
+                }
+            }
+            offsets[0] += n;
+        }
+        if let Some(limits) = &settings.velocity_limits {
+            let inequality = &mut self.blocks[TaskKind::Inequality as usize];
+            for (side, sign) in [1.0, -1.0].into_iter().enumerate() {
+                for j in 0..n {
+                    inequality.values[offsets[2] + side * n + j] =
+                        sign * (current[j] - previous[j]) - limits[j] * tau;
+                    if jacobians {
+                        inequality.jacobian[inequality.slot[cursors[2]]] = sign;
+                        cursors[2] += 1;
+                        if s > 0 {
+                            inequality.jacobian[inequality.slot[cursors[2]]] = -sign;
+                            cursors[2] += 1;
+                        }
+                    }
+                }
+            }
+            offsets[2] += 2 * n;
+        }
+    }
+
+    /// The trajectory's largest step-to-step joint speed (rad/s), from the start.
+    pub fn peak_speed(&self, trajectory: &[f64]) -> f64 {
+        let n = self.joints();
+        (1..=self.settings.steps)
+            .flat_map(|t| {
+                let (a, b) = (self.state(trajectory, t - 1), self.state(trajectory, t));
+                (0..n).map(move |j| (b[j] - a[j]).abs())
+            })
+            .fold(0.0, f64::max)
+            / self.settings.tau
+    }
+
+    /// Dense copies of the three Jacobians (tests, the Jacobian suite): `rows x T n`.
+    pub fn dense_jacobians(&self) -> [DMatrix<f64>; 3] {
+        self.blocks.each_ref().map(|block| {
+            let view = block.view();
+            DMatrix::from_fn(view.rows, view.columns, |r, c| view.get(r, c))
+        })
+    }
+}
+
+/// Checks the trajectory settings against the type and the robot's `n` joints.
+fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Result<(), ProblemError> {
+    let bad = |key: &'static str, why: String| Err(ProblemError::Trajectory { key, why });
+    if s.steps == 0 {
+        return bad("steps", "must be at least 1".into());
+    }
+    if !(s.tau.is_finite() && s.tau > 0.0) {
+        return bad("tau", format!("must be a positive time step in seconds, got {}", s.tau));
+    }
+    for (key, weights) in [("transition_weight", &s.velocity_weight), ("acceleration_weight", &s.acceleration_weight)]
+    {
+        if weights.len() != n {
+            return bad(key, format!("{} weights for {n} joints", weights.len()));
+        }
+        if let Some(w) = weights.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
+            return bad(key, format!("weights must be finite and >= 0, got {w}"));
+        }
+    }
+    if let Some(limits) = &s.velocity_limits {
+        if kind != TimeIndexedKind::Constrained {
+            return bad("velocity_limits", format!("are linear rows: {} takes none; use ConstrainedTimeIndexed", kind.name()));
+        }
+        if limits.len() != n {
+            return bad("velocity_limits", format!("{} limits for {n} joints", limits.len()));
+        }
+        if let Some(v) = limits.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+            return bad("velocity_limits", format!("must be positive and finite, got {v}"));
+        }
+    }
+    Ok(())
+}
+
+impl Problem for TimeIndexedProblem {
+    fn dof(&self) -> usize {
+        self.joints() * self.settings.steps
+    }
+
+    fn bounds(&self) -> (&[f64], &[f64]) {
+        (&self.lower, &self.upper)
+    }
+
+    fn evaluate(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError> {
+        let (n, steps) = (self.joints(), self.settings.steps);
+        if x.len() != n * steps {
+            return Err(EvaluationError::State(oxotica_core::KinematicsError::StateLength {
+                expected: n * steps,
+                got: x.len(),
+                names: format!("{steps} steps of {n} joints"),
+            }));
+        }
+        let mut offsets = [0usize; 3];
+        let mut cursors = [0usize; 3];
+        for s in 0..steps {
+            for (index, schedule) in self.schedules.iter().enumerate() {
+                if let Some(goal) = &schedule.goals[s] {
+                    // Checked when it was set.
+                    let _ = self.stack.set_goal_of(TaskId::from_index(index), goal.as_goal());
+                }
+            }
+            let state = &x[s * n..(s + 1) * n];
+            self.kinematics.update(state)?;
+            if jacobians {
+                self.kinematics.update_jacobians();
+            }
+            let ctx = EvalContext {
+                x: state,
+                kinematics: &self.kinematics,
+                scene: &self.scene,
+                recent: &self.recent,
+                dt: self.settings.tau,
+            };
+            self.stack.evaluate(&ctx, jacobians).map_err(|e| match e {
+                EvaluationError::NonFinite { task, map, row } => {
+                    EvaluationError::NonFinite { task: format!("{task}' at step {}", s + 1), map, row }
+                }
+                other => other,
+            })?;
+            let rows = StepRows { tasks: [TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality].map(|k| self.stack.values(k).len()) };
+            if rows != self.rows {
+                if s > 0 {
+                    // A map's row count changed within one trajectory: rebuild and start over.
+                    self.build_pattern(rows);
+                    return self.evaluate(x, jacobians);
+                }
+                self.build_pattern(rows);
+            }
+            self.copy_task_rows(s, &mut offsets, &mut cursors, jacobians);
+            self.copy_transition_rows(x, s, &mut offsets, &mut cursors, jacobians);
+        }
+        Ok(())
+    }
+
+    fn cost_residual(&self) -> &[f64] {
+        &self.blocks[TaskKind::Cost as usize].values
+    }
+    fn equality(&self) -> &[f64] {
+        &self.blocks[TaskKind::Equality as usize].values
+    }
+    fn inequality(&self) -> &[f64] {
+        &self.blocks[TaskKind::Inequality as usize].values
+    }
+    fn jacobians(&self) -> Jacobians<'_> {
+        let [cost, equality, inequality] = self.blocks.each_ref().map(SparseBlock::view);
+        Jacobians::Sparse(SparseJacobians { cost, equality, inequality })
+    }
+    fn constraint_blocks(&self) -> (bool, bool) {
+        (
+            self.stack.has(TaskKind::Equality),
+            self.stack.has(TaskKind::Inequality) || self.settings.velocity_limits.is_some(),
+        )
+    }
+}

@@ -1,0 +1,274 @@
+//! The Gauss–Newton normal equations `H = J^T J`, `g = J^T r` and the damped solve
+//! `(H + lambda I) d = -g` on the free variables, for a dense or a sparse Jacobian.
+//!
+//! Dense: nalgebra, `n x n`. Sparse (time-indexed problems): `H`'s pattern (the pairs of
+//! columns of `J` that share a row: block-banded for a trajectory) is found once, its
+//! symbolic Cholesky factorisation (faer, natural order: a band has no fill beyond itself) is
+//! done once, and every assembly and numeric factorisation after that fills the same
+//! buffers: nothing allocates, nothing dense in the `n` of a trajectory.
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Par, Side};
+use nalgebra::{Cholesky, DMatrix, DVector};
+
+use crate::problem::{CscView, Jacobians, Problem};
+
+/// `H = J^T J` of a sparse `J`: its upper triangle in compressed-column form, with the
+/// factorisation's fixed parts.
+pub struct SparseNormal {
+    /// `J`'s pattern, to tell whether a later Jacobian still fits.
+    jacobian_starts: Vec<usize>,
+    jacobian_rows: Vec<usize>,
+    /// Upper triangle of `H` (row indices ascending, the diagonal last in each column).
+    pub column_starts: Vec<usize>,
+    pub row_indices: Vec<usize>,
+    pub values: Vec<f64>,
+    /// The damped, masked system handed to the factorisation.
+    system: Vec<f64>,
+    symbolic: SymbolicCholesky<usize>,
+    factor: Vec<f64>,
+    memory: MemBuffer,
+    /// `J`'s column `j` scattered over the rows, for the column products.
+    scattered: Vec<f64>,
+}
+
+impl SparseNormal {
+    /// Finds `H`'s pattern from `J`'s and factorises it symbolically.
+    pub fn new(j: CscView) -> Result<Self, String> {
+        let n = j.columns;
+        // Rows to the columns that touch them (a transpose of the pattern).
+        let mut row_starts = vec![0usize; j.rows + 1];
+        for &r in j.row_indices {
+            row_starts[r + 1] += 1;
+        }
+        for r in 0..j.rows {
+            row_starts[r + 1] += row_starts[r];
+        }
+        let mut next = row_starts.clone();
+        let mut row_columns = vec![0usize; j.row_indices.len()];
+        for c in 0..n {
+            for &r in &j.row_indices[j.column_starts[c]..j.column_starts[c + 1]] {
+                row_columns[next[r]] = c;
+                next[r] += 1;
+            }
+        }
+        // Column c of H's upper triangle: every column i <= c sharing a row with c.
+        let mut marked = vec![usize::MAX; n];
+        let (mut column_starts, mut row_indices) = (vec![0usize], Vec::new());
+        for c in 0..n {
+            let first = row_indices.len();
+            for &r in &j.row_indices[j.column_starts[c]..j.column_starts[c + 1]] {
+                for &i in &row_columns[row_starts[r]..row_starts[r + 1]] {
+                    if i < c && marked[i] != c {
+                        marked[i] = c;
+                        row_indices.push(i);
+                    }
+                }
+            }
+            row_indices[first..].sort_unstable();
+            row_indices.push(c); // the diagonal, always there (the damping)
+            column_starts.push(row_indices.len());
+        }
+        let pattern = SymbolicSparseColMatRef::new_checked(n, n, &column_starts, None, &row_indices);
+        let symbolic = factorize_symbolic_cholesky(
+            pattern,
+            Side::Upper,
+            SymmetricOrdering::Identity,
+            CholeskySymbolicParams::default(),
+        )
+        .map_err(|e| format!("the normal equations' symbolic factorisation failed: {e:?}"))?;
+        let scratch = symbolic
+            .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
+            .or(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
+        let memory = MemBuffer::try_new(scratch).map_err(|e| format!("no memory for the factorisation: {e:?}"))?;
+        let nnz = row_indices.len();
+        Ok(SparseNormal {
+            jacobian_starts: j.column_starts.to_vec(),
+            jacobian_rows: j.row_indices.to_vec(),
+            factor: vec![0.0; symbolic.len_val()],
+            symbolic,
+            memory,
+            values: vec![0.0; nnz],
+            system: vec![0.0; nnz],
+            column_starts,
+            row_indices,
+            scattered: vec![0.0; j.rows],
+        })
+    }
+
+    /// Whether `j` has the pattern this was built for.
+    pub fn fits(&self, j: CscView) -> bool {
+        j.column_starts == self.jacobian_starts.as_slice() && j.row_indices == self.jacobian_rows.as_slice()
+    }
+
+    pub fn dof(&self) -> usize {
+        self.column_starts.len() - 1
+    }
+
+    /// `H = J^T J` into `values`.
+    pub fn assemble(&mut self, j: CscView) {
+        let n = self.dof();
+        for c in 0..n {
+            let column = j.column_starts[c]..j.column_starts[c + 1];
+            for (&r, &v) in j.row_indices[column.clone()].iter().zip(&j.values[column.clone()]) {
+                self.scattered[r] = v;
+            }
+            for k in self.column_starts[c]..self.column_starts[c + 1] {
+                let i = self.row_indices[k];
+                let other = j.column_starts[i]..j.column_starts[i + 1];
+                self.values[k] = j.row_indices[other.clone()]
+                    .iter()
+                    .zip(&j.values[other])
+                    .map(|(&r, &v)| v * self.scattered[r])
+                    .sum();
+            }
+            for &r in &j.row_indices[column] {
+                self.scattered[r] = 0.0;
+            }
+        }
+    }
+
+    /// `H`'s upper triangle with `values` in its pattern.
+    pub fn view<'a>(&'a self, values: &'a [f64]) -> CscView<'a> {
+        let n = self.dof();
+        CscView { rows: n, columns: n, column_starts: &self.column_starts, row_indices: &self.row_indices, values }
+    }
+
+    /// Index of `H[(c, c)]` in `values`.
+    pub fn diagonal_index(&self, c: usize) -> usize {
+        self.column_starts[c + 1] - 1
+    }
+
+    /// Solves `(H + damping I) d = rhs` on the free variables (`d = 0` on the others), `rhs`
+    /// in `step` on entry; false when the factorisation fails (not positive definite).
+    pub fn solve(&mut self, free: &[bool], damping: f64, step: &mut [f64]) -> bool {
+        let n = self.dof();
+        for c in 0..n {
+            for k in self.column_starts[c]..self.column_starts[c + 1] {
+                let i = self.row_indices[k];
+                self.system[k] = if free[i] && free[c] { self.values[k] } else { 0.0 };
+            }
+            let diagonal = self.diagonal_index(c);
+            self.system[diagonal] += if free[c] { damping } else { 1.0 };
+            if !free[c] {
+                step[c] = 0.0;
+            }
+        }
+        let pattern = SymbolicSparseColMatRef::new_checked(n, n, &self.column_starts, None, &self.row_indices);
+        let matrix = SparseColMatRef::new(pattern, &self.system);
+        let stack = MemStack::new(&mut self.memory);
+        let Ok(factor) = self.symbolic.factorize_numeric_llt(
+            &mut self.factor,
+            matrix,
+            Side::Upper,
+            LltRegularization::default(),
+            Par::Seq,
+            stack,
+            Default::default(),
+        ) else {
+            return false;
+        };
+        let stack = MemStack::new(&mut self.memory);
+        factor.solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(step, n, 1), Par::Seq, stack);
+        true
+    }
+}
+
+/// The normal equations of one problem, in its Jacobians' form.
+pub enum NormalEquations {
+    Dense { hessian: DMatrix<f64>, system: DMatrix<f64> },
+    Sparse(Box<SparseNormal>),
+}
+
+impl NormalEquations {
+    /// Built for the problem's Jacobians at its last evaluation.
+    pub fn for_problem(problem: &dyn Problem) -> Result<Self, String> {
+        Ok(match problem.jacobians() {
+            Jacobians::Dense(_) => {
+                let n = problem.dof();
+                NormalEquations::Dense { hessian: DMatrix::zeros(n, n), system: DMatrix::zeros(n, n) }
+            }
+            Jacobians::Sparse(sparse) => NormalEquations::Sparse(Box::new(SparseNormal::new(sparse.cost)?)),
+        })
+    }
+
+    /// Whether these buffers take the problem as it is now evaluated.
+    pub fn fits(&self, problem: &dyn Problem) -> bool {
+        match (self, problem.jacobians()) {
+            (NormalEquations::Dense { hessian, .. }, Jacobians::Dense(_)) => hessian.nrows() == problem.dof(),
+            (NormalEquations::Sparse(normal), Jacobians::Sparse(sparse)) => normal.fits(sparse.cost),
+            _ => false,
+        }
+    }
+
+    /// `g = J^T r` and `H = J^T J` from the problem's current cost rows.
+    pub fn assemble(&mut self, problem: &dyn Problem, gradient: &mut DVector<f64>) {
+        let r = problem.cost_residual();
+        match (self, problem.jacobians()) {
+            (NormalEquations::Dense { hessian, .. }, Jacobians::Dense(dense)) => {
+                dense.cost.tr_mul_to(&nalgebra::DVectorView::from_slice(r, r.len()), gradient);
+                dense.cost.tr_mul_to(dense.cost, hessian);
+            }
+            (NormalEquations::Sparse(normal), Jacobians::Sparse(sparse)) => {
+                sparse.cost.tr_mul(r, gradient.as_mut_slice());
+                normal.assemble(sparse.cost);
+            }
+            _ => unreachable!("the normal equations are built for the problem's Jacobian form"),
+        }
+    }
+
+    /// `H[(i, i)]`.
+    pub fn diagonal(&self, i: usize) -> f64 {
+        match self {
+            NormalEquations::Dense { hessian, .. } => hessian[(i, i)],
+            NormalEquations::Sparse(normal) => normal.values[normal.diagonal_index(i)],
+        }
+    }
+
+    /// Solves `(H + damping I) d = rhs` on the free variables (`d = 0` on the others), `rhs`
+    /// in `step` on entry; false when the factorisation fails.
+    pub fn solve(&mut self, free: &[bool], damping: f64, step: &mut DVector<f64>) -> bool {
+        match self {
+            NormalEquations::Dense { hessian, system } => {
+                let n = free.len();
+                for j in 0..n {
+                    for i in 0..n {
+                        system[(i, j)] = if free[i] && free[j] { hessian[(i, j)] } else { 0.0 };
+                    }
+                    system[(j, j)] += if free[j] { damping } else { 1.0 };
+                    if !free[j] {
+                        step[j] = 0.0;
+                    }
+                }
+                let factor = Cholesky::new_unchecked(std::mem::take(system));
+                let factored = (0..n).all(|i| factor.l_dirty()[(i, i)].is_finite() && factor.l_dirty()[(i, i)] > 0.0);
+                if factored {
+                    factor.solve_mut(step);
+                }
+                *system = factor.unpack_dirty();
+                factored
+            }
+            NormalEquations::Sparse(normal) => normal.solve(free, damping, step.as_mut_slice()),
+        }
+    }
+}
+
+/// `|r + J s|^2`: the cost the linear model predicts after the step `s`.
+pub fn linearised_cost(problem: &dyn Problem, step: &[f64], scratch: &mut Vec<f64>) -> f64 {
+    let r = problem.cost_residual();
+    scratch.clear();
+    scratch.extend_from_slice(r);
+    match problem.jacobians() {
+        Jacobians::Dense(dense) => {
+            let mut out = nalgebra::DVectorViewMut::from_slice(scratch, r.len());
+            out.gemv(1.0, dense.cost, &nalgebra::DVectorView::from_slice(step, step.len()), 1.0);
+        }
+        Jacobians::Sparse(sparse) => sparse.cost.mul_add(1.0, step, scratch),
+    }
+    scratch.iter().map(|v| v * v).sum()
+}
