@@ -9,7 +9,9 @@ mod commands;
 mod gamepad;
 
 use clap::{Parser, Subcommand};
-use commands::{bench, bench_collision, bench_ik, emit, experiments, jacobians, kinematics, plugins, solve, view};
+use commands::{
+    bench, bench_collision, bench_ik, bench_trajectory, emit, experiments, jacobians, kinematics, plugins, solve, view,
+};
 
 #[derive(Parser)]
 #[command(name = "oxotica", version, about = "Optimisation-based robot motion and shared autonomy")]
@@ -68,6 +70,8 @@ enum BenchCommand {
     Ik(bench_ik::IkBenchArgs),
     /// Self-collision and collision distances on capsules and mesh hulls, and mesh loading.
     Collision(bench_collision::CollisionBenchArgs),
+    /// Time-indexed solves over T = 25 .. 200, with and without the collision constraints.
+    Trajectory(bench_trajectory::TrajectoryBenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -157,6 +161,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 emit(&serde_json::to_string_pretty(&report)?);
             } else {
                 emit(&bench_collision::text(&report));
+            }
+        }
+        Command::Bench { which: BenchCommand::Trajectory(args), json } => {
+            let report = bench_trajectory::trajectory(&args)?;
+            if json {
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                emit(&bench_trajectory::text(&report));
             }
         }
         Command::Bench { which: BenchCommand::TaskMaps(args), json } => {

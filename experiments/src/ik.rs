@@ -189,6 +189,7 @@ pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
                     rho: None,
                     goal: None,
                     params: serde_yaml_ng::from_str("{frame: lwr_grasp_frame, radius: 0.05}")?,
+                    schedule: Vec::new(),
                     origin: None,
                 }
                 .injected_from(

@@ -14,12 +14,13 @@ use oxotica_core::{Geometry, Goal, MeshOptions, Robot, RobotModel, Scene, TaskMa
 use oxotica_solvers::{Solver, SolverPlugin};
 
 use crate::config::{
-    Config, ConfigError, GoalConfig, MeshPolicy, ProblemType, ShapeConfig, TaskConfig, build_plugin, join_path,
-    params_or_empty,
+    Config, ConfigError, GoalConfig, MeshPolicy, ProblemType, ScheduleEntry, ShapeConfig, TaskConfig, build_plugin,
+    join_path, params_or_empty,
 };
 use crate::end_pose::{EndPoseKind, EndPoseProblem};
 use crate::runtime_maps;
 use crate::task_stack::{ProblemError, Task, TaskKind};
+use crate::time_indexed::{TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};
 
 /// A problem ready to solve, with the solver its config names.
 pub struct Composed {
@@ -30,24 +31,68 @@ pub struct Composed {
     pub file: PathBuf,
 }
 
-/// Loads a configuration file and builds everything it describes.
+/// A trajectory problem ready to solve, with the solver its config names.
+pub struct ComposedTrajectory {
+    pub problem: TimeIndexedProblem,
+    pub solver: Box<dyn Solver>,
+    pub solver_name: String,
+    pub config: Config,
+    pub file: PathBuf,
+}
+
+/// Either kind of problem a config describes.
+pub enum AnyComposed {
+    EndPose(Box<Composed>),
+    TimeIndexed(Box<ComposedTrajectory>),
+}
+
+/// Loads a configuration file of an end-pose problem and builds everything it describes.
 pub fn load(file: &Path) -> Result<Composed, ConfigError> {
     let config = Config::from_file(file)?;
     compose(config, file)
 }
 
+/// Loads a configuration file of any problem type.
+pub fn load_any(file: &Path) -> Result<AnyComposed, ConfigError> {
+    let config = Config::from_file(file)?;
+    compose_any(config, file)
+}
+
 /// The problem type a config names, as the domain type (a closed set: a new type is a new arm).
-fn end_pose_kind(kind: ProblemType) -> EndPoseKind {
+enum Kind {
+    EndPose(EndPoseKind),
+    TimeIndexed(TimeIndexedKind),
+}
+
+fn problem_kind(kind: ProblemType) -> Kind {
     match kind {
-        ProblemType::UnconstrainedEndPose => EndPoseKind::Unconstrained,
-        ProblemType::BoundedEndPose => EndPoseKind::Bounded,
-        ProblemType::EndPose => EndPoseKind::Constrained,
+        ProblemType::UnconstrainedEndPose => Kind::EndPose(EndPoseKind::Unconstrained),
+        ProblemType::BoundedEndPose => Kind::EndPose(EndPoseKind::Bounded),
+        ProblemType::EndPose => Kind::EndPose(EndPoseKind::Constrained),
+        ProblemType::TimeIndexed => Kind::TimeIndexed(TimeIndexedKind::Unconstrained),
+        ProblemType::BoundedTimeIndexed => Kind::TimeIndexed(TimeIndexedKind::Bounded),
+        ProblemType::ConstrainedTimeIndexed => Kind::TimeIndexed(TimeIndexedKind::Constrained),
     }
 }
 
-/// Builds the problem and solver of a parsed configuration found at `file` (paths in it are
-/// relative to the file's folder).
+/// Builds the end-pose problem and solver of a parsed configuration found at `file` (paths in
+/// it are relative to the file's folder); a time-indexed config is refused, naming its type.
 pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
+    match compose_any(config, file)? {
+        AnyComposed::EndPose(composed) => Ok(*composed),
+        AnyComposed::TimeIndexed(composed) => Err(ConfigError::new(
+            file,
+            "problem.type",
+            format!(
+                "{} is a trajectory problem; this takes end-pose problems (`oxotica solve` takes both)",
+                composed.problem.kind().name()
+            ),
+        )),
+    }
+}
+
+/// Builds the problem (either kind) and solver of a parsed configuration found at `file`.
+pub fn compose_any(config: Config, file: &Path) -> Result<AnyComposed, ConfigError> {
     oxotica_task_maps::link();
     let err = |path: &str, message: String| ConfigError::new(file, path, message);
     let folder = file.parent().unwrap_or(Path::new("."));
@@ -136,34 +181,180 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
         let (entry_file, at) = &origins[index];
         ConfigError::new(entry_file, join_path(at, key), message)
     };
-    let mut problem =
-        EndPoseProblem::new(end_pose_kind(p.kind), robot, scene, tasks, start, p.dt).map_err(|e| match &e {
-            ProblemError::DuplicateTask { index, .. } => task_err(*index, "name", e.to_string()),
-            ProblemError::Setup { index, source, .. } => task_err(*index, "params", source.to_string()),
-            ProblemError::Weight { index: Some(index), rho, .. } => {
-                task_err(*index, "rho", format!("must be a positive weight, got {rho}"))
-            }
-            ProblemError::Start(what) => err("robot.start", what.clone()),
-            ProblemError::Constraints { .. } => {
-                err(if p.equality.is_empty() { "problem.inequality" } else { "problem.equality" }, e.to_string())
-            }
-            ProblemError::NoTasks => {
-                err("problem", "no tasks: give at least one entry in cost, equality or inequality".into())
-            }
-            _ => err("problem", e.to_string()),
-        })?;
-    for (i, point) in p.history.iter().enumerate() {
-        if !point.iter().all(|v| v.is_finite()) {
-            return Err(err(&format!("problem.history[{i}]"), "must be finite".into()));
+    let problem_error = |e: ProblemError| match &e {
+        ProblemError::DuplicateTask { index, .. } => task_err(*index, "name", e.to_string()),
+        ProblemError::Setup { index, source, .. } => task_err(*index, "params", source.to_string()),
+        ProblemError::Weight { index: Some(index), rho, .. } => {
+            task_err(*index, "rho", format!("must be a positive weight, got {rho}"))
         }
-        problem.history_mut().log(nalgebra::Point3::from(*point));
-    }
-
-    // Solver.
+        ProblemError::Start(what) => err("robot.start", what.clone()),
+        ProblemError::Constraints { .. } => {
+            err(if p.equality.is_empty() { "problem.inequality" } else { "problem.equality" }, e.to_string())
+        }
+        ProblemError::NoTasks => {
+            err("problem", "no tasks: give at least one entry in cost, equality or inequality".into())
+        }
+        ProblemError::Trajectory { key, why } => err(&format!("problem.{key}"), why.clone()),
+        _ => err("problem", e.to_string()),
+    };
+    let check_history = |i: usize, point: &[f64; 3]| {
+        if point.iter().all(|v| v.is_finite()) {
+            Ok(nalgebra::Point3::from(*point))
+        } else {
+            Err(err(&format!("problem.history[{i}]"), "must be finite".into()))
+        }
+    };
     let (plugin, solver) =
         config.solver.build::<SolverPlugin>().map_err(|e| err(&join_path("solver", &e.path), e.message))?;
-    solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
-    Ok(Composed { problem, solver, solver_name: plugin.name.to_string(), config, file: file.to_path_buf() })
+    let solver_name = plugin.name.to_string();
+    let file = file.to_path_buf();
+    match problem_kind(p.kind) {
+        Kind::EndPose(kind) => {
+            refuse_trajectory_keys(&config, &file)?;
+            let mut problem = EndPoseProblem::new(kind, robot, scene, tasks, start, p.dt).map_err(problem_error)?;
+            for (i, point) in p.history.iter().enumerate() {
+                problem.history_mut().log(check_history(i, point)?);
+            }
+            solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
+            Ok(AnyComposed::EndPose(Box::new(Composed { problem, solver, solver_name, config, file })))
+        }
+        Kind::TimeIndexed(kind) => {
+            let n = robot.dof();
+            let settings = TrajectorySettings {
+                steps: p.steps.ok_or_else(|| {
+                    err("problem.steps", format!("{} needs steps: T, the states to solve for", kind.name()))
+                })?,
+                tau: p.tau.unwrap_or(0.05),
+                velocity_weight: p.transition_weight.as_ref().map_or(vec![1.0; n], |w| w.for_joints(n)),
+                acceleration_weight: p.acceleration_weight.as_ref().map_or(vec![0.0; n], |w| w.for_joints(n)),
+                velocity_limits: p.velocity_limits.as_ref().map(|v| v.for_joints(n)),
+            };
+            if settings.steps > MAX_STEPS {
+                return Err(err("problem.steps", format!("{} steps: at most {MAX_STEPS}", settings.steps)));
+            }
+            let mut scene = scene;
+            for (i, point) in p.history.iter().enumerate() {
+                scene.history_mut().log(check_history(i, point)?);
+            }
+            let mut problem =
+                TimeIndexedProblem::new(kind, robot, scene, tasks, start, settings).map_err(problem_error)?;
+            apply_schedules(&mut problem, &config, &origins)?;
+            solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
+            Ok(AnyComposed::TimeIndexed(Box::new(ComposedTrajectory { problem, solver, solver_name, config, file })))
+        }
+    }
+}
+
+/// The most steps a trajectory may have (a 7-joint arm's 70 000 states: some 100 MB of rows).
+pub const MAX_STEPS: usize = 10_000;
+
+/// An end-pose config with a time-indexed key: an error naming the key.
+fn refuse_trajectory_keys(config: &Config, file: &Path) -> Result<(), ConfigError> {
+    let p = &config.problem;
+    let keys = [
+        ("steps", p.steps.is_some()),
+        ("tau", p.tau.is_some()),
+        ("transition_weight", p.transition_weight.is_some()),
+        ("acceleration_weight", p.acceleration_weight.is_some()),
+        ("velocity_limits", p.velocity_limits.is_some()),
+    ];
+    if let Some((key, _)) = keys.iter().find(|(_, given)| *given) {
+        return Err(ConfigError::new(
+            file,
+            format!("problem.{key}"),
+            "only time-indexed types (TimeIndexed, BoundedTimeIndexed, ConstrainedTimeIndexed) take it",
+        ));
+    }
+    for (block, list) in [("cost", &p.cost), ("equality", &p.equality), ("inequality", &p.inequality)] {
+        if let Some(i) = list.iter().position(|entry| !entry.schedule.is_empty()) {
+            return Err(ConfigError::new(
+                file,
+                format!("problem.{block}[{i}].schedule"),
+                "a schedule sets a task per step: only time-indexed types take it",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Applies every task's schedule, in order; errors name the entry (`problem.cost[1].schedule[0].to`).
+fn apply_schedules(
+    problem: &mut TimeIndexedProblem,
+    config: &Config,
+    origins: &[(&Path, String)],
+) -> Result<(), ConfigError> {
+    let p = &config.problem;
+    let steps = problem.steps();
+    let entries = p.cost.iter().map(|e| (e, TaskKind::Cost)).chain(p.equality.iter().map(|e| (e, TaskKind::Equality)));
+    let entries = entries.chain(p.inequality.iter().map(|e| (e, TaskKind::Inequality)));
+    for ((entry, kind), (entry_file, at)) in entries.zip(origins) {
+        let name = entry.task_name();
+        for (k, item) in entry.schedule.iter().enumerate() {
+            let at = format!("{at}.schedule[{k}]");
+            let err = |key: &str, message: String| ConfigError::new(entry_file, join_path(&at, key), message);
+            let picked = schedule_steps(item, steps).map_err(|(key, why)| err(key, why))?;
+            if let Some(rho) = item.rho {
+                if kind != TaskKind::Cost {
+                    return Err(err("rho", "a constraint has no weight; use active: false to leave steps out".into()));
+                }
+                for &t in &picked {
+                    problem
+                        .set_rho_at(name, t, rho)
+                        .map_err(|_| err("rho", format!("must be >= 0 and finite, got {rho}")))?;
+                }
+            }
+            if let Some(goal) = &item.goal {
+                let isometry;
+                let goal = match goal {
+                    GoalConfig::Values(values) => Goal::Values(values),
+                    GoalConfig::Pose(pose) => {
+                        isometry = pose.to_isometry().map_err(|e| err("goal", e))?;
+                        Goal::Pose(&isometry)
+                    }
+                };
+                for &t in &picked {
+                    problem.set_goal_at(name, t, goal).map_err(|e| err("goal", e.to_string()))?;
+                }
+            }
+            if let Some(active) = item.active {
+                for &t in &picked {
+                    problem.set_active_at(name, t, active).map_err(|e| err("active", e.to_string()))?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The steps (`1..=steps`) a schedule entry picks, or the key at fault and why.
+fn schedule_steps(item: &ScheduleEntry, steps: usize) -> Result<Vec<usize>, (&'static str, String)> {
+    let ranged = item.from.is_some() || item.to.is_some();
+    let ways = [item.steps.is_some(), ranged, item.last].iter().filter(|&&w| w).count();
+    if ways != 1 {
+        return Err(("", "pick the steps one way: steps: [..], from/to, or final: true".into()));
+    }
+    let check = |key: &'static str, t: usize| {
+        if (1..=steps).contains(&t) {
+            Ok(t)
+        } else {
+            Err((key, format!("step {t} is outside the trajectory's 1 to {steps}")))
+        }
+    };
+    if let Some(list) = &item.steps {
+        if list.is_empty() {
+            return Err(("steps", "lists no step".into()));
+        }
+        return list.iter().map(|&t| check("steps", t)).collect();
+    }
+    if item.last {
+        return Ok(vec![steps]);
+    }
+    let from = check("from", item.from.unwrap_or(1))?;
+    let to = check("to", item.to.unwrap_or(steps))?;
+    if from > to {
+        return Err(("to", format!("{to} is before from ({from})")));
+    }
+    Ok((from..=to).collect())
 }
 
 /// Checks a task entry that another file (a scenario) adds to a problem: its map exists and

@@ -11,6 +11,9 @@
 //!   - {name: table, shape: {box: {size: [1, 1, 0.1]}}, pose: {position: [0.6, 0, 0.3]}}
 //! problem:
 //!   type: EndPose                        # UnconstrainedEndPose | BoundedEndPose | EndPose
+//!                                        # | TimeIndexed | BoundedTimeIndexed | ConstrainedTimeIndexed
+//!   # time-indexed only: steps (T), tau, transition_weight, acceleration_weight, velocity_limits,
+//!   # and per task a schedule: [{final: true, rho: 1e3}, {from: 1, to: 10, goal: [..]}, ...]
 //!   cost:
 //!     - {map: EffFrame, name: reach, rho: 1.0, goal: {position: [..], quaternion: [..]}, params: {frame: lwr_grasp_frame}}
 //!   equality: []
@@ -200,6 +203,62 @@ pub enum ProblemType {
     BoundedEndPose,
     /// Cost terms, equality and inequality constraints, joint limits.
     EndPose,
+    /// A trajectory of `steps` states: cost terms per step and the transition cost; no bounds.
+    TimeIndexed,
+    /// ... within the joint limits at every step.
+    BoundedTimeIndexed,
+    /// ... with equality and inequality tasks per step and joint velocity limits.
+    ConstrainedTimeIndexed,
+}
+
+impl ProblemType {
+    /// Whether the type is a trajectory (time-indexed) problem.
+    pub fn is_time_indexed(self) -> bool {
+        matches!(self, ProblemType::TimeIndexed | ProblemType::BoundedTimeIndexed | ProblemType::ConstrainedTimeIndexed)
+    }
+}
+
+/// One weight for every joint, or one per joint.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged, expecting = "a number, or a list of one number per controlled joint")]
+pub enum PerJoint {
+    All(f64),
+    Each(Vec<f64>),
+}
+
+impl PerJoint {
+    /// The values for `n` joints (a list is taken as it is: its length is checked later).
+    pub fn for_joints(&self, n: usize) -> Vec<f64> {
+        match self {
+            PerJoint::All(v) => vec![*v; n],
+            PerJoint::Each(values) => values.clone(),
+        }
+    }
+}
+
+/// One entry of a time-indexed task's schedule: the steps it picks (`steps: [..]`, `from`/`to`,
+/// `final`: 1 to `T`, the step that solves `x_t`) and what it sets there. Entries apply in order
+/// over the task's own `rho` and `goal`, which hold at every step.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScheduleEntry {
+    #[serde(default)]
+    pub steps: Option<Vec<usize>>,
+    #[serde(default)]
+    pub from: Option<usize>,
+    #[serde(default)]
+    pub to: Option<usize>,
+    /// The last step alone.
+    #[serde(default, rename = "final")]
+    pub last: bool,
+    /// The cost weight at these steps (0 leaves them out).
+    #[serde(default)]
+    pub rho: Option<f64>,
+    #[serde(default)]
+    pub goal: Option<GoalConfig>,
+    /// Whether the task holds at these steps (a constraint's rows are left out where not).
+    #[serde(default)]
+    pub active: Option<bool>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -219,6 +278,22 @@ pub struct ProblemConfig {
     /// Points already in the environment history `e_{0:t}` (world, m), e.g. sprayed points.
     #[serde(default)]
     pub history: Vec<[f64; 3]>,
+    /// Time-indexed types: `T`, the states solved for after the fixed start.
+    #[serde(default)]
+    pub steps: Option<usize>,
+    /// Time-indexed types: seconds between steps (default 0.05).
+    #[serde(default)]
+    pub tau: Option<f64>,
+    /// Time-indexed types: `W`'s diagonal in `(x_t - x_{t-1})^T W (x_t - x_{t-1}) / tau^2`
+    /// (default 1 for every joint).
+    #[serde(default)]
+    pub transition_weight: Option<PerJoint>,
+    /// Time-indexed types: the weight of `|x_{t+1} - 2 x_t + x_{t-1}|^2 / tau^4` (default 0).
+    #[serde(default)]
+    pub acceleration_weight: Option<PerJoint>,
+    /// ConstrainedTimeIndexed: joint speed limits, rad/s (or m/s), as linear rows.
+    #[serde(default)]
+    pub velocity_limits: Option<PerJoint>,
 }
 
 fn default_dt() -> f64 {
@@ -241,6 +316,9 @@ pub struct TaskConfig {
     /// The map's own parameters.
     #[serde(default)]
     pub params: serde_yaml_ng::Value,
+    /// Time-indexed problems: the task's weight, goal and activity per step.
+    #[serde(default)]
+    pub schedule: Vec<ScheduleEntry>,
     /// Set when another file (a scenario, a benchmark) adds this entry to a problem: errors
     /// about it then name that file and key, not the problem file.
     #[serde(skip)]

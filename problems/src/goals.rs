@@ -7,6 +7,7 @@ use oxotica_core::Goal;
 
 use crate::config::{ConfigError, GoalConfig};
 use crate::end_pose::EndPoseProblem;
+use crate::task_stack::ProblemError;
 
 /// One goal set: task names and their goals, in file order.
 pub type GoalSet = Vec<(String, GoalConfig)>;
@@ -45,11 +46,22 @@ pub fn apply_goal_set(
     file: &Path,
     index: usize,
 ) -> Result<(), ConfigError> {
+    apply_goal_set_with(set, file, index, |task, goal| problem.set_goal(task, goal))
+}
+
+/// Sets every goal of `set` through `set_goal` (any problem's: a trajectory's sets each goal
+/// at every step).
+pub fn apply_goal_set_with(
+    set: &GoalSet,
+    file: &Path,
+    index: usize,
+    mut set_goal: impl FnMut(&str, Goal<'_>) -> Result<(), ProblemError>,
+) -> Result<(), ConfigError> {
     for (task, goal) in set {
         let err = |message: String| ConfigError::new(file, format!("[{index}].{task}"), message);
         let result = match goal {
-            GoalConfig::Values(values) => problem.set_goal(task, Goal::Values(values)),
-            GoalConfig::Pose(pose) => problem.set_goal(task, Goal::Pose(&pose.to_isometry().map_err(err)?)),
+            GoalConfig::Values(values) => set_goal(task, Goal::Values(values)),
+            GoalConfig::Pose(pose) => set_goal(task, Goal::Pose(&pose.to_isometry().map_err(err)?)),
         };
         result.map_err(|e| err(e.to_string()))?;
     }

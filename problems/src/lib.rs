@@ -14,7 +14,7 @@ pub mod runtime_maps;
 pub mod task_stack;
 pub mod time_indexed;
 
-pub use compose::{Composed, check_task, compose, load};
+pub use compose::{AnyComposed, Composed, ComposedTrajectory, check_task, compose, compose_any, load, load_any};
 pub use config::{Config, ConfigError, PluginConfig, ProblemType};
 pub use end_pose::{EndPoseKind, EndPoseProblem};
 pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskStack};

@@ -106,7 +106,7 @@ pub enum ProblemError {
     Constraints { kind: &'static str },
     #[error("no tasks: give at least one cost, equality or inequality task")]
     NoTasks,
-    #[error("task '{task}': step {step} is past the trajectory's last ({} steps, numbered from 0)", steps)]
+    #[error("task '{task}': there is no step {step}; the trajectory's steps are 1 to {steps}")]
     Step { task: String, step: usize, steps: usize },
     /// A bad trajectory setting (`steps`, `tau`, the transition weights, velocity limits).
     #[error("{key}: {why}")]

@@ -120,13 +120,7 @@ impl SparseBlock {
         for c in 0..columns {
             column_starts[c + 1] += column_starts[c];
         }
-        SparseBlock {
-            values: vec![0.0; rows],
-            column_starts,
-            row_indices,
-            jacobian: vec![0.0; entries.len()],
-            slot,
-        }
+        SparseBlock { values: vec![0.0; rows], column_starts, row_indices, jacobian: vec![0.0; entries.len()], slot }
     }
 
     fn view(&self) -> CscView<'_> {
@@ -189,11 +183,7 @@ impl TimeIndexedProblem {
         let steps = settings.steps;
         let schedules = tasks
             .iter()
-            .map(|task| Schedule {
-                rho: vec![task.rho(); steps],
-                active: vec![true; steps],
-                goals: vec![None; steps],
-            })
+            .map(|task| Schedule { rho: vec![task.rho(); steps], active: vec![true; steps], goals: vec![None; steps] })
             .collect();
         let tasks = tasks.into_iter().map(|task| task.with_rho(1.0)).collect();
         let mut kinematics = Kinematics::new(robot);
@@ -270,18 +260,19 @@ impl TimeIndexedProblem {
 
     /// Sets a task's goal at every step.
     pub fn set_goal(&mut self, name: &str, goal: Goal<'_>) -> Result<(), ProblemError> {
-        for step in 0..self.settings.steps {
+        for step in 1..=self.settings.steps {
             self.set_goal_at(name, step, goal)?;
         }
         Ok(())
     }
 
-    /// Sets a task's goal at one step (0-based: step 0 is `x_1`), checked against its map.
+    /// Sets a task's goal at step `step` (`1..=T`: the step that solves `x_step`), checked
+    /// against its map.
     pub fn set_goal_at(&mut self, name: &str, step: usize, goal: Goal<'_>) -> Result<(), ProblemError> {
         let id = self.stack.task_id(name)?;
-        self.check_step(name, step)?;
+        let index = self.step_index(name, step)?;
         self.stack.set_goal_of(id, goal)?;
-        self.schedules[id.index()].goals[step] = Some(match goal {
+        self.schedules[id.index()].goals[index] = Some(match goal {
             Goal::Values(values) => StepGoal::Values(values.to_vec()),
             Goal::Pose(pose) => StepGoal::Pose(*pose),
         });
@@ -290,7 +281,7 @@ impl TimeIndexedProblem {
 
     /// Sets a cost task's weight at every step.
     pub fn set_rho(&mut self, name: &str, rho: f64) -> Result<(), ProblemError> {
-        for step in 0..self.settings.steps {
+        for step in 1..=self.settings.steps {
             self.set_rho_at(name, step, rho)?;
         }
         Ok(())
@@ -299,11 +290,11 @@ impl TimeIndexedProblem {
     /// Sets a cost task's weight at one step; 0 leaves the step out.
     pub fn set_rho_at(&mut self, name: &str, step: usize, rho: f64) -> Result<(), ProblemError> {
         let id = self.stack.task_id(name)?;
-        self.check_step(name, step)?;
+        let index = self.step_index(name, step)?;
         if !(rho.is_finite() && rho >= 0.0) {
             return Err(ProblemError::Weight { task: name.into(), index: None, rho });
         }
-        self.schedules[id.index()].rho[step] = rho;
+        self.schedules[id.index()].rho[index] = rho;
         Ok(())
     }
 
@@ -311,22 +302,24 @@ impl TimeIndexedProblem {
     /// cost task's weight is 0 there).
     pub fn set_active_at(&mut self, name: &str, step: usize, active: bool) -> Result<(), ProblemError> {
         let id = self.stack.task_id(name)?;
-        self.check_step(name, step)?;
-        self.schedules[id.index()].active[step] = active;
+        let index = self.step_index(name, step)?;
+        self.schedules[id.index()].active[index] = active;
         Ok(())
     }
 
-    /// A task's weight at a step (0 where it is inactive).
+    /// A task's weight at step `step` (`1..=T`; 0 where it is inactive).
     pub fn rho_at(&self, id: TaskId, step: usize) -> f64 {
         let schedule = &self.schedules[id.index()];
-        if schedule.active[step] { schedule.rho[step] } else { 0.0 }
+        let index = step - 1;
+        if schedule.active[index] { schedule.rho[index] } else { 0.0 }
     }
 
-    fn check_step(&self, name: &str, step: usize) -> Result<(), ProblemError> {
-        if step >= self.settings.steps {
+    /// The schedule index of step `step` (`1..=T`).
+    fn step_index(&self, name: &str, step: usize) -> Result<usize, ProblemError> {
+        if step == 0 || step > self.settings.steps {
             return Err(ProblemError::Step { task: name.into(), step, steps: self.settings.steps });
         }
-        Ok(())
+        Ok(step - 1)
     }
 
     /// Step `t`'s state in a trajectory (`t = 0` the start `x_0`, `1..=T` the solved ones).
@@ -524,8 +517,7 @@ impl TimeIndexedProblem {
             let inequality = &mut self.blocks[TaskKind::Inequality as usize];
             for (side, sign) in [1.0, -1.0].into_iter().enumerate() {
                 for j in 0..n {
-                    inequality.values[offsets[2] + side * n + j] =
-                        sign * (current[j] - previous[j]) - limits[j] * tau;
+                    inequality.values[offsets[2] + side * n + j] = sign * (current[j] - previous[j]) - limits[j] * tau;
                     if jacobians {
                         inequality.jacobian[inequality.slot[cursors[2]]] = sign;
                         cursors[2] += 1;
@@ -552,6 +544,41 @@ impl TimeIndexedProblem {
             / self.settings.tau
     }
 
+    /// The largest task inequality value at one state `x` (the collision rows, say: positive
+    /// where they are violated), every task active; for checking a trajectory between its
+    /// steps. `-inf` without inequality tasks.
+    pub fn task_inequality_at(&mut self, x: &[f64]) -> Result<f64, EvaluationError> {
+        self.kinematics.update(x)?;
+        let ctx = EvalContext {
+            x,
+            kinematics: &self.kinematics,
+            scene: &self.scene,
+            recent: &self.recent,
+            dt: self.settings.tau,
+        };
+        self.stack.evaluate(&ctx, false)?;
+        Ok(self.stack.values(TaskKind::Inequality).iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v)))
+    }
+
+    /// The largest task inequality value over the trajectory sampled `per_step` times per step
+    /// (linear between the steps, from the start): a collision check finer than the steps.
+    pub fn worst_between_steps(&mut self, trajectory: &[f64], per_step: usize) -> Result<f64, EvaluationError> {
+        let n = self.joints();
+        let mut state = vec![0.0; n];
+        let mut worst = f64::NEG_INFINITY;
+        for t in 1..=self.settings.steps {
+            for k in 1..=per_step {
+                let f = k as f64 / per_step as f64;
+                let (a, b) = (self.state(trajectory, t - 1), self.state(trajectory, t));
+                for j in 0..n {
+                    state[j] = a[j] + f * (b[j] - a[j]);
+                }
+                worst = worst.max(self.task_inequality_at(&state)?);
+            }
+        }
+        Ok(worst)
+    }
+
     /// Dense copies of the three Jacobians (tests, the Jacobian suite): `rows x T n`.
     pub fn dense_jacobians(&self) -> [DMatrix<f64>; 3] {
         self.blocks.each_ref().map(|block| {
@@ -570,8 +597,7 @@ fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Re
     if !(s.tau.is_finite() && s.tau > 0.0) {
         return bad("tau", format!("must be a positive time step in seconds, got {}", s.tau));
     }
-    for (key, weights) in [("transition_weight", &s.velocity_weight), ("acceleration_weight", &s.acceleration_weight)]
-    {
+    for (key, weights) in [("transition_weight", &s.velocity_weight), ("acceleration_weight", &s.acceleration_weight)] {
         if weights.len() != n {
             return bad(key, format!("{} weights for {n} joints", weights.len()));
         }
@@ -581,7 +607,10 @@ fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Re
     }
     if let Some(limits) = &s.velocity_limits {
         if kind != TimeIndexedKind::Constrained {
-            return bad("velocity_limits", format!("are linear rows: {} takes none; use ConstrainedTimeIndexed", kind.name()));
+            return bad(
+                "velocity_limits",
+                format!("are linear rows: {} takes none; use ConstrainedTimeIndexed", kind.name()),
+            );
         }
         if limits.len() != n {
             return bad("velocity_limits", format!("{} limits for {n} joints", limits.len()));
@@ -638,7 +667,9 @@ impl Problem for TimeIndexedProblem {
                 }
                 other => other,
             })?;
-            let rows = StepRows { tasks: [TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality].map(|k| self.stack.values(k).len()) };
+            let rows = StepRows {
+                tasks: [TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality].map(|k| self.stack.values(k).len()),
+            };
             if rows != self.rows {
                 if s > 0 {
                     // A map's row count changed within one trajectory: rebuild and start over.

@@ -15,7 +15,6 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use serde::Serialize;
 
-use oxotica::solvers::Problem;
 use oxotica::{Kinematics, Robot};
 use oxotica_experiments::spray::SprayFixture;
 

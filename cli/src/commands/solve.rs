@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use serde::Serialize;
 
-use oxotica::problems::goals::{GoalSet, apply_goal_set, parse_goal_sets};
-use oxotica::problems::{Composed, Config, TaskKind};
+use oxotica::problems::goals::{GoalSet, apply_goal_set, apply_goal_set_with, parse_goal_sets};
+use oxotica::problems::{AnyComposed, Composed, ComposedTrajectory, Config, TaskKind, TimeIndexedProblem};
 use oxotica::solvers::{Problem, SolveResult};
 use oxotica_experiments::ik::succeeded;
 use oxotica_experiments::stats::median;
@@ -33,6 +33,10 @@ pub struct SolveArgs {
     /// beside it, `.html`) for the viewer.
     #[arg(long, value_name = "FILE.json")]
     pub run_file: Option<PathBuf>,
+    /// A time-indexed problem: write its trajectory as CSV (`step,time_s,<joint>...`, the start
+    /// state first).
+    #[arg(long, value_name = "FILE.csv")]
+    pub trajectory: Option<PathBuf>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -44,9 +48,18 @@ pub struct CheckArgs {
     pub package_paths: Vec<PathBuf>,
 }
 
-/// Loads a config, with the solver swapped when asked and `package_paths` (relative to the
-/// working folder) searched first.
+/// Loads an end-pose config, with the solver swapped when asked and `package_paths` (relative
+/// to the working folder) searched first.
 pub fn compose(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -> Result<Composed> {
+    Ok(oxotica::problems::compose(parsed_config(config, solver, package_paths)?, config)?)
+}
+
+/// Loads a config of any problem type, as [`compose`] does.
+pub fn compose_any(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -> Result<AnyComposed> {
+    Ok(oxotica::problems::compose_any(parsed_config(config, solver, package_paths)?, config)?)
+}
+
+fn parsed_config(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -> Result<Config> {
     let mut parsed = Config::from_file(config)?;
     if let Some(name) = solver {
         parsed = parsed.with_solver(name);
@@ -54,7 +67,7 @@ pub fn compose(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -
     let here = std::env::current_dir().context("cannot read the working folder")?;
     let given = package_paths.iter().map(|p| here.join(p));
     parsed.robot.package_paths = given.chain(parsed.robot.package_paths).collect();
-    Ok(oxotica::problems::compose(parsed, config)?)
+    Ok(parsed)
 }
 
 /// The report of `oxotica solve`.
@@ -64,6 +77,22 @@ pub struct SolveReport {
     pub solver: String,
     pub solves: Vec<SolveResult>,
     pub summary: Summary,
+    /// A time-indexed problem's trajectories, one per solve.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub trajectories: Vec<TrajectorySummary>,
+}
+
+/// What a solved trajectory looks like.
+#[derive(Debug, Serialize)]
+pub struct TrajectorySummary {
+    pub problem: &'static str,
+    pub steps: usize,
+    pub tau: f64,
+    pub joints: usize,
+    /// The last state `x_T`.
+    pub last: Vec<f64>,
+    /// The largest joint speed between consecutive steps, rad/s.
+    pub peak_speed: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -76,15 +105,18 @@ pub struct Summary {
 }
 
 pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
-    let mut composed = compose(&args.config, args.solver.as_deref(), &args.package_paths)?;
-    let (goals_file, goal_sets) = match &args.goals {
-        None => (Path::new("--goals"), vec![GoalSet::new()]),
-        Some(path) => {
-            let text = oxotica::model::files::read_text(path)
-                .with_context(|| format!("cannot read --goals '{}'", path.display()))?;
-            (path.as_path(), parse_goal_sets(&text, path)?)
-        }
+    let mut composed = match compose_any(&args.config, args.solver.as_deref(), &args.package_paths)? {
+        AnyComposed::EndPose(composed) => *composed,
+        AnyComposed::TimeIndexed(composed) => return solve_trajectory(args, *composed),
     };
+    if let Some(path) = &args.trajectory {
+        anyhow::bail!(
+            "--trajectory {}: {} is an end-pose problem; only time-indexed ones have a trajectory",
+            path.display(),
+            args.config.display()
+        );
+    }
+    let (goals_file, goal_sets) = read_goal_sets(args)?;
     let start = composed.problem.start().to_vec();
     let mut solves = Vec::with_capacity(goal_sets.len());
     for (i, set) in goal_sets.iter().enumerate() {
@@ -95,7 +127,110 @@ pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
         write_run_file(path, &args.config, &composed, &start, &solves)?;
     }
     let summary = summarise(&solves);
-    Ok(SolveReport { config: args.config.display().to_string(), solver: composed.solver_name.clone(), solves, summary })
+    Ok(SolveReport {
+        config: args.config.display().to_string(),
+        solver: composed.solver_name.clone(),
+        solves,
+        summary,
+        trajectories: Vec::new(),
+    })
+}
+
+/// The goal sets of `--goals` (one empty set without it) and the file they came from.
+fn read_goal_sets(args: &SolveArgs) -> Result<(&Path, Vec<GoalSet>)> {
+    Ok(match &args.goals {
+        None => (Path::new("--goals"), vec![GoalSet::new()]),
+        Some(path) => {
+            let text = oxotica::model::files::read_text(path)
+                .with_context(|| format!("cannot read --goals '{}'", path.display()))?;
+            (path.as_path(), parse_goal_sets(&text, path)?)
+        }
+    })
+}
+
+/// `solve` for a time-indexed problem: each goal set (a goal for every step) solved from the
+/// start held at every step; the last trajectory written to `--trajectory` and the run file.
+fn solve_trajectory(args: &SolveArgs, mut composed: ComposedTrajectory) -> Result<SolveReport> {
+    let (goals_file, goal_sets) = read_goal_sets(args)?;
+    let problem = &mut composed.problem;
+    let start = problem.hold_start();
+    let mut solves = Vec::with_capacity(goal_sets.len());
+    let mut trajectories = Vec::with_capacity(goal_sets.len());
+    for (i, set) in goal_sets.iter().enumerate() {
+        apply_goal_set_with(set, goals_file, i, |task, goal| problem.set_goal(task, goal))?;
+        let result = composed.solver.solve(problem, &start);
+        trajectories.push(TrajectorySummary {
+            problem: problem.kind().name(),
+            steps: problem.steps(),
+            tau: problem.tau(),
+            joints: problem.joints(),
+            last: problem.state(&result.x, problem.steps()).to_vec(),
+            peak_speed: problem.peak_speed(&result.x),
+        });
+        solves.push(result);
+    }
+    let last = &solves.last().expect("at least one goal set").x;
+    if let Some(path) = &args.trajectory {
+        std::fs::write(path, trajectory_csv(problem, last))
+            .with_context(|| format!("cannot write --trajectory '{}'", path.display()))?;
+    }
+    if let Some(path) = &args.run_file {
+        write_trajectory_run_file(path, &args.config, &composed, last)?;
+    }
+    let summary = summarise(&solves);
+    Ok(SolveReport {
+        config: args.config.display().to_string(),
+        solver: composed.solver_name.clone(),
+        solves,
+        summary,
+        trajectories,
+    })
+}
+
+/// The trajectory as CSV: a header `step,time_s,<joint names>`, then `x_0` (the start) to `x_T`.
+pub fn trajectory_csv(problem: &TimeIndexedProblem, trajectory: &[f64]) -> String {
+    let robot = problem.kinematics().robot();
+    let mut out = format!("step,time_s,{}\n", robot.controlled_joint_names().join(","));
+    for t in 0..=problem.steps() {
+        let values: Vec<String> = problem.state(trajectory, t).iter().map(|v| format!("{v:.9}")).collect();
+        out += &format!("{t},{:.6},{}\n", t as f64 * problem.tau(), values.join(","));
+    }
+    out
+}
+
+/// A run file with one cycle per step of the trajectory, replayed at its own rate.
+fn write_trajectory_run_file(
+    path: &Path,
+    config: &Path,
+    composed: &ComposedTrajectory,
+    trajectory: &[f64],
+) -> Result<()> {
+    use oxotica_experiments::run_file::{RunFile, RunView};
+    let problem = &composed.problem;
+    let title = format!("trajectory: {}", config.display());
+    let rate = 1.0 / problem.tau();
+    let mut run = RunFile::new("solve", &title, rate, problem.kinematics().robot(), problem.scene());
+    let cycles = (0..=problem.steps())
+        .map(|t| run_cycle(t, problem.state(trajectory, t), format!("step {t} of {}", problem.steps()), 0.0))
+        .collect();
+    run.runs.push(RunView { name: composed.solver_name.clone(), cycles, metrics: serde_json::Value::Null });
+    oxotica_viewer::page::write_run_file(&run, path)?;
+    Ok(())
+}
+
+/// One run-file cycle showing state `x`.
+fn run_cycle(t: usize, x: &[f64], event: String, seconds: f64) -> oxotica_experiments::run_file::CycleView {
+    use oxotica_experiments::run_file::{CycleView, round6};
+    CycleView {
+        t,
+        x: x.iter().copied().map(round6).collect(),
+        human: None,
+        target: None,
+        reached: None,
+        moved: Vec::new(),
+        events: vec![event],
+        cycle_us: round6(seconds * 1e6),
+    }
 }
 
 /// The start state, then each solve's result, one cycle each (replayed at two a second).
@@ -106,20 +241,11 @@ fn write_run_file(
     start: &[f64],
     solves: &[SolveResult],
 ) -> Result<()> {
-    use oxotica_experiments::run_file::{CycleView, RunFile, RunView, round6};
+    use oxotica_experiments::run_file::{RunFile, RunView};
     let problem = &composed.problem;
     let title = format!("solve: {}", config.display());
     let mut run = RunFile::new("solve", &title, 2.0, problem.kinematics().robot(), problem.scene());
-    let cycle = |t: usize, x: &[f64], event: String, seconds: f64| CycleView {
-        t,
-        x: x.iter().copied().map(round6).collect(),
-        human: None,
-        target: None,
-        reached: None,
-        moved: Vec::new(),
-        events: vec![event],
-        cycle_us: round6(seconds * 1e6),
-    };
+    let cycle = run_cycle;
     let mut cycles = vec![cycle(0, start, "start state".into(), 0.0)];
     for (i, s) in solves.iter().enumerate() {
         let event = format!("goal set {i}: {:?} after {} iterations ({})", s.status, s.iterations, s.reason);
@@ -143,7 +269,25 @@ fn summarise(solves: &[SolveResult]) -> Summary {
 
 pub fn solve_text(report: &SolveReport) -> String {
     let mut out = format!("{} with {}\n", report.config, report.solver);
-    for (i, s) in report.solves.iter().enumerate() {
+    for (i, (s, t)) in report.solves.iter().zip(&report.trajectories).enumerate() {
+        out += &format!(
+            "solve {i}: {:?} ({}) after {} iterations, cost {:.3e}, max violation {:.2e}, set-up {:.1} us, solve {:.1} us\n    {}: {} steps of {} joints, tau {} s; peak joint speed {:.3} rad/s\n    x_T = [{}]\n",
+            s.status,
+            s.reason,
+            s.iterations,
+            s.cost,
+            s.max_violation,
+            s.setup_time.as_secs_f64() * 1e6,
+            s.solve_time.as_secs_f64() * 1e6,
+            t.problem,
+            t.steps,
+            t.joints,
+            t.tau,
+            t.peak_speed,
+            t.last.iter().map(|v| format!("{v:.5}")).collect::<Vec<_>>().join(", ")
+        );
+    }
+    for (i, s) in report.solves.iter().enumerate().skip(report.trajectories.len()) {
         out += &format!(
             "solve {i}: {:?} ({}) after {} iterations, cost {:.3e}, max violation {:.2e}, set-up {:.1} us, solve {:.1} us\n    x = [{}]\n",
             s.status,

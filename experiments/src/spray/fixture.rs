@@ -32,6 +32,7 @@ impl SprayFixture {
             rho: None,
             goal: None,
             params: serde_yaml_ng::from_str("{frame: lwr_spray_nozzle, radius: 0.05}")?,
+            schedule: Vec::new(),
             origin: None,
         });
         let mut problem = oxotica_problems::compose(parsed, config)?.problem;

@@ -1,0 +1,165 @@
+//! `oxotica bench trajectory`: time-indexed solves over T = 25 .. 200 steps, with the config's
+//! constraints (collision inequalities, velocity limits: ClarabelSqp) and without them (the
+//! same costs, BoundedTimeIndexed: LevenbergMarquardt), and how the time grows with T (the
+//! slope of log time against log T, least squares).
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Result, bail};
+use serde::Serialize;
+
+use oxotica::problems::{AnyComposed, Config, ProblemType, compose_any};
+use oxotica::solvers::{Problem, Status};
+use oxotica_experiments::stats::median;
+
+#[derive(Debug, clap::Args)]
+pub struct TrajectoryBenchArgs {
+    /// A time-indexed problem (default: the bundled reach between the grasping posts).
+    #[arg(default_value = "configs/problems/lwr_posts_trajectory.yaml")]
+    pub config: PathBuf,
+    /// Trajectory lengths T to time.
+    #[arg(long, value_delimiter = ',', default_values_t = [25, 50, 100, 200])]
+    pub steps: Vec<usize>,
+    /// Solves per T (the median is reported).
+    #[arg(long, default_value_t = 5, value_parser = crate::commands::count::<1, 1000>)]
+    pub reps: usize,
+    /// Samples per step of the collision check between the steps.
+    #[arg(long, default_value_t = 10, value_parser = crate::commands::count::<1, 1000>)]
+    pub check_resolution: usize,
+}
+
+/// One T of one variant.
+#[derive(Debug, Serialize)]
+pub struct TrajectoryRow {
+    pub variant: &'static str,
+    pub steps: usize,
+    pub variables: usize,
+    pub solver: String,
+    pub status: Status,
+    pub iterations: usize,
+    pub cost: f64,
+    pub max_violation: f64,
+    /// Median over the reps, ms.
+    pub median_solve_ms: f64,
+    /// One evaluation of every row and the sparse Jacobians, ms.
+    pub evaluation_ms: f64,
+    /// The largest task inequality value between the steps (`check_resolution` samples per
+    /// step); <= 0 is collision-free.
+    pub worst_between_steps: Option<f64>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct TrajectoryBenchReport {
+    pub config: String,
+    pub rows: Vec<TrajectoryRow>,
+    /// Slope of log(median solve time) against log(T), per variant.
+    pub slopes: Vec<(&'static str, f64)>,
+}
+
+pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
+    let base = Config::from_file(&args.config)?;
+    if !base.problem.kind.is_time_indexed() {
+        bail!("{}: problem.type must be a time-indexed type", args.config.display());
+    }
+    let mut rows = Vec::new();
+    for variant in ["constrained", "unconstrained"] {
+        for &steps in &args.steps {
+            let mut config = base.clone();
+            config.problem.steps = Some(steps);
+            if variant == "unconstrained" {
+                config.problem.kind = ProblemType::BoundedTimeIndexed;
+                config.problem.inequality.clear();
+                config.problem.equality.clear();
+                config.problem.velocity_limits = None;
+                config = config.with_solver("LevenbergMarquardt");
+            }
+            let AnyComposed::TimeIndexed(mut composed) = compose_any(config, &args.config)? else {
+                bail!("not a time-indexed problem");
+            };
+            let problem = &mut composed.problem;
+            let start = problem.hold_start();
+            let mut times = Vec::with_capacity(args.reps);
+            let mut last = None;
+            for _ in 0..args.reps {
+                let result = composed.solver.solve(problem, &start);
+                times.push(result.solve_time.as_secs_f64() * 1e3);
+                last = Some(result);
+            }
+            let result = last.expect("reps >= 1");
+            let mut evaluations = Vec::new();
+            for _ in 0..20 {
+                let clock = Instant::now();
+                problem.evaluate(&result.x, true)?;
+                evaluations.push(clock.elapsed().as_secs_f64() * 1e3);
+            }
+            let worst = if variant == "constrained" {
+                Some(problem.worst_between_steps(&result.x, args.check_resolution)?)
+            } else {
+                None
+            };
+            rows.push(TrajectoryRow {
+                variant,
+                steps,
+                variables: problem.dof(),
+                solver: composed.solver_name.clone(),
+                status: result.status,
+                iterations: result.iterations,
+                cost: result.cost,
+                max_violation: result.max_violation,
+                median_solve_ms: median(&mut times),
+                evaluation_ms: median(&mut evaluations),
+                worst_between_steps: worst,
+            });
+        }
+    }
+    let slopes = ["constrained", "unconstrained"]
+        .into_iter()
+        .map(|variant| {
+            let points: Vec<(f64, f64)> = rows
+                .iter()
+                .filter(|r| r.variant == variant)
+                .map(|r| ((r.steps as f64).ln(), r.median_solve_ms.ln()))
+                .collect();
+            (variant, slope(&points))
+        })
+        .collect();
+    Ok(TrajectoryBenchReport { config: args.config.display().to_string(), rows, slopes })
+}
+
+/// The least-squares slope of `y` against `x`.
+fn slope(points: &[(f64, f64)]) -> f64 {
+    let n = points.len() as f64;
+    let (mx, my) = (points.iter().map(|p| p.0).sum::<f64>() / n, points.iter().map(|p| p.1).sum::<f64>() / n);
+    let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = points.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    if sxx > 0.0 { sxy / sxx } else { f64::NAN }
+}
+
+pub fn text(report: &TrajectoryBenchReport) -> String {
+    let mut out = format!("{}\n", report.config);
+    out += &format!(
+        "{:<14} {:>5} {:>6} {:<20} {:<15} {:>6} {:>10} {:>10} {:>10} {:>8} {:>11}\n",
+        "variant", "T", "vars", "solver", "status", "iters", "cost", "violation", "solve ms", "eval ms", "worst 10x"
+    );
+    for r in &report.rows {
+        out += &format!(
+            "{:<14} {:>5} {:>6} {:<20} {:<15} {:>6} {:>10.3e} {:>10.2e} {:>10.2} {:>8.3} {:>11}\n",
+            r.variant,
+            r.steps,
+            r.variables,
+            r.solver,
+            format!("{:?}", r.status),
+            r.iterations,
+            r.cost,
+            r.max_violation,
+            r.median_solve_ms,
+            r.evaluation_ms,
+            r.worst_between_steps.map_or("-".into(), |w| format!("{w:.4}"))
+        );
+    }
+    for (variant, slope) in &report.slopes {
+        out += &format!("{variant}: log-log slope of solve time against T {slope:.2}\n");
+    }
+    out
+}
