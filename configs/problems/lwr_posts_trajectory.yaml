@@ -1,8 +1,9 @@
 # The LWR reaching between the grasping scene's posts as one trajectory: T = 50 steps of 40 ms
-# from the grasping start posture to a point low between post_a and post_b, the gripper
-# pointing down at the end. Every step keeps the forearm, wrist and gripper 2 cm from the
-# posts and the table (CollisionDistance inequalities, 50 x 24 rows) and every joint under
+# from the grasping start posture to a point between post_a and post_b, the gripper pointing
+# down at the end. Every step keeps the forearm, wrist and gripper shapes 2 cm from the posts
+# and the table (CollisionDistance inequalities: 28 rows a step) and every joint under
 # 1.5 rad/s (velocity limits: linear rows); the transition cost keeps the motion short.
+# Without the inequalities the same motion passes 3 mm from post_a (`oxotica bench trajectory`).
 robot:
   urdf: ../robots/kuka_lwr.urdf
   start: [0.0, -0.3, 0.0, 1.2, 0.0, -1.6, 0.0]
@@ -21,7 +22,7 @@ problem:
     - map: EffPos
       name: reach
       rho: 0.0
-      goal: [0.32, 0.15, 0.30]
+      goal: [0.34, 0.16, 0.36]
       params: {frame: lwr_grasp_frame}
       schedule:
         - {final: true, rho: 100.0}
@@ -41,3 +42,4 @@ problem:
 solver:
   type: ClarabelSqp
   params: {max_iterations: 100}
+# AugmentedLagrangian (LM on the banded normal equations) reaches the same optimum here too.

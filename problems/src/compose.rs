@@ -303,7 +303,22 @@ fn apply_schedules(
                         .map_err(|_| err("rho", format!("must be >= 0 and finite, got {rho}")))?;
                 }
             }
-            if let Some(goal) = &item.goal {
+            if let Some(end) = &item.goal_to {
+                let Some(GoalConfig::Values(begin)) = &item.goal else {
+                    return Err(err("goal_to", "needs goal: a list of numbers to move from".into()));
+                };
+                if begin.len() != end.len() {
+                    return Err(err("goal_to", format!("{} values; goal has {}", end.len(), begin.len())));
+                }
+                let mut goal = begin.clone();
+                for (k, &t) in picked.iter().enumerate() {
+                    let f = if picked.len() > 1 { k as f64 / (picked.len() - 1) as f64 } else { 1.0 };
+                    for (g, (a, b)) in goal.iter_mut().zip(begin.iter().zip(end)) {
+                        *g = a + f * (b - a);
+                    }
+                    problem.set_goal_at(name, t, Goal::Values(&goal)).map_err(|e| err("goal_to", e.to_string()))?;
+                }
+            } else if let Some(goal) = &item.goal {
                 let isometry;
                 let goal = match goal {
                     GoalConfig::Values(values) => Goal::Values(values),

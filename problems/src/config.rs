@@ -256,6 +256,10 @@ pub struct ScheduleEntry {
     pub rho: Option<f64>,
     #[serde(default)]
     pub goal: Option<GoalConfig>,
+    /// With `goal` a list of numbers: the goal at the last picked step, reached linearly from
+    /// `goal` at the first (a stroke along a wall, say).
+    #[serde(default)]
+    pub goal_to: Option<Vec<f64>>,
     /// Whether the task holds at these steps (a constraint's rows are left out where not).
     #[serde(default)]
     pub active: Option<bool>,

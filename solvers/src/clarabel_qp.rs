@@ -17,15 +17,40 @@ pub struct ClarabelQp {
     q: Vec<f64>,
     a_values: Vec<f64>,
     b: Vec<f64>,
+    /// A sparse problem's inequality rows in A (the others screened out); empty when dense.
+    keep: Vec<bool>,
 }
 
-fn qp_settings(max_iter: u32) -> DefaultSettings<f64> {
+/// Clarabel's own settings the SQP passes on.
+#[derive(Debug, Clone, Copy)]
+pub struct ClarabelOptions {
+    /// Interior-point iterations per QP.
+    pub max_iter: u32,
+    pub linear_solver: ClarabelLinearSolver,
+}
+
+/// The sparse LDL^T factorisation of Clarabel's KKT systems.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ClarabelLinearSolver {
+    /// Clarabel's default, QDLDL.
+    Qdldl,
+    /// faer's supernodal LDL^T.
+    Faer,
+}
+
+fn qp_settings(options: ClarabelOptions) -> DefaultSettings<f64> {
+    let method = match options.linear_solver {
+        ClarabelLinearSolver::Qdldl => "qdldl",
+        ClarabelLinearSolver::Faer => "faer",
+    };
     DefaultSettingsBuilder::default()
         .verbose(false)
         .presolve_enable(false)
         .input_sparse_dropzeros(false)
         .iterative_refinement_enable(false)
-        .max_iter(max_iter)
+        .max_iter(options.max_iter)
+        .direct_solve_method(method.into())
         .build()
         .expect("valid Clarabel settings")
 }
@@ -33,7 +58,7 @@ fn qp_settings(max_iter: u32) -> DefaultSettings<f64> {
 impl ClarabelQp {
     /// Builds the pattern: P the dense upper triangle; A = [J_eq; J_in(selected); I; -I] dense
     /// in the Jacobian blocks.
-    pub fn new(n: usize, equalities: usize, qp_inequalities: usize, max_iter: u32) -> Result<Self, String> {
+    pub fn new(n: usize, equalities: usize, qp_inequalities: usize, options: ClarabelOptions) -> Result<Self, String> {
         let (mut colptr, mut rowval) = (vec![0], Vec::new());
         for j in 0..n {
             rowval.extend(0..=j);
@@ -47,25 +72,38 @@ impl ClarabelQp {
             a_rowval.push(jacobian_rows + n + j);
             a_colptr.push(a_rowval.len());
         }
-        Self::build(n, (colptr, rowval), (a_colptr, a_rowval), (equalities, qp_inequalities), max_iter)
+        Self::build(n, (colptr, rowval), (a_colptr, a_rowval), (equalities, qp_inequalities), options, Vec::new())
     }
 
     /// For a sparse problem: P in the pattern of `hessian` (an upper triangle, the diagonal last
-    /// in each column), A = [J_eq; J_in; I; -I] in the Jacobians' patterns, every inequality row.
-    pub fn sparse(hessian: CscView, equality: CscView, inequality: CscView, max_iter: u32) -> Result<Self, String> {
+    /// in each column), A = [J_eq; J_in(selected); I; -I] in the Jacobians' patterns
+    /// (`selected` ascending).
+    pub fn sparse(
+        hessian: CscView,
+        equality: CscView,
+        inequality: CscView,
+        selected: &[usize],
+        options: ClarabelOptions,
+    ) -> Result<Self, String> {
         let n = hessian.columns;
-        let jacobian_rows = equality.rows + inequality.rows;
+        let jacobian_rows = equality.rows + selected.len();
+        // The A row of each kept inequality row.
+        let mut position = vec![usize::MAX; inequality.rows];
+        for (k, &row) in selected.iter().enumerate() {
+            position[row] = equality.rows + k;
+        }
         let (mut a_colptr, mut a_rowval) = (vec![0], Vec::new());
         for j in 0..n {
             a_rowval.extend_from_slice(&equality.row_indices[equality.column_starts[j]..equality.column_starts[j + 1]]);
             let rows = &inequality.row_indices[inequality.column_starts[j]..inequality.column_starts[j + 1]];
-            a_rowval.extend(rows.iter().map(|r| equality.rows + r));
+            a_rowval.extend(rows.iter().map(|&r| position[r]).filter(|&p| p != usize::MAX));
             a_rowval.push(jacobian_rows + j);
             a_rowval.push(jacobian_rows + n + j);
             a_colptr.push(a_rowval.len());
         }
         let p = (hessian.column_starts.to_vec(), hessian.row_indices.to_vec());
-        Self::build(n, p, (a_colptr, a_rowval), (equality.rows, inequality.rows), max_iter)
+        let keep = position.iter().map(|&p| p != usize::MAX).collect();
+        Self::build(n, p, (a_colptr, a_rowval), (equality.rows, selected.len()), options, keep)
     }
 
     /// The solver for the patterns of P (upper, diagonal last per column) and A (each column's
@@ -75,7 +113,8 @@ impl ClarabelQp {
         (colptr, rowval): (Vec<usize>, Vec<usize>),
         (a_colptr, a_rowval): (Vec<usize>, Vec<usize>),
         (equalities, inequalities): (usize, usize),
-        max_iter: u32,
+        options: ClarabelOptions,
+        keep: Vec<bool>,
     ) -> Result<Self, String> {
         let p_values = vec![0.0; rowval.len()];
         // Start from a valid, nonsingular problem; the real values come before each solve.
@@ -99,8 +138,8 @@ impl ClarabelQp {
         }
         cones.push(SupportedConeT::NonnegativeConeT(inequalities + 2 * n));
         let solver =
-            DefaultSolver::new(&p_start, &q, &a, &b, &cones, qp_settings(max_iter)).map_err(|e| e.to_string())?;
-        Ok(ClarabelQp { solver, p_values, q, a_values, b })
+            DefaultSolver::new(&p_start, &q, &a, &b, &cones, qp_settings(options)).map_err(|e| e.to_string())?;
+        Ok(ClarabelQp { solver, p_values, q, a_values, b, keep })
     }
 
     /// The last solve's interior-point iterations.
@@ -141,10 +180,18 @@ impl ClarabelQp {
             QpMatrices::Sparse { hessian, equality_jacobian, inequality_jacobian } => {
                 self.p_values.copy_from_slice(hessian.values);
                 for col in 0..n {
-                    for jacobian in [equality_jacobian, inequality_jacobian] {
-                        let values = &jacobian.values[jacobian.column_starts[col]..jacobian.column_starts[col + 1]];
-                        self.a_values[k..k + values.len()].copy_from_slice(values);
-                        k += values.len();
+                    let eq = &equality_jacobian.values
+                        [equality_jacobian.column_starts[col]..equality_jacobian.column_starts[col + 1]];
+                    self.a_values[k..k + eq.len()].copy_from_slice(eq);
+                    k += eq.len();
+                    let range = inequality_jacobian.column_starts[col]..inequality_jacobian.column_starts[col + 1];
+                    for (&row, &v) in
+                        inequality_jacobian.row_indices[range.clone()].iter().zip(&inequality_jacobian.values[range])
+                    {
+                        if self.keep[row] {
+                            self.a_values[k] = v;
+                            k += 1;
+                        }
                     }
                     self.a_values[k] = 1.0;
                     self.a_values[k + 1] = -1.0;

@@ -77,13 +77,14 @@ impl Default for LevenbergMarquardtSettings {
 pub struct LevenbergMarquardt {
     settings: LevenbergMarquardtSettings,
     rng: StdRng,
-    buffers: Buffers,
+    pub(crate) buffers: Buffers,
 }
 
 /// Work buffers, sized on the first solve of a given problem size.
 #[derive(Default)]
-struct Buffers {
-    x: Vec<f64>,
+pub(crate) struct Buffers {
+    /// The accepted state of the last run.
+    pub(crate) x: Vec<f64>,
     trial: Vec<f64>,
     best: Vec<f64>,
     gradient: DVector<f64>,
@@ -98,7 +99,7 @@ struct Buffers {
 impl Buffers {
     /// Sizes for the problem as evaluated; allocates only when its size or Jacobian pattern
     /// changes.
-    fn size(&mut self, problem: &dyn Problem) -> Result<(), String> {
+    pub(crate) fn size(&mut self, problem: &dyn Problem) -> Result<(), String> {
         let n = problem.dof();
         if self.x.len() != n {
             *self = Buffers {
@@ -250,9 +251,9 @@ fn failed(x: Vec<f64>, setup_time: Duration, why: String) -> SolveResult {
 }
 
 impl LevenbergMarquardt {
-    /// One LM run from `start`; leaves the accepted state in `buffers.x`.
-    /// Returns the status, why it stopped, the iterations and the final cost `|r|^2`.
-    fn run(
+    /// One LM run from `start` (buffers sized for the problem); leaves the accepted state in
+    /// `buffers.x`. Returns the status, why it stopped, the iterations and the final cost `|r|^2`.
+    pub(crate) fn run(
         &mut self,
         problem: &mut dyn Problem,
         start: &[f64],

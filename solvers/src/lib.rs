@@ -5,6 +5,7 @@
 //! maps or file formats: a [`Problem`] is residual and constraint rows with their Jacobians,
 //! so `solvers/tests/` tests both solvers on analytic problems.
 
+pub mod augmented_lagrangian;
 pub mod clarabel_qp;
 pub mod curvature;
 pub mod dense_qp;

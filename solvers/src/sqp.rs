@@ -43,7 +43,7 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use serde::{Deserialize, Serialize};
 
-use crate::clarabel_qp::ClarabelQp;
+use crate::clarabel_qp::{ClarabelLinearSolver, ClarabelOptions, ClarabelQp};
 use crate::curvature::{HessianChoice, QuasiNewton};
 use crate::dense_qp::{DenseQp, cholesky_lower};
 use crate::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
@@ -91,6 +91,8 @@ pub struct ClarabelSqpSettings {
     pub qp_warm_start: bool,
     /// Clarabel's interior-point iterations per QP.
     pub qp_max_iterations: u32,
+    /// Clarabel's KKT factorisation: `qdldl` (its default) or `faer`.
+    pub qp_linear_solver: ClarabelLinearSolver,
     /// Random restarts after a solve that does not converge feasibly to a cost below
     /// `restart_above`, within the time budget (seeded).
     pub restarts: usize,
@@ -121,6 +123,7 @@ impl Default for ClarabelSqpSettings {
             hessian: HessianChoice::GaussNewton,
             second_order_correction: true,
             qp_max_iterations: 50,
+            qp_linear_solver: ClarabelLinearSolver::Qdldl,
             restarts: 0,
             restart_above: 1e-10,
             seed: 0,
@@ -231,6 +234,16 @@ struct SparseAlgebra {
     linearised: Vec<f64>,
     /// The constraint Jacobians' sizes and entry counts the QP was built for.
     constraint_shape: [usize; 4],
+    /// `|J_i|_1` of each inequality row: how far its linearisation moves per unit step.
+    row_reach: Vec<f64>,
+    /// The step length the screening allows for: twice the last accepted step, at most the
+    /// trust region.
+    reach: f64,
+    options: ClarabelOptions,
+}
+
+fn clarabel_options(s: &ClarabelSqpSettings) -> ClarabelOptions {
+    ClarabelOptions { max_iter: s.qp_max_iterations, linear_solver: s.qp_linear_solver }
 }
 
 /// Rows and entries of the equality and inequality Jacobians.
@@ -260,7 +273,7 @@ impl Workspace {
             qp.warm_start = s.qp_warm_start;
             QpBackend::Dense(Box::new(qp))
         } else {
-            QpBackend::Clarabel(Box::new(ClarabelQp::new(n, equalities, qp_inequalities, s.qp_max_iterations)?))
+            QpBackend::Clarabel(Box::new(ClarabelQp::new(n, equalities, qp_inequalities, clarabel_options(s))?))
         };
         Ok(Workspace {
             n,
@@ -297,13 +310,22 @@ impl Workspace {
         let normal = SparseNormal::new(jacobians.cost)?;
         let hessian = vec![0.0; normal.values.len()];
         let (equalities, inequalities) = (jacobians.equality.rows, jacobians.inequality.rows);
-        let qp =
-            ClarabelQp::sparse(normal.view(&hessian), jacobians.equality, jacobians.inequality, s.qp_max_iterations)?;
+        let every_row: Vec<usize> = (0..inequalities).collect();
+        let qp = ClarabelQp::sparse(
+            normal.view(&hessian),
+            jacobians.equality,
+            jacobians.inequality,
+            &every_row,
+            clarabel_options(s),
+        )?;
         let algebra = SparseAlgebra {
             constraint_shape: constraint_shape(jacobians),
             saved_equality: jacobians.equality.values.to_vec(),
             saved_inequality: jacobians.inequality.values.to_vec(),
             linearised: vec![0.0; jacobians.cost.rows],
+            row_reach: vec![0.0; inequalities],
+            reach: s.initial_trust_radius,
+            options: clarabel_options(s),
             hessian,
             normal,
         };
@@ -454,6 +476,30 @@ impl Workspace {
         let (Some(sparse), Some(jacobians)) = (&mut self.sparse, problem.sparse_jacobians()) else {
             return QpOutcome::Failed;
         };
+        // Screening: a row whose linearisation cannot reach 0 within the reach stays out; a
+        // new set of rows is a new QP pattern (Clarabel is rebuilt, its set-up allocates).
+        let c_in = problem.inequality();
+        sparse.row_reach.fill(0.0);
+        let j_in = jacobians.inequality;
+        for (&row, &v) in j_in.row_indices.iter().zip(j_in.values) {
+            sparse.row_reach[row] += v.abs();
+        }
+        let reach = sparse.reach;
+        let kept = |i: &usize| c_in[*i] + sparse.row_reach[*i] * reach >= 0.0;
+        let unchanged = {
+            let mut rows = (0..c_in.len()).filter(kept);
+            self.selected.iter().all(|&r| rows.next() == Some(r)) && rows.next().is_none()
+        };
+        if !unchanged {
+            self.selected.clear();
+            self.selected.extend((0..c_in.len()).filter(kept));
+            self.qp_rows = self.selected.len();
+            let hessian = sparse.normal.view(&sparse.hessian);
+            match ClarabelQp::sparse(hessian, jacobians.equality, j_in, &self.selected, sparse.options) {
+                Ok(qp) => self.backend = QpBackend::Clarabel(Box::new(qp)),
+                Err(_) => return QpOutcome::Failed,
+            }
+        }
         jacobians.cost.tr_mul(problem.cost_residual(), self.gradient.as_mut_slice());
         sparse.normal.assemble(jacobians.cost);
         sparse.hessian.copy_from_slice(&sparse.normal.values);
@@ -716,6 +762,9 @@ fn iterate(
     let n = qp.n;
     qp.quasi_newton.reset();
     let mut trust = s.initial_trust_radius;
+    if let Some(sparse) = &mut qp.sparse {
+        sparse.reach = trust;
+    }
     let mut penalty: f64 = 1.0;
     let largest_curvature = match problem.jacobians() {
         Jacobians::Dense(dense) => dense.cost.column_iter().map(|c| c.norm_squared()).fold(0.0, f64::max),
@@ -806,6 +855,10 @@ fn iterate(
         if accepted {
             for i in 0..n {
                 qp.step_taken[i] = qp.trial[i] - qp.x[i];
+            }
+            if let Some(sparse) = &mut qp.sparse {
+                let taken = qp.step_taken.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                sparse.reach = (2.0 * taken).clamp(1e-6, trust);
             }
             qp.quasi_newton.after_step(problem, &qp.multipliers, &qp.step_taken);
             qp.x.copy_from_slice(&qp.trial);

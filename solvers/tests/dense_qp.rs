@@ -195,7 +195,7 @@ fn both_qp_solvers_take_the_same_step_whichever_rows_are_selected() {
             };
             let mut dense = QpBackend::Dense(Box::new(DenseQp::new(n)));
             let mut clarabel =
-                QpBackend::Clarabel(Box::new(ClarabelQp::new(n, equalities, selected.len(), 100).unwrap()));
+                QpBackend::Clarabel(Box::new(ClarabelQp::new(n, equalities, selected.len(), OPTIONS).unwrap()));
             let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
             let (mut la, mut lb) = (vec![0.0; equalities + inequalities], vec![0.0; equalities + inequalities]);
             let outcomes = (dense.solve(&sub, &mut a, &mut la), clarabel.solve(&sub, &mut b, &mut lb));
@@ -221,7 +221,7 @@ fn both_qp_solvers_take_the_same_step_whichever_rows_are_selected() {
                     },
                     ..sub
                 };
-                let mut qp = ClarabelQp::sparse(h.view(), e.view(), i.view(), 100).unwrap();
+                let mut qp = ClarabelQp::sparse(h.view(), e.view(), i.view(), selected, OPTIONS).unwrap();
                 let (mut c, mut lc) = (vec![0.0; n], vec![0.0; equalities + inequalities]);
                 assert_eq!(qp.solve(&sparse, &mut c, &mut lc), QpOutcome::Solved, "case {case}: sparse");
                 for (x, y) in c.iter().zip(&b) {
@@ -288,3 +288,8 @@ fn bounds_that_admit_nothing_are_infeasible_and_nan_ones_fail() {
     }
     assert_eq!(qp.solution[1], 0.5, "a bound that pins the variable holds it");
 }
+
+const OPTIONS: oxotica_solvers::clarabel_qp::ClarabelOptions = oxotica_solvers::clarabel_qp::ClarabelOptions {
+    max_iter: 100,
+    linear_solver: oxotica_solvers::clarabel_qp::ClarabelLinearSolver::Qdldl,
+};

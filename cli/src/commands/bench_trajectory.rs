@@ -44,9 +44,10 @@ pub struct TrajectoryRow {
     pub median_solve_ms: f64,
     /// One evaluation of every row and the sparse Jacobians, ms.
     pub evaluation_ms: f64,
-    /// The largest task inequality value between the steps (`check_resolution` samples per
-    /// step); <= 0 is collision-free.
-    pub worst_between_steps: Option<f64>,
+    /// The largest task inequality value of the constrained problem between the steps
+    /// (`check_resolution` samples per step), for either variant's trajectory; <= 0 is
+    /// collision-free.
+    pub worst_between_steps: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -67,6 +68,10 @@ pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
         for &steps in &args.steps {
             let mut config = base.clone();
             config.problem.steps = Some(steps);
+            // The constrained problem checks every variant's trajectory between its steps.
+            let AnyComposed::TimeIndexed(mut checker) = compose_any(config.clone(), &args.config)? else {
+                bail!("not a time-indexed problem");
+            };
             if variant == "unconstrained" {
                 config.problem.kind = ProblemType::BoundedTimeIndexed;
                 config.problem.inequality.clear();
@@ -93,11 +98,7 @@ pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
                 problem.evaluate(&result.x, true)?;
                 evaluations.push(clock.elapsed().as_secs_f64() * 1e3);
             }
-            let worst = if variant == "constrained" {
-                Some(problem.worst_between_steps(&result.x, args.check_resolution)?)
-            } else {
-                None
-            };
+            let worst = checker.problem.worst_between_steps(&result.x, args.check_resolution)?;
             rows.push(TrajectoryRow {
                 variant,
                 steps,
@@ -155,7 +156,7 @@ pub fn text(report: &TrajectoryBenchReport) -> String {
             r.max_violation,
             r.median_solve_ms,
             r.evaluation_ms,
-            r.worst_between_steps.map_or("-".into(), |w| format!("{w:.4}"))
+            format!("{:.4}", r.worst_between_steps)
         );
     }
     for (variant, slope) in &report.slopes {
