@@ -21,6 +21,7 @@ problem:
     - map: LookAt
       name: look
       rho: 10.0
+      goal: [1.0, -0.38, 0.43]
       params: {frame: lwr_spray_nozzle}
       schedule:
         - {from: 1, to: 10, rho: 0.0}
@@ -29,6 +30,7 @@ problem:
     - map: StandoffDist
       name: standoff
       rho: 10.0
+      goal: [1.0, -0.38, 0.43]
       params: {frame: lwr_spray_nozzle, distance: 0.3}
       schedule:
         - {from: 1, to: 10, rho: 0.0}
@@ -37,6 +39,7 @@ problem:
   inequality:
     - map: GazeAt
       name: cone
+      goal: [1.0, -0.38, 0.43]
       params: {frame: lwr_spray_nozzle, half_angle: 0.35}
       schedule:
         - {from: 1, to: 10, active: false}

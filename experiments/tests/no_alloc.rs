@@ -125,3 +125,36 @@ fn shaping_allocates_nothing() {
         assert!(u.iter().all(|v| v.is_finite()));
     }
 }
+
+/// A trajectory's LM iterations (the sparse normal equations, faer's numeric Cholesky on the
+/// symbolic factorisation done once) and the AugmentedLagrangian's outer iterations around them
+/// allocate nothing: solves of different lengths allocate alike.
+#[test]
+fn trajectory_iterations_allocate_nothing() {
+    for (solver, file) in
+        [("LevenbergMarquardt", "lwr_smooth_motion.yaml"), ("AugmentedLagrangian", "spray_stroke_trajectory.yaml")]
+    {
+        let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems").join(file);
+        let parsed = oxotica_problems::Config::from_file(&config).unwrap().with_solver(solver);
+        let oxotica_problems::AnyComposed::TimeIndexed(mut composed) =
+            oxotica_problems::compose_any(parsed, &config).unwrap()
+        else {
+            panic!("{file} is a trajectory");
+        };
+        let near = composed.problem.hold_start();
+        let far: Vec<f64> = near.iter().enumerate().map(|(k, v)| v + 0.9 * (k as f64).sin()).collect();
+        let mut solve = |start: &[f64]| {
+            let before = allocations();
+            let result = composed.solver.solve(&mut composed.problem, start);
+            (allocations() - before, result.iterations)
+        };
+        solve(&near); // the first solve sizes the buffers and factorises symbolically
+        let (short, few) = solve(&near);
+        let (long, many) = solve(&far);
+        assert!(many > few, "{solver} on {file}: the far start takes more iterations ({many} vs {few})");
+        assert_eq!(
+            short, long,
+            "{solver} on {file}: {few} iterations allocated {short} times, {many} allocated {long}"
+        );
+    }
+}

@@ -238,7 +238,17 @@ pub fn compose_any(config: Config, file: &Path) -> Result<AnyComposed, ConfigErr
             }
             let mut problem =
                 TimeIndexedProblem::new(kind, robot, scene, tasks, start, settings).map_err(problem_error)?;
+            apply_base_goals(&mut problem, &config, &origins)?;
             apply_schedules(&mut problem, &config, &origins)?;
+            if let Some((task, step)) = problem.goal_gap() {
+                let index = config.task_names().position(|name| name == task).expect("a task of the config");
+                let (entry_file, at) = &origins[index];
+                return Err(ConfigError::new(
+                    entry_file,
+                    join_path(at, "schedule"),
+                    format!("step {step} has no goal: give the task a goal for the steps its schedule leaves out"),
+                ));
+            }
             solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
             Ok(AnyComposed::TimeIndexed(Box::new(ComposedTrajectory { problem, solver, solver_name, config, file })))
         }
@@ -273,6 +283,27 @@ fn refuse_trajectory_keys(config: &Config, file: &Path) -> Result<(), ConfigErro
                 "a schedule sets a task per step: only time-indexed types take it",
             ));
         }
+    }
+    Ok(())
+}
+
+/// The config's own goal of each task, at every step (the steps a schedule gives no goal).
+fn apply_base_goals(
+    problem: &mut TimeIndexedProblem,
+    config: &Config,
+    origins: &[(&Path, String)],
+) -> Result<(), ConfigError> {
+    let p = &config.problem;
+    for (entry, (entry_file, at)) in p.cost.iter().chain(&p.equality).chain(&p.inequality).zip(origins) {
+        let err = |message: String| ConfigError::new(entry_file, join_path(at, "goal"), message);
+        match &entry.goal {
+            None => Ok(()),
+            Some(GoalConfig::Values(values)) => problem.set_goal(entry.task_name(), Goal::Values(values)),
+            Some(GoalConfig::Pose(pose)) => {
+                problem.set_goal(entry.task_name(), Goal::Pose(&pose.to_isometry().map_err(err)?))
+            }
+        }
+        .map_err(|e| err(e.to_string()))?;
     }
     Ok(())
 }

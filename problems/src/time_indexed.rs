@@ -74,6 +74,15 @@ pub enum StepGoal {
     Pose(Isometry3<f64>),
 }
 
+impl From<Goal<'_>> for StepGoal {
+    fn from(goal: Goal<'_>) -> Self {
+        match goal {
+            Goal::Values(values) => StepGoal::Values(values.to_vec()),
+            Goal::Pose(pose) => StepGoal::Pose(*pose),
+        }
+    }
+}
+
 impl StepGoal {
     pub fn as_goal(&self) -> Goal<'_> {
         match self {
@@ -89,7 +98,9 @@ impl StepGoal {
 struct Schedule {
     rho: Vec<f64>,
     active: Vec<bool>,
-    /// `None`: the goal the map already holds.
+    /// The goal at every step without one of its own (`None`: the map's own, never changed).
+    base: Option<StepGoal>,
+    /// A step's own goal.
     goals: Vec<Option<StepGoal>>,
 }
 
@@ -183,7 +194,12 @@ impl TimeIndexedProblem {
         let steps = settings.steps;
         let schedules = tasks
             .iter()
-            .map(|task| Schedule { rho: vec![task.rho(); steps], active: vec![true; steps], goals: vec![None; steps] })
+            .map(|task| Schedule {
+                rho: vec![task.rho(); steps],
+                active: vec![true; steps],
+                base: None,
+                goals: vec![None; steps],
+            })
             .collect();
         let tasks = tasks.into_iter().map(|task| task.with_rho(1.0)).collect();
         let mut kinematics = Kinematics::new(robot);
@@ -258,25 +274,38 @@ impl TimeIndexedProblem {
         self.start.repeat(self.settings.steps)
     }
 
-    /// Sets a task's goal at every step.
+    /// Sets a task's goal at every step (the steps' own goals are dropped).
     pub fn set_goal(&mut self, name: &str, goal: Goal<'_>) -> Result<(), ProblemError> {
-        for step in 1..=self.settings.steps {
-            self.set_goal_at(name, step, goal)?;
-        }
+        let id = self.stack.task_id(name)?;
+        self.stack.set_goal_of(id, goal)?;
+        let schedule = &mut self.schedules[id.index()];
+        schedule.base = Some(StepGoal::from(goal));
+        schedule.goals.fill(None);
         Ok(())
     }
 
     /// Sets a task's goal at step `step` (`1..=T`: the step that solves `x_step`), checked
-    /// against its map.
+    /// against its map. Steps with no goal of their own take the task's ([`Self::set_goal`]);
+    /// without one, the map's goal as it stands (see [`Self::goal_gap`]).
     pub fn set_goal_at(&mut self, name: &str, step: usize, goal: Goal<'_>) -> Result<(), ProblemError> {
         let id = self.stack.task_id(name)?;
         let index = self.step_index(name, step)?;
         self.stack.set_goal_of(id, goal)?;
-        self.schedules[id.index()].goals[index] = Some(match goal {
-            Goal::Values(values) => StepGoal::Values(values.to_vec()),
-            Goal::Pose(pose) => StepGoal::Pose(*pose),
-        });
+        self.schedules[id.index()].goals[index] = Some(StepGoal::from(goal));
         Ok(())
+    }
+
+    /// The first task, with its first step, that has goals at some steps but neither a goal of
+    /// its own nor one at that step (it would hold whichever goal was set last).
+    pub fn goal_gap(&self) -> Option<(&str, usize)> {
+        self.stack.tasks().iter().zip(&self.schedules).find_map(|(task, schedule)| {
+            let some = schedule.goals.iter().any(Option::is_some);
+            let gap = schedule.goals.iter().position(Option::is_none);
+            match (schedule.base.is_none() && some, gap) {
+                (true, Some(index)) => Some((task.name(), index + 1)),
+                _ => None,
+            }
+        })
     }
 
     /// Sets a cost task's weight at every step.
@@ -580,7 +609,7 @@ impl TimeIndexedProblem {
     }
 
     /// Dense copies of the three Jacobians (tests, the Jacobian suite): `rows x T n`.
-    pub fn dense_jacobians(&self) -> [DMatrix<f64>; 3] {
+    pub fn jacobians_as_dense(&self) -> [DMatrix<f64>; 3] {
         self.blocks.each_ref().map(|block| {
             let view = block.view();
             DMatrix::from_fn(view.rows, view.columns, |r, c| view.get(r, c))
@@ -644,7 +673,7 @@ impl Problem for TimeIndexedProblem {
         let mut cursors = [0usize; 3];
         for s in 0..steps {
             for (index, schedule) in self.schedules.iter().enumerate() {
-                if let Some(goal) = &schedule.goals[s] {
+                if let Some(goal) = schedule.goals[s].as_ref().or(schedule.base.as_ref()) {
                     // Checked when it was set.
                     let _ = self.stack.set_goal_of(TaskId::from_index(index), goal.as_goal());
                 }

@@ -193,7 +193,20 @@ fn every_bundled_config_solves() {
     assert!(files.len() >= 6, "{files:?}");
     for file in files {
         let name = file.display().to_string();
-        let mut composed = oxotica_problems::load(&file).unwrap();
+        let mut composed = match oxotica_problems::load_any(&file).unwrap() {
+            oxotica_problems::AnyComposed::EndPose(composed) => *composed,
+            oxotica_problems::AnyComposed::TimeIndexed(mut composed) => {
+                // A trajectory: solved from the start held at every step, its constraints met
+                // at the steps and, sampled ten times finer, between them (within 5 mm).
+                let start = composed.problem.hold_start();
+                let result = composed.solver.solve(&mut composed.problem, &start);
+                assert_eq!(result.status, Status::Converged, "{name}: {result:?}");
+                assert!(result.max_violation <= 1e-6, "{name}: {result:?}");
+                let worst = composed.problem.worst_between_steps(&result.x, 10).unwrap();
+                assert!(worst <= 5e-3, "{name}: a task inequality reaches {worst} between the steps");
+                continue;
+            }
+        };
         let start = composed.problem.start().to_vec();
         let result = composed.solver.solve(&mut composed.problem, &start);
         assert_eq!(result.status, Status::Converged, "{name}: {result:?}");

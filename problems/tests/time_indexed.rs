@@ -1,0 +1,276 @@
+//! Time-indexed problems: a linear trajectory against its closed form with each solver, the
+//! sparse Jacobian against central differences, schedules, the zero-transition case against
+//! stacked end-pose problems, and bad configs naming their keys.
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::DMatrix;
+use oxotica_problems::config::Config;
+use oxotica_problems::{AnyComposed, ComposedTrajectory, ConfigError, compose, compose_any};
+use oxotica_solvers::{Problem, Status};
+use rand::rngs::StdRng;
+use rand::{RngExt, SeedableRng};
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
+}
+
+/// A trajectory config in configs/problems/ (so `../robots/` resolves), composed from text.
+fn trajectory(text: &str) -> Result<ComposedTrajectory, ConfigError> {
+    let file = repo("configs/problems/inline-test.yaml");
+    match compose_any(Config::from_str(text, &file)?, &file)? {
+        AnyComposed::TimeIndexed(composed) => Ok(*composed),
+        AnyComposed::EndPose(_) => panic!("an end-pose problem:\n{text}"),
+    }
+}
+
+fn error(text: &str) -> ConfigError {
+    match trajectory(text) {
+        Ok(_) => panic!("config must be rejected:\n{text}"),
+        Err(e) => e,
+    }
+}
+
+const ROBOT: &str = "robot:\n  urdf: ../robots/kuka_lwr.urdf\n  start: [0.1, -0.2, 0.3, 1.0, -0.1, -0.6, 0.2]\n";
+const START: [f64; 7] = [0.1, -0.2, 0.3, 1.0, -0.1, -0.6, 0.2];
+const GOAL: [f64; 7] = [0.5, 0.3, -0.2, 0.4, 0.6, 0.1, -0.5];
+
+fn config(problem: &str, solver: &str) -> String {
+    format!("{ROBOT}problem:\n{problem}solver:\n  type: {solver}\n")
+}
+
+#[test]
+fn a_linear_trajectory_matches_its_closed_form_with_every_solver() {
+    // rho |x_T - g|^2 + sum_t (w / tau^2) |x_t - x_{t-1}|^2: the steps are equal, and x_T
+    // balances the goal against the path length, x_T = (rho g + c x_0) / (rho + c) with
+    // c = w / (tau^2 T).
+    let (steps, tau, w, rho) = (20usize, 0.05, 2.0e-3, 3.0);
+    let problem = format!(
+        "  type: TimeIndexed\n  steps: {steps}\n  tau: {tau}\n  transition_weight: {w}\n  cost:\n    - map: JointPose\n      name: goal\n      rho: 0.0\n      params: {{nominal: {GOAL:?}}}\n      schedule:\n        - {{final: true, rho: {rho}}}\n"
+    );
+    let c = w / (tau * tau * steps as f64);
+    for solver in ["LevenbergMarquardt", "ClarabelSqp", "AugmentedLagrangian"] {
+        let mut composed = trajectory(&config(&problem, solver)).unwrap();
+        let start = composed.problem.hold_start();
+        let result = composed.solver.solve(&mut composed.problem, &start);
+        assert_eq!(result.status, Status::Converged, "{solver}: {result:?}");
+        for t in 1..=steps {
+            let state = composed.problem.state(&result.x, t);
+            for j in 0..7 {
+                let end = (rho * GOAL[j] + c * START[j]) / (rho + c);
+                let expected = START[j] + t as f64 / steps as f64 * (end - START[j]);
+                assert!((state[j] - expected).abs() < 1e-7, "{solver}: step {t} joint {j}: {} vs {expected}", state[j]);
+            }
+        }
+    }
+}
+
+/// A problem using every row kind: task costs, an acceleration cost, collision inequalities,
+/// velocity limits, an inactive constraint step and a zero-weight cost step.
+const EVERY_ROW: &str = "  type: ConstrainedTimeIndexed
+  steps: 6
+  tau: 0.1
+  transition_weight: [1, 2, 3, 4, 5, 6, 7]
+  acceleration_weight: 0.01
+  velocity_limits: 2.0
+  cost:
+    - {map: EffPos, name: reach, rho: 2.0, goal: [0.4, 0.2, 0.5], params: {frame: lwr_grasp_frame}, schedule: [{steps: [2], rho: 0.0}]}
+    - {map: LookAt, name: look, rho: 0.5, goal: [0.8, 0.0, 0.3], params: {frame: lwr_grasp_frame}}
+  inequality:
+    - map: CollisionDistance
+      name: clearance
+      params: {links: [lwr_link_4, lwr_link_6], objects: [ball], margin: 0.05}
+      schedule: [{from: 4, to: 5, active: false}]
+";
+
+#[test]
+fn the_sparse_jacobian_matches_central_differences() {
+    let text = format!(
+        "{ROBOT}scene:\n  - {{name: ball, shape: {{sphere: {{radius: 0.1}}}}, pose: {{position: [0.5, 0.3, 0.6]}}}}\nproblem:\n{EVERY_ROW}solver:\n  type: ClarabelSqp\n"
+    );
+    let mut composed = trajectory(&text).unwrap();
+    let problem = &mut composed.problem;
+    let n = problem.dof();
+    let mut rng = StdRng::seed_from_u64(7);
+    let rows = |p: &oxotica_problems::TimeIndexedProblem| -> Vec<f64> {
+        p.cost_residual().iter().chain(p.equality()).chain(p.inequality()).copied().collect()
+    };
+    for case in 0..10 {
+        let x: Vec<f64> = problem.hold_start().iter().map(|v| v + 0.6 * (rng.random::<f64>() - 0.5)).collect();
+        problem.evaluate(&x, true).unwrap();
+        let [cost, equality, inequality] = problem.jacobians_as_dense();
+        let analytic = DMatrix::from_fn(cost.nrows() + equality.nrows() + inequality.nrows(), n, |r, c| {
+            if r < cost.nrows() {
+                cost[(r, c)]
+            } else if r < cost.nrows() + equality.nrows() {
+                equality[(r - cost.nrows(), c)]
+            } else {
+                inequality[(r - cost.nrows() - equality.nrows(), c)]
+            }
+        });
+        let h = 1e-6;
+        for c in 0..n {
+            let (mut plus, mut minus) = (x.clone(), x.clone());
+            plus[c] += h;
+            minus[c] -= h;
+            problem.evaluate(&plus, false).unwrap();
+            let up = rows(problem);
+            problem.evaluate(&minus, false).unwrap();
+            let down = rows(problem);
+            for r in 0..analytic.nrows() {
+                let numeric = (up[r] - down[r]) / (2.0 * h);
+                let error = (numeric - analytic[(r, c)]).abs();
+                assert!(
+                    error < 1e-6 * (1.0 + numeric.abs()),
+                    "case {case}: row {r} column {c}: {} vs {numeric}",
+                    analytic[(r, c)]
+                );
+            }
+        }
+    }
+    // The pattern: a step's task rows touch its own 7 columns only.
+    problem.evaluate(&problem.hold_start(), true).unwrap();
+    let [cost, ..] = problem.jacobians_as_dense();
+    assert!((7..cost.ncols()).all(|c| cost[(0, c)] == 0.0), "step 1's first row reaches past its columns");
+}
+
+#[test]
+fn schedules_set_weights_goals_and_activity_per_step() {
+    let problem = "  type: TimeIndexed
+  steps: 5
+  transition_weight: 0.0
+  cost:
+    - map: JointPose
+      name: posture
+      rho: 4.0
+      params: {nominal: [0, 0, 0, 0, 0, 0, 0]}
+      schedule:
+        - {from: 1, to: 2, goal: [0, 0, 0, 0, 0, 0, 0]}
+        - {steps: [2, 4], rho: 9.0}
+        - {from: 3, to: 5, goal: [1, 1, 1, 1, 1, 1, 1], goal_to: [3, 3, 3, 3, 3, 3, 3]}
+        - {final: true, rho: 0.0}
+";
+    let mut composed = trajectory(&config(problem, "LevenbergMarquardt")).unwrap();
+    let p = &mut composed.problem;
+    let id = p.task_id("posture").unwrap();
+    let weights: Vec<f64> = (1..=5).map(|t| p.rho_at(id, t)).collect();
+    assert_eq!(weights, [4.0, 9.0, 4.0, 9.0, 0.0]);
+    // With no transition rows, step t's 7 rows are sqrt(rho_t) (x_0 - g_t).
+    p.evaluate(&p.hold_start(), false).unwrap();
+    let goals = [0.0, 0.0, 1.0, 2.0, 3.0];
+    for t in 0..5 {
+        for j in 0..7 {
+            let expected = weights[t].sqrt() * (START[j] - goals[t]);
+            assert!((p.cost_residual()[7 * t + j] - expected).abs() < 1e-12, "step {}", t + 1);
+        }
+    }
+    // Changed between solves, per step.
+    p.set_rho_at("posture", 5, 1.0).unwrap();
+    assert_eq!(p.rho_at(id, 5), 1.0);
+    assert!(p.set_rho_at("posture", 6, 1.0).is_err(), "step 6 of 5");
+    assert!(p.set_rho_at("posture", 0, 1.0).is_err(), "steps count from 1");
+}
+
+#[test]
+fn with_no_transition_cost_each_step_solves_its_own_end_pose_problem() {
+    let targets = [[0.45, 0.1, 0.55], [0.5, -0.1, 0.5], [0.4, 0.2, 0.6]];
+    let schedule: String =
+        targets.iter().enumerate().map(|(k, g)| format!("        - {{steps: [{}], goal: {g:?}}}\n", k + 1)).collect();
+    let costs = format!(
+        "  cost:\n    - map: EffPos\n      name: reach\n      goal: [0.5, 0.0, 0.5]\n      params: {{frame: lwr_grasp_frame}}\n      schedule:\n{schedule}    - {{map: JointPose, name: near, rho: 0.01, params: {{nominal: {START:?}}}}}\n"
+    );
+    let mut composed = trajectory(&config(
+        &format!("  type: BoundedTimeIndexed\n  steps: 3\n  transition_weight: 0.0\n{costs}"),
+        "LevenbergMarquardt",
+    ))
+    .unwrap();
+    let start = composed.problem.hold_start();
+    let result = composed.solver.solve(&mut composed.problem, &start);
+    assert_eq!(result.status, Status::Converged, "{result:?}");
+    let file = repo("configs/problems/inline-test.yaml");
+    for (k, target) in targets.iter().enumerate() {
+        let text = config(
+            &format!(
+                "  type: BoundedEndPose\n  cost:\n    - {{map: EffPos, name: reach, goal: {target:?}, params: {{frame: lwr_grasp_frame}}}}\n    - {{map: JointPose, name: near, rho: 0.01, params: {{nominal: {START:?}}}}}\n"
+            ),
+            "LevenbergMarquardt",
+        );
+        let mut single = compose(Config::from_str(&text, &file).unwrap(), &file).unwrap();
+        let alone = single.solver.solve(&mut single.problem, &START);
+        assert_eq!(alone.status, Status::Converged);
+        let step = composed.problem.state(&result.x, k + 1);
+        for j in 0..7 {
+            assert!((step[j] - alone.x[j]).abs() < 1e-6, "step {}: joint {j}: {} vs {}", k + 1, step[j], alone.x[j]);
+        }
+    }
+}
+
+#[test]
+fn bad_trajectory_configs_name_their_key() {
+    let task = "  cost:\n    - {map: JointPose, name: posture, params: {nominal: [0, 0, 0, 0, 0, 0, 0]}";
+    let cases: &[(&str, &str, &str)] = &[
+        ("  type: TimeIndexed\n", "problem.steps", "needs steps"),
+        ("  type: TimeIndexed\n  steps: 0\n", "problem.steps", "at least 1"),
+        ("  type: TimeIndexed\n  steps: 100000\n", "problem.steps", "at most"),
+        ("  type: TimeIndexed\n  steps: 5\n  tau: -1\n", "problem.tau", "positive"),
+        (
+            "  type: TimeIndexed\n  steps: 5\n  transition_weight: [1, 2]\n",
+            "problem.transition_weight",
+            "2 weights for 7 joints",
+        ),
+        ("  type: TimeIndexed\n  steps: 5\n  acceleration_weight: -1\n", "problem.acceleration_weight", ">= 0"),
+        (
+            "  type: BoundedTimeIndexed\n  steps: 5\n  velocity_limits: 1\n",
+            "problem.velocity_limits",
+            "ConstrainedTimeIndexed",
+        ),
+        ("  type: ConstrainedTimeIndexed\n  steps: 5\n  velocity_limits: 0\n", "problem.velocity_limits", "positive"),
+    ];
+    for (head, path, message) in cases {
+        let e = error(&config(&format!("{head}{task}}}\n"), "LevenbergMarquardt"));
+        assert_eq!(e.path, *path, "{e}");
+        assert!(e.message.contains(message), "{e}");
+    }
+    let schedules: &[(&str, &str, &str)] = &[
+        ("{to: 9}", "problem.cost[0].schedule[0].to", "outside the trajectory's 1 to 5"),
+        ("{from: 4, to: 2}", "problem.cost[0].schedule[0].to", "before from"),
+        ("{steps: [0]}", "problem.cost[0].schedule[0].steps", "outside"),
+        ("{steps: [1], final: true}", "problem.cost[0].schedule[0]", "one way"),
+        ("{final: true, rho: -1}", "problem.cost[0].schedule[0].rho", ">= 0"),
+        ("{final: true, goal: [1, 2]}", "problem.cost[0].schedule[0].goal", "7"),
+        ("{final: true, goal_to: [1, 2, 3, 4, 5, 6, 7]}", "problem.cost[0].schedule[0].goal_to", "needs goal"),
+        ("{steps: [2], goal: [1, 2, 3, 4, 5, 6, 7]}", "problem.cost[0].schedule", "step 1 has no goal"),
+    ];
+    for (entry, path, message) in schedules {
+        let e = error(&config(
+            &format!("  type: TimeIndexed\n  steps: 5\n{task}, schedule: [{entry}]}}\n"),
+            "LevenbergMarquardt",
+        ));
+        assert_eq!(e.path, *path, "{entry}: {e}");
+        assert!(e.message.contains(message), "{entry}: {e}");
+    }
+    // A constraint has no weight; trajectory keys and schedules have no place in an end-pose problem.
+    let file = repo("configs/problems/inline-test.yaml");
+    let end_pose = |text: &str| compose(Config::from_str(text, &file).unwrap(), &file).err().expect("rejected");
+    let e = error(&config(
+        "  type: ConstrainedTimeIndexed\n  steps: 5\n  inequality:\n    - {map: JointLimit, schedule: [{final: true, rho: 2}]}\n",
+        "ClarabelSqp",
+    ));
+    assert_eq!(e.path, "problem.inequality[0].schedule[0].rho", "{e}");
+    let e = end_pose(&config(&format!("  type: BoundedEndPose\n  steps: 5\n{task}}}\n"), "LevenbergMarquardt"));
+    assert_eq!(e.path, "problem.steps", "{e}");
+    let e = end_pose(&config(
+        &format!("  type: BoundedEndPose\n{task}, schedule: [{{final: true}}]}}\n"),
+        "LevenbergMarquardt",
+    ));
+    assert_eq!(e.path, "problem.cost[0].schedule", "{e}");
+    // A trajectory config is refused where an end-pose problem is expected, naming its type.
+    let e = end_pose(&config(&format!("  type: TimeIndexed\n  steps: 5\n{task}}}\n"), "LevenbergMarquardt"));
+    assert_eq!(e.path, "problem.type", "{e}");
+    // The SQP's dense-only settings on a sparse problem.
+    let e = error(&format!(
+        "{ROBOT}problem:\n  type: TimeIndexed\n  steps: 5\n{task}}}\nsolver:\n  type: ClarabelSqp\n  params: {{qp_solver: dense}}\n"
+    ));
+    assert_eq!(e.path, "solver.type", "{e}");
+    assert!(e.message.contains("qp_solver"), "{e}");
+}
