@@ -159,8 +159,8 @@ fn schedules_set_weights_goals_and_activity_per_step() {
     p.evaluate(&p.hold_start(), false).unwrap();
     let goals = [0.0, 0.0, 1.0, 2.0, 3.0];
     for t in 0..5 {
-        for j in 0..7 {
-            let expected = weights[t].sqrt() * (START[j] - goals[t]);
+        for (j, start) in START.iter().enumerate() {
+            let expected = weights[t].sqrt() * (start - goals[t]);
             assert!((p.cost_residual()[7 * t + j] - expected).abs() < 1e-12, "step {}", t + 1);
         }
     }
@@ -199,8 +199,8 @@ fn with_no_transition_cost_each_step_solves_its_own_end_pose_problem() {
         let alone = single.solver.solve(&mut single.problem, &START);
         assert_eq!(alone.status, Status::Converged);
         let step = composed.problem.state(&result.x, k + 1);
-        for j in 0..7 {
-            assert!((step[j] - alone.x[j]).abs() < 1e-6, "step {}: joint {j}: {} vs {}", k + 1, step[j], alone.x[j]);
+        for (j, (a, b)) in step.iter().zip(&alone.x).enumerate() {
+            assert!((a - b).abs() < 1e-6, "step {}: joint {j}: {a} vs {b}", k + 1);
         }
     }
 }
