@@ -312,3 +312,27 @@ fn the_experiment_and_bench_commands_write_what_they_say() {
     assert_eq!(ik.as_array().unwrap().len(), 2, "LM and the plain SQP");
     std::fs::remove_dir_all(&out).ok();
 }
+
+#[test]
+fn solve_writes_a_trajectory_csv_and_its_run_file() {
+    let dir = std::env::temp_dir().join(format!("oxotica-cli-trajectory-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, run) = (dir.join("motion.csv"), dir.join("motion.json"));
+    let config = repo("configs/problems/lwr_smooth_motion.yaml");
+    let out = oxotica(&["solve", &config, "--trajectory", csv.to_str().unwrap(), "--run-file", run.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(text.contains("BoundedTimeIndexed: 50 steps of 7 joints") && text.contains("peak joint speed"), "{text}");
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = table.lines().collect();
+    assert_eq!(lines[0], "step,time_s,lwr_a1,lwr_a2,lwr_a3,lwr_a4,lwr_a5,lwr_a6,lwr_a7");
+    assert_eq!(lines.len(), 52, "a header, the start and 50 steps");
+    let values = |line: &str| -> Vec<f64> { line.split(',').map(|v| v.parse().unwrap()).collect() };
+    assert_eq!(values(lines[1])[2..], [0.0, -0.3, 0.0, 1.2, 0.0, -1.6, 0.0], "the start first");
+    let last = values(lines[51]);
+    assert!((last[1] - 2.0).abs() < 1e-9, "50 steps of 40 ms: {}", last[1]);
+    assert!((last[2] - 1.2).abs() < 1e-3, "the goal posture reached: {last:?}");
+    let run: Value = serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
+    assert_eq!(run["runs"][0]["cycles"].as_array().unwrap().len(), 51, "a cycle per step, the start included");
+    std::fs::remove_dir_all(&dir).ok();
+}

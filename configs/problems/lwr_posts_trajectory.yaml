@@ -1,7 +1,7 @@
 # The LWR reaching between the grasping scene's posts as one trajectory: T = 50 steps of 40 ms
 # from the grasping start posture to a point between post_a and post_b, the gripper pointing
 # down at the end. Every step keeps the forearm, wrist and gripper shapes 2 cm from the posts
-# and the table (CollisionDistance inequalities: 28 rows a step) and every joint under
+# and the table (CollisionDistance inequalities: 24 rows a step) and every joint under
 # 1.5 rad/s (velocity limits: linear rows); the transition cost keeps the motion short.
 # Without the inequalities the same motion passes 3 mm from post_a (`oxotica bench trajectory`).
 robot:

@@ -261,6 +261,10 @@ impl TimeIndexedProblem {
     pub fn task_id(&self, name: &str) -> Result<TaskId, ProblemError> {
         self.stack.task_id(name)
     }
+    /// Rows of each task per step, at the last evaluation.
+    pub fn task_rows(&self) -> &[usize] {
+        self.stack.task_rows()
+    }
 
     /// A new start state `x_0` (the trajectory's fixed first state).
     pub fn set_start(&mut self, start: &[f64]) -> Result<(), ProblemError> {

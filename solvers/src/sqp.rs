@@ -858,7 +858,7 @@ fn iterate(
             }
             if let Some(sparse) = &mut qp.sparse {
                 let taken = qp.step_taken.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                sparse.reach = (2.0 * taken).clamp(1e-6, trust);
+                sparse.reach = (2.0 * taken).min(trust);
             }
             qp.quasi_newton.after_step(problem, &qp.multipliers, &qp.step_taken);
             qp.x.copy_from_slice(&qp.trial);

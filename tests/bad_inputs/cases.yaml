@@ -104,6 +104,17 @@
   valid: true
 
 # Goal sets for `solve --goals`.
+# Time-indexed problems.
+- args: [solve, "{dir}/trajectory_no_steps.yaml"]
+  expect: [trajectory_no_steps.yaml, "problem.steps", "BoundedTimeIndexed needs steps"]
+- args: [solve, "{dir}/trajectory_schedule_past_end.yaml"]
+  expect: [trajectory_schedule_past_end.yaml, "problem.cost[0].schedule[0].to", "step 12 is outside the trajectory's 1 to 10"]
+- args: [solve, "{dir}/trajectory_sqp_dense_qp.yaml"]
+  expect: [trajectory_sqp_dense_qp.yaml, "solver.type", "qp_solver: auto or clarabel"]
+- args: [solve, configs/problems/lwr_reach.yaml, --trajectory, "{out}/trajectory.csv"]
+  expect: ["--trajectory", "lwr_reach.yaml is an end-pose problem"]
+- args: [check, "{dir}/trajectory_no_steps.yaml"]
+  expect: [trajectory_no_steps.yaml, "problem.steps"]
 - args: [solve, configs/problems/lwr_reach.yaml, --goals, "{dir}/goals_wrong_length.json"]
   expect: [goals_wrong_length.json, "[0].reach", "needs a pose goal"]
 - args: [solve, configs/problems/lwr_reach.yaml, --goals, "{dir}/goals_unknown_task.json"]

@@ -1,7 +1,8 @@
 //! `oxotica bench trajectory`: time-indexed solves over T = 25 .. 200 steps, with the config's
-//! constraints (collision inequalities, velocity limits: ClarabelSqp) and without them (the
-//! same costs, BoundedTimeIndexed: LevenbergMarquardt), and how the time grows with T (the
-//! slope of log time against log T, least squares).
+//! constraints (collision inequalities, velocity limits) by ClarabelSqp (Clarabel's QDLDL and
+//! its faer KKT solver) and by AugmentedLagrangian, and without them (the same costs,
+//! BoundedTimeIndexed: LevenbergMarquardt), and how the time grows with T (the slope of log
+//! time against log T, least squares).
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -9,6 +10,7 @@ use std::time::Instant;
 use anyhow::{Result, bail};
 use serde::Serialize;
 
+use oxotica::problems::config::PerJoint;
 use oxotica::problems::{AnyComposed, Config, ProblemType, compose_any};
 use oxotica::solvers::{Problem, Status};
 use oxotica_experiments::stats::median;
@@ -27,6 +29,62 @@ pub struct TrajectoryBenchArgs {
     /// Samples per step of the collision check between the steps.
     #[arg(long, default_value_t = 10, value_parser = crate::commands::count::<1, 1000>)]
     pub check_resolution: usize,
+    /// The variants to time (default: all).
+    #[arg(long, value_delimiter = ',', value_enum)]
+    pub variants: Vec<Variant>,
+}
+
+/// How a trajectory problem is solved in the benchmark.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Variant {
+    /// The config's constraints, ClarabelSqp with Clarabel's default KKT solver (QDLDL).
+    SqpQdldl,
+    /// ... with Clarabel's faer KKT solver.
+    SqpFaer,
+    /// The config's constraints, AugmentedLagrangian.
+    AugmentedLagrangian,
+    /// No constraints (BoundedTimeIndexed), LevenbergMarquardt.
+    Unconstrained,
+}
+
+impl Variant {
+    const ALL: [Variant; 4] =
+        [Variant::SqpQdldl, Variant::SqpFaer, Variant::AugmentedLagrangian, Variant::Unconstrained];
+
+    fn label(self) -> &'static str {
+        match self {
+            Variant::SqpQdldl => "sqp-qdldl",
+            Variant::SqpFaer => "sqp-faer",
+            Variant::AugmentedLagrangian => "augmented-lagrangian",
+            Variant::Unconstrained => "unconstrained",
+        }
+    }
+
+    /// The config changed for this variant.
+    fn apply(self, mut config: Config) -> Config {
+        match self {
+            Variant::SqpQdldl | Variant::SqpFaer => {
+                config = config.with_solver("ClarabelSqp");
+                let mut params = match config.solver.params.clone() {
+                    serde_yaml_ng::Value::Mapping(m) => m,
+                    _ => serde_yaml_ng::Mapping::new(),
+                };
+                let solver = if self == Variant::SqpFaer { "faer" } else { "qdldl" };
+                params.insert("qp_linear_solver".into(), solver.into());
+                config.solver.params = serde_yaml_ng::Value::Mapping(params);
+                config
+            }
+            Variant::AugmentedLagrangian => config.with_solver("AugmentedLagrangian"),
+            Variant::Unconstrained => {
+                config.problem.kind = ProblemType::BoundedTimeIndexed;
+                config.problem.inequality.clear();
+                config.problem.equality.clear();
+                config.problem.velocity_limits = None;
+                config.with_solver("LevenbergMarquardt")
+            }
+        }
+    }
 }
 
 /// One T of one variant.
@@ -34,6 +92,8 @@ pub struct TrajectoryBenchArgs {
 pub struct TrajectoryRow {
     pub variant: &'static str,
     pub steps: usize,
+    /// Seconds between steps (the motion's duration over `steps`).
+    pub tau: f64,
     pub variables: usize,
     pub solver: String,
     pub status: Status,
@@ -63,23 +123,16 @@ pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
     if !base.problem.kind.is_time_indexed() {
         bail!("{}: problem.type must be a time-indexed type", args.config.display());
     }
+    let variants = if args.variants.is_empty() { Variant::ALL.to_vec() } else { args.variants.clone() };
     let mut rows = Vec::new();
-    for variant in ["constrained", "unconstrained"] {
+    for &variant in &variants {
         for &steps in &args.steps {
-            let mut config = base.clone();
-            config.problem.steps = Some(steps);
+            let config = refined(&base, steps);
             // The constrained problem checks every variant's trajectory between its steps.
             let AnyComposed::TimeIndexed(mut checker) = compose_any(config.clone(), &args.config)? else {
                 bail!("not a time-indexed problem");
             };
-            if variant == "unconstrained" {
-                config.problem.kind = ProblemType::BoundedTimeIndexed;
-                config.problem.inequality.clear();
-                config.problem.equality.clear();
-                config.problem.velocity_limits = None;
-                config = config.with_solver("LevenbergMarquardt");
-            }
-            let AnyComposed::TimeIndexed(mut composed) = compose_any(config, &args.config)? else {
+            let AnyComposed::TimeIndexed(mut composed) = compose_any(variant.apply(config), &args.config)? else {
                 bail!("not a time-indexed problem");
             };
             let problem = &mut composed.problem;
@@ -100,8 +153,9 @@ pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
             }
             let worst = checker.problem.worst_between_steps(&result.x, args.check_resolution)?;
             rows.push(TrajectoryRow {
-                variant,
+                variant: variant.label(),
                 steps,
+                tau: problem.tau(),
                 variables: problem.dof(),
                 solver: composed.solver_name.clone(),
                 status: result.status,
@@ -114,9 +168,10 @@ pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
             });
         }
     }
-    let slopes = ["constrained", "unconstrained"]
-        .into_iter()
+    let slopes = variants
+        .iter()
         .map(|variant| {
+            let variant = variant.label();
             let points: Vec<(f64, f64)> = rows
                 .iter()
                 .filter(|r| r.variant == variant)
@@ -126,6 +181,32 @@ pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
         })
         .collect();
     Ok(TrajectoryBenchReport { config: args.config.display().to_string(), rows, slopes })
+}
+
+/// The config's motion (its `steps x tau` seconds) in `steps` steps: `tau` shortened, the
+/// transition and acceleration weights scaled so that their sums approximate the same
+/// integrals (`sum |dx|^2 / tau^2 ~ (1/tau) int |x'|^2`, `sum |ddx|^2 / tau^4 ~ (1/tau^3)
+/// int |x''|^2`): a finer discretisation of the same problem.
+fn refined(base: &Config, steps: usize) -> Config {
+    let mut config = base.clone();
+    let p = &mut config.problem;
+    let tau0 = p.tau.unwrap_or(0.05);
+    let tau = tau0 * p.steps.unwrap_or(steps) as f64 / steps as f64;
+    let scale = |weights: &mut Option<PerJoint>, factor: f64| {
+        *weights = Some(match weights.take() {
+            None => return,
+            Some(PerJoint::All(w)) => PerJoint::All(w * factor),
+            Some(PerJoint::Each(ws)) => PerJoint::Each(ws.into_iter().map(|w| w * factor).collect()),
+        });
+    };
+    scale(&mut p.transition_weight, tau / tau0);
+    scale(&mut p.acceleration_weight, (tau / tau0).powi(3));
+    if p.transition_weight.is_none() {
+        p.transition_weight = Some(PerJoint::All(tau / tau0)); // the default weight 1, scaled
+    }
+    p.steps = Some(steps);
+    p.tau = Some(tau);
+    config
 }
 
 /// The least-squares slope of `y` against `x`.
@@ -140,12 +221,12 @@ fn slope(points: &[(f64, f64)]) -> f64 {
 pub fn text(report: &TrajectoryBenchReport) -> String {
     let mut out = format!("{}\n", report.config);
     out += &format!(
-        "{:<14} {:>5} {:>6} {:<20} {:<15} {:>6} {:>10} {:>10} {:>10} {:>8} {:>11}\n",
+        "{:<21} {:>5} {:>6} {:<20} {:<15} {:>6} {:>10} {:>10} {:>10} {:>8} {:>11}\n",
         "variant", "T", "vars", "solver", "status", "iters", "cost", "violation", "solve ms", "eval ms", "worst 10x"
     );
     for r in &report.rows {
         out += &format!(
-            "{:<14} {:>5} {:>6} {:<20} {:<15} {:>6} {:>10.3e} {:>10.2e} {:>10.2} {:>8.3} {:>11}\n",
+            "{:<21} {:>5} {:>6} {:<20} {:<15} {:>6} {:>10.3e} {:>10.2e} {:>10.2} {:>8.3} {:>11}\n",
             r.variant,
             r.steps,
             r.variables,

@@ -6,7 +6,7 @@ use anyhow::{Context, Result};
 use serde::Serialize;
 
 use oxotica::problems::goals::{GoalSet, apply_goal_set, apply_goal_set_with, parse_goal_sets};
-use oxotica::problems::{AnyComposed, Composed, ComposedTrajectory, Config, TaskKind, TimeIndexedProblem};
+use oxotica::problems::{AnyComposed, Composed, ComposedTrajectory, Config, Task, TaskKind, TimeIndexedProblem};
 use oxotica::solvers::{Problem, SolveResult};
 use oxotica_experiments::ik::succeeded;
 use oxotica_experiments::stats::median;
@@ -48,13 +48,8 @@ pub struct CheckArgs {
     pub package_paths: Vec<PathBuf>,
 }
 
-/// Loads an end-pose config, with the solver swapped when asked and `package_paths` (relative
-/// to the working folder) searched first.
-pub fn compose(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -> Result<Composed> {
-    Ok(oxotica::problems::compose(parsed_config(config, solver, package_paths)?, config)?)
-}
-
-/// Loads a config of any problem type, as [`compose`] does.
+/// Loads a config of any problem type, with the solver swapped when asked and `package_paths`
+/// (relative to the working folder) searched first.
 pub fn compose_any(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -> Result<AnyComposed> {
     Ok(oxotica::problems::compose_any(parsed_config(config, solver, package_paths)?, config)?)
 }
@@ -311,35 +306,76 @@ pub fn solve_text(report: &SolveReport) -> String {
     out
 }
 
-/// What `oxotica check` prints: the composed problem.
+/// What `oxotica check` prints: the composed problem (either kind).
 pub fn check(args: &CheckArgs) -> Result<String> {
-    let mut composed = compose(&args.config, None, &args.package_paths)?;
-    let start = composed.problem.start().to_vec();
-    composed.problem.evaluate(&start, false)?;
-    let problem = &composed.problem;
-    let robot = problem.kinematics().robot();
+    let composed = compose_any(&args.config, None, &args.package_paths)?;
     let mut out = format!("{}: ok\n", args.config.display());
-    out += &format!(
-        "robot: {} ({} controlled joints: {})\n",
-        robot.model().name(),
-        robot.dof(),
-        robot.controlled_joint_names().join(", ")
-    );
-    let objects: Vec<String> = problem
-        .scene()
+    let (problem_text, solver_name) = match composed {
+        AnyComposed::EndPose(mut composed) => {
+            let start = composed.problem.start().to_vec();
+            composed.problem.evaluate(&start, false)?;
+            let problem = &composed.problem;
+            out += &robot_and_scene(problem.kinematics().robot(), problem.scene());
+            let mut text = format!(
+                "problem: {}, start cost {:.4e}, start violation {:.3e}\n",
+                problem.kind().name(),
+                problem.cost(),
+                problem.max_violation()
+            );
+            let rhos = problem.tasks().iter().map(|task| format!("{}", task.rho()));
+            text += &task_table(problem.tasks(), problem.task_rows(), rhos);
+            (text, composed.solver_name)
+        }
+        AnyComposed::TimeIndexed(mut composed) => {
+            let start = composed.problem.hold_start();
+            composed.problem.evaluate(&start, false)?;
+            let problem = &composed.problem;
+            out += &robot_and_scene(problem.kinematics().robot(), problem.scene());
+            let mut text = format!(
+                "problem: {}, {} steps of {} s; the start held: cost {:.4e}, violation {:.3e}; rows: {} cost, {} equality, {} inequality\n",
+                problem.kind().name(),
+                problem.steps(),
+                problem.tau(),
+                problem.cost(),
+                problem.max_violation(),
+                problem.cost_residual().len(),
+                problem.equality().len(),
+                problem.inequality().len()
+            );
+            let rhos = problem.tasks().iter().map(|task| {
+                let id = problem.task_id(task.name()).expect("a task of the problem");
+                let weights = (1..=problem.steps()).map(|t| problem.rho_at(id, t));
+                let (low, high) = weights.fold((f64::INFINITY, 0.0f64), |(lo, hi), w| (lo.min(w), hi.max(w)));
+                if low == high { format!("{low}") } else { format!("{low}..{high}") }
+            });
+            text += &task_table(problem.tasks(), problem.task_rows(), rhos);
+            (text, composed.solver_name)
+        }
+    };
+    out += &problem_text;
+    out += &format!("solver: {solver_name}");
+    Ok(out)
+}
+
+fn robot_and_scene(robot: &oxotica::Robot, scene: &oxotica::model::Scene) -> String {
+    let objects: Vec<String> = scene
         .objects()
         .map(|(_, o)| format!("{}{}", o.name(), if o.collides() { "" } else { " (no collision)" }))
         .collect();
-    out += &format!("scene: {}\n", if objects.is_empty() { "(empty)".into() } else { objects.join(", ") });
-    out += &format!(
-        "problem: {}, start cost {:.4e}, start violation {:.3e}\n",
-        problem.kind().name(),
-        problem.cost(),
-        problem.max_violation()
-    );
-    out += &format!("  {:<11} {:<20} {:<18} {:>5} {:>8}\n", "block", "task", "map", "rows", "rho");
-    for (task, rows) in problem.tasks().iter().zip(problem.task_rows()) {
-        let rho = if task.kind() == TaskKind::Cost { format!("{}", task.rho()) } else { "-".into() };
+    format!(
+        "robot: {} ({} controlled joints: {})\nscene: {}\n",
+        robot.model().name(),
+        robot.dof(),
+        robot.controlled_joint_names().join(", "),
+        if objects.is_empty() { "(empty)".into() } else { objects.join(", ") }
+    )
+}
+
+/// One line per task: its block, name, map, rows (per step, for a trajectory) and weight.
+fn task_table(tasks: &[Task], rows: &[usize], rhos: impl Iterator<Item = String>) -> String {
+    let mut out = format!("  {:<11} {:<20} {:<18} {:>5} {:>8}\n", "block", "task", "map", "rows", "rho");
+    for ((task, rows), rho) in tasks.iter().zip(rows).zip(rhos) {
+        let rho = if task.kind() == TaskKind::Cost { rho } else { "-".into() };
         out += &format!(
             "  {:<11} {:<20} {:<18} {:>5} {:>8}\n",
             task.kind().label(),
@@ -349,6 +385,5 @@ pub fn check(args: &CheckArgs) -> Result<String> {
             rho
         );
     }
-    out += &format!("solver: {}", composed.solver_name);
-    Ok(out)
+    out
 }
