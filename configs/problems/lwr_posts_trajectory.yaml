@@ -41,5 +41,7 @@ problem:
         margin: 0.02
 solver:
   type: ClarabelSqp
-  params: {max_iterations: 100}
+  # relaxed_start: the costs alone first (LM on the banded normal equations, ~30 cheap
+  # iterations), then the SQP from there: 4x faster than the SQP from the held start.
+  params: {max_iterations: 100, relaxed_start: true}
 # AugmentedLagrangian (LM on the banded normal equations) reaches the same optimum here too.

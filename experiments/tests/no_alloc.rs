@@ -127,8 +127,9 @@ fn shaping_allocates_nothing() {
 }
 
 /// A trajectory's LM iterations (the sparse normal equations, faer's numeric Cholesky on the
-/// symbolic factorisation done once) and the AugmentedLagrangian's outer iterations around them
-/// allocate nothing: solves of different lengths allocate alike.
+/// symbolic factorisation done once), the AugmentedLagrangian's outer iterations around them
+/// and the SQP's with our sparse interior-point QPs allocate nothing: solves of different
+/// lengths allocate alike.
 #[test]
 fn trajectory_iterations_allocate_nothing() {
     for (solver, file) in

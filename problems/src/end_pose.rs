@@ -149,6 +149,16 @@ impl EndPoseProblem {
         self.stack.set_rho(name, rho)
     }
 
+    fn evaluate_blocks(&mut self, x: &[f64], jacobians: bool, costs_only: bool) -> Result<(), EvaluationError> {
+        self.kinematics.update(x)?;
+        if jacobians {
+            self.kinematics.update_jacobians();
+        }
+        let ctx =
+            EvalContext { x, kinematics: &self.kinematics, scene: &self.scene, recent: &self.recent, dt: self.dt };
+        self.stack.evaluate_blocks(&ctx, jacobians, costs_only)
+    }
+
     /// `dr/dx`, `cost rows x dof`, at the last evaluation with Jacobians.
     pub fn cost_jacobian(&self) -> &DMatrix<f64> {
         self.stack.jacobian(TaskKind::Cost)
@@ -210,13 +220,11 @@ impl Problem for EndPoseProblem {
     }
 
     fn evaluate(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError> {
-        self.kinematics.update(x)?;
-        if jacobians {
-            self.kinematics.update_jacobians();
-        }
-        let ctx =
-            EvalContext { x, kinematics: &self.kinematics, scene: &self.scene, recent: &self.recent, dt: self.dt };
-        self.stack.evaluate(&ctx, jacobians)
+        self.evaluate_blocks(x, jacobians, false)
+    }
+
+    fn evaluate_costs(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError> {
+        self.evaluate_blocks(x, jacobians, true)
     }
 
     fn add_constraint_curvature(&mut self, multipliers: &[f64], hessian: &mut DMatrix<f64>) -> bool {

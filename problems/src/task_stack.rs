@@ -205,6 +205,17 @@ impl TaskStack {
     /// Evaluates every task in `ctx` (kinematics already updated, with Jacobians when
     /// `jacobians`) and stacks the blocks; fails naming the task that gave a non-finite value.
     pub fn evaluate(&mut self, ctx: &EvalContext, jacobians: bool) -> Result<(), EvaluationError> {
+        self.evaluate_blocks(ctx, jacobians, false)
+    }
+
+    /// [`Self::evaluate`], of the cost tasks alone when `costs_only` (the constraint blocks keep
+    /// their last values: for a solver that reads only the costs).
+    pub fn evaluate_blocks(
+        &mut self,
+        ctx: &EvalContext,
+        jacobians: bool,
+        costs_only: bool,
+    ) -> Result<(), EvaluationError> {
         let n = ctx.x.len();
         // Size the blocks for this context (they only reallocate when a dimension changes).
         let mut totals = [0usize; 3];
@@ -224,6 +235,9 @@ impl TaskStack {
         }
         let mut offsets = [0usize; 3];
         for (task, &m) in self.tasks.iter_mut().zip(&self.rows) {
+            if costs_only && task.kind != TaskKind::Cost {
+                continue; // (its block's offset is never read again in this pass)
+            }
             let block = &mut self.blocks[task.kind as usize];
             let offset = &mut offsets[task.kind as usize];
             let values = &mut block.values[*offset..*offset + m];

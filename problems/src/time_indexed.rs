@@ -424,7 +424,14 @@ impl TimeIndexedProblem {
 
     /// Writes step `s`'s task rows (the stack just evaluated at `x_s`) into the blocks at
     /// `offsets` and `cursors`, weighted by the step's schedule.
-    fn copy_task_rows(&mut self, s: usize, offsets: &mut [usize; 3], cursors: &mut [usize; 3], jacobians: bool) {
+    fn copy_task_rows(
+        &mut self,
+        s: usize,
+        offsets: &mut [usize; 3],
+        cursors: &mut [usize; 3],
+        jacobians: bool,
+        costs_only: bool,
+    ) {
         let n = self.joints();
         // sqrt(rho) of every cost row, and whether every constraint task holds at this step.
         let mut row = 0;
@@ -435,7 +442,9 @@ impl TimeIndexedProblem {
                 row += m;
             }
         }
-        for kind in [TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality] {
+        let kinds: &[TaskKind] =
+            if costs_only { &[TaskKind::Cost] } else { &[TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality] };
+        for &kind in kinds {
             let b = kind as usize;
             let m = self.rows.tasks[b];
             let values = self.stack.values(kind);
@@ -506,7 +515,7 @@ impl TimeIndexedProblem {
         s: usize,
         offsets: &mut [usize; 3],
         cursors: &mut [usize; 3],
-        jacobians: bool,
+        (jacobians, costs_only): (bool, bool),
     ) {
         let (n, steps, tau) = (self.joints(), self.settings.steps, self.settings.tau);
         let state = |t: usize| -> &[f64] { if t == 0 { &self.start } else { &x[(t - 1) * n..t * n] } };
@@ -546,7 +555,7 @@ impl TimeIndexedProblem {
             }
             offsets[0] += n;
         }
-        if let Some(limits) = &settings.velocity_limits {
+        if let Some(limits) = settings.velocity_limits.as_ref().filter(|_| !costs_only) {
             let inequality = &mut self.blocks[TaskKind::Inequality as usize];
             for (side, sign) in [1.0, -1.0].into_iter().enumerate() {
                 for j in 0..n {
@@ -621,6 +630,62 @@ impl TimeIndexedProblem {
     }
 }
 
+impl TimeIndexedProblem {
+    /// Evaluates every step's rows; the constraint blocks are skipped when `costs_only`.
+    fn evaluate_blocks(&mut self, x: &[f64], jacobians: bool, costs_only: bool) -> Result<(), EvaluationError> {
+        let (n, steps) = (self.joints(), self.settings.steps);
+        if x.len() != n * steps {
+            return Err(EvaluationError::State(oxotica_core::KinematicsError::StateLength {
+                expected: n * steps,
+                got: x.len(),
+                names: format!("{steps} steps of {n} joints"),
+            }));
+        }
+        let mut offsets = [0usize; 3];
+        let mut cursors = [0usize; 3];
+        for s in 0..steps {
+            for (index, schedule) in self.schedules.iter().enumerate() {
+                if let Some(goal) = schedule.goals[s].as_ref().or(schedule.base.as_ref()) {
+                    // Checked when it was set.
+                    let _ = self.stack.set_goal_of(TaskId::from_index(index), goal.as_goal());
+                }
+            }
+            let state = &x[s * n..(s + 1) * n];
+            self.kinematics.update(state)?;
+            if jacobians {
+                self.kinematics.update_jacobians();
+            }
+            let ctx = EvalContext {
+                x: state,
+                kinematics: &self.kinematics,
+                scene: &self.scene,
+                recent: &self.recent,
+                dt: self.settings.tau,
+            };
+            self.stack.evaluate_blocks(&ctx, jacobians, costs_only).map_err(|e| match e {
+                EvaluationError::NonFinite { task, map, row } => {
+                    EvaluationError::NonFinite { task: format!("{task}' at step {}", s + 1), map, row }
+                }
+                other => other,
+            })?;
+            let rows = StepRows {
+                tasks: [TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality].map(|k| self.stack.values(k).len()),
+            };
+            if rows != self.rows {
+                if s > 0 {
+                    // A map's row count changed within one trajectory: rebuild and start over.
+                    self.build_pattern(rows);
+                    return self.evaluate_blocks(x, jacobians, costs_only);
+                }
+                self.build_pattern(rows);
+            }
+            self.copy_task_rows(s, &mut offsets, &mut cursors, jacobians, costs_only);
+            self.copy_transition_rows(x, s, &mut offsets, &mut cursors, (jacobians, costs_only));
+        }
+        Ok(())
+    }
+}
+
 /// Checks the trajectory settings against the type and the robot's `n` joints.
 fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Result<(), ProblemError> {
     let bad = |key: &'static str, why: String| Err(ProblemError::Trajectory { key, why });
@@ -665,56 +730,11 @@ impl Problem for TimeIndexedProblem {
     }
 
     fn evaluate(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError> {
-        let (n, steps) = (self.joints(), self.settings.steps);
-        if x.len() != n * steps {
-            return Err(EvaluationError::State(oxotica_core::KinematicsError::StateLength {
-                expected: n * steps,
-                got: x.len(),
-                names: format!("{steps} steps of {n} joints"),
-            }));
-        }
-        let mut offsets = [0usize; 3];
-        let mut cursors = [0usize; 3];
-        for s in 0..steps {
-            for (index, schedule) in self.schedules.iter().enumerate() {
-                if let Some(goal) = schedule.goals[s].as_ref().or(schedule.base.as_ref()) {
-                    // Checked when it was set.
-                    let _ = self.stack.set_goal_of(TaskId::from_index(index), goal.as_goal());
-                }
-            }
-            let state = &x[s * n..(s + 1) * n];
-            self.kinematics.update(state)?;
-            if jacobians {
-                self.kinematics.update_jacobians();
-            }
-            let ctx = EvalContext {
-                x: state,
-                kinematics: &self.kinematics,
-                scene: &self.scene,
-                recent: &self.recent,
-                dt: self.settings.tau,
-            };
-            self.stack.evaluate(&ctx, jacobians).map_err(|e| match e {
-                EvaluationError::NonFinite { task, map, row } => {
-                    EvaluationError::NonFinite { task: format!("{task}' at step {}", s + 1), map, row }
-                }
-                other => other,
-            })?;
-            let rows = StepRows {
-                tasks: [TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality].map(|k| self.stack.values(k).len()),
-            };
-            if rows != self.rows {
-                if s > 0 {
-                    // A map's row count changed within one trajectory: rebuild and start over.
-                    self.build_pattern(rows);
-                    return self.evaluate(x, jacobians);
-                }
-                self.build_pattern(rows);
-            }
-            self.copy_task_rows(s, &mut offsets, &mut cursors, jacobians);
-            self.copy_transition_rows(x, s, &mut offsets, &mut cursors, jacobians);
-        }
-        Ok(())
+        self.evaluate_blocks(x, jacobians, false)
+    }
+
+    fn evaluate_costs(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError> {
+        self.evaluate_blocks(x, jacobians, true)
     }
 
     fn cost_residual(&self) -> &[f64] {

@@ -13,6 +13,9 @@
 //! * stop on a small projected gradient, a small step, a small relative cost decrease, a cost
 //!   below `cost_tolerance`, the iteration limit or the time budget.
 //!
+//! It evaluates the cost rows alone (`Problem::evaluate_costs`) until the answer, where it
+//! evaluates everything once (a caller, the SQP's relaxed start, reads the violation there).
+//!
 //! `restarts` random restarts (uniform within the bounds, seeded) are tried while the best cost
 //! stays above `restart_above` and the time budget allows; IK uses them to escape local minima.
 
@@ -182,7 +185,7 @@ impl Solver for LevenbergMarquardt {
         // Size the buffers from one evaluation at the start.
         let mut start = x0.to_vec();
         clamp_into(&mut start, &lower, &upper);
-        if let Err(e) = problem.evaluate(&start, true) {
+        if let Err(e) = problem.evaluate_costs(&start, true) {
             return failed(start, setup_start.elapsed(), format!("the start state cannot be evaluated: {e}"));
         }
         if let Err(e) = self.buffers.size(problem) {
@@ -266,7 +269,7 @@ impl LevenbergMarquardt {
         let b = &mut self.buffers;
         let n = start.len();
         b.x.copy_from_slice(start);
-        if let Err(e) = problem.evaluate(&b.x, true) {
+        if let Err(e) = problem.evaluate_costs(&b.x, true) {
             return (Status::NumericalFailure, Cow::Owned(format!("evaluation failed: {e}")), 0, f64::INFINITY);
         }
         let mut cost = half_cost(problem);
@@ -321,7 +324,7 @@ impl LevenbergMarquardt {
             // Predicted decrease of the linear model: 1/2 |r|^2 - 1/2 |r + J s|^2.
             let predicted = cost - 0.5 * linearised_cost(problem, b.step.as_slice(), &mut b.linearised);
             // The problem's buffers still hold x; evaluate the trial.
-            if let Err(e) = problem.evaluate(&b.trial, true) {
+            if let Err(e) = problem.evaluate_costs(&b.trial, true) {
                 return (
                     Status::NumericalFailure,
                     Cow::Owned(format!("evaluation failed: {e}")),

@@ -21,6 +21,12 @@ pub trait Problem {
     fn bounds(&self) -> (&[f64], &[f64]);
     /// Evaluates every row at `x` (and the Jacobians when asked). Errors on a non-finite state.
     fn evaluate(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError>;
+    /// Evaluates the cost rows at `x` at least; the constraint blocks may keep older values.
+    /// For a solver that reads only the costs (LevenbergMarquardt): a problem whose constraint
+    /// rows are costly (collision distances) skips them. The default evaluates everything.
+    fn evaluate_costs(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError> {
+        self.evaluate(x, jacobians)
+    }
     /// Weighted cost residual `r`; the cost is `|r|^2`.
     fn cost_residual(&self) -> &[f64];
     /// `c_eq(x)`, driven to 0.

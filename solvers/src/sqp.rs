@@ -53,6 +53,7 @@ use crate::solver::{
     SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
     random_state_within,
 };
+use crate::sparse_qp::SparseIpQp;
 use crate::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
 
 /// Settings, with the defaults used when a key is absent.
@@ -171,10 +172,14 @@ pub const DENSE_QP_MAX_VARIABLES: usize = 64;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum QpSolverChoice {
-    /// The dense active-set solver up to [`DENSE_QP_MAX_VARIABLES`] joints, Clarabel beyond.
+    /// The dense active-set solver up to [`DENSE_QP_MAX_VARIABLES`] joints, Clarabel beyond;
+    /// for a sparse problem without equality rows, our sparse interior point.
     Auto,
     Dense,
     Clarabel,
+    /// Our primal-dual interior point on the banded normal equations (sparse problems without
+    /// equality rows; [`crate::sparse_qp`]).
+    InteriorPoint,
 }
 
 /// The SQP's buffers and QP solver, for one problem size (the dense solver's also follow a
@@ -265,7 +270,8 @@ impl Workspace {
         let dense = match s.qp_solver {
             QpSolverChoice::Auto => n <= DENSE_QP_MAX_VARIABLES,
             QpSolverChoice::Dense => true,
-            QpSolverChoice::Clarabel => false,
+            // (`supports` refuses the interior point for dense problems.)
+            QpSolverChoice::Clarabel | QpSolverChoice::InteriorPoint => false,
         };
         let backend = if dense {
             let mut qp = DenseQp::new(n);
@@ -311,13 +317,22 @@ impl Workspace {
         let hessian = vec![0.0; normal.values.len()];
         let (equalities, inequalities) = (jacobians.equality.rows, jacobians.inequality.rows);
         let every_row: Vec<usize> = (0..inequalities).collect();
-        let qp = ClarabelQp::sparse(
-            normal.view(&hessian),
-            jacobians.equality,
-            jacobians.inequality,
-            &every_row,
-            clarabel_options(s),
-        )?;
+        let interior_point = match s.qp_solver {
+            QpSolverChoice::Auto => equalities == 0,
+            QpSolverChoice::InteriorPoint => true,
+            QpSolverChoice::Dense | QpSolverChoice::Clarabel => false,
+        };
+        let backend = if interior_point {
+            QpBackend::SparseInteriorPoint(Box::new(SparseIpQp::new(normal.view(&hessian), jacobians.inequality)?))
+        } else {
+            QpBackend::Clarabel(Box::new(ClarabelQp::sparse(
+                normal.view(&hessian),
+                jacobians.equality,
+                jacobians.inequality,
+                &every_row,
+                clarabel_options(s),
+            )?))
+        };
         let algebra = SparseAlgebra {
             constraint_shape: constraint_shape(jacobians),
             saved_equality: jacobians.equality.values.to_vec(),
@@ -335,7 +350,7 @@ impl Workspace {
             qp_inequalities: inequalities,
             qp_rows: inequalities,
             inequalities,
-            backend: QpBackend::Clarabel(Box::new(qp)),
+            backend,
             gauss_newton: DMatrix::zeros(0, 0),
             quasi_newton: QuasiNewton::new(0, HessianChoice::GaussNewton),
             factor: DMatrix::zeros(0, 0),
@@ -494,6 +509,8 @@ impl Workspace {
             self.selected.clear();
             self.selected.extend((0..c_in.len()).filter(kept));
             self.qp_rows = self.selected.len();
+        }
+        if !unchanged && matches!(self.backend, QpBackend::Clarabel(_)) {
             let hessian = sparse.normal.view(&sparse.hessian);
             match ClarabelQp::sparse(hessian, jacobians.equality, j_in, &self.selected, sparse.options) {
                 Ok(qp) => self.backend = QpBackend::Clarabel(Box::new(qp)),
@@ -630,13 +647,23 @@ impl Solver for ClarabelSqp {
 
     fn supports(&self, problem: &dyn Problem) -> Result<(), Unsupported> {
         check_dense_size("ClarabelSqp", problem)?;
+        if problem.sparse_jacobians().is_none() && self.settings.qp_solver == QpSolverChoice::InteriorPoint {
+            return Err(Unsupported {
+                solver: "ClarabelSqp",
+                why: "qp_solver: interior_point takes sparse (time-indexed) problems; use auto, dense or clarabel"
+                    .into(),
+            });
+        }
         if problem.sparse_jacobians().is_some() {
             let s = &self.settings;
             let refuse = |why: &str| {
                 Err(Unsupported { solver: "ClarabelSqp", why: format!("it is sparse (time-indexed): {why}") })
             };
             if s.qp_solver == QpSolverChoice::Dense {
-                return refuse("its QPs go to Clarabel; use qp_solver: auto or clarabel");
+                return refuse("its QPs go to the sparse solvers; use qp_solver: auto, interior_point or clarabel");
+            }
+            if s.qp_solver == QpSolverChoice::InteriorPoint && problem.constraint_blocks().0 {
+                return refuse("the interior point takes no equality rows; use qp_solver: auto or clarabel");
             }
             if s.hessian != HessianChoice::GaussNewton {
                 return refuse("its QPs take the Gauss-Newton Hessian only; use hessian: gauss_newton");
@@ -702,7 +729,8 @@ impl Solver for ClarabelSqp {
                 }
             }
         }
-        let setup_time = setup_start.elapsed();
+        // The relaxed solve's iterations count as solve time, not set-up.
+        let setup_time = setup_start.elapsed().saturating_sub(relaxed_time);
 
         let start = Instant::now();
         let deadline = deadline_after(start, s.time_budget);

@@ -1,11 +1,13 @@
-//! The SQP's QP subproblem as the SQP fills it, and the two solvers behind it: our dense
-//! dual active-set method for small QPs, Clarabel for large ones.
+//! The SQP's QP subproblem as the SQP fills it, and the solvers behind it: our dense dual
+//! active-set method for small QPs, Clarabel for large ones, our sparse interior point for
+//! trajectories.
 
 use nalgebra::DMatrix;
 
 use crate::clarabel_qp::ClarabelQp;
 use crate::dense_qp::{DenseQp, DenseQpStatus};
 use crate::problem::CscView;
+use crate::sparse_qp::SparseIpQp;
 
 /// `min 1/2 d^T H d + g^T d` s.t. `J_eq d = -c_eq`, `J_in[selected] d <= -c_in[selected]`,
 /// `lower <= d <= upper`.
@@ -49,6 +51,8 @@ pub enum QpOutcome {
 pub enum QpBackend {
     Dense(Box<DenseQp>),
     Clarabel(Box<ClarabelQp>),
+    /// Our interior point on a sparse problem's banded normal equations.
+    SparseInteriorPoint(Box<SparseIpQp>),
 }
 
 impl QpBackend {
@@ -59,6 +63,7 @@ impl QpBackend {
         match self {
             QpBackend::Clarabel(qp) => qp.solve(sub, step, multipliers),
             QpBackend::Dense(qp) => solve_dense(qp, sub, step, multipliers),
+            QpBackend::SparseInteriorPoint(qp) => qp.solve(sub, step, multipliers),
         }
     }
 
@@ -68,6 +73,7 @@ impl QpBackend {
         match self {
             QpBackend::Dense(qp) => qp.iterations,
             QpBackend::Clarabel(qp) => qp.iterations(),
+            QpBackend::SparseInteriorPoint(qp) => qp.iterations,
         }
     }
 }

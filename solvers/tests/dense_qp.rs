@@ -256,6 +256,25 @@ impl Csc {
     fn full(m: &DMatrix<f64>) -> Csc {
         Csc::from_columns(m, |_| 0..m.nrows())
     }
+    /// The nonzero entries only (a banded pattern).
+    fn nonzero(m: &DMatrix<f64>) -> Csc {
+        Csc::from_entries(m, |r, c| m[(r, c)] != 0.0)
+    }
+    /// The nonzero upper triangle, the diagonal always (last in each column).
+    fn nonzero_upper(m: &DMatrix<f64>) -> Csc {
+        Csc::from_entries(m, |r, c| r == c || (r < c && m[(r, c)] != 0.0))
+    }
+    fn from_entries(m: &DMatrix<f64>, keep: impl Fn(usize, usize) -> bool) -> Csc {
+        let (mut starts, mut indices, mut values) = (vec![0], Vec::new(), Vec::new());
+        for c in 0..m.ncols() {
+            for r in (0..m.nrows()).filter(|&r| keep(r, c)) {
+                indices.push(r);
+                values.push(m[(r, c)]);
+            }
+            starts.push(indices.len());
+        }
+        Csc { rows: m.nrows(), starts, indices, values }
+    }
     fn upper(m: &DMatrix<f64>) -> Csc {
         Csc::from_columns(m, |c| 0..c + 1)
     }
@@ -293,3 +312,78 @@ const OPTIONS: oxotica_solvers::clarabel_qp::ClarabelOptions = oxotica_solvers::
     max_iter: 100,
     linear_solver: oxotica_solvers::clarabel_qp::ClarabelLinearSolver::Qdldl,
 };
+
+/// Our sparse interior point (trajectories' QPs) against the exact dense active-set solver on
+/// random banded QPs: `H = J^T J + 0.1 I` with `J` touching two adjacent blocks a row, rows
+/// touching one block or two, every row or every other one selected.
+#[test]
+fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
+    use oxotica_solvers::sparse_qp::SparseIpQp;
+    use oxotica_solvers::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
+    let mut rng = StdRng::seed_from_u64(11);
+    let (blocks, width) = (5, 3);
+    let n = blocks * width;
+    let mut solved = 0;
+    for case in 0..40 {
+        // A banded cost Jacobian: each row over two adjacent blocks.
+        let rows = 2 * n;
+        let j = DMatrix::from_fn(rows, n, |r, c| {
+            let block = (r / 2) / width;
+            if c / width == block || c / width == (block + 1).min(blocks - 1) { rng.random::<f64>() - 0.5 } else { 0.0 }
+        });
+        let hessian = j.transpose() * &j + DMatrix::identity(n, n) * 0.1;
+        let inequalities = 2 * blocks;
+        let inequality_jacobian = DMatrix::from_fn(inequalities, n, |r, c| {
+            let block = r / 2;
+            let span = if r % 2 == 0 { block..block + 1 } else { block..(block + 2).min(blocks) };
+            if span.contains(&(c / width)) { rng.random::<f64>() - 0.5 } else { 0.0 }
+        });
+        let inequality: Vec<f64> = (0..inequalities).map(|_| 0.3 * rng.random::<f64>() - 0.2).collect();
+        let gradient: Vec<f64> = (0..n).map(|_| 2.0 * (rng.random::<f64>() - 0.5)).collect();
+        let (lower, upper) = (vec![-1.0; n], vec![1.0; n]);
+        let no_rows = DMatrix::zeros(0, n);
+        let (h, e, i) = (Csc::nonzero_upper(&hessian), Csc::nonzero(&no_rows), Csc::nonzero(&inequality_jacobian));
+        let mut interior = SparseIpQp::new(h.view(), i.view()).unwrap();
+        for selected in [(0..inequalities).collect::<Vec<_>>(), (0..inequalities).step_by(2).collect()] {
+            let dense = Subproblem {
+                matrices: QpMatrices::Dense {
+                    hessian: &hessian,
+                    equality_jacobian: &no_rows,
+                    inequality_jacobian: &inequality_jacobian,
+                },
+                gradient: &gradient,
+                equality: &[],
+                inequality: &inequality,
+                selected: &selected,
+                lower: &lower,
+                upper: &upper,
+            };
+            let sparse = Subproblem {
+                matrices: QpMatrices::Sparse {
+                    hessian: h.view(),
+                    equality_jacobian: e.view(),
+                    inequality_jacobian: i.view(),
+                },
+                ..dense
+            };
+            let mut exact = QpBackend::Dense(Box::new(DenseQp::new(n)));
+            let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+            let (mut la, mut lb) = (vec![0.0; inequalities], vec![0.0; inequalities]);
+            let outcome = exact.solve(&dense, &mut a, &mut la);
+            let ip = interior.solve(&sparse, &mut b, &mut lb);
+            if outcome != QpOutcome::Solved {
+                assert_ne!(ip, QpOutcome::Solved, "case {case}: the interior point solved an infeasible QP");
+                continue;
+            }
+            assert_eq!(ip, QpOutcome::Solved, "case {case}, {} rows", selected.len());
+            solved += 1;
+            for (x, y) in a.iter().zip(&b) {
+                assert!((x - y).abs() < 1e-6, "case {case}: dense {a:?} vs interior point {b:?}");
+            }
+            for (x, y) in la.iter().zip(&lb) {
+                assert!((x - y).abs() < 1e-5 * (1.0 + x.abs()), "case {case}: multipliers {la:?} vs {lb:?}");
+            }
+        }
+    }
+    assert!(solved >= 40, "{solved} of 80 QPs feasible");
+}

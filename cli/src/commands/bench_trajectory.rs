@@ -38,7 +38,9 @@ pub struct TrajectoryBenchArgs {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Variant {
-    /// The config's constraints, ClarabelSqp with Clarabel's default KKT solver (QDLDL).
+    /// The config's constraints, ClarabelSqp with our sparse interior-point QPs.
+    SqpInteriorPoint,
+    /// ... with Clarabel's QPs, its default KKT solver (QDLDL).
     SqpQdldl,
     /// ... with Clarabel's faer KKT solver.
     SqpFaer,
@@ -54,6 +56,7 @@ impl Variant {
 
     fn label(self) -> &'static str {
         match self {
+            Variant::SqpInteriorPoint => "sqp-interior-point",
             Variant::SqpQdldl => "sqp-qdldl",
             Variant::SqpFaer => "sqp-faer",
             Variant::AugmentedLagrangian => "augmented-lagrangian",
@@ -64,14 +67,19 @@ impl Variant {
     /// The config changed for this variant.
     fn apply(self, mut config: Config) -> Config {
         match self {
-            Variant::SqpQdldl | Variant::SqpFaer => {
+            Variant::SqpInteriorPoint | Variant::SqpQdldl | Variant::SqpFaer => {
                 config = config.with_solver("ClarabelSqp");
                 let mut params = match config.solver.params.clone() {
                     serde_yaml_ng::Value::Mapping(m) => m,
                     _ => serde_yaml_ng::Mapping::new(),
                 };
-                let solver = if self == Variant::SqpFaer { "faer" } else { "qdldl" };
-                params.insert("qp_linear_solver".into(), solver.into());
+                if self == Variant::SqpInteriorPoint {
+                    params.insert("qp_solver".into(), "interior_point".into());
+                } else {
+                    params.insert("qp_solver".into(), "clarabel".into());
+                    let solver = if self == Variant::SqpFaer { "faer" } else { "qdldl" };
+                    params.insert("qp_linear_solver".into(), solver.into());
+                }
                 config.solver.params = serde_yaml_ng::Value::Mapping(params);
                 config
             }

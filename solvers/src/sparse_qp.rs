@@ -1,0 +1,419 @@
+//! Our primal-dual interior-point QP for sparse problems (time-indexed trajectories), on the
+//! banded normal equations: Mehrotra's predictor-corrector for
+//! ```text
+//! min 1/2 d^T H d + g^T d   s.t.   J_in[selected] d <= -c_in[selected],   lower <= d <= upper
+//! ```
+//! (no equality rows: those QPs go to Clarabel). Each iteration solves, with `W = Z S^-1` the
+//! rows' dual-over-slack weights,
+//! ```text
+//! (H + J_in^T W_in J_in + W_upper + W_lower) dd = rhs
+//! ```
+//! whose pattern is `H`'s joined with `J_in^T J_in`'s: block-banded for a trajectory, where an
+//! inequality row touches one step (a collision row) or two (a velocity limit). The pattern,
+//! its symbolic Cholesky (faer, natural order) and the slot of every product `J_ia J_ib` in it
+//! are found once per pattern; an iteration is one pass over the rows' pairs, one numeric
+//! factorisation and two solves (predictor, corrector), with no allocation.
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Par, Side};
+
+use crate::problem::CscView;
+use crate::subproblem::{QpMatrices, QpOutcome, Subproblem};
+
+/// Iteration limit and tolerance of one QP.
+const MAX_ITERATIONS: usize = 60;
+const TOLERANCE: f64 = 1e-9;
+/// The mean complementarity `s^T z / rows` at the answer: its square root bounds how far an
+/// almost-active row's slack or multiplier may be from 0.
+const COMPLEMENTARITY_TOLERANCE: f64 = 1e-12;
+
+pub struct SparseIpQp {
+    n: usize,
+    /// The normal matrix's upper triangle (the diagonal last in each column).
+    column_starts: Vec<usize>,
+    row_indices: Vec<usize>,
+    values: Vec<f64>,
+    /// Where each entry of `H`'s upper triangle lands in `values`.
+    hessian_slot: Vec<usize>,
+    /// The inequality rows' entries, and the slot of each pair `a <= b` of a row's entries,
+    /// `pair_slots[pair_starts[i]..]`.
+    rows: RowPattern,
+    pair_starts: Vec<usize>,
+    pair_slots: Vec<usize>,
+    /// The `H` and `J_in` patterns this was built for.
+    hessian_pattern: (Vec<usize>, Vec<usize>),
+    inequality_pattern: (Vec<usize>, Vec<usize>),
+    symbolic: SymbolicCholesky<usize>,
+    factor: Vec<f64>,
+    memory: MemBuffer,
+    // Iterates and work vectors: rows are the selected inequality rows, then the n upper
+    // bounds, then the n lower bounds.
+    h: Vec<f64>,
+    d: Vec<f64>,
+    s: Vec<f64>,
+    z: Vec<f64>,
+    gd: Vec<f64>,
+    residual_dual: Vec<f64>,
+    residual_primal: Vec<f64>,
+    complementarity: Vec<f64>,
+    dd: Vec<f64>,
+    ds: Vec<f64>,
+    dz: Vec<f64>,
+    ds_affine: Vec<f64>,
+    dz_affine: Vec<f64>,
+    work: Vec<f64>,
+    weight: Vec<f64>,
+    /// Interior-point iterations of the last solve.
+    pub iterations: usize,
+}
+
+impl SparseIpQp {
+    /// For `H` (upper triangle, diagonal last per column) and `J_in` in these patterns.
+    pub fn new(hessian: CscView, inequality: CscView) -> Result<Self, String> {
+        let n = hessian.columns;
+        // Rows of J_in with their entries (the transpose of its pattern).
+        let mut row_starts = vec![0usize; inequality.rows + 1];
+        for &r in inequality.row_indices {
+            row_starts[r + 1] += 1;
+        }
+        for r in 0..inequality.rows {
+            row_starts[r + 1] += row_starts[r];
+        }
+        let mut next = row_starts.clone();
+        let mut row_entries = vec![(0, 0); inequality.row_indices.len()];
+        for c in 0..n {
+            for k in inequality.column_starts[c]..inequality.column_starts[c + 1] {
+                let r = inequality.row_indices[k];
+                row_entries[next[r]] = (k, c);
+                next[r] += 1;
+            }
+        }
+        // The pattern: H's entries and every pair of columns sharing a J_in row.
+        let mut columns: Vec<Vec<usize>> = (0..n)
+            .map(|c| hessian.row_indices[hessian.column_starts[c]..hessian.column_starts[c + 1]].to_vec())
+            .collect();
+        for r in 0..inequality.rows {
+            let entries = &row_entries[row_starts[r]..row_starts[r + 1]];
+            for &(_, a) in entries {
+                for &(_, b) in entries {
+                    if a <= b {
+                        columns[b].push(a);
+                    }
+                }
+            }
+        }
+        let (mut column_starts, mut row_indices) = (vec![0usize], Vec::new());
+        for (c, column) in columns.iter_mut().enumerate() {
+            column.push(c);
+            column.sort_unstable();
+            column.dedup();
+            row_indices.extend_from_slice(column);
+            column_starts.push(row_indices.len());
+        }
+        let slot = |row: usize, column: usize| -> usize {
+            let range = column_starts[column]..column_starts[column + 1];
+            range.start + row_indices[range].binary_search(&row).expect("in the pattern")
+        };
+        let hessian_slot = (0..n)
+            .flat_map(|c| (hessian.column_starts[c]..hessian.column_starts[c + 1]).map(move |k| (k, c)))
+            .map(|(k, c)| slot(hessian.row_indices[k], c))
+            .collect();
+        let (mut pair_starts, mut pair_slots) = (vec![0usize], Vec::new());
+        for r in 0..inequality.rows {
+            let entries = &row_entries[row_starts[r]..row_starts[r + 1]];
+            for (i, &(_, a)) in entries.iter().enumerate() {
+                for &(_, b) in &entries[i..] {
+                    pair_slots.push(slot(a.min(b), a.max(b)));
+                }
+            }
+            pair_starts.push(pair_slots.len());
+        }
+        let pattern = SymbolicSparseColMatRef::new_checked(n, n, &column_starts, None, &row_indices);
+        let symbolic = factorize_symbolic_cholesky(
+            pattern,
+            Side::Upper,
+            SymmetricOrdering::Identity,
+            CholeskySymbolicParams::default(),
+        )
+        .map_err(|e| format!("the QP's symbolic factorisation failed: {e:?}"))?;
+        let scratch = symbolic
+            .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
+            .or(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
+        let memory = MemBuffer::try_new(scratch).map_err(|e| format!("no memory for the QP: {e:?}"))?;
+        let rows = inequality.rows + 2 * n;
+        Ok(SparseIpQp {
+            n,
+            values: vec![0.0; row_indices.len()],
+            factor: vec![0.0; symbolic.len_val()],
+            symbolic,
+            memory,
+            column_starts,
+            row_indices,
+            hessian_slot,
+            rows: RowPattern { starts: row_starts, entries: row_entries },
+            pair_starts,
+            pair_slots,
+            hessian_pattern: (hessian.column_starts.to_vec(), hessian.row_indices.to_vec()),
+            inequality_pattern: (inequality.column_starts.to_vec(), inequality.row_indices.to_vec()),
+            h: vec![0.0; rows],
+            d: vec![0.0; n],
+            s: vec![0.0; rows],
+            z: vec![0.0; rows],
+            gd: vec![0.0; rows],
+            residual_dual: vec![0.0; n],
+            residual_primal: vec![0.0; rows],
+            complementarity: vec![0.0; rows],
+            dd: vec![0.0; n],
+            ds: vec![0.0; rows],
+            dz: vec![0.0; rows],
+            ds_affine: vec![0.0; rows],
+            dz_affine: vec![0.0; rows],
+            work: vec![0.0; rows],
+            weight: vec![0.0; rows],
+            iterations: 0,
+        })
+    }
+
+    /// Whether `H` and `J_in` still have the patterns this was built for.
+    pub fn fits(&self, hessian: CscView, inequality: CscView) -> bool {
+        hessian.column_starts == self.hessian_pattern.0.as_slice()
+            && hessian.row_indices == self.hessian_pattern.1.as_slice()
+            && inequality.column_starts == self.inequality_pattern.0.as_slice()
+            && inequality.row_indices == self.inequality_pattern.1.as_slice()
+    }
+
+    /// Solves `sub` (sparse matrices, no equality rows): the step goes to `step`, the
+    /// inequality rows' multipliers to `multipliers` (problem order, zero for rows left out).
+    pub fn solve(&mut self, sub: &Subproblem, step: &mut [f64], multipliers: &mut [f64]) -> QpOutcome {
+        let QpMatrices::Sparse { hessian, inequality_jacobian: j_in, .. } = sub.matrices else {
+            return QpOutcome::Failed;
+        };
+        if !sub.equality.is_empty() || !self.fits(hessian, j_in) {
+            return QpOutcome::Failed;
+        }
+        let (n, m) = (self.n, sub.selected.len());
+        let rows = m + 2 * n;
+        // The right-hand sides of the rows: the selected inequalities, the upper bounds, the
+        // lower bounds (as -d <= -lower).
+        for (k, &r) in sub.selected.iter().enumerate() {
+            self.h[k] = -sub.inequality[r];
+        }
+        for i in 0..n {
+            self.h[m + i] = sub.upper[i];
+            self.h[m + n + i] = -sub.lower[i];
+        }
+        if self.h[..rows].iter().any(|v| !v.is_finite()) {
+            return QpOutcome::Failed;
+        }
+        let h_norm = self.h[..rows].iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let g_norm = sub.gradient.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        // Start at d = 0 (inside the trust box), slacks at least 1 from 0, unit duals.
+        self.d.fill(0.0);
+        for k in 0..rows {
+            self.s[k] = self.h[k].max(1.0);
+            self.z[k] = 1.0;
+        }
+        self.iterations = 0;
+        let mut converged = false;
+        for _ in 0..MAX_ITERATIONS {
+            self.iterations += 1;
+            // r_d = H d + g + G^T z and r_p = G d + s - h.
+            symmetric_upper_mul(hessian, &self.d, &mut self.residual_dual);
+            for (r, &g) in self.residual_dual.iter_mut().zip(sub.gradient) {
+                *r += g;
+            }
+            self.rows.add_transpose_mul(j_in, sub.selected, &self.z, &mut self.residual_dual);
+            self.rows.mul(j_in, sub.selected, &self.d, &mut self.gd);
+            let mut primal = 0.0f64;
+            for k in 0..rows {
+                self.residual_primal[k] = self.gd[k] + self.s[k] - self.h[k];
+                primal = primal.max(self.residual_primal[k].abs());
+            }
+            let dual = self.residual_dual.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            let mu = (0..rows).map(|k| self.s[k] * self.z[k]).sum::<f64>() / rows as f64;
+            if !(mu.is_finite() && primal.is_finite() && dual.is_finite()) {
+                break;
+            }
+            if primal <= TOLERANCE * (1.0 + h_norm)
+                && dual <= TOLERANCE * (1.0 + g_norm)
+                && mu <= COMPLEMENTARITY_TOLERANCE
+            {
+                converged = true;
+                break;
+            }
+            for k in 0..rows {
+                self.weight[k] = self.z[k] / self.s[k];
+            }
+            if !self.factorise(hessian, j_in, sub.selected) {
+                break;
+            }
+            // Predictor (affine scaling): r_c = S Z e.
+            for k in 0..rows {
+                self.complementarity[k] = self.s[k] * self.z[k];
+            }
+            self.newton_step(j_in, sub.selected);
+            self.ds_affine[..rows].copy_from_slice(&self.ds[..rows]);
+            self.dz_affine[..rows].copy_from_slice(&self.dz[..rows]);
+            let alpha = step_length(&self.s[..rows], &self.z[..rows], &self.ds[..rows], &self.dz[..rows]);
+            let mu_affine =
+                (0..rows).map(|k| (self.s[k] + alpha * self.ds[k]) * (self.z[k] + alpha * self.dz[k])).sum::<f64>()
+                    / rows as f64;
+            let sigma = (mu_affine / mu).powi(3).min(1.0);
+            // Corrector: r_c = S Z e + dS_aff dZ_aff e - sigma mu e.
+            for k in 0..rows {
+                self.complementarity[k] = self.s[k] * self.z[k] + self.ds_affine[k] * self.dz_affine[k] - sigma * mu;
+            }
+            self.newton_step(j_in, sub.selected);
+            let alpha =
+                (0.99 * step_length(&self.s[..rows], &self.z[..rows], &self.ds[..rows], &self.dz[..rows])).min(1.0);
+            for i in 0..n {
+                self.d[i] += alpha * self.dd[i];
+            }
+            for k in 0..rows {
+                self.s[k] += alpha * self.ds[k];
+                self.z[k] += alpha * self.dz[k];
+            }
+        }
+        step.copy_from_slice(&self.d);
+        multipliers.fill(0.0);
+        for (k, &row) in sub.selected.iter().enumerate() {
+            multipliers[row] = self.z[k];
+        }
+        if converged { QpOutcome::Solved } else { QpOutcome::Failed }
+    }
+
+    /// `H + G^T W G` into `values` and its numeric Cholesky; false when it fails.
+    fn factorise(&mut self, hessian: CscView, j_in: CscView, selected: &[usize]) -> bool {
+        let (n, m) = (self.n, selected.len());
+        self.values.fill(0.0);
+        for (k, &v) in hessian.values.iter().enumerate() {
+            self.values[self.hessian_slot[k]] += v;
+        }
+        for (k, &r) in selected.iter().enumerate() {
+            let w = self.weight[k];
+            let entries = self.rows.of(r);
+            let mut pair = self.pair_starts[r];
+            for (i, &(a, _)) in entries.iter().enumerate() {
+                let wa = w * j_in.values[a];
+                for &(b, _) in &entries[i..] {
+                    self.values[self.pair_slots[pair]] += wa * j_in.values[b];
+                    pair += 1;
+                }
+            }
+        }
+        for i in 0..n {
+            let diagonal = self.column_starts[i + 1] - 1;
+            self.values[diagonal] += self.weight[m + i] + self.weight[m + n + i];
+        }
+        let pattern = SymbolicSparseColMatRef::new_checked(n, n, &self.column_starts, None, &self.row_indices);
+        let matrix = SparseColMatRef::new(pattern, &self.values);
+        self.symbolic
+            .factorize_numeric_llt(
+                &mut self.factor,
+                matrix,
+                Side::Upper,
+                LltRegularization::default(),
+                Par::Seq,
+                MemStack::new(&mut self.memory),
+                Default::default(),
+            )
+            .is_ok()
+    }
+
+    /// The Newton step for the complementarity residual in `complementarity` (the factorised
+    /// normal matrix at hand): `dd`, `ds`, `dz`.
+    fn newton_step(&mut self, j_in: CscView, selected: &[usize]) {
+        let (n, m) = (self.n, selected.len());
+        let rows = m + 2 * n;
+        // rhs = -r_d - G^T S^-1 (Z r_p - r_c)
+        for k in 0..rows {
+            self.work[k] = (self.z[k] * self.residual_primal[k] - self.complementarity[k]) / self.s[k];
+        }
+        self.dd.fill(0.0);
+        self.rows.add_transpose_mul(j_in, selected, &self.work, &mut self.dd);
+        for (out, &r) in self.dd.iter_mut().zip(&self.residual_dual) {
+            *out = -r - *out;
+        }
+        let factor = faer::sparse::linalg::cholesky::LltRef::new(&self.symbolic, &self.factor);
+        factor.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(&mut self.dd, n, 1),
+            Par::Seq,
+            MemStack::new(&mut self.memory),
+        );
+        // ds = -r_p - G dd, dz = S^-1 (-r_c - Z ds)
+        self.rows.mul(j_in, selected, &self.dd, &mut self.gd);
+        for k in 0..rows {
+            self.ds[k] = -self.residual_primal[k] - self.gd[k];
+            self.dz[k] = (-self.complementarity[k] - self.z[k] * self.ds[k]) / self.s[k];
+        }
+    }
+}
+
+/// `G = [J_in[selected]; I; -I]` by rows: each inequality row's entries (the index of its value
+/// in the Jacobian's and its column), `entries[starts[i]..starts[i + 1]]`.
+struct RowPattern {
+    starts: Vec<usize>,
+    entries: Vec<(usize, usize)>,
+}
+
+impl RowPattern {
+    fn of(&self, row: usize) -> &[(usize, usize)] {
+        &self.entries[self.starts[row]..self.starts[row + 1]]
+    }
+
+    /// `out += G^T v` (`v` over the QP's rows, `out` over the columns).
+    fn add_transpose_mul(&self, j_in: CscView, selected: &[usize], v: &[f64], out: &mut [f64]) {
+        let (n, m) = (out.len(), selected.len());
+        for (k, &r) in selected.iter().enumerate() {
+            for &(index, column) in self.of(r) {
+                out[column] += j_in.values[index] * v[k];
+            }
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            *o += v[m + i] - v[m + n + i];
+        }
+    }
+
+    /// `out = G x` (`x` over the columns, `out` over the QP's rows).
+    fn mul(&self, j_in: CscView, selected: &[usize], x: &[f64], out: &mut [f64]) {
+        let (n, m) = (x.len(), selected.len());
+        for (k, &r) in selected.iter().enumerate() {
+            out[k] = self.of(r).iter().map(|&(index, column)| j_in.values[index] * x[column]).sum();
+        }
+        for (i, &xi) in x.iter().enumerate() {
+            out[m + i] = xi;
+            out[m + n + i] = -xi;
+        }
+    }
+}
+
+/// `out = H x` from `H`'s upper triangle.
+fn symmetric_upper_mul(h: CscView, x: &[f64], out: &mut [f64]) {
+    out.fill(0.0);
+    for c in 0..h.columns {
+        for k in h.column_starts[c]..h.column_starts[c + 1] {
+            let (r, v) = (h.row_indices[k], h.values[k]);
+            out[r] += v * x[c];
+            if r != c {
+                out[c] += v * x[r];
+            }
+        }
+    }
+}
+
+/// The largest `alpha <= 1` keeping `s + alpha ds` and `z + alpha dz` non-negative.
+fn step_length(s: &[f64], z: &[f64], ds: &[f64], dz: &[f64]) -> f64 {
+    let mut alpha = 1.0f64;
+    for (v, dv) in s.iter().zip(ds).chain(z.iter().zip(dz)) {
+        if *dv < 0.0 {
+            alpha = alpha.min(-v / dv);
+        }
+    }
+    alpha
+}
