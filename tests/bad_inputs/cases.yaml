@@ -110,7 +110,7 @@
 - args: [solve, "{dir}/trajectory_schedule_past_end.yaml"]
   expect: [trajectory_schedule_past_end.yaml, "problem.cost[0].schedule[0].to", "step 12 is outside the trajectory's 1 to 10"]
 - args: [solve, "{dir}/trajectory_sqp_dense_qp.yaml"]
-  expect: [trajectory_sqp_dense_qp.yaml, "solver.type", "qp_solver: auto or clarabel"]
+  expect: [trajectory_sqp_dense_qp.yaml, "solver.type", "qp_solver: auto, interior_point or clarabel"]
 - args: [solve, configs/problems/lwr_reach.yaml, --trajectory, "{out}/trajectory.csv"]
   expect: ["--trajectory", "lwr_reach.yaml is an end-pose problem"]
 - args: [check, "{dir}/trajectory_no_steps.yaml"]
