@@ -586,39 +586,55 @@ impl TimeIndexedProblem {
             / self.settings.tau
     }
 
-    /// The largest task inequality value at one state `x` (the collision rows, say: positive
-    /// where they are violated), every task active; for checking a trajectory between its
-    /// steps. `-inf` without inequality tasks.
-    pub fn task_inequality_at(&mut self, x: &[f64]) -> Result<f64, EvaluationError> {
-        self.kinematics.update(x)?;
-        let ctx = EvalContext {
-            x,
-            kinematics: &self.kinematics,
-            scene: &self.scene,
-            recent: &self.recent,
-            dt: self.settings.tau,
-        };
-        self.stack.evaluate(&ctx, false)?;
-        Ok(self.stack.values(TaskKind::Inequality).iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v)))
-    }
-
-    /// The largest task inequality value over the trajectory sampled `per_step` times per step
-    /// (linear between the steps, from the start): a collision check finer than the steps.
+    /// The largest task inequality value (the collision rows, say: positive where they are
+    /// violated) over the trajectory sampled `per_step` times per step, linearly between the
+    /// steps from the start, each sample with the goals and active tasks of the step it leads
+    /// to: a constraint check finer than the steps. `-inf` without inequality tasks.
     pub fn worst_between_steps(&mut self, trajectory: &[f64], per_step: usize) -> Result<f64, EvaluationError> {
         let n = self.joints();
         let mut state = vec![0.0; n];
         let mut worst = f64::NEG_INFINITY;
         for t in 1..=self.settings.steps {
+            self.apply_step_goals(t - 1);
             for k in 1..=per_step {
                 let f = k as f64 / per_step as f64;
                 let (a, b) = (self.state(trajectory, t - 1), self.state(trajectory, t));
                 for j in 0..n {
                     state[j] = a[j] + f * (b[j] - a[j]);
                 }
-                worst = worst.max(self.task_inequality_at(&state)?);
+                self.kinematics.update(&state)?;
+                let ctx = EvalContext {
+                    x: &state,
+                    kinematics: &self.kinematics,
+                    scene: &self.scene,
+                    recent: &self.recent,
+                    dt: self.settings.tau,
+                };
+                self.stack.evaluate(&ctx, false)?;
+                let values = self.stack.values(TaskKind::Inequality);
+                let mut row = 0;
+                for ((task, &m), schedule) in self.stack.tasks().iter().zip(self.stack.task_rows()).zip(&self.schedules)
+                {
+                    if task.kind() == TaskKind::Inequality {
+                        if schedule.active[t - 1] {
+                            worst = values[row..row + m].iter().fold(worst, |w, &v| w.max(v));
+                        }
+                        row += m;
+                    }
+                }
             }
         }
         Ok(worst)
+    }
+
+    /// Gives every task its goal at schedule index `s` (step `s + 1`).
+    fn apply_step_goals(&mut self, s: usize) {
+        for (index, schedule) in self.schedules.iter().enumerate() {
+            if let Some(goal) = schedule.goals[s].as_ref().or(schedule.base.as_ref()) {
+                // Checked when it was set.
+                let _ = self.stack.set_goal_of(TaskId::from_index(index), goal.as_goal());
+            }
+        }
     }
 
     /// Dense copies of the three Jacobians (tests, the Jacobian suite): `rows x T n`.
@@ -644,12 +660,7 @@ impl TimeIndexedProblem {
         let mut offsets = [0usize; 3];
         let mut cursors = [0usize; 3];
         for s in 0..steps {
-            for (index, schedule) in self.schedules.iter().enumerate() {
-                if let Some(goal) = schedule.goals[s].as_ref().or(schedule.base.as_ref()) {
-                    // Checked when it was set.
-                    let _ = self.stack.set_goal_of(TaskId::from_index(index), goal.as_goal());
-                }
-            }
+            self.apply_step_goals(s);
             let state = &x[s * n..(s + 1) * n];
             self.kinematics.update(state)?;
             if jacobians {
