@@ -1,8 +1,9 @@
 """oxotica: optimisation-based robot motion and shared autonomy, from Python.
 
 URDF robots with exact forward kinematics and Jacobians (``Robot``), problems composed from
-YAML with task maps that have analytic Jacobians (``Problem``), Levenberg-Marquardt and a
-Clarabel SQP (``Problem.solve``, ``Problem.solve_many`` in parallel with the GIL released),
+YAML with task maps that have analytic Jacobians (``Problem``), trajectories over T steps
+(``Trajectory``), Levenberg-Marquardt, an SQP and an augmented Lagrangian (``Problem.solve``,
+``Problem.solve_many`` in parallel with the GIL released),
 the plugin registry (``plugins``), the finite-difference Jacobian suite (``check_jacobians``)
 and the paper's shared-autonomy experiments (``oxotica.experiments``).
 
@@ -27,6 +28,8 @@ from ._oxotica import (
     ProblemError,
     Robot,
     SolveResult,
+    Trajectory,
+    TrajectoryResult,
     UrdfError,
     __version__,
     check_jacobians,
@@ -115,6 +118,8 @@ __all__ = [
     "ProblemError",
     "Robot",
     "SolveResult",
+    "Trajectory",
+    "TrajectoryResult",
     "UrdfError",
     "__version__",
     "check_jacobians",

@@ -12,6 +12,7 @@ mod registry;
 mod robot;
 mod shaper;
 mod task_map;
+mod trajectory;
 
 #[pymodule]
 fn _oxotica(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -21,6 +22,8 @@ fn _oxotica(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<robot::Robot>()?;
     m.add_class::<problem::Problem>()?;
     m.add_class::<problem::SolveResult>()?;
+    m.add_class::<trajectory::Trajectory>()?;
+    m.add_class::<trajectory::TrajectoryResult>()?;
     m.add_class::<shaper::InputShaper>()?;
     m.add_function(wrap_pyfunction!(robot::restore_robot, m)?)?;
     m.add_function(wrap_pyfunction!(problem::restore_problem, m)?)?;

@@ -20,7 +20,7 @@ use crate::errors::{ConfigError, config_error, problem_error};
 
 /// A goal as set from Python, kept to rebuild a pickled problem.
 #[derive(Clone, Debug)]
-enum StoredGoal {
+pub enum StoredGoal {
     Values(Vec<f64>),
     Pose(Isometry3<f64>),
 }
@@ -62,7 +62,7 @@ fn set_goal(composed: &mut Composed, name: &str, goal: &StoredGoal) -> PyResult<
 
 /// A goal from Python: a sequence of numbers, a 4x4 homogeneous matrix, or a dict
 /// `{"position": [x, y, z], "rpy": [r, p, y]}` / `{"position": ..., "quaternion": [x, y, z, w]}`.
-fn goal_from(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<StoredGoal> {
+pub fn goal_from(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<StoredGoal> {
     if let Ok(dict) = obj.cast::<PyDict>() {
         let field = |key: &str, len: usize| -> PyResult<Option<Vec<f64>>> {
             dict.get_item(key)?.map(|v| vector(&v, &format!("{what}['{key}']"), Some(len))).transpose()

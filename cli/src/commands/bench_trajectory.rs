@@ -51,8 +51,13 @@ pub enum Variant {
 }
 
 impl Variant {
-    const ALL: [Variant; 4] =
-        [Variant::SqpQdldl, Variant::SqpFaer, Variant::AugmentedLagrangian, Variant::Unconstrained];
+    const ALL: [Variant; 5] = [
+        Variant::SqpInteriorPoint,
+        Variant::SqpQdldl,
+        Variant::SqpFaer,
+        Variant::AugmentedLagrangian,
+        Variant::Unconstrained,
+    ];
 
     fn label(self) -> &'static str {
         match self {
