@@ -296,14 +296,11 @@ fn apply_base_goals(
     let p = &config.problem;
     for (entry, (entry_file, at)) in p.cost.iter().chain(&p.equality).chain(&p.inequality).zip(origins) {
         let err = |message: String| ConfigError::new(entry_file, join_path(at, "goal"), message);
-        match &entry.goal {
-            None => Ok(()),
-            Some(GoalConfig::Values(values)) => problem.set_goal(entry.task_name(), Goal::Values(values)),
-            Some(GoalConfig::Pose(pose)) => {
-                problem.set_goal(entry.task_name(), Goal::Pose(&pose.to_isometry().map_err(err)?))
-            }
+        if let Some(goal) = &entry.goal {
+            goal.with_goal(|goal| problem.set_goal(entry.task_name(), goal))
+                .map_err(err)?
+                .map_err(|e| err(e.to_string()))?;
         }
-        .map_err(|e| err(e.to_string()))?;
     }
     Ok(())
 }
@@ -350,17 +347,8 @@ fn apply_schedules(
                     problem.set_goal_at(name, t, Goal::Values(&goal)).map_err(|e| err("goal_to", e.to_string()))?;
                 }
             } else if let Some(goal) = &item.goal {
-                let isometry;
-                let goal = match goal {
-                    GoalConfig::Values(values) => Goal::Values(values),
-                    GoalConfig::Pose(pose) => {
-                        isometry = pose.to_isometry().map_err(|e| err("goal", e))?;
-                        Goal::Pose(&isometry)
-                    }
-                };
-                for &t in &picked {
-                    problem.set_goal_at(name, t, goal).map_err(|e| err("goal", e.to_string()))?;
-                }
+                let set = goal.with_goal(|goal| picked.iter().try_for_each(|&t| problem.set_goal_at(name, t, goal)));
+                set.map_err(|e| err("goal", e))?.map_err(|e| err("goal", e.to_string()))?;
             }
             if let Some(active) = item.active {
                 for &t in &picked {
@@ -427,15 +415,9 @@ fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Resu
         },
     };
     if let Some(goal) = &entry.goal {
-        let isometry;
-        let goal = match goal {
-            GoalConfig::Values(values) => Goal::Values(values),
-            GoalConfig::Pose(pose) => {
-                isometry = pose.to_isometry().map_err(|e| err("goal", e))?;
-                Goal::Pose(&isometry)
-            }
-        };
-        map.set_goal(goal).map_err(|e| err("goal", e.to_string()))?;
+        goal.with_goal(|goal| map.set_goal(goal))
+            .map_err(|e| err("goal", e))?
+            .map_err(|e| err("goal", e.to_string()))?;
     }
     Ok(Task::new(entry.task_name(), &map_name, kind, entry.rho.unwrap_or(1.0), map))
 }

@@ -360,6 +360,16 @@ pub enum GoalConfig {
     Pose(PoseConfig),
 }
 
+impl GoalConfig {
+    /// Calls `f` with the goal as a task map takes it; an error when the pose is bad.
+    pub fn with_goal<R>(&self, f: impl FnOnce(oxotica_core::Goal<'_>) -> R) -> Result<R, String> {
+        Ok(match self {
+            GoalConfig::Values(values) => f(oxotica_core::Goal::Values(values)),
+            GoalConfig::Pose(pose) => f(oxotica_core::Goal::Pose(&pose.to_isometry()?)),
+        })
+    }
+}
+
 /// A plugin named in a config: `{type: Name, params: {...}}` (the solver, a mode's shaper).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -59,11 +59,7 @@ pub fn apply_goal_set_with(
 ) -> Result<(), ConfigError> {
     for (task, goal) in set {
         let err = |message: String| ConfigError::new(file, format!("[{index}].{task}"), message);
-        let result = match goal {
-            GoalConfig::Values(values) => set_goal(task, Goal::Values(values)),
-            GoalConfig::Pose(pose) => set_goal(task, Goal::Pose(&pose.to_isometry().map_err(err)?)),
-        };
-        result.map_err(|e| err(e.to_string()))?;
+        goal.with_goal(|goal| set_goal(task, goal)).map_err(err)?.map_err(|e| err(e.to_string()))?;
     }
     Ok(())
 }

@@ -10,13 +10,70 @@
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+    CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
 };
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 use nalgebra::{Cholesky, DMatrix, DVector};
 
 use crate::problem::{CscView, Jacobians, Problem};
+
+/// A sparse symmetric positive-definite matrix's Cholesky factorisation (faer, natural order:
+/// a band has no fill beyond itself) for one pattern (the upper triangle, compressed columns):
+/// the symbolic part and every buffer made once, each numeric factorisation and solve in them.
+pub struct BandedCholesky {
+    symbolic: SymbolicCholesky<usize>,
+    factor: Vec<f64>,
+    memory: MemBuffer,
+}
+
+impl BandedCholesky {
+    pub fn new(column_starts: &[usize], row_indices: &[usize]) -> Result<Self, String> {
+        let n = column_starts.len() - 1;
+        let pattern = SymbolicSparseColMatRef::new_checked(n, n, column_starts, None, row_indices);
+        let symbolic = factorize_symbolic_cholesky(
+            pattern,
+            Side::Upper,
+            SymmetricOrdering::Identity,
+            CholeskySymbolicParams::default(),
+        )
+        .map_err(|e| format!("the symbolic factorisation failed: {e:?}"))?;
+        let scratch = symbolic
+            .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
+            .or(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
+        let memory = MemBuffer::try_new(scratch).map_err(|e| format!("no memory for the factorisation: {e:?}"))?;
+        Ok(BandedCholesky { factor: vec![0.0; symbolic.len_val()], symbolic, memory })
+    }
+
+    /// Factorises the matrix with `values` in the pattern; false when it is not positive
+    /// definite.
+    pub fn factorise(&mut self, column_starts: &[usize], row_indices: &[usize], values: &[f64]) -> bool {
+        let n = column_starts.len() - 1;
+        let pattern = SymbolicSparseColMatRef::new_checked(n, n, column_starts, None, row_indices);
+        self.symbolic
+            .factorize_numeric_llt(
+                &mut self.factor,
+                SparseColMatRef::new(pattern, values),
+                Side::Upper,
+                LltRegularization::default(),
+                Par::Seq,
+                MemStack::new(&mut self.memory),
+                Default::default(),
+            )
+            .is_ok()
+    }
+
+    /// Solves with the last factorisation, in place.
+    pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
+        let n = rhs.len();
+        LltRef::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rhs, n, 1),
+            Par::Seq,
+            MemStack::new(&mut self.memory),
+        );
+    }
+}
 
 /// `H = J^T J` of a sparse `J`: its upper triangle in compressed-column form, with the
 /// factorisation's fixed parts.
@@ -30,9 +87,7 @@ pub struct SparseNormal {
     pub values: Vec<f64>,
     /// The damped, masked system handed to the factorisation.
     system: Vec<f64>,
-    symbolic: SymbolicCholesky<usize>,
-    factor: Vec<f64>,
-    memory: MemBuffer,
+    cholesky: BandedCholesky,
     /// `J`'s column `j` scattered over the rows, for the column products.
     scattered: Vec<f64>,
 }
@@ -41,29 +96,14 @@ impl SparseNormal {
     /// Finds `H`'s pattern from `J`'s and factorises it symbolically.
     pub fn new(j: CscView) -> Result<Self, String> {
         let n = j.columns;
-        // Rows to the columns that touch them (a transpose of the pattern).
-        let mut row_starts = vec![0usize; j.rows + 1];
-        for &r in j.row_indices {
-            row_starts[r + 1] += 1;
-        }
-        for r in 0..j.rows {
-            row_starts[r + 1] += row_starts[r];
-        }
-        let mut next = row_starts.clone();
-        let mut row_columns = vec![0usize; j.row_indices.len()];
-        for c in 0..n {
-            for &r in &j.row_indices[j.column_starts[c]..j.column_starts[c + 1]] {
-                row_columns[next[r]] = c;
-                next[r] += 1;
-            }
-        }
+        let (row_starts, row_entries) = j.rows_pattern();
         // Column c of H's upper triangle: every column i <= c sharing a row with c.
         let mut marked = vec![usize::MAX; n];
         let (mut column_starts, mut row_indices) = (vec![0usize], Vec::new());
         for c in 0..n {
             let first = row_indices.len();
             for &r in &j.row_indices[j.column_starts[c]..j.column_starts[c + 1]] {
-                for &i in &row_columns[row_starts[r]..row_starts[r + 1]] {
+                for &(_, i) in &row_entries[row_starts[r]..row_starts[r + 1]] {
                     if i < c && marked[i] != c {
                         marked[i] = c;
                         row_indices.push(i);
@@ -74,25 +114,13 @@ impl SparseNormal {
             row_indices.push(c); // the diagonal, always there (the damping)
             column_starts.push(row_indices.len());
         }
-        let pattern = SymbolicSparseColMatRef::new_checked(n, n, &column_starts, None, &row_indices);
-        let symbolic = factorize_symbolic_cholesky(
-            pattern,
-            Side::Upper,
-            SymmetricOrdering::Identity,
-            CholeskySymbolicParams::default(),
-        )
-        .map_err(|e| format!("the normal equations' symbolic factorisation failed: {e:?}"))?;
-        let scratch = symbolic
-            .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
-            .or(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
-        let memory = MemBuffer::try_new(scratch).map_err(|e| format!("no memory for the factorisation: {e:?}"))?;
+        let cholesky =
+            BandedCholesky::new(&column_starts, &row_indices).map_err(|e| format!("the normal equations: {e}"))?;
         let nnz = row_indices.len();
         Ok(SparseNormal {
             jacobian_starts: j.column_starts.to_vec(),
             jacobian_rows: j.row_indices.to_vec(),
-            factor: vec![0.0; symbolic.len_val()],
-            symbolic,
-            memory,
+            cholesky,
             values: vec![0.0; nnz],
             system: vec![0.0; nnz],
             column_starts,
@@ -159,22 +187,10 @@ impl SparseNormal {
                 step[c] = 0.0;
             }
         }
-        let pattern = SymbolicSparseColMatRef::new_checked(n, n, &self.column_starts, None, &self.row_indices);
-        let matrix = SparseColMatRef::new(pattern, &self.system);
-        let stack = MemStack::new(&mut self.memory);
-        let Ok(factor) = self.symbolic.factorize_numeric_llt(
-            &mut self.factor,
-            matrix,
-            Side::Upper,
-            LltRegularization::default(),
-            Par::Seq,
-            stack,
-            Default::default(),
-        ) else {
+        if !self.cholesky.factorise(&self.column_starts, &self.row_indices, &self.system) {
             return false;
-        };
-        let stack = MemStack::new(&mut self.memory);
-        factor.solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(step, n, 1), Par::Seq, stack);
+        }
+        self.cholesky.solve_in_place(step);
         true
     }
 }

@@ -125,6 +125,28 @@ impl<'a> CscView<'a> {
         CscView { values, ..*self }
     }
 
+    /// The pattern by rows: each row's entries `(index into values, column)`, columns
+    /// ascending, `entries[starts[r]..starts[r + 1]]`.
+    pub fn rows_pattern(&self) -> (Vec<usize>, Vec<(usize, usize)>) {
+        let mut starts = vec![0usize; self.rows + 1];
+        for &r in self.row_indices {
+            starts[r + 1] += 1;
+        }
+        for r in 0..self.rows {
+            starts[r + 1] += starts[r];
+        }
+        let mut next = starts.clone();
+        let mut entries = vec![(0, 0); self.row_indices.len()];
+        for c in 0..self.columns {
+            for k in self.column_starts[c]..self.column_starts[c + 1] {
+                let r = self.row_indices[k];
+                entries[next[r]] = (k, c);
+                next[r] += 1;
+            }
+        }
+        (starts, entries)
+    }
+
     /// The largest squared column norm.
     pub fn largest_column_norm_squared(&self) -> f64 {
         (0..self.columns)

@@ -14,14 +14,7 @@
 //! are found once per pattern; an iteration is one pass over the rows' pairs, one numeric
 //! factorisation and two solves (predictor, corrector), with no allocation.
 
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::cholesky::llt::factor::LltRegularization;
-use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
-};
-use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
-use faer::{Conj, MatMut, Par, Side};
-
+use crate::normal_equations::BandedCholesky;
 use crate::problem::CscView;
 use crate::subproblem::{QpMatrices, QpOutcome, Subproblem};
 
@@ -48,9 +41,7 @@ pub struct SparseIpQp {
     /// The `H` and `J_in` patterns this was built for.
     hessian_pattern: (Vec<usize>, Vec<usize>),
     inequality_pattern: (Vec<usize>, Vec<usize>),
-    symbolic: SymbolicCholesky<usize>,
-    factor: Vec<f64>,
-    memory: MemBuffer,
+    cholesky: BandedCholesky,
     // Iterates and work vectors: rows are the selected inequality rows, then the n upper
     // bounds, then the n lower bounds.
     h: Vec<f64>,
@@ -76,23 +67,7 @@ impl SparseIpQp {
     /// For `H` (upper triangle, diagonal last per column) and `J_in` in these patterns.
     pub fn new(hessian: CscView, inequality: CscView) -> Result<Self, String> {
         let n = hessian.columns;
-        // Rows of J_in with their entries (the transpose of its pattern).
-        let mut row_starts = vec![0usize; inequality.rows + 1];
-        for &r in inequality.row_indices {
-            row_starts[r + 1] += 1;
-        }
-        for r in 0..inequality.rows {
-            row_starts[r + 1] += row_starts[r];
-        }
-        let mut next = row_starts.clone();
-        let mut row_entries = vec![(0, 0); inequality.row_indices.len()];
-        for c in 0..n {
-            for k in inequality.column_starts[c]..inequality.column_starts[c + 1] {
-                let r = inequality.row_indices[k];
-                row_entries[next[r]] = (k, c);
-                next[r] += 1;
-            }
-        }
+        let (row_starts, row_entries) = inequality.rows_pattern();
         // The pattern: H's entries and every pair of columns sharing a J_in row.
         let mut columns: Vec<Vec<usize>> = (0..n)
             .map(|c| hessian.row_indices[hessian.column_starts[c]..hessian.column_starts[c + 1]].to_vec())
@@ -133,25 +108,12 @@ impl SparseIpQp {
             }
             pair_starts.push(pair_slots.len());
         }
-        let pattern = SymbolicSparseColMatRef::new_checked(n, n, &column_starts, None, &row_indices);
-        let symbolic = factorize_symbolic_cholesky(
-            pattern,
-            Side::Upper,
-            SymmetricOrdering::Identity,
-            CholeskySymbolicParams::default(),
-        )
-        .map_err(|e| format!("the QP's symbolic factorisation failed: {e:?}"))?;
-        let scratch = symbolic
-            .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
-            .or(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
-        let memory = MemBuffer::try_new(scratch).map_err(|e| format!("no memory for the QP: {e:?}"))?;
+        let cholesky = BandedCholesky::new(&column_starts, &row_indices).map_err(|e| format!("the QP: {e}"))?;
         let rows = inequality.rows + 2 * n;
         Ok(SparseIpQp {
             n,
             values: vec![0.0; row_indices.len()],
-            factor: vec![0.0; symbolic.len_val()],
-            symbolic,
-            memory,
+            cholesky,
             column_starts,
             row_indices,
             hessian_slot,
@@ -310,19 +272,7 @@ impl SparseIpQp {
             let diagonal = self.column_starts[i + 1] - 1;
             self.values[diagonal] += self.weight[m + i] + self.weight[m + n + i];
         }
-        let pattern = SymbolicSparseColMatRef::new_checked(n, n, &self.column_starts, None, &self.row_indices);
-        let matrix = SparseColMatRef::new(pattern, &self.values);
-        self.symbolic
-            .factorize_numeric_llt(
-                &mut self.factor,
-                matrix,
-                Side::Upper,
-                LltRegularization::default(),
-                Par::Seq,
-                MemStack::new(&mut self.memory),
-                Default::default(),
-            )
-            .is_ok()
+        self.cholesky.factorise(&self.column_starts, &self.row_indices, &self.values)
     }
 
     /// The Newton step for the complementarity residual in `complementarity` (the factorised
@@ -339,13 +289,7 @@ impl SparseIpQp {
         for (out, &r) in self.dd.iter_mut().zip(&self.residual_dual) {
             *out = -r - *out;
         }
-        let factor = faer::sparse::linalg::cholesky::LltRef::new(&self.symbolic, &self.factor);
-        factor.solve_in_place_with_conj(
-            Conj::No,
-            MatMut::from_column_major_slice_mut(&mut self.dd, n, 1),
-            Par::Seq,
-            MemStack::new(&mut self.memory),
-        );
+        self.cholesky.solve_in_place(&mut self.dd);
         // ds = -r_p - G dd, dz = S^-1 (-r_c - Z ds)
         self.rows.mul(j_in, selected, &self.dd, &mut self.gd);
         for k in 0..rows {

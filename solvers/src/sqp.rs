@@ -281,17 +281,36 @@ impl Workspace {
         } else {
             QpBackend::Clarabel(Box::new(ClarabelQp::new(n, equalities, qp_inequalities, clarabel_options(s))?))
         };
-        Ok(Workspace {
+        Ok(Workspace::with(
+            n,
+            (equalities, inequalities, qp_inequalities),
+            backend,
+            QuasiNewton::new(n, s.hessian),
+            None,
+        ))
+    }
+
+    /// The buffers of `n` variables and these rows around a QP solver; the dense matrices
+    /// `n x n` unless the problem is sparse (`sparse` given: then they stay empty).
+    fn with(
+        n: usize,
+        (equalities, inequalities, qp_inequalities): (usize, usize, usize),
+        backend: QpBackend,
+        quasi_newton: QuasiNewton,
+        sparse: Option<SparseAlgebra>,
+    ) -> Self {
+        let dense = if sparse.is_some() { 0 } else { n };
+        Workspace {
             n,
             equalities,
             qp_inequalities,
             qp_rows: qp_inequalities,
             inequalities,
             backend,
-            gauss_newton: DMatrix::zeros(n, n),
-            quasi_newton: QuasiNewton::new(n, s.hessian),
-            factor: DMatrix::zeros(n, n),
-            hessian: DMatrix::zeros(n, n),
+            gauss_newton: DMatrix::zeros(dense, dense),
+            quasi_newton,
+            factor: DMatrix::zeros(dense, dense),
+            hessian: DMatrix::zeros(dense, dense),
             gradient: DVector::zeros(n),
             selected: (0..inequalities).collect(),
             step_lower: vec![0.0; n],
@@ -305,13 +324,13 @@ impl Workspace {
             corrected_equality: vec![0.0; equalities],
             corrected_inequality: vec![0.0; inequalities],
             correction: vec![0.0; n],
-            saved_equality_jacobian: DMatrix::zeros(equalities, n),
-            saved_inequality_jacobian: DMatrix::zeros(inequalities, n),
-            sparse: None,
-        })
+            saved_equality_jacobian: DMatrix::zeros(if dense > 0 { equalities } else { 0 }, dense),
+            saved_inequality_jacobian: DMatrix::zeros(if dense > 0 { inequalities } else { 0 }, dense),
+            sparse,
+        }
     }
 
-    /// The workspace of a sparse problem: Clarabel on its patterns, no dense matrix.
+    /// The workspace of a sparse problem: its QPs in the problem's patterns, no dense matrix.
     fn sparse(n: usize, jacobians: &SparseJacobians, s: &ClarabelSqpSettings) -> Result<Self, String> {
         let normal = SparseNormal::new(jacobians.cost)?;
         let hessian = vec![0.0; normal.values.len()];
@@ -344,34 +363,8 @@ impl Workspace {
             hessian,
             normal,
         };
-        Ok(Workspace {
-            n,
-            equalities,
-            qp_inequalities: inequalities,
-            qp_rows: inequalities,
-            inequalities,
-            backend,
-            gauss_newton: DMatrix::zeros(0, 0),
-            quasi_newton: QuasiNewton::new(0, HessianChoice::GaussNewton),
-            factor: DMatrix::zeros(0, 0),
-            hessian: DMatrix::zeros(0, 0),
-            gradient: DVector::zeros(n),
-            selected: (0..inequalities).collect(),
-            step_lower: vec![0.0; n],
-            step_upper: vec![0.0; n],
-            multipliers: vec![0.0; equalities + inequalities],
-            x: vec![0.0; n],
-            trial: vec![0.0; n],
-            step: vec![0.0; n],
-            step_taken: vec![0.0; n],
-            qp_iterations: 0,
-            corrected_equality: vec![0.0; equalities],
-            corrected_inequality: vec![0.0; inequalities],
-            correction: vec![0.0; n],
-            saved_equality_jacobian: DMatrix::zeros(0, 0),
-            saved_inequality_jacobian: DMatrix::zeros(0, 0),
-            sparse: Some(algebra),
-        })
+        let quasi_newton = QuasiNewton::new(0, HessianChoice::GaussNewton);
+        Ok(Workspace::with(n, (equalities, inequalities, inequalities), backend, quasi_newton, Some(algebra)))
     }
 
     /// Whether this workspace takes the sizes, adapting its row buffers when it can.

@@ -264,9 +264,9 @@ fn summarise(solves: &[SolveResult]) -> Summary {
 
 pub fn solve_text(report: &SolveReport) -> String {
     let mut out = format!("{} with {}\n", report.config, report.solver);
-    for (i, (s, t)) in report.solves.iter().zip(&report.trajectories).enumerate() {
+    for (i, s) in report.solves.iter().enumerate() {
         out += &format!(
-            "solve {i}: {:?} ({}) after {} iterations, cost {:.3e}, max violation {:.2e}, set-up {:.1} us, solve {:.1} us\n    {}: {} steps of {} joints, tau {} s; peak joint speed {:.3} rad/s\n    x_T = [{}]\n",
+            "solve {i}: {:?} ({}) after {} iterations, cost {:.3e}, max violation {:.2e}, set-up {:.1} us, solve {:.1} us\n",
             s.status,
             s.reason,
             s.iterations,
@@ -274,26 +274,20 @@ pub fn solve_text(report: &SolveReport) -> String {
             s.max_violation,
             s.setup_time.as_secs_f64() * 1e6,
             s.solve_time.as_secs_f64() * 1e6,
-            t.problem,
-            t.steps,
-            t.joints,
-            t.tau,
-            t.peak_speed,
-            t.last.iter().map(|v| format!("{v:.5}")).collect::<Vec<_>>().join(", ")
         );
-    }
-    for (i, s) in report.solves.iter().enumerate().skip(report.trajectories.len()) {
-        out += &format!(
-            "solve {i}: {:?} ({}) after {} iterations, cost {:.3e}, max violation {:.2e}, set-up {:.1} us, solve {:.1} us\n    x = [{}]\n",
-            s.status,
-            s.reason,
-            s.iterations,
-            s.cost,
-            s.max_violation,
-            s.setup_time.as_secs_f64() * 1e6,
-            s.solve_time.as_secs_f64() * 1e6,
-            s.x.iter().map(|v| format!("{v:.5}")).collect::<Vec<_>>().join(", ")
-        );
+        let values = |x: &[f64]| x.iter().map(|v| format!("{v:.5}")).collect::<Vec<_>>().join(", ");
+        out += &match report.trajectories.get(i) {
+            Some(t) => format!(
+                "    {}: {} steps of {} joints, tau {} s; peak joint speed {:.3} rad/s\n    x_T = [{}]\n",
+                t.problem,
+                t.steps,
+                t.joints,
+                t.tau,
+                t.peak_speed,
+                values(&t.last)
+            ),
+            None => format!("    x = [{}]\n", values(&s.x)),
+        };
     }
     let m = &report.summary;
     out += &format!(
