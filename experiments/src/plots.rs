@@ -270,3 +270,97 @@ pub fn grasp_paths(
     root.present().map_err(&err)?;
     Ok(())
 }
+
+/// One trajectory's path of a frame, for [`trajectory_paths`].
+pub struct FramePath {
+    pub label: String,
+    pub colour: [u8; 3],
+    /// The frame's position at each state, the start first.
+    pub points: Vec<[f64; 3]>,
+}
+
+/// A round obstacle seen from above: centre, radius, and the height of its top.
+pub struct Post {
+    pub centre: [f64; 2],
+    pub radius: f64,
+    pub top: f64,
+}
+
+/// Two panels: the paths seen from above with the posts, and their height over the steps with
+/// the posts' tops.
+pub fn trajectory_paths(path: &Path, title: &str, paths: &[FramePath], posts: &[Post]) -> Result<()> {
+    register_font();
+    let err = plot_error(path);
+    let root = BitMapBackend::new(path, (1100, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(&err)?;
+    let root = root.titled(title, ("sans-serif", 18)).map_err(&err)?;
+    let (left, right) = root.split_horizontally(560);
+    // The top view's extent: every point and post, with a margin, square.
+    let xs = paths.iter().flat_map(|p| p.points.iter().map(|q| q[0])).chain(posts.iter().map(|p| p.centre[0]));
+    let ys = paths.iter().flat_map(|p| p.points.iter().map(|q| q[1])).chain(posts.iter().map(|p| p.centre[1]));
+    let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let (y0, y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let half = 0.5 * (x1 - x0).max(y1 - y0) + 0.05;
+    let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    let mut top = ChartBuilder::on(&left)
+        .caption("from above", ("sans-serif", 15))
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(45)
+        .build_cartesian_2d(cx - half..cx + half, cy - half..cy + half)
+        .map_err(&err)?;
+    top.configure_mesh().x_desc("x (m)").y_desc("y (m)").label_style(("sans-serif", 12)).draw().map_err(&err)?;
+    for post in posts {
+        let circle = (0..=48).map(|k| {
+            let a = k as f64 / 48.0 * std::f64::consts::TAU;
+            (post.centre[0] + post.radius * a.cos(), post.centre[1] + post.radius * a.sin())
+        });
+        top.draw_series(std::iter::once(Polygon::new(circle.collect::<Vec<_>>(), RGBColor(90, 90, 90).filled())))
+            .map_err(&err)?;
+    }
+    let start = paths.first().and_then(|p| p.points.first()).map(|q| (q[0], q[1]));
+    for p in paths {
+        let colour = RGBColor(p.colour[0], p.colour[1], p.colour[2]);
+        top.draw_series(LineSeries::new(p.points.iter().map(|q| (q[0], q[1])), colour.stroke_width(2)))
+            .map_err(&err)?
+            .label(p.label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2)));
+        top.draw_series(p.points.iter().map(|q| Circle::new((q[0], q[1]), 2, colour.filled()))).map_err(&err)?;
+    }
+    if let Some(s) = start {
+        top.draw_series(std::iter::once(Circle::new(s, 5, BLACK.filled()))).map_err(&err)?;
+    }
+    top.configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 12))
+        .draw()
+        .map_err(&err)?;
+    let steps = paths.iter().map(|p| p.points.len()).max().unwrap_or(1).saturating_sub(1).max(1);
+    let zs = paths.iter().flat_map(|p| p.points.iter().map(|q| q[2])).chain(posts.iter().map(|p| p.top));
+    let (z0, z1) = zs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let mut side = ChartBuilder::on(&right)
+        .caption("height over the steps (dashed: the posts' tops)", ("sans-serif", 15))
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(45)
+        .build_cartesian_2d(0.0..steps as f64, z0 - 0.03..z1 + 0.03)
+        .map_err(&err)?;
+    side.configure_mesh().x_desc("step").y_desc("z (m)").label_style(("sans-serif", 12)).draw().map_err(&err)?;
+    for post in posts {
+        side.draw_series(DashedLineSeries::new(
+            [(0.0, post.top), (steps as f64, post.top)],
+            6,
+            4,
+            RGBColor(90, 90, 90).stroke_width(1),
+        ))
+        .map_err(&err)?;
+    }
+    for p in paths {
+        let line = p.points.iter().enumerate().map(|(t, q)| (t as f64, q[2]));
+        side.draw_series(LineSeries::new(line, RGBColor(p.colour[0], p.colour[1], p.colour[2]).stroke_width(2)))
+            .map_err(&err)?;
+    }
+    root.present().map_err(&err)?;
+    Ok(())
+}

@@ -32,6 +32,13 @@ pub struct TrajectoryBenchArgs {
     /// The variants to time (default: all).
     #[arg(long, value_delimiter = ',', value_enum)]
     pub variants: Vec<Variant>,
+    /// Also draw the config's own trajectory with and without its constraints: the path of
+    /// `--frame` from above among the round obstacles, and its height (PNG).
+    #[arg(long, value_name = "FILE.png")]
+    pub figure: Option<PathBuf>,
+    /// The frame the figure follows.
+    #[arg(long, default_value = "lwr_grasp_frame")]
+    pub frame: String,
 }
 
 /// How a trajectory problem is solved in the benchmark.
@@ -193,7 +200,57 @@ pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
             (variant, slope(&points))
         })
         .collect();
+    if let Some(figure) = &args.figure {
+        draw_figure(args, &base, figure)?;
+    }
     Ok(TrajectoryBenchReport { config: args.config.display().to_string(), rows, slopes })
+}
+
+/// The config's trajectory solved with its constraints (the config's solver) and with the
+/// costs alone, drawn as `args.frame`'s path.
+fn draw_figure(args: &TrajectoryBenchArgs, base: &Config, figure: &std::path::Path) -> Result<()> {
+    use oxotica::model::{FrameRequest, Kinematics};
+    use oxotica_experiments::plots::{FramePath, Post, trajectory_paths};
+    let mut paths = Vec::new();
+    let mut posts = Vec::new();
+    for (label, colour, config) in [
+        ("with the inequalities", [200, 40, 40], base.clone()),
+        ("the costs alone", [40, 90, 200], Variant::Unconstrained.apply(base.clone())),
+    ] {
+        let AnyComposed::TimeIndexed(mut composed) = compose_any(config, &args.config)? else {
+            bail!("not a time-indexed problem");
+        };
+        let start = composed.problem.hold_start();
+        let result = composed.solver.solve(&mut composed.problem, &start);
+        let problem = &composed.problem;
+        let mut kinematics = Kinematics::new(problem.kinematics().robot().clone());
+        let frame = kinematics.add_frame(FrameRequest::link(args.frame.as_str()))?;
+        let mut points = Vec::with_capacity(problem.steps() + 1);
+        for t in 0..=problem.steps() {
+            kinematics.update(problem.state(&result.x, t))?;
+            let p = kinematics.pose(frame).translation.vector;
+            points.push([p.x, p.y, p.z]);
+        }
+        paths.push(FramePath {
+            label: format!("{label} ({:?}, cost {:.4})", result.status, result.cost),
+            colour,
+            points,
+        });
+        if posts.is_empty() {
+            for (_, object) in problem.scene().objects() {
+                let Some(shape) = object.shape().filter(|_| object.collides()) else { continue };
+                if shape.radius > 0.0 {
+                    let pose = object.pose() * shape.local;
+                    let top = shape.shape.compute_aabb(&oxotica::model::collision::to_parry_pose(&pose)).maxs.z
+                        + shape.radius;
+                    let c = object.pose().translation.vector;
+                    posts.push(Post { centre: [c.x, c.y], radius: shape.radius, top });
+                }
+            }
+        }
+    }
+    let title = format!("{}: {} steps", args.config.display(), base.problem.steps.unwrap_or(0));
+    trajectory_paths(figure, &title, &paths, &posts)
 }
 
 /// The config's motion (its `steps x tau` seconds) in `steps` steps: `tau` shortened, the
