@@ -310,6 +310,25 @@ fn the_experiment_and_bench_commands_write_what_they_say() {
     assert_eq!(maps["rows"], 505, "{maps}");
     let ik = json_of(&oxotica(&["bench", "ik", "--targets", "2", "--rows", "0", "--json"]));
     assert_eq!(ik.as_array().unwrap().len(), 2, "LM and the plain SQP");
+    let figure = out.join("trajectory.png");
+    let trajectory = json_of(&oxotica(&[
+        "bench",
+        "trajectory",
+        "--steps",
+        "10,20",
+        "--reps",
+        "1",
+        "--variants",
+        "sqp-interior-point,unconstrained",
+        "--figure",
+        figure.to_str().unwrap(),
+        "--json",
+    ]));
+    let rows = trajectory["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 4, "two variants at two lengths: {trajectory}");
+    assert!(rows.iter().all(|r| r["status"] == "Converged"), "{trajectory}");
+    assert_eq!(rows[1]["variables"], 140, "20 steps of 7 joints");
+    assert!(figure.is_file(), "the figure");
     std::fs::remove_dir_all(&out).ok();
 }
 
