@@ -185,7 +185,8 @@ pub fn compose_any(config: Config, file: &Path) -> Result<AnyComposed, ConfigErr
         ProblemError::DuplicateTask { index, .. } => task_err(*index, "name", e.to_string()),
         ProblemError::Setup { index, source, .. } => task_err(*index, "params", source.to_string()),
         ProblemError::Weight { index: Some(index), rho, .. } => {
-            task_err(*index, "rho", format!("must be a positive weight, got {rho}"))
+            let what = if p.kind.is_time_indexed() { "a weight >= 0" } else { "a positive weight" };
+            task_err(*index, "rho", format!("must be {what}, got {rho}"))
         }
         ProblemError::Start(what) => err("robot.start", what.clone()),
         ProblemError::Constraints { .. } => {

@@ -192,6 +192,10 @@ impl TimeIndexedProblem {
             crate::end_pose::check_within_limits(&robot, &start, &joint_lower, &joint_upper)?;
         }
         let steps = settings.steps;
+        // A trajectory's task may weigh 0 (its schedule gives the steps it counts at).
+        if let Some((index, task)) = tasks.iter().enumerate().find(|(_, t)| !(t.rho().is_finite() && t.rho() >= 0.0)) {
+            return Err(ProblemError::Weight { task: task.name().into(), index: Some(index), rho: task.rho() });
+        }
         let schedules = tasks
             .iter()
             .map(|task| Schedule {

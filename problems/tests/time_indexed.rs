@@ -226,6 +226,9 @@ fn bad_trajectory_configs_name_their_key() {
         ),
         ("  type: ConstrainedTimeIndexed\n  steps: 5\n  velocity_limits: 0\n", "problem.velocity_limits", "positive"),
     ];
+    let e = error(&config(&format!("  type: TimeIndexed\n  steps: 5\n{task}, rho: -2}}\n"), "LevenbergMarquardt"));
+    assert_eq!(e.path, "problem.cost[0].rho", "{e}");
+    assert!(e.message.contains("a weight >= 0, got -2"), "{e}");
     for (head, path, message) in cases {
         let e = error(&config(&format!("{head}{task}}}\n"), "LevenbergMarquardt"));
         assert_eq!(e.path, *path, "{e}");
