@@ -437,7 +437,7 @@ impl TimeIndexedProblem {
         costs_only: bool,
     ) {
         let n = self.joints();
-        // sqrt(rho) of every cost row, and whether every constraint task holds at this step.
+        // sqrt(rho) of every cost row at this step (0 where its task is inactive).
         let mut row = 0;
         for ((task, &m), schedule) in self.stack.tasks().iter().zip(self.stack.task_rows()).zip(&self.schedules) {
             if task.kind() == TaskKind::Cost {
