@@ -174,10 +174,12 @@ impl SparseIpQp {
         }
         let h_norm = self.h[..rows].iter().fold(0.0f64, |a, v| a.max(v.abs()));
         let g_norm = sub.gradient.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        // Start at d = 0 (inside the trust box), slacks at least 1 from 0, unit duals.
+        // Start at d = 0 (inside the trust box), unit duals, slacks at least 0.01 from 0: an
+        // SQP step's rows are near active (slacks of centimetres), and starting closer to them
+        // than 1 saves a quarter of the iterations (posts trajectory, T = 100: 145 -> 105).
         self.d.fill(0.0);
         for k in 0..rows {
-            self.s[k] = self.h[k].max(1.0);
+            self.s[k] = self.h[k].max(0.01);
             self.z[k] = 1.0;
         }
         self.iterations = 0;
