@@ -49,7 +49,15 @@ fn a_linear_trajectory_matches_its_closed_form_with_every_solver() {
         "  type: TimeIndexed\n  steps: {steps}\n  tau: {tau}\n  transition_weight: {w}\n  cost:\n    - map: JointPose\n      name: goal\n      rho: 0.0\n      params: {{nominal: {GOAL:?}}}\n      schedule:\n        - {{final: true, rho: {rho}}}\n"
     );
     let c = w / (tau * tau * steps as f64);
-    for solver in ["LevenbergMarquardt", "ClarabelSqp", "AugmentedLagrangian"] {
+    // The SQP with each of its sparse QP solvers: our interior point (auto), Clarabel with its
+    // QDLDL and with its faer KKT solver.
+    for solver in [
+        "LevenbergMarquardt",
+        "ClarabelSqp",
+        "ClarabelSqp\n  params: {qp_solver: clarabel}",
+        "ClarabelSqp\n  params: {qp_solver: clarabel, qp_linear_solver: faer}",
+        "AugmentedLagrangian",
+    ] {
         let mut composed = trajectory(&config(&problem, solver)).unwrap();
         let start = composed.problem.hold_start();
         let result = composed.solver.solve(&mut composed.problem, &start);
@@ -276,4 +284,25 @@ fn bad_trajectory_configs_name_their_key() {
     ));
     assert_eq!(e.path, "solver.type", "{e}");
     assert!(e.message.contains("qp_solver"), "{e}");
+}
+
+#[test]
+fn clarabel_and_the_interior_point_reach_the_same_constrained_trajectory() {
+    // The spraying stroke: the cone inequality active along the stroke.
+    let file = repo("configs/problems/spray_stroke_trajectory.yaml");
+    let mut costs = Vec::new();
+    for qp_solver in ["interior_point", "clarabel"] {
+        let mut config = Config::from_file(&file).unwrap();
+        config.solver.params =
+            serde_yaml_ng::from_str(&format!("{{max_iterations: 50, qp_solver: {qp_solver}}}")).unwrap();
+        let AnyComposed::TimeIndexed(mut composed) = compose_any(config, &file).unwrap() else {
+            panic!("a trajectory")
+        };
+        let start = composed.problem.hold_start();
+        let result = composed.solver.solve(&mut composed.problem, &start);
+        assert_eq!(result.status, Status::Converged, "{qp_solver}: {result:?}");
+        assert!(result.max_violation <= 1e-6 && result.qp_iterations > 0, "{qp_solver}: {result:?}");
+        costs.push(result.cost);
+    }
+    assert!((costs[0] - costs[1]).abs() <= 1e-6 * costs[1], "{costs:?}");
 }
