@@ -17,5 +17,5 @@ pub mod time_indexed;
 pub use compose::{AnyComposed, Composed, ComposedTrajectory, check_task, compose, compose_any, load, load_any};
 pub use config::{Config, ConfigError, PluginConfig, ProblemType};
 pub use end_pose::{EndPoseKind, EndPoseProblem};
-pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskStack};
+pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass, TaskStack};
 pub use time_indexed::{StepGoal, TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};

@@ -28,6 +28,16 @@ impl TaskKind {
     }
 }
 
+/// What one evaluation pass does with a task (see [`TaskStack::evaluate_where`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TaskPass {
+    Evaluate,
+    /// Rows and Jacobian rows set to 0 without evaluating the map (a weight of 0).
+    Zero,
+    /// Rows left as the last pass left them (a block the caller does not read).
+    Keep,
+}
+
 /// One task: a map in one block, with its weight.
 pub struct Task {
     name: String,
@@ -216,6 +226,20 @@ impl TaskStack {
         jacobians: bool,
         costs_only: bool,
     ) -> Result<(), EvaluationError> {
+        self.evaluate_where(ctx, jacobians, |_, kind| {
+            if costs_only && kind != TaskKind::Cost { TaskPass::Keep } else { TaskPass::Evaluate }
+        })
+    }
+
+    /// Evaluates the tasks `pass(task index, kind)` asks for and stacks the blocks; the others'
+    /// rows are zeroed or keep their last values. (A trajectory skips the maps a step does not
+    /// weigh.)
+    pub fn evaluate_where(
+        &mut self,
+        ctx: &EvalContext,
+        jacobians: bool,
+        pass: impl Fn(usize, TaskKind) -> TaskPass,
+    ) -> Result<(), EvaluationError> {
         let n = ctx.x.len();
         // Size the blocks for this context (they only reallocate when a dimension changes).
         let mut totals = [0usize; 3];
@@ -234,28 +258,40 @@ impl TaskStack {
             }
         }
         let mut offsets = [0usize; 3];
-        for (task, &m) in self.tasks.iter_mut().zip(&self.rows) {
-            if costs_only && task.kind != TaskKind::Cost {
-                continue; // (its block's offset is never read again in this pass)
-            }
+        for (index, (task, &m)) in self.tasks.iter_mut().zip(&self.rows).enumerate() {
             let block = &mut self.blocks[task.kind as usize];
             let offset = &mut offsets[task.kind as usize];
             let values = &mut block.values[*offset..*offset + m];
-            if jacobians {
-                let mut j = block.jacobian.rows_mut(*offset, m);
-                task.map.update(ctx, values, Some(j.as_view_mut()));
-                if task.kind == TaskKind::Cost {
-                    j *= task.rho.sqrt();
+            match pass(index, task.kind) {
+                TaskPass::Keep => {}
+                TaskPass::Zero => {
+                    values.fill(0.0);
+                    if jacobians {
+                        block.jacobian.rows_mut(*offset, m).fill(0.0);
+                    }
                 }
-            } else {
-                task.map.update(ctx, values, None);
-            }
-            if task.kind == TaskKind::Cost {
-                let w = task.rho.sqrt();
-                values.iter_mut().for_each(|v| *v *= w);
-            }
-            if let Some(row) = values.iter().position(|v| !v.is_finite()) {
-                return Err(EvaluationError::NonFinite { task: task.name.clone(), map: task.map_name.clone(), row });
+                TaskPass::Evaluate => {
+                    if jacobians {
+                        let mut j = block.jacobian.rows_mut(*offset, m);
+                        task.map.update(ctx, values, Some(j.as_view_mut()));
+                        if task.kind == TaskKind::Cost {
+                            j *= task.rho.sqrt();
+                        }
+                    } else {
+                        task.map.update(ctx, values, None);
+                    }
+                    if task.kind == TaskKind::Cost {
+                        let w = task.rho.sqrt();
+                        values.iter_mut().for_each(|v| *v *= w);
+                    }
+                    if let Some(row) = values.iter().position(|v| !v.is_finite()) {
+                        return Err(EvaluationError::NonFinite {
+                            task: task.name.clone(),
+                            map: task.map_name.clone(),
+                            row,
+                        });
+                    }
+                }
             }
             *offset += m;
         }

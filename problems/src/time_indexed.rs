@@ -27,7 +27,7 @@ use nalgebra::{DMatrix, Isometry3};
 use oxotica_core::{EnvironmentHistory, EvalContext, Goal, Kinematics, RecentStates, Robot, Scene};
 use oxotica_solvers::{CscView, EvaluationError, Jacobians, Problem, SparseJacobians};
 
-use crate::task_stack::{ProblemError, Task, TaskId, TaskKind, TaskStack};
+use crate::task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass, TaskStack};
 
 /// The three time-indexed problem types.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -666,9 +666,25 @@ impl TimeIndexedProblem {
         for s in 0..steps {
             self.apply_step_goals(s);
             let state = &x[s * n..(s + 1) * n];
-            self.kinematics.update(state)?;
-            if jacobians {
-                self.kinematics.update_jacobians();
+            // A cost task this step does not weigh is zeroed, not evaluated; a step with no map
+            // to evaluate skips its kinematics too (a reach weighted at the final step alone).
+            let schedules = &self.schedules;
+            let pass = |task: usize, kind: TaskKind| {
+                let schedule = &schedules[task];
+                match kind {
+                    TaskKind::Cost if !(schedule.active[s] && schedule.rho[s] > 0.0) => TaskPass::Zero,
+                    TaskKind::Cost => TaskPass::Evaluate,
+                    // Inactive constraint rows are masked after the copy.
+                    _ if costs_only || !schedule.active[s] => TaskPass::Keep,
+                    _ => TaskPass::Evaluate,
+                }
+            };
+            let evaluated = self.stack.tasks().iter().enumerate().any(|(i, t)| pass(i, t.kind()) == TaskPass::Evaluate);
+            if evaluated || state.iter().any(|v| !v.is_finite()) {
+                self.kinematics.update(state)?; // (it names a non-finite joint)
+                if jacobians {
+                    self.kinematics.update_jacobians();
+                }
             }
             let ctx = EvalContext {
                 x: state,
@@ -677,7 +693,7 @@ impl TimeIndexedProblem {
                 recent: &self.recent,
                 dt: self.settings.tau,
             };
-            self.stack.evaluate_blocks(&ctx, jacobians, costs_only).map_err(|e| match e {
+            self.stack.evaluate_where(&ctx, jacobians, pass).map_err(|e| match e {
                 EvaluationError::NonFinite { task, map, row } => {
                     EvaluationError::NonFinite { task: format!("{task}' at step {}", s + 1), map, row }
                 }
