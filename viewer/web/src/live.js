@@ -34,6 +34,8 @@ export class LiveSession {
     this.on = on;
     this.kind = "spray";
     this.speeds = [0.3, 0.3];
+    // No velocity goes out before the hello says how many axes the scenario takes.
+    this.greeted = false;
     this.pressed = new Set();
     this.sent = "";
     this.sinceSend = 0;
@@ -55,6 +57,7 @@ export class LiveSession {
     if (message.type === "hello") {
       this.kind = message.kind;
       this.speeds = message.speeds;
+      this.greeted = true;
       document.getElementById("live-help").textContent = HELP[this.kind];
       const select = document.getElementById("live-mode");
       select.replaceChildren(...message.modes.map((m) => new Option(m, m)));
@@ -146,6 +149,7 @@ export class LiveSession {
 
   /// Called every frame: sends the velocity when it changes (and twice a second regardless).
   poll(elapsed) {
+    if (!this.greeted) return;
     const v = this.velocity();
     const text = JSON.stringify(v);
     this.sinceSend += elapsed;
