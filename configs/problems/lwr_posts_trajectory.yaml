@@ -39,6 +39,9 @@ problem:
         links: [lwr_link_5, lwr_link_6, lwr_link_7, lwr_gripper]
         objects: [table, post_a, post_b, post_c]
         margin: 0.02
+        # Pairs farther than 10 cm saturate: the same constraint, and a cheap bound spares
+        # most pairs the exact distance query (an evaluation at T = 100: 1.2 -> 0.7 ms).
+        cutoff: 0.1
 solver:
   type: ClarabelSqp
   # relaxed_start: the costs alone first (LM on the banded normal equations, ~30 cheap

@@ -13,9 +13,17 @@
 //! As a cost, `margin - d` would pull every link towards `margin` from every object; set
 //! `hinge: true` for `phi = max(0, margin - d)` (zero, with a zero Jacobian row, for pairs
 //! clearer than the margin; not differentiable where `d = margin`, declared).
+//!
+//! `cutoff: c` (m, above the margin) saturates the distance: `phi = margin - min(d, c)`, with a
+//! zero Jacobian row beyond `c`. The inequality `phi <= 0` keeps exactly its feasible set
+//! (`min(d, c) >= margin` iff `d >= margin`), but a pair the broad phase's lower bound already
+//! puts beyond `c` ([`distance_lower_bound`]) costs no exact query: on a trajectory, where most
+//! pairs are far at most steps, that is most of the evaluation. A solver sees a saturated row
+//! only when a step brings the pair within `c`, so `c` should exceed the distance a link moves
+//! in one iteration. Not differentiable where `d = c`, declared.
 
 use nalgebra::DMatrixViewMut;
-use oxotica_core::collision::{PlacedShape, placed_shape, separation};
+use oxotica_core::collision::{PlacedShape, distance_lower_bound, placed_shape, separation};
 use oxotica_core::task_map::set_row;
 use oxotica_core::{
     EvalContext, FrameId, FrameRequest, FromParams, Kinematics, ObjectId, ParamError, Scene, TaskMap, TaskMapError,
@@ -23,7 +31,7 @@ use oxotica_core::{
 };
 use serde::Deserialize;
 
-use crate::common::{collision_row_differentiable, non_negative};
+use crate::common::{TOUCHING, collision_row_differentiable, non_negative};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -40,6 +48,10 @@ pub struct CollisionDistanceParams {
     /// `max(0, margin - d)`: for use as a cost (default false: an inequality's `margin - d`).
     #[serde(default)]
     pub hinge: bool,
+    /// Distance (m, above `margin`) beyond which a pair's row saturates at `margin - cutoff`
+    /// and is not queried exactly (default: none, every pair exact).
+    #[serde(default)]
+    pub cutoff: Option<f64>,
 }
 
 struct LinkShape {
@@ -58,6 +70,14 @@ impl FromParams for CollisionDistance {
     type Params = CollisionDistanceParams;
     fn from_params(params: CollisionDistanceParams) -> Result<Self, ParamError> {
         let margin = non_negative("margin", params.margin)?;
+        if let Some(cutoff) = params.cutoff {
+            if !(cutoff.is_finite() && cutoff > margin) {
+                return Err(ParamError::at(
+                    "cutoff",
+                    format!("must be finite and above margin ({margin}), got {cutoff}"),
+                ));
+            }
+        }
         Ok(CollisionDistance { params, margin, link_shapes: Vec::new(), objects: Vec::new() })
     }
 }
@@ -118,13 +138,28 @@ impl TaskMap for CollisionDistance {
     }
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], mut jacobian: Option<DMatrixViewMut<'_, f64>>) {
+        let cutoff = self.params.cutoff.unwrap_or(f64::INFINITY);
         for (row, link, object) in self.pairs() {
             let object = ctx.scene.object(object);
             let object_shape = object.shape().expect("checked in setup");
             let link_pose = ctx.kinematics.pose(link.frame);
-            let Some(s) = separation(&link.shape, link_pose, object_shape, object.pose()) else {
-                phi[row] = f64::NAN; // parry cannot compare these shapes: surfaces as an error, not a wrong value
-                continue;
+            let far = cutoff.is_finite()
+                && distance_lower_bound(&link.shape.bound, link_pose, &object_shape.bound, object.pose()) >= cutoff;
+            let separation = if far { None } else { separation(&link.shape, link_pose, object_shape, object.pose()) };
+            let s = match separation {
+                Some(s) if !(s.distance >= cutoff) => s, // (a NaN distance too: it surfaces)
+                _ if far || separation.is_some() => {
+                    // Saturated: beyond the cutoff, flat.
+                    phi[row] = if self.params.hinge { 0.0 } else { self.margin - cutoff };
+                    if let Some(j) = jacobian.as_mut() {
+                        j.row_mut(row).fill(0.0);
+                    }
+                    continue;
+                }
+                _ => {
+                    phi[row] = f64::NAN; // parry cannot compare these shapes: surfaces as an error, not a wrong value
+                    continue;
+                }
             };
             phi[row] = self.margin - s.distance;
             if self.params.hinge && phi[row] <= 0.0 {
@@ -145,8 +180,10 @@ impl TaskMap for CollisionDistance {
         self.pairs().all(|(_, link, object)| {
             let object = ctx.scene.object(object);
             let shape = object.shape().expect("checked in setup");
-            separation(&link.shape, ctx.kinematics.pose(link.frame), shape, object.pose())
-                .is_some_and(|s| collision_row_differentiable(&s, self.margin, self.params.hinge))
+            separation(&link.shape, ctx.kinematics.pose(link.frame), shape, object.pose()).is_some_and(|s| {
+                let at_cutoff = self.params.cutoff.is_some_and(|c| (s.distance - c).abs() <= TOUCHING);
+                collision_row_differentiable(&s, self.margin, self.params.hinge) && !at_cutoff
+            })
         })
     }
 }

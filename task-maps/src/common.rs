@@ -129,12 +129,13 @@ pub fn set_target_row(
     oxotica_core::task_map::set_row(out, row, jac, &-d, &d.cross(r));
 }
 
+/// Distance below which a pair counts as touching (or at a kink of its row).
+pub const TOUCHING: f64 = 1e-7;
+
 /// Whether a collision row `margin - d` (or its hinge) is differentiable at this separation:
 /// not where the shapes just touch (the closest features degenerate) nor, for a hinge, where
 /// `d = margin`.
 pub fn collision_row_differentiable(s: &oxotica_core::collision::Separation, margin: f64, hinge: bool) -> bool {
-    /// Distance below which a pair counts as touching.
-    const TOUCHING: f64 = 1e-7;
     let at_hinge = hinge && (s.distance - margin).abs() <= TOUCHING;
     s.distance.abs() > TOUCHING && !at_hinge
 }

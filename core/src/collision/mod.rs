@@ -14,6 +14,9 @@ use std::sync::Arc;
 use crate::mesh::HullSupport;
 use crate::robot::Geometry;
 
+mod bound;
+pub use bound::{Bound, distance_lower_bound};
+
 pub fn to_parry_vector(v: &Vector3<f64>) -> Vector {
     Vector::new(v.x, v.y, v.z)
 }
@@ -42,6 +45,8 @@ pub struct PlacedShape {
     pub local: Isometry3<f64>,
     /// A mesh hull's fast support function (see [`crate::mesh::HullSupport`]).
     pub support: Option<Arc<HullSupport>>,
+    /// What the broad phase knows of the solid ([`distance_lower_bound`]), in the owner's frame.
+    pub bound: Bound,
 }
 
 impl std::fmt::Debug for PlacedShape {
@@ -65,30 +70,44 @@ impl PlacedShape {
 /// Builds the parry shape of a geometry placed at `origin`; `None` for mesh files not loaded.
 pub fn placed_shape(geometry: &Geometry, origin: &Isometry3<f64>) -> Option<PlacedShape> {
     let z_from_y = || UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
-    let (shape, radius, local) = match geometry {
-        Geometry::Box { size } => (SharedShape::cuboid(size.x / 2.0, size.y / 2.0, size.z / 2.0), 0.0, *origin),
-        Geometry::Sphere { radius } => (SharedShape::ball(*radius), 0.0, *origin),
+    let (shape, radius, local, bound) = match geometry {
+        Geometry::Box { size } => (
+            SharedShape::cuboid(size.x / 2.0, size.y / 2.0, size.z / 2.0),
+            0.0,
+            *origin,
+            Bound::cuboid(origin, size / 2.0, 0.0),
+        ),
+        Geometry::Sphere { radius } => (SharedShape::ball(*radius), 0.0, *origin, Bound::capsule(origin, 0.0, *radius)),
         Geometry::Cylinder { radius, length } => (
             SharedShape::cylinder(length / 2.0, *radius),
             0.0,
             origin * Isometry3::from_parts(Default::default(), z_from_y()),
+            Bound::capsule(origin, length / 2.0, *radius),
         ),
         Geometry::Capsule { radius, length } => {
             let half = Vector::new(0.0, 0.0, length / 2.0);
-            (SharedShape::segment(-half, half), *radius, *origin)
+            (SharedShape::segment(-half, half), *radius, *origin, Bound::capsule(origin, length / 2.0, *radius))
         }
-        Geometry::HalfSpace { normal } => (SharedShape::halfspace(to_parry_vector(&normal.normalize())), 0.0, *origin),
+        Geometry::HalfSpace { normal } => (
+            SharedShape::halfspace(to_parry_vector(&normal.normalize())),
+            0.0,
+            *origin,
+            Bound::half_space(origin, normal.normalize()),
+        ),
         Geometry::Convex(mesh) => {
+            let sphere = mesh.shape.compute_local_bounding_sphere();
+            let centre = origin * Isometry3::translation(sphere.center.x, sphere.center.y, sphere.center.z);
             return Some(PlacedShape {
                 shape: mesh.shape.clone(),
                 radius: 0.0,
                 local: *origin,
                 support: mesh.support.clone(),
+                bound: Bound::capsule(&centre, 0.0, sphere.radius),
             });
         }
         Geometry::Mesh { .. } => return None,
     };
-    Some(PlacedShape { shape, radius, local, support: None })
+    Some(PlacedShape { shape, radius, local, support: None, bound })
 }
 
 /// Closest points of two shapes, with the signed distance (negative when they overlap).
