@@ -70,13 +70,10 @@ impl FromParams for CollisionDistance {
     type Params = CollisionDistanceParams;
     fn from_params(params: CollisionDistanceParams) -> Result<Self, ParamError> {
         let margin = non_negative("margin", params.margin)?;
-        if let Some(cutoff) = params.cutoff {
-            if !(cutoff.is_finite() && cutoff > margin) {
-                return Err(ParamError::at(
-                    "cutoff",
-                    format!("must be finite and above margin ({margin}), got {cutoff}"),
-                ));
-            }
+        if let Some(cutoff) = params.cutoff
+            && !(cutoff.is_finite() && cutoff > margin)
+        {
+            return Err(ParamError::at("cutoff", format!("must be finite and above margin ({margin}), got {cutoff}")));
         }
         Ok(CollisionDistance { params, margin, link_shapes: Vec::new(), objects: Vec::new() })
     }
@@ -147,7 +144,7 @@ impl TaskMap for CollisionDistance {
                 && distance_lower_bound(&link.shape.bound, link_pose, &object_shape.bound, object.pose()) >= cutoff;
             let separation = if far { None } else { separation(&link.shape, link_pose, object_shape, object.pose()) };
             let s = match separation {
-                Some(s) if !(s.distance >= cutoff) => s, // (a NaN distance too: it surfaces)
+                Some(s) if s.distance < cutoff || s.distance.is_nan() => s, // (NaN surfaces as an error)
                 _ if far || separation.is_some() => {
                     // Saturated: beyond the cutoff, flat.
                     phi[row] = if self.params.hinge { 0.0 } else { self.margin - cutoff };
