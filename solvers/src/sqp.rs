@@ -37,7 +37,7 @@ use std::borrow::Cow;
 use std::time::{Duration, Instant};
 
 use nalgebra::{DMatrix, DVector};
-use oxotica_core::params::positive;
+use oxotica_core::params::{non_negative, positive};
 use oxotica_core::{FromParams, ParamError};
 use rand::SeedableRng;
 use rand::rngs::StdRng;
@@ -104,6 +104,9 @@ pub struct ClarabelSqpSettings {
     /// solved. Otherwise the SQP starts from it. Pays off when few constraints are active at the
     /// solution (AvoidLookAtSphere rows far from the target, say).
     pub relaxed_start: bool,
+    /// The relaxed solve's `relative_decrease_tolerance` (LevenbergMarquardt's default): a
+    /// start for the SQP needs no precise optimum (a trajectory's tail of tiny LM steps).
+    pub relaxed_tolerance: f64,
 }
 
 impl Default for ClarabelSqpSettings {
@@ -129,6 +132,7 @@ impl Default for ClarabelSqpSettings {
             restart_above: 1e-10,
             seed: 0,
             relaxed_start: false,
+            relaxed_tolerance: LevenbergMarquardtSettings::default().relative_decrease_tolerance,
         }
     }
 }
@@ -149,6 +153,7 @@ impl FromParams for ClarabelSqp {
         positive("initial_trust_radius", settings.initial_trust_radius)?;
         positive("max_trust_radius", settings.max_trust_radius)?;
         positive("initial_damping", settings.initial_damping)?;
+        non_negative("relaxed_tolerance", settings.relaxed_tolerance)?;
         if let Some(t) = settings.time_budget {
             positive("time_budget", t)?;
         }
@@ -687,6 +692,7 @@ impl Solver for ClarabelSqp {
                     restart_above: s.restart_above,
                     time_budget: s.time_budget,
                     seed: s.seed,
+                    relative_decrease_tolerance: s.relaxed_tolerance,
                     ..Default::default()
                 })
             });
