@@ -88,7 +88,8 @@ pub struct ClarabelSqpSettings {
     /// The QP solver: `auto` (the dense active-set solver up to 64 joints, Clarabel beyond),
     /// `dense` or `clarabel`.
     pub qp_solver: QpSolverChoice,
-    /// The dense solver starts from the previous QP's active set.
+    /// The dense solver starts from the previous QP's active set, our sparse interior point
+    /// from its multipliers.
     pub qp_warm_start: bool,
     /// Clarabel's interior-point iterations per QP.
     pub qp_max_iterations: u32,
@@ -347,7 +348,9 @@ impl Workspace {
             QpSolverChoice::Dense | QpSolverChoice::Clarabel => false,
         };
         let backend = if interior_point {
-            QpBackend::SparseInteriorPoint(Box::new(SparseIpQp::new(normal.view(&hessian), jacobians.inequality)?))
+            let mut qp = SparseIpQp::new(normal.view(&hessian), jacobians.inequality)?;
+            qp.warm_start = s.qp_warm_start;
+            QpBackend::SparseInteriorPoint(Box::new(qp))
         } else {
             QpBackend::Clarabel(Box::new(ClarabelQp::sparse(
                 normal.view(&hessian),

@@ -315,7 +315,8 @@ const OPTIONS: oxotica_solvers::clarabel_qp::ClarabelOptions = oxotica_solvers::
 
 /// Our sparse interior point (trajectories' QPs) against the exact dense active-set solver on
 /// random banded QPs: `H = J^T J + 0.1 I` with `J` touching two adjacent blocks a row, rows
-/// touching one block or two, every row or every other one selected.
+/// touching one block or two, every row or every other one selected. Warm-started from its own
+/// multipliers, it takes the same step in fewer iterations.
 #[test]
 fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
     use oxotica_solvers::sparse_qp::SparseIpQp;
@@ -324,6 +325,7 @@ fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
     let (blocks, width) = (5, 3);
     let n = blocks * width;
     let mut solved = 0;
+    let (mut cold_iterations, mut warm_iterations) = (0, 0);
     for case in 0..40 {
         // A banded cost Jacobian: each row over two adjacent blocks.
         let rows = 2 * n;
@@ -370,6 +372,7 @@ fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
             let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
             let (mut la, mut lb) = (vec![0.0; inequalities], vec![0.0; inequalities]);
             let outcome = exact.solve(&dense, &mut a, &mut la);
+            interior.warm_start = false;
             let ip = interior.solve(&sparse, &mut b, &mut lb);
             if outcome != QpOutcome::Solved {
                 assert_ne!(ip, QpOutcome::Solved, "case {case}: the interior point solved an infeasible QP");
@@ -383,7 +386,16 @@ fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
             for (x, y) in la.iter().zip(&lb) {
                 assert!((x - y).abs() < 1e-5 * (1.0 + x.abs()), "case {case}: multipliers {la:?} vs {lb:?}");
             }
+            cold_iterations += interior.iterations;
+            interior.warm_start = true;
+            let mut warm = vec![0.0; n];
+            assert_eq!(interior.solve(&sparse, &mut warm, &mut lb), QpOutcome::Solved, "case {case}, warm");
+            warm_iterations += interior.iterations;
+            for (x, y) in a.iter().zip(&warm) {
+                assert!((x - y).abs() < 1e-6, "case {case}: dense {a:?} vs warm interior point {warm:?}");
+            }
         }
     }
     assert!(solved >= 40, "{solved} of 80 QPs feasible");
+    assert!(warm_iterations < cold_iterations, "warm {warm_iterations} vs cold {cold_iterations} iterations");
 }
