@@ -46,5 +46,5 @@ solver:
   type: ClarabelSqp
   # relaxed_start: the costs alone first (LM on the banded normal equations, ~30 cheap
   # iterations), then the SQP from there: 4x faster than the SQP from the held start.
-  params: {max_iterations: 100, relaxed_start: true}
+  params: {max_iterations: 100, relaxed_start: true, relaxed_tolerance: 1.0e-4, relative_decrease_tolerance: 1.0e-6}
 # AugmentedLagrangian (LM on the banded normal equations) reaches the same optimum here too.
