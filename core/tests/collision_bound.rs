@@ -56,7 +56,7 @@ fn the_bound_never_exceeds_the_signed_distance() {
                 let spread = if trial % 2 == 0 { 0.2 } else { 1.0 };
                 let (pose_a, pose_b) = (random_pose(&mut rng, spread), random_pose(&mut rng, spread));
                 let Some(exact) = separation(a, &pose_a, b, &pose_b) else { continue };
-                let bound = distance_lower_bound(&a.bound, &pose_a, &b.bound, &pose_b);
+                let bound = distance_lower_bound(&a.bound.placed(&pose_a), &b.bound.placed(&pose_b));
                 assert!(
                     bound <= exact.distance + 1e-9,
                     "{name_a} vs {name_b}: bound {bound} above the distance {}",
@@ -78,7 +78,7 @@ fn two_capsules_are_bounded_exactly() {
         for _ in 0..500 {
             let (pose_a, pose_b) = (random_pose(&mut rng, 0.5), random_pose(&mut rng, 0.5));
             let exact = separation(a, &pose_a, b, &pose_b).unwrap().distance;
-            let bound = distance_lower_bound(&a.bound, &pose_a, &b.bound, &pose_b);
+            let bound = distance_lower_bound(&a.bound.placed(&pose_a), &b.bound.placed(&pose_b));
             assert!((bound - exact).abs() < 1e-9, "{bound} vs {exact}");
         }
     }
@@ -92,7 +92,7 @@ fn a_capsule_over_a_table_is_bounded_by_the_table_top() {
     let capsule = placed_shape(&Geometry::Capsule { radius: 0.02, length: 0.2 }, &Isometry3::identity()).unwrap();
     let above =
         Isometry3::from_parts(Translation3::new(0.1, 0.3, 0.025 + 0.1 + 0.02 + 0.1), UnitQuaternion::identity());
-    let bound = distance_lower_bound(&capsule.bound, &above, &table.bound, &Isometry3::identity());
+    let bound = distance_lower_bound(&capsule.bound.placed(&above), &table.bound.placed(&Isometry3::identity()));
     let exact = separation(&capsule, &above, &table, &Isometry3::identity()).unwrap().distance;
     assert!((exact - 0.1).abs() < 1e-9, "{exact}");
     assert!((bound - exact).abs() < 1e-9, "{bound} vs {exact}");

@@ -23,7 +23,7 @@
 //! in one iteration. Not differentiable where `d = c`, declared.
 
 use nalgebra::DMatrixViewMut;
-use oxotica_core::collision::{PlacedShape, distance_lower_bound, placed_shape, separation};
+use oxotica_core::collision::{PlacedBound, PlacedShape, distance_lower_bound, placed_shape, separation};
 use oxotica_core::task_map::set_row;
 use oxotica_core::{
     EvalContext, FrameId, FrameRequest, FromParams, Kinematics, ObjectId, ParamError, Scene, TaskMap, TaskMapError,
@@ -64,6 +64,9 @@ pub struct CollisionDistance {
     margin: f64,
     link_shapes: Vec<LinkShape>,
     objects: Vec<ObjectId>,
+    /// The broad phase's bounds of the link shapes and the objects, placed once an update.
+    placed_links: Vec<PlacedBound>,
+    placed_objects: Vec<PlacedBound>,
 }
 
 impl FromParams for CollisionDistance {
@@ -75,18 +78,27 @@ impl FromParams for CollisionDistance {
         {
             return Err(ParamError::at("cutoff", format!("must be finite and above margin ({margin}), got {cutoff}")));
         }
-        Ok(CollisionDistance { params, margin, link_shapes: Vec::new(), objects: Vec::new() })
+        Ok(CollisionDistance {
+            params,
+            margin,
+            link_shapes: Vec::new(),
+            objects: Vec::new(),
+            placed_links: Vec::new(),
+            placed_objects: Vec::new(),
+        })
     }
 }
 
 impl CollisionDistance {
     /// `(row, link shape, object)` for every pair, in row order.
     fn pairs(&self) -> impl Iterator<Item = (usize, &LinkShape, ObjectId)> {
-        let per_shape = self.objects.len();
-        self.link_shapes
-            .iter()
-            .enumerate()
-            .flat_map(move |(i, s)| self.objects.iter().enumerate().map(move |(k, &o)| (i * per_shape + k, s, o)))
+        self.pair_indices().map(|(row, i, k)| (row, &self.link_shapes[i], self.objects[k]))
+    }
+
+    /// `(row, link shape index, object index)` for every pair, in row order.
+    fn pair_indices(&self) -> impl Iterator<Item = (usize, usize, usize)> + use<> {
+        let (shapes, per_shape) = (self.link_shapes.len(), self.objects.len());
+        (0..shapes).flat_map(move |i| (0..per_shape).map(move |k| (i * per_shape + k, i, k)))
     }
 }
 
@@ -127,6 +139,8 @@ impl TaskMap for CollisionDistance {
                 scene.object(id).name()
             )));
         }
+        self.placed_links = vec![PlacedBound::default(); self.link_shapes.len()];
+        self.placed_objects = vec![PlacedBound::default(); self.objects.len()];
         Ok(())
     }
 
@@ -136,12 +150,22 @@ impl TaskMap for CollisionDistance {
 
     fn update(&mut self, ctx: &EvalContext, phi: &mut [f64], mut jacobian: Option<DMatrixViewMut<'_, f64>>) {
         let cutoff = self.params.cutoff.unwrap_or(f64::INFINITY);
-        for (row, link, object) in self.pairs() {
-            let object = ctx.scene.object(object);
+        if cutoff.is_finite() {
+            for (placed, link) in self.placed_links.iter_mut().zip(&self.link_shapes) {
+                *placed = link.shape.bound.placed(ctx.kinematics.pose(link.frame));
+            }
+            for (placed, &object) in self.placed_objects.iter_mut().zip(&self.objects) {
+                let object = ctx.scene.object(object);
+                *placed = object.shape().expect("checked in setup").bound.placed(object.pose());
+            }
+        }
+        for (row, i, k) in self.pair_indices() {
+            let link = &self.link_shapes[i];
+            let object = ctx.scene.object(self.objects[k]);
             let object_shape = object.shape().expect("checked in setup");
             let link_pose = ctx.kinematics.pose(link.frame);
-            let far = cutoff.is_finite()
-                && distance_lower_bound(&link.shape.bound, link_pose, &object_shape.bound, object.pose()) >= cutoff;
+            let far =
+                cutoff.is_finite() && distance_lower_bound(&self.placed_links[i], &self.placed_objects[k]) >= cutoff;
             let separation = if far { None } else { separation(&link.shape, link_pose, object_shape, object.pose()) };
             let s = match separation {
                 Some(s) if s.distance < cutoff || s.distance.is_nan() => s, // (NaN surfaces as an error)

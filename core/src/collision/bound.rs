@@ -80,8 +80,9 @@ impl Bound {
         }
     }
 
-    /// In world coordinates for an owner at `owner`.
-    fn placed(&self, owner: &Isometry3<f64>) -> (Option<Capsule>, Faces) {
+    /// In world coordinates for an owner at `owner` (once per shape and evaluation: each pair
+    /// then costs a segment distance and a few plane tests).
+    pub fn placed(&self, owner: &Isometry3<f64>) -> PlacedBound {
         let capsule = self.capsule.map(|c| Capsule { p: owner * c.p, q: owner * c.q, radius: c.radius });
         let faces = match &self.faces {
             Faces::None => Faces::None,
@@ -90,24 +91,36 @@ impl Bound {
                 Faces::HalfSpace { origin: owner * origin, normal: owner.rotation * normal }
             }
         };
-        (capsule, faces)
+        PlacedBound { capsule, faces }
     }
 }
 
-/// A lower bound on the signed distance between shapes bounded by `a` and `b` with owners at
-/// `owner_a` and `owner_b` (see the module's text); `-inf` for two half-spaces.
-pub fn distance_lower_bound(a: &Bound, owner_a: &Isometry3<f64>, b: &Bound, owner_b: &Isometry3<f64>) -> f64 {
-    let (capsule_a, faces_a) = a.placed(owner_a);
-    let (capsule_b, faces_b) = b.placed(owner_b);
+/// A [`Bound`] in world coordinates.
+#[derive(Debug, Clone)]
+pub struct PlacedBound {
+    capsule: Option<Capsule>,
+    faces: Faces,
+}
+
+impl Default for PlacedBound {
+    /// Bounds nothing (a buffer's filler until placed).
+    fn default() -> Self {
+        PlacedBound { capsule: None, faces: Faces::None }
+    }
+}
+
+/// A lower bound on the signed distance between two placed shapes (see the module's text);
+/// `-inf` when nothing bounds it (two half-spaces).
+pub fn distance_lower_bound(a: &PlacedBound, b: &PlacedBound) -> f64 {
     let mut bound = f64::NEG_INFINITY;
-    if let (Some(x), Some(y)) = (capsule_a, capsule_b) {
-        bound = bound.max(segment_distance(&x, &y) - x.radius - y.radius);
+    if let (Some(x), Some(y)) = (&a.capsule, &b.capsule) {
+        bound = bound.max(segment_distance(x, y) - x.radius - y.radius);
     }
-    if let Some(x) = capsule_a {
-        bound = bound.max(face_bound(&faces_b, &x));
+    if let Some(x) = &a.capsule {
+        bound = bound.max(face_bound(&b.faces, x));
     }
-    if let Some(y) = capsule_b {
-        bound = bound.max(face_bound(&faces_a, &y));
+    if let Some(y) = &b.capsule {
+        bound = bound.max(face_bound(&a.faces, y));
     }
     bound
 }
