@@ -13,6 +13,7 @@ pub mod levenberg_marquardt;
 pub mod normal_equations;
 pub mod problem;
 pub mod solver;
+pub mod sparse_cholesky;
 pub mod sparse_qp;
 pub mod sqp;
 pub mod subproblem;

@@ -3,77 +3,14 @@
 //!
 //! Dense: nalgebra, `n x n`. Sparse (time-indexed problems): `H`'s pattern (the pairs of
 //! columns of `J` that share a row: block-banded for a trajectory) is found once, its
-//! symbolic Cholesky factorisation (faer, natural order: a band has no fill beyond itself) is
-//! done once, and every assembly and numeric factorisation after that fills the same
-//! buffers: nothing allocates, nothing dense in the `n` of a trajectory.
+//! Cholesky set up once ([`SparseCholesky`]: band storage for a band), and every assembly and
+//! numeric factorisation after that fills the same buffers: nothing allocates, nothing dense
+//! in the `n` of a trajectory.
 
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::cholesky::llt::factor::LltRegularization;
-use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
-};
-use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
-use faer::{Conj, MatMut, Par, Side};
 use nalgebra::{Cholesky, DMatrix, DVector};
 
 use crate::problem::{CscView, Jacobians, Problem};
-
-/// A sparse symmetric positive-definite matrix's Cholesky factorisation (faer, natural order:
-/// a band has no fill beyond itself) for one pattern (the upper triangle, compressed columns):
-/// the symbolic part and every buffer made once, each numeric factorisation and solve in them.
-pub struct BandedCholesky {
-    symbolic: SymbolicCholesky<usize>,
-    factor: Vec<f64>,
-    memory: MemBuffer,
-}
-
-impl BandedCholesky {
-    pub fn new(column_starts: &[usize], row_indices: &[usize]) -> Result<Self, String> {
-        let n = column_starts.len() - 1;
-        let pattern = SymbolicSparseColMatRef::new_checked(n, n, column_starts, None, row_indices);
-        let symbolic = factorize_symbolic_cholesky(
-            pattern,
-            Side::Upper,
-            SymmetricOrdering::Identity,
-            CholeskySymbolicParams::default(),
-        )
-        .map_err(|e| format!("the symbolic factorisation failed: {e:?}"))?;
-        let scratch = symbolic
-            .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
-            .or(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
-        let memory = MemBuffer::try_new(scratch).map_err(|e| format!("no memory for the factorisation: {e:?}"))?;
-        Ok(BandedCholesky { factor: vec![0.0; symbolic.len_val()], symbolic, memory })
-    }
-
-    /// Factorises the matrix with `values` in the pattern; false when it is not positive
-    /// definite.
-    pub fn factorise(&mut self, column_starts: &[usize], row_indices: &[usize], values: &[f64]) -> bool {
-        let n = column_starts.len() - 1;
-        let pattern = SymbolicSparseColMatRef::new_checked(n, n, column_starts, None, row_indices);
-        self.symbolic
-            .factorize_numeric_llt(
-                &mut self.factor,
-                SparseColMatRef::new(pattern, values),
-                Side::Upper,
-                LltRegularization::default(),
-                Par::Seq,
-                MemStack::new(&mut self.memory),
-                Default::default(),
-            )
-            .is_ok()
-    }
-
-    /// Solves with the last factorisation, in place.
-    pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
-        let n = rhs.len();
-        LltRef::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
-            Conj::No,
-            MatMut::from_column_major_slice_mut(rhs, n, 1),
-            Par::Seq,
-            MemStack::new(&mut self.memory),
-        );
-    }
-}
+use crate::sparse_cholesky::SparseCholesky;
 
 /// `H = J^T J` of a sparse `J`: its upper triangle in compressed-column form, with the
 /// factorisation's fixed parts.
@@ -87,7 +24,7 @@ pub struct SparseNormal {
     pub values: Vec<f64>,
     /// The damped, masked system handed to the factorisation.
     system: Vec<f64>,
-    cholesky: BandedCholesky,
+    cholesky: SparseCholesky,
     /// `J`'s column `j` scattered over the rows, for the column products.
     scattered: Vec<f64>,
 }
@@ -115,7 +52,7 @@ impl SparseNormal {
             column_starts.push(row_indices.len());
         }
         let cholesky =
-            BandedCholesky::new(&column_starts, &row_indices).map_err(|e| format!("the normal equations: {e}"))?;
+            SparseCholesky::new(&column_starts, &row_indices).map_err(|e| format!("the normal equations: {e}"))?;
         let nnz = row_indices.len();
         Ok(SparseNormal {
             jacobian_starts: j.column_starts.to_vec(),

@@ -10,12 +10,12 @@
 //! ```
 //! whose pattern is `H`'s joined with `J_in^T J_in`'s: block-banded for a trajectory, where an
 //! inequality row touches one step (a collision row) or two (a velocity limit). The pattern,
-//! its symbolic Cholesky (faer, natural order) and the slot of every product `J_ia J_ib` in it
+//! its Cholesky set-up ([`SparseCholesky`]) and the slot of every product `J_ia J_ib` in it
 //! are found once per pattern; an iteration is one pass over the rows' pairs, one numeric
 //! factorisation and two solves (predictor, corrector), with no allocation.
 
-use crate::normal_equations::BandedCholesky;
 use crate::problem::CscView;
+use crate::sparse_cholesky::SparseCholesky;
 use crate::subproblem::{QpMatrices, QpOutcome, Subproblem};
 
 /// Iteration limit and tolerance of one QP.
@@ -45,7 +45,7 @@ pub struct SparseIpQp {
     /// The `H` and `J_in` patterns this was built for.
     hessian_pattern: (Vec<usize>, Vec<usize>),
     inequality_pattern: (Vec<usize>, Vec<usize>),
-    cholesky: BandedCholesky,
+    cholesky: SparseCholesky,
     // Iterates and work vectors: rows are the selected inequality rows, then the n upper
     // bounds, then the n lower bounds.
     h: Vec<f64>,
@@ -114,7 +114,7 @@ impl SparseIpQp {
             }
             pair_starts.push(pair_slots.len());
         }
-        let cholesky = BandedCholesky::new(&column_starts, &row_indices).map_err(|e| format!("the QP: {e}"))?;
+        let cholesky = SparseCholesky::new(&column_starts, &row_indices).map_err(|e| format!("the QP: {e}"))?;
         let rows = inequality.rows + 2 * n;
         Ok(SparseIpQp {
             n,
