@@ -4,9 +4,9 @@
 //! bound-constrained problems; equality and inequality rows belong to ClarabelSqp).
 //! Each iteration, with `g = J^T r` and `H = J^T J`:
 //! * active set: a variable on a bound whose gradient pushes it outwards is held fixed;
-//! * step: `(H + lambda I) d = -g` on the free variables (Cholesky: dense, or faer's sparse one
-//!   with its symbolic factorisation done once for a time-indexed problem's banded `H`, see
-//!   [`crate::normal_equations`]), then the trial point `x + d` projected onto the bounds;
+//! * step: `(H + lambda I) d = -g` on the free variables (Cholesky: dense, or sparse, set up
+//!   once, for a time-indexed problem's banded `H`, see [`crate::normal_equations`]), then the
+//!   trial point `x + d` projected onto the bounds;
 //! * gain ratio `q = (F(x) - F(x_new)) / (1/2 |r|^2 - 1/2 |r + J s|^2)` with `s` the projected
 //!   step; accept when `q > 0` and shrink `lambda` by `max(1/3, 1 - (2q - 1)^3)`, otherwise grow it
 //!   by `nu` and double `nu` (Nielsen's update, as in Madsen, Nielsen & Tingleff 2004);
