@@ -65,6 +65,8 @@ pub struct SparseIpQp {
     weight: Vec<f64>,
     /// Start each solve's duals from the multipliers handed in (the previous QP's).
     pub warm_start: bool,
+    /// Whether the box rows are in the QP being solved (see [`Self::solve`]).
+    bounded: bool,
     /// Interior-point iterations of the last solve.
     pub iterations: usize,
 }
@@ -144,6 +146,7 @@ impl SparseIpQp {
             work: vec![0.0; rows],
             weight: vec![0.0; rows],
             warm_start: false,
+            bounded: true,
             iterations: 0,
         })
     }
@@ -158,6 +161,10 @@ impl SparseIpQp {
 
     /// Solves `sub` (sparse matrices, no equality rows): the step goes to `step`, the
     /// inequality rows' multipliers to `multipliers` (problem order, zero for rows left out).
+    ///
+    /// The box `lower <= d <= upper` (the trust region and the joint limits: `2 n` rows, as
+    /// many as a trajectory's other rows or far more) rarely binds an SQP step, so the QP is
+    /// first solved without it; only a step that leaves the box is solved again with it.
     pub fn solve(&mut self, sub: &Subproblem, step: &mut [f64], multipliers: &mut [f64]) -> QpOutcome {
         let QpMatrices::Sparse { hessian, inequality_jacobian: j_in, .. } = sub.matrices else {
             return QpOutcome::Failed;
@@ -165,16 +172,45 @@ impl SparseIpQp {
         if !sub.equality.is_empty() || !self.fits(hessian, j_in) {
             return QpOutcome::Failed;
         }
+        let mut iterations = 0;
+        let mut outcome = QpOutcome::Failed;
+        for bounded in [false, true] {
+            self.bounded = bounded;
+            outcome = self.interior_point(sub, hessian, j_in, multipliers);
+            iterations += self.iterations;
+            let inside = |(i, d): (usize, &f64)| *d >= sub.lower[i] && *d <= sub.upper[i];
+            if outcome == QpOutcome::Solved && (bounded || self.d.iter().enumerate().all(inside)) {
+                break;
+            }
+        }
+        self.iterations = iterations;
+        step.copy_from_slice(&self.d);
+        multipliers.fill(0.0);
+        for (k, &row) in sub.selected.iter().enumerate() {
+            multipliers[row] = self.z[k];
+        }
+        outcome
+    }
+
+    /// The rows of the QP now solved: the selected ones, and the box's `2 n` when bounded.
+    fn rows(&self, selected: usize) -> usize {
+        selected + if self.bounded { 2 * self.n } else { 0 }
+    }
+
+    /// Mehrotra's iterations from the starting point; the answer stays in `d`, `s`, `z`.
+    fn interior_point(&mut self, sub: &Subproblem, hessian: CscView, j_in: CscView, multipliers: &[f64]) -> QpOutcome {
         let (n, m) = (self.n, sub.selected.len());
-        let rows = m + 2 * n;
+        let rows = self.rows(m);
         // The right-hand sides of the rows: the selected inequalities, the upper bounds, the
         // lower bounds (as -d <= -lower).
         for (k, &r) in sub.selected.iter().enumerate() {
             self.h[k] = -sub.inequality[r];
         }
-        for i in 0..n {
-            self.h[m + i] = sub.upper[i];
-            self.h[m + n + i] = -sub.lower[i];
+        if self.bounded {
+            for i in 0..n {
+                self.h[m + i] = sub.upper[i];
+                self.h[m + n + i] = -sub.lower[i];
+            }
         }
         if self.h[..rows].iter().any(|v| !v.is_finite()) {
             return QpOutcome::Failed;
@@ -205,15 +241,15 @@ impl SparseIpQp {
             for (r, &g) in self.residual_dual.iter_mut().zip(sub.gradient) {
                 *r += g;
             }
-            self.rows.add_transpose_mul(j_in, sub.selected, &self.z, &mut self.residual_dual);
-            self.rows.mul(j_in, sub.selected, &self.d, &mut self.gd);
+            self.rows.add_transpose_mul(j_in, sub.selected, self.bounded, &self.z, &mut self.residual_dual);
+            self.rows.mul(j_in, sub.selected, self.bounded, &self.d, &mut self.gd);
             let mut primal = 0.0f64;
             for k in 0..rows {
                 self.residual_primal[k] = self.gd[k] + self.s[k] - self.h[k];
                 primal = primal.max(self.residual_primal[k].abs());
             }
             let dual = self.residual_dual.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-            let mu = (0..rows).map(|k| self.s[k] * self.z[k]).sum::<f64>() / rows as f64;
+            let mu = (0..rows).map(|k| self.s[k] * self.z[k]).sum::<f64>() / rows.max(1) as f64;
             if !(mu.is_finite() && primal.is_finite() && dual.is_finite()) {
                 break;
             }
@@ -240,7 +276,7 @@ impl SparseIpQp {
             let alpha = step_length(&self.s[..rows], &self.z[..rows], &self.ds[..rows], &self.dz[..rows]);
             let mu_affine =
                 (0..rows).map(|k| (self.s[k] + alpha * self.ds[k]) * (self.z[k] + alpha * self.dz[k])).sum::<f64>()
-                    / rows as f64;
+                    / rows.max(1) as f64;
             let sigma = (mu_affine / mu).powi(3).min(1.0);
             // Corrector: r_c = S Z e + dS_aff dZ_aff e - sigma mu e.
             for k in 0..rows {
@@ -256,11 +292,6 @@ impl SparseIpQp {
                 self.s[k] += alpha * self.ds[k];
                 self.z[k] += alpha * self.dz[k];
             }
-        }
-        step.copy_from_slice(&self.d);
-        multipliers.fill(0.0);
-        for (k, &row) in sub.selected.iter().enumerate() {
-            multipliers[row] = self.z[k];
         }
         if converged { QpOutcome::Solved } else { QpOutcome::Failed }
     }
@@ -284,9 +315,11 @@ impl SparseIpQp {
                 }
             }
         }
-        for i in 0..n {
-            let diagonal = self.column_starts[i + 1] - 1;
-            self.values[diagonal] += self.weight[m + i] + self.weight[m + n + i];
+        if self.bounded {
+            for i in 0..n {
+                let diagonal = self.column_starts[i + 1] - 1;
+                self.values[diagonal] += self.weight[m + i] + self.weight[m + n + i];
+            }
         }
         self.cholesky.factorise(&self.column_starts, &self.row_indices, &self.values)
     }
@@ -294,20 +327,19 @@ impl SparseIpQp {
     /// The Newton step for the complementarity residual in `complementarity` (the factorised
     /// normal matrix at hand): `dd`, `ds`, `dz`.
     fn newton_step(&mut self, j_in: CscView, selected: &[usize]) {
-        let (n, m) = (self.n, selected.len());
-        let rows = m + 2 * n;
+        let rows = self.rows(selected.len());
         // rhs = -r_d - G^T S^-1 (Z r_p - r_c)
         for k in 0..rows {
             self.work[k] = (self.z[k] * self.residual_primal[k] - self.complementarity[k]) / self.s[k];
         }
         self.dd.fill(0.0);
-        self.rows.add_transpose_mul(j_in, selected, &self.work, &mut self.dd);
+        self.rows.add_transpose_mul(j_in, selected, self.bounded, &self.work, &mut self.dd);
         for (out, &r) in self.dd.iter_mut().zip(&self.residual_dual) {
             *out = -r - *out;
         }
         self.cholesky.solve_in_place(&mut self.dd);
         // ds = -r_p - G dd, dz = S^-1 (-r_c - Z ds)
-        self.rows.mul(j_in, selected, &self.dd, &mut self.gd);
+        self.rows.mul(j_in, selected, self.bounded, &self.dd, &mut self.gd);
         for k in 0..rows {
             self.ds[k] = -self.residual_primal[k] - self.gd[k];
             self.dz[k] = (-self.complementarity[k] - self.z[k] * self.ds[k]) / self.s[k];
@@ -328,27 +360,31 @@ impl RowPattern {
     }
 
     /// `out += G^T v` (`v` over the QP's rows, `out` over the columns).
-    fn add_transpose_mul(&self, j_in: CscView, selected: &[usize], v: &[f64], out: &mut [f64]) {
+    fn add_transpose_mul(&self, j_in: CscView, selected: &[usize], bounded: bool, v: &[f64], out: &mut [f64]) {
         let (n, m) = (out.len(), selected.len());
         for (k, &r) in selected.iter().enumerate() {
             for &(index, column) in self.of(r) {
                 out[column] += j_in.values[index] * v[k];
             }
         }
-        for (i, o) in out.iter_mut().enumerate() {
-            *o += v[m + i] - v[m + n + i];
+        if bounded {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o += v[m + i] - v[m + n + i];
+            }
         }
     }
 
     /// `out = G x` (`x` over the columns, `out` over the QP's rows).
-    fn mul(&self, j_in: CscView, selected: &[usize], x: &[f64], out: &mut [f64]) {
+    fn mul(&self, j_in: CscView, selected: &[usize], bounded: bool, x: &[f64], out: &mut [f64]) {
         let (n, m) = (x.len(), selected.len());
         for (k, &r) in selected.iter().enumerate() {
             out[k] = self.of(r).iter().map(|&(index, column)| j_in.values[index] * x[column]).sum();
         }
-        for (i, &xi) in x.iter().enumerate() {
-            out[m + i] = xi;
-            out[m + n + i] = -xi;
+        if bounded {
+            for (i, &xi) in x.iter().enumerate() {
+                out[m + i] = xi;
+                out[m + n + i] = -xi;
+            }
         }
     }
 }

@@ -315,8 +315,9 @@ const OPTIONS: oxotica_solvers::clarabel_qp::ClarabelOptions = oxotica_solvers::
 
 /// Our sparse interior point (trajectories' QPs) against the exact dense active-set solver on
 /// random banded QPs: `H = J^T J + 0.1 I` with `J` touching two adjacent blocks a row, rows
-/// touching one block or two, every row or every other one selected. Warm-started from its own
-/// multipliers, it takes the same step in fewer iterations.
+/// touching one block or two, every row or every other one selected, the box binding in some
+/// (the interior point first solves without it). Warm-started from its own multipliers, it
+/// takes the same step in fewer iterations.
 #[test]
 fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
     use oxotica_solvers::sparse_qp::SparseIpQp;
@@ -325,7 +326,7 @@ fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
     let (blocks, width) = (5, 3);
     let n = blocks * width;
     let mut solved = 0;
-    let (mut cold_iterations, mut warm_iterations) = (0, 0);
+    let (mut cold_iterations, mut warm_iterations, mut boxed) = (0, 0, 0);
     for case in 0..40 {
         // A banded cost Jacobian: each row over two adjacent blocks.
         let rows = 2 * n;
@@ -387,6 +388,7 @@ fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
                 assert!((x - y).abs() < 1e-5 * (1.0 + x.abs()), "case {case}: multipliers {la:?} vs {lb:?}");
             }
             cold_iterations += interior.iterations;
+            boxed += usize::from(a.iter().any(|v| (v.abs() - 1.0).abs() < 1e-9));
             interior.warm_start = true;
             let mut warm = vec![0.0; n];
             assert_eq!(interior.solve(&sparse, &mut warm, &mut lb), QpOutcome::Solved, "case {case}, warm");
@@ -398,4 +400,5 @@ fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
     }
     assert!(solved >= 40, "{solved} of 80 QPs feasible");
     assert!(warm_iterations < cold_iterations, "warm {warm_iterations} vs cold {cold_iterations} iterations");
+    assert!(boxed >= 5, "only {boxed} QPs with the box binding");
 }
