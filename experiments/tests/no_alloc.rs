@@ -90,7 +90,7 @@ fn solver_iterations_allocate_nothing() {
         solve_allocations(&mut composed, &near); // first solve sizes the buffers
         let (short, few) = solve_allocations(&mut composed, &near);
         let (long, many) = solve_allocations(&mut composed, &far);
-        assert!(many > few, "{solver} on {file}: the far start takes more iterations ({many} vs {few})");
+        assert_ne!(many, few, "{solver} on {file}: the two starts must take different numbers of iterations");
         // Set-up and result allocate a fixed amount; the iterations add nothing.
         assert_eq!(
             short, long,
@@ -126,15 +126,17 @@ fn shaping_allocates_nothing() {
     }
 }
 
-/// A trajectory's LM iterations (the sparse normal equations, faer's numeric Cholesky on the
-/// symbolic factorisation done once), the AugmentedLagrangian's outer iterations around them
-/// and the SQP's with our sparse interior-point QPs allocate nothing: solves of different
-/// lengths allocate alike.
+/// A trajectory's LM iterations (the sparse normal equations, the band Cholesky set up once),
+/// the AugmentedLagrangian's outer iterations around them and the SQP's with our sparse
+/// interior-point QPs (the posts reach: collision rows with a cutoff, the box-first QPs)
+/// allocate nothing: solves of different lengths allocate alike.
 #[test]
 fn trajectory_iterations_allocate_nothing() {
-    for (solver, file) in
-        [("LevenbergMarquardt", "lwr_smooth_motion.yaml"), ("AugmentedLagrangian", "spray_stroke_trajectory.yaml")]
-    {
+    for (solver, file) in [
+        ("LevenbergMarquardt", "lwr_smooth_motion.yaml"),
+        ("AugmentedLagrangian", "spray_stroke_trajectory.yaml"),
+        ("ClarabelSqp", "lwr_posts_trajectory.yaml"),
+    ] {
         let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems").join(file);
         let parsed = oxotica_problems::Config::from_file(&config).unwrap().with_solver(solver);
         let oxotica_problems::AnyComposed::TimeIndexed(mut composed) =
@@ -152,7 +154,7 @@ fn trajectory_iterations_allocate_nothing() {
         solve(&near); // the first solve sizes the buffers and factorises symbolically
         let (short, few) = solve(&near);
         let (long, many) = solve(&far);
-        assert!(many > few, "{solver} on {file}: the far start takes more iterations ({many} vs {few})");
+        assert_ne!(many, few, "{solver} on {file}: the two starts must take different numbers of iterations");
         assert_eq!(
             short, long,
             "{solver} on {file}: {few} iterations allocated {short} times, {many} allocated {long}"
