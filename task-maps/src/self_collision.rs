@@ -11,8 +11,9 @@
 //! frame at `o`.
 //!
 //! * rows per pair (default): `phi_i = margin - d_i`, an inequality `phi <= 0`;
-//! * `hinge: true`: `phi_i = max(0, margin - d_i)`, for use as a cost; pairs whose bounding
-//!   spheres are more than `margin` apart are culled (exactly zero, no distance query);
+//! * `hinge: true`: `phi_i = max(0, margin - d_i)`, for use as a cost; pairs the broad phase's
+//!   lower bound puts more than `margin` apart are culled (exactly zero, no distance query;
+//!   [`distance_lower_bound`]);
 //! * `aggregate: k`: one row, the smooth maximum `phi = (1/k) ln sum_i exp(k (margin - d_i))`
 //!   (>= every `margin - d_i`, within `ln(N) / k` of the largest), with
 //!   `J = sum_i w_i J_i`, `w_i = exp(k phi_i) / sum_j exp(k phi_j)`.
@@ -21,7 +22,7 @@
 //! hinge; states where a pair touches (or sits at the hinge) are declared.
 
 use nalgebra::{DMatrix, DMatrixViewMut, Matrix6xX, Point3, Vector3};
-use oxotica_core::collision::{PlacedShape, Separation, placed_shape, separation};
+use oxotica_core::collision::{PlacedBound, PlacedShape, Separation, distance_lower_bound, placed_shape, separation};
 use oxotica_core::task_map::set_row;
 use oxotica_core::{
     EvalContext, FrameId, FrameRequest, FromParams, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
@@ -54,9 +55,6 @@ struct Body {
     link: usize,
     frame: FrameId,
     shape: PlacedShape,
-    /// Bounding sphere in the link frame.
-    centre: Point3<f64>,
-    radius: f64,
 }
 
 pub struct SelfCollision {
@@ -65,6 +63,8 @@ pub struct SelfCollision {
     bodies: Vec<Body>,
     /// Body index pairs checked, in row order.
     pairs: Vec<(usize, usize)>,
+    /// Hinge mode: each body's broad-phase bound, placed once an update.
+    placed: Vec<PlacedBound>,
     /// Aggregate mode: each pair's `margin - d` and Jacobian row, sized in setup.
     pair_phi: Vec<f64>,
     pair_jacobian: DMatrix<f64>,
@@ -88,6 +88,7 @@ impl FromParams for SelfCollision {
             margin,
             bodies: Vec::new(),
             pairs: Vec::new(),
+            placed: Vec::new(),
             pair_phi: Vec::new(),
             pair_jacobian: DMatrix::zeros(0, 0),
         })
@@ -115,12 +116,9 @@ impl SelfCollision {
         separation(&a.shape, ctx.kinematics.pose(a.frame), &b.shape, ctx.kinematics.pose(b.frame))
     }
 
-    /// Whether the pair's bounding spheres are more than the margin apart.
-    fn culled(&self, ctx: &EvalContext, (a, b): (usize, usize)) -> bool {
-        let (a, b) = (&self.bodies[a], &self.bodies[b]);
-        let centre_a = ctx.kinematics.pose(a.frame) * a.centre;
-        let centre_b = ctx.kinematics.pose(b.frame) * b.centre;
-        (centre_a - centre_b).norm() - a.radius - b.radius > self.margin
+    /// Whether the broad phase puts the pair more than the margin apart (`placed` current).
+    fn culled(&self, (a, b): (usize, usize)) -> bool {
+        distance_lower_bound(&self.placed[a], &self.placed[b]) > self.margin
     }
 
     /// `margin - d` of a pair and, when asked, its Jacobian row.
@@ -165,8 +163,7 @@ impl TaskMap for SelfCollision {
             let before = self.bodies.len();
             for c in model.links()[link].collisions() {
                 if let Some(shape) = placed_shape(&c.geometry, &c.origin) {
-                    let (centre, radius) = shape.bounding_sphere();
-                    self.bodies.push(Body { link, frame, shape, centre, radius });
+                    self.bodies.push(Body { link, frame, shape });
                 }
             }
             if self.params.links.is_some() && self.bodies.len() == before {
@@ -191,6 +188,7 @@ impl TaskMap for SelfCollision {
                 "no pair of collision shapes to check: links without collision geometry, or every pair adjacent or disabled".into(),
             ));
         }
+        self.placed = vec![PlacedBound::default(); self.bodies.len()];
         self.pair_phi = vec![0.0; self.pairs.len()];
         self.pair_jacobian = DMatrix::zeros(self.pairs.len(), kinematics.dof());
         Ok(())
@@ -226,8 +224,13 @@ impl TaskMap for SelfCollision {
             }
             return;
         }
+        if self.params.hinge {
+            for (placed, body) in self.placed.iter_mut().zip(&self.bodies) {
+                *placed = body.shape.bound.placed(ctx.kinematics.pose(body.frame));
+            }
+        }
         for (row, &pair) in self.pairs.iter().enumerate() {
-            if self.params.hinge && self.culled(ctx, pair) {
+            if self.params.hinge && self.culled(pair) {
                 phi[row] = 0.0;
                 if let Some(j) = jacobian.as_mut() {
                     j.row_mut(row).fill(0.0);

@@ -59,14 +59,6 @@ impl std::fmt::Debug for PlacedShape {
     }
 }
 
-impl PlacedShape {
-    /// A sphere holding the solid: its centre in the owner's frame and its radius.
-    pub fn bounding_sphere(&self) -> (Point3<f64>, f64) {
-        let sphere = self.shape.compute_local_bounding_sphere();
-        (self.local * Point3::from(from_parry_vector(sphere.center)), sphere.radius + self.radius)
-    }
-}
-
 /// Builds the parry shape of a geometry placed at `origin`; `None` for mesh files not loaded.
 pub fn placed_shape(geometry: &Geometry, origin: &Isometry3<f64>) -> Option<PlacedShape> {
     let z_from_y = || UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);

@@ -1,6 +1,7 @@
-//! CollisionDistance's `cutoff`: rows are the exact rows saturated at `margin - cutoff` (the
-//! broad phase skips no pair it should not), the Jacobian still matches central differences,
-//! and a cutoff not above the margin is refused naming the key.
+//! The broad phase's lower bound skips exact queries and changes no row: CollisionDistance's
+//! `cutoff` rows are the exact rows saturated at `margin - cutoff` (their Jacobian still
+//! matches central differences; a cutoff not above the margin is refused naming the key), and
+//! SelfCollision's culled hinge rows are the exact `max(0, margin - d)`.
 
 use nalgebra::DMatrix;
 use oxotica_core::testing::{TestEnvironment, check_jacobian, random_state};
@@ -54,4 +55,36 @@ fn a_cutoff_must_be_above_the_margin() {
         let error = build_yaml(plugin("CollisionDistance"), &format!("margin: 0.05\ncutoff: {bad}")).err().unwrap();
         assert_eq!(error.path, "cutoff", "{error}");
     }
+}
+
+#[test]
+fn self_collision_culls_only_pairs_its_hinge_zeroes() {
+    let margin = 0.05;
+    let links =
+        "links: [lwr_link_1, lwr_link_2, lwr_link_3, lwr_link_4, lwr_link_5, lwr_link_6, lwr_link_7, lwr_gripper]";
+    let mut exact = build_yaml(plugin("SelfCollision"), &format!("{links}\nmargin: {margin}")).unwrap();
+    let mut hinge = build_yaml(plugin("SelfCollision"), &format!("{links}\nmargin: {margin}\nhinge: true")).unwrap();
+    let mut env = TestEnvironment::standard(lwr());
+    env.setup(exact.as_mut()).unwrap();
+    env.setup(hinge.as_mut()).unwrap();
+    let mut rng = rand::SeedableRng::seed_from_u64(6);
+    let (mut phi_exact, mut phi_hinge) = (Vec::new(), Vec::new());
+    let (mut j_exact, mut j_hinge) = (DMatrix::zeros(0, 7), DMatrix::zeros(0, 7));
+    let (mut clear, mut close) = (0, 0);
+    for _ in 0..200 {
+        let x = random_state(env.kinematics.robot(), &mut rng);
+        env.evaluate(exact.as_mut(), &x, &mut phi_exact, Some(&mut j_exact));
+        env.evaluate(hinge.as_mut(), &x, &mut phi_hinge, Some(&mut j_hinge));
+        for (row, (&e, &h)) in phi_exact.iter().zip(&phi_hinge).enumerate() {
+            assert_eq!(h, e.max(0.0), "row {row}");
+            if e > 0.0 {
+                close += 1;
+                assert_eq!(j_hinge.row(row), j_exact.row(row));
+            } else {
+                clear += 1;
+                assert!(j_hinge.row(row).iter().all(|&v| v == 0.0));
+            }
+        }
+    }
+    assert!(clear > 1000 && close > 10, "{clear} clear, {close} within the margin");
 }
