@@ -278,6 +278,9 @@ impl LevenbergMarquardt {
         let max_diagonal = (0..n).map(|i| normal.diagonal(i)).fold(0.0f64, f64::max);
         let mut damping = s.initial_damping * max_diagonal.max(1e-12);
         let mut growth = 2.0;
+        // Whether the problem's residual and Jacobian are still x's (a rejected trial's
+        // evaluation replaces them; g and H stay x's).
+        let mut holds_x = true;
 
         for iteration in 0..s.max_iterations {
             if 2.0 * cost <= s.cost_tolerance {
@@ -321,9 +324,15 @@ impl LevenbergMarquardt {
             if step_norm <= s.step_tolerance * (x_norm + s.step_tolerance) {
                 return stop(Status::Converged, "step below step_tolerance", iteration, 2.0 * cost);
             }
-            // Predicted decrease of the linear model: 1/2 |r|^2 - 1/2 |r + J s|^2.
-            let predicted = cost - 0.5 * linearised_cost(problem, b.step.as_slice(), &mut b.linearised);
+            // Predicted decrease of the linear model at x: 1/2 |r|^2 - 1/2 |r + J s|^2, which is
+            // -(g^T s + 1/2 s^T H s) once a rejected trial has overwritten the problem's r and J.
+            let predicted = if holds_x {
+                cost - 0.5 * linearised_cost(problem, b.step.as_slice(), &mut b.linearised)
+            } else {
+                normal.model_decrease(&b.gradient, &b.step)
+            };
             // The problem's buffers still hold x; evaluate the trial.
+            holds_x = false;
             if let Err(e) = problem.evaluate_costs(&b.trial, true) {
                 return (
                     Status::NumericalFailure,
@@ -337,6 +346,7 @@ impl LevenbergMarquardt {
             if gain > 0.0 && trial_cost.is_finite() {
                 let decrease = cost - trial_cost;
                 b.x.copy_from_slice(&b.trial);
+                holds_x = true;
                 cost = trial_cost;
                 normal.assemble(problem, &mut b.gradient);
                 damping *= f64::max(1.0 / 3.0, 1.0 - (2.0 * gain - 1.0).powi(3));

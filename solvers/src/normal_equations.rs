@@ -98,6 +98,19 @@ impl SparseNormal {
         }
     }
 
+    /// `s^T H s` from the upper triangle.
+    pub fn quadratic_form(&self, s: &[f64]) -> f64 {
+        let mut total = 0.0;
+        for c in 0..self.dof() {
+            for k in self.column_starts[c]..self.column_starts[c + 1] {
+                let i = self.row_indices[k];
+                let twice = if i == c { 1.0 } else { 2.0 };
+                total += twice * self.values[k] * s[i] * s[c];
+            }
+        }
+        total
+    }
+
     /// `H`'s upper triangle with `values` in its pattern.
     pub fn view<'a>(&'a self, values: &'a [f64]) -> CscView<'a> {
         let n = self.dof();
@@ -173,6 +186,18 @@ impl NormalEquations {
             }
             _ => unreachable!("the normal equations are built for the problem's Jacobian form"),
         }
+    }
+
+    /// The decrease `-(g^T s + 1/2 s^T H s)` the Gauss–Newton model predicts for the step `s`,
+    /// from the assembled `g` and `H` alone.
+    pub fn model_decrease(&self, gradient: &DVector<f64>, step: &DVector<f64>) -> f64 {
+        let curvature = match self {
+            NormalEquations::Dense { hessian, .. } => {
+                hessian.column_iter().zip(step.iter()).map(|(column, s_j)| s_j * column.dot(step)).sum()
+            }
+            NormalEquations::Sparse(normal) => normal.quadratic_form(step.as_slice()),
+        };
+        -(gradient.dot(step) + 0.5 * curvature)
     }
 
     /// `H[(i, i)]`.

@@ -333,3 +333,21 @@ fn auto_gives_small_problems_the_dense_qp_solver_and_large_ones_clarabel() {
         assert_eq!(result.qp_iterations == 0, dense, "{n} variables: {} QP iterations", result.qp_iterations);
     }
 }
+
+/// `r = atan(x - 3)` from 0: the Gauss–Newton steps (12.5) overshoot to where the slope is
+/// nearly flat and are rejected five times while the damping grows. Each next step must be
+/// judged by the model at x, not at the rejected trial (whose residual alone exceeds the cost
+/// at x, so any step looks like an increase): 13 iterations; 19 when the stale model cost every
+/// rejection a second one.
+#[test]
+fn levenberg_marquardt_judges_steps_after_a_rejection_by_the_model_at_x() {
+    let mut problem = Analytic::new(1, (1, 0, 0), |x, rows| {
+        rows.r[0] = (x[0] - 3.0).atan();
+        rows.jr[(0, 0)] = 1.0 / (1.0 + (x[0] - 3.0).powi(2));
+        true
+    });
+    let result = lm(LevenbergMarquardtSettings::default()).solve(&mut problem, &[0.0]);
+    assert_eq!(result.status, Status::Converged, "{}", result.reason);
+    assert_near(&result.x, &[3.0], 1e-6, "atan");
+    assert!(result.iterations <= 13, "{} iterations", result.iterations);
+}
