@@ -97,6 +97,8 @@ pub(crate) struct Buffers {
     free: Vec<bool>,
     /// `r + J s`, for the predicted decrease.
     linearised: Vec<f64>,
+    /// The damping `lambda` where the last run stopped (the SQP's relaxed start hands it on).
+    pub(crate) damping: f64,
 }
 
 impl Buffers {
@@ -114,6 +116,7 @@ impl Buffers {
                 step: DVector::zeros(n),
                 free: vec![true; n],
                 linearised: Vec::new(),
+                damping: 0.0,
             };
         }
         if !self.normal.as_ref().is_some_and(|normal| normal.fits(problem)) {
@@ -199,6 +202,7 @@ impl Solver for LevenbergMarquardt {
         let mut best_cost = f64::INFINITY;
         let mut best_status = Status::NumericalFailure;
         let mut best_reason = Cow::Borrowed("no attempt could be evaluated");
+        let mut best_damping = 0.0;
         // A run that never evaluates leaves the start as the answer, not an unvisited state.
         self.buffers.best.copy_from_slice(&start);
         for attempt in 0..=self.settings.restarts {
@@ -212,6 +216,7 @@ impl Solver for LevenbergMarquardt {
                 best_status = status;
                 best_reason = reason;
                 self.buffers.best.copy_from_slice(&self.buffers.x);
+                best_damping = self.buffers.damping;
             }
             let out_of_time = deadline.is_some_and(|d| Instant::now() >= d);
             if best_cost <= self.settings.restart_above || out_of_time {
@@ -222,6 +227,7 @@ impl Solver for LevenbergMarquardt {
                 break;
             }
         }
+        self.buffers.damping = best_damping;
         let x = self.buffers.best.clone();
         // Leave the problem evaluated at the answer, so callers read consistent values.
         let _ = problem.evaluate(&x, false);
@@ -276,7 +282,7 @@ impl LevenbergMarquardt {
         let normal = b.normal.as_mut().expect("sized with the problem");
         normal.assemble(problem, &mut b.gradient);
         let max_diagonal = (0..n).map(|i| normal.diagonal(i)).fold(0.0f64, f64::max);
-        let mut damping = s.initial_damping * max_diagonal.max(1e-12);
+        b.damping = s.initial_damping * max_diagonal.max(1e-12);
         let mut growth = 2.0;
         // Whether the problem's residual and Jacobian are still x's (a rejected trial's
         // evaluation replaces them; g and H stay x's).
@@ -307,9 +313,9 @@ impl LevenbergMarquardt {
             for j in 0..n {
                 b.step[j] = -b.gradient[j];
             }
-            let factored = normal.solve(&b.free, damping, &mut b.step);
+            let factored = normal.solve(&b.free, b.damping, &mut b.step);
             if !factored || !b.step.iter().all(|v| v.is_finite()) {
-                damping *= growth;
+                b.damping *= growth;
                 growth *= 2.0;
                 continue;
             }
@@ -349,7 +355,7 @@ impl LevenbergMarquardt {
                 holds_x = true;
                 cost = trial_cost;
                 normal.assemble(problem, &mut b.gradient);
-                damping *= f64::max(1.0 / 3.0, 1.0 - (2.0 * gain - 1.0).powi(3));
+                b.damping *= f64::max(1.0 / 3.0, 1.0 - (2.0 * gain - 1.0).powi(3));
                 growth = 2.0;
                 if decrease <= s.relative_decrease_tolerance * (cost + decrease) {
                     return stop(
@@ -361,9 +367,9 @@ impl LevenbergMarquardt {
                 }
             } else {
                 // Rejected: the problem now holds the trial's values, but g and H are x's.
-                damping *= growth;
+                b.damping *= growth;
                 growth *= 2.0;
-                if !damping.is_finite() {
+                if !b.damping.is_finite() {
                     return stop(Status::NumericalFailure, "damping overflowed", iteration + 1, 2.0 * cost);
                 }
             }

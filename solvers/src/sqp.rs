@@ -688,6 +688,9 @@ impl Solver for ClarabelSqp {
         clamp_into(&mut x, &lower, &upper);
         let mut relaxed_iterations = 0;
         let mut relaxed_time = Duration::ZERO;
+        // The damping the relaxed LM ended at: its Gauss–Newton model of the same costs near
+        // the same state, where the SQP starts (8 -> 6 SQP iterations on the posts trajectory).
+        let mut relaxed_damping = None;
         if s.relaxed_start {
             let relaxed = self.relaxed_solver.get_or_insert_with(|| {
                 LevenbergMarquardt::new(LevenbergMarquardtSettings {
@@ -707,6 +710,7 @@ impl Solver for ClarabelSqp {
             relaxed_time = result.solve_time;
             if result.max_violation.is_finite() {
                 x = result.x;
+                relaxed_damping = Some(relaxed.buffers.damping);
             }
         }
         if let Err(e) = problem.evaluate(&x, true) {
@@ -749,7 +753,8 @@ impl Solver for ClarabelSqp {
                 }
             }
             qp.x.copy_from_slice(if attempt == 0 { &x } else { &restart });
-            let (status, iterations) = iterate(qp, problem, &s, &lower, &upper, deadline);
+            let damping = if attempt == 0 { relaxed_damping } else { None };
+            let (status, iterations) = iterate(qp, problem, &s, (&lower, &upper), deadline, damping);
             total_iterations += iterations;
             // Rank attempts: feasible ones by cost, then infeasible ones by violation.
             let _ = problem.evaluate(&qp.x, false);
@@ -779,15 +784,16 @@ impl Solver for ClarabelSqp {
     }
 }
 
-/// SQP iterations from `qp.x` (where the problem is evaluated, Jacobians included); leaves the
-/// last accepted state in `qp.x`. Returns the status with why it stopped, and the iterations.
+/// SQP iterations from `qp.x` (where the problem is evaluated, Jacobians included), with the
+/// damping `initial_damping` sets unless one is handed in; leaves the last accepted state in
+/// `qp.x`. Returns the status with why it stopped, and the iterations.
 fn iterate(
     qp: &mut Workspace,
     problem: &mut dyn Problem,
     s: &ClarabelSqpSettings,
-    lower: &[f64],
-    upper: &[f64],
+    (lower, upper): (&[f64], &[f64]),
     deadline: Option<Instant>,
+    damping: Option<f64>,
 ) -> ((Status, &'static str), usize) {
     let n = qp.n;
     qp.quasi_newton.reset();
@@ -800,7 +806,7 @@ fn iterate(
         Jacobians::Dense(dense) => dense.cost.column_iter().map(|c| c.norm_squared()).fold(0.0, f64::max),
         Jacobians::Sparse(sparse) => sparse.cost.largest_column_norm_squared(),
     };
-    let mut damping = s.initial_damping * largest_curvature.max(1e-12);
+    let mut damping = damping.unwrap_or(s.initial_damping * largest_curvature.max(1e-12)).max(1e-15);
     let mut status = (Status::IterationLimit, "iteration limit");
     let mut iterations = 0;
     while iterations < s.max_iterations {
