@@ -715,7 +715,8 @@ impl Solver for ClarabelSqp {
         }
         if let Err(e) = problem.evaluate(&x, true) {
             let why = Cow::Owned(format!("the start state cannot be evaluated: {e}"));
-            return finish(problem, x, (Status::NumericalFailure, why), (0, 0), setup_start.elapsed(), Duration::ZERO);
+            let failed = (Status::NumericalFailure, why);
+            return finish((problem, false), x, failed, (0, 0), setup_start.elapsed(), Duration::ZERO);
         }
         let (equalities, inequalities) = (problem.equality().len(), problem.inequality().len());
         let qp_inequalities = s.max_qp_inequalities.map_or(inequalities, |cap| cap.min(inequalities));
@@ -725,7 +726,7 @@ impl Solver for ClarabelSqp {
                 Err(e) => {
                     let why = Cow::Owned(format!("Clarabel set-up failed: {e}"));
                     return finish(
-                        problem,
+                        (problem, false),
                         x,
                         (Status::NumericalFailure, why),
                         (0, 0),
@@ -745,8 +746,11 @@ impl Solver for ClarabelSqp {
         let mut best: Option<(f64, (Status, &'static str), Vec<f64>)> = None;
         let mut total_iterations = 0;
         let mut restart = x.clone();
+        // Whether the problem is evaluated at the best attempt's answer (finish needs no other).
+        let mut holds_best = false;
         for attempt in 0..=s.restarts {
             if attempt > 0 {
+                holds_best = false;
                 random_state_within(&mut self.rng, &lower, &upper, x0, &mut restart);
                 if problem.evaluate(&restart, true).is_err() {
                     continue;
@@ -754,16 +758,19 @@ impl Solver for ClarabelSqp {
             }
             qp.x.copy_from_slice(if attempt == 0 { &x } else { &restart });
             let damping = if attempt == 0 { relaxed_damping } else { None };
-            let (status, iterations) = iterate(qp, problem, &s, (&lower, &upper), deadline, damping);
+            let (status, iterations, at_x) = iterate(qp, problem, &s, (&lower, &upper), deadline, damping);
             total_iterations += iterations;
             // Rank attempts: feasible ones by cost, then infeasible ones by violation.
-            let _ = problem.evaluate(&qp.x, false);
+            if !at_x {
+                let _ = problem.evaluate(&qp.x, false);
+            }
             let score = if problem.max_violation() <= s.feasibility_tolerance {
                 problem.cost()
             } else {
                 1e300 + problem.max_violation()
             };
-            if best.as_ref().is_none_or(|(b, _, _)| score < *b) {
+            holds_best = best.as_ref().is_none_or(|(b, _, _)| score < *b);
+            if holds_best {
                 best = Some((score, status, qp.x.clone()));
             }
             let (score, status, _) = best.as_ref().expect("set above");
@@ -774,7 +781,7 @@ impl Solver for ClarabelSqp {
         }
         let (_, (status, reason), x) = best.expect("at least one attempt");
         finish(
-            problem,
+            (problem, holds_best),
             x,
             (status, Cow::Borrowed(reason)),
             (relaxed_iterations + total_iterations, qp.qp_iterations),
@@ -786,7 +793,8 @@ impl Solver for ClarabelSqp {
 
 /// SQP iterations from `qp.x` (where the problem is evaluated, Jacobians included), with the
 /// damping `initial_damping` sets unless one is handed in; leaves the last accepted state in
-/// `qp.x`. Returns the status with why it stopped, and the iterations.
+/// `qp.x`. Returns the status with why it stopped, the iterations, and whether the problem is
+/// still evaluated at `qp.x` (false only after an evaluation failed).
 fn iterate(
     qp: &mut Workspace,
     problem: &mut dyn Problem,
@@ -794,8 +802,9 @@ fn iterate(
     (lower, upper): (&[f64], &[f64]),
     deadline: Option<Instant>,
     damping: Option<f64>,
-) -> ((Status, &'static str), usize) {
+) -> ((Status, &'static str), usize, bool) {
     let n = qp.n;
+    let mut at_x = true;
     qp.quasi_newton.reset();
     let mut trust = s.initial_trust_radius;
     if let Some(sparse) = &mut qp.sparse {
@@ -856,6 +865,7 @@ fn iterate(
         if s.second_order_correction {
             qp.save_constraint_jacobians(problem);
         }
+        at_x = false;
         for _ in 0..12 {
             for i in 0..n {
                 qp.trial[i] = (qp.x[i] + alpha * qp.step[i]).clamp(lower[i], upper[i]);
@@ -898,6 +908,7 @@ fn iterate(
             }
             qp.quasi_newton.after_step(problem, &qp.multipliers, &qp.step_taken);
             qp.x.copy_from_slice(&qp.trial);
+            at_x = true;
             let new_merit = 0.5 * problem.cost() + penalty * l1_violation(problem);
             if merit - new_merit <= s.relative_decrease_tolerance * merit.max(1e-300)
                 && problem.max_violation() <= s.feasibility_tolerance
@@ -922,6 +933,7 @@ fn iterate(
                 status = (Status::NumericalFailure, "the accepted state cannot be re-evaluated");
                 break;
             }
+            at_x = true;
             trust *= 0.25;
             damping *= 4.0;
             if trust < 1e-10 {
@@ -934,18 +946,19 @@ fn iterate(
             }
         }
     }
-    (status, iterations)
+    (status, iterations, at_x)
 }
 
+/// The result at `x`, evaluating the problem there unless it already is (`evaluated_at_x`).
 fn finish(
-    problem: &mut dyn Problem,
+    (problem, evaluated_at_x): (&mut dyn Problem, bool),
     x: Vec<f64>,
     (status, reason): (Status, Cow<'static, str>),
     (iterations, qp_iterations): (usize, usize),
     setup_time: Duration,
     solve_time: Duration,
 ) -> SolveResult {
-    let evaluated = problem.evaluate(&x, false).is_ok();
+    let evaluated = evaluated_at_x || problem.evaluate(&x, false).is_ok();
     SolveResult {
         cost: if evaluated { problem.cost() } else { f64::NAN },
         max_violation: if evaluated { problem.max_violation() } else { f64::NAN },
