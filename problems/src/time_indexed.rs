@@ -16,10 +16,12 @@
 //! `0 = 0` or `-1 <= 0`).
 //!
 //! The Jacobians are sparse and handed over in compressed-column form: step `t`'s task rows
-//! touch its own `n` columns, a transition row two steps, an acceleration row three. The
-//! pattern is built once (and again only when a map's row count changes); each evaluation
-//! writes the values in the order the pattern was generated, through a slot table. Nothing is
-//! dense in `T n`.
+//! touch its own `n` columns, a transition row two steps, an acceleration row three. A cost
+//! task's rows have entries only at the steps that weigh it (`rho > 0`, active): a reach
+//! weighted at the final step leaves the other steps' `J^T J` to the transition's band. The
+//! pattern is built once (and again only when a map's row count or a cost schedule's weighted
+//! steps change); each evaluation writes the values in the order the pattern was generated,
+//! through a slot table. Nothing is dense in `T n`.
 
 use std::sync::Arc;
 
@@ -166,6 +168,10 @@ pub struct TimeIndexedProblem {
     blocks: [SparseBlock; 3],
     /// The task rows the pattern was built for.
     rows: StepRows,
+    /// Whether the cost pattern holds task `k`'s rows at step `s` (`[s * tasks + k]`): a cost
+    /// task enters it only at the steps that weigh it, so a reach weighted at the final step
+    /// alone adds no entries elsewhere (`J^T J` keeps the transition's band there).
+    weighted: Vec<bool>,
     /// `sqrt(rho)` of each task cost row at the step being copied.
     row_weights: Vec<f64>,
 }
@@ -224,6 +230,7 @@ impl TimeIndexedProblem {
             schedules,
             blocks: Default::default(),
             rows: StepRows { tasks: [usize::MAX; 3] },
+            weighted: Vec::new(),
             row_weights: Vec::new(),
         };
         let at_rest = problem.start.repeat(steps);
@@ -365,6 +372,21 @@ impl TimeIndexedProblem {
         if t == 0 { &self.start } else { &trajectory[(t - 1) * n..t * n] }
     }
 
+    /// Whether step `s` weighs cost task `task` (active, `rho > 0`): its rows enter the cost
+    /// pattern there, and `copy_task_rows` writes their Jacobian entries.
+    fn weighs(&self, task: usize, s: usize) -> bool {
+        let schedule = &self.schedules[task];
+        schedule.active[s] && schedule.rho[s] > 0.0
+    }
+
+    /// Whether the cost pattern was built for the schedules as they are (they change between
+    /// solves: `set_rho_at`, `set_active_at`).
+    fn pattern_is_current(&self) -> bool {
+        let tasks = self.schedules.len();
+        self.weighted.len() == tasks * self.settings.steps
+            && (0..self.settings.steps).all(|s| (0..tasks).all(|k| self.weighted[s * tasks + k] == self.weighs(k, s)))
+    }
+
     /// Builds the three blocks' patterns for `rows` task rows per step.
     fn build_pattern(&mut self, rows: StepRows) {
         let (n, steps) = (self.joints(), self.settings.steps);
@@ -373,15 +395,26 @@ impl TimeIndexedProblem {
         let acceleration = self.settings.acceleration_weight.iter().any(|&w| w > 0.0);
         let limits = self.settings.velocity_limits.is_some();
         let [cost_rows, equality_rows, inequality_rows] = rows.tasks;
+        let tasks = self.schedules.len();
+        self.weighted =
+            (0..steps).flat_map(|s| (0..tasks).map(move |k| (s, k))).map(|(s, k)| self.weighs(k, s)).collect();
+        // The cost rows' task, in the stack's order.
+        let cost_row_task: Vec<usize> = (self.stack.tasks().iter().zip(self.stack.task_rows()).enumerate())
+            .filter(|(_, (task, _))| task.kind() == TaskKind::Cost)
+            .flat_map(|(k, (_, &m))| std::iter::repeat_n(k, m))
+            .collect();
         let mut entries: [Vec<(usize, usize)>; 3] = Default::default();
         let mut totals = [0usize; 3];
         for s in 0..steps {
             let column = |j: usize, step: usize| step * n + j;
-            // Task rows: dense in this step's columns, written column by column.
+            // Task rows: dense in this step's columns (a cost row only where the step weighs
+            // its task), written column by column.
             for (block, &m) in [cost_rows, equality_rows, inequality_rows].iter().enumerate() {
                 for j in 0..n {
                     for i in 0..m {
-                        entries[block].push((totals[block] + i, column(j, s)));
+                        if block != TaskKind::Cost as usize || self.weighted[s * tasks + cost_row_task[i]] {
+                            entries[block].push((totals[block] + i, column(j, s)));
+                        }
                     }
                 }
                 totals[block] += m;
@@ -465,7 +498,12 @@ impl TimeIndexedProblem {
                 let jacobian = self.stack.jacobian(kind);
                 for j in 0..n {
                     for i in 0..m {
+                        // A cost row has entries only where the step weighs it (`weighs`:
+                        // sqrt(rho) > 0 exactly when rho > 0).
                         let weight = if kind == TaskKind::Cost { self.row_weights[i] } else { 1.0 };
+                        if kind == TaskKind::Cost && weight == 0.0 {
+                            continue;
+                        }
                         block.jacobian[block.slot[cursors[b]]] = weight * jacobian[(i, j)];
                         cursors[b] += 1;
                     }
@@ -660,6 +698,9 @@ impl TimeIndexedProblem {
                 got: x.len(),
                 names: format!("{steps} steps of {n} joints"),
             }));
+        }
+        if !self.pattern_is_current() {
+            self.rows = StepRows { tasks: [usize::MAX; 3] }; // rebuilt at the first step
         }
         let mut offsets = [0usize; 3];
         let mut cursors = [0usize; 3];

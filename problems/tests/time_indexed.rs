@@ -179,6 +179,41 @@ fn schedules_set_weights_goals_and_activity_per_step() {
     assert!(p.set_rho_at("posture", 0, 1.0).is_err(), "steps count from 1");
 }
 
+/// A cost task enters the sparse pattern only at the steps that weigh it (a reach weighted at
+/// the final step adds no entries elsewhere); a schedule changed between solves rebuilds the
+/// pattern, and the next solve is the one a config with that schedule gives.
+#[test]
+fn the_cost_pattern_holds_a_task_only_where_it_is_weighed_and_follows_schedule_changes() {
+    let schedule = |extra: &str| {
+        format!(
+            "  type: TimeIndexed\n  steps: 4\n  transition_weight: 1.0e-3\n  cost:\n    - map: JointPose\n      name: posture\n      rho: 0.0\n      params: {{nominal: {GOAL:?}}}\n      schedule:\n        - {{final: true, rho: 1.0}}\n{extra}"
+        )
+    };
+    let entries = |p: &oxotica_problems::TimeIndexedProblem| match p.jacobians() {
+        oxotica_solvers::Jacobians::Sparse(sparse) => sparse.cost.row_indices.len(),
+        _ => panic!("a time-indexed problem has sparse Jacobians"),
+    };
+    // The transition: 7 rows a step, on x_t and (after the first) x_{t-1}; the posture: 7 x 7.
+    let transition = 7 + 3 * 14;
+    let mut composed = trajectory(&config(&schedule(""), "LevenbergMarquardt")).unwrap();
+    let start = composed.problem.hold_start();
+    composed.problem.evaluate(&start, true).unwrap();
+    assert_eq!(entries(&composed.problem), transition + 49, "weighted at the final step only");
+    composed.problem.set_rho_at("posture", 2, 0.5).unwrap();
+    composed.problem.evaluate(&start, true).unwrap();
+    assert_eq!(entries(&composed.problem), transition + 2 * 49, "and at step 2");
+    let changed = composed.solver.solve(&mut composed.problem, &start);
+    let mut configured =
+        trajectory(&config(&schedule("        - {steps: [2], rho: 0.5}\n"), "LevenbergMarquardt")).unwrap();
+    let expected = configured.solver.solve(&mut configured.problem, &start);
+    assert_eq!(changed.status, Status::Converged, "{changed:?}");
+    assert_eq!(changed.x, expected.x, "a schedule set between solves solves as the configured one");
+    // Back to the final step alone: the pattern shrinks again.
+    composed.problem.set_rho_at("posture", 2, 0.0).unwrap();
+    composed.problem.evaluate(&start, true).unwrap();
+    assert_eq!(entries(&composed.problem), transition + 49);
+}
+
 #[test]
 fn with_no_transition_cost_each_step_solves_its_own_end_pose_problem() {
     let targets = [[0.45, 0.1, 0.55], [0.5, -0.1, 0.5], [0.4, 0.2, 0.6]];
