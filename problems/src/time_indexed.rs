@@ -410,11 +410,11 @@ impl TimeIndexedProblem {
             // Task rows: dense in this step's columns (a cost row only where the step weighs
             // its task), written column by column.
             for (block, &m) in [cost_rows, equality_rows, inequality_rows].iter().enumerate() {
+                let in_pattern =
+                    |i: usize| block != TaskKind::Cost as usize || self.weighted[s * tasks + cost_row_task[i]];
                 for j in 0..n {
-                    for i in 0..m {
-                        if block != TaskKind::Cost as usize || self.weighted[s * tasks + cost_row_task[i]] {
-                            entries[block].push((totals[block] + i, column(j, s)));
-                        }
+                    for i in (0..m).filter(|&i| in_pattern(i)) {
+                        entries[block].push((totals[block] + i, column(j, s)));
                     }
                 }
                 totals[block] += m;
