@@ -6,7 +6,7 @@ use std::path::Path;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use oxotica_core::Geometry;
-use oxotica_core::collision::{PlacedShape, distance_lower_bound, placed_shape, separation};
+use oxotica_core::collision::{PlacedShape, bound_at_least, distance_lower_bound, placed_shape, separation};
 use oxotica_core::mesh::{Convexity, convex_mesh};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
@@ -56,12 +56,21 @@ fn the_bound_never_exceeds_the_signed_distance() {
                 let spread = if trial % 2 == 0 { 0.2 } else { 1.0 };
                 let (pose_a, pose_b) = (random_pose(&mut rng, spread), random_pose(&mut rng, spread));
                 let Some(exact) = separation(a, &pose_a, b, &pose_b) else { continue };
-                let bound = distance_lower_bound(&a.bound.placed(&pose_a), &b.bound.placed(&pose_b));
+                let (placed_a, placed_b) = (a.bound.placed(&pose_a), b.bound.placed(&pose_b));
+                let bound = distance_lower_bound(&placed_a, &placed_b);
                 assert!(
                     bound <= exact.distance + 1e-9,
                     "{name_a} vs {name_b}: bound {bound} above the distance {}",
                     exact.distance
                 );
+                // The early-exit question agrees with the bound on either side of it.
+                for threshold in [bound - 1e-3, bound, bound + 1e-3, exact.distance] {
+                    assert_eq!(
+                        bound_at_least(&placed_a, &placed_b, threshold),
+                        bound >= threshold,
+                        "{name_a} vs {name_b}: bound {bound}, threshold {threshold}"
+                    );
+                }
                 checked += 1;
             }
         }

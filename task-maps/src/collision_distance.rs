@@ -17,13 +17,13 @@
 //! `cutoff: c` (m, above the margin) saturates the distance: `phi = margin - min(d, c)`, with a
 //! zero Jacobian row beyond `c`. The inequality `phi <= 0` keeps exactly its feasible set
 //! (`min(d, c) >= margin` iff `d >= margin`), but a pair the broad phase's lower bound already
-//! puts beyond `c` ([`distance_lower_bound`]) costs no exact query: on a trajectory, where most
+//! puts beyond `c` ([`oxotica_core::collision::distance_lower_bound`]) costs no exact query: on a trajectory, where most
 //! pairs are far at most steps, that is most of the evaluation. A solver sees a saturated row
 //! only when a step brings the pair within `c`, so `c` should exceed the distance a link moves
 //! in one iteration. Not differentiable where `d = c`, declared.
 
 use nalgebra::DMatrixViewMut;
-use oxotica_core::collision::{PlacedBound, PlacedShape, distance_lower_bound, placed_shape, separation};
+use oxotica_core::collision::{PlacedBound, PlacedShape, bound_at_least, placed_shape, separation};
 use oxotica_core::task_map::set_row;
 use oxotica_core::{
     EvalContext, FrameId, FrameRequest, FromParams, Kinematics, ObjectId, ParamError, Scene, TaskMap, TaskMapError,
@@ -164,8 +164,7 @@ impl TaskMap for CollisionDistance {
             let object = ctx.scene.object(self.objects[k]);
             let object_shape = object.shape().expect("checked in setup");
             let link_pose = ctx.kinematics.pose(link.frame);
-            let far =
-                cutoff.is_finite() && distance_lower_bound(&self.placed_links[i], &self.placed_objects[k]) >= cutoff;
+            let far = cutoff.is_finite() && bound_at_least(&self.placed_links[i], &self.placed_objects[k], cutoff);
             let separation = if far { None } else { separation(&link.shape, link_pose, object_shape, object.pose()) };
             let s = match separation {
                 Some(s) if s.distance < cutoff || s.distance.is_nan() => s, // (NaN surfaces as an error)

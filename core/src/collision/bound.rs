@@ -125,6 +125,19 @@ pub fn distance_lower_bound(a: &PlacedBound, b: &PlacedBound) -> f64 {
     bound
 }
 
+/// Whether [`distance_lower_bound`] is at least `threshold`, stopping at the first of its
+/// terms that is (the capsules' first): what a broad phase asks, at a fraction of the cost
+/// for the pairs it culls.
+pub fn bound_at_least(a: &PlacedBound, b: &PlacedBound, threshold: f64) -> bool {
+    if let (Some(x), Some(y)) = (&a.capsule, &b.capsule)
+        && segment_distance(x, y) - x.radius - y.radius >= threshold
+    {
+        return true;
+    }
+    a.capsule.as_ref().is_some_and(|x| face_bound(&b.faces, x) >= threshold)
+        || b.capsule.as_ref().is_some_and(|y| face_bound(&a.faces, y) >= threshold)
+}
+
 /// The largest distance from a face's half-space to the capsule (`-inf` without faces).
 fn face_bound(faces: &Faces, capsule: &Capsule) -> f64 {
     match faces {

@@ -15,7 +15,7 @@ use crate::mesh::HullSupport;
 use crate::robot::Geometry;
 
 mod bound;
-pub use bound::{Bound, PlacedBound, distance_lower_bound};
+pub use bound::{Bound, PlacedBound, bound_at_least, distance_lower_bound};
 
 pub fn to_parry_vector(v: &Vector3<f64>) -> Vector {
     Vector::new(v.x, v.y, v.z)
