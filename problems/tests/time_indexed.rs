@@ -323,21 +323,36 @@ fn bad_trajectory_configs_name_their_key() {
 
 #[test]
 fn clarabel_and_the_interior_point_reach_the_same_constrained_trajectory() {
-    // The spraying stroke: the cone inequality active along the stroke.
-    let file = repo("configs/problems/spray_stroke_trajectory.yaml");
-    let mut costs = Vec::new();
-    for qp_solver in ["interior_point", "clarabel"] {
-        let mut config = Config::from_file(&file).unwrap();
-        config.solver.params =
-            serde_yaml_ng::from_str(&format!("{{max_iterations: 50, qp_solver: {qp_solver}}}")).unwrap();
-        let AnyComposed::TimeIndexed(mut composed) = compose_any(config, &file).unwrap() else {
-            panic!("a trajectory")
-        };
-        let start = composed.problem.hold_start();
-        let result = composed.solver.solve(&mut composed.problem, &start);
-        assert_eq!(result.status, Status::Converged, "{qp_solver}: {result:?}");
-        assert!(result.max_violation <= 1e-6 && result.qp_iterations > 0, "{qp_solver}: {result:?}");
-        costs.push(result.cost);
+    // The spraying stroke: the cone inequality active along the stroke. The posts reach: 2 400
+    // collision and 700 velocity-limit rows, of which our interior point starts each QP from
+    // the few its last step brought near and adds those its step violates (Clarabel takes
+    // every screened row).
+    for (file, params) in [
+        ("configs/problems/spray_stroke_trajectory.yaml", "max_iterations: 50"),
+        ("configs/problems/lwr_posts_trajectory.yaml", "relaxed_start: true, relaxed_tolerance: 1.0e-4"),
+    ] {
+        let file = repo(file);
+        let mut answers = Vec::new();
+        for qp_solver in ["interior_point", "clarabel"] {
+            let mut config = Config::from_file(&file).unwrap();
+            config.solver.params = serde_yaml_ng::from_str(&format!("{{{params}, qp_solver: {qp_solver}}}")).unwrap();
+            let AnyComposed::TimeIndexed(mut composed) = compose_any(config, &file).unwrap() else {
+                panic!("a trajectory")
+            };
+            let start = composed.problem.hold_start();
+            let result = composed.solver.solve(&mut composed.problem, &start);
+            assert_eq!(result.status, Status::Converged, "{qp_solver}: {result:?}");
+            assert!(result.max_violation <= 1e-6 && result.qp_iterations > 0, "{qp_solver}: {result:?}");
+            answers.push(result);
+        }
+        let (ours, clarabel) = (&answers[0], &answers[1]);
+        assert!(
+            (ours.cost - clarabel.cost).abs() <= 1e-6 * clarabel.cost,
+            "{file:?}: {} vs {}",
+            ours.cost,
+            clarabel.cost
+        );
+        let gap = ours.x.iter().zip(&clarabel.x).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        assert!(gap < 1e-3, "{file:?}: the trajectories differ by {gap} rad");
     }
-    assert!((costs[0] - costs[1]).abs() <= 1e-6 * costs[1], "{costs:?}");
 }

@@ -67,6 +67,12 @@ pub struct SparseIpQp {
     pub warm_start: bool,
     /// Whether the box rows are in the QP being solved (see [`Self::solve`]).
     bounded: bool,
+    /// `J_in d` of the last step over every inequality row, and the rows it violated
+    /// ([`Self::solve_from_working_set`]).
+    moved: Vec<f64>,
+    added: Vec<usize>,
+    /// Solves in the last [`Self::solve_from_working_set`].
+    pub rounds: usize,
     /// Interior-point iterations of the last solve.
     pub iterations: usize,
 }
@@ -147,6 +153,9 @@ impl SparseIpQp {
             weight: vec![0.0; rows],
             warm_start: false,
             bounded: true,
+            moved: vec![0.0; inequality.rows],
+            added: Vec::with_capacity(inequality.rows),
+            rounds: 0,
             iterations: 0,
         })
     }
@@ -190,6 +199,62 @@ impl SparseIpQp {
             multipliers[row] = self.z[k];
         }
         outcome
+    }
+
+    /// Solves `sub` over all its selected rows (sorted) starting from the working set `working`
+    /// of them (sorted; left holding the final one): every selected row the step violates joins
+    /// and the QP is solved again (warm), until the step violates none. The answer is then the
+    /// one over every selected row: it solves a QP over fewer rows and meets the others. A
+    /// trajectory's step brings few of its thousands of rows near 0, so the working set stays
+    /// small. After `ROUNDS` solves, the QP takes every row.
+    pub fn solve_from_working_set(
+        &mut self,
+        sub: &Subproblem,
+        working: &mut Vec<usize>,
+        step: &mut [f64],
+        multipliers: &mut [f64],
+    ) -> QpOutcome {
+        /// How far a linearised row may exceed 0 at the step and still count as met.
+        const VIOLATION: f64 = 1e-9;
+        const ROUNDS: usize = 20;
+        let QpMatrices::Sparse { inequality_jacobian: j_in, .. } = sub.matrices else {
+            return QpOutcome::Failed;
+        };
+        let mut iterations = 0;
+        self.rounds = 0;
+        loop {
+            self.rounds += 1;
+            if self.rounds > ROUNDS {
+                working.clear();
+                working.extend_from_slice(sub.selected);
+            }
+            let outcome = self.solve(&Subproblem { selected: working, ..*sub }, step, multipliers);
+            iterations += self.iterations;
+            self.iterations = iterations;
+            if outcome != QpOutcome::Solved {
+                return outcome;
+            }
+            self.moved.fill(0.0);
+            j_in.mul_add(1.0, step, &mut self.moved);
+            // The selected rows outside the working set (both sorted) that the step violates.
+            self.added.clear();
+            let mut inside = working.iter().peekable();
+            for &i in sub.selected {
+                if inside.next_if_eq(&&i).is_none() && sub.inequality[i] + self.moved[i] > VIOLATION {
+                    self.added.push(i);
+                }
+            }
+            if self.added.is_empty() {
+                return outcome;
+            }
+            working.extend_from_slice(&self.added);
+            working.sort_unstable();
+        }
+    }
+
+    /// `J_in d` of the last [`Self::solve_from_working_set`]'s step, every inequality row.
+    pub fn moved(&self) -> &[f64] {
+        &self.moved
     }
 
     /// The rows of the QP now solved: the selected ones, and the box's `2 n` when bounded.

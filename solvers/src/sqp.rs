@@ -250,6 +250,10 @@ struct SparseAlgebra {
     /// The step length the screening allows for: twice the last accepted step, at most the
     /// trust region.
     reach: f64,
+    /// The screened rows, from which our interior point draws its working set; whether a QP
+    /// of this solve has moved the rows yet (`SparseIpQp::moved`).
+    screened: Vec<usize>,
+    moved_yet: bool,
     options: ClarabelOptions,
 }
 
@@ -367,6 +371,8 @@ impl Workspace {
             linearised: vec![0.0; jacobians.cost.rows],
             row_reach: vec![0.0; inequalities],
             reach: s.initial_trust_radius,
+            screened: Vec::with_capacity(inequalities),
+            moved_yet: false,
             options: clarabel_options(s),
             hessian,
             normal,
@@ -502,15 +508,25 @@ impl Workspace {
         }
         let reach = sparse.reach;
         let kept = |i: &usize| c_in[*i] + sparse.row_reach[*i] * reach >= 0.0;
+        if let QpBackend::SparseInteriorPoint(ip) = &self.backend {
+            // Our interior point starts from the screened rows the last step moved within reach
+            // of 0 (a smooth trajectory's step moves most rows far less than the screen's bound).
+            sparse.screened.clear();
+            sparse.screened.extend((0..c_in.len()).filter(kept));
+            self.selected.clear();
+            let moved = ip.moved();
+            let near = |i: &usize| c_in[*i] + if sparse.moved_yet { 2.0 * moved[*i].abs() } else { 0.0 } >= 0.0;
+            self.selected.extend(sparse.screened.iter().filter(|i| near(i)));
+        }
         let unchanged = {
             let mut rows = (0..c_in.len()).filter(kept);
             self.selected.iter().all(|&r| rows.next() == Some(r)) && rows.next().is_none()
         };
-        if !unchanged {
+        if !unchanged && !matches!(self.backend, QpBackend::SparseInteriorPoint(_)) {
             self.selected.clear();
             self.selected.extend((0..c_in.len()).filter(kept));
-            self.qp_rows = self.selected.len();
         }
+        self.qp_rows = self.selected.len();
         if !unchanged && matches!(self.backend, QpBackend::Clarabel(_)) {
             let hessian = sparse.normal.view(&sparse.hessian);
             match ClarabelQp::sparse(hessian, jacobians.equality, j_in, &self.selected, sparse.options) {
@@ -533,11 +549,20 @@ impl Workspace {
             gradient: self.gradient.as_slice(),
             equality: problem.equality(),
             inequality: problem.inequality(),
-            selected: &self.selected,
+            selected: &[],
             lower: &self.step_lower,
             upper: &self.step_upper,
         };
-        let outcome = self.backend.solve(&sub, &mut self.step, &mut self.multipliers);
+        let outcome = match &mut self.backend {
+            QpBackend::SparseInteriorPoint(ip) => {
+                sparse.moved_yet = true;
+                let sub = Subproblem { selected: &sparse.screened, ..sub };
+                ip.solve_from_working_set(&sub, &mut self.selected, &mut self.step, &mut self.multipliers)
+            }
+            backend => {
+                backend.solve(&Subproblem { selected: &self.selected, ..sub }, &mut self.step, &mut self.multipliers)
+            }
+        };
         self.qp_iterations += self.backend.iterations();
         outcome
     }
@@ -586,7 +611,7 @@ impl Workspace {
     fn second_order_correction(&mut self, problem: &dyn Problem) -> bool {
         self.corrected_equality.copy_from_slice(problem.equality());
         self.corrected_inequality.copy_from_slice(problem.inequality());
-        if let (Some(sparse), Some(jacobians)) = (&self.sparse, problem.sparse_jacobians()) {
+        if let (Some(sparse), Some(jacobians)) = (&mut self.sparse, problem.sparse_jacobians()) {
             let equality = jacobians.equality.with_values(&sparse.saved_equality);
             let inequality = jacobians.inequality.with_values(&sparse.saved_inequality);
             equality.mul_add(-1.0, &self.step, &mut self.corrected_equality);
@@ -600,11 +625,20 @@ impl Workspace {
                 gradient: self.gradient.as_slice(),
                 equality: &self.corrected_equality,
                 inequality: &self.corrected_inequality,
-                selected: &self.selected,
+                selected: &[],
                 lower: &self.step_lower,
                 upper: &self.step_upper,
             };
-            let outcome = self.backend.solve(&sub, &mut self.correction, &mut self.multipliers);
+            let outcome = match &mut self.backend {
+                QpBackend::SparseInteriorPoint(ip) => {
+                    let sub = Subproblem { selected: &sparse.screened, ..sub };
+                    ip.solve_from_working_set(&sub, &mut self.selected, &mut self.correction, &mut self.multipliers)
+                }
+                backend => {
+                    let sub = Subproblem { selected: &self.selected, ..sub };
+                    backend.solve(&sub, &mut self.correction, &mut self.multipliers)
+                }
+            };
             self.qp_iterations += self.backend.iterations();
             return outcome == QpOutcome::Solved;
         }
@@ -809,6 +843,7 @@ fn iterate(
     let mut trust = s.initial_trust_radius;
     if let Some(sparse) = &mut qp.sparse {
         sparse.reach = trust;
+        sparse.moved_yet = false;
     }
     let mut penalty: f64 = 1.0;
     let largest_curvature = match problem.jacobians() {

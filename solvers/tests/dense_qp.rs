@@ -402,3 +402,85 @@ fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
     assert!(warm_iterations < cold_iterations, "warm {warm_iterations} vs cold {cold_iterations} iterations");
     assert!(boxed >= 5, "only {boxed} QPs with the box binding");
 }
+
+/// The interior point from a working set: starting from no rows at all, it adds the rows its
+/// steps violate until none is, and ends at the step the dense solver takes over every row.
+#[test]
+fn the_interior_point_from_a_working_set_takes_the_step_over_every_row() {
+    use oxotica_solvers::sparse_qp::SparseIpQp;
+    use oxotica_solvers::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
+    let mut rng = StdRng::seed_from_u64(12);
+    let (blocks, width) = (8, 3);
+    let n = blocks * width;
+    let (mut solved, mut grew, mut smaller) = (0, 0, 0);
+    for case in 0..40 {
+        let hessian = {
+            let j = DMatrix::from_fn(2 * n, n, |r, c| {
+                let block = (r / 2) / width;
+                let near = c / width == block || c / width == (block + 1).min(blocks - 1);
+                if near { rng.random::<f64>() - 0.5 } else { 0.0 }
+            });
+            j.transpose() * &j + DMatrix::identity(n, n) * 0.1
+        };
+        // Four rows a block, most far from binding (c well below 0), a few near or violated.
+        let inequalities = 4 * blocks;
+        let inequality_jacobian =
+            DMatrix::from_fn(inequalities, n, |r, c| if c / width == r / 4 { rng.random::<f64>() - 0.5 } else { 0.0 });
+        let inequality: Vec<f64> = (0..inequalities)
+            .map(|_| if rng.random::<f64>() < 0.2 { 0.1 * rng.random::<f64>() } else { -0.3 })
+            .collect();
+        let gradient: Vec<f64> = (0..n).map(|_| 2.0 * (rng.random::<f64>() - 0.5)).collect();
+        let (lower, upper) = (vec![-1.0; n], vec![1.0; n]);
+        let no_rows = DMatrix::zeros(0, n);
+        let every: Vec<usize> = (0..inequalities).collect();
+        let dense = Subproblem {
+            matrices: QpMatrices::Dense {
+                hessian: &hessian,
+                equality_jacobian: &no_rows,
+                inequality_jacobian: &inequality_jacobian,
+            },
+            gradient: &gradient,
+            equality: &[],
+            inequality: &inequality,
+            selected: &every,
+            lower: &lower,
+            upper: &upper,
+        };
+        let (mut exact_step, mut exact_multipliers) = (vec![0.0; n], vec![0.0; inequalities]);
+        if QpBackend::Dense(Box::new(DenseQp::new(n))).solve(&dense, &mut exact_step, &mut exact_multipliers)
+            != QpOutcome::Solved
+        {
+            continue;
+        }
+        let (h, e, i) = (Csc::nonzero_upper(&hessian), Csc::nonzero(&no_rows), Csc::nonzero(&inequality_jacobian));
+        let sparse = Subproblem {
+            matrices: QpMatrices::Sparse {
+                hessian: h.view(),
+                equality_jacobian: e.view(),
+                inequality_jacobian: i.view(),
+            },
+            ..dense
+        };
+        let mut interior = SparseIpQp::new(h.view(), i.view()).unwrap();
+        let mut working = Vec::new();
+        let (mut step, mut multipliers) = (vec![0.0; n], vec![0.0; inequalities]);
+        let outcome = interior.solve_from_working_set(&sparse, &mut working, &mut step, &mut multipliers);
+        assert_eq!(outcome, QpOutcome::Solved, "case {case}");
+        solved += 1;
+        for (x, y) in exact_step.iter().zip(&step) {
+            assert!((x - y).abs() < 1e-6, "case {case}: dense {exact_step:?} vs working set {step:?}");
+        }
+        for (x, y) in exact_multipliers.iter().zip(&multipliers) {
+            assert!(
+                (x - y).abs() < 1e-5 * (1.0 + x.abs()),
+                "case {case}: multipliers {exact_multipliers:?} vs {multipliers:?}"
+            );
+        }
+        assert!(working.windows(2).all(|w| w[0] < w[1]), "case {case}: the working set stays sorted");
+        grew += usize::from(interior.rounds > 1);
+        smaller += usize::from(working.len() < inequalities);
+    }
+    assert!(solved >= 30, "{solved} of 40 QPs feasible");
+    assert!(grew >= 20, "only {grew} QPs needed a second round");
+    assert!(smaller >= 20, "only {smaller} QPs ended on fewer rows than all");
+}
