@@ -81,6 +81,8 @@ pub struct LevenbergMarquardt {
     settings: LevenbergMarquardtSettings,
     rng: StdRng,
     pub(crate) buffers: Buffers,
+    /// Evaluate the Jacobians too at the answer (the SQP's relaxed start continues from there).
+    pub(crate) final_jacobians: bool,
 }
 
 /// Work buffers, sized on the first solve of a given problem size.
@@ -99,6 +101,8 @@ pub(crate) struct Buffers {
     linearised: Vec<f64>,
     /// The damping `lambda` where the last run stopped (the SQP's relaxed start hands it on).
     pub(crate) damping: f64,
+    /// Whether the problem was evaluated at the last solve's answer.
+    pub(crate) evaluated_at_answer: bool,
 }
 
 impl Buffers {
@@ -117,6 +121,7 @@ impl Buffers {
                 free: vec![true; n],
                 linearised: Vec::new(),
                 damping: 0.0,
+                evaluated_at_answer: false,
             };
         }
         if !self.normal.as_ref().is_some_and(|normal| normal.fits(problem)) {
@@ -144,7 +149,12 @@ impl FromParams for LevenbergMarquardt {
 
 impl LevenbergMarquardt {
     pub fn new(settings: LevenbergMarquardtSettings) -> Self {
-        LevenbergMarquardt { rng: StdRng::seed_from_u64(settings.seed), settings, buffers: Buffers::default() }
+        LevenbergMarquardt {
+            rng: StdRng::seed_from_u64(settings.seed),
+            settings,
+            buffers: Buffers::default(),
+            final_jacobians: false,
+        }
     }
 
     pub fn settings(&self) -> &LevenbergMarquardtSettings {
@@ -230,7 +240,7 @@ impl Solver for LevenbergMarquardt {
         self.buffers.damping = best_damping;
         let x = self.buffers.best.clone();
         // Leave the problem evaluated at the answer, so callers read consistent values.
-        let _ = problem.evaluate(&x, false);
+        self.buffers.evaluated_at_answer = problem.evaluate(&x, self.final_jacobians).is_ok();
         SolveResult {
             cost: problem.cost(),
             max_violation: problem.max_violation(),

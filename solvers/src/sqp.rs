@@ -725,16 +725,20 @@ impl Solver for ClarabelSqp {
         // The damping the relaxed LM ended at: its Gauss–Newton model of the same costs near
         // the same state, where the SQP starts (8 -> 6 SQP iterations on the posts trajectory).
         let mut relaxed_damping = None;
+        // Whether the problem is evaluated at x, Jacobians included (the relaxed LM leaves it so).
+        let mut evaluated = false;
         if s.relaxed_start {
             let relaxed = self.relaxed_solver.get_or_insert_with(|| {
-                LevenbergMarquardt::new(LevenbergMarquardtSettings {
+                let mut lm = LevenbergMarquardt::new(LevenbergMarquardtSettings {
                     restarts: s.restarts,
                     restart_above: s.restart_above,
                     time_budget: s.time_budget,
                     seed: s.seed,
                     relative_decrease_tolerance: s.relaxed_tolerance,
                     ..Default::default()
-                })
+                });
+                lm.final_jacobians = true;
+                lm
             });
             let result = relaxed.solve(problem, &x);
             if result.status == Status::Converged && result.max_violation <= s.feasibility_tolerance {
@@ -745,9 +749,10 @@ impl Solver for ClarabelSqp {
             if result.max_violation.is_finite() {
                 x = result.x;
                 relaxed_damping = Some(relaxed.buffers.damping);
+                evaluated = relaxed.buffers.evaluated_at_answer;
             }
         }
-        if let Err(e) = problem.evaluate(&x, true) {
+        if let Err(e) = if evaluated { Ok(()) } else { problem.evaluate(&x, true) } {
             let why = Cow::Owned(format!("the start state cannot be evaluated: {e}"));
             let failed = (Status::NumericalFailure, why);
             return finish((problem, false), x, failed, (0, 0), setup_start.elapsed(), Duration::ZERO);
