@@ -202,8 +202,9 @@ impl SparseIpQp {
     }
 
     /// Solves `sub` over all its selected rows (sorted) starting from the working set `working`
-    /// of them (sorted; left holding the final one): every selected row the step violates joins
-    /// and the QP is solved again (warm), until the step violates none. The answer is then the
+    /// of them (sorted; left holding the final one). While the step violates a selected row
+    /// outside the set, the rows it moved within reach of 0 (`c_i + 2 |J_i d| >= 0`, the
+    /// violated ones among them) join and the QP is solved again (warm). The answer is then the
     /// one over every selected row: it solves a QP over fewer rows and meets the others. A
     /// trajectory's step brings few of its thousands of rows near 0, so the working set stays
     /// small. After `ROUNDS` solves, the QP takes every row.
@@ -236,13 +237,19 @@ impl SparseIpQp {
             }
             self.moved.fill(0.0);
             j_in.mul_add(1.0, step, &mut self.moved);
-            // The selected rows outside the working set (both sorted) that the step violates.
+            // The selected rows outside the working set (both sorted) the step brought near.
             self.added.clear();
+            let mut violated = false;
             let mut inside = working.iter().peekable();
             for &i in sub.selected {
-                if inside.next_if_eq(&&i).is_none() && sub.inequality[i] + self.moved[i] > VIOLATION {
+                let (c, moved) = (sub.inequality[i], self.moved[i]);
+                if inside.next_if_eq(&&i).is_none() && c + 2.0 * moved.abs() >= 0.0 {
                     self.added.push(i);
+                    violated |= c + moved > VIOLATION;
                 }
+            }
+            if !violated {
+                self.added.clear();
             }
             if self.added.is_empty() {
                 return outcome;
