@@ -27,8 +27,11 @@ use faer::sparse::linalg::cholesky::{
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 
-/// The band is used while it holds at most this many times the factor's nonzeros.
-const BAND_OVERHEAD: usize = 2;
+/// The band is used while it holds at most this many times the factor's nonzeros: its kernels
+/// do a multiply-add in a fraction of faer's indexed update. (The posts trajectory's cost-only
+/// normal equations at T = 100, a band of 5 600 for a factor of 1 414: the band's LM 30 %
+/// fewer instructions in its solves than faer's.)
+const BAND_OVERHEAD: usize = 4;
 
 pub struct SparseCholesky {
     form: Form,
