@@ -318,57 +318,119 @@ const OPTIONS: oxotica_solvers::clarabel_qp::ClarabelOptions = oxotica_solvers::
 /// touching one block or two, every row or every other one selected, the box binding in some
 /// (the interior point first solves without it). Warm-started from its own multipliers, it
 /// takes the same step in fewer iterations.
+/// A banded QP in both forms, for the sparse interior point against the dense solver: `H =
+/// J^T J + I/10` of a random cost Jacobian whose rows span two adjacent blocks, the box
+/// `[-1, 1]`, no equality rows.
+struct BandedQp {
+    hessian: DMatrix<f64>,
+    inequality_jacobian: DMatrix<f64>,
+    inequality: Vec<f64>,
+    gradient: Vec<f64>,
+    bounds: (Vec<f64>, Vec<f64>),
+    no_rows: DMatrix<f64>,
+    /// `H`'s upper triangle, the (empty) equality and the inequality Jacobian, nonzeros only.
+    csc: [Csc; 3],
+}
+
+impl BandedQp {
+    /// `blocks` blocks of `width` variables; `rows` gives the inequality Jacobian, `values` the
+    /// inequality values `c`, both drawn after `H` and before the gradient.
+    fn new(
+        rng: &mut StdRng,
+        (blocks, width): (usize, usize),
+        rows: impl FnOnce(&mut StdRng) -> DMatrix<f64>,
+        values: impl FnOnce(&mut StdRng, usize) -> Vec<f64>,
+    ) -> Self {
+        let n = blocks * width;
+        let j = DMatrix::from_fn(2 * n, n, |r, c| {
+            let block = (r / 2) / width;
+            if c / width == block || c / width == (block + 1).min(blocks - 1) { rng.random::<f64>() - 0.5 } else { 0.0 }
+        });
+        let hessian = j.transpose() * &j + DMatrix::identity(n, n) * 0.1;
+        let inequality_jacobian = rows(rng);
+        let inequality = values(rng, inequality_jacobian.nrows());
+        let gradient: Vec<f64> = (0..n).map(|_| 2.0 * (rng.random::<f64>() - 0.5)).collect();
+        let no_rows = DMatrix::zeros(0, n);
+        let csc = [Csc::nonzero_upper(&hessian), Csc::nonzero(&no_rows), Csc::nonzero(&inequality_jacobian)];
+        BandedQp {
+            hessian,
+            inequality_jacobian,
+            inequality,
+            gradient,
+            bounds: (vec![-1.0; n], vec![1.0; n]),
+            no_rows,
+            csc,
+        }
+    }
+
+    fn dense<'a>(&'a self, selected: &'a [usize]) -> oxotica_solvers::subproblem::Subproblem<'a> {
+        oxotica_solvers::subproblem::Subproblem {
+            matrices: oxotica_solvers::subproblem::QpMatrices::Dense {
+                hessian: &self.hessian,
+                equality_jacobian: &self.no_rows,
+                inequality_jacobian: &self.inequality_jacobian,
+            },
+            gradient: &self.gradient,
+            equality: &[],
+            inequality: &self.inequality,
+            selected,
+            lower: &self.bounds.0,
+            upper: &self.bounds.1,
+        }
+    }
+
+    fn sparse<'a>(&'a self, selected: &'a [usize]) -> oxotica_solvers::subproblem::Subproblem<'a> {
+        let [h, e, i] = &self.csc;
+        oxotica_solvers::subproblem::Subproblem {
+            matrices: oxotica_solvers::subproblem::QpMatrices::Sparse {
+                hessian: h.view(),
+                equality_jacobian: e.view(),
+                inequality_jacobian: i.view(),
+            },
+            ..self.dense(selected)
+        }
+    }
+
+    fn interior_point(&self) -> oxotica_solvers::sparse_qp::SparseIpQp {
+        oxotica_solvers::sparse_qp::SparseIpQp::new(self.csc[0].view(), self.csc[2].view()).unwrap()
+    }
+}
+
+/// The step and multipliers of two solvers agree.
+fn assert_same_answer(expected: (&[f64], &[f64]), got: (&[f64], &[f64]), what: &str) {
+    for (x, y) in expected.0.iter().zip(got.0) {
+        assert!((x - y).abs() < 1e-6, "{what}: step {:?} vs {:?}", expected.0, got.0);
+    }
+    for (x, y) in expected.1.iter().zip(got.1) {
+        assert!((x - y).abs() < 1e-5 * (1.0 + x.abs()), "{what}: multipliers {:?} vs {:?}", expected.1, got.1);
+    }
+}
+
 #[test]
 fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
-    use oxotica_solvers::sparse_qp::SparseIpQp;
-    use oxotica_solvers::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
+    use oxotica_solvers::subproblem::{QpBackend, QpOutcome};
     let mut rng = StdRng::seed_from_u64(11);
     let (blocks, width) = (5, 3);
     let n = blocks * width;
     let mut solved = 0;
     let (mut cold_iterations, mut warm_iterations, mut boxed) = (0, 0, 0);
     for case in 0..40 {
-        // A banded cost Jacobian: each row over two adjacent blocks.
-        let rows = 2 * n;
-        let j = DMatrix::from_fn(rows, n, |r, c| {
-            let block = (r / 2) / width;
-            if c / width == block || c / width == (block + 1).min(blocks - 1) { rng.random::<f64>() - 0.5 } else { 0.0 }
-        });
-        let hessian = j.transpose() * &j + DMatrix::identity(n, n) * 0.1;
         let inequalities = 2 * blocks;
-        let inequality_jacobian = DMatrix::from_fn(inequalities, n, |r, c| {
-            let block = r / 2;
-            let span = if r % 2 == 0 { block..block + 1 } else { block..(block + 2).min(blocks) };
-            if span.contains(&(c / width)) { rng.random::<f64>() - 0.5 } else { 0.0 }
-        });
-        let inequality: Vec<f64> = (0..inequalities).map(|_| 0.3 * rng.random::<f64>() - 0.2).collect();
-        let gradient: Vec<f64> = (0..n).map(|_| 2.0 * (rng.random::<f64>() - 0.5)).collect();
-        let (lower, upper) = (vec![-1.0; n], vec![1.0; n]);
-        let no_rows = DMatrix::zeros(0, n);
-        let (h, e, i) = (Csc::nonzero_upper(&hessian), Csc::nonzero(&no_rows), Csc::nonzero(&inequality_jacobian));
-        let mut interior = SparseIpQp::new(h.view(), i.view()).unwrap();
+        let qp = BandedQp::new(
+            &mut rng,
+            (blocks, width),
+            |rng| {
+                DMatrix::from_fn(inequalities, n, |r, c| {
+                    let block = r / 2;
+                    let span = if r % 2 == 0 { block..block + 1 } else { block..(block + 2).min(blocks) };
+                    if span.contains(&(c / width)) { rng.random::<f64>() - 0.5 } else { 0.0 }
+                })
+            },
+            |rng, m| (0..m).map(|_| 0.3 * rng.random::<f64>() - 0.2).collect(),
+        );
+        let mut interior = qp.interior_point();
         for selected in [(0..inequalities).collect::<Vec<_>>(), (0..inequalities).step_by(2).collect()] {
-            let dense = Subproblem {
-                matrices: QpMatrices::Dense {
-                    hessian: &hessian,
-                    equality_jacobian: &no_rows,
-                    inequality_jacobian: &inequality_jacobian,
-                },
-                gradient: &gradient,
-                equality: &[],
-                inequality: &inequality,
-                selected: &selected,
-                lower: &lower,
-                upper: &upper,
-            };
-            let sparse = Subproblem {
-                matrices: QpMatrices::Sparse {
-                    hessian: h.view(),
-                    equality_jacobian: e.view(),
-                    inequality_jacobian: i.view(),
-                },
-                ..dense
-            };
+            let (dense, sparse) = (qp.dense(&selected), qp.sparse(&selected));
             let mut exact = QpBackend::Dense(Box::new(DenseQp::new(n)));
             let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
             let (mut la, mut lb) = (vec![0.0; inequalities], vec![0.0; inequalities]);
@@ -381,12 +443,7 @@ fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
             }
             assert_eq!(ip, QpOutcome::Solved, "case {case}, {} rows", selected.len());
             solved += 1;
-            for (x, y) in a.iter().zip(&b) {
-                assert!((x - y).abs() < 1e-6, "case {case}: dense {a:?} vs interior point {b:?}");
-            }
-            for (x, y) in la.iter().zip(&lb) {
-                assert!((x - y).abs() < 1e-5 * (1.0 + x.abs()), "case {case}: multipliers {la:?} vs {lb:?}");
-            }
+            assert_same_answer((&a, &la), (&b, &lb), &format!("case {case}: dense vs interior point"));
             cold_iterations += interior.iterations;
             boxed += usize::from(a.iter().any(|v| (v.abs() - 1.0).abs() < 1e-9));
             interior.warm_start = true;
@@ -407,75 +464,40 @@ fn the_sparse_interior_point_takes_the_dense_solvers_step_on_banded_qps() {
 /// steps violate until none is, and ends at the step the dense solver takes over every row.
 #[test]
 fn the_interior_point_from_a_working_set_takes_the_step_over_every_row() {
-    use oxotica_solvers::sparse_qp::SparseIpQp;
-    use oxotica_solvers::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
+    use oxotica_solvers::subproblem::{QpBackend, QpOutcome};
     let mut rng = StdRng::seed_from_u64(12);
     let (blocks, width) = (8, 3);
     let n = blocks * width;
     let (mut solved, mut grew, mut smaller) = (0, 0, 0);
     for case in 0..40 {
-        let hessian = {
-            let j = DMatrix::from_fn(2 * n, n, |r, c| {
-                let block = (r / 2) / width;
-                let near = c / width == block || c / width == (block + 1).min(blocks - 1);
-                if near { rng.random::<f64>() - 0.5 } else { 0.0 }
-            });
-            j.transpose() * &j + DMatrix::identity(n, n) * 0.1
-        };
         // Four rows a block, most far from binding (c well below 0), a few near or violated.
         let inequalities = 4 * blocks;
-        let inequality_jacobian =
-            DMatrix::from_fn(inequalities, n, |r, c| if c / width == r / 4 { rng.random::<f64>() - 0.5 } else { 0.0 });
-        let inequality: Vec<f64> = (0..inequalities)
-            .map(|_| if rng.random::<f64>() < 0.2 { 0.1 * rng.random::<f64>() } else { -0.3 })
-            .collect();
-        let gradient: Vec<f64> = (0..n).map(|_| 2.0 * (rng.random::<f64>() - 0.5)).collect();
-        let (lower, upper) = (vec![-1.0; n], vec![1.0; n]);
-        let no_rows = DMatrix::zeros(0, n);
-        let every: Vec<usize> = (0..inequalities).collect();
-        let dense = Subproblem {
-            matrices: QpMatrices::Dense {
-                hessian: &hessian,
-                equality_jacobian: &no_rows,
-                inequality_jacobian: &inequality_jacobian,
+        let qp = BandedQp::new(
+            &mut rng,
+            (blocks, width),
+            |rng| {
+                DMatrix::from_fn(
+                    inequalities,
+                    n,
+                    |r, c| if c / width == r / 4 { rng.random::<f64>() - 0.5 } else { 0.0 },
+                )
             },
-            gradient: &gradient,
-            equality: &[],
-            inequality: &inequality,
-            selected: &every,
-            lower: &lower,
-            upper: &upper,
-        };
+            |rng, m| (0..m).map(|_| if rng.random::<f64>() < 0.2 { 0.1 * rng.random::<f64>() } else { -0.3 }).collect(),
+        );
+        let every: Vec<usize> = (0..inequalities).collect();
         let (mut exact_step, mut exact_multipliers) = (vec![0.0; n], vec![0.0; inequalities]);
-        if QpBackend::Dense(Box::new(DenseQp::new(n))).solve(&dense, &mut exact_step, &mut exact_multipliers)
-            != QpOutcome::Solved
-        {
+        let mut dense = QpBackend::Dense(Box::new(DenseQp::new(n)));
+        if dense.solve(&qp.dense(&every), &mut exact_step, &mut exact_multipliers) != QpOutcome::Solved {
             continue;
         }
-        let (h, e, i) = (Csc::nonzero_upper(&hessian), Csc::nonzero(&no_rows), Csc::nonzero(&inequality_jacobian));
-        let sparse = Subproblem {
-            matrices: QpMatrices::Sparse {
-                hessian: h.view(),
-                equality_jacobian: e.view(),
-                inequality_jacobian: i.view(),
-            },
-            ..dense
-        };
-        let mut interior = SparseIpQp::new(h.view(), i.view()).unwrap();
+        let mut interior = qp.interior_point();
         let mut working = Vec::new();
         let (mut step, mut multipliers) = (vec![0.0; n], vec![0.0; inequalities]);
-        let outcome = interior.solve_from_working_set(&sparse, &mut working, &mut step, &mut multipliers);
+        let outcome = interior.solve_from_working_set(&qp.sparse(&every), &mut working, &mut step, &mut multipliers);
         assert_eq!(outcome, QpOutcome::Solved, "case {case}");
         solved += 1;
-        for (x, y) in exact_step.iter().zip(&step) {
-            assert!((x - y).abs() < 1e-6, "case {case}: dense {exact_step:?} vs working set {step:?}");
-        }
-        for (x, y) in exact_multipliers.iter().zip(&multipliers) {
-            assert!(
-                (x - y).abs() < 1e-5 * (1.0 + x.abs()),
-                "case {case}: multipliers {exact_multipliers:?} vs {multipliers:?}"
-            );
-        }
+        let what = format!("case {case}: dense vs working set");
+        assert_same_answer((&exact_step, &exact_multipliers), (&step, &multipliers), &what);
         assert!(working.windows(2).all(|w| w[0] < w[1]), "case {case}: the working set stays sorted");
         grew += usize::from(interior.rounds > 1);
         smaller += usize::from(working.len() < inequalities);
