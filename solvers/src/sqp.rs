@@ -493,13 +493,13 @@ impl Workspace {
         outcome
     }
 
-    /// `solve_step` for a sparse problem: `H = J^T J + mu I` in its pattern, every row, Clarabel.
+    /// `solve_step` for a sparse problem: `H = J^T J + mu I` in its pattern, the screened rows
+    /// (Clarabel: all of them; our interior point: from a working set of them).
     fn solve_sparse_step(&mut self, problem: &dyn Problem, mu: f64) -> QpOutcome {
         let (Some(sparse), Some(jacobians)) = (&mut self.sparse, problem.sparse_jacobians()) else {
             return QpOutcome::Failed;
         };
-        // Screening: a row whose linearisation cannot reach 0 within the reach stays out; a
-        // new set of rows is a new QP pattern (Clarabel is rebuilt, its set-up allocates).
+        // Screening: a row whose linearisation cannot reach 0 within the reach stays out.
         let c_in = problem.inequality();
         sparse.row_reach.fill(0.0);
         let j_in = jacobians.inequality;
@@ -517,23 +517,23 @@ impl Workspace {
             let moved = ip.moved();
             let near = |i: &usize| c_in[*i] + if sparse.moved_yet { 2.0 * moved[*i].abs() } else { 0.0 } >= 0.0;
             self.selected.extend(sparse.screened.iter().filter(|i| near(i)));
-        }
-        let unchanged = {
-            let mut rows = (0..c_in.len()).filter(kept);
-            self.selected.iter().all(|&r| rows.next() == Some(r)) && rows.next().is_none()
-        };
-        if !unchanged && !matches!(self.backend, QpBackend::SparseInteriorPoint(_)) {
-            self.selected.clear();
-            self.selected.extend((0..c_in.len()).filter(kept));
-        }
-        self.qp_rows = self.selected.len();
-        if !unchanged && matches!(self.backend, QpBackend::Clarabel(_)) {
-            let hessian = sparse.normal.view(&sparse.hessian);
-            match ClarabelQp::sparse(hessian, jacobians.equality, j_in, &self.selected, sparse.options) {
-                Ok(qp) => self.backend = QpBackend::Clarabel(Box::new(qp)),
-                Err(_) => return QpOutcome::Failed,
+        } else {
+            // A new set of rows is a new QP pattern: Clarabel is rebuilt (its set-up allocates).
+            let unchanged = {
+                let mut rows = (0..c_in.len()).filter(kept);
+                self.selected.iter().all(|&r| rows.next() == Some(r)) && rows.next().is_none()
+            };
+            if !unchanged {
+                self.selected.clear();
+                self.selected.extend((0..c_in.len()).filter(kept));
+                let hessian = sparse.normal.view(&sparse.hessian);
+                match ClarabelQp::sparse(hessian, jacobians.equality, j_in, &self.selected, sparse.options) {
+                    Ok(qp) => self.backend = QpBackend::Clarabel(Box::new(qp)),
+                    Err(_) => return QpOutcome::Failed,
+                }
             }
         }
+        self.qp_rows = self.selected.len();
         jacobians.cost.tr_mul(problem.cost_residual(), self.gradient.as_mut_slice());
         sparse.normal.assemble(jacobians.cost);
         sparse.hessian.copy_from_slice(&sparse.normal.values);
