@@ -347,7 +347,7 @@ impl LevenbergMarquardt {
             } else {
                 normal.model_decrease(&b.gradient, &b.step)
             };
-            // The problem's buffers still hold x; evaluate the trial.
+            // Evaluate the trial: the problem's rows are the trial's from here.
             holds_x = false;
             if let Err(e) = problem.evaluate_costs(&b.trial, true) {
                 return (
