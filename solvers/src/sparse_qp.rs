@@ -13,6 +13,8 @@
 //! its Cholesky set-up ([`SparseCholesky`]) and the slot of every product `J_ia J_ib` in it
 //! are found once per pattern; an iteration is one pass over the rows' pairs, one numeric
 //! factorisation and two solves (predictor, corrector), with no allocation.
+//! [`SparseIpQp::solve_from_working_set`] solves over a few of the rows and adds the ones its
+//! step violates: the SQP's way through a trajectory's thousands of mostly idle rows.
 
 use crate::problem::CscView;
 use crate::sparse_cholesky::SparseCholesky;
