@@ -251,9 +251,6 @@ impl SparseIpQp {
                 }
             }
             if !violated {
-                self.added.clear();
-            }
-            if self.added.is_empty() {
                 return outcome;
             }
             working.extend_from_slice(&self.added);

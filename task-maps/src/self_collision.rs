@@ -12,8 +12,8 @@
 //!
 //! * rows per pair (default): `phi_i = margin - d_i`, an inequality `phi <= 0`;
 //! * `hinge: true`: `phi_i = max(0, margin - d_i)`, for use as a cost; pairs the broad phase's
-//!   lower bound puts more than `margin` apart are culled (exactly zero, no distance query;
-//!   [`distance_lower_bound`]);
+//!   lower bound puts at least `margin` apart are culled (exactly zero, no distance query;
+//!   [`oxotica_core::collision::distance_lower_bound`]);
 //! * `aggregate: k`: one row, the smooth maximum `phi = (1/k) ln sum_i exp(k (margin - d_i))`
 //!   (>= every `margin - d_i`, within `ln(N) / k` of the largest), with
 //!   `J = sum_i w_i J_i`, `w_i = exp(k phi_i) / sum_j exp(k phi_j)`.
@@ -22,7 +22,7 @@
 //! hinge; states where a pair touches (or sits at the hinge) are declared.
 
 use nalgebra::{DMatrix, DMatrixViewMut, Matrix6xX, Point3, Vector3};
-use oxotica_core::collision::{PlacedBound, PlacedShape, Separation, distance_lower_bound, placed_shape, separation};
+use oxotica_core::collision::{PlacedBound, PlacedShape, Separation, bound_at_least, placed_shape, separation};
 use oxotica_core::task_map::set_row;
 use oxotica_core::{
     EvalContext, FrameId, FrameRequest, FromParams, Kinematics, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
@@ -116,9 +116,10 @@ impl SelfCollision {
         separation(&a.shape, ctx.kinematics.pose(a.frame), &b.shape, ctx.kinematics.pose(b.frame))
     }
 
-    /// Whether the broad phase puts the pair more than the margin apart (`placed` current).
+    /// Whether the broad phase puts the pair at least the margin apart (`placed` current): its
+    /// hinge is then 0, as the exact row's would be (`phi <= 0` is zeroed).
     fn culled(&self, (a, b): (usize, usize)) -> bool {
-        distance_lower_bound(&self.placed[a], &self.placed[b]) > self.margin
+        bound_at_least(&self.placed[a], &self.placed[b], self.margin)
     }
 
     /// `margin - d` of a pair and, when asked, its Jacobian row.
