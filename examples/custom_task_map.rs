@@ -13,12 +13,8 @@
 use std::process::ExitCode;
 use std::sync::Arc;
 
-use nalgebra::DMatrixViewMut;
-use oxotica::model::{
-    EvalContext, FromParams, Goal, GoalError, ParamError, Scene, TaskMap, TaskMapError, TaskMapPlugin,
-};
+use oxotica::prelude::*;
 use oxotica::problems::config::build_plugin;
-use oxotica::{FrameId, FrameRequest, Kinematics, Robot};
 use serde::Deserialize;
 
 /// The YAML parameter block. `deny_unknown_fields` turns a typo into an error naming the key.
@@ -118,7 +114,7 @@ fn main() -> ExitCode {
 
     // The map by name in a YAML problem: reach low while the elbow stays up.
     let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/elbow_height.yaml");
-    let mut composed = match oxotica::problems::load(&config) {
+    let mut composed = match oxotica::problems::load(&config).and_then(oxotica::problems::Composed::end_pose) {
         Ok(composed) => composed,
         Err(e) => {
             eprintln!("{e}");

@@ -8,6 +8,7 @@
 //! crates and nothing else (no command line, plots or experiments: those are `cli/` and
 //! `experiments/`). Depending on it links every built-in plugin.
 
+pub use nalgebra;
 pub use oxotica_autonomy as autonomy;
 pub use oxotica_core as model;
 pub use oxotica_core::{
@@ -21,6 +22,19 @@ pub use oxotica_autonomy::InputShaperPlugin;
 pub use oxotica_core::plugin::{FromParams, Plugin};
 pub use oxotica_core::{TaskMap, TaskMapPlugin};
 pub use oxotica_solvers::SolverPlugin;
+
+/// What a task-map plugin, a program composing problems, or a solver loop needs, in one line:
+/// `use oxotica::prelude::*;`.
+pub mod prelude {
+    pub use nalgebra::DMatrixViewMut;
+    pub use oxotica_core::inventory;
+    pub use oxotica_core::{
+        EvalContext, FrameId, FrameRequest, FromParams, Goal, GoalError, Kinematics, ParamError, Robot, RobotModel,
+        Scene, TaskMap, TaskMapError, TaskMapPlugin,
+    };
+    pub use oxotica_problems::{Composed, ComposedProblem, EndPoseProblem, TaskProblem, TimeIndexedProblem};
+    pub use oxotica_solvers::{Problem, SolveResult, Solver, Status};
+}
 
 /// For plugin authors: register with `oxotica::inventory::submit!` (same registry as the
 /// built-in plugins, no extra dependency).

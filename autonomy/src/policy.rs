@@ -26,6 +26,7 @@ use oxotica_solvers::{Problem, Solver, Status};
 use serde::Serialize;
 
 use crate::input_shaper::InputShaper;
+use oxotica_problems::TaskProblem;
 
 /// Where the human input, the task value and the history points live (the 2-D wall coordinates
 /// for spraying), and how its points map to the world points the goals are given in.

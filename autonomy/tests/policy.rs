@@ -12,7 +12,7 @@ use oxotica_autonomy::{
 };
 use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError};
 use oxotica_problems::config::{Config, PluginConfig};
-use oxotica_problems::{EndPoseProblem, compose};
+use oxotica_problems::{Composed, EndPoseProblem, TaskProblem, compose};
 use oxotica_solvers::Solver;
 
 fn repo(path: &str) -> PathBuf {
@@ -59,7 +59,7 @@ impl TaskSpace for TipXy {
 fn problem() -> (EndPoseProblem, Box<dyn Solver>) {
     let file = repo("configs/problems/inline-policy-test.yaml");
     let text = "robot:\n  urdf: ../robots/planar_3link.urdf\n  start: [0.3, 0.6, 0.6]\nproblem:\n  type: BoundedEndPose\n  cost:\n    - {map: EffPos, name: tip, goal: [0.8, 0.4, 0.0], params: {frame: planar_tip}}\n    - {map: JointPose, name: posture, rho: 1.0e-6, params: {nominal: [0.3, 0.6, 0.6]}}\nsolver:\n  type: LevenbergMarquardt\n";
-    let composed = compose(Config::from_str(text, &file).unwrap(), &file).unwrap();
+    let composed = compose(Config::from_str(text, &file).unwrap(), &file).and_then(Composed::end_pose).unwrap();
     (composed.problem, composed.solver)
 }
 

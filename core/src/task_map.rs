@@ -25,7 +25,9 @@ pub struct EvalContext<'a> {
     pub kinematics: &'a Kinematics,
     /// The scene, its environment history `e_{0:t}` included (`scene.history().points()`).
     pub scene: &'a Scene,
-    /// The last solutions `x_t, x_{t-1}, x_{t-2}`.
+    /// The last solutions `x_t, x_{t-1}, x_{t-2}` of the policy loop; only a map that says so
+    /// ([`TaskMap::reads_recent_states`]) may read them (a trajectory has none: there it holds
+    /// the start).
     pub recent: &'a RecentStates,
     /// Control period, seconds.
     pub dt: f64,
@@ -157,6 +159,13 @@ pub trait TaskMap: Send {
     fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
         let _ = goal;
         Err(GoalError::NoGoal)
+    }
+
+    /// Whether `phi` reads [`EvalContext::recent`], the policy loop's last solutions
+    /// (MotionSmooth). Problems without that history (a trajectory, whose steps' neighbours are
+    /// its transition costs) refuse such maps, naming the task.
+    fn reads_recent_states(&self) -> bool {
+        false
     }
 
     /// False where `phi` is not differentiable at `ctx.x` (a closest-feature switch, a

@@ -15,6 +15,7 @@ use oxotica_problems::config::{Config, TaskConfig};
 use oxotica_solvers::{Problem, SolveResult, Status};
 
 use crate::stats::median;
+use oxotica_problems::TaskProblem;
 
 /// What one benchmark run compares.
 #[derive(Debug, Clone)]
@@ -86,7 +87,7 @@ pub struct Target {
 }
 
 pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<Vec<Target>> {
-    let composed = oxotica_problems::compose(config.clone(), file)?;
+    let composed = oxotica_problems::compose(config.clone(), file).and_then(oxotica_problems::Composed::end_pose)?;
     let robot = composed.problem.kinematics().robot().clone();
     let mut kin = Kinematics::new(robot.clone());
     let frame = kin.add_frame(FrameRequest::link("lwr_grasp_frame"))?;
@@ -118,7 +119,8 @@ fn sphere_points(count: usize, seed: u64) -> Vec<[f64; 3]> {
 }
 
 pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, cap: Option<usize>) -> Result<IkRun> {
-    let mut composed = oxotica_problems::compose(config.clone(), file)?;
+    let mut composed =
+        oxotica_problems::compose(config.clone(), file).and_then(oxotica_problems::Composed::end_pose)?;
     let start = composed.problem.start().to_vec();
     let reach = composed.problem.task_id("reach")?;
     let (mut times, mut iterations) = (Vec::new(), Vec::new());

@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use oxotica_problems::TaskProblem;
 use oxotica_problems::config::Config;
 
 fn repo(path: &str) -> PathBuf {
@@ -28,7 +29,7 @@ fn collision_reach(key: &str, value: serde_yaml_ng::Value) -> oxotica_solvers::S
     let mut config = Config::from_file(&file).unwrap();
     let serde_yaml_ng::Value::Mapping(params) = &mut config.solver.params else { panic!("params are a mapping") };
     params.insert(key.into(), value);
-    let mut composed = oxotica_problems::compose(config, &file).unwrap();
+    let mut composed = oxotica_problems::compose(config, &file).and_then(oxotica_problems::Composed::end_pose).unwrap();
     let start = composed.problem.start().to_vec();
     composed.solver.solve(&mut composed.problem, &start)
 }

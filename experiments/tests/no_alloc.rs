@@ -5,6 +5,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
 use oxotica_experiments::spray::{SPRAY_NOMINAL, SprayFixture};
+use oxotica_problems::TaskProblem;
 use oxotica_solvers::Problem;
 
 /// Counts the allocations of the current thread (tests run in parallel threads).
@@ -65,7 +66,10 @@ fn the_counter_sees_allocations() {
 }
 
 /// Allocations of one solve of `config` from `start`, and its iteration count.
-fn solve_allocations(composed: &mut oxotica_problems::Composed, start: &[f64]) -> (usize, usize) {
+fn solve_allocations(
+    composed: &mut oxotica_problems::ComposedProblem<oxotica_problems::EndPoseProblem>,
+    start: &[f64],
+) -> (usize, usize) {
     let before = allocations();
     let result = composed.solver.solve(&mut composed.problem, start);
     (allocations() - before, result.iterations)
@@ -85,7 +89,8 @@ fn solver_iterations_allocate_nothing() {
     ] {
         let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems").join(file);
         let parsed = oxotica_problems::Config::from_file(&config).unwrap().with_solver(solver);
-        let mut composed = oxotica_problems::compose(parsed, &config).unwrap();
+        let mut composed =
+            oxotica_problems::compose(parsed, &config).and_then(oxotica_problems::Composed::end_pose).unwrap();
         let near = composed.problem.start().to_vec();
         solve_allocations(&mut composed, &near); // first solve sizes the buffers
         let (short, few) = solve_allocations(&mut composed, &near);
@@ -139,8 +144,7 @@ fn trajectory_iterations_allocate_nothing() {
     ] {
         let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems").join(file);
         let parsed = oxotica_problems::Config::from_file(&config).unwrap().with_solver(solver);
-        let oxotica_problems::AnyComposed::TimeIndexed(mut composed) =
-            oxotica_problems::compose_any(parsed, &config).unwrap()
+        let oxotica_problems::Composed::TimeIndexed(mut composed) = oxotica_problems::compose(parsed, &config).unwrap()
         else {
             panic!("{file} is a trajectory");
         };

@@ -9,6 +9,7 @@ use oxotica_autonomy::RecordedInput;
 use oxotica_core::{FrameRequest, Kinematics};
 use oxotica_experiments::run_file::{Pose, RunFile, RunView};
 use oxotica_experiments::spray::Scenario;
+use oxotica_problems::TaskProblem;
 
 fn repo(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
@@ -50,7 +51,9 @@ fn a_spraying_run_file_reads_back_and_its_kinematics_are_oxoticas() {
     assert_eq!(metrics["mode"], "modulation_kernel");
     assert!(back.wall.is_some());
 
-    let composed = oxotica_problems::compose(scenario.problem.clone(), &scenario.problem_file).unwrap();
+    let composed = oxotica_problems::compose(scenario.problem.clone(), &scenario.problem_file)
+        .and_then(oxotica_problems::Composed::end_pose)
+        .unwrap();
     let robot = composed.problem.kinematics().robot().clone();
     let mut kinematics = Kinematics::new(robot.clone());
     let frames: Vec<_> =
@@ -92,8 +95,9 @@ fn toy_arm_view(visual_meshes: bool) -> oxotica_experiments::run_file::RobotView
     let text = format!(
         "robot:\n  urdf: package://toy_arm_description/urdf/toy_arm.urdf\n  package_paths: [vendor]\n  visual_meshes: {visual_meshes}\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [0.3, 0.0, 0.5], params: {{frame: tool}}}}\nsolver: {{type: LevenbergMarquardt}}\n"
     );
-    let composed =
-        oxotica_problems::compose(oxotica_problems::config::Config::from_str(&text, &file).unwrap(), &file).unwrap();
+    let composed = oxotica_problems::compose(oxotica_problems::config::Config::from_str(&text, &file).unwrap(), &file)
+        .and_then(oxotica_problems::Composed::end_pose)
+        .unwrap();
     oxotica_experiments::run_file::robot_view(composed.problem.kinematics().robot())
 }
 

@@ -8,12 +8,13 @@ use std::path::Path;
 
 use libfuzzer_sys::fuzz_target;
 use oxotica_problems::goals::{apply_goal_set, parse_goal_sets};
-use oxotica_problems::{EndPoseProblem, load};
+use oxotica_problems::{Composed, EndPoseProblem, TaskProblem, load};
 use oxotica_solvers::Problem;
 
 thread_local! {
     static PROBLEM: RefCell<EndPoseProblem> = RefCell::new(
         load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../configs/problems/lwr_collision_reach.yaml")))
+            .and_then(Composed::end_pose)
             .expect("the bundled config composes")
             .problem,
     );

@@ -14,48 +14,68 @@ use oxotica_core::{Geometry, Goal, MeshOptions, Robot, RobotModel, Scene, TaskMa
 use oxotica_solvers::{Solver, SolverPlugin};
 
 use crate::config::{
-    Config, ConfigError, GoalConfig, MeshPolicy, ProblemType, ScheduleEntry, ShapeConfig, TaskConfig, build_plugin,
-    join_path, params_or_empty,
+    Config, ConfigError, DEFAULT_ACCELERATION_WEIGHT, DEFAULT_DT, DEFAULT_TAU, DEFAULT_TRANSITION_WEIGHT, GoalConfig,
+    MeshPolicy, ProblemType, ScheduleEntry, ShapeConfig, TaskConfig, build_plugin, join_path, params_or_empty,
 };
 use crate::end_pose::{EndPoseKind, EndPoseProblem};
+use crate::problem_core::TaskProblem;
 use crate::runtime_maps;
 use crate::task_stack::{ProblemError, Task, TaskKind};
 use crate::time_indexed::{TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};
 
-/// A problem ready to solve, with the solver its config names.
-pub struct Composed {
-    pub problem: EndPoseProblem,
+/// A problem of type `P` ready to solve, with the solver its config names.
+pub struct ComposedProblem<P> {
+    pub problem: P,
     pub solver: Box<dyn Solver>,
     pub solver_name: String,
     pub config: Config,
     pub file: PathBuf,
 }
 
-/// A trajectory problem ready to solve, with the solver its config names.
-pub struct ComposedTrajectory {
-    pub problem: TimeIndexedProblem,
-    pub solver: Box<dyn Solver>,
-    pub solver_name: String,
-    pub config: Config,
-    pub file: PathBuf,
+/// The problem a config describes, of whichever type it names, with its solver.
+pub enum Composed {
+    EndPose(Box<ComposedProblem<EndPoseProblem>>),
+    TimeIndexed(Box<ComposedProblem<TimeIndexedProblem>>),
 }
 
-/// Either kind of problem a config describes.
-pub enum AnyComposed {
-    EndPose(Box<Composed>),
-    TimeIndexed(Box<ComposedTrajectory>),
+impl Composed {
+    /// The end-pose problem; a trajectory config is refused, naming its type.
+    pub fn end_pose(self) -> Result<ComposedProblem<EndPoseProblem>, ConfigError> {
+        match self {
+            Composed::EndPose(composed) => Ok(*composed),
+            Composed::TimeIndexed(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "a trajectory", "end-pose")),
+        }
+    }
+
+    /// The time-indexed problem; an end-pose config is refused, naming its type.
+    pub fn time_indexed(self) -> Result<ComposedProblem<TimeIndexedProblem>, ConfigError> {
+        match self {
+            Composed::TimeIndexed(composed) => Ok(*composed),
+            Composed::EndPose(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "an end-pose", "trajectory")),
+        }
+    }
+
+    /// The config file it was composed from.
+    pub fn file(&self) -> &Path {
+        match self {
+            Composed::EndPose(c) => &c.file,
+            Composed::TimeIndexed(c) => &c.file,
+        }
+    }
 }
 
-/// Loads a configuration file of an end-pose problem and builds everything it describes.
+fn wrong_type(file: &Path, name: &str, is: &str, wanted: &str) -> ConfigError {
+    ConfigError::new(
+        file,
+        "problem.type",
+        format!("{name} is {is} problem; this takes {wanted} problems (`oxotica solve` takes both)"),
+    )
+}
+
+/// Loads a configuration file and builds the problem and solver it describes.
 pub fn load(file: &Path) -> Result<Composed, ConfigError> {
     let config = Config::from_file(file)?;
     compose(config, file)
-}
-
-/// Loads a configuration file of any problem type.
-pub fn load_any(file: &Path) -> Result<AnyComposed, ConfigError> {
-    let config = Config::from_file(file)?;
-    compose_any(config, file)
 }
 
 /// The problem type a config names, as the domain type (a closed set: a new type is a new arm).
@@ -75,24 +95,9 @@ fn problem_kind(kind: ProblemType) -> Kind {
     }
 }
 
-/// Builds the end-pose problem and solver of a parsed configuration found at `file` (paths in
-/// it are relative to the file's folder); a time-indexed config is refused, naming its type.
+/// Builds the problem and solver of a parsed configuration found at `file` (paths in it are
+/// relative to the file's folder).
 pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
-    match compose_any(config, file)? {
-        AnyComposed::EndPose(composed) => Ok(*composed),
-        AnyComposed::TimeIndexed(composed) => Err(ConfigError::new(
-            file,
-            "problem.type",
-            format!(
-                "{} is a trajectory problem; this takes end-pose problems (`oxotica solve` takes both)",
-                composed.problem.kind().name()
-            ),
-        )),
-    }
-}
-
-/// Builds the problem (either kind) and solver of a parsed configuration found at `file`.
-pub fn compose_any(config: Config, file: &Path) -> Result<AnyComposed, ConfigError> {
     oxotica_task_maps::link();
     let err = |path: &str, message: String| ConfigError::new(file, path, message);
     let folder = file.parent().unwrap_or(Path::new("."));
@@ -159,7 +164,8 @@ pub fn compose_any(config: Config, file: &Path) -> Result<AnyComposed, ConfigErr
 
     // Problem type and its blocks.
     let p = &config.problem;
-    positive("dt", p.dt).map_err(|e| err("problem.dt", format!("{} (a time step in seconds)", e.message)))?;
+    let dt = p.dt.unwrap_or(DEFAULT_DT);
+    positive("dt", dt).map_err(|e| err("problem.dt", format!("{} (a time step in seconds)", e.message)))?;
     let mut tasks = Vec::new();
     // Where each task was read: this file's block and index, or an injected entry's origin.
     let mut origins: Vec<(&Path, String)> = Vec::new();
@@ -189,6 +195,7 @@ pub fn compose_any(config: Config, file: &Path) -> Result<AnyComposed, ConfigErr
             task_err(*index, "rho", format!("must be {what}, got {rho}"))
         }
         ProblemError::Start(what) => err("robot.start", what.clone()),
+        ProblemError::RecentStates { index, .. } => task_err(*index, "map", e.to_string()),
         ProblemError::Constraints { .. } => {
             err(if p.equality.is_empty() { "problem.inequality" } else { "problem.equality" }, e.to_string())
         }
@@ -212,22 +219,32 @@ pub fn compose_any(config: Config, file: &Path) -> Result<AnyComposed, ConfigErr
     match problem_kind(p.kind) {
         Kind::EndPose(kind) => {
             refuse_trajectory_keys(&config, &file)?;
-            let mut problem = EndPoseProblem::new(kind, robot, scene, tasks, start, p.dt).map_err(problem_error)?;
+            let mut problem = EndPoseProblem::new(kind, robot, scene, tasks, start, dt).map_err(problem_error)?;
             for (i, point) in p.history.iter().enumerate() {
                 problem.history_mut().log(check_history(i, point)?);
             }
             solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
-            Ok(AnyComposed::EndPose(Box::new(Composed { problem, solver, solver_name, config, file })))
+            Ok(Composed::EndPose(Box::new(ComposedProblem { problem, solver, solver_name, config, file })))
         }
         Kind::TimeIndexed(kind) => {
+            if p.dt.is_some() {
+                let why = "a trajectory's time step is tau; dt is the policy loop's period (end-pose types)";
+                return Err(err("problem.dt", why.into()));
+            }
             let n = robot.dof();
             let settings = TrajectorySettings {
                 steps: p.steps.ok_or_else(|| {
                     err("problem.steps", format!("{} needs steps: T, the states to solve for", kind.name()))
                 })?,
-                tau: p.tau.unwrap_or(0.05),
-                velocity_weight: p.transition_weight.as_ref().map_or(vec![1.0; n], |w| w.for_joints(n)),
-                acceleration_weight: p.acceleration_weight.as_ref().map_or(vec![0.0; n], |w| w.for_joints(n)),
+                tau: p.tau.unwrap_or(DEFAULT_TAU),
+                velocity_weight: p
+                    .transition_weight
+                    .as_ref()
+                    .map_or(vec![DEFAULT_TRANSITION_WEIGHT; n], |w| w.for_joints(n)),
+                acceleration_weight: p
+                    .acceleration_weight
+                    .as_ref()
+                    .map_or(vec![DEFAULT_ACCELERATION_WEIGHT; n], |w| w.for_joints(n)),
                 velocity_limits: p.velocity_limits.as_ref().map(|v| v.for_joints(n)),
             };
             if settings.steps > MAX_STEPS {
@@ -251,7 +268,7 @@ pub fn compose_any(config: Config, file: &Path) -> Result<AnyComposed, ConfigErr
                 ));
             }
             solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
-            Ok(AnyComposed::TimeIndexed(Box::new(ComposedTrajectory { problem, solver, solver_name, config, file })))
+            Ok(Composed::TimeIndexed(Box::new(ComposedProblem { problem, solver, solver_name, config, file })))
         }
     }
 }

@@ -270,9 +270,10 @@ pub struct ScheduleEntry {
 pub struct ProblemConfig {
     #[serde(rename = "type")]
     pub kind: ProblemType,
-    /// Time step for maps that read it (MotionSmooth), seconds.
-    #[serde(default = "default_dt")]
-    pub dt: f64,
+    /// End-pose types: the policy loop's period, for maps that read it (MotionSmooth), seconds
+    /// (default [`DEFAULT_DT`]). A trajectory's step is `tau`.
+    #[serde(default)]
+    pub dt: Option<f64>,
     #[serde(default)]
     pub cost: Vec<TaskConfig>,
     #[serde(default)]
@@ -285,14 +286,15 @@ pub struct ProblemConfig {
     /// Time-indexed types: `T`, the states solved for after the fixed start.
     #[serde(default)]
     pub steps: Option<usize>,
-    /// Time-indexed types: seconds between steps (default 0.05).
+    /// Time-indexed types: seconds between steps (default [`DEFAULT_TAU`]).
     #[serde(default)]
     pub tau: Option<f64>,
     /// Time-indexed types: `W`'s diagonal in `(x_t - x_{t-1})^T W (x_t - x_{t-1}) / tau^2`
-    /// (default 1 for every joint).
+    /// (default [`DEFAULT_TRANSITION_WEIGHT`] for every joint).
     #[serde(default)]
     pub transition_weight: Option<PerJoint>,
-    /// Time-indexed types: the weight of `|x_{t+1} - 2 x_t + x_{t-1}|^2 / tau^4` (default 0).
+    /// Time-indexed types: the weight of `|x_{t+1} - 2 x_t + x_{t-1}|^2 / tau^4` (default
+    /// [`DEFAULT_ACCELERATION_WEIGHT`]).
     #[serde(default)]
     pub acceleration_weight: Option<PerJoint>,
     /// ConstrainedTimeIndexed: joint speed limits, rad/s (or m/s), as linear rows.
@@ -300,9 +302,11 @@ pub struct ProblemConfig {
     pub velocity_limits: Option<PerJoint>,
 }
 
-fn default_dt() -> f64 {
-    0.02
-}
+/// The defaults of the problem block, each in one place.
+pub const DEFAULT_DT: f64 = 0.02;
+pub const DEFAULT_TAU: f64 = 0.05;
+pub const DEFAULT_TRANSITION_WEIGHT: f64 = 1.0;
+pub const DEFAULT_ACCELERATION_WEIGHT: f64 = 0.0;
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -7,6 +7,7 @@ use oxotica_core::Goal;
 
 use crate::config::{ConfigError, GoalConfig};
 use crate::end_pose::EndPoseProblem;
+use crate::problem_core::TaskProblem;
 use crate::task_stack::ProblemError;
 
 /// One goal set: task names and their goals, in file order.

@@ -10,12 +10,14 @@ pub mod config;
 pub mod end_pose;
 pub mod goals;
 pub mod jacobian_suite;
+pub mod problem_core;
 pub mod runtime_maps;
 pub mod task_stack;
 pub mod time_indexed;
 
-pub use compose::{AnyComposed, Composed, ComposedTrajectory, check_task, compose, compose_any, load, load_any};
+pub use compose::{Composed, ComposedProblem, check_task, compose, load};
 pub use config::{Config, ConfigError, PluginConfig, ProblemType};
 pub use end_pose::{EndPoseKind, EndPoseProblem};
+pub use problem_core::{ProblemCore, TaskProblem};
 pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass, TaskStack};
 pub use time_indexed::{StepGoal, TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};

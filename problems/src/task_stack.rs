@@ -66,6 +66,10 @@ impl Task {
     pub fn rho(&self) -> f64 {
         self.rho
     }
+    /// The map, for what it declares of itself ([`TaskMap::reads_recent_states`]).
+    pub fn map(&self) -> &dyn TaskMap {
+        &*self.map
+    }
     /// The same task with another weight (a time-indexed problem keeps its weights per step
     /// and gives the stack 1).
     pub fn with_rho(mut self, rho: f64) -> Self {
@@ -112,6 +116,12 @@ pub enum ProblemError {
     },
     #[error("the start state: {0}")]
     Start(String),
+    /// A map that reads the policy loop's last solutions, in a problem type that has none.
+    #[error(
+        "task '{task}': {map} reads the policy loop's last solutions, which a {kind} problem does not have; \
+         smooth a trajectory with the problem's transition_weight and acceleration_weight costs"
+    )]
+    RecentStates { task: String, map: String, index: usize, kind: &'static str },
     #[error("{kind} takes no constraints; use type EndPose")]
     Constraints { kind: &'static str },
     #[error("no tasks: give at least one cost, equality or inequality task")]

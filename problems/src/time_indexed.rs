@@ -26,10 +26,11 @@
 use std::sync::Arc;
 
 use nalgebra::{DMatrix, Isometry3};
-use oxotica_core::{EnvironmentHistory, EvalContext, Goal, Kinematics, RecentStates, Robot, Scene};
+use oxotica_core::{EvalContext, Goal, RecentStates, Robot, Scene};
 use oxotica_solvers::{CscView, EvaluationError, Jacobians, Problem, SparseJacobians};
 
-use crate::task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass, TaskStack};
+use crate::problem_core::{Allowed, ProblemCore, TaskProblem};
+use crate::task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass};
 
 /// The three time-indexed problem types.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -155,13 +156,12 @@ struct StepRows {
 
 pub struct TimeIndexedProblem {
     kind: TimeIndexedKind,
-    kinematics: Kinematics,
-    scene: Scene,
+    core: ProblemCore,
+    /// Held at the start: no accepted map reads it (maps that do are refused).
     recent: RecentStates,
-    stack: TaskStack,
     settings: TrajectorySettings,
-    start: Vec<f64>,
     schedules: Vec<Schedule>,
+    /// The joint bounds repeated at every step.
     lower: Vec<f64>,
     upper: Vec<f64>,
     /// Indexed by `TaskKind as usize`.
@@ -187,16 +187,7 @@ impl TimeIndexedProblem {
         start: Vec<f64>,
         settings: TrajectorySettings,
     ) -> Result<Self, ProblemError> {
-        let n = robot.dof();
-        crate::end_pose::check_start(&robot, &start)?;
-        check_settings(kind, n, &settings)?;
-        let (joint_lower, joint_upper) = match kind {
-            TimeIndexedKind::Unconstrained => (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n]),
-            _ => robot.position_limits(),
-        };
-        if kind != TimeIndexedKind::Unconstrained {
-            crate::end_pose::check_within_limits(&robot, &start, &joint_lower, &joint_upper)?;
-        }
+        check_settings(kind, robot.dof(), &settings)?;
         let steps = settings.steps;
         // A trajectory's task may weigh 0 (its schedule gives the steps it counts at).
         if let Some((index, task)) = tasks.iter().enumerate().find(|(_, t)| !(t.rho().is_finite() && t.rho() >= 0.0)) {
@@ -212,28 +203,29 @@ impl TimeIndexedProblem {
             })
             .collect();
         let tasks = tasks.into_iter().map(|task| task.with_rho(1.0)).collect();
-        let mut kinematics = Kinematics::new(robot);
-        let stack = TaskStack::new(tasks, &mut kinematics, &scene)?;
-        if kind != TimeIndexedKind::Constrained && (stack.has(TaskKind::Equality) || stack.has(TaskKind::Inequality)) {
-            return Err(ProblemError::Constraints { kind: kind.name() });
-        }
+        let allowed = Allowed {
+            name: kind.name(),
+            bounded: kind != TimeIndexedKind::Unconstrained,
+            constraints: kind == TimeIndexedKind::Constrained,
+            recent_states: false,
+        };
+        let recent = RecentStates::at_rest(&start);
+        let core = ProblemCore::new(allowed, robot, scene, tasks, start)?;
+        let (joint_lower, joint_upper) = core.joint_bounds();
         let mut problem = TimeIndexedProblem {
             kind,
-            kinematics,
-            scene,
-            recent: RecentStates::at_rest(&start),
-            stack,
             lower: joint_lower.repeat(steps),
             upper: joint_upper.repeat(steps),
+            core,
+            recent,
             settings,
-            start,
             schedules,
             blocks: Default::default(),
             rows: StepRows { tasks: [usize::MAX; 3] },
             weighted: Vec::new(),
             row_weights: Vec::new(),
         };
-        let at_rest = problem.start.repeat(steps);
+        let at_rest = problem.hold_start();
         problem.evaluate(&at_rest, true).map_err(|e| ProblemError::Start(e.to_string()))?;
         Ok(problem)
     }
@@ -252,60 +244,21 @@ impl TimeIndexedProblem {
     }
     /// Joints per step.
     pub fn joints(&self) -> usize {
-        self.kinematics.dof()
-    }
-    pub fn start(&self) -> &[f64] {
-        &self.start
-    }
-    pub fn tasks(&self) -> &[Task] {
-        self.stack.tasks()
-    }
-    pub fn kinematics(&self) -> &Kinematics {
-        &self.kinematics
-    }
-    pub fn scene(&self) -> &Scene {
-        &self.scene
-    }
-    pub fn history_mut(&mut self) -> &mut EnvironmentHistory {
-        self.scene.history_mut()
-    }
-    pub fn task_id(&self, name: &str) -> Result<TaskId, ProblemError> {
-        self.stack.task_id(name)
-    }
-    /// Rows of each task per step, at the last evaluation.
-    pub fn task_rows(&self) -> &[usize] {
-        self.stack.task_rows()
-    }
-
-    /// A new start state `x_0` (the trajectory's fixed first state).
-    pub fn set_start(&mut self, start: &[f64]) -> Result<(), ProblemError> {
-        crate::end_pose::check_start(self.kinematics.robot(), start)?;
-        self.start.copy_from_slice(start);
-        Ok(())
+        self.core.kinematics().dof()
     }
 
     /// A start trajectory: `x_0` held at every step.
     pub fn hold_start(&self) -> Vec<f64> {
-        self.start.repeat(self.settings.steps)
-    }
-
-    /// Sets a task's goal at every step (the steps' own goals are dropped).
-    pub fn set_goal(&mut self, name: &str, goal: Goal<'_>) -> Result<(), ProblemError> {
-        let id = self.stack.task_id(name)?;
-        self.stack.set_goal_of(id, goal)?;
-        let schedule = &mut self.schedules[id.index()];
-        schedule.base = Some(StepGoal::from(goal));
-        schedule.goals.fill(None);
-        Ok(())
+        self.core.start().repeat(self.settings.steps)
     }
 
     /// Sets a task's goal at step `step` (`1..=T`: the step that solves `x_step`), checked
     /// against its map. Steps with no goal of their own take the task's ([`Self::set_goal`]);
     /// without one, the map's goal as it stands (see [`Self::goal_gap`]).
     pub fn set_goal_at(&mut self, name: &str, step: usize, goal: Goal<'_>) -> Result<(), ProblemError> {
-        let id = self.stack.task_id(name)?;
+        let id = self.core.task_id(name)?;
         let index = self.step_index(name, step)?;
-        self.stack.set_goal_of(id, goal)?;
+        self.core.stack_mut().set_goal_of(id, goal)?;
         self.schedules[id.index()].goals[index] = Some(StepGoal::from(goal));
         Ok(())
     }
@@ -313,7 +266,7 @@ impl TimeIndexedProblem {
     /// The first task, with its first step, that has goals at some steps but neither a goal of
     /// its own nor one at that step (it would hold whichever goal was set last).
     pub fn goal_gap(&self) -> Option<(&str, usize)> {
-        self.stack.tasks().iter().zip(&self.schedules).find_map(|(task, schedule)| {
+        self.core.stack().tasks().iter().zip(&self.schedules).find_map(|(task, schedule)| {
             let some = schedule.goals.iter().any(Option::is_some);
             let gap = schedule.goals.iter().position(Option::is_none);
             match (schedule.base.is_none() && some, gap) {
@@ -323,17 +276,9 @@ impl TimeIndexedProblem {
         })
     }
 
-    /// Sets a cost task's weight at every step.
-    pub fn set_rho(&mut self, name: &str, rho: f64) -> Result<(), ProblemError> {
-        for step in 1..=self.settings.steps {
-            self.set_rho_at(name, step, rho)?;
-        }
-        Ok(())
-    }
-
     /// Sets a cost task's weight at one step; 0 leaves the step out.
     pub fn set_rho_at(&mut self, name: &str, step: usize, rho: f64) -> Result<(), ProblemError> {
-        let id = self.stack.task_id(name)?;
+        let id = self.core.stack().task_id(name)?;
         let index = self.step_index(name, step)?;
         if !(rho.is_finite() && rho >= 0.0) {
             return Err(ProblemError::Weight { task: name.into(), index: None, rho });
@@ -345,7 +290,7 @@ impl TimeIndexedProblem {
     /// Whether a task holds at one step (a constraint's rows are left out where it does not; a
     /// cost task's weight is 0 there).
     pub fn set_active_at(&mut self, name: &str, step: usize, active: bool) -> Result<(), ProblemError> {
-        let id = self.stack.task_id(name)?;
+        let id = self.core.stack().task_id(name)?;
         let index = self.step_index(name, step)?;
         self.schedules[id.index()].active[index] = active;
         Ok(())
@@ -369,7 +314,7 @@ impl TimeIndexedProblem {
     /// Step `t`'s state in a trajectory (`t = 0` the start `x_0`, `1..=T` the solved ones).
     pub fn state<'a>(&'a self, trajectory: &'a [f64], t: usize) -> &'a [f64] {
         let n = self.joints();
-        if t == 0 { &self.start } else { &trajectory[(t - 1) * n..t * n] }
+        if t == 0 { self.core.start() } else { &trajectory[(t - 1) * n..t * n] }
     }
 
     /// Whether step `s` weighs cost task `task` (active, `rho > 0`): its rows enter the cost
@@ -399,10 +344,11 @@ impl TimeIndexedProblem {
         self.weighted =
             (0..steps).flat_map(|s| (0..tasks).map(move |k| (s, k))).map(|(s, k)| self.weighs(k, s)).collect();
         // The cost rows' task, in the stack's order.
-        let cost_row_task: Vec<usize> = (self.stack.tasks().iter().zip(self.stack.task_rows()).enumerate())
-            .filter(|(_, (task, _))| task.kind() == TaskKind::Cost)
-            .flat_map(|(k, (_, &m))| std::iter::repeat_n(k, m))
-            .collect();
+        let cost_row_task: Vec<usize> =
+            (self.core.stack().tasks().iter().zip(self.core.stack().task_rows()).enumerate())
+                .filter(|(_, (task, _))| task.kind() == TaskKind::Cost)
+                .flat_map(|(k, (_, &m))| std::iter::repeat_n(k, m))
+                .collect();
         let mut entries: [Vec<(usize, usize)>; 3] = Default::default();
         let mut totals = [0usize; 3];
         for s in 0..steps {
@@ -472,7 +418,9 @@ impl TimeIndexedProblem {
         let n = self.joints();
         // sqrt(rho) of every cost row at this step (0 where its task is inactive).
         let mut row = 0;
-        for ((task, &m), schedule) in self.stack.tasks().iter().zip(self.stack.task_rows()).zip(&self.schedules) {
+        for ((task, &m), schedule) in
+            self.core.stack().tasks().iter().zip(self.core.stack().task_rows()).zip(&self.schedules)
+        {
             if task.kind() == TaskKind::Cost {
                 let weight = if schedule.active[s] { schedule.rho[s].sqrt() } else { 0.0 };
                 self.row_weights[row..row + m].fill(weight);
@@ -484,7 +432,7 @@ impl TimeIndexedProblem {
         for &kind in kinds {
             let b = kind as usize;
             let m = self.rows.tasks[b];
-            let values = self.stack.values(kind);
+            let values = self.core.stack().values(kind);
             let block = &mut self.blocks[b];
             let out = &mut block.values[offsets[b]..offsets[b] + m];
             out.copy_from_slice(values);
@@ -495,7 +443,7 @@ impl TimeIndexedProblem {
             }
             if jacobians {
                 let block = &mut self.blocks[b];
-                let jacobian = self.stack.jacobian(kind);
+                let jacobian = self.core.stack().jacobian(kind);
                 for j in 0..n {
                     for i in 0..m {
                         // A cost row has entries only where the step weighs it (`weighs`:
@@ -520,7 +468,9 @@ impl TimeIndexedProblem {
     fn mask_inactive(&mut self, kind: TaskKind, s: usize, b: usize, offset: usize) {
         let mut row = offset;
         let idle = if kind == TaskKind::Equality { 0.0 } else { -1.0 };
-        for ((task, &m), schedule) in self.stack.tasks().iter().zip(self.stack.task_rows()).zip(&self.schedules) {
+        for ((task, &m), schedule) in
+            self.core.stack().tasks().iter().zip(self.core.stack().task_rows()).zip(&self.schedules)
+        {
             if task.kind() == kind {
                 if !schedule.active[s] {
                     self.blocks[b].values[row..row + m].fill(idle);
@@ -535,7 +485,9 @@ impl TimeIndexedProblem {
     fn mask_inactive_jacobian(&mut self, kind: TaskKind, s: usize, b: usize, first: usize) {
         let (n, m) = (self.joints(), self.rows.tasks[b]);
         let mut row = 0;
-        for ((task, &rows), schedule) in self.stack.tasks().iter().zip(self.stack.task_rows()).zip(&self.schedules) {
+        for ((task, &rows), schedule) in
+            self.core.stack().tasks().iter().zip(self.core.stack().task_rows()).zip(&self.schedules)
+        {
             if task.kind() == kind {
                 if !schedule.active[s] {
                     let block = &mut self.blocks[b];
@@ -560,7 +512,7 @@ impl TimeIndexedProblem {
         (jacobians, costs_only): (bool, bool),
     ) {
         let (n, steps, tau) = (self.joints(), self.settings.steps, self.settings.tau);
-        let state = |t: usize| -> &[f64] { if t == 0 { &self.start } else { &x[(t - 1) * n..t * n] } };
+        let state = |t: usize| -> &[f64] { if t == 0 { self.core.start() } else { &x[(t - 1) * n..t * n] } };
         // Step s solves x_{s+1}: its velocity row is x_{s+1} - x_s.
         let (current, previous) = (state(s + 1), state(s));
         let settings = &self.settings;
@@ -644,18 +596,14 @@ impl TimeIndexedProblem {
                 for j in 0..n {
                     state[j] = a[j] + f * (b[j] - a[j]);
                 }
-                self.kinematics.update(&state)?;
-                let ctx = EvalContext {
-                    x: &state,
-                    kinematics: &self.kinematics,
-                    scene: &self.scene,
-                    recent: &self.recent,
-                    dt: self.settings.tau,
-                };
-                self.stack.evaluate(&ctx, false)?;
-                let values = self.stack.values(TaskKind::Inequality);
+                self.core.kinematics_mut().update(&state)?;
+                let (kinematics, scene, stack) = self.core.parts();
+                let ctx = EvalContext { x: &state, kinematics, scene, recent: &self.recent, dt: self.settings.tau };
+                stack.evaluate(&ctx, false)?;
+                let values = self.core.stack().values(TaskKind::Inequality);
                 let mut row = 0;
-                for ((task, &m), schedule) in self.stack.tasks().iter().zip(self.stack.task_rows()).zip(&self.schedules)
+                for ((task, &m), schedule) in
+                    self.core.stack().tasks().iter().zip(self.core.stack().task_rows()).zip(&self.schedules)
                 {
                     if task.kind() == TaskKind::Inequality {
                         if schedule.active[t - 1] {
@@ -674,7 +622,7 @@ impl TimeIndexedProblem {
         for (index, schedule) in self.schedules.iter().enumerate() {
             if let Some(goal) = schedule.goals[s].as_ref().or(schedule.base.as_ref()) {
                 // Checked when it was set.
-                let _ = self.stack.set_goal_of(TaskId::from_index(index), goal.as_goal());
+                let _ = self.core.stack_mut().set_goal_of(TaskId::from_index(index), goal.as_goal());
             }
         }
     }
@@ -720,28 +668,26 @@ impl TimeIndexedProblem {
                     _ => TaskPass::Evaluate,
                 }
             };
-            let evaluated = self.stack.tasks().iter().enumerate().any(|(i, t)| pass(i, t.kind()) == TaskPass::Evaluate);
+            let evaluated =
+                self.core.stack().tasks().iter().enumerate().any(|(i, t)| pass(i, t.kind()) == TaskPass::Evaluate);
             if evaluated || state.iter().any(|v| !v.is_finite()) {
-                self.kinematics.update(state)?; // (it names a non-finite joint)
+                let kinematics = self.core.kinematics_mut();
+                kinematics.update(state)?; // (it names a non-finite joint)
                 if jacobians {
-                    self.kinematics.update_jacobians();
+                    kinematics.update_jacobians();
                 }
             }
-            let ctx = EvalContext {
-                x: state,
-                kinematics: &self.kinematics,
-                scene: &self.scene,
-                recent: &self.recent,
-                dt: self.settings.tau,
-            };
-            self.stack.evaluate_where(&ctx, jacobians, pass).map_err(|e| match e {
+            let (kinematics, scene, stack) = self.core.parts();
+            let ctx = EvalContext { x: state, kinematics, scene, recent: &self.recent, dt: self.settings.tau };
+            stack.evaluate_where(&ctx, jacobians, pass).map_err(|e| match e {
                 EvaluationError::NonFinite { task, map, row } => {
                     EvaluationError::NonFinite { task: format!("{task}' at step {}", s + 1), map, row }
                 }
                 other => other,
             })?;
             let rows = StepRows {
-                tasks: [TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality].map(|k| self.stack.values(k).len()),
+                tasks: [TaskKind::Cost, TaskKind::Equality, TaskKind::Inequality]
+                    .map(|k| self.core.stack().values(k).len()),
             };
             if rows != self.rows {
                 if s > 0 {
@@ -792,6 +738,30 @@ fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Re
     Ok(())
 }
 
+impl TaskProblem for TimeIndexedProblem {
+    fn core(&self) -> &ProblemCore {
+        &self.core
+    }
+    fn core_mut(&mut self) -> &mut ProblemCore {
+        &mut self.core
+    }
+    /// Sets a task's goal at every step (the steps' own goals are dropped).
+    fn set_goal_of(&mut self, id: TaskId, goal: Goal<'_>) -> Result<(), ProblemError> {
+        self.core.stack_mut().set_goal_of(id, goal)?;
+        let schedule = &mut self.schedules[id.index()];
+        schedule.base = Some(StepGoal::from(goal));
+        schedule.goals.fill(None);
+        Ok(())
+    }
+    /// Sets a cost task's weight at every step.
+    fn set_rho(&mut self, name: &str, rho: f64) -> Result<(), ProblemError> {
+        for step in 1..=self.settings.steps {
+            self.set_rho_at(name, step, rho)?;
+        }
+        Ok(())
+    }
+}
+
 impl Problem for TimeIndexedProblem {
     fn dof(&self) -> usize {
         self.joints() * self.settings.steps
@@ -824,8 +794,8 @@ impl Problem for TimeIndexedProblem {
     }
     fn constraint_blocks(&self) -> (bool, bool) {
         (
-            self.stack.has(TaskKind::Equality),
-            self.stack.has(TaskKind::Inequality) || self.settings.velocity_limits.is_some(),
+            self.core.stack().has(TaskKind::Equality),
+            self.core.stack().has(TaskKind::Inequality) || self.settings.velocity_limits.is_some(),
         )
     }
 }

@@ -8,6 +8,7 @@ use std::path::Path;
 use std::time::Duration;
 
 use oxotica_core::{Plugin, TaskMapPlugin};
+use oxotica_problems::TaskProblem;
 use oxotica_problems::config::example_value;
 use oxotica_problems::{Config, compose};
 use oxotica_solvers::{Problem, SolverPlugin};
@@ -172,7 +173,7 @@ proptest! {
                 prop_assert_eq!(&e.file, file);
                 return Ok(());
             }
-            Ok(config) => compose(config, file),
+            Ok(config) => compose(config, file).and_then(oxotica_problems::Composed::end_pose),
         };
         let mut composed = match composed {
             Err(e) => {

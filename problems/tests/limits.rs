@@ -4,7 +4,8 @@
 
 use std::path::PathBuf;
 
-use oxotica_problems::{Config, compose};
+use oxotica_problems::TaskProblem;
+use oxotica_problems::{Composed, Config, compose};
 use oxotica_solvers::{EvaluationError, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, Problem, Status};
 
 /// A serial chain of `joints` revolute joints (alternating axes), 1 cm apart.
@@ -40,7 +41,7 @@ fn chain_config(joints: usize, extra: &str) -> (PathBuf, Config) {
 #[test]
 fn a_chain_past_the_dense_limit_is_refused_naming_the_limit() {
     let (file, config) = chain_config(MAX_DENSE_VARIABLES + 1, "");
-    let error = compose(config, &file).err().expect("refused");
+    let error = compose(config, &file).and_then(Composed::end_pose).err().expect("refused");
     assert_eq!(error.path, "solver.type");
     assert!(error.message.contains(&format!("{} joints", MAX_DENSE_VARIABLES + 1)), "{error}");
     assert!(error.message.contains(&format!("at most {MAX_DENSE_VARIABLES}")), "{error}");
@@ -50,7 +51,7 @@ fn a_chain_past_the_dense_limit_is_refused_naming_the_limit() {
 #[test]
 fn a_long_chain_within_the_limit_solves() {
     let (file, config) = chain_config(200, "");
-    let mut composed = compose(config, &file).expect("composes");
+    let mut composed = compose(config, &file).and_then(Composed::end_pose).expect("composes");
     let start = composed.problem.start().to_vec();
     let result = composed.solver.solve(&mut composed.problem, &start);
     assert_eq!(result.status, Status::Converged, "{}", result.reason);
@@ -67,7 +68,7 @@ fn rows_times_joints_past_the_dense_limit_is_an_evaluation_error() {
         &format!("  inequality:\n    - {{map: AvoidLookAtSphere, params: {{frame: l{joints}, radius: 0.01}}}}\n"),
     );
     config.problem.history = (0..points).map(|i| [1.0 + i as f64 * 1e-6, 0.0, 0.0]).collect();
-    let mut composed = compose(config, &file).expect("composes");
+    let mut composed = compose(config, &file).and_then(Composed::end_pose).expect("composes");
     let start = composed.problem.start().to_vec();
     let error = composed.problem.evaluate(&start, true).expect_err("too large");
     assert_eq!(error, EvaluationError::TooLarge { rows: points + 3, dof: joints });

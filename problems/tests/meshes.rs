@@ -4,8 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
+use oxotica_problems::TaskProblem;
 use oxotica_problems::config::Config;
-use oxotica_problems::{Composed, ConfigError, compose};
+use oxotica_problems::{ComposedProblem, ConfigError, EndPoseProblem, compose};
 use oxotica_solvers::{Problem, Status};
 
 fn repo(path: &str) -> PathBuf {
@@ -13,9 +14,9 @@ fn repo(path: &str) -> PathBuf {
 }
 
 /// A config text as if it were `tests/data/inline.yaml`.
-fn compose_text(text: &str) -> Result<Composed, ConfigError> {
+fn compose_text(text: &str) -> Result<ComposedProblem<EndPoseProblem>, ConfigError> {
     let file = repo("tests/data/inline.yaml");
-    compose(Config::from_str(text, &file)?, &file)
+    compose(Config::from_str(text, &file)?, &file).and_then(oxotica_problems::Composed::end_pose)
 }
 
 const TOY_ARM: &str = "robot:\n  urdf: package://toy_arm_description/urdf/toy_arm.urdf\n  package_paths: [vendor]\n";
@@ -100,7 +101,7 @@ fn bad_mesh_configs_name_their_key() {
 fn self_collision_keeps_the_folding_reach_clear() {
     let file = repo("configs/problems/lwr_self_collision_reach.yaml");
     let config = Config::from_file(&file).unwrap();
-    let mut composed = compose(config.clone(), &file).unwrap();
+    let mut composed = compose(config.clone(), &file).and_then(oxotica_problems::Composed::end_pose).unwrap();
     let start = composed.problem.start().to_vec();
     let guarded = composed.solver.solve(&mut composed.problem, &start);
     assert_eq!(guarded.status, Status::Converged, "{guarded:?}");
@@ -108,7 +109,7 @@ fn self_collision_keeps_the_folding_reach_clear() {
     // Without the constraint the same reach runs the arm into itself.
     let mut free = config.clone();
     free.problem.inequality.clear();
-    let mut unguarded = compose(free, &file).unwrap();
+    let mut unguarded = compose(free, &file).and_then(oxotica_problems::Composed::end_pose).unwrap();
     let reckless = unguarded.solver.solve(&mut unguarded.problem, &start);
     composed.problem.evaluate(&reckless.x, false).unwrap();
     let worst = composed.problem.inequality().iter().copied().fold(f64::NEG_INFINITY, f64::max);

@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use oxotica_problems::config::Config;
-use oxotica_problems::{ConfigError, compose};
+use oxotica_problems::{ConfigError, TaskProblem, compose};
 use oxotica_solvers::{Problem, Status};
 
 fn repo(path: &str) -> PathBuf {
@@ -12,10 +12,12 @@ fn repo(path: &str) -> PathBuf {
 }
 
 /// A config in configs/problems/ (so `../robots/` resolves), composed from text.
-fn compose_text(text: &str) -> Result<oxotica_problems::Composed, ConfigError> {
+fn compose_text(
+    text: &str,
+) -> Result<oxotica_problems::ComposedProblem<oxotica_problems::EndPoseProblem>, ConfigError> {
     let file = repo("configs/problems/inline-test.yaml");
     let config = Config::from_str(text, &file)?;
-    compose(config, &file)
+    compose(config, &file).and_then(oxotica_problems::Composed::end_pose)
 }
 
 fn error(text: &str) -> ConfigError {
@@ -81,7 +83,10 @@ fn bad_solver_param() {
 
 #[test]
 fn missing_config_and_missing_urdf() {
-    let e = oxotica_problems::load(Path::new("/no/such/config.yaml")).err().unwrap();
+    let e = oxotica_problems::load(Path::new("/no/such/config.yaml"))
+        .and_then(oxotica_problems::Composed::end_pose)
+        .err()
+        .unwrap();
     assert!(e.to_string().contains("/no/such/config.yaml") && e.message.contains("cannot read"), "{e}");
     let e = error(&format!("robot:\n  urdf: ../robots/nope.urdf\nproblem:\n{REACH}{SOLVER}"));
     assert_eq!(e.path, "robot.urdf");
@@ -193,9 +198,9 @@ fn every_bundled_config_solves() {
     assert!(files.len() >= 6, "{files:?}");
     for file in files {
         let name = file.display().to_string();
-        let mut composed = match oxotica_problems::load_any(&file).unwrap() {
-            oxotica_problems::AnyComposed::EndPose(composed) => *composed,
-            oxotica_problems::AnyComposed::TimeIndexed(mut composed) => {
+        let mut composed = match oxotica_problems::load(&file).unwrap() {
+            oxotica_problems::Composed::EndPose(composed) => *composed,
+            oxotica_problems::Composed::TimeIndexed(mut composed) => {
                 // A trajectory: solved from the start held at every step, its constraints met
                 // at the steps and, sampled ten times finer, between them (within 5 mm).
                 let start = composed.problem.hold_start();
@@ -221,7 +226,9 @@ fn every_bundled_config_solves() {
 fn swapping_the_solver_type_is_the_only_change() {
     for solver in ["LevenbergMarquardt", "ClarabelSqp"] {
         let file = repo("configs/problems/lwr_reach.yaml");
-        let mut composed = compose(Config::from_file(&file).unwrap().with_solver(solver), &file).unwrap();
+        let mut composed = compose(Config::from_file(&file).unwrap().with_solver(solver), &file)
+            .and_then(oxotica_problems::Composed::end_pose)
+            .unwrap();
         assert_eq!(composed.solver_name, solver);
         let start = composed.problem.start().to_vec();
         let result = composed.solver.solve(&mut composed.problem, &start);
@@ -230,7 +237,9 @@ fn swapping_the_solver_type_is_the_only_change() {
     }
 }
 
-fn solve_text(text: &str) -> (oxotica_solvers::SolveResult, oxotica_problems::Composed) {
+fn solve_text(
+    text: &str,
+) -> (oxotica_solvers::SolveResult, oxotica_problems::ComposedProblem<oxotica_problems::EndPoseProblem>) {
     let mut composed = compose_text(text).unwrap();
     let start = composed.problem.start().to_vec();
     let result = composed.solver.solve(&mut composed.problem, &start);

@@ -5,6 +5,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use oxotica_core::TaskMapPlugin;
+use oxotica_problems::TaskProblem;
 use oxotica_problems::config::build_plugin;
 use oxotica_problems::{Config, compose, runtime_maps};
 
@@ -23,12 +24,19 @@ fn a_run_time_map_composes_and_its_errors_name_the_key() {
             "robot: {{urdf: ../robots/kuka_lwr.urdf}}\nproblem:\n  type: BoundedEndPose\n  cost:\n    - {{map: RuntimePosture, name: posture, params: {params}}}\nsolver: {{type: LevenbergMarquardt}}\n"
         )
     };
-    let composed =
-        compose(Config::from_str(&yaml("{nominal: [0, 0.5, 0, -1, 0, 0.5, 0]}"), file).unwrap(), file).unwrap();
+    let composed = compose(Config::from_str(&yaml("{nominal: [0, 0.5, 0, -1, 0, 0.5, 0]}"), file).unwrap(), file)
+        .and_then(oxotica_problems::Composed::end_pose)
+        .unwrap();
     assert_eq!(composed.problem.tasks()[0].map_name(), "RuntimePosture");
-    let bad = compose(Config::from_str(&yaml("{nominal: [0, 0.5]}"), file).unwrap(), file).err().unwrap();
+    let bad = compose(Config::from_str(&yaml("{nominal: [0, 0.5]}"), file).unwrap(), file)
+        .and_then(oxotica_problems::Composed::end_pose)
+        .err()
+        .unwrap();
     assert!(bad.path.starts_with("problem.cost[0].params"), "{bad}");
     let unknown = yaml("{}").replace("RuntimePosture", "Nope");
-    let unknown = compose(Config::from_str(&unknown, file).unwrap(), file).err().unwrap();
+    let unknown = compose(Config::from_str(&unknown, file).unwrap(), file)
+        .and_then(oxotica_problems::Composed::end_pose)
+        .err()
+        .unwrap();
     assert!(unknown.message.contains("run-time maps: RuntimePosture"), "{unknown}");
 }

@@ -5,8 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use nalgebra::DMatrix;
+use oxotica_problems::TaskProblem;
 use oxotica_problems::config::Config;
-use oxotica_problems::{AnyComposed, ComposedTrajectory, ConfigError, compose, compose_any};
+use oxotica_problems::{Composed, ComposedProblem, ConfigError, TimeIndexedProblem, compose};
 use oxotica_solvers::{Problem, Status};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
@@ -16,11 +17,11 @@ fn repo(path: &str) -> PathBuf {
 }
 
 /// A trajectory config in configs/problems/ (so `../robots/` resolves), composed from text.
-fn trajectory(text: &str) -> Result<ComposedTrajectory, ConfigError> {
+fn trajectory(text: &str) -> Result<ComposedProblem<TimeIndexedProblem>, ConfigError> {
     let file = repo("configs/problems/inline-test.yaml");
-    match compose_any(Config::from_str(text, &file)?, &file)? {
-        AnyComposed::TimeIndexed(composed) => Ok(*composed),
-        AnyComposed::EndPose(_) => panic!("an end-pose problem:\n{text}"),
+    match compose(Config::from_str(text, &file)?, &file)? {
+        Composed::TimeIndexed(composed) => Ok(*composed),
+        Composed::EndPose(_) => panic!("an end-pose problem:\n{text}"),
     }
 }
 
@@ -238,7 +239,7 @@ fn with_no_transition_cost_each_step_solves_its_own_end_pose_problem() {
             ),
             "LevenbergMarquardt",
         );
-        let mut single = compose(Config::from_str(&text, &file).unwrap(), &file).unwrap();
+        let mut single = compose(Config::from_str(&text, &file).unwrap(), &file).and_then(Composed::end_pose).unwrap();
         let alone = single.solver.solve(&mut single.problem, &START);
         assert_eq!(alone.status, Status::Converged);
         let step = composed.problem.state(&result.x, k + 1);
@@ -297,7 +298,9 @@ fn bad_trajectory_configs_name_their_key() {
     }
     // A constraint has no weight; trajectory keys and schedules have no place in an end-pose problem.
     let file = repo("configs/problems/inline-test.yaml");
-    let end_pose = |text: &str| compose(Config::from_str(text, &file).unwrap(), &file).err().expect("rejected");
+    let end_pose = |text: &str| {
+        compose(Config::from_str(text, &file).unwrap(), &file).and_then(Composed::end_pose).err().expect("rejected")
+    };
     let e = error(&config(
         "  type: ConstrainedTimeIndexed\n  steps: 5\n  inequality:\n    - {map: JointLimit, schedule: [{final: true, rho: 2}]}\n",
         "ClarabelSqp",
@@ -336,9 +339,7 @@ fn clarabel_and_the_interior_point_reach_the_same_constrained_trajectory() {
         for qp_solver in ["interior_point", "clarabel"] {
             let mut config = Config::from_file(&file).unwrap();
             config.solver.params = serde_yaml_ng::from_str(&format!("{{{params}, qp_solver: {qp_solver}}}")).unwrap();
-            let AnyComposed::TimeIndexed(mut composed) = compose_any(config, &file).unwrap() else {
-                panic!("a trajectory")
-            };
+            let Composed::TimeIndexed(mut composed) = compose(config, &file).unwrap() else { panic!("a trajectory") };
             let start = composed.problem.hold_start();
             let result = composed.solver.solve(&mut composed.problem, &start);
             assert_eq!(result.status, Status::Converged, "{qp_solver}: {result:?}");
@@ -355,4 +356,29 @@ fn clarabel_and_the_interior_point_reach_the_same_constrained_trajectory() {
         let gap = ours.x.iter().zip(&clarabel.x).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         assert!(gap < 1e-3, "{file:?}: the trajectories differ by {gap} rad");
     }
+}
+
+#[test]
+fn a_map_that_reads_the_policy_loops_last_solutions_is_refused_in_a_trajectory() {
+    // MotionSmooth differences x against the loop's last solutions; a trajectory has none (its
+    // steps' neighbours are the transition costs), so it must not silently see the start there.
+    let e = error(&config(
+        "  type: TimeIndexed\n  steps: 5\n  cost:\n    - {map: JointPose, name: goal, params: {nominal: [0, 0, 0, 0, 0, 0, 0]}}\n    - {map: MotionSmooth, name: smooth, params: {weights: [1, 0, 0]}}\n",
+        "LevenbergMarquardt",
+    ));
+    assert_eq!(e.path, "problem.cost[1].map", "{e}");
+    assert!(e.message.contains("smooth") && e.message.contains("transition_weight"), "{e}");
+    // The end-pose problem takes it (the policy loop pushes its solutions).
+    let file = repo("configs/problems/inline-test.yaml");
+    let text = config(
+        "  type: BoundedEndPose\n  cost:\n    - {map: MotionSmooth, params: {weights: [1, 0, 0]}}\n",
+        "LevenbergMarquardt",
+    );
+    assert!(compose(Config::from_str(&text, &file).unwrap(), &file).and_then(Composed::end_pose).is_ok());
+    // A trajectory's step is tau: dt, the loop's period, is an error there, not ignored.
+    let e = error(&config(
+        "  type: TimeIndexed\n  steps: 5\n  dt: 0.01\n  cost:\n    - {map: JointPose, params: {nominal: [0, 0, 0, 0, 0, 0, 0]}}\n",
+        "LevenbergMarquardt",
+    ));
+    assert_eq!(e.path, "problem.dt", "{e}");
 }

@@ -9,7 +9,7 @@ use std::sync::Mutex;
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use numpy::{IntoPyArray, PyArray1};
 use oxotica::model::Goal;
-use oxotica::problems::{Composed, Config, compose};
+use oxotica::problems::{ComposedProblem, Config, EndPoseProblem, compose};
 use oxotica::solvers::{Problem as _, Solver, SolverPlugin};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -17,6 +17,7 @@ use pyo3::types::{PyDict, PyTuple};
 
 use crate::arrays::{NpMatrix, NpVector, matrix_array, vector};
 use crate::errors::{ConfigError, config_error, problem_error};
+use oxotica::problems::TaskProblem;
 
 /// A goal as set from Python, kept to rebuild a pickled problem.
 #[derive(Clone, Debug)]
@@ -35,24 +36,24 @@ struct ProblemSource {
 }
 
 impl ProblemSource {
-    fn compose(&self) -> PyResult<Composed> {
+    fn compose(&self) -> PyResult<ComposedProblem<EndPoseProblem>> {
         let mut config = Config::from_str(&self.text, &self.file).map_err(config_error)?;
         if let Some(name) = &self.solver {
             config = config.with_solver(name);
         }
         config.robot.package_paths = self.package_paths.iter().cloned().chain(config.robot.package_paths).collect();
-        compose(config, &self.file).map_err(config_error)
+        compose(config, &self.file).and_then(oxotica::problems::Composed::end_pose).map_err(config_error)
     }
 }
 
 struct ProblemState {
-    composed: Composed,
+    composed: ComposedProblem<EndPoseProblem>,
     /// Goals and weights set since composition, in order (replayed when unpickled).
     goals: Vec<(String, StoredGoal)>,
     rhos: Vec<(String, f64)>,
 }
 
-fn set_goal(composed: &mut Composed, name: &str, goal: &StoredGoal) -> PyResult<()> {
+fn set_goal(composed: &mut ComposedProblem<EndPoseProblem>, name: &str, goal: &StoredGoal) -> PyResult<()> {
     match goal {
         StoredGoal::Values(v) => composed.problem.set_goal(name, Goal::Values(v)),
         StoredGoal::Pose(pose) => composed.problem.set_goal(name, Goal::Pose(pose)),
@@ -165,7 +166,7 @@ fn evaluate(problem: &mut oxotica::problems::EndPoseProblem, x: &[f64]) -> PyRes
     })
 }
 
-fn solver_named(name: &str, composed: &Composed) -> PyResult<Box<dyn Solver>> {
+fn solver_named(name: &str, composed: &ComposedProblem<EndPoseProblem>) -> PyResult<Box<dyn Solver>> {
     let (_, solver) = oxotica::problems::PluginConfig::new(name)
         .build::<SolverPlugin>()
         .map_err(|e| PyValueError::new_err(format!("solver: {}", e.message)))?;
@@ -304,7 +305,7 @@ impl Problem {
         let (result, map_error) = py.detach(|| {
             crate::task_map::take_last_error();
             let mut state = self.lock_detached();
-            let Composed { problem, solver, .. } = &mut state.composed;
+            let ComposedProblem { problem, solver, .. } = &mut state.composed;
             let result = match other.as_mut() {
                 Some(s) => s.solve(problem, &x0),
                 None => solver.solve(problem, &x0),
@@ -375,7 +376,7 @@ impl Problem {
                     for (name, goal) in set {
                         set_goal(&mut composed, name, goal)?;
                     }
-                    let Composed { problem, solver, .. } = &mut composed;
+                    let ComposedProblem { problem, solver, .. } = &mut composed;
                     out.push((i, solver.solve(problem, &x0)));
                 }
             };

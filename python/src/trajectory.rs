@@ -7,22 +7,23 @@ use std::sync::Mutex;
 
 use numpy::{PyArray2, PyArrayMethods};
 use oxotica::model::Goal;
-use oxotica::problems::{AnyComposed, ComposedTrajectory, Config, compose_any};
+use oxotica::problems::{Composed, ComposedProblem, Config, TimeIndexedProblem, compose};
 use pyo3::prelude::*;
 
 use crate::arrays::{rows, vector};
 use crate::errors::{ConfigError, config_error, problem_error};
 use crate::problem::{StoredGoal, goal_from};
+use oxotica::problems::TaskProblem;
 
 /// A trajectory optimisation problem (TimeIndexed, BoundedTimeIndexed or
 /// ConstrainedTimeIndexed) composed from a YAML config.
 #[pyclass(module = "oxotica._oxotica", frozen)]
 pub struct Trajectory {
-    composed: Mutex<ComposedTrajectory>,
+    composed: Mutex<ComposedProblem<TimeIndexedProblem>>,
 }
 
 impl Trajectory {
-    fn lock(&self) -> std::sync::MutexGuard<'_, ComposedTrajectory> {
+    fn lock(&self) -> std::sync::MutexGuard<'_, ComposedProblem<TimeIndexedProblem>> {
         self.composed.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
     }
 }
@@ -57,9 +58,9 @@ impl Trajectory {
         }
         let given = package_paths.unwrap_or_default().into_iter().map(PathBuf::from);
         config.robot.package_paths = given.chain(config.robot.package_paths).collect();
-        match compose_any(config, &file).map_err(config_error)? {
-            AnyComposed::TimeIndexed(composed) => Ok(Trajectory { composed: Mutex::new(*composed) }),
-            AnyComposed::EndPose(_) => Err(ConfigError::new_err(format!(
+        match compose(config, &file).map_err(config_error)? {
+            Composed::TimeIndexed(composed) => Ok(Trajectory { composed: Mutex::new(*composed) }),
+            Composed::EndPose(_) => Err(ConfigError::new_err(format!(
                 "{path}: problem.type: an end-pose problem; Trajectory takes the time-indexed types (use Problem)"
             ))),
         }

@@ -45,6 +45,10 @@ impl TaskMap for MotionSmooth {
         Ok(())
     }
 
+    fn reads_recent_states(&self) -> bool {
+        true
+    }
+
     fn dim(&self, ctx: &EvalContext) -> usize {
         3 * ctx.x.len()
     }

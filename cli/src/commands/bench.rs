@@ -15,6 +15,7 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use serde::Serialize;
 
+use oxotica::problems::TaskProblem;
 use oxotica::{Kinematics, Robot};
 use oxotica_experiments::spray::SprayFixture;
 

@@ -16,6 +16,7 @@ use rand::rngs::StdRng;
 use serde::Serialize;
 
 use super::bench::{Timing, time_per_call};
+use oxotica::problems::TaskProblem;
 
 #[derive(Debug, clap::Args)]
 pub struct CollisionBenchArgs {
@@ -91,7 +92,9 @@ pub fn collision(args: &CollisionBenchArgs) -> Result<CollisionBenchReport> {
         let text = format!(
             "{robot}{scene}problem:\n  type: EndPose\n  cost:\n    - {{map: JointPose, params: {{nominal: [0, 0, 0, 0, 0, 0, 0]}}}}\n  inequality:\n{task}solver:\n  type: ClarabelSqp\n"
         );
-        let mut problem = oxotica::problems::compose(Config::from_str(&text, &file)?, &file)?.problem;
+        let mut problem = oxotica::problems::compose(Config::from_str(&text, &file)?, &file)
+            .and_then(oxotica::problems::Composed::end_pose)?
+            .problem;
         let robot = problem.kinematics().robot().clone();
         let mut rng = StdRng::seed_from_u64(13);
         let mut states = Vec::new();

@@ -10,8 +10,9 @@ use std::time::Instant;
 use anyhow::{Result, bail};
 use serde::Serialize;
 
+use oxotica::problems::TaskProblem;
 use oxotica::problems::config::PerJoint;
-use oxotica::problems::{AnyComposed, Config, ProblemType, compose_any};
+use oxotica::problems::{Composed, Config, ProblemType, compose};
 use oxotica::solvers::{Problem, Status};
 use oxotica_experiments::stats::median;
 
@@ -149,10 +150,10 @@ pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
         for &steps in &args.steps {
             let config = refined(&base, steps);
             // The constrained problem checks every variant's trajectory between its steps.
-            let AnyComposed::TimeIndexed(mut checker) = compose_any(config.clone(), &args.config)? else {
+            let Composed::TimeIndexed(mut checker) = compose(config.clone(), &args.config)? else {
                 bail!("not a time-indexed problem");
             };
-            let AnyComposed::TimeIndexed(mut composed) = compose_any(variant.apply(config), &args.config)? else {
+            let Composed::TimeIndexed(mut composed) = compose(variant.apply(config), &args.config)? else {
                 bail!("not a time-indexed problem");
             };
             let problem = &mut composed.problem;
@@ -217,7 +218,7 @@ fn draw_figure(args: &TrajectoryBenchArgs, base: &Config, figure: &std::path::Pa
         ("with the inequalities", [200, 40, 40], base.clone()),
         ("the costs alone", [40, 90, 200], Variant::Unconstrained.apply(base.clone())),
     ] {
-        let AnyComposed::TimeIndexed(mut composed) = compose_any(config, &args.config)? else {
+        let Composed::TimeIndexed(mut composed) = compose(config, &args.config)? else {
             bail!("not a time-indexed problem");
         };
         let start = composed.problem.hold_start();

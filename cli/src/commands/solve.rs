@@ -5,8 +5,9 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use serde::Serialize;
 
+use oxotica::problems::TaskProblem;
 use oxotica::problems::goals::{GoalSet, apply_goal_set, apply_goal_set_with, parse_goal_sets};
-use oxotica::problems::{AnyComposed, Composed, ComposedTrajectory, Config, Task, TaskKind, TimeIndexedProblem};
+use oxotica::problems::{Composed, ComposedProblem, Config, EndPoseProblem, Task, TaskKind, TimeIndexedProblem};
 use oxotica::solvers::{Problem, SolveResult};
 use oxotica_experiments::ik::succeeded;
 use oxotica_experiments::stats::median;
@@ -50,8 +51,8 @@ pub struct CheckArgs {
 
 /// Loads a config of any problem type, with the solver swapped when asked and `package_paths`
 /// (relative to the working folder) searched first.
-pub fn compose_any(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -> Result<AnyComposed> {
-    Ok(oxotica::problems::compose_any(parsed_config(config, solver, package_paths)?, config)?)
+pub fn compose(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -> Result<Composed> {
+    Ok(oxotica::problems::compose(parsed_config(config, solver, package_paths)?, config)?)
 }
 
 fn parsed_config(config: &Path, solver: Option<&str>, package_paths: &[PathBuf]) -> Result<Config> {
@@ -100,9 +101,9 @@ pub struct Summary {
 }
 
 pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
-    let mut composed = match compose_any(&args.config, args.solver.as_deref(), &args.package_paths)? {
-        AnyComposed::EndPose(composed) => *composed,
-        AnyComposed::TimeIndexed(composed) => return solve_trajectory(args, *composed),
+    let mut composed = match compose(&args.config, args.solver.as_deref(), &args.package_paths)? {
+        Composed::EndPose(composed) => *composed,
+        Composed::TimeIndexed(composed) => return solve_trajectory(args, *composed),
     };
     if let Some(path) = &args.trajectory {
         anyhow::bail!(
@@ -145,7 +146,7 @@ fn read_goal_sets(args: &SolveArgs) -> Result<(&Path, Vec<GoalSet>)> {
 
 /// `solve` for a time-indexed problem: each goal set (a goal for every step) solved from the
 /// start held at every step; the last trajectory written to `--trajectory` and the run file.
-fn solve_trajectory(args: &SolveArgs, mut composed: ComposedTrajectory) -> Result<SolveReport> {
+fn solve_trajectory(args: &SolveArgs, mut composed: ComposedProblem<TimeIndexedProblem>) -> Result<SolveReport> {
     let (goals_file, goal_sets) = read_goal_sets(args)?;
     let problem = &mut composed.problem;
     let start = problem.hold_start();
@@ -197,7 +198,7 @@ pub fn trajectory_csv(problem: &TimeIndexedProblem, trajectory: &[f64]) -> Strin
 fn write_trajectory_run_file(
     path: &Path,
     config: &Path,
-    composed: &ComposedTrajectory,
+    composed: &ComposedProblem<TimeIndexedProblem>,
     trajectory: &[f64],
 ) -> Result<()> {
     use oxotica_experiments::run_file::{RunFile, RunView};
@@ -232,7 +233,7 @@ fn run_cycle(t: usize, x: &[f64], event: String, seconds: f64) -> oxotica_experi
 fn write_run_file(
     path: &Path,
     config: &Path,
-    composed: &Composed,
+    composed: &ComposedProblem<EndPoseProblem>,
     start: &[f64],
     solves: &[SolveResult],
 ) -> Result<()> {
@@ -302,10 +303,10 @@ pub fn solve_text(report: &SolveReport) -> String {
 
 /// What `oxotica check` prints: the composed problem (either kind).
 pub fn check(args: &CheckArgs) -> Result<String> {
-    let composed = compose_any(&args.config, None, &args.package_paths)?;
+    let composed = compose(&args.config, None, &args.package_paths)?;
     let mut out = format!("{}: ok\n", args.config.display());
     let (problem_text, solver_name) = match composed {
-        AnyComposed::EndPose(mut composed) => {
+        Composed::EndPose(mut composed) => {
             let start = composed.problem.start().to_vec();
             composed.problem.evaluate(&start, false)?;
             let problem = &composed.problem;
@@ -320,7 +321,7 @@ pub fn check(args: &CheckArgs) -> Result<String> {
             text += &task_table(problem.tasks(), problem.task_rows(), rhos);
             (text, composed.solver_name)
         }
-        AnyComposed::TimeIndexed(mut composed) => {
+        Composed::TimeIndexed(mut composed) => {
             let start = composed.problem.hold_start();
             composed.problem.evaluate(&start, false)?;
             let problem = &composed.problem;

@@ -4,6 +4,7 @@ use nalgebra::{Point3, UnitQuaternion, Vector3};
 use oxotica_autonomy::TaskSpace;
 use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError};
 use oxotica_problems::EndPoseProblem;
+use oxotica_problems::TaskProblem;
 
 /// The grasp frame's position as the task space.
 pub struct GraspPoint {

@@ -10,6 +10,7 @@ use oxotica_problems::{EndPoseProblem, TaskId};
 use super::config::{BinConfig, ToleranceConfig};
 use super::grasp_frame::{grasp_rotation, nearest_grasp_yaw, yaw_error, yaw_of};
 use super::objects::GraspState;
+use oxotica_problems::TaskProblem;
 
 /// Attach, carry and release objects; intent prediction and repulsion points (assisted).
 pub struct Hooks {

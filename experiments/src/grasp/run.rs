@@ -18,6 +18,7 @@ use super::objects::{GraspState, TrackedObject};
 use super::operator::{Commands, LiveInput, Operator, read_commands};
 use crate::scenario::ScenarioConfig as _;
 use crate::scenario::{check_injected_task, check_shaper, check_task_name};
+use oxotica_problems::TaskProblem;
 
 pub struct GraspScenario {
     pub file: PathBuf,
@@ -32,7 +33,7 @@ impl GraspScenario {
         let folder = file.parent().unwrap_or(Path::new("."));
         let problem_file = folder.join(&config.problem);
         let mut problem = Config::from_file(&problem_file)?;
-        problem.problem.dt = 1.0 / config.rate;
+        problem.problem.dt = Some(1.0 / config.rate);
         let objects = config.objects.iter().enumerate().map(|(i, o)| (format!("objects[{i}].name"), &o.name));
         let order = config.order.iter().enumerate().map(|(i, name)| (format!("order[{i}]"), name));
         let posts = config.posts.iter().enumerate().map(|(i, name)| (format!("posts[{i}]"), name));
@@ -89,13 +90,16 @@ impl GraspScenario {
 
     /// The state a trial starts from (for inspection and tests).
     pub fn initial_state(&self) -> Result<GraspState> {
-        let composed = oxotica_problems::compose(self.problem.clone(), &self.problem_file)?;
+        let composed = oxotica_problems::compose(self.problem.clone(), &self.problem_file)
+            .and_then(oxotica_problems::Composed::end_pose)?;
         self.build_state(&composed.problem)
     }
 
     /// The gripper's yaw at the start state (where a live operator's yaw command starts).
     pub fn start_yaw(&self) -> Result<f64> {
-        let mut problem = oxotica_problems::compose(self.problem.clone(), &self.problem_file)?.problem;
+        let mut problem = oxotica_problems::compose(self.problem.clone(), &self.problem_file)
+            .and_then(oxotica_problems::Composed::end_pose)?
+            .problem;
         let frame = problem.add_frame(FrameRequest::link(&self.config.grasp_frame))?;
         let start = problem.start().to_vec();
         problem.evaluate(&start, false)?;
@@ -129,7 +133,8 @@ impl GraspScenario {
                 .enumerate()
                 .map(|(j, task)| task.clone().injected_from(&self.file, format!("{mode_key}.extra_costs[{j}]"))),
         );
-        let composed = oxotica_problems::compose(problem_config, &self.problem_file)?;
+        let composed = oxotica_problems::compose(problem_config, &self.problem_file)
+            .and_then(oxotica_problems::Composed::end_pose)?;
         let mut problem = composed.problem;
         let dt = 1.0 / c.rate;
         let mut state = self.build_state(&problem)?;

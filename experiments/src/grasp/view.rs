@@ -9,12 +9,14 @@ use super::metrics::Trial;
 use super::objects::GraspState;
 use super::run::GraspScenario;
 use crate::run_file::{BinView, CycleView, RunFile, RunView, cycle_view, pose, scene_view};
+use oxotica_problems::TaskProblem;
 
 impl GraspScenario {
     /// An empty run file for this scenario (robot, the scene with the objects' colours, the
     /// bin), and the run file's scene index of each of the scenario's objects.
     pub fn run_file_header(&self, kind: &str) -> Result<(RunFile, Vec<usize>)> {
-        let composed = oxotica_problems::compose(self.problem.clone(), &self.problem_file)?;
+        let composed = oxotica_problems::compose(self.problem.clone(), &self.problem_file)
+            .and_then(oxotica_problems::Composed::end_pose)?;
         let problem = &composed.problem;
         let title = format!("grasping: {}", self.file.display());
         let mut file = RunFile::new(kind, &title, self.config.rate, problem.kinematics().robot(), problem.scene());

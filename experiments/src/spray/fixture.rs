@@ -7,6 +7,7 @@ use std::path::Path;
 
 use anyhow::Result;
 use oxotica_core::Goal;
+use oxotica_problems::TaskProblem;
 use oxotica_problems::config::{Config, TaskConfig};
 use oxotica_problems::{EndPoseProblem, TaskId};
 use oxotica_solvers::Problem;
@@ -35,7 +36,8 @@ impl SprayFixture {
             schedule: Vec::new(),
             origin: None,
         });
-        let mut problem = oxotica_problems::compose(parsed, config)?.problem;
+        let mut problem =
+            oxotica_problems::compose(parsed, config).and_then(oxotica_problems::Composed::end_pose)?.problem;
         let history = problem.history_mut();
         history.reserve(points);
         for k in 0..points {

@@ -13,6 +13,7 @@ use super::metrics::{SprayMetrics, metrics};
 use super::wall::Wall;
 use crate::scenario::ScenarioConfig as _;
 use crate::scenario::{check_injected_task, check_shaper, check_task_name};
+use oxotica_problems::TaskProblem;
 
 /// One mode run: its cycles, deposition and metrics.
 pub struct ModeRun {
@@ -38,7 +39,7 @@ impl Scenario {
         let problem_file = folder.join(&config.problem);
         let mut problem = Config::from_file(&problem_file)?;
         // The control period is the scenario's: MotionSmooth differentiates over it.
-        problem.problem.dt = 1.0 / config.rate;
+        problem.problem.dt = Some(1.0 / config.rate);
         check_against_problem(file, &config, &problem, &problem_file)?;
         if mean_step(&input) <= 0.0 {
             bail!(
@@ -51,7 +52,8 @@ impl Scenario {
 
     /// The policy loop of `shaper` on `problem` over the wall, and its start state.
     fn policy(&self, problem: &Config, shaper: &PluginConfig, label: &str) -> Result<(PolicyLoop<Wall>, Vec<f64>)> {
-        let composed = oxotica_problems::compose(problem.clone(), &self.problem_file)?;
+        let composed = oxotica_problems::compose(problem.clone(), &self.problem_file)
+            .and_then(oxotica_problems::Composed::end_pose)?;
         let (_, shaper) = shaper.build::<InputShaperPlugin>().map_err(|e| {
             anyhow::anyhow!("{}: mode '{label}': shaper.{}: {}", self.file.display(), e.path, e.message)
         })?;

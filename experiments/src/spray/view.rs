@@ -8,11 +8,13 @@ use super::deposition::{mean_step, nominal_layer};
 use super::run::{ModeRun, Scenario};
 use super::wall::Wall;
 use crate::run_file::{RunFile, RunView, WallView, cycle_view};
+use oxotica_problems::TaskProblem;
 
 impl Scenario {
     /// An empty run file for this scenario (robot, scene, wall), to which runs are added.
     pub fn run_file_header(&self, kind: &str) -> Result<RunFile> {
-        let composed = oxotica_problems::compose(self.problem.clone(), &self.problem_file)?;
+        let composed = oxotica_problems::compose(self.problem.clone(), &self.problem_file)
+            .and_then(oxotica_problems::Composed::end_pose)?;
         let problem = &composed.problem;
         let title = format!("spraying: {}", self.file.display());
         let mut file = RunFile::new(kind, &title, self.config.rate, problem.kinematics().robot(), problem.scene());

@@ -8,6 +8,7 @@ use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError};
 use oxotica_problems::EndPoseProblem;
 
 use super::config::WallConfig;
+use oxotica_problems::TaskProblem;
 
 /// The wall as the task space.
 pub struct Wall {
