@@ -11,4 +11,4 @@ problem:
   inequality:
     - {map: ElbowHeight, name: elbow_up, params: {frame: lwr_link_4, min_height: 0.7}}
 solver:
-  type: ClarabelSqp
+  type: Sqp

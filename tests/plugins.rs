@@ -18,7 +18,7 @@ fn every_kind_holds_its_expected_plugins_once() {
     assert_once("task map", &maps, &maps);
     assert!(maps.len() >= 14 && maps.contains(&"AvoidLookAtSphere"), "{maps:?}");
     let solvers: Vec<&str> = oxotica::solver_plugins().iter().map(|p| p.name).collect();
-    assert_once("solver", &solvers, &["ClarabelSqp", "LevenbergMarquardt"]);
+    assert_once("solver", &solvers, &["Sqp", "LevenbergMarquardt"]);
     let shapers: Vec<&str> = oxotica::input_shaper_plugins().iter().map(|p| p.name).collect();
     assert_once("input shaper", &shapers, &["Direct", "Modulation"]);
 }
@@ -44,7 +44,7 @@ fn a_solvers_example_is_its_defaults() {
     let defaults = oxotica::solvers::levenberg_marquardt::LevenbergMarquardtSettings::default();
     assert_eq!(example["max_iterations"].as_u64(), Some(defaults.max_iterations as u64));
     assert_eq!(example["initial_damping"].as_f64(), Some(defaults.initial_damping));
-    let sqp = example_value(oxotica::SolverPlugin::find("ClarabelSqp").unwrap()).unwrap();
+    let sqp = example_value(oxotica::SolverPlugin::find("Sqp").unwrap()).unwrap();
     assert_eq!(sqp["relaxed_start"].as_bool(), Some(false));
 }
 
@@ -53,5 +53,15 @@ fn an_unknown_plugin_names_its_kind_and_the_registered_ones() {
     let e = oxotica::InputShaperPlugin::find("Telepathy").err().unwrap().to_string();
     assert!(e.contains("unknown input shaper 'Telepathy'") && e.contains("Direct, Modulation"), "{e}");
     let e = oxotica::SolverPlugin::find("Ipopt").err().unwrap().to_string();
-    assert!(e.contains("solver") && e.contains("ClarabelSqp"), "{e}");
+    assert!(e.contains("solver") && e.contains("Sqp"), "{e}");
+}
+
+#[test]
+fn the_sqps_old_name_finds_it_and_is_listed_once_as_an_alias() {
+    // Configs written before the rename say `ClarabelSqp`; it is the same plugin, not a second one.
+    let old = oxotica::SolverPlugin::find("ClarabelSqp").unwrap();
+    assert_eq!(old.name, "Sqp");
+    assert!(std::ptr::eq(old, oxotica::SolverPlugin::find("Sqp").unwrap()));
+    assert!(oxotica::solver_plugins().iter().all(|p| p.name != "ClarabelSqp"));
+    assert_eq!(old.aliases, ["ClarabelSqp"]);
 }

@@ -184,8 +184,8 @@ fn solve_goal_sets_and_solver_swap() {
     )
     .unwrap();
     let report =
-        json_of(&oxotica(&["solve", &config, "--goals", goals.to_str().unwrap(), "--solver", "ClarabelSqp", "--json"]));
-    assert_eq!(report["solver"], "ClarabelSqp");
+        json_of(&oxotica(&["solve", &config, "--goals", goals.to_str().unwrap(), "--solver", "Sqp", "--json"]));
+    assert_eq!(report["solver"], "Sqp");
     assert_eq!(report["solves"].as_array().unwrap().len(), 2);
     assert_eq!(report["summary"]["solves"], 2);
     std::fs::write(&goals, r#"[{"nope": [1, 2, 3]}]"#).unwrap();
@@ -193,7 +193,7 @@ fn solve_goal_sets_and_solver_swap() {
     assert!(unknown_task.contains("nope") && unknown_task.contains("reach"), "{unknown_task}");
     std::fs::remove_file(&goals).ok();
     let bad_solver = error_of(&["solve", &config, "--solver", "Snopt"]);
-    assert!(bad_solver.contains("solver.type") && bad_solver.contains("ClarabelSqp"), "{bad_solver}");
+    assert!(bad_solver.contains("solver.type") && bad_solver.contains("Sqp"), "{bad_solver}");
 }
 
 #[test]
@@ -203,7 +203,7 @@ fn plugins_lists_task_maps_and_solvers() {
         list.as_array().unwrap().iter().map(|p| (p["kind"].as_str().unwrap(), p["name"].as_str().unwrap())).collect();
     assert!(
         names.contains(&("task_map", "GazeAt"))
-            && names.contains(&("solver", "ClarabelSqp"))
+            && names.contains(&("solver", "Sqp"))
             && names.contains(&("solver", "LevenbergMarquardt"))
     );
     assert!(list.as_array().unwrap().iter().all(|p| !p["example_params"].as_str().unwrap().is_empty()));
@@ -247,7 +247,7 @@ fn package_path_finds_a_vendor_robot_and_its_meshes() {
     let config = dir.join("toy.yaml");
     std::fs::write(
         &config,
-        "robot:\n  urdf: package://toy_arm_description/urdf/toy_arm.urdf\n  srdf: package://toy_arm_description/urdf/toy_arm.srdf\nproblem:\n  type: EndPose\n  cost:\n    - {map: EffPos, name: reach, goal: [0.3, 0.0, 0.5], params: {frame: tool}}\n  inequality:\n    - {map: SelfCollision, params: {margin: 0.02}}\nsolver: {type: ClarabelSqp}\n",
+        "robot:\n  urdf: package://toy_arm_description/urdf/toy_arm.urdf\n  srdf: package://toy_arm_description/urdf/toy_arm.srdf\nproblem:\n  type: EndPose\n  cost:\n    - {map: EffPos, name: reach, goal: [0.3, 0.0, 0.5], params: {frame: tool}}\n  inequality:\n    - {map: SelfCollision, params: {margin: 0.02}}\nsolver: {type: Sqp}\n",
     )
     .unwrap();
     let config = config.to_str().unwrap();

@@ -43,7 +43,7 @@ problem:
         # most pairs the exact distance query (an evaluation at T = 100: 1.2 -> 0.4 ms).
         cutoff: 0.1
 solver:
-  type: ClarabelSqp
+  type: Sqp
   # relaxed_start: the costs alone first (LM on the banded normal equations, ~30 cheap
   # iterations), then the SQP from there: ~6x less work than the SQP from the held start. The
   # start needs no precise optimum (relaxed_tolerance), and the SQP stops once the merit

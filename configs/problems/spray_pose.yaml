@@ -19,4 +19,4 @@ problem:
   inequality:
     - {map: GazeAt, name: cone, goal: [1.0, 0.1, 0.8], params: {frame: lwr_spray_nozzle, half_angle: 0.35}}
 solver:
-  type: ClarabelSqp
+  type: Sqp

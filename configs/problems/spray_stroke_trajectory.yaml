@@ -45,5 +45,5 @@ problem:
         - {from: 1, to: 10, active: false}
         - {from: 11, to: 40, goal: [1.0, -0.38, 0.43], goal_to: [1.0, 0.38, 0.43]}
 solver:
-  type: ClarabelSqp
+  type: Sqp
   params: {max_iterations: 50}

@@ -23,7 +23,7 @@ problem:
   inequality:
     - {map: GazeAt, name: cone, goal: [1.0, -0.38, 0.43], params: {frame: lwr_spray_nozzle, half_angle: 0.35}}
 solver:
-  type: ClarabelSqp
+  type: Sqp
   # No second-order correction: with the paper's inequality formulation (`spray --timing`) the
   # late cycles end on two nearly parallel AvoidLookAtSphere rows, where the correction keeps
   # the full steps but not fewer of them (30 either way) at twice the time per cycle; the

@@ -47,6 +47,8 @@ pub trait Plugin: Sync + 'static {
     /// The kind's name in messages: "task map", "solver", "input shaper".
     const KIND: &'static str;
     fn name(&self) -> &'static str;
+    /// Other names a config may give it (an old name kept working), none by default.
+    fn aliases(&self) -> &'static [&'static str];
     /// One line: what the plugin is.
     fn doc(&self) -> &'static str;
     fn example(&self) -> ExampleParams;
@@ -65,7 +67,7 @@ pub fn all<P: Plugin + inventory::Collect>() -> Vec<&'static P> {
 /// registered name.
 pub fn find<P: Plugin + inventory::Collect>(name: &str) -> Result<&'static P, ParamError> {
     let plugins = all::<P>();
-    if let Some(&plugin) = plugins.iter().find(|p| p.name() == name) {
+    if let Some(&plugin) = plugins.iter().find(|p| p.name() == name || p.aliases().contains(&name)) {
         return Ok(plugin);
     }
     let names: Vec<&str> = plugins.iter().map(|p| p.name()).collect();
@@ -94,6 +96,8 @@ macro_rules! plugin_kind {
             /// One line: what the plugin is.
             pub doc: &'static str,
             pub example: $crate::plugin::ExampleParams,
+            /// Other names it is found by ([`Self::with_aliases`]).
+            pub aliases: &'static [&'static str],
             build: fn(
                 &mut dyn $crate::plugin::erased_serde::Deserializer<'_>,
             ) -> ::std::result::Result<Box<dyn $object>, $crate::ParamError>,
@@ -106,7 +110,13 @@ macro_rules! plugin_kind {
                 doc: &'static str,
                 example_params: &'static str,
             ) -> Self {
-                $plugin { name, doc, example: $crate::plugin::ExampleParams::Text(example_params), build: Self::build_as::<T> }
+                $plugin {
+                    name,
+                    doc,
+                    example: $crate::plugin::ExampleParams::Text(example_params),
+                    aliases: &[],
+                    build: Self::build_as::<T>,
+                }
             }
 
             /// A registration whose example is `T::Params::default()`.
@@ -119,8 +129,14 @@ macro_rules! plugin_kind {
                     name,
                     doc,
                     example: $crate::plugin::ExampleParams::Defaults(|| Box::new(T::Params::default())),
+                    aliases: &[],
                     build: Self::build_as::<T>,
                 }
+            }
+
+            /// The same registration, also found by `aliases` (a renamed plugin's old name).
+            pub const fn with_aliases(self, aliases: &'static [&'static str]) -> Self {
+                $plugin { aliases, ..self }
             }
 
             fn build_as<T: $crate::plugin::FromParams + $object + 'static>(
@@ -145,6 +161,9 @@ macro_rules! plugin_kind {
             const KIND: &'static str = $kind;
             fn name(&self) -> &'static str {
                 self.name
+            }
+            fn aliases(&self) -> &'static [&'static str] {
+                self.aliases
             }
             fn doc(&self) -> &'static str {
                 self.doc

@@ -1,5 +1,5 @@
 //! The IK benchmark (`oxotica bench ik`): pose IK on random reachable targets for the LWR with
-//! LevenbergMarquardt, and with ClarabelSqp carrying K AvoidLookAtSphere rows (points placed so
+//! LevenbergMarquardt, and with Sqp carrying K AvoidLookAtSphere rows (points placed so
 //! that most are inactive; K = 0 is the plain pose problem), all rows or screened.
 
 use std::path::Path;
@@ -31,7 +31,7 @@ pub struct IkBenchSettings {
     pub sqp_restarts: usize,
     /// ... within this budget per solve, seconds.
     pub sqp_budget: f64,
-    /// Further ClarabelSqp settings for every SQP run (`qp_solver: clarabel`, `hessian: ...`).
+    /// Further Sqp settings for every SQP run (`qp_solver: clarabel`, `hessian: ...`).
     pub sqp_settings: Vec<(String, serde_yaml_ng::Value)>,
 }
 
@@ -199,7 +199,7 @@ pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
                     format!("--rows {rows} (AvoidLookAtSphere rows on lwr_grasp_frame)"),
                 ),
             );
-            config.solver.kind = "ClarabelSqp".into();
+            config.solver.kind = "Sqp".into();
             let mut params = serde_yaml_ng::Mapping::new();
             params.insert("restarts".into(), args.sqp_restarts.into());
             params.insert("time_budget".into(), args.sqp_budget.into());

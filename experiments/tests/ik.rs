@@ -14,7 +14,7 @@ fn both_solvers_reach_random_reachable_pose_targets() {
     let file = repo("configs/problems/lwr_reach.yaml");
     let base = Config::from_file(&file).unwrap();
     let goals = oxotica_experiments::ik::targets(&base, &file, 30, 17).unwrap();
-    for (solver, required) in [("LevenbergMarquardt", 0.95), ("ClarabelSqp", 0.9)] {
+    for (solver, required) in [("LevenbergMarquardt", 0.95), ("Sqp", 0.9)] {
         // The config's own LM settings (restarts) for LM; the SQP at its defaults.
         let config = base.clone().with_solver(solver);
         let run = oxotica_experiments::ik::run(&config, &file, &goals, 0, None).unwrap();
@@ -23,7 +23,7 @@ fn both_solvers_reach_random_reachable_pose_targets() {
 }
 
 /// The bundled collision reach (EffPos + EffAxisAlign against a post and a ball, 12
-/// CollisionDistance rows) with one ClarabelSqp setting changed: the result and its iterations.
+/// CollisionDistance rows) with one Sqp setting changed: the result and its iterations.
 fn collision_reach(key: &str, value: serde_yaml_ng::Value) -> oxotica_solvers::SolveResult {
     let file = repo("configs/problems/lwr_collision_reach.yaml");
     let mut config = Config::from_file(&file).unwrap();

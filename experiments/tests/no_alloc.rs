@@ -75,18 +75,16 @@ fn solve_allocations(
     (allocations() - before, result.iterations)
 }
 
-/// Neither solver's iterations allocate: LevenbergMarquardt, and ClarabelSqp with its dense QP
+/// Neither solver's iterations allocate: LevenbergMarquardt, and Sqp with its dense QP
 /// solver (the default at this size), second-order correction included, with and without
 /// constraint rows. (With `qp_solver: clarabel`, Clarabel's `solve` makes a few small
 /// allocations per QP: that path is not held to this.)
 #[test]
 fn solver_iterations_allocate_nothing() {
     let far = vec![1.0, -0.5, 1.0, 1.0, -1.0, -0.5, 1.0];
-    for (solver, file) in [
-        ("LevenbergMarquardt", "lwr_reach.yaml"),
-        ("ClarabelSqp", "lwr_reach.yaml"),
-        ("ClarabelSqp", "lwr_collision_reach.yaml"),
-    ] {
+    for (solver, file) in
+        [("LevenbergMarquardt", "lwr_reach.yaml"), ("Sqp", "lwr_reach.yaml"), ("Sqp", "lwr_collision_reach.yaml")]
+    {
         let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems").join(file);
         let parsed = oxotica_problems::Config::from_file(&config).unwrap().with_solver(solver);
         let mut composed =
@@ -140,7 +138,7 @@ fn trajectory_iterations_allocate_nothing() {
     for (solver, file) in [
         ("LevenbergMarquardt", "lwr_smooth_motion.yaml"),
         ("AugmentedLagrangian", "spray_stroke_trajectory.yaml"),
-        ("ClarabelSqp", "lwr_posts_trajectory.yaml"),
+        ("Sqp", "lwr_posts_trajectory.yaml"),
     ] {
         let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems").join(file);
         let parsed = oxotica_problems::Config::from_file(&config).unwrap().with_solver(solver);

@@ -18,7 +18,7 @@
 //!     - {map: EffFrame, name: reach, rho: 1.0, goal: {position: [..], quaternion: [..]}, params: {frame: lwr_grasp_frame}}
 //!   equality: []
 //!   inequality: []
-//! solver: {type: ClarabelSqp, params: {max_iterations: 50}}
+//! solver: {type: Sqp, params: {max_iterations: 50}}
 //! ```
 
 use std::collections::BTreeMap;

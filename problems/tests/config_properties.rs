@@ -122,7 +122,7 @@ fn config(tasks: &[(usize, usize, Vec<Mutation>)], solver: usize, solver_mutatio
     let solvers = SolverPlugin::all();
     let constrained = !(blocks[1].is_empty() && blocks[2].is_empty());
     let solver = if constrained && solver.is_multiple_of(2) {
-        SolverPlugin::find("ClarabelSqp").expect("registered")
+        SolverPlugin::find("Sqp").expect("registered")
     } else {
         solvers[solver % solvers.len()]
     };

@@ -32,7 +32,7 @@ fn chain_config(joints: usize, extra: &str) -> (PathBuf, Config) {
         "robot: {{urdf: chain.urdf}}\nproblem:\n  type: {}\n  cost:\n    - {{map: EffPos, name: reach, goal: [0.1, 0.1, {}], params: {{frame: l{joints}}}}}\n{extra}solver: {{type: {}}}\n",
         if extra.is_empty() { "BoundedEndPose" } else { "EndPose" },
         0.008 * joints as f64,
-        if extra.is_empty() { "LevenbergMarquardt" } else { "ClarabelSqp" },
+        if extra.is_empty() { "LevenbergMarquardt" } else { "Sqp" },
     );
     let config = Config::from_str(&text, &file).unwrap();
     (file, config)

@@ -23,7 +23,7 @@ const TOY_ARM: &str = "robot:\n  urdf: package://toy_arm_description/urdf/toy_ar
 
 fn toy_problem(robot_extra: &str, inequality: &str) -> String {
     format!(
-        "{TOY_ARM}{robot_extra}  start: [0.0, 0.5, 0.5, 0.5]\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, name: reach, goal: [0.3, 0.0, 0.5], params: {{frame: tool}}}}\n  inequality:\n{inequality}solver:\n  type: ClarabelSqp\n"
+        "{TOY_ARM}{robot_extra}  start: [0.0, 0.5, 0.5, 0.5]\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, name: reach, goal: [0.3, 0.0, 0.5], params: {{frame: tool}}}}\n  inequality:\n{inequality}solver:\n  type: Sqp\n"
     )
 }
 

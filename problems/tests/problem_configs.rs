@@ -70,7 +70,7 @@ fn unknown_map_lists_the_registered_ones() {
 fn unknown_solver_lists_the_registered_ones() {
     let e = error(&format!("{ROBOT}problem:\n{REACH}solver:\n  type: Ipopt\n"));
     assert_eq!(e.path, "solver.type");
-    assert!(e.message.contains("LevenbergMarquardt") && e.message.contains("ClarabelSqp"), "{e}");
+    assert!(e.message.contains("LevenbergMarquardt") && e.message.contains("Sqp"), "{e}");
 }
 
 #[test]
@@ -143,7 +143,7 @@ fn a_solver_that_cannot_take_the_problem_names_the_one_that_can() {
         "  type: EndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_flange}}\n  inequality:\n    - {map: JointLimit}\n",
     ));
     assert_eq!(e.path, "solver.type");
-    assert!(e.message.contains("ClarabelSqp"), "{e}");
+    assert!(e.message.contains("Sqp"), "{e}");
 }
 
 #[test]
@@ -224,7 +224,7 @@ fn every_bundled_config_solves() {
 
 #[test]
 fn swapping_the_solver_type_is_the_only_change() {
-    for solver in ["LevenbergMarquardt", "ClarabelSqp"] {
+    for solver in ["LevenbergMarquardt", "Sqp"] {
         let file = repo("configs/problems/lwr_reach.yaml");
         let mut composed = compose(Config::from_file(&file).unwrap().with_solver(solver), &file)
             .and_then(oxotica_problems::Composed::end_pose)
@@ -264,7 +264,7 @@ fn levenberg_marquardt_respects_joint_bounds() {
 fn sqp_keeps_an_active_inequality() {
     // Reach for a point 10 cm below a plane the grasp frame must stay above.
     let (result, mut composed) = solve_text(&format!(
-        "{ROBOT}  start: [0, 0.3, 0, -1.2, 0, 0.6, 0]\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [-0.5, 0.0, 0.5], params: {{frame: lwr_grasp_frame}}}}\n  inequality:\n    - {{map: PointToPlane, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.6], normal: [0, 0, -1]}}}}\nsolver:\n  type: ClarabelSqp\n"
+        "{ROBOT}  start: [0, 0.3, 0, -1.2, 0, 0.6, 0]\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [-0.5, 0.0, 0.5], params: {{frame: lwr_grasp_frame}}}}\n  inequality:\n    - {{map: PointToPlane, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.6], normal: [0, 0, -1]}}}}\nsolver:\n  type: Sqp\n"
     ));
     assert_eq!(result.status, Status::Converged, "{result:?}");
     composed.problem.evaluate(&result.x, false).unwrap();
@@ -280,7 +280,7 @@ fn an_unreachable_target_is_reported_not_hidden() {
     // The arm stretches towards the target: a least-squares minimum, well short of it.
     assert!(result.cost > 1.0, "{result:?}");
     assert!(matches!(result.status, Status::Converged | Status::IterationLimit), "{result:?}");
-    let (sqp, _) = solve_text(&format!("{ROBOT}problem:\n{text}solver:\n  type: ClarabelSqp\n"));
+    let (sqp, _) = solve_text(&format!("{ROBOT}problem:\n{text}solver:\n  type: Sqp\n"));
     assert!(sqp.cost > 1.0 && sqp.status != Status::NumericalFailure, "{sqp:?}");
 }
 
@@ -288,7 +288,7 @@ fn an_unreachable_target_is_reported_not_hidden() {
 fn an_infeasible_constraint_set_ends_infeasible() {
     // The grasp frame above z = 0.8 and below z = 0.5 at once.
     let (result, _) = solve_text(&format!(
-        "{ROBOT}problem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [0.4, 0.0, 0.6], params: {{frame: lwr_grasp_frame}}}}\n  inequality:\n    - {{map: PointToPlane, name: above, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.8], normal: [0, 0, -1]}}}}\n    - {{map: PointToPlane, name: below, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.5], normal: [0, 0, 1]}}}}\nsolver:\n  type: ClarabelSqp\n"
+        "{ROBOT}problem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [0.4, 0.0, 0.6], params: {{frame: lwr_grasp_frame}}}}\n  inequality:\n    - {{map: PointToPlane, name: above, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.8], normal: [0, 0, -1]}}}}\n    - {{map: PointToPlane, name: below, params: {{frame: lwr_grasp_frame, point: [0, 0, 0.5], normal: [0, 0, 1]}}}}\nsolver:\n  type: Sqp\n"
     ));
     assert_eq!(result.status, Status::Infeasible, "{result:?}");
     assert!(result.max_violation > 0.1);
@@ -298,7 +298,7 @@ fn an_infeasible_constraint_set_ends_infeasible() {
 fn sqp_relaxed_start_skips_the_qps_when_the_cost_optimum_is_feasible_and_not_otherwise() {
     let problem = |relaxed: bool, plane_z: f64| {
         format!(
-            "{ROBOT}  start: [0, 0.3, 0, -1.2, 0, 0.6, 0]\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [-0.5, 0.0, 0.5], params: {{frame: lwr_grasp_frame}}}}\n  inequality:\n    - {{map: PointToPlane, params: {{frame: lwr_grasp_frame, point: [0, 0, {plane_z}], normal: [0, 0, -1]}}}}\nsolver:\n  type: ClarabelSqp\n  params: {{relaxed_start: {relaxed}}}\n"
+            "{ROBOT}  start: [0, 0.3, 0, -1.2, 0, 0.6, 0]\nproblem:\n  type: EndPose\n  cost:\n    - {{map: EffPos, goal: [-0.5, 0.0, 0.5], params: {{frame: lwr_grasp_frame}}}}\n  inequality:\n    - {{map: PointToPlane, params: {{frame: lwr_grasp_frame, point: [0, 0, {plane_z}], normal: [0, 0, -1]}}}}\nsolver:\n  type: Sqp\n  params: {{relaxed_start: {relaxed}}}\n"
         )
     };
     // Plane below the goal: inactive, the cost's own optimum is the answer.

@@ -54,9 +54,9 @@ fn a_linear_trajectory_matches_its_closed_form_with_every_solver() {
     // QDLDL and with its faer KKT solver.
     for solver in [
         "LevenbergMarquardt",
-        "ClarabelSqp",
-        "ClarabelSqp\n  params: {qp_solver: clarabel}",
-        "ClarabelSqp\n  params: {qp_solver: clarabel, qp_linear_solver: faer}",
+        "Sqp",
+        "Sqp\n  params: {qp_solver: clarabel}",
+        "Sqp\n  params: {qp_solver: clarabel, qp_linear_solver: faer}",
         "AugmentedLagrangian",
     ] {
         let mut composed = trajectory(&config(&problem, solver)).unwrap();
@@ -95,7 +95,7 @@ const EVERY_ROW: &str = "  type: ConstrainedTimeIndexed
 #[test]
 fn the_sparse_jacobian_matches_central_differences() {
     let text = format!(
-        "{ROBOT}scene:\n  - {{name: ball, shape: {{sphere: {{radius: 0.1}}}}, pose: {{position: [0.5, 0.3, 0.6]}}}}\nproblem:\n{EVERY_ROW}solver:\n  type: ClarabelSqp\n"
+        "{ROBOT}scene:\n  - {{name: ball, shape: {{sphere: {{radius: 0.1}}}}, pose: {{position: [0.5, 0.3, 0.6]}}}}\nproblem:\n{EVERY_ROW}solver:\n  type: Sqp\n"
     );
     let mut composed = trajectory(&text).unwrap();
     let problem = &mut composed.problem;
@@ -303,7 +303,7 @@ fn bad_trajectory_configs_name_their_key() {
     };
     let e = error(&config(
         "  type: ConstrainedTimeIndexed\n  steps: 5\n  inequality:\n    - {map: JointLimit, schedule: [{final: true, rho: 2}]}\n",
-        "ClarabelSqp",
+        "Sqp",
     ));
     assert_eq!(e.path, "problem.inequality[0].schedule[0].rho", "{e}");
     let e = end_pose(&config(&format!("  type: BoundedEndPose\n  steps: 5\n{task}}}\n"), "LevenbergMarquardt"));
@@ -318,7 +318,7 @@ fn bad_trajectory_configs_name_their_key() {
     assert_eq!(e.path, "problem.type", "{e}");
     // The SQP's dense-only settings on a sparse problem.
     let e = error(&format!(
-        "{ROBOT}problem:\n  type: TimeIndexed\n  steps: 5\n{task}}}\nsolver:\n  type: ClarabelSqp\n  params: {{qp_solver: dense}}\n"
+        "{ROBOT}problem:\n  type: TimeIndexed\n  steps: 5\n{task}}}\nsolver:\n  type: Sqp\n  params: {{qp_solver: dense}}\n"
     ));
     assert_eq!(e.path, "solver.type", "{e}");
     assert!(e.message.contains("qp_solver"), "{e}");

@@ -471,7 +471,7 @@ pub struct SolveResult {
     /// `Converged`, `IterationLimit`, `TimeLimit`, `Infeasible` or `NumericalFailure`.
     status: String,
     iterations: usize,
-    /// The QP solver's own iterations (ClarabelSqp: active-set changes of its dense QP solver,
+    /// The QP solver's own iterations (Sqp: active-set changes of its dense QP solver,
     /// or Clarabel's interior-point iterations); 0 for LevenbergMarquardt.
     qp_iterations: usize,
     /// `sum_i rho_i ||phi_i||^2` at `x`.

@@ -108,7 +108,7 @@ def test_solve_many_equals_one_by_one_solves(root, lwr_urdf):
 
 def test_a_solver_swap_and_constrained_problems(root):
     problem = oxotica.Problem.from_yaml(str(root / "configs/problems/lwr_reach.yaml"))
-    assert problem.solve(solver="ClarabelSqp").success
+    assert problem.solve(solver="Sqp").success
     with pytest.raises(ValueError, match="unknown solver 'Newton'"):
         problem.solve(solver="Newton")
     constrained = oxotica.Problem.from_yaml(str(root / "configs/problems/lwr_collision_reach.yaml"))

@@ -8,7 +8,7 @@ import pytest
 
 def test_plugins_list_every_kind():
     names = {(p["kind"], p["name"]) for p in oxotica.plugins()}
-    assert ("task_map", "EffPos") in names and ("solver", "ClarabelSqp") in names and ("input_shaper", "Modulation") in names
+    assert ("task_map", "EffPos") in names and ("solver", "Sqp") in names and ("input_shaper", "Modulation") in names
     maps = oxotica.plugins("task_map")
     assert len(maps) == 15 and all(p["doc"] for p in maps)
     assert "frame: lwr_grasp_frame" in next(p for p in maps if p["name"] == "EffPos")["example_params"]

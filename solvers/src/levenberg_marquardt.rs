@@ -1,7 +1,7 @@
 //! LevenbergMarquardt: our bounded Levenberg–Marquardt on the stacked weighted residual.
 //!
 //! Minimises `F(x) = 1/2 |r(x)|^2` over `lower <= x <= upper` (unconstrained and
-//! bound-constrained problems; equality and inequality rows belong to ClarabelSqp).
+//! bound-constrained problems; equality and inequality rows belong to Sqp).
 //! Each iteration, with `g = J^T r` and `H = J^T J`:
 //! * active set: a variable on a bound whose gradient pushes it outwards is held fixed;
 //! * step: `(H + lambda I) d = -g` on the free variables (Cholesky: dense, or sparse, set up
@@ -134,6 +134,9 @@ impl Buffers {
 impl FromParams for LevenbergMarquardt {
     type Params = LevenbergMarquardtSettings;
     fn from_params(settings: LevenbergMarquardtSettings) -> Result<Self, ParamError> {
+        if settings.max_iterations == 0 {
+            return Err(ParamError::at("max_iterations", "must be at least 1"));
+        }
         non_negative("gradient_tolerance", settings.gradient_tolerance)?;
         non_negative("step_tolerance", settings.step_tolerance)?;
         non_negative("relative_decrease_tolerance", settings.relative_decrease_tolerance)?;
@@ -183,7 +186,7 @@ impl Solver for LevenbergMarquardt {
             };
             return Err(Unsupported {
                 solver: "LevenbergMarquardt",
-                why: format!("it has {kinds}; use ClarabelSqp for constrained problems"),
+                why: format!("it has {kinds}; use Sqp for constrained problems"),
             });
         }
         Ok(())

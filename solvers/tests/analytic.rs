@@ -5,7 +5,7 @@
 use nalgebra::DMatrix;
 use oxotica_solvers::curvature::HessianChoice;
 use oxotica_solvers::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
-use oxotica_solvers::sqp::{ClarabelSqp, ClarabelSqpSettings, QpSolverChoice};
+use oxotica_solvers::sqp::{QpSolverChoice, Sqp, SqpSettings};
 use oxotica_solvers::{DenseJacobians, EvaluationError, Jacobians, Problem, Solver, Status};
 
 /// The rows of one evaluation, filled by the problem's function.
@@ -114,19 +114,19 @@ fn lm(settings: LevenbergMarquardtSettings) -> LevenbergMarquardt {
     LevenbergMarquardt::new(settings)
 }
 
-fn sqp(settings: ClarabelSqpSettings) -> ClarabelSqp {
-    ClarabelSqp::new(settings)
+fn sqp(settings: SqpSettings) -> Sqp {
+    Sqp::new(settings)
 }
 
 /// The SQP's pieces in every combination the analytic problems can tell apart: each QP
 /// solver, with and without the second-order correction, and the damped BFGS curvature.
-fn sqp_variants(base: ClarabelSqpSettings) -> Vec<(String, ClarabelSqpSettings)> {
+fn sqp_variants(base: SqpSettings) -> Vec<(String, SqpSettings)> {
     let mut out = Vec::new();
     for qp_solver in [QpSolverChoice::Dense, QpSolverChoice::Clarabel] {
         for second_order_correction in [true, false] {
             for hessian in [HessianChoice::GaussNewton, HessianChoice::DampedBfgs] {
-                let label = format!("ClarabelSqp({qp_solver:?}, soc {second_order_correction}, {hessian:?})");
-                out.push((label, ClarabelSqpSettings { qp_solver, second_order_correction, hessian, ..base.clone() }));
+                let label = format!("Sqp({qp_solver:?}, soc {second_order_correction}, {hessian:?})");
+                out.push((label, SqpSettings { qp_solver, second_order_correction, hessian, ..base.clone() }));
             }
         }
     }
@@ -139,7 +139,7 @@ fn both() -> Vec<(String, Box<dyn Solver>)> {
         "LevenbergMarquardt".into(),
         Box::new(lm(LevenbergMarquardtSettings { max_iterations: 500, ..Default::default() })),
     )];
-    for (label, settings) in sqp_variants(ClarabelSqpSettings { max_iterations: 500, ..Default::default() }) {
+    for (label, settings) in sqp_variants(SqpSettings { max_iterations: 500, ..Default::default() }) {
         out.push((label, Box::new(sqp(settings))));
     }
     out
@@ -210,7 +210,7 @@ fn constraint_curvature_turns_the_overshoot_along_a_circle_into_convergence() {
     let start = [(2.5f64).cos(), (2.5f64).sin()];
     for qp_solver in [QpSolverChoice::Dense, QpSolverChoice::Clarabel] {
         let solve = |hessian| {
-            let settings = ClarabelSqpSettings { qp_solver, hessian, max_iterations: 200, ..Default::default() };
+            let settings = SqpSettings { qp_solver, hessian, max_iterations: 200, ..Default::default() };
             sqp(settings).solve(&mut circle(), &start)
         };
         let (curved, plain) = (solve(HessianChoice::DampedBfgs), solve(HessianChoice::GaussNewton));
@@ -276,8 +276,7 @@ fn budgets_that_run_out_say_so() {
     let instant = LevenbergMarquardtSettings { time_budget: Some(1e-12), ..Default::default() };
     let late = lm(instant).solve(&mut rosenbrock(), &[-1.2, 1.0]);
     assert_eq!(late.status, Status::TimeLimit, "{late:?}");
-    let sqp_few =
-        sqp(ClarabelSqpSettings { max_iterations: 1, ..Default::default() }).solve(&mut rosenbrock(), &[-1.2, 1.0]);
+    let sqp_few = sqp(SqpSettings { max_iterations: 1, ..Default::default() }).solve(&mut rosenbrock(), &[-1.2, 1.0]);
     assert_eq!(sqp_few.status, Status::IterationLimit, "{sqp_few:?}");
 }
 
@@ -300,7 +299,7 @@ fn a_start_that_cannot_be_evaluated_is_kept_and_explained() {
 fn levenberg_marquardt_refuses_constraint_rows_and_names_the_solver_that_takes_them() {
     let problem = Analytic::new(1, (1, 1, 0), |_, _| true);
     let refusal = lm(Default::default()).supports(&problem).unwrap_err().to_string();
-    assert!(refusal.contains("equality") && refusal.contains("ClarabelSqp"), "{refusal}");
+    assert!(refusal.contains("equality") && refusal.contains("Sqp"), "{refusal}");
     assert!(sqp(Default::default()).supports(&problem).is_ok());
 }
 
@@ -308,7 +307,7 @@ fn levenberg_marquardt_refuses_constraint_rows_and_names_the_solver_that_takes_t
 fn a_budget_beyond_the_clock_is_no_budget() {
     let huge = LevenbergMarquardtSettings { time_budget: Some(1e30), ..Default::default() };
     assert_eq!(lm(huge).solve(&mut rosenbrock(), &[-1.2, 1.0]).status, Status::Converged);
-    let huge = ClarabelSqpSettings { time_budget: Some(1e300), max_iterations: 500, ..Default::default() };
+    let huge = SqpSettings { time_budget: Some(1e300), max_iterations: 500, ..Default::default() };
     assert_eq!(sqp(huge).solve(&mut rosenbrock(), &[-1.2, 1.0]).status, Status::Converged);
 }
 
@@ -350,4 +349,21 @@ fn levenberg_marquardt_judges_steps_after_a_rejection_by_the_model_at_x() {
     assert_eq!(result.status, Status::Converged, "{}", result.reason);
     assert_near(&result.x, &[3.0], 1e-6, "atan");
     assert!(result.iterations <= 13, "{} iterations", result.iterations);
+}
+
+#[test]
+fn sqp_settings_out_of_range_are_refused_naming_the_key() {
+    use oxotica_core::FromParams;
+
+    let refused = |settings: SqpSettings| Sqp::from_params(settings).err().expect("refused").path;
+    let d = SqpSettings::default;
+    assert_eq!(refused(SqpSettings { max_iterations: 0, ..d() }), "max_iterations");
+    assert_eq!(refused(SqpSettings { qp_max_iterations: 0, ..d() }), "qp_max_iterations");
+    assert_eq!(refused(SqpSettings { step_tolerance: f64::NAN, ..d() }), "step_tolerance");
+    assert_eq!(refused(SqpSettings { feasibility_tolerance: -1.0, ..d() }), "feasibility_tolerance");
+    assert_eq!(refused(SqpSettings { cost_tolerance: f64::NAN, ..d() }), "cost_tolerance");
+    assert_eq!(refused(SqpSettings { relative_decrease_tolerance: -1e-3, ..d() }), "relative_decrease_tolerance");
+    assert_eq!(refused(SqpSettings { restart_above: f64::NAN, ..d() }), "restart_above");
+    assert_eq!(refused(SqpSettings { max_trust_radius: 0.1, initial_trust_radius: 0.5, ..d() }), "max_trust_radius");
+    assert!(Sqp::from_params(d()).is_ok());
 }

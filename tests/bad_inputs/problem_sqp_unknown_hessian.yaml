@@ -10,7 +10,7 @@ problem:
       goal: {position: [-0.73776, -0.165355, 0.345612], quaternion: [-0.178646, -0.943193, 0.088332, 0.265839]}
       params: {frame: lwr_grasp_frame}
 solver:
-  type: ClarabelSqp
+  type: Sqp
   params:
     max_iterations: 100
     hessian: newton

@@ -9,4 +9,4 @@ problem:
     - {map: JointPose, name: posture, params: {nominal: [0, 0, 0, 0, 0, 0, 0]}}
   inequality:
     - {map: CollisionDistance, name: clearance, params: {links: [lwr_gripper], margin: 0.05, cutoff: 0.03}}
-solver: {type: ClarabelSqp, params: {relaxed_start: true, relaxed_tolerance: 1e-4}}
+solver: {type: Sqp, params: {relaxed_start: true, relaxed_tolerance: 1e-4}}

@@ -6,4 +6,4 @@ problem:
   velocity_limits: 1.0
   cost:
     - {map: JointPose, name: posture, params: {nominal: [0, 0, 0, 0, 0, 0, 0]}}
-solver: {type: ClarabelSqp, params: {relaxed_start: true, relaxed_tolerance: -1e-4}}
+solver: {type: Sqp, params: {relaxed_start: true, relaxed_tolerance: -1e-4}}

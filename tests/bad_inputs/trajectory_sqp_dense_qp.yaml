@@ -6,4 +6,4 @@ problem:
   velocity_limits: 1.0
   cost:
     - {map: JointPose, name: posture, params: {nominal: [0, 0, 0, 0, 0, 0, 0]}}
-solver: {type: ClarabelSqp, params: {qp_solver: dense}}
+solver: {type: Sqp, params: {qp_solver: dense}}

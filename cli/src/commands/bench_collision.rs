@@ -90,7 +90,7 @@ pub fn collision(args: &CollisionBenchArgs) -> Result<CollisionBenchReport> {
     let mut report = Vec::new();
     for (case, robot, scene, task) in cases {
         let text = format!(
-            "{robot}{scene}problem:\n  type: EndPose\n  cost:\n    - {{map: JointPose, params: {{nominal: [0, 0, 0, 0, 0, 0, 0]}}}}\n  inequality:\n{task}solver:\n  type: ClarabelSqp\n"
+            "{robot}{scene}problem:\n  type: EndPose\n  cost:\n    - {{map: JointPose, params: {{nominal: [0, 0, 0, 0, 0, 0, 0]}}}}\n  inequality:\n{task}solver:\n  type: Sqp\n"
         );
         let mut problem = oxotica::problems::compose(Config::from_str(&text, &file)?, &file)
             .and_then(oxotica::problems::Composed::end_pose)?

@@ -21,19 +21,19 @@ pub struct IkBenchArgs {
     /// ... within this budget per solve, seconds.
     #[arg(long, default_value_t = 0.05, value_parser = crate::commands::seconds)]
     pub sqp_budget: f64,
-    /// A further ClarabelSqp setting for every SQP run, `KEY=VALUE` (repeatable), e.g.
+    /// A further Sqp setting for every SQP run, `KEY=VALUE` (repeatable), e.g.
     /// `--sqp-set qp_solver=clarabel --sqp-set hessian=constraints`.
     #[arg(long = "sqp-set", value_parser = sqp_setting)]
     pub sqp_settings: Vec<(String, serde_yaml_ng::Value)>,
 }
 
-/// `KEY=VALUE` with the value read as YAML, checked against ClarabelSqp's settings.
+/// `KEY=VALUE` with the value read as YAML, checked against Sqp's settings.
 fn sqp_setting(text: &str) -> Result<(String, serde_yaml_ng::Value), String> {
     let (key, value) = text.split_once('=').ok_or_else(|| format!("'{text}': expected KEY=VALUE"))?;
     let value: serde_yaml_ng::Value = serde_yaml_ng::from_str(value).map_err(|e| format!("'{text}': {e}"))?;
     let mut probe = serde_yaml_ng::Mapping::new();
     probe.insert(key.into(), value.clone());
-    serde_yaml_ng::from_value::<oxotica::solvers::sqp::ClarabelSqpSettings>(probe.into())
+    serde_yaml_ng::from_value::<oxotica::solvers::sqp::SqpSettings>(probe.into())
         .map_err(|e| format!("'{text}': {e}"))?;
     Ok((key.to_string(), value))
 }

@@ -1,5 +1,5 @@
 //! `oxotica bench trajectory`: time-indexed solves over T = 25 .. 200 steps, with the config's
-//! constraints (collision inequalities, velocity limits) by ClarabelSqp (Clarabel's QDLDL and
+//! constraints (collision inequalities, velocity limits) by Sqp (Clarabel's QDLDL and
 //! its faer KKT solver) and by AugmentedLagrangian, and without them (the same costs,
 //! BoundedTimeIndexed: LevenbergMarquardt), and how the time grows with T (the slope of log
 //! time against log T, least squares).
@@ -46,7 +46,7 @@ pub struct TrajectoryBenchArgs {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Variant {
-    /// The config's constraints, ClarabelSqp with our sparse interior-point QPs.
+    /// The config's constraints, Sqp with our sparse interior-point QPs.
     SqpInteriorPoint,
     /// ... with Clarabel's QPs, its default KKT solver (QDLDL).
     SqpQdldl,
@@ -81,7 +81,7 @@ impl Variant {
     fn apply(self, mut config: Config) -> Config {
         match self {
             Variant::SqpInteriorPoint | Variant::SqpQdldl | Variant::SqpFaer => {
-                config = config.with_solver("ClarabelSqp");
+                config = config.with_solver("Sqp");
                 let mut params = match config.solver.params.clone() {
                     serde_yaml_ng::Value::Mapping(m) => m,
                     _ => serde_yaml_ng::Mapping::new(),

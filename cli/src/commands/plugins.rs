@@ -16,13 +16,17 @@ pub struct PluginInfo {
     pub kind: &'static str,
     pub name: &'static str,
     pub doc: &'static str,
+    /// Other names configs may give it (a renamed plugin's old name).
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub aliases: &'static [&'static str],
     /// YAML text of a parameter block that builds it on the bundled LWR (a solver's: its
     /// defaults).
     pub example_params: String,
 }
 
 fn info<P: Plugin>(kind: &'static str, plugin: &P) -> PluginInfo {
-    PluginInfo { kind, name: plugin.name(), doc: plugin.doc(), example_params: example_text(plugin) }
+    let (name, doc, aliases) = (plugin.name(), plugin.doc(), plugin.aliases());
+    PluginInfo { kind, name, doc, aliases, example_params: example_text(plugin) }
 }
 
 pub fn list() -> Vec<PluginInfo> {
@@ -35,7 +39,11 @@ pub fn list() -> Vec<PluginInfo> {
 pub fn text(plugins: &[PluginInfo]) -> String {
     let mut out = String::new();
     for p in plugins {
-        out += &format!("{} ({})\n    {}\n    example params:\n", p.name, p.kind, p.doc);
+        out += &format!("{} ({})\n    {}\n", p.name, p.kind, p.doc);
+        if !p.aliases.is_empty() {
+            out += &format!("    also named: {}\n", p.aliases.join(", "));
+        }
+        out += "    example params:\n";
         for line in p.example_params.lines() {
             out += &format!("      {line}\n");
         }

@@ -22,5 +22,5 @@ problem:
         objects: [post, ball]
         margin: 0.03
 solver:
-  type: ClarabelSqp
+  type: Sqp
   params: {max_iterations: 200, relative_decrease_tolerance: 1.0e-8}

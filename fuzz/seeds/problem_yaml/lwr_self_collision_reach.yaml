@@ -14,5 +14,5 @@ problem:
   inequality:
     - {map: SelfCollision, name: self, params: {margin: 0.01}}
 solver:
-  type: ClarabelSqp
+  type: Sqp
   params: {max_iterations: 200, relative_decrease_tolerance: 1.0e-8}

@@ -23,5 +23,5 @@ problem:
   inequality:
     - {map: GazeAt, name: cone, goal: [1.0, -0.38, 0.43], params: {frame: lwr_spray_nozzle, half_angle: 0.35}}
 solver:
-  type: ClarabelSqp
+  type: Sqp
   params: {max_iterations: 30}
