@@ -4,6 +4,7 @@
 
 use std::process::ExitCode;
 
+mod bundled;
 mod commands;
 #[cfg(feature = "gamepad")]
 mod gamepad;

@@ -355,3 +355,24 @@ fn solve_writes_a_trajectory_csv_and_its_run_file() {
     assert_eq!(run["runs"][0]["cycles"].as_array().unwrap().len(), 51, "a cycle per step, the start included");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_bundled_configs_are_found_from_any_folder() {
+    // Outside the repository the default and `configs/...` names are the embedded files; a
+    // user's relative path stays relative to their folder.
+    let elsewhere = std::env::temp_dir().join(format!("oxotica-elsewhere-{}", std::process::id()));
+    std::fs::create_dir_all(&elsewhere).unwrap();
+    let run = |args: &[&str]| {
+        let mut command = Command::new(env!("CARGO_BIN_EXE_oxotica"));
+        command.current_dir(&elsewhere).env("XDG_CACHE_HOME", elsewhere.join("cache")).args(args);
+        command.output().expect("the binary runs")
+    };
+    let out = run(&["check", "configs/problems/lwr_posts_trajectory.yaml"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains(": ok"));
+    std::fs::write(elsewhere.join("mine.yaml"), "robot: {urdf: nowhere.urdf}\n").unwrap();
+    let out = run(&["check", "mine.yaml"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && stderr.contains("mine.yaml"), "{stderr}");
+    std::fs::remove_dir_all(&elsewhere).unwrap();
+}

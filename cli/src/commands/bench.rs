@@ -118,7 +118,7 @@ pub fn kinematics(args: &KinematicsBenchArgs) -> Result<KinematicsBenchReport> {
 #[derive(Debug, clap::Args)]
 pub struct TaskMapsBenchArgs {
     /// The spraying problem.
-    #[arg(long, default_value = "configs/problems/spray_tracking.yaml")]
+    #[arg(long, default_value = "configs/problems/spray_tracking.yaml", value_parser = crate::bundled::parse)]
     pub config: std::path::PathBuf,
     /// Points in the environment history (AvoidLookAtSphere rows).
     #[arg(long, default_value_t = 469, value_parser = crate::commands::count::<0, 100_000>)]

@@ -69,8 +69,10 @@ fn obstacles() -> String {
 }
 
 pub fn collision(args: &CollisionBenchArgs) -> Result<CollisionBenchReport> {
-    let folder = Path::new("configs/problems");
-    let urdf = Path::new("configs/robots/lwr_meshes_description/urdf/kuka_lwr_meshes.urdf");
+    let urdf = crate::bundled::resolve(Path::new("configs/robots/lwr_meshes_description/urdf/kuka_lwr_meshes.urdf"))?;
+    let urdf = urdf.as_path();
+    let folder = &crate::bundled::resolve(Path::new("configs/problems/lwr_collision_reach.yaml"))?;
+    let folder = folder.parent().expect("a file in a folder");
     let load = || -> Result<f64> {
         let start = Instant::now();
         black_box(Robot::from_urdf_file_with_meshes(urdf, &MeshOptions::default())?);

@@ -5,7 +5,7 @@ use oxotica_experiments::ik::IkBenchSettings;
 #[derive(Debug, clap::Args)]
 pub struct IkBenchArgs {
     /// The pose-reaching config whose `reach` task gets each target.
-    #[arg(long, default_value = "configs/problems/lwr_reach.yaml")]
+    #[arg(long, default_value = "configs/problems/lwr_reach.yaml", value_parser = crate::bundled::parse)]
     pub config: std::path::PathBuf,
     /// Random reachable targets per run.
     #[arg(long, default_value_t = 200, value_parser = crate::commands::count::<1, 100_000>)]

@@ -19,7 +19,7 @@ use oxotica_experiments::stats::median;
 #[derive(Debug, clap::Args)]
 pub struct TrajectoryBenchArgs {
     /// A time-indexed problem (default: the bundled reach between the grasping posts).
-    #[arg(default_value = "configs/problems/lwr_posts_trajectory.yaml")]
+    #[arg(default_value = "configs/problems/lwr_posts_trajectory.yaml", value_parser = crate::bundled::parse)]
     pub config: PathBuf,
     /// Trajectory lengths T to time.
     #[arg(long, value_delimiter = ',', default_values_t = [25, 50, 100, 200])]

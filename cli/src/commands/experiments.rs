@@ -8,7 +8,7 @@ use super::{create_dir, emit, write_file};
 #[derive(clap::Args)]
 pub struct SprayArgs {
     /// Scenario file.
-    #[arg(default_value = "configs/scenarios/spray.yaml")]
+    #[arg(default_value = "configs/scenarios/spray.yaml", value_parser = crate::bundled::parse)]
     pub config: std::path::PathBuf,
     /// Folder for metrics.json and the per-mode cycle logs.
     #[arg(long, default_value = "out/spray")]
@@ -31,7 +31,7 @@ pub struct SprayArgs {
 #[derive(clap::Args)]
 pub struct GraspArgs {
     /// Scenario file.
-    #[arg(default_value = "configs/scenarios/grasp.yaml")]
+    #[arg(default_value = "configs/scenarios/grasp.yaml", value_parser = crate::bundled::parse)]
     pub config: std::path::PathBuf,
     #[arg(long, default_value_t = 5, value_parser = crate::commands::count::<1, 10_000>)]
     pub trials: usize,

@@ -14,7 +14,8 @@ use oxotica_experiments::stats::median;
 
 #[derive(Debug, clap::Args)]
 pub struct SolveArgs {
-    /// Problem configuration (YAML).
+    /// Problem configuration (YAML; `configs/problems/NAME.yaml` is also found bundled).
+    #[arg(value_parser = crate::bundled::parse)]
     pub config: PathBuf,
     /// Use this registered solver instead of the config's (with its default parameters).
     #[arg(long)]
@@ -42,7 +43,8 @@ pub struct SolveArgs {
 
 #[derive(Debug, clap::Args)]
 pub struct CheckArgs {
-    /// Problem configuration (YAML).
+    /// Problem configuration (YAML; `configs/problems/NAME.yaml` is also found bundled).
+    #[arg(value_parser = crate::bundled::parse)]
     pub config: PathBuf,
     /// A folder holding ROS packages for `package://` names (repeatable).
     #[arg(long = "package-path", value_name = "DIR")]

@@ -26,7 +26,7 @@ pub fn view(args: &ViewArgs) -> anyhow::Result<PathBuf> {
 #[derive(clap::Args)]
 pub struct ServeArgs {
     /// Scenario file: spraying (the default) or grasping.
-    #[arg(default_value = "configs/scenarios/spray.yaml")]
+    #[arg(default_value = "configs/scenarios/spray.yaml", value_parser = crate::bundled::parse)]
     pub scenario: PathBuf,
     /// Address to serve on (loopback by default: anyone who reaches the port drives the robot).
     #[arg(long, default_value = "127.0.0.1:8080")]
