@@ -1,5 +1,5 @@
 //! The experiments are deterministic per seed: a run of the bundled scenarios gives exactly the
-//! metrics committed in docs/figures (what `oxotica spray` and `oxotica grasp` wrote there), every
+//! metrics committed in experiments/tests/data (what `oxotica spray` and `oxotica grasp` wrote as metrics.json), every
 //! field but the timings (`*_us`). A change that moves a number must regenerate the figures.
 
 use std::path::{Path, PathBuf};
@@ -42,7 +42,7 @@ fn spraying_gives_the_committed_metrics() {
     let metrics: Vec<_> = runs.iter().map(|r| &r.metrics).collect();
     let mut compared = 0;
     assert_same_metrics(
-        &committed("docs/figures/metrics.json"),
+        &committed("experiments/tests/data/spray_metrics.json"),
         &serde_json::to_value(metrics).unwrap(),
         "",
         &mut compared,
@@ -56,6 +56,6 @@ fn grasping_gives_the_committed_metrics() {
     let (_, trials, summaries) = oxotica_experiments::grasp::run(&repo("configs/scenarios/grasp.yaml"), 5, 1).unwrap();
     let got = serde_json::json!({ "summary": summaries, "trials": trials });
     let mut compared = 0;
-    assert_same_metrics(&committed("docs/figures/grasp/metrics.json"), &got, "", &mut compared);
+    assert_same_metrics(&committed("experiments/tests/data/grasp_metrics.json"), &got, "", &mut compared);
     assert!(compared >= 10 * 8, "{compared} values compared");
 }
