@@ -17,6 +17,10 @@
 //! Parameters are format-neutral: a plugin deserialises its `Params` (serde, with
 //! `deny_unknown_fields`) from any `erased_serde::Deserializer`: a YAML config's value, a
 //! Python dict, JSON. The YAML side lives in `oxotica-problems`' config module.
+//!
+//! One registry per kind holds both the link-time plugins (`inventory`) and the ones registered
+//! at run time (`register_at_run_time`: a task map written in Python), built through the same
+//! deserializer; listing, finding and the finite-difference suite see them alike.
 
 use serde::de::DeserializeOwned;
 
@@ -40,6 +44,38 @@ pub enum ExampleParams {
     Defaults(fn() -> Box<dyn erased_serde::Serialize>),
 }
 
+/// How a plugin is built from its parameter block: a link-time plugin's typed `from_params`,
+/// or a run-time plugin's closure (a Python class called with the block as keyword arguments).
+pub enum Builder<O: ?Sized + 'static> {
+    Typed(fn(&mut dyn erased_serde::Deserializer<'_>) -> Result<Box<O>, ParamError>),
+    RunTime(RunTimeBuilder<O>),
+}
+
+/// A run-time plugin's builder (leaked with its registration: a registry entry lives as long
+/// as the process, and a plugin type without a destructor can be built in `const`).
+pub type RunTimeBuilder<O> =
+    &'static (dyn Fn(&mut dyn erased_serde::Deserializer<'_>) -> Result<Box<O>, ParamError> + Send + Sync);
+
+impl<O: ?Sized + 'static> Builder<O> {
+    pub fn build(&self, params: &mut dyn erased_serde::Deserializer<'_>) -> Result<Box<O>, ParamError> {
+        match self {
+            Builder::Typed(build) => build(params),
+            Builder::RunTime(build) => build(params),
+        }
+    }
+}
+
+/// Checks a run-time plugin's name: letters, digits and `_`, and not a link-time plugin's.
+pub fn check_run_time_name<P: Plugin + inventory::Collect>(name: &str) -> Result<(), String> {
+    if inventory::iter::<P>.into_iter().any(|p| p.name() == name || p.aliases().contains(&name)) {
+        return Err(format!("'{name}' is a built-in {}; give yours another name", P::KIND));
+    }
+    if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+        return Err(format!("'{name}': a {} name is letters, digits and _", P::KIND));
+    }
+    Ok(())
+}
+
 /// What every generated plugin type offers; [`all`] and [`find`] work on any kind.
 pub trait Plugin: Sync + 'static {
     /// What a plugin builds: `dyn TaskMap`, `dyn Solver`, `dyn InputShaper`.
@@ -54,11 +90,17 @@ pub trait Plugin: Sync + 'static {
     fn example(&self) -> ExampleParams;
     /// Builds the plugin from a parameter block in any serde format.
     fn build(&self, params: &mut dyn erased_serde::Deserializer<'_>) -> Result<Box<Self::Object>, ParamError>;
+    /// Whether it was registered at run time (not linked in).
+    fn is_run_time(&self) -> bool;
+    /// The kind's plugins registered at run time, in registration order.
+    fn run_time_plugins() -> Vec<&'static Self>
+    where
+        Self: Sized;
 }
 
 /// Every registered plugin of a kind, sorted by name.
 pub fn all<P: Plugin + inventory::Collect>() -> Vec<&'static P> {
-    let mut plugins: Vec<&'static P> = inventory::iter::<P>.into_iter().collect();
+    let mut plugins: Vec<&'static P> = inventory::iter::<P>.into_iter().chain(P::run_time_plugins()).collect();
     plugins.sort_by_key(|p| p.name());
     plugins
 }
@@ -98,9 +140,7 @@ macro_rules! plugin_kind {
             pub example: $crate::plugin::ExampleParams,
             /// Other names it is found by ([`Self::with_aliases`]).
             pub aliases: &'static [&'static str],
-            build: fn(
-                &mut dyn $crate::plugin::erased_serde::Deserializer<'_>,
-            ) -> ::std::result::Result<Box<dyn $object>, $crate::ParamError>,
+            build: $crate::plugin::Builder<dyn $object>,
         }
 
         impl $plugin {
@@ -115,7 +155,7 @@ macro_rules! plugin_kind {
                     doc,
                     example: $crate::plugin::ExampleParams::Text(example_params),
                     aliases: &[],
-                    build: Self::build_as::<T>,
+                    build: $crate::plugin::Builder::Typed(Self::build_as::<T>),
                 }
             }
 
@@ -130,7 +170,7 @@ macro_rules! plugin_kind {
                     doc,
                     example: $crate::plugin::ExampleParams::Defaults(|| Box::new(T::Params::default())),
                     aliases: &[],
-                    build: Self::build_as::<T>,
+                    build: $crate::plugin::Builder::Typed(Self::build_as::<T>),
                 }
             }
 
@@ -143,6 +183,36 @@ macro_rules! plugin_kind {
                 params: &mut dyn $crate::plugin::erased_serde::Deserializer<'_>,
             ) -> ::std::result::Result<Box<dyn $object>, $crate::ParamError> {
                 Ok(Box::new(T::from_params($crate::plugin::parse_params(params)?)?))
+            }
+
+            /// Registers (or replaces) a plugin at run time, found by `name` like a link-time
+            /// one; its example parameter block is `example` (YAML or JSON text). A link-time
+            /// plugin's name, or one that is not letters, digits and `_`, is refused. (A replaced
+            /// registration stays allocated: registrations are few.)
+            pub fn register_at_run_time(
+                name: &str,
+                doc: &str,
+                example: &str,
+                build: $crate::plugin::RunTimeBuilder<dyn $object>,
+            ) -> ::std::result::Result<&'static Self, String> {
+                $crate::plugin::check_run_time_name::<Self>(name)?;
+                let leak = |s: &str| -> &'static str { Box::leak(s.to_owned().into_boxed_str()) };
+                let plugin: &'static Self = Box::leak(Box::new($plugin {
+                    name: leak(name),
+                    doc: leak(doc),
+                    example: $crate::plugin::ExampleParams::Text(leak(example)),
+                    aliases: &[],
+                    build: $crate::plugin::Builder::RunTime(build),
+                }));
+                let mut registered = Self::run_time().write().unwrap_or_else(|p| p.into_inner());
+                registered.retain(|p| p.name != name);
+                registered.push(plugin);
+                Ok(plugin)
+            }
+
+            fn run_time() -> &'static ::std::sync::RwLock<Vec<&'static Self>> {
+                static RUN_TIME: ::std::sync::RwLock<Vec<&'static $plugin>> = ::std::sync::RwLock::new(Vec::new());
+                &RUN_TIME
             }
 
             /// Every registered plugin of this kind, sorted by name.
@@ -175,7 +245,13 @@ macro_rules! plugin_kind {
                 &self,
                 params: &mut dyn $crate::plugin::erased_serde::Deserializer<'_>,
             ) -> ::std::result::Result<Box<dyn $object>, $crate::ParamError> {
-                (self.build)(params)
+                self.build.build(params)
+            }
+            fn is_run_time(&self) -> bool {
+                matches!(self.build, $crate::plugin::Builder::RunTime(_))
+            }
+            fn run_time_plugins() -> Vec<&'static Self> {
+                Self::run_time().read().unwrap_or_else(|p| p.into_inner()).clone()
             }
         }
 

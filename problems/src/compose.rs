@@ -15,11 +15,10 @@ use oxotica_solvers::{Solver, SolverPlugin};
 
 use crate::config::{
     Config, ConfigError, DEFAULT_ACCELERATION_WEIGHT, DEFAULT_DT, DEFAULT_TAU, DEFAULT_TRANSITION_WEIGHT, GoalConfig,
-    MeshPolicy, ProblemType, ScheduleEntry, ShapeConfig, TaskConfig, build_plugin, join_path, params_or_empty,
+    MeshPolicy, ProblemType, ScheduleEntry, ShapeConfig, TaskConfig, build_plugin, join_path,
 };
 use crate::end_pose::{EndPoseKind, EndPoseProblem};
 use crate::problem_core::TaskProblem;
-use crate::runtime_maps;
 use crate::task_stack::{ProblemError, Task, TaskKind};
 use crate::time_indexed::{TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};
 
@@ -420,18 +419,9 @@ pub fn check_task(entry: &TaskConfig, file: &Path, at: &str) -> Result<(), Confi
 fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Result<Task, ConfigError> {
     let err = |key: &str, message: String| ConfigError::new(file, join_path(at, key), message);
     let params_error = |e: oxotica_core::ParamError| err(&join_path("params", &e.path), e.message);
-    let (map_name, mut map) = match TaskMapPlugin::find(&entry.map) {
-        Ok(plugin) => (plugin.name.to_string(), build_plugin(plugin, &entry.params).map_err(params_error)?),
-        Err(e) => match runtime_maps::find(&entry.map) {
-            Some(factory) => (entry.map.clone(), factory(&params_or_empty(&entry.params)).map_err(params_error)?),
-            None => {
-                let runtime = runtime_maps::names();
-                let also =
-                    if runtime.is_empty() { String::new() } else { format!("; run-time maps: {}", runtime.join(", ")) };
-                return Err(err("map", format!("{}{also}", e.message)));
-            }
-        },
-    };
+    // Link-time and run-time maps (a Python class) alike: one registry.
+    let plugin = TaskMapPlugin::find(&entry.map).map_err(|e| err("map", e.message))?;
+    let (map_name, mut map) = (plugin.name.to_string(), build_plugin(plugin, &entry.params).map_err(params_error)?);
     if let Some(goal) = &entry.goal {
         goal.with_goal(|goal| map.set_goal(goal))
             .map_err(|e| err("goal", e))?

@@ -11,7 +11,6 @@ pub mod end_pose;
 pub mod goals;
 pub mod jacobian_suite;
 pub mod problem_core;
-pub mod runtime_maps;
 pub mod task_stack;
 pub mod time_indexed;
 

@@ -67,15 +67,19 @@ class TaskMap:
 _T = TypeVar("_T", bound=Type[TaskMap])
 
 
-def register_task_map(cls: Optional[_T] = None, *, name: Optional[str] = None) -> Any:
+def register_task_map(
+    cls: Optional[_T] = None, *, name: Optional[str] = None, example: Optional[Dict[str, Any]] = None
+) -> Any:
     """Registers a ``TaskMap`` subclass for YAML ``map:`` keys under ``name`` (default: the
-    class name). Usable as ``@register_task_map`` or ``register_task_map(Cls, name="...")``.
+    class name), in the same registry as the built-in maps: ``plugins()`` lists it and
+    ``check_jacobians()`` checks it, built from ``example`` (its keyword arguments; default
+    none). Usable as ``@register_task_map`` or ``register_task_map(Cls, name="...")``.
     A process that unpickles a problem using the map must register it too (import the module)."""
 
     def register(c: _T) -> _T:
         if not (isinstance(c, type) and issubclass(c, TaskMap)):
             raise TypeError("register_task_map takes a subclass of oxotica.TaskMap")
-        _register_task_map(c, name)
+        _register_task_map(c, name, example)
         return c
 
     return register(cls) if cls is not None else register

@@ -17,6 +17,7 @@ fn info<'py, P: Plugin>(py: Python<'py>, kind: &str, plugin: &P) -> PyResult<Bou
     d.set_item("kind", kind)?;
     d.set_item("name", plugin.name())?;
     d.set_item("doc", plugin.doc())?;
+    d.set_item("run_time", plugin.is_run_time())?;
     d.set_item("example_params", example_text(plugin))?;
     Ok(d)
 }

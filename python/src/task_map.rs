@@ -14,8 +14,10 @@ use std::sync::Arc;
 use nalgebra::{DMatrixViewMut, Matrix6xX};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
+use oxotica::model::plugin::erased_serde;
 use oxotica::model::{
     EvalContext, FrameId, FrameRequest, Goal, GoalError, Kinematics, ParamError, Scene, TaskMap, TaskMapError,
+    TaskMapPlugin,
 };
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -208,28 +210,48 @@ impl TaskMap for PyTaskMap {
     }
 }
 
-/// Registers a `TaskMap` subclass under `name` (default: the class name) for YAML `map:` keys.
+/// Registers a `TaskMap` subclass under `name` (default: the class name) in the task-map
+/// registry, for YAML `map:` keys, `plugins()` and `check_jacobians()` (built from `example`,
+/// its keyword arguments).
 #[pyfunction]
-#[pyo3(signature = (cls, name=None))]
-pub fn register_task_map(py: Python<'_>, cls: Py<PyAny>, name: Option<String>) -> PyResult<String> {
+#[pyo3(signature = (cls, name=None, example=None))]
+pub fn register_task_map(
+    py: Python<'_>,
+    cls: Py<PyAny>,
+    name: Option<String>,
+    example: Option<Bound<'_, PyDict>>,
+) -> PyResult<String> {
+    let class = cls.bind(py);
     let name = match name {
         Some(n) => n,
-        None => cls.bind(py).getattr("__name__")?.extract()?,
+        None => class.getattr("__name__")?.extract()?,
+    };
+    let doc: Option<String> = class.getattr("__doc__")?.extract()?;
+    let doc =
+        doc.as_deref().and_then(|d| d.trim().lines().next()).unwrap_or("A task map written in Python.").to_string();
+    let json = py.import("json")?;
+    let example: String = match example {
+        Some(kwargs) => json.call_method1("dumps", (kwargs,))?.extract()?,
+        None => "{}".into(),
     };
     let map_name = name.clone();
-    let factory = Arc::new(move |params: &serde_yaml_ng::Value| -> Result<Box<dyn TaskMap>, ParamError> {
+    let build = move |params: &mut dyn erased_serde::Deserializer<'_>| -> Result<Box<dyn TaskMap>, ParamError> {
+        // The block in any format, as JSON text for `json.loads`: the keyword arguments.
+        let params: serde_json::Value =
+            erased_serde::deserialize(params).map_err(|e| ParamError::at("", e.to_string()))?;
+        let params = if params.is_null() { serde_json::Value::Object(Default::default()) } else { params };
         Python::attach(|py| {
-            let json = serde_json::to_string(params).map_err(|e| ParamError::at("", e.to_string()))?;
             let kwargs = py
                 .import("json")
-                .and_then(|json_module| json_module.call_method1("loads", (json,)))
+                .and_then(|json_module| json_module.call_method1("loads", (params.to_string(),)))
                 .and_then(|v| v.cast_into::<PyDict>().map_err(PyErr::from))
                 .map_err(|_| ParamError::at("", "params must be a mapping of keyword arguments"))?;
             let object = cls.bind(py).call((), Some(&kwargs)).map_err(|e| ParamError::at("", e.to_string()))?;
             Ok(Box::new(PyTaskMap::new(&map_name, object.unbind())) as Box<dyn TaskMap>)
         })
-    });
-    oxotica::problems::runtime_maps::register(&name, factory).map_err(PyValueError::new_err)?;
+    };
+    TaskMapPlugin::register_at_run_time(&name, &doc, &example, Box::leak(Box::new(build)))
+        .map_err(PyValueError::new_err)?;
     Ok(name)
 }
 

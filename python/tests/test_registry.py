@@ -10,16 +10,19 @@ def test_plugins_list_every_kind():
     names = {(p["kind"], p["name"]) for p in oxotica.plugins()}
     assert ("task_map", "EffPos") in names and ("solver", "Sqp") in names and ("input_shaper", "Modulation") in names
     maps = oxotica.plugins("task_map")
-    assert len(maps) == 15 and all(p["doc"] for p in maps)
+    built_in = [p for p in maps if not p["run_time"]]
+    assert len(built_in) == 15 and all(p["doc"] for p in maps)
     assert "frame: lwr_grasp_frame" in next(p for p in maps if p["name"] == "EffPos")["example_params"]
     with pytest.raises(ValueError, match="not one of"):
         oxotica.plugins("planner")
 
 
 def test_every_registered_map_passes_the_finite_difference_suite():
+    # Python maps registered by other test modules are in the registry too (test_task_maps.py).
+    built_in = {p["name"] for p in oxotica.plugins("task_map") if not p["run_time"]}
     checks = oxotica.check_jacobians(samples=30)
-    assert len(checks) == 15
-    for c in checks:
+    assert len(checks) == len(oxotica.plugins("task_map")) and built_in <= {c["map"] for c in checks}
+    for c in (c for c in checks if c["map"] in built_in):
         assert c["passed"], c
         assert c["max_rel_error"] <= 1e-6
     one = oxotica.check_jacobians("LookAt", samples=10, seed=3)

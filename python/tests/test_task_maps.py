@@ -9,7 +9,7 @@ import pytest
 import oxotica
 
 
-@oxotica.register_task_map
+@oxotica.register_task_map(example={"frame": "lwr_flange", "height": 0.5})
 class FrameHeight(oxotica.TaskMap):
     """phi = z(frame) - height: one row; J is the frame Jacobian's z row."""
 
@@ -91,3 +91,14 @@ def test_errors_of_a_python_map_reach_the_user(root):
         oxotica.register_task_map(int)
     report = oxotica.check_task_map(Broken(), samples=5)
     assert not report["passed"] and "the map's own bug" in report["error"]
+
+
+def test_a_python_map_is_in_the_one_registry_and_its_suite():
+    listed = {p["name"]: p for p in oxotica.plugins("task_map")}
+    assert listed["FrameHeight"]["run_time"] and not listed["EffPos"]["run_time"]
+    assert listed["FrameHeight"]["doc"].startswith("phi = z(frame) - height")
+    assert '"frame": "lwr_flange"' in listed["FrameHeight"]["example_params"]
+    (good,) = oxotica.check_jacobians("FrameHeight", samples=20)
+    assert good["passed"] and good["rows"] == 1, good
+    (broken,) = oxotica.check_jacobians("BrokenMap", samples=5)
+    assert not broken["passed"], broken
