@@ -13,6 +13,6 @@ pub mod shapers;
 
 pub use input_shaper::{InputShaper, InputShaperPlugin};
 pub use policy::{
-    BeforeShaping, Cycle, CycleHooks, InputSource, NoHooks, PolicyError, PolicyLoop, PolicyLoopBuilder, RecordedInput,
-    TaskSpace,
+    BeforeShaping, Cycle, CycleHooks, InputSource, NoHooks, PolicyError, PolicyLoop, PolicyLoopBuilder, PolicyProblem,
+    RecordedInput, TaskSpace,
 };

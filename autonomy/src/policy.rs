@@ -22,18 +22,37 @@ use std::time::Instant;
 use nalgebra::Point3;
 use oxotica_core::{Goal, Kinematics, KinematicsError};
 use oxotica_problems::{EndPoseProblem, ProblemError, TaskId};
-use oxotica_solvers::{Problem, Solver, Status};
+use oxotica_solvers::{Solver, Status};
 use serde::Serialize;
 
 use crate::input_shaper::InputShaper;
 use oxotica_problems::TaskProblem;
+
+/// A problem the policy loop drives: goals and weights by task ([`TaskProblem`]), and the
+/// loop's own record of its states (an end-pose problem keeps the last three solutions for
+/// MotionSmooth).
+pub trait PolicyProblem: TaskProblem {
+    /// The loop starts at rest at `x`.
+    fn start_at(&mut self, x: &[f64]);
+    /// `x` is a cycle's new state.
+    fn solved(&mut self, x: &[f64]);
+}
+
+impl PolicyProblem for EndPoseProblem {
+    fn start_at(&mut self, x: &[f64]) {
+        self.recent_mut().reset(x);
+    }
+    fn solved(&mut self, x: &[f64]) {
+        self.recent_mut().push(x);
+    }
+}
 
 /// Where the human input, the task value and the history points live (the 2-D wall coordinates
 /// for spraying), and how its points map to the world points the goals are given in.
 pub trait TaskSpace {
     fn dim(&self) -> usize;
     /// Registers the frames `phi` reads with the problem (once, before the loop).
-    fn setup(&mut self, problem: &mut EndPoseProblem) -> Result<(), KinematicsError>;
+    fn setup(&mut self, problem: &mut dyn TaskProblem) -> Result<(), KinematicsError>;
     /// `phi(x)` from kinematics updated at `x`; `false` where it is undefined (the nozzle's
     /// axis does not meet the wall).
     fn phi(&self, kinematics: &Kinematics, out: &mut [f64]) -> bool;
@@ -53,7 +72,7 @@ pub struct BeforeShaping<'a> {
     pub t: usize,
     /// `phi_t`.
     pub phi: &'a [f64],
-    pub problem: &'a mut EndPoseProblem,
+    pub problem: &'a mut dyn TaskProblem,
     /// This cycle's environment points for the shaper (task space, flat), empty on entry.
     pub environment: &'a mut Vec<f64>,
 }
@@ -65,7 +84,7 @@ pub trait CycleHooks<C = ()> {
     fn before_shaping(&mut self, _cycle: BeforeShaping<'_>, _context: &mut C) {}
     /// After the solve, with the problem evaluated at `x_{t+1}` and `reached = phi(x_{t+1})`;
     /// `true` ends the run.
-    fn after_solve(&mut self, _t: usize, _problem: &mut EndPoseProblem, _reached: &[f64], _context: &mut C) -> bool {
+    fn after_solve(&mut self, _t: usize, _problem: &mut dyn TaskProblem, _reached: &[f64], _context: &mut C) -> bool {
         false
     }
 }
@@ -142,8 +161,8 @@ pub enum PolicyError {
 
 /// The loop's parts: the problem and its solver, the shaper, the task space, and the tasks
 /// whose goal is the shaped target. Built with [`PolicyLoop::builder`].
-pub struct PolicyLoop<S: TaskSpace> {
-    problem: EndPoseProblem,
+pub struct PolicyLoop<S: TaskSpace, P: PolicyProblem = EndPoseProblem> {
+    problem: P,
     solver: Box<dyn Solver>,
     shaper: Box<dyn InputShaper>,
     space: S,
@@ -153,13 +172,13 @@ pub struct PolicyLoop<S: TaskSpace> {
 }
 
 /// Builds a [`PolicyLoop`]: its parts with the settings' defaults, then what is changed.
-pub struct PolicyLoopBuilder<S: TaskSpace> {
-    policy: PolicyLoop<S>,
+pub struct PolicyLoopBuilder<S: TaskSpace, P: PolicyProblem = EndPoseProblem> {
+    policy: PolicyLoop<S, P>,
     goal_tasks: Vec<String>,
     history_delay: usize,
 }
 
-impl<S: TaskSpace> PolicyLoopBuilder<S> {
+impl<S: TaskSpace, P: PolicyProblem> PolicyLoopBuilder<S, P> {
     /// The tasks that take `phi_t + u_t` as their goal (LookAt, StandoffDist, GazeAt for
     /// spraying; none by default).
     pub fn goal_tasks(mut self, names: &[String]) -> Self {
@@ -185,7 +204,7 @@ impl<S: TaskSpace> PolicyLoopBuilder<S> {
 
     /// Registers the task space's frames, resolves the goal tasks, starts the history with its
     /// delay and resets the shaper.
-    pub fn build(self) -> Result<PolicyLoop<S>, PolicyError> {
+    pub fn build(self) -> Result<PolicyLoop<S, P>, PolicyError> {
         let PolicyLoopBuilder { mut policy, goal_tasks, history_delay } = self;
         policy.space.setup(&mut policy.problem)?;
         policy.goal_tasks = goal_tasks.iter().map(|name| policy.problem.task_id(name)).collect::<Result<_, _>>()?;
@@ -195,13 +214,13 @@ impl<S: TaskSpace> PolicyLoopBuilder<S> {
     }
 }
 
-impl<S: TaskSpace> PolicyLoop<S> {
+impl<S: TaskSpace, P: PolicyProblem> PolicyLoop<S, P> {
     pub fn builder(
-        problem: EndPoseProblem,
+        problem: P,
         solver: Box<dyn Solver>,
         shaper: Box<dyn InputShaper>,
         space: S,
-    ) -> PolicyLoopBuilder<S> {
+    ) -> PolicyLoopBuilder<S, P> {
         let policy = PolicyLoop {
             problem,
             solver,
@@ -214,12 +233,12 @@ impl<S: TaskSpace> PolicyLoop<S> {
         PolicyLoopBuilder { policy, goal_tasks: Vec::new(), history_delay: 0 }
     }
 
-    pub fn problem(&self) -> &EndPoseProblem {
+    pub fn problem(&self) -> &P {
         &self.problem
     }
 
     /// The problem, to move scene objects or set goals between runs.
-    pub fn problem_mut(&mut self) -> &mut EndPoseProblem {
+    pub fn problem_mut(&mut self) -> &mut P {
         &mut self.problem
     }
 
@@ -266,7 +285,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
         let mut environment = Vec::new();
         let (mut last_goal, mut has_last_goal) = (vec![0.0; d], false);
         let mut x = x0.to_vec();
-        self.problem.recent_mut().reset(&x);
+        self.problem.start_at(&x);
         let mut cycles = Vec::with_capacity(max_cycles.min(100_000));
         let (mut last_phi, mut phi_defined_before) = (vec![0.0; d], false);
         for t in 0..max_cycles {
@@ -324,7 +343,7 @@ impl<S: TaskSpace> PolicyLoop<S> {
             if usable {
                 x.copy_from_slice(&result.x);
             }
-            self.problem.recent_mut().push(&x);
+            self.problem.solved(&x);
             self.problem.evaluate(&x, false).map_err(|e| PolicyError::Cycle { t, what: e.to_string() })?;
             let defined =
                 self.space.phi(self.problem.kinematics(), &mut reached) && reached.iter().all(|v| v.is_finite());

@@ -32,7 +32,7 @@ impl TaskSpace for TipXy {
     fn dim(&self) -> usize {
         2
     }
-    fn setup(&mut self, problem: &mut EndPoseProblem) -> Result<(), KinematicsError> {
+    fn setup(&mut self, problem: &mut dyn TaskProblem) -> Result<(), KinematicsError> {
         self.tip = Some(problem.add_frame(FrameRequest::link("planar_tip"))?);
         Ok(())
     }

@@ -3,7 +3,6 @@
 use nalgebra::{Point3, UnitQuaternion, Vector3};
 use oxotica_autonomy::TaskSpace;
 use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError};
-use oxotica_problems::EndPoseProblem;
 use oxotica_problems::TaskProblem;
 
 /// The grasp frame's position as the task space.
@@ -22,7 +21,7 @@ impl TaskSpace for GraspPoint {
     fn dim(&self) -> usize {
         3
     }
-    fn setup(&mut self, problem: &mut EndPoseProblem) -> Result<(), KinematicsError> {
+    fn setup(&mut self, problem: &mut dyn TaskProblem) -> Result<(), KinematicsError> {
         self.frame = Some(problem.add_frame(FrameRequest::link(&self.frame_name))?);
         Ok(())
     }

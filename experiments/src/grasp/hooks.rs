@@ -5,7 +5,7 @@ use nalgebra::{Isometry3, Point3};
 use oxotica_autonomy::{BeforeShaping, CycleHooks};
 use oxotica_core::collision::{PlacedShape, separation};
 use oxotica_core::{FrameId, Goal};
-use oxotica_problems::{EndPoseProblem, TaskId};
+use oxotica_problems::TaskId;
 
 use super::config::{BinConfig, ToleranceConfig};
 use super::grasp_frame::{grasp_rotation, nearest_grasp_yaw, yaw_error, yaw_of};
@@ -60,7 +60,13 @@ impl CycleHooks<GraspState> for Hooks {
         }
     }
 
-    fn after_solve(&mut self, t: usize, problem: &mut EndPoseProblem, reached: &[f64], state: &mut GraspState) -> bool {
+    fn after_solve(
+        &mut self,
+        t: usize,
+        problem: &mut dyn TaskProblem,
+        reached: &[f64],
+        state: &mut GraspState,
+    ) -> bool {
         let pose = *problem.kinematics().pose(self.frame);
         state.grasp_pose = pose;
         let p = Point3::new(reached[0], reached[1], reached[2]);

@@ -5,7 +5,6 @@ use anyhow::Result;
 use nalgebra::{Point3, Vector3};
 use oxotica_autonomy::TaskSpace;
 use oxotica_core::{FrameId, FrameRequest, Kinematics, KinematicsError};
-use oxotica_problems::EndPoseProblem;
 
 use super::config::WallConfig;
 use oxotica_problems::TaskProblem;
@@ -44,7 +43,7 @@ impl TaskSpace for Wall {
         2
     }
 
-    fn setup(&mut self, problem: &mut EndPoseProblem) -> Result<(), KinematicsError> {
+    fn setup(&mut self, problem: &mut dyn TaskProblem) -> Result<(), KinematicsError> {
         self.nozzle = Some(problem.add_frame(FrameRequest::link(&self.nozzle_frame))?);
         Ok(())
     }
