@@ -14,6 +14,7 @@
 
 use crate::error::KinematicsError;
 use crate::kinematics::Kinematics;
+use crate::params::{immoderate, is_moderate};
 use crate::scene::{Scene, SceneError};
 use nalgebra::{DMatrix, DMatrixViewMut, Isometry3, Matrix6xX, Point3, UnitQuaternion, Vector3};
 
@@ -91,7 +92,7 @@ impl Goal<'_> {
             Goal::Pose(p) => Ok(p.rotation),
             Goal::Values(&[x, y, z, w]) => {
                 let q = nalgebra::Quaternion::new(w, x, y, z);
-                if !q.coords.iter().all(|v| v.is_finite()) || q.norm() < 1e-9 {
+                if !q.coords.iter().all(|v| is_moderate(*v)) || q.norm() < 1e-9 {
                     return Err(GoalError::Shape("the quaternion must be finite and non-zero".into()));
                 }
                 Ok(UnitQuaternion::from_quaternion(q))
@@ -106,8 +107,11 @@ impl Goal<'_> {
     /// Exactly `n` finite values.
     pub fn values(&self, n: usize) -> Result<&[f64], GoalError> {
         match *self {
-            Goal::Values(v) if v.len() == n && v.iter().all(|x| x.is_finite()) => Ok(v),
-            Goal::Values(v) if v.len() == n => Err(GoalError::Shape("goal values must be finite".into())),
+            Goal::Values(v) if v.len() == n && v.iter().all(|x| is_moderate(*x)) => Ok(v),
+            Goal::Values(v) if v.len() == n => {
+                let bad = v.iter().find(|x| !is_moderate(**x)).expect("one is not");
+                Err(GoalError::Shape(format!("goal values: {}", immoderate(*bad))))
+            }
             Goal::Values(v) => Err(GoalError::Shape(format!("{n} values needed, got {}", v.len()))),
             Goal::Pose(_) => Err(GoalError::Shape(format!("{n} values needed, got a pose"))),
         }
@@ -115,10 +119,9 @@ impl Goal<'_> {
 }
 
 fn finite_point(x: f64, y: f64, z: f64) -> Result<Point3<f64>, GoalError> {
-    if [x, y, z].iter().all(|v| v.is_finite()) {
-        Ok(Point3::new(x, y, z))
-    } else {
-        Err(GoalError::Shape("point coordinates must be finite".into()))
+    match [x, y, z].into_iter().find(|v| !is_moderate(*v)) {
+        None => Ok(Point3::new(x, y, z)),
+        Some(bad) => Err(GoalError::Shape(format!("point coordinates: {}", immoderate(bad)))),
     }
 }
 
@@ -255,5 +258,9 @@ mod tests {
         let q = Goal::Values(&[0.0, 0.0, 1.0, 1.0]).rotation().unwrap();
         assert!((q.angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
         assert!(Goal::Values(&[f64::NAN]).values(1).is_err());
+        // Values whose squares overflow (the cost) are refused like NaN.
+        assert!(Goal::Values(&[0.0, 1e300, 0.0]).point().unwrap_err().to_string().contains("overflows"));
+        assert!(Goal::Values(&[1e300]).values(1).is_err() && Goal::Values(&[1e150]).values(1).is_ok());
+        assert!(Goal::Values(&[0.0, 0.0, 1e300, 1.0]).rotation().is_err());
     }
 }

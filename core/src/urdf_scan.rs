@@ -51,7 +51,8 @@ const NUMBER_ATTRIBUTES: [(&str, &str, usize); 30] = [
 ];
 
 /// Checks the URDF's XML before it is parsed (well-formed, at most [`MAX_URDF_DEPTH`] deep, each
-/// joint and link well-formed) and lists the joints whose `<limit>` leaves out `lower` or
+/// joint and link well-formed) and lists the joints whose `<limit>` (or a revolute or
+/// prismatic joint's missing `<limit>`) leaves out `lower` or
 /// `upper`: `(joint, lower, upper)`, true where absent.
 pub(crate) fn scan_urdf(text: &str) -> Result<Vec<(String, bool, bool)>, String> {
     // Before any XML parser: they recurse per level too.
@@ -78,11 +79,18 @@ pub(crate) fn scan_urdf(text: &str) -> Result<Vec<(String, bool, bool)>, String>
         let owner = format!("{kind} '{name}'");
         if kind == "joint" {
             check_joint(&node, &owner)?;
-            if let Some(limit) = node.children().find(|c| c.has_tag_name("limit")) {
-                let (lower, upper) = (limit.attribute("lower").is_none(), limit.attribute("upper").is_none());
-                if lower || upper {
-                    missing.push((name.to_string(), lower, upper));
+            match node.children().find(|c| c.has_tag_name("limit")) {
+                Some(limit) => {
+                    let (lower, upper) = (limit.attribute("lower").is_none(), limit.attribute("upper").is_none());
+                    if lower || upper {
+                        missing.push((name.to_string(), lower, upper));
+                    }
                 }
+                // A revolute or prismatic joint with no `<limit>` at all (urdf-rs: [0, 0]).
+                None if matches!(node.attribute("type"), Some("revolute" | "prismatic")) => {
+                    missing.push((name.to_string(), true, true));
+                }
+                None => {}
             }
         }
         for element in node.descendants().filter(|n| n.is_element()) {

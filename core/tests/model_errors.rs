@@ -225,6 +225,12 @@ fn a_limit_without_bounds_means_no_bound_and_a_bom_is_not_xml() {
     let half = open.replace("<limit effort", "<limit lower=\"-0.5\" effort");
     let (lower, upper) = Robot::from_urdf_str(&urdf_with(&half, "")).unwrap().position_limits();
     assert_eq!((lower[1], upper[1]), (-0.5, f64::INFINITY));
+    // No `<limit>` at all on a revolute or prismatic joint: no bound either, not [0, 0].
+    for kind in ["revolute", "prismatic"] {
+        let bare = open.replace("<limit effort=\"1\" velocity=\"1\"/>", "").replace("revolute", kind);
+        let (lower, upper) = Robot::from_urdf_str(&urdf_with(&bare, "")).unwrap().position_limits();
+        assert_eq!((lower[1], upper[1]), (f64::NEG_INFINITY, f64::INFINITY), "{kind} without <limit>");
+    }
     let bom = format!("\u{feff}{}", urdf_with(open, ""));
     assert!(Robot::from_urdf_str(&bom).is_ok());
 }

@@ -25,6 +25,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use oxotica_core::params::{immoderate, is_moderate};
 use oxotica_core::plugin::{ExampleParams, Plugin, erased_serde};
 use oxotica_core::{ParamError, inventory};
 use serde::Deserialize;
@@ -118,14 +119,14 @@ impl PoseConfig {
         let rotation = match (self.rpy, self.quaternion) {
             (Some(_), Some(_)) => return Err("give rpy or quaternion, not both".into()),
             (Some([r, p, y]), None) => {
-                if ![r, p, y].iter().all(|v| v.is_finite()) {
-                    return Err("rpy must be finite".into());
+                if let Some(bad) = [r, p, y].into_iter().find(|v| !is_moderate(*v)) {
+                    return Err(format!("rpy: {}", immoderate(bad)));
                 }
                 UnitQuaternion::from_euler_angles(r, p, y)
             }
             (None, Some([x, y, z, w])) => {
                 let q = Quaternion::new(w, x, y, z);
-                if !q.coords.iter().all(|v| v.is_finite()) || q.norm() < 1e-9 {
+                if !q.coords.iter().all(|v| is_moderate(*v)) || q.norm() < 1e-9 {
                     return Err("quaternion [x, y, z, w] must be finite and non-zero".into());
                 }
                 UnitQuaternion::from_quaternion(q)
@@ -133,8 +134,8 @@ impl PoseConfig {
             (None, None) => UnitQuaternion::identity(),
         };
         let [x, y, z] = self.position;
-        if ![x, y, z].iter().all(|v| v.is_finite()) {
-            return Err("position must be finite".into());
+        if let Some(bad) = [x, y, z].into_iter().find(|v| !is_moderate(*v)) {
+            return Err(format!("position: {}", immoderate(bad)));
         }
         Ok(Isometry3::from_parts(Translation3::new(x, y, z), rotation))
     }

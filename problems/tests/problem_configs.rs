@@ -322,14 +322,23 @@ fn composition_finds_the_built_in_maps_without_any_set_up_call() {
 }
 
 #[test]
-fn a_non_finite_task_value_names_the_task() {
-    // A goal far beyond f64 makes EffPos's residual infinite.
+fn a_goal_whose_square_overflows_is_refused_naming_the_task() {
+    // f64::MAX would make EffPos's cost infinite while every value looks finite.
     let mut composed = compose_text(&with_problem(REACH)).unwrap();
-    composed.problem.set_goal("reach", oxotica_core::Goal::Values(&[0.4, f64::MAX, 0.6])).unwrap();
-    composed.problem.set_rho("reach", 1e300).unwrap();
+    let e = composed.problem.set_goal("reach", oxotica_core::Goal::Values(&[0.4, f64::MAX, 0.6])).unwrap_err();
+    let e = e.to_string();
+    assert!(e.contains("'reach'") && e.contains("overflows"), "{e}");
+    // Nothing changed: the problem still evaluates to a finite cost.
     let start = composed.problem.start().to_vec();
-    let e = composed.problem.evaluate(&start, false).unwrap_err().to_string();
-    assert!(e.contains("'reach'") && e.contains("EffPos") && e.contains("row 1"), "{e}");
+    composed.problem.evaluate(&start, false).unwrap();
+    assert!(composed.problem.cost().is_finite());
+    // The same number in a config's goal names the key.
+    let e = compose_text(&with_problem(&REACH.replace("0.1, 0.6", "1e300, 0.6"))).err().expect("refused");
+    assert!(e.path == "problem.cost[0].goal" && e.message.contains("overflows"), "{e}");
+    let e =
+        compose_text(&format!("{}scene:\n  - {{name: far, pose: {{position: [1e300, 0, 0]}}}}\n", with_problem(REACH)));
+    let e = e.err().expect("refused");
+    assert!(e.path == "scene[0].pose" && e.message.contains("overflows"), "{e}");
 }
 
 #[test]
