@@ -125,6 +125,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let list = plugins::list();
             if args.json {
                 emit(&serde_json::to_string_pretty(&list)?);
+            } else if args.defaults {
+                emit(&plugins::defaults_markdown(&list));
             } else {
                 emit(&plugins::text(&list));
             }

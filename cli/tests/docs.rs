@@ -197,3 +197,18 @@ fn every_yaml_block_parses_and_every_whole_config_composes() {
     assert!(bad.is_empty(), "{}", bad.join("\n\n"));
     assert!(composed >= 2, "{composed} whole configs composed");
 }
+
+#[test]
+fn the_books_table_of_defaults_is_the_registrys() {
+    // docs/solvers.md holds `oxotica plugins --defaults` verbatim: a default changed in code
+    // and not in the book fails here.
+    let out = Command::new(env!("CARGO_BIN_EXE_oxotica")).args(["plugins", "--defaults"]).output().unwrap();
+    assert!(out.status.success());
+    let generated = String::from_utf8(out.stdout).unwrap();
+    let book = std::fs::read_to_string(root().join("docs/solvers.md")).unwrap();
+    assert!(generated.contains("`Sqp` (also `ClarabelSqp`)") && generated.contains("max_iterations: 50"));
+    assert!(
+        book.contains(generated.trim_end()),
+        "docs/solvers.md's defaults differ from the registry's: paste `oxotica plugins --defaults` there"
+    );
+}

@@ -20,8 +20,9 @@ use crate::problem::CscView;
 use crate::sparse_cholesky::SparseCholesky;
 use crate::subproblem::{QpMatrices, QpOutcome, Subproblem};
 
-/// Iteration limit and tolerance of one QP.
-const MAX_ITERATIONS: usize = 60;
+/// The default iteration limit of one QP ([`SparseIpQp::max_iterations`]).
+pub const DEFAULT_MAX_ITERATIONS: usize = 60;
+/// The tolerance of one QP.
 const TOLERANCE: f64 = 1e-9;
 /// The mean complementarity `s^T z / rows` at the answer: its square root bounds how far an
 /// almost-active row's slack or multiplier may be from 0.
@@ -67,6 +68,8 @@ pub struct SparseIpQp {
     weight: Vec<f64>,
     /// Start each solve's duals from the multipliers handed in (the previous QP's).
     pub warm_start: bool,
+    /// Interior-point iterations of one QP (the SQP's `interior_point_max_iterations`).
+    pub max_iterations: usize,
     /// Whether the box rows are in the QP being solved (see [`Self::solve`]).
     bounded: bool,
     /// `J_in d` of the last step over every inequality row, and the rows it violated
@@ -154,6 +157,7 @@ impl SparseIpQp {
             work: vec![0.0; rows],
             weight: vec![0.0; rows],
             warm_start: false,
+            max_iterations: DEFAULT_MAX_ITERATIONS,
             bounded: true,
             moved: vec![0.0; inequality.rows],
             added: Vec::with_capacity(inequality.rows),
@@ -305,7 +309,7 @@ impl SparseIpQp {
         }
         self.iterations = 0;
         let mut converged = false;
-        for _ in 0..MAX_ITERATIONS {
+        for _ in 0..self.max_iterations {
             self.iterations += 1;
             // r_d = H d + g + G^T z and r_p = G d + s - h.
             symmetric_upper_mul(hessian, &self.d, &mut self.residual_dual);

@@ -106,6 +106,8 @@ pub struct SqpSettings {
     pub qp_warm_start: bool,
     /// Clarabel's interior-point iterations per QP.
     pub qp_max_iterations: u32,
+    /// Our sparse interior point's iterations per QP (trajectories).
+    pub interior_point_max_iterations: usize,
     /// Clarabel's KKT factorisation: `qdldl` (its default) or `faer`.
     pub qp_linear_solver: ClarabelLinearSolver,
     /// Random restarts after a solve that does not converge feasibly to a cost below
@@ -141,6 +143,7 @@ impl Default for SqpSettings {
             hessian: HessianChoice::GaussNewton,
             second_order_correction: true,
             qp_max_iterations: 50,
+            interior_point_max_iterations: crate::sparse_qp::DEFAULT_MAX_ITERATIONS,
             qp_linear_solver: ClarabelLinearSolver::Qdldl,
             restarts: 0,
             restart_above: 1e-10,
@@ -167,6 +170,9 @@ impl FromParams for Sqp {
         }
         if settings.qp_max_iterations == 0 {
             return Err(ParamError::at("qp_max_iterations", "must be at least 1"));
+        }
+        if settings.interior_point_max_iterations == 0 {
+            return Err(ParamError::at("interior_point_max_iterations", "must be at least 1"));
         }
         positive("step_tolerance", settings.step_tolerance)?;
         positive("feasibility_tolerance", settings.feasibility_tolerance)?;

@@ -58,6 +58,7 @@ impl SparseStep {
         let backend = if interior_point {
             let mut qp = SparseIpQp::new(normal.view(&hessian), jacobians.inequality)?;
             qp.warm_start = s.qp_warm_start;
+            qp.max_iterations = s.interior_point_max_iterations;
             QpBackend::SparseInteriorPoint(Box::new(qp))
         } else {
             QpBackend::Clarabel(Box::new(ClarabelQp::sparse(
