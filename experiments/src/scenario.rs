@@ -10,6 +10,43 @@ use oxotica_core::ParamError;
 use oxotica_problems::config::{PluginConfig, TaskConfig};
 use oxotica_problems::{Config, check_task};
 
+/// The fastest control rate a scenario may run at, Hz: a 0.1 ms period (past it MotionSmooth's
+/// `1 / dt^3` and the solve's own time make the loop meaningless).
+pub const MAX_RATE: f64 = 10_000.0;
+
+/// A scenario's `rate`: positive and at most [`MAX_RATE`].
+pub fn check_rate(rate: f64) -> Result<(), ParamError> {
+    oxotica_core::params::positive("rate", rate)?;
+    if rate > MAX_RATE {
+        return Err(ParamError::at("rate", format!("{rate} Hz: at most {MAX_RATE} Hz (a 0.1 ms control period)")));
+    }
+    Ok(())
+}
+
+/// `name`, read at `key` of `file`, names a task of `problem` whose map is `map` (the scenario
+/// gives it goals only that map takes: a quaternion, a point).
+pub fn check_task_map(
+    file: &Path,
+    key: &str,
+    name: &str,
+    map: &str,
+    problem: &Config,
+    problem_file: &Path,
+) -> Result<()> {
+    check_task_name(file, key, name, problem, problem_file)?;
+    let p = &problem.problem;
+    let entry = p.cost.iter().chain(&p.equality).chain(&p.inequality).find(|t| t.task_name() == name);
+    match entry {
+        Some(entry) if entry.map != map => bail!(
+            "{}: {key}: task '{name}' of '{}' has map {}; this key takes a task of map {map}",
+            file.display(),
+            problem_file.display(),
+            entry.map
+        ),
+        _ => Ok(()),
+    }
+}
+
 /// A scenario file's config (spraying, grasping): parsed with YAML paths in its errors, then
 /// checked value by value.
 pub trait ScenarioConfig: serde::de::DeserializeOwned {

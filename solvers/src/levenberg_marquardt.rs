@@ -137,6 +137,7 @@ impl FromParams for LevenbergMarquardt {
         if settings.max_iterations == 0 {
             return Err(ParamError::at("max_iterations", "must be at least 1"));
         }
+        crate::solver::check_restarts(settings.restarts)?;
         non_negative("gradient_tolerance", settings.gradient_tolerance)?;
         non_negative("step_tolerance", settings.step_tolerance)?;
         non_negative("relative_decrease_tolerance", settings.relative_decrease_tolerance)?;

@@ -111,3 +111,16 @@ pub fn random_state_within(
         out[i] = lo + rng.random::<f64>() * (hi - lo);
     }
 }
+
+/// The most random restarts a solver takes: each may run to its iteration limit, so a count
+/// beyond this (without a time budget) would not end in any useful time.
+pub const MAX_RESTARTS: usize = 10_000;
+
+/// A solver's `restarts`: at most [`MAX_RESTARTS`].
+pub(crate) fn check_restarts(restarts: usize) -> Result<(), oxotica_core::ParamError> {
+    if restarts > MAX_RESTARTS {
+        let why = format!("{restarts}: at most {MAX_RESTARTS} (bound the search with time_budget instead)");
+        return Err(oxotica_core::ParamError::at("restarts", why));
+    }
+    Ok(())
+}

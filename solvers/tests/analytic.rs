@@ -365,5 +365,8 @@ fn sqp_settings_out_of_range_are_refused_naming_the_key() {
     assert_eq!(refused(SqpSettings { relative_decrease_tolerance: -1e-3, ..d() }), "relative_decrease_tolerance");
     assert_eq!(refused(SqpSettings { restart_above: f64::NAN, ..d() }), "restart_above");
     assert_eq!(refused(SqpSettings { max_trust_radius: 0.1, initial_trust_radius: 0.5, ..d() }), "max_trust_radius");
+    assert_eq!(refused(SqpSettings { restarts: usize::MAX, ..d() }), "restarts");
+    let lm = LevenbergMarquardtSettings { restarts: 1 << 40, ..Default::default() };
+    assert_eq!(LevenbergMarquardt::from_params(lm).err().expect("refused").path, "restarts");
     assert!(Sqp::from_params(d()).is_ok());
 }

@@ -6,6 +6,14 @@
 # still run. Every file here belongs to a case; the test fails on one that does not.
 
 # Spraying scenario files.
+- args: [spray, "{dir}/spray_huge_rate.yaml", --out, "{out}"]
+  expect: [spray_huge_rate.yaml, "rate: 1000000000 Hz: at most 10000 Hz"]
+- args: [spray, "{dir}/spray_no_goal_tasks.yaml", --out, "{out}"]
+  expect: [spray_no_goal_tasks.yaml, "goal_tasks: give at least one task"]
+- args: [spray, "{dir}/spray_cell_larger_than_wall.yaml", --out, "{out}"]
+  expect: [spray_cell_larger_than_wall.yaml, "deposition.cell: 2 m is larger than the wall"]
+- args: [spray, "{dir}/spray_target_area_off_wall.yaml", --out, "{out}"]
+  expect: [spray_target_area_off_wall.yaml, "target_area", "is not on the wall"]
 - args: [spray, "{dir}/spray_no_modes.yaml", --out, "{out}"]
   expect: [spray_no_modes.yaml, "modes: give at least one mode"]
 - args: [spray, "{dir}/spray_zero_cell.yaml", --out, "{out}"]
@@ -44,6 +52,14 @@
 # Grasping scenario files.
 - args: [grasp, "{dir}/grasp_negative_yaw_rate.yaml", --trials, "1", --out, "{out}"]
   expect: [grasp_negative_yaw_rate.yaml, "operator.yaw_rate: must be positive, got -0.6"]
+- args: [grasp, "{dir}/grasp_huge_rate.yaml", --trials, "1", --out, "{out}"]
+  expect: [grasp_huge_rate.yaml, "rate: 1000000000 Hz: at most 10000 Hz"]
+- args: [grasp, "{dir}/grasp_huge_reaction_delay.yaml", --trials, "1", --out, "{out}"]
+  expect: [grasp_huge_reaction_delay.yaml, "operator.reaction_delay", "longer than the trial's time_limit"]
+- args: [grasp, "{dir}/grasp_duplicate_object.yaml", --trials, "1", --out, "{out}"]
+  expect: [grasp_duplicate_object.yaml, "objects[1].name: 'red_box' is listed twice"]
+- args: [grasp, "{dir}/grasp_orient_task_not_effori.yaml", --trials, "1", --out, "{out}"]
+  expect: [grasp_orient_task_not_effori.yaml, "orient_task: task 'reach'", "has map EffPos; this key takes a task of map EffOri"]
 - args: [grasp, "{dir}/grasp_nan_yaw_rate.yaml", --trials, "1", --out, "{out}"]
   expect: [grasp_nan_yaw_rate.yaml, "operator.yaw_rate: must be positive, got NaN"]
 - args: [grasp, "{dir}/grasp_huge_time_limit.yaml", --trials, "1", --out, "{out}"]

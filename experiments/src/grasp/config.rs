@@ -112,7 +112,7 @@ pub const MAX_TIME_LIMIT: f64 = 86_400.0;
 
 impl ScenarioConfig for GraspConfig {
     fn check(&self) -> Result<(), ParamError> {
-        positive("rate", self.rate)?;
+        crate::scenario::check_rate(self.rate)?;
         positive("time_limit", self.time_limit)?;
         if self.time_limit > MAX_TIME_LIMIT {
             return Err(ParamError::at("time_limit", format!("at most {MAX_TIME_LIMIT} s")));
@@ -122,6 +122,10 @@ impl ScenarioConfig for GraspConfig {
         positive("operator.gain", o.gain)?;
         non_negative("operator.noise", o.noise)?;
         non_negative("operator.reaction_delay", o.reaction_delay)?;
+        if o.reaction_delay > self.time_limit {
+            let why = format!("{} s is longer than the trial's time_limit ({} s)", o.reaction_delay, self.time_limit);
+            return Err(ParamError::at("operator.reaction_delay", why));
+        }
         finite("operator.transit_height", &[o.transit_height])?;
         positive("operator.careful_clearance", o.careful_clearance)?;
         positive("operator.yaw_rate", o.yaw_rate)?;
@@ -137,6 +141,9 @@ impl ScenarioConfig for GraspConfig {
         }
         for (i, object) in self.objects.iter().enumerate() {
             finite(&format!("objects[{i}].grasp_yaw"), &[object.grasp_yaw])?;
+            if self.objects[..i].iter().any(|o| o.name == object.name) {
+                return Err(ParamError::at(format!("objects[{i}].name"), format!("'{}' is listed twice", object.name)));
+            }
         }
         crate::files::check_mode_names(self.modes.iter().map(|m| m.name.as_str()))
     }

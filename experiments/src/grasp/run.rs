@@ -17,7 +17,7 @@ use super::metrics::{ModeSummary, Trial, summarise};
 use super::objects::{GraspState, TrackedObject};
 use super::operator::{Commands, LiveInput, Operator, read_commands};
 use crate::scenario::ScenarioConfig as _;
-use crate::scenario::{check_injected_task, check_shaper, check_task_name};
+use crate::scenario::{check_injected_task, check_shaper, check_task_map};
 use oxotica_problems::TaskProblem;
 
 pub struct GraspScenario {
@@ -47,8 +47,8 @@ impl GraspScenario {
                 bail!("{}: {key}: '{name}' is not one of `objects`", file.display());
             }
         }
-        check_task_name(file, "reach_task", &config.reach_task, &problem, &problem_file)?;
-        check_task_name(file, "orient_task", &config.orient_task, &problem, &problem_file)?;
+        check_task_map(file, "reach_task", &config.reach_task, "EffPos", &problem, &problem_file)?;
+        check_task_map(file, "orient_task", &config.orient_task, "EffOri", &problem, &problem_file)?;
         for (i, mode) in config.modes.iter().enumerate() {
             check_shaper(file, &format!("modes[{i}].shaper"), &mode.shaper)?;
             for (j, task) in mode.extra_costs.iter().enumerate() {

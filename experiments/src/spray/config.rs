@@ -103,7 +103,7 @@ pub const MAX_HISTORY_DELAY: usize = 1_000_000;
 
 impl ScenarioConfig for SprayConfig {
     fn check(&self) -> Result<(), ParamError> {
-        positive("rate", self.rate)?;
+        crate::scenario::check_rate(self.rate)?;
         finite("wall.origin", &self.wall.origin)?;
         self.wall.unit_axes()?;
         for (k, &size) in self.wall.size.iter().enumerate() {
@@ -115,6 +115,11 @@ impl ScenarioConfig for SprayConfig {
         positive("deposition.cone_half_angle", d.cone_half_angle)?;
         if d.cone_half_angle >= std::f64::consts::FRAC_PI_2 {
             return Err(ParamError::at("deposition.cone_half_angle", "must be below pi/2 (rad)"));
+        }
+        let [width, height] = self.wall.size;
+        if d.cell > width.min(height) {
+            let why = format!("{} m is larger than the wall ({width} x {height} m)", d.cell);
+            return Err(ParamError::at("deposition.cell", why));
         }
         let cells = (self.wall.size[0] / d.cell).ceil() * (self.wall.size[1] / d.cell).ceil();
         if cells > MAX_GRID_CELLS {
@@ -130,6 +135,18 @@ impl ScenarioConfig for SprayConfig {
         finite("target_area.max", &a.max)?;
         if !(a.min[0] < a.max[0] && a.min[1] < a.max[1]) {
             return Err(ParamError::at("target_area", "min must be below max on both axes"));
+        }
+        // Wall coordinates run from 0 to the wall's size: an area off the wall is never sprayed.
+        if (0..2).any(|k| a.min[k] < 0.0 || a.max[k] > self.wall.size[k]) {
+            let why = format!(
+                "{:?} to {:?} is not on the wall (0 to {:?} in wall coordinates)",
+                a.min, a.max, self.wall.size
+            );
+            return Err(ParamError::at("target_area", why));
+        }
+        if self.goal_tasks.is_empty() {
+            let why = "give at least one task whose goal is the shaped target (look, standoff, cone, ...)";
+            return Err(ParamError::at("goal_tasks", why));
         }
         if self.history_delay > MAX_HISTORY_DELAY {
             return Err(ParamError::at("history_delay", format!("at most {MAX_HISTORY_DELAY} cycles")));

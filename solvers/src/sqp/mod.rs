@@ -174,6 +174,7 @@ impl FromParams for Sqp {
         if settings.interior_point_max_iterations == 0 {
             return Err(ParamError::at("interior_point_max_iterations", "must be at least 1"));
         }
+        crate::solver::check_restarts(settings.restarts)?;
         positive("step_tolerance", settings.step_tolerance)?;
         positive("feasibility_tolerance", settings.feasibility_tolerance)?;
         positive("initial_trust_radius", settings.initial_trust_radius)?;

@@ -1,0 +1,19 @@
+problem: ../../configs/problems/spray_tracking.yaml
+nozzle_frame: lwr_spray_nozzle
+wall: {origin: [1.0, -0.5, 0.3], u_axis: [0, 1, 0], v_axis: [0, 0, 1], size: [1.0, 0.8]}
+input: ../data/spray_short.csv
+rate: 50
+history_delay: 15
+goal_tasks: [look, standoff, cone]
+target_area: {min: [2.0, 2.0], max: [3.0, 3.0]}
+deposition: {cell: 0.01, standoff: 0.3, cone_half_angle: 0.2}
+modes:
+  - name: direct
+    shaper: {type: Direct}
+  - name: modulation_constant
+    shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.0001, beta: {constant: -1.0}}}
+  - name: modulation_kernel
+    shaper: {type: Modulation, params: {alpha_h: 1.0, alpha_a: 0.15, beta: {kernel: {gain: -1.0, radius: 0.1}}}}
+timing:
+  inequality: {map: AvoidLookAtSphere, name: sprayed, params: {frame: lwr_spray_nozzle, radius: 0.03}}
+  modulation_mode: modulation_kernel
