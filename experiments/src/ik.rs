@@ -182,7 +182,9 @@ pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
                 continue; // nothing to screen
             }
             let mut config = base.clone();
-            config.problem.kind = oxotica_problems::ProblemType::EndPose;
+            if let oxotica_problems::ProblemKind::EndPose(end_pose) = &mut config.problem.kind {
+                end_pose.kind = oxotica_problems::EndPoseKind::Constrained; // (with the sphere rows)
+            }
             config.problem.history = sphere_points(rows, args.seed + 1);
             config.problem.inequality.push(
                 TaskConfig {

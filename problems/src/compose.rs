@@ -14,13 +14,13 @@ use oxotica_core::{Geometry, Goal, MeshOptions, Robot, RobotModel, Scene, TaskMa
 use oxotica_solvers::{Solver, SolverPlugin};
 
 use crate::config::{
-    Config, ConfigError, DEFAULT_ACCELERATION_WEIGHT, DEFAULT_DT, DEFAULT_TAU, DEFAULT_TRANSITION_WEIGHT, GoalConfig,
-    MeshPolicy, ProblemType, ScheduleEntry, ShapeConfig, TaskConfig, build_plugin, join_path,
+    Config, ConfigError, EndPoseConfig, GoalConfig, MeshPolicy, ProblemKind, ScheduleEntry, ShapeConfig, TaskConfig,
+    build_plugin, join_path,
 };
-use crate::end_pose::{EndPoseKind, EndPoseProblem};
+use crate::end_pose::EndPoseProblem;
 use crate::problem_core::TaskProblem;
 use crate::task_stack::{ProblemError, Task, TaskKind};
-use crate::time_indexed::{TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};
+use crate::time_indexed::{TimeIndexedProblem, TrajectorySettings};
 
 /// A problem of type `P` ready to solve, with the solver its config names.
 pub struct ComposedProblem<P> {
@@ -75,23 +75,6 @@ fn wrong_type(file: &Path, name: &str, is: &str, wanted: &str) -> ConfigError {
 pub fn load(file: &Path) -> Result<Composed, ConfigError> {
     let config = Config::from_file(file)?;
     compose(config, file)
-}
-
-/// The problem type a config names, as the domain type (a closed set: a new type is a new arm).
-enum Kind {
-    EndPose(EndPoseKind),
-    TimeIndexed(TimeIndexedKind),
-}
-
-fn problem_kind(kind: ProblemType) -> Kind {
-    match kind {
-        ProblemType::UnconstrainedEndPose => Kind::EndPose(EndPoseKind::Unconstrained),
-        ProblemType::BoundedEndPose => Kind::EndPose(EndPoseKind::Bounded),
-        ProblemType::EndPose => Kind::EndPose(EndPoseKind::Constrained),
-        ProblemType::TimeIndexed => Kind::TimeIndexed(TimeIndexedKind::Unconstrained),
-        ProblemType::BoundedTimeIndexed => Kind::TimeIndexed(TimeIndexedKind::Bounded),
-        ProblemType::ConstrainedTimeIndexed => Kind::TimeIndexed(TimeIndexedKind::Constrained),
-    }
 }
 
 /// Builds the problem and solver of a parsed configuration found at `file` (paths in it are
@@ -163,8 +146,9 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
 
     // Problem type and its blocks.
     let p = &config.problem;
-    let dt = p.dt.unwrap_or(DEFAULT_DT);
-    positive("dt", dt).map_err(|e| err("problem.dt", format!("{} (a time step in seconds)", e.message)))?;
+    if let ProblemKind::EndPose(EndPoseConfig { dt, .. }) = p.kind {
+        positive("dt", dt).map_err(|e| err("problem.dt", format!("{} (a time step in seconds)", e.message)))?;
+    }
     let mut tasks = Vec::new();
     // Where each task was read: this file's block and index, or an injected entry's origin.
     let mut origins: Vec<(&Path, String)> = Vec::new();
@@ -215,9 +199,8 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
         config.solver.build::<SolverPlugin>().map_err(|e| err(&join_path("solver", &e.path), e.message))?;
     let solver_name = plugin.name.to_string();
     let file = file.to_path_buf();
-    match problem_kind(p.kind) {
-        Kind::EndPose(kind) => {
-            refuse_trajectory_keys(&config, &file)?;
+    match &p.kind {
+        &ProblemKind::EndPose(EndPoseConfig { kind, dt }) => {
             let mut problem = EndPoseProblem::new(kind, robot, scene, tasks, start, dt).map_err(problem_error)?;
             for (i, point) in p.history.iter().enumerate() {
                 problem.history_mut().log(check_history(i, point)?);
@@ -225,26 +208,14 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
             Ok(Composed::EndPose(Box::new(ComposedProblem { problem, solver, solver_name, config, file })))
         }
-        Kind::TimeIndexed(kind) => {
-            if p.dt.is_some() {
-                let why = "a trajectory's time step is tau; dt is the policy loop's period (end-pose types)";
-                return Err(err("problem.dt", why.into()));
-            }
-            let n = robot.dof();
+        ProblemKind::TimeIndexed(t) => {
+            let (kind, n) = (t.kind, robot.dof());
             let settings = TrajectorySettings {
-                steps: p.steps.ok_or_else(|| {
-                    err("problem.steps", format!("{} needs steps: T, the states to solve for", kind.name()))
-                })?,
-                tau: p.tau.unwrap_or(DEFAULT_TAU),
-                velocity_weight: p
-                    .transition_weight
-                    .as_ref()
-                    .map_or(vec![DEFAULT_TRANSITION_WEIGHT; n], |w| w.for_joints(n)),
-                acceleration_weight: p
-                    .acceleration_weight
-                    .as_ref()
-                    .map_or(vec![DEFAULT_ACCELERATION_WEIGHT; n], |w| w.for_joints(n)),
-                velocity_limits: p.velocity_limits.as_ref().map(|v| v.for_joints(n)),
+                steps: t.steps,
+                tau: t.tau,
+                velocity_weight: t.transition_weight.for_joints(n),
+                acceleration_weight: t.acceleration_weight.for_joints(n),
+                velocity_limits: t.velocity_limits.as_ref().map(|v| v.for_joints(n)),
             };
             if settings.steps > MAX_STEPS {
                 return Err(err("problem.steps", format!("{} steps: at most {MAX_STEPS}", settings.steps)));
@@ -274,35 +245,6 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
 
 /// The most steps a trajectory may have (a 7-joint arm's 70 000 states: some 100 MB of rows).
 pub const MAX_STEPS: usize = 10_000;
-
-/// An end-pose config with a time-indexed key: an error naming the key.
-fn refuse_trajectory_keys(config: &Config, file: &Path) -> Result<(), ConfigError> {
-    let p = &config.problem;
-    let keys = [
-        ("steps", p.steps.is_some()),
-        ("tau", p.tau.is_some()),
-        ("transition_weight", p.transition_weight.is_some()),
-        ("acceleration_weight", p.acceleration_weight.is_some()),
-        ("velocity_limits", p.velocity_limits.is_some()),
-    ];
-    if let Some((key, _)) = keys.iter().find(|(_, given)| *given) {
-        return Err(ConfigError::new(
-            file,
-            format!("problem.{key}"),
-            "only time-indexed types (TimeIndexed, BoundedTimeIndexed, ConstrainedTimeIndexed) take it",
-        ));
-    }
-    for (block, list) in [("cost", &p.cost), ("equality", &p.equality), ("inequality", &p.inequality)] {
-        if let Some(i) = list.iter().position(|entry| !entry.schedule.is_empty()) {
-            return Err(ConfigError::new(
-                file,
-                format!("problem.{block}[{i}].schedule"),
-                "a schedule sets a task per step: only time-indexed types take it",
-            ));
-        }
-    }
-    Ok(())
-}
 
 /// The config's own goal of each task, at every step (the steps a schedule gives no goal).
 fn apply_base_goals(

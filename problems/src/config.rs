@@ -30,6 +30,9 @@ use oxotica_core::plugin::{ExampleParams, Plugin, erased_serde};
 use oxotica_core::{ParamError, inventory};
 use serde::Deserialize;
 
+use crate::end_pose::EndPoseKind;
+use crate::time_indexed::TimeIndexedKind;
+
 /// A configuration error: the file, where in it, and what was wrong.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{}: {}{message}", file.display(), if path.is_empty() { String::new() } else { format!("{path}: ") })]
@@ -46,14 +49,26 @@ impl ConfigError {
     }
 }
 
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// A problem config: the robot, the scene, the problem block (typed by its `type`) and the
+/// solver. Read with [`Config::from_str`] / [`Config::from_file`].
+#[derive(Debug, Clone)]
 pub struct Config {
     pub robot: RobotConfig,
-    #[serde(default)]
     pub scene: Vec<ObjectConfig>,
     pub problem: ProblemConfig,
     pub solver: PluginConfig,
+}
+
+/// The document as YAML has it: the problem block with every type's keys, sorted out by
+/// [`RawProblemConfig::typed`] (one place decides which keys a type takes).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawConfig {
+    robot: RobotConfig,
+    #[serde(default)]
+    scene: Vec<ObjectConfig>,
+    problem: RawProblemConfig,
+    solver: PluginConfig,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -215,12 +230,24 @@ pub enum ProblemType {
 impl ProblemType {
     /// Whether the type is a trajectory (time-indexed) problem.
     pub fn is_time_indexed(self) -> bool {
-        matches!(self, ProblemType::TimeIndexed | ProblemType::BoundedTimeIndexed | ProblemType::ConstrainedTimeIndexed)
+        self.kinds().is_err()
+    }
+
+    /// The end-pose kind it names, or the time-indexed one.
+    pub fn kinds(self) -> Result<EndPoseKind, TimeIndexedKind> {
+        match self {
+            ProblemType::UnconstrainedEndPose => Ok(EndPoseKind::Unconstrained),
+            ProblemType::BoundedEndPose => Ok(EndPoseKind::Bounded),
+            ProblemType::EndPose => Ok(EndPoseKind::Constrained),
+            ProblemType::TimeIndexed => Err(TimeIndexedKind::Unconstrained),
+            ProblemType::BoundedTimeIndexed => Err(TimeIndexedKind::Bounded),
+            ProblemType::ConstrainedTimeIndexed => Err(TimeIndexedKind::Constrained),
+        }
     }
 }
 
 /// One weight for every joint, or one per joint.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(untagged, expecting = "a number, or a list of one number per controlled joint")]
 pub enum PerJoint {
     All(f64),
@@ -266,41 +293,164 @@ pub struct ScheduleEntry {
     pub active: Option<bool>,
 }
 
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The problem block: what its `type` is, with the keys only that kind of type takes (and
+/// their defaults), and the tasks every type has.
+#[derive(Debug, Clone)]
 pub struct ProblemConfig {
-    #[serde(rename = "type")]
-    pub kind: ProblemType,
-    /// End-pose types: the policy loop's period, for maps that read it (MotionSmooth), seconds
-    /// (default [`DEFAULT_DT`]). A trajectory's step is `tau`.
-    #[serde(default)]
-    pub dt: Option<f64>,
-    #[serde(default)]
+    pub kind: ProblemKind,
     pub cost: Vec<TaskConfig>,
-    #[serde(default)]
     pub equality: Vec<TaskConfig>,
-    #[serde(default)]
     pub inequality: Vec<TaskConfig>,
     /// Points already in the environment history `e_{0:t}` (world, m), e.g. sprayed points.
-    #[serde(default)]
     pub history: Vec<[f64; 3]>,
-    /// Time-indexed types: `T`, the states solved for after the fixed start.
-    #[serde(default)]
-    pub steps: Option<usize>,
-    /// Time-indexed types: seconds between steps (default [`DEFAULT_TAU`]).
-    #[serde(default)]
-    pub tau: Option<f64>,
-    /// Time-indexed types: `W`'s diagonal in `(x_t - x_{t-1})^T W (x_t - x_{t-1}) / tau^2`
-    /// (default [`DEFAULT_TRANSITION_WEIGHT`] for every joint).
-    #[serde(default)]
-    pub transition_weight: Option<PerJoint>,
-    /// Time-indexed types: the weight of `|x_{t+1} - 2 x_t + x_{t-1}|^2 / tau^4` (default
-    /// [`DEFAULT_ACCELERATION_WEIGHT`]).
-    #[serde(default)]
-    pub acceleration_weight: Option<PerJoint>,
+}
+
+/// A problem type with its own keys.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ProblemKind {
+    EndPose(EndPoseConfig),
+    TimeIndexed(TimeIndexedConfig),
+}
+
+/// The keys of the end-pose types.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EndPoseConfig {
+    pub kind: EndPoseKind,
+    /// The policy loop's period, for maps that read it (MotionSmooth), seconds.
+    pub dt: f64,
+}
+
+/// The keys of the time-indexed types.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeIndexedConfig {
+    pub kind: TimeIndexedKind,
+    /// `T`, the states solved for after the fixed start (no default).
+    pub steps: usize,
+    /// Seconds between steps.
+    pub tau: f64,
+    /// `W`'s diagonal in `(x_t - x_{t-1})^T W (x_t - x_{t-1}) / tau^2`.
+    pub transition_weight: PerJoint,
+    /// The weight of `|x_{t+1} - 2 x_t + x_{t-1}|^2 / tau^4`.
+    pub acceleration_weight: PerJoint,
     /// ConstrainedTimeIndexed: joint speed limits, rad/s (or m/s), as linear rows.
-    #[serde(default)]
     pub velocity_limits: Option<PerJoint>,
+}
+
+impl EndPoseConfig {
+    pub fn new(kind: EndPoseKind) -> Self {
+        EndPoseConfig { kind, dt: DEFAULT_DT }
+    }
+}
+
+impl TimeIndexedConfig {
+    /// `steps` states with every other key at its default.
+    pub fn new(kind: TimeIndexedKind, steps: usize) -> Self {
+        TimeIndexedConfig {
+            kind,
+            steps,
+            tau: DEFAULT_TAU,
+            transition_weight: PerJoint::All(DEFAULT_TRANSITION_WEIGHT),
+            acceleration_weight: PerJoint::All(DEFAULT_ACCELERATION_WEIGHT),
+            velocity_limits: None,
+        }
+    }
+}
+
+impl ProblemKind {
+    /// The type's name in a config.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ProblemKind::EndPose(e) => e.kind.name(),
+            ProblemKind::TimeIndexed(t) => t.kind.name(),
+        }
+    }
+    pub fn is_time_indexed(&self) -> bool {
+        matches!(self, ProblemKind::TimeIndexed(_))
+    }
+}
+
+/// The problem block as YAML has it (every type's keys optional).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawProblemConfig {
+    #[serde(rename = "type")]
+    kind: ProblemType,
+    #[serde(default)]
+    dt: Option<f64>,
+    #[serde(default)]
+    cost: Vec<TaskConfig>,
+    #[serde(default)]
+    equality: Vec<TaskConfig>,
+    #[serde(default)]
+    inequality: Vec<TaskConfig>,
+    #[serde(default)]
+    history: Vec<[f64; 3]>,
+    #[serde(default)]
+    steps: Option<usize>,
+    #[serde(default)]
+    tau: Option<f64>,
+    #[serde(default)]
+    transition_weight: Option<PerJoint>,
+    #[serde(default)]
+    acceleration_weight: Option<PerJoint>,
+    #[serde(default)]
+    velocity_limits: Option<PerJoint>,
+}
+
+impl RawProblemConfig {
+    /// The block typed by its `type`: a key the type does not take is an error naming it.
+    fn typed(self, file: &Path) -> Result<ProblemConfig, ConfigError> {
+        let refuse = |key: &str, why: &str| Err(ConfigError::new(file, format!("problem.{key}"), why));
+        let kind = match self.kind.kinds() {
+            Ok(kind) => {
+                let trajectory_keys = [
+                    ("steps", self.steps.is_some()),
+                    ("tau", self.tau.is_some()),
+                    ("transition_weight", self.transition_weight.is_some()),
+                    ("acceleration_weight", self.acceleration_weight.is_some()),
+                    ("velocity_limits", self.velocity_limits.is_some()),
+                ];
+                if let Some((key, _)) = trajectory_keys.iter().find(|(_, given)| *given) {
+                    return refuse(
+                        key,
+                        "only time-indexed types (TimeIndexed, BoundedTimeIndexed, ConstrainedTimeIndexed) take it",
+                    );
+                }
+                for (block, list) in
+                    [("cost", &self.cost), ("equality", &self.equality), ("inequality", &self.inequality)]
+                {
+                    if let Some(i) = list.iter().position(|entry| !entry.schedule.is_empty()) {
+                        return refuse(
+                            &format!("{block}[{i}].schedule"),
+                            "a schedule sets a task per step: only time-indexed types take it",
+                        );
+                    }
+                }
+                ProblemKind::EndPose(EndPoseConfig { kind, dt: self.dt.unwrap_or(DEFAULT_DT) })
+            }
+            Err(kind) => {
+                if self.dt.is_some() {
+                    return refuse(
+                        "dt",
+                        "a trajectory's time step is tau; dt is the policy loop's period (end-pose types)",
+                    );
+                }
+                let Some(steps) = self.steps else {
+                    return refuse("steps", &format!("{} needs steps: T, the states to solve for", kind.name()));
+                };
+                let defaults = TimeIndexedConfig::new(kind, steps);
+                ProblemKind::TimeIndexed(TimeIndexedConfig {
+                    tau: self.tau.unwrap_or(defaults.tau),
+                    transition_weight: self.transition_weight.unwrap_or(defaults.transition_weight),
+                    acceleration_weight: self.acceleration_weight.unwrap_or(defaults.acceleration_weight),
+                    velocity_limits: self.velocity_limits,
+                    ..defaults
+                })
+            }
+        };
+        let RawProblemConfig { cost, equality, inequality, history, .. } = self;
+        Ok(ProblemConfig { kind, cost, equality, inequality, history })
+    }
 }
 
 /// The defaults of the problem block, each in one place.
@@ -455,12 +605,13 @@ pub fn example_text<P: Plugin>(plugin: &P) -> String {
 impl Config {
     /// Parses configuration text; `file` names it in errors.
     pub fn from_str(text: &str, file: &Path) -> Result<Config, ConfigError> {
-        parse_yaml(text, file)
+        let RawConfig { robot, scene, problem, solver } = parse_yaml(text, file)?;
+        Ok(Config { robot, scene, problem: problem.typed(file)?, solver })
     }
 
     /// Reads and parses a configuration file.
     pub fn from_file(file: &Path) -> Result<Config, ConfigError> {
-        read_yaml(file)
+        Self::from_str(&read_text(file)?, file)
     }
 
     /// The names of every task (cost, equality and inequality), in file order.

@@ -15,7 +15,7 @@ pub mod task_stack;
 pub mod time_indexed;
 
 pub use compose::{Composed, ComposedProblem, check_task, compose, load};
-pub use config::{Config, ConfigError, PluginConfig, ProblemType};
+pub use config::{Config, ConfigError, EndPoseConfig, PluginConfig, ProblemKind, ProblemType, TimeIndexedConfig};
 pub use end_pose::{EndPoseKind, EndPoseProblem};
 pub use problem_core::{ProblemCore, TaskProblem};
 pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass, TaskStack};

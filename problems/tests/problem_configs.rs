@@ -377,3 +377,28 @@ fn constraints_in_a_type_without_them_name_the_block() {
         "{e}"
     );
 }
+
+#[test]
+fn the_problem_block_is_typed_by_its_type_with_each_default_in_one_place() {
+    use oxotica_problems::config::{DEFAULT_DT, DEFAULT_TAU, PerJoint};
+    use oxotica_problems::{EndPoseConfig, EndPoseKind, ProblemKind, TimeIndexedConfig, TimeIndexedKind};
+    let file = Path::new("inline.yaml");
+    let parse = |problem: &str| Config::from_str(&with_problem(problem), file);
+    let end_pose = parse(REACH).unwrap();
+    assert_eq!(
+        end_pose.problem.kind,
+        ProblemKind::EndPose(EndPoseConfig { kind: EndPoseKind::Bounded, dt: DEFAULT_DT })
+    );
+    let trajectory = parse(&REACH.replace("BoundedEndPose", "TimeIndexed\n  steps: 7")).unwrap();
+    let ProblemKind::TimeIndexed(t) = &trajectory.problem.kind else { panic!("a trajectory") };
+    assert_eq!(*t, TimeIndexedConfig::new(TimeIndexedKind::Unconstrained, 7));
+    assert_eq!(
+        (t.tau, &t.transition_weight, &t.acceleration_weight),
+        (DEFAULT_TAU, &PerJoint::All(1.0), &PerJoint::All(0.0))
+    );
+    // A key of the other kind of type is an error naming it, when the text is read.
+    let e = parse(&REACH.replace("BoundedEndPose", "BoundedEndPose\n  tau: 0.1")).err().unwrap();
+    assert_eq!(e.path, "problem.tau", "{e}");
+    let e = parse(&REACH.replace("BoundedEndPose", "TimeIndexed")).err().unwrap();
+    assert_eq!(e.path, "problem.steps", "{e}");
+}

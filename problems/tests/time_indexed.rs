@@ -299,7 +299,12 @@ fn bad_trajectory_configs_name_their_key() {
     // A constraint has no weight; trajectory keys and schedules have no place in an end-pose problem.
     let file = repo("configs/problems/inline-test.yaml");
     let end_pose = |text: &str| {
-        compose(Config::from_str(text, &file).unwrap(), &file).and_then(Composed::end_pose).err().expect("rejected")
+        // (A key of the other kind of type is refused when the text is read.)
+        Config::from_str(text, &file)
+            .and_then(|c| compose(c, &file))
+            .and_then(Composed::end_pose)
+            .err()
+            .expect("rejected")
     };
     let e = error(&config(
         "  type: ConstrainedTimeIndexed\n  steps: 5\n  inequality:\n    - {map: JointLimit, schedule: [{final: true, rho: 2}]}\n",

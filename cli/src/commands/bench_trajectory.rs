@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use oxotica::problems::TaskProblem;
 use oxotica::problems::config::PerJoint;
-use oxotica::problems::{Composed, Config, ProblemType, compose};
+use oxotica::problems::{Composed, Config, ProblemKind, TimeIndexedKind, compose};
 use oxotica::solvers::{Problem, Status};
 use oxotica_experiments::stats::median;
 
@@ -98,10 +98,12 @@ impl Variant {
             }
             Variant::AugmentedLagrangian => config.with_solver("AugmentedLagrangian"),
             Variant::Unconstrained => {
-                config.problem.kind = ProblemType::BoundedTimeIndexed;
+                if let ProblemKind::TimeIndexed(t) = &mut config.problem.kind {
+                    t.kind = TimeIndexedKind::Bounded;
+                    t.velocity_limits = None;
+                }
                 config.problem.inequality.clear();
                 config.problem.equality.clear();
-                config.problem.velocity_limits = None;
                 config.with_solver("LevenbergMarquardt")
             }
         }
@@ -250,7 +252,11 @@ fn draw_figure(args: &TrajectoryBenchArgs, base: &Config, figure: &std::path::Pa
             }
         }
     }
-    let title = format!("{}: {} steps", args.config.display(), base.problem.steps.unwrap_or(0));
+    let steps = match &base.problem.kind {
+        ProblemKind::TimeIndexed(t) => t.steps,
+        ProblemKind::EndPose(_) => 0,
+    };
+    let title = format!("{}: {steps} steps", args.config.display());
     trajectory_paths(figure, &title, &paths, &posts)
 }
 
@@ -260,23 +266,17 @@ fn draw_figure(args: &TrajectoryBenchArgs, base: &Config, figure: &std::path::Pa
 /// int |x''|^2`): a finer discretisation of the same problem.
 fn refined(base: &Config, steps: usize) -> Config {
     let mut config = base.clone();
-    let p = &mut config.problem;
-    let tau0 = p.tau.unwrap_or(0.05);
-    let tau = tau0 * p.steps.unwrap_or(steps) as f64 / steps as f64;
-    let scale = |weights: &mut Option<PerJoint>, factor: f64| {
-        *weights = Some(match weights.take() {
-            None => return,
-            Some(PerJoint::All(w)) => PerJoint::All(w * factor),
-            Some(PerJoint::Each(ws)) => PerJoint::Each(ws.into_iter().map(|w| w * factor).collect()),
-        });
+    let ProblemKind::TimeIndexed(t) = &mut config.problem.kind else { return config };
+    let tau0 = t.tau;
+    let tau = tau0 * t.steps as f64 / steps as f64;
+    let scale = |weights: &mut PerJoint, factor: f64| match weights {
+        PerJoint::All(w) => *w *= factor,
+        PerJoint::Each(ws) => ws.iter_mut().for_each(|w| *w *= factor),
     };
-    scale(&mut p.transition_weight, tau / tau0);
-    scale(&mut p.acceleration_weight, (tau / tau0).powi(3));
-    if p.transition_weight.is_none() {
-        p.transition_weight = Some(PerJoint::All(tau / tau0)); // the default weight 1, scaled
-    }
-    p.steps = Some(steps);
-    p.tau = Some(tau);
+    scale(&mut t.transition_weight, tau / tau0);
+    scale(&mut t.acceleration_weight, (tau / tau0).powi(3));
+    t.steps = steps;
+    t.tau = tau;
     config
 }
 

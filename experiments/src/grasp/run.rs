@@ -33,7 +33,9 @@ impl GraspScenario {
         let folder = file.parent().unwrap_or(Path::new("."));
         let problem_file = folder.join(&config.problem);
         let mut problem = Config::from_file(&problem_file)?;
-        problem.problem.dt = Some(1.0 / config.rate);
+        if let oxotica_problems::ProblemKind::EndPose(end_pose) = &mut problem.problem.kind {
+            end_pose.dt = 1.0 / config.rate; // (a trajectory config is refused when composed)
+        }
         let objects = config.objects.iter().enumerate().map(|(i, o)| (format!("objects[{i}].name"), &o.name));
         let order = config.order.iter().enumerate().map(|(i, name)| (format!("order[{i}]"), name));
         let posts = config.posts.iter().enumerate().map(|(i, name)| (format!("posts[{i}]"), name));

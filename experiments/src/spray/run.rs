@@ -39,7 +39,9 @@ impl Scenario {
         let problem_file = folder.join(&config.problem);
         let mut problem = Config::from_file(&problem_file)?;
         // The control period is the scenario's: MotionSmooth differentiates over it.
-        problem.problem.dt = Some(1.0 / config.rate);
+        if let oxotica_problems::ProblemKind::EndPose(end_pose) = &mut problem.problem.kind {
+            end_pose.dt = 1.0 / config.rate; // (a trajectory config is refused when composed)
+        }
         check_against_problem(file, &config, &problem, &problem_file)?;
         if mean_step(&input) <= 0.0 {
             bail!(
