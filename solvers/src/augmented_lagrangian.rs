@@ -326,10 +326,19 @@ impl Solver for AugmentedLagrangian {
         rows.evaluated_at.clear();
         {
             let mut augmented = Augmented { problem: &mut *problem, rows: &mut *rows };
-            let sized = augmented.evaluate(&x, true).map_err(|e| e.to_string());
-            if let Err(e) = sized.and_then(|()| self.inner.buffers.size(&augmented)) {
-                let why = Cow::Owned(format!("the start state cannot be evaluated: {e}"));
-                return finish(problem, x, (Status::NumericalFailure, why), 0, setup_start.elapsed(), setup_start);
+            let sized = match augmented.evaluate(&x, true) {
+                Err(e) => Err(format!("the start state cannot be evaluated: {e}")),
+                Ok(()) => self.inner.buffers.size(&augmented).map_err(|e| e.to_string()),
+            };
+            if let Err(why) = sized {
+                return finish(
+                    problem,
+                    x,
+                    (Status::NumericalFailure, Cow::Owned(why)),
+                    0,
+                    setup_start.elapsed(),
+                    setup_start,
+                );
             }
         }
         let setup_time = setup_start.elapsed();

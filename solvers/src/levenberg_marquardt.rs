@@ -33,7 +33,7 @@ use serde::{Deserialize, Serialize};
 use crate::normal_equations::{NormalEquations, linearised_cost};
 use crate::problem::Problem;
 use crate::solver::{
-    SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
+    SetupError, SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
     random_state_within,
 };
 
@@ -108,7 +108,7 @@ pub(crate) struct Buffers {
 impl Buffers {
     /// Sizes for the problem as evaluated; allocates only when its size or Jacobian pattern
     /// changes.
-    pub(crate) fn size(&mut self, problem: &dyn Problem) -> Result<(), String> {
+    pub(crate) fn size(&mut self, problem: &dyn Problem) -> Result<(), SetupError> {
         let n = problem.dof();
         if self.x.len() != n {
             *self = Buffers {
@@ -125,7 +125,7 @@ impl Buffers {
             };
         }
         if !self.normal.as_ref().is_some_and(|normal| normal.fits(problem)) {
-            self.normal = Some(NormalEquations::for_problem(problem)?);
+            self.normal = Some(NormalEquations::for_problem(problem).map_err(SetupError::NormalEquations)?);
         }
         Ok(())
     }
@@ -206,7 +206,7 @@ impl Solver for LevenbergMarquardt {
             return failed(start, setup_start.elapsed(), format!("the start state cannot be evaluated: {e}"));
         }
         if let Err(e) = self.buffers.size(problem) {
-            return failed(start, setup_start.elapsed(), e);
+            return failed(start, setup_start.elapsed(), e.to_string());
         }
         let setup_time = setup_start.elapsed();
 

@@ -22,4 +22,4 @@ pub use problem::{
     CscView, DenseJacobians, EvaluationError, Jacobians, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, Problem,
     SparseJacobians,
 };
-pub use solver::{SolveResult, Solver, SolverPlugin, Status, Unsupported};
+pub use solver::{SetupError, SolveResult, Solver, SolverPlugin, Status, Unsupported};

@@ -124,3 +124,18 @@ pub(crate) fn check_restarts(restarts: usize) -> Result<(), oxotica_core::ParamE
     }
     Ok(())
 }
+
+/// Why a solver could not set itself up for a problem (reported as a `NumericalFailure` with
+/// this as its reason: the problem was fine, its factorisations or QP could not be built).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SetupError {
+    /// The Clarabel QP of a problem's size and pattern.
+    #[error("Clarabel's QP set-up failed: {0}")]
+    Clarabel(String),
+    /// The symbolic factorisation of `J^T J` (LM's normal equations, the SQP's sparse Hessian).
+    #[error("the normal equations' set-up failed: {0}")]
+    NormalEquations(String),
+    /// Our sparse interior point's pattern and factorisation.
+    #[error("the interior point's set-up failed: {0}")]
+    InteriorPoint(String),
+}

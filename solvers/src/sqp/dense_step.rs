@@ -9,6 +9,7 @@ use crate::clarabel_qp::ClarabelQp;
 use crate::curvature::{HessianChoice, QuasiNewton};
 use crate::dense_qp::{DenseQp, cholesky_lower};
 use crate::problem::Problem;
+use crate::solver::SetupError;
 use crate::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
 
 /// The largest problem (joints) whose QPs `qp_solver: auto` gives the dense solver.
@@ -41,7 +42,7 @@ impl DenseStep {
         n: usize,
         (equalities, inequalities, qp_inequalities): (usize, usize, usize),
         s: &SqpSettings,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, SetupError> {
         let dense = match s.qp_solver {
             QpSolverChoice::Auto => n <= DENSE_QP_MAX_VARIABLES,
             QpSolverChoice::Dense => true,
@@ -54,7 +55,9 @@ impl DenseStep {
             qp.warm_start = s.qp_warm_start;
             QpBackend::Dense(Box::new(qp))
         } else {
-            QpBackend::Clarabel(Box::new(ClarabelQp::new(n, equalities, qp_inequalities, s.clarabel_options())?))
+            let qp =
+                ClarabelQp::new(n, equalities, qp_inequalities, s.clarabel_options()).map_err(SetupError::Clarabel)?;
+            QpBackend::Clarabel(Box::new(qp))
         };
         Ok(DenseStep {
             equalities,

@@ -57,7 +57,7 @@ use crate::curvature::HessianChoice;
 use crate::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
 use crate::problem::{Jacobians, Problem};
 use crate::solver::{
-    SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
+    SetupError, SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
     random_state_within,
 };
 use crate::subproblem::QpOutcome;
@@ -309,7 +309,7 @@ struct Workspace {
 }
 
 impl Workspace {
-    fn new(n: usize, rows: (usize, usize, usize), s: &SqpSettings, problem: &dyn Problem) -> Result<Self, String> {
+    fn new(n: usize, rows: (usize, usize, usize), s: &SqpSettings, problem: &dyn Problem) -> Result<Self, SetupError> {
         let (algebra, equalities, inequalities): (Box<dyn StepAlgebra>, _, _) = match problem.sparse_jacobians() {
             Some(jacobians) => {
                 let (equalities, inequalities) = (jacobians.equality.rows, jacobians.inequality.rows);
@@ -442,7 +442,7 @@ impl Solver for Sqp {
             match Workspace::new(n, (equalities, inequalities, qp_inequalities), &s, problem) {
                 Ok(qp) => self.qp = Some(qp),
                 Err(e) => {
-                    let why = Cow::Owned(format!("Clarabel set-up failed: {e}"));
+                    let why = Cow::Owned(e.to_string());
                     return finish(
                         (problem, false),
                         x,

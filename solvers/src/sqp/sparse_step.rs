@@ -8,6 +8,7 @@ use super::{QpSolverChoice, SqpSettings, StepAlgebra, StepBuffers};
 use crate::clarabel_qp::{ClarabelOptions, ClarabelQp};
 use crate::normal_equations::SparseNormal;
 use crate::problem::{Problem, SparseJacobians};
+use crate::solver::SetupError;
 use crate::sparse_qp::SparseIpQp;
 use crate::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
 
@@ -44,8 +45,8 @@ fn constraint_shape(jacobians: &SparseJacobians) -> [usize; 4] {
 }
 
 impl SparseStep {
-    pub(super) fn new(jacobians: &SparseJacobians, s: &SqpSettings) -> Result<Self, String> {
-        let normal = SparseNormal::new(jacobians.cost)?;
+    pub(super) fn new(jacobians: &SparseJacobians, s: &SqpSettings) -> Result<Self, SetupError> {
+        let normal = SparseNormal::new(jacobians.cost).map_err(SetupError::NormalEquations)?;
         let hessian = vec![0.0; normal.values.len()];
         let (equalities, inequalities) = (jacobians.equality.rows, jacobians.inequality.rows);
         let every_row: Vec<usize> = (0..inequalities).collect();
@@ -56,18 +57,22 @@ impl SparseStep {
         };
         let options = s.clarabel_options();
         let backend = if interior_point {
-            let mut qp = SparseIpQp::new(normal.view(&hessian), jacobians.inequality)?;
+            let mut qp =
+                SparseIpQp::new(normal.view(&hessian), jacobians.inequality).map_err(SetupError::InteriorPoint)?;
             qp.warm_start = s.qp_warm_start;
             qp.max_iterations = s.interior_point_max_iterations;
             QpBackend::SparseInteriorPoint(Box::new(qp))
         } else {
-            QpBackend::Clarabel(Box::new(ClarabelQp::sparse(
-                normal.view(&hessian),
-                jacobians.equality,
-                jacobians.inequality,
-                &every_row,
-                options,
-            )?))
+            QpBackend::Clarabel(Box::new(
+                ClarabelQp::sparse(
+                    normal.view(&hessian),
+                    jacobians.equality,
+                    jacobians.inequality,
+                    &every_row,
+                    options,
+                )
+                .map_err(SetupError::Clarabel)?,
+            ))
         };
         Ok(SparseStep {
             backend,
