@@ -35,7 +35,7 @@ fuzz_target!(|data: &[u8]| {
     let mut qp = DenseQp::new(n);
     qp.resize(n, equalities, inequalities);
     let mut finite = true;
-    let mut take = |numbers: &mut Numbers, finite: &mut bool| {
+    let take = |numbers: &mut Numbers, finite: &mut bool| {
         let v = numbers.value();
         *finite &= v.is_finite();
         v
