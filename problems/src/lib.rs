@@ -13,6 +13,7 @@ pub mod jacobian_suite;
 pub mod problem_core;
 pub mod task_stack;
 pub mod time_indexed;
+mod transition_rows;
 
 pub use compose::{Composed, ComposedProblem, check_task, compose, load};
 pub use config::{Config, ConfigError, EndPoseConfig, PluginConfig, ProblemKind, ProblemType, TimeIndexedConfig};

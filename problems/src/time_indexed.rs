@@ -20,8 +20,10 @@
 //! task's rows have entries only at the steps that weigh it (`rho > 0`, active): a reach
 //! weighted at the final step leaves the other steps' `J^T J` to the transition's band. The
 //! pattern is built once (and again only when a map's row count or a cost schedule's weighted
-//! steps change); each evaluation writes the values in the order the pattern was generated,
-//! through a slot table. Nothing is dense in `T n`.
+//! steps change); each evaluation writes the values through a slot table, in the order the
+//! pattern lists the entries: both walk the same row families ([`for_each_task_entry`] for a
+//! step's task rows, `transition_rows::for_each_row` for the transition rows), so that order
+//! is declared once. Nothing is dense in `T n`.
 
 use std::sync::Arc;
 
@@ -31,6 +33,7 @@ use oxotica_solvers::{CscView, EvaluationError, Jacobians, Problem, SparseJacobi
 
 use crate::problem_core::{Allowed, ProblemCore, TaskProblem};
 use crate::task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass};
+use crate::transition_rows::for_each_row;
 
 /// The three time-indexed problem types.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -336,9 +339,6 @@ impl TimeIndexedProblem {
     fn build_pattern(&mut self, rows: StepRows) {
         let (n, steps) = (self.joints(), self.settings.steps);
         let columns = n * steps;
-        let velocity = self.settings.velocity_weight.iter().any(|&w| w > 0.0);
-        let acceleration = self.settings.acceleration_weight.iter().any(|&w| w > 0.0);
-        let limits = self.settings.velocity_limits.is_some();
         let [cost_rows, equality_rows, inequality_rows] = rows.tasks;
         let tasks = self.schedules.len();
         self.weighted =
@@ -358,45 +358,16 @@ impl TimeIndexedProblem {
             for (block, &m) in [cost_rows, equality_rows, inequality_rows].iter().enumerate() {
                 let in_pattern =
                     |i: usize| block != TaskKind::Cost as usize || self.weighted[s * tasks + cost_row_task[i]];
-                for j in 0..n {
-                    for i in (0..m).filter(|&i| in_pattern(i)) {
-                        entries[block].push((totals[block] + i, column(j, s)));
-                    }
-                }
+                for_each_task_entry(n, m, in_pattern, |i, j| entries[block].push((totals[block] + i, column(j, s))));
                 totals[block] += m;
             }
-            let cost = &mut entries[TaskKind::Cost as usize];
-            if velocity {
-                for j in 0..n {
-                    cost.push((totals[0] + j, column(j, s)));
-                    if s > 0 {
-                        cost.push((totals[0] + j, column(j, s - 1)));
-                    }
-                }
-                totals[0] += n;
-            }
-            if acceleration && s + 1 < steps {
-                for j in 0..n {
-                    if s > 0 {
-                        cost.push((totals[0] + j, column(j, s - 1)));
-                    }
-                    cost.push((totals[0] + j, column(j, s)));
-                    cost.push((totals[0] + j, column(j, s + 1)));
-                }
-                totals[0] += n;
-            }
-            if limits {
-                let inequality = &mut entries[TaskKind::Inequality as usize];
-                for side in 0..2 {
-                    for j in 0..n {
-                        inequality.push((totals[2] + side * n + j, column(j, s)));
-                        if s > 0 {
-                            inequality.push((totals[2] + side * n + j, column(j, s - 1)));
-                        }
-                    }
-                }
-                totals[2] += 2 * n;
-            }
+            // The transition rows, as their families declare them.
+            let added = for_each_row(&self.settings, n, s, |row| {
+                let b = row.block as usize;
+                entries[b].extend(row.entries(n).map(|(column, _)| (totals[b] + row.row, column)));
+            });
+            totals[TaskKind::Cost as usize] += added.0;
+            totals[TaskKind::Inequality as usize] += added.1;
         }
         for (block, list) in entries.iter().enumerate() {
             self.blocks[block] = SparseBlock::from_entries(totals[block], columns, list);
@@ -444,18 +415,19 @@ impl TimeIndexedProblem {
             if jacobians {
                 let block = &mut self.blocks[b];
                 let jacobian = self.core.stack().jacobian(kind);
-                for j in 0..n {
-                    for i in 0..m {
-                        // A cost row has entries only where the step weighs it (`weighs`:
-                        // sqrt(rho) > 0 exactly when rho > 0).
-                        let weight = if kind == TaskKind::Cost { self.row_weights[i] } else { 1.0 };
-                        if kind == TaskKind::Cost && weight == 0.0 {
-                            continue;
-                        }
-                        block.jacobian[block.slot[cursors[b]]] = weight * jacobian[(i, j)];
+                let row_weights = &self.row_weights;
+                // A cost row has entries only where the step weighs it (`weighs`: sqrt(rho) > 0
+                // exactly when rho > 0, the pattern's filter).
+                let weight = |i: usize| if kind == TaskKind::Cost { row_weights[i] } else { 1.0 };
+                for_each_task_entry(
+                    n,
+                    m,
+                    |i| weight(i) != 0.0,
+                    |i, j| {
+                        block.jacobian[block.slot[cursors[b]]] = weight(i) * jacobian[(i, j)];
                         cursors[b] += 1;
-                    }
-                }
+                    },
+                );
                 if kind != TaskKind::Cost {
                     self.mask_inactive_jacobian(kind, s, b, cursors[b] - n * m);
                 }
@@ -502,7 +474,8 @@ impl TimeIndexedProblem {
         }
     }
 
-    /// Writes step `s`'s transition rows (velocity, acceleration, velocity limits).
+    /// Writes step `s`'s transition rows (velocity, acceleration, velocity limits: the
+    /// inequality rows not when `costs_only`), in the order [`for_each_row`] lists them.
     fn copy_transition_rows(
         &mut self,
         x: &[f64],
@@ -511,60 +484,27 @@ impl TimeIndexedProblem {
         cursors: &mut [usize; 3],
         (jacobians, costs_only): (bool, bool),
     ) {
-        let (n, steps, tau) = (self.joints(), self.settings.steps, self.settings.tau);
-        let state = |t: usize| -> &[f64] { if t == 0 { self.core.start() } else { &x[(t - 1) * n..t * n] } };
-        // Step s solves x_{s+1}: its velocity row is x_{s+1} - x_s.
-        let (current, previous) = (state(s + 1), state(s));
-        let settings = &self.settings;
-        let velocity = settings.velocity_weight.iter().any(|&w| w > 0.0);
-        let acceleration = settings.acceleration_weight.iter().any(|&w| w > 0.0);
-        let cost = &mut self.blocks[TaskKind::Cost as usize];
-        if velocity {
-            for j in 0..n {
-                let w = settings.velocity_weight[j].sqrt() / tau;
-                cost.values[offsets[0] + j] = w * (current[j] - previous[j]);
-                if jacobians {
-                    cost.jacobian[cost.slot[cursors[0]]] = w;
-                    cursors[0] += 1;
-                    if s > 0 {
-                        cost.jacobian[cost.slot[cursors[0]]] = -w;
-                        cursors[0] += 1;
-                    }
+        let n = self.joints();
+        let start = self.core.start();
+        let state = |t: usize| -> &[f64] { if t == 0 { start } else { &x[(t - 1) * n..t * n] } };
+        let blocks = &mut self.blocks;
+        let added = for_each_row(&self.settings, n, s, |row| {
+            let b = row.block as usize;
+            if costs_only && row.block != TaskKind::Cost {
+                return;
+            }
+            let block = &mut blocks[b];
+            block.values[offsets[b] + row.row] = row.value(state);
+            if jacobians {
+                for (_, value) in row.entries(n) {
+                    block.jacobian[block.slot[cursors[b]]] = value;
+                    cursors[b] += 1;
                 }
             }
-            offsets[0] += n;
-        }
-        if acceleration && s + 1 < steps {
-            let next = state(s + 2);
-            for j in 0..n {
-                let w = settings.acceleration_weight[j].sqrt() / (tau * tau);
-                cost.values[offsets[0] + j] = w * (next[j] - 2.0 * current[j] + previous[j]);
-                if jacobians {
-                    let coefficients: &[f64] = if s > 0 { &[1.0, -2.0, 1.0] } else { &[-2.0, 1.0] };
-                    for &c in coefficients {
-                        cost.jacobian[cost.slot[cursors[0]]] = c * w;
-                        cursors[0] += 1;
-                    }
-                }
-            }
-            offsets[0] += n;
-        }
-        if let Some(limits) = settings.velocity_limits.as_ref().filter(|_| !costs_only) {
-            let inequality = &mut self.blocks[TaskKind::Inequality as usize];
-            for (side, sign) in [1.0, -1.0].into_iter().enumerate() {
-                for j in 0..n {
-                    inequality.values[offsets[2] + side * n + j] = sign * (current[j] - previous[j]) - limits[j] * tau;
-                    if jacobians {
-                        inequality.jacobian[inequality.slot[cursors[2]]] = sign;
-                        cursors[2] += 1;
-                        if s > 0 {
-                            inequality.jacobian[inequality.slot[cursors[2]]] = -sign;
-                            cursors[2] += 1;
-                        }
-                    }
-                }
-            }
-            offsets[2] += 2 * n;
+        });
+        offsets[TaskKind::Cost as usize] += added.0;
+        if !costs_only {
+            offsets[TaskKind::Inequality as usize] += added.1;
         }
     }
 
@@ -701,6 +641,17 @@ impl TimeIndexedProblem {
             self.copy_transition_rows(x, s, &mut offsets, &mut cursors, (jacobians, costs_only));
         }
         Ok(())
+    }
+}
+
+/// A step's task rows of one block (`m` rows, dense in the step's `n` columns where
+/// `in_pattern(row)`), in the order the pattern lists them and the evaluation writes them:
+/// column by column.
+fn for_each_task_entry(n: usize, m: usize, in_pattern: impl Fn(usize) -> bool, mut visit: impl FnMut(usize, usize)) {
+    for j in 0..n {
+        for i in (0..m).filter(|&i| in_pattern(i)) {
+            visit(i, j);
+        }
     }
 }
 
