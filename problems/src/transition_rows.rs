@@ -80,9 +80,8 @@ pub(crate) fn for_each_row(
     }
     if let Some(limits) = &settings.velocity_limits {
         for (side, sign) in [1.0, -1.0].into_iter().enumerate() {
-            for j in 0..n {
-                let limit = -(limits[j] * tau);
-                visit(&row(TaskKind::Inequality, side * n + j, j, sign, limit, &difference));
+            for (j, &limit) in limits.iter().enumerate().take(n) {
+                visit(&row(TaskKind::Inequality, side * n + j, j, sign, -(limit * tau), &difference));
             }
         }
         inequality += 2 * n;
