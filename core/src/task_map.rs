@@ -164,6 +164,12 @@ pub trait TaskMap: Send {
         Err(GoalError::NoGoal)
     }
 
+    /// The parameter that gave the map its goal, when its parameter block gave one (EffPos's
+    /// `target`, JointPose's `nominal`): a task entry's `goal` may not give it again.
+    fn goal_param(&self) -> Option<&'static str> {
+        None
+    }
+
     /// Whether `phi` reads [`EvalContext::recent`], the policy loop's last solutions
     /// (MotionSmooth). Problems without that history (a trajectory, whose steps' neighbours are
     /// its transition costs) refuse such maps, naming the task.

@@ -365,6 +365,11 @@ fn build_task(entry: &TaskConfig, kind: TaskKind, file: &Path, at: &str) -> Resu
     let plugin = TaskMapPlugin::find(&entry.map).map_err(|e| err("map", e.message))?;
     let (map_name, mut map) = (plugin.name.to_string(), build_plugin(plugin, &entry.params).map_err(params_error)?);
     if let Some(goal) = &entry.goal {
+        // One way to give a task its goal: here, or in the map's parameters, not both.
+        if let Some(key) = map.goal_param() {
+            let why = format!("the goal is given twice: here and as params.{key}; give it once");
+            return Err(err("goal", why));
+        }
         goal.with_goal(|goal| map.set_goal(goal))
             .map_err(|e| err("goal", e))?
             .map_err(|e| err("goal", e.to_string()))?;

@@ -402,3 +402,24 @@ fn the_problem_block_is_typed_by_its_type_with_each_default_in_one_place() {
     let e = parse(&REACH.replace("BoundedEndPose", "TimeIndexed")).err().unwrap();
     assert_eq!(e.path, "problem.steps", "{e}");
 }
+
+#[test]
+fn a_goal_is_given_one_way_not_two() {
+    // The entry's `goal` and the map's own goal parameter would silently compete (the later
+    // one won): an error naming both.
+    for (entry, key) in [
+        ("{map: EffPos, goal: [0.4, 0.1, 0.6], params: {frame: lwr_grasp_frame, target: [0.5, 0, 0.5]}}", "target"),
+        ("{map: EffOri, goal: [0, 0, 0, 1], params: {frame: lwr_grasp_frame, target_rpy: [0, 0, 1]}}", "target_rpy"),
+        ("{map: LookAt, goal: [1, 0, 1], params: {frame: lwr_spray_nozzle, target: [1, 0, 0.5]}}", "target"),
+        ("{map: JointPose, goal: [0, 0, 0, 0, 0, 0, 0], params: {nominal: [0, 0, 0, 1, 0, 0, 0]}}", "nominal"),
+    ] {
+        let problem = format!("  type: BoundedEndPose\n  cost:\n    - {entry}\n");
+        let e = compose_text(&with_problem(&problem)).err().expect("refused");
+        assert_eq!(e.path, "problem.cost[0].goal", "{e}");
+        assert!(e.message.contains(&format!("params.{key}")), "{e}");
+    }
+    // Either way alone composes.
+    assert!(compose_text(&with_problem(REACH)).is_ok());
+    let in_params = "  type: BoundedEndPose\n  cost:\n    - {map: EffPos, params: {frame: lwr_grasp_frame, target: [0.5, 0, 0.5]}}\n";
+    assert!(compose_text(&with_problem(in_params)).is_ok());
+}

@@ -47,17 +47,29 @@ impl FrameRef {
 pub struct FrameTarget {
     pub frame: FrameRef,
     pub target: Point3<f64>,
+    /// Whether the params gave the target (then a task entry's `goal` may not).
+    pub target_given: bool,
 }
 
 impl FrameTarget {
     /// `target` defaults to a point 1 m along world x.
     pub fn new(frame: &str, target: Option<[f64; 3]>) -> Result<Self, ParamError> {
-        Ok(FrameTarget { frame: FrameRef::link(frame), target: point("target", target.unwrap_or([1.0, 0.0, 0.0]))? })
+        let target_given = target.is_some();
+        Ok(FrameTarget {
+            frame: FrameRef::link(frame),
+            target: point("target", target.unwrap_or([1.0, 0.0, 0.0]))?,
+            target_given,
+        })
     }
 
     pub fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
         self.target = goal.point()?;
         Ok(())
+    }
+
+    /// `target` when the params gave it.
+    pub fn goal_param(&self) -> Option<&'static str> {
+        self.target_given.then_some("target")
     }
 
     /// The target in frame coordinates at the current state, with what its Jacobian rows need.

@@ -33,6 +33,8 @@ pub struct EffFrameParams {
 pub struct EffFrame {
     position: EffPos,
     orientation: EffOri,
+    /// The params' key that gave (part of) the goal pose.
+    goal_param: Option<&'static str>,
 }
 
 impl FromParams for EffFrame {
@@ -42,11 +44,20 @@ impl FromParams for EffFrame {
         Ok(EffFrame {
             position: EffPos::new(frame()?, point("target", params.target.unwrap_or([0.0; 3]))?),
             orientation: EffOri::new(frame()?, rpy_param("target_rpy", params.target_rpy)?),
+            goal_param: match (params.target, params.target_rpy) {
+                (Some(_), _) => Some("target"),
+                (None, Some(_)) => Some("target_rpy"),
+                (None, None) => None,
+            },
         })
     }
 }
 
 impl TaskMap for EffFrame {
+    fn goal_param(&self) -> Option<&'static str> {
+        self.goal_param
+    }
+
     fn setup(&mut self, kinematics: &mut Kinematics, scene: &Scene) -> Result<(), TaskMapError> {
         // Both halves register the same frame; the kinematics keep one copy.
         self.position.setup(kinematics, scene)?;

@@ -30,11 +30,13 @@ pub struct EffOriParams {
 pub struct EffOri {
     frame: FrameRef,
     target: UnitQuaternion<f64>,
+    /// Whether the params gave the target orientation.
+    target_given: bool,
 }
 
 impl EffOri {
     pub(crate) fn new(frame: FrameRef, target: UnitQuaternion<f64>) -> Self {
-        EffOri { frame, target }
+        EffOri { frame, target, target_given: false }
     }
 }
 
@@ -49,11 +51,16 @@ impl FromParams for EffOri {
     type Params = EffOriParams;
     fn from_params(params: EffOriParams) -> Result<Self, ParamError> {
         let frame = FrameRef::new(&params.frame, None, params.relative_to.as_deref())?;
-        Ok(EffOri::new(frame, rpy_param("target_rpy", params.target_rpy)?))
+        let target_given = params.target_rpy.is_some();
+        Ok(EffOri { target_given, ..EffOri::new(frame, rpy_param("target_rpy", params.target_rpy)?) })
     }
 }
 
 impl TaskMap for EffOri {
+    fn goal_param(&self) -> Option<&'static str> {
+        self.target_given.then_some("target_rpy")
+    }
+
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
         self.frame.setup(kinematics)
     }

@@ -32,11 +32,13 @@ pub struct EffPosParams {
 pub struct EffPos {
     frame: FrameRef,
     target: Point3<f64>,
+    /// Whether the params gave the target.
+    target_given: bool,
 }
 
 impl EffPos {
     pub(crate) fn new(frame: FrameRef, target: Point3<f64>) -> Self {
-        EffPos { frame, target }
+        EffPos { frame, target, target_given: false }
     }
 }
 
@@ -44,11 +46,16 @@ impl FromParams for EffPos {
     type Params = EffPosParams;
     fn from_params(params: EffPosParams) -> Result<Self, ParamError> {
         let target = point("target", params.target.unwrap_or([0.0; 3]))?;
-        Ok(EffPos { frame: FrameRef::new(&params.frame, params.offset, params.relative_to.as_deref())?, target })
+        let frame = FrameRef::new(&params.frame, params.offset, params.relative_to.as_deref())?;
+        Ok(EffPos { frame, target, target_given: params.target.is_some() })
     }
 }
 
 impl TaskMap for EffPos {
+    fn goal_param(&self) -> Option<&'static str> {
+        self.target_given.then_some("target")
+    }
+
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
         self.frame.setup(kinematics)
     }

@@ -43,6 +43,10 @@ impl FromParams for GazeAt {
 }
 
 impl TaskMap for GazeAt {
+    fn goal_param(&self) -> Option<&'static str> {
+        self.view.goal_param()
+    }
+
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
         self.view.frame.setup(kinematics)
     }

@@ -29,6 +29,8 @@ pub struct JointPose {
     nominal: Vec<f64>,
     /// State index of each row.
     columns: Vec<usize>,
+    /// Whether the params gave the nominal posture.
+    nominal_given: bool,
 }
 
 impl FromParams for JointPose {
@@ -42,11 +44,17 @@ impl FromParams for JointPose {
         {
             return Err(ParamError::at("nominal", format!("{} values for {} joints", nominal.len(), joints.len())));
         }
-        Ok(JointPose { joint_names: params.joints, nominal: params.nominal.unwrap_or_default(), columns: Vec::new() })
+        let nominal_given = params.nominal.is_some();
+        let nominal = params.nominal.unwrap_or_default();
+        Ok(JointPose { joint_names: params.joints, nominal, nominal_given, columns: Vec::new() })
     }
 }
 
 impl TaskMap for JointPose {
+    fn goal_param(&self) -> Option<&'static str> {
+        self.nominal_given.then_some("nominal")
+    }
+
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
         let controlled = kinematics.robot().controlled_joint_names();
         self.columns = match &self.joint_names {

@@ -38,6 +38,10 @@ impl FromParams for LookAt {
 }
 
 impl TaskMap for LookAt {
+    fn goal_param(&self) -> Option<&'static str> {
+        self.0.goal_param()
+    }
+
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
         self.0.frame.setup(kinematics)
     }

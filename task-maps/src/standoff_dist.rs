@@ -41,6 +41,10 @@ impl FromParams for StandoffDist {
 }
 
 impl TaskMap for StandoffDist {
+    fn goal_param(&self) -> Option<&'static str> {
+        self.view.goal_param()
+    }
+
     fn setup(&mut self, kinematics: &mut Kinematics, _scene: &Scene) -> Result<(), TaskMapError> {
         self.view.frame.setup(kinematics)
     }

@@ -104,6 +104,8 @@
   expect: [problem_nan_goal.yaml, "problem.cost[0].goal", "finite"]
 - args: [solve, "{dir}/problem_unknown_map.yaml"]
   expect: [problem_unknown_map.yaml, "problem.cost[0].map", "unknown task map 'EffFrames'", "EffFrame,"]
+- args: [check, "{dir}/problem_goal_twice.yaml"]
+  expect: [problem_goal_twice.yaml, "problem.cost[0].goal: the goal is given twice: here and as params.target"]
 - args: [solve, "{dir}/problem_overflowing_goal.yaml"]
   expect: [problem_overflowing_goal.yaml, "problem.cost[0].goal", "1e300 is beyond 1e150 in magnitude"]
 - args: [solve, "{dir}/problem_zero_iterations.yaml"]
