@@ -5,6 +5,8 @@
 //! WebSocket.
 
 #[cfg(feature = "serve")]
+pub mod guard;
+#[cfg(feature = "serve")]
 mod live;
 pub mod page;
 #[cfg(feature = "serve")]

@@ -25,12 +25,14 @@ use anyhow::{Context, Result, bail};
 use axum::Router;
 use axum::extract::State;
 use axum::extract::ws::{Message, WebSocket, WebSocketUpgrade};
-use axum::response::{Html, IntoResponse};
+use axum::http::{HeaderMap, StatusCode, header};
+use axum::response::{Html, IntoResponse, Response};
 use axum::routing::get;
 use oxotica_experiments::run_file::{CycleView, RunFile, RunView};
 use serde::{Deserialize, Serialize};
 use tokio::sync::broadcast;
 
+use crate::guard::{Guard, Refusal};
 use crate::live::{LiveScenario, load_scenario};
 use crate::page::{PageMode, html};
 
@@ -46,6 +48,9 @@ pub struct ServeOptions {
     pub mode: Option<String>,
     /// End the session after this long (default: at Ctrl-C).
     pub seconds: Option<f64>,
+    /// Names besides the loopback ones and the bound address that requests may give as their
+    /// `Host` (`name` or `name:port`), for a page opened from another machine.
+    pub allow_hosts: Vec<String>,
 }
 
 /// What a finished session did.
@@ -88,6 +93,8 @@ pub(crate) struct Shared {
     /// The wall's size where the page may send wall points (spraying).
     wall_size: Option<[f64; 2]>,
     page: String,
+    /// Who may reach the page and the socket.
+    guard: Guard,
 }
 
 impl Shared {
@@ -225,18 +232,6 @@ pub fn serve(options: &ServeOptions, ready: &mut dyn FnMut(SocketAddr)) -> Resul
         Some(mode) => bail!("{}: no mode named '{mode}'; modes: {}", options.scenario.display(), modes.join(", ")),
         None => modes.first().cloned().context("the scenario has no modes")?,
     };
-    let header = scenario.header()?;
-    let shared = Arc::new(Shared {
-        control: Mutex::new(Control { velocity: vec![0.0; scenario.speeds().len()], ..Control::default() }),
-        cycles: broadcast::channel(1024).0,
-        kind: scenario.kind(),
-        modes,
-        mode: Mutex::new(first),
-        rate: header.rate,
-        speeds: scenario.speeds(),
-        wall_size: header.wall.as_ref().map(|w| w.size),
-        page: html(&header, PageMode::Live)?,
-    });
     std::fs::create_dir_all(&options.out).with_context(|| format!("cannot create '{}'", options.out.display()))?;
 
     let runtime = tokio::runtime::Builder::new_multi_thread()
@@ -248,6 +243,19 @@ pub fn serve(options: &ServeOptions, ready: &mut dyn FnMut(SocketAddr)) -> Resul
         .block_on(tokio::net::TcpListener::bind(options.bind))
         .with_context(|| format!("--bind {}: cannot listen", options.bind))?;
     let address = listener.local_addr()?;
+    let header = scenario.header()?;
+    let shared = Arc::new(Shared {
+        control: Mutex::new(Control { velocity: vec![0.0; scenario.speeds().len()], ..Control::default() }),
+        cycles: broadcast::channel(1024).0,
+        kind: scenario.kind(),
+        modes,
+        mode: Mutex::new(first),
+        rate: header.rate,
+        speeds: scenario.speeds(),
+        wall_size: header.wall.as_ref().map(|w| w.size),
+        page: html(&header, PageMode::Live)?,
+        guard: Guard::new(address, &options.allow_hosts),
+    });
     let app = Router::new().route("/", get(page)).route("/ws", get(socket)).with_state(shared.clone());
     runtime.spawn(async move { axum::serve(listener, app).await });
     {
@@ -357,12 +365,34 @@ fn write_recording(run: &RunFile, path: &Path) -> Result<()> {
     write(&path.with_extension("html"), html(run, PageMode::Replay)?)
 }
 
-async fn page(State(shared): State<Arc<Shared>>) -> Html<String> {
-    Html(shared.page.clone())
+/// A header's value as text (absent, or not text: `None`).
+fn header_text(headers: &HeaderMap, name: header::HeaderName) -> Option<&str> {
+    headers.get(name).and_then(|v| v.to_str().ok())
 }
 
-async fn socket(upgrade: WebSocketUpgrade, State(shared): State<Arc<Shared>>) -> impl IntoResponse {
-    upgrade.max_message_size(MAX_MESSAGE_BYTES).on_upgrade(move |socket| client(socket, shared))
+fn refused(refusal: Refusal) -> Response {
+    let status = StatusCode::from_u16(refusal.status).unwrap_or(StatusCode::FORBIDDEN);
+    (status, refusal.why).into_response()
+}
+
+/// The live page, to a request that names this server; with the session's cookie.
+async fn page(State(shared): State<Arc<Shared>>, headers: HeaderMap) -> Response {
+    match shared.guard.check_host(header_text(&headers, header::HOST)) {
+        Ok(()) => ([(header::SET_COOKIE, shared.guard.cookie())], Html(shared.page.clone())).into_response(),
+        Err(refusal) => refused(refusal),
+    }
+}
+
+/// The socket, to the page this server served ([`Guard::admit`]).
+async fn socket(upgrade: WebSocketUpgrade, State(shared): State<Arc<Shared>>, headers: HeaderMap) -> Response {
+    let (host, origin) = (header_text(&headers, header::HOST), header_text(&headers, header::ORIGIN));
+    match shared.guard.admit(host, origin, header_text(&headers, header::COOKIE)) {
+        Ok(slot) => upgrade.max_message_size(MAX_MESSAGE_BYTES).on_upgrade(move |socket| async move {
+            client(socket, shared).await;
+            drop(slot);
+        }),
+        Err(refusal) => refused(refusal),
+    }
 }
 
 /// One page's connection: the hello, then cycles out and the person's messages in, until

@@ -40,16 +40,34 @@ pub struct ServeArgs {
     /// End the session after this many seconds (default: at Ctrl-C).
     #[arg(long, value_parser = crate::commands::seconds)]
     pub seconds: Option<f64>,
+    /// Another name the page may be opened by (`name` or `name:port`; repeatable). Requests
+    /// naming any other Host are refused (DNS rebinding).
+    #[arg(long = "allow-host", value_name = "NAME")]
+    pub allow_hosts: Vec<String>,
+    /// Allow a --bind address other than loopback: anyone who reaches it can open the page
+    /// and drive the robot.
+    #[arg(long)]
+    pub allow_remote: bool,
 }
 
 pub fn serve(args: &ServeArgs) -> anyhow::Result<()> {
     use oxotica_viewer::serve::{ServeOptions, serve};
+    if !args.bind.ip().is_loopback() {
+        if !args.allow_remote {
+            anyhow::bail!(
+                "--bind {}: not a loopback address; anyone who reaches it could drive the robot (add --allow-remote to mean it)",
+                args.bind
+            );
+        }
+        eprintln!("warning: serving on {}: anyone who reaches it can open the page and drive the robot", args.bind);
+    }
     let options = ServeOptions {
         scenario: args.scenario.clone(),
         bind: args.bind,
         out: args.out.clone(),
         mode: args.mode.clone(),
         seconds: args.seconds,
+        allow_hosts: args.allow_hosts.clone(),
     };
     let summary = serve(&options, &mut |address| {
         super::emit(&format!("serving http://{address}/ (open it in a browser; Ctrl-C ends the session)"));
