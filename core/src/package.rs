@@ -9,13 +9,30 @@
 
 use std::path::{Path, PathBuf};
 
-/// A file name that resolves to no existing file.
+/// A file name that resolves to no existing file, or a `package://` name refused before any
+/// search (one that would leave its package).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("'{filename}' not found; searched: {}", searched_list(.searched))]
+#[error("'{filename}' {}", match .refused { Some(why) => format!("is refused: {why}"), None => format!("not found; searched: {}", searched_list(.searched)) })]
 pub struct Unresolved {
     pub filename: String,
     /// Every candidate path tried, in order.
     pub searched: Vec<PathBuf>,
+    /// Why the name was refused without a search.
+    pub refused: Option<&'static str>,
+}
+
+/// Why `package://name/inner` may not be looked for: a name that is no package's (empty, `.`,
+/// `..`) or a path inside it that climbs out or starts anew (`..`, `/`, a drive).
+fn escapes_package(name: &str, inner: &str) -> Option<&'static str> {
+    use std::path::Component;
+    if name.is_empty() || name == "." || name == ".." || name.contains('\\') {
+        return Some("the package name must be a folder's name (not empty, '.' or '..')");
+    }
+    if inner.is_empty() {
+        return Some("it names no file inside the package");
+    }
+    let inside = Path::new(inner).components().all(|c| matches!(c, Component::Normal(_) | Component::CurDir));
+    (!inside || inner.contains('\\')).then_some("its path must stay inside the package (no '..', no absolute part)")
 }
 
 fn searched_list(searched: &[PathBuf]) -> String {
@@ -36,6 +53,9 @@ pub fn resolve(filename: &str, urdf: &Path, search: &[PathBuf]) -> Result<PathBu
     };
     let result = if let Some(rest) = filename.strip_prefix("package://") {
         let (name, inner) = rest.split_once('/').unwrap_or((rest, ""));
+        if let Some(why) = escapes_package(name, inner) {
+            return Err(Unresolved { filename: filename.to_string(), searched: Vec::new(), refused: Some(why) });
+        }
         let ros = std::env::var_os("ROS_PACKAGE_PATH").map(|v| std::env::split_paths(&v).collect::<Vec<_>>());
         let above = urdf_folder.canonicalize().unwrap_or(urdf_folder.clone());
         let folders =
@@ -59,7 +79,7 @@ pub fn resolve(filename: &str, urdf: &Path, search: &[PathBuf]) -> Result<PathBu
         let path = Path::new(path);
         found(if path.is_absolute() { path.to_path_buf() } else { urdf_folder.join(path) })
     };
-    result.ok_or(Unresolved { filename: filename.to_string(), searched })
+    result.ok_or(Unresolved { filename: filename.to_string(), searched, refused: None })
 }
 
 /// Whether `folder` is the package `name`: it is called so, or its `package.xml` names it.

@@ -148,6 +148,22 @@ fn package_names_resolve_through_search_paths_and_the_folders_above_the_urdf() {
     // A package nobody has: every place tried is listed.
     let e = resolve("package://no_such_description/meshes/x.stl", &urdf, &[data("vendor")]).unwrap_err();
     assert!(e.searched.len() > 3 && e.to_string().contains("vendor/no_such_description/meshes/x.stl"), "{e}");
+    // A name that would leave its package is refused before any search, naming it: `..`
+    // segments (to a file that exists), an absolute path after the name, a package named `..`,
+    // `.` or nothing, a name with no file.
+    for escaping in [
+        "package://toy_arm_description/../toy_arm_description/meshes/link.stl",
+        "package://toy_arm_description/meshes/../../toy_arm_description/meshes/link.stl",
+        "package://toy_arm_description//etc/passwd",
+        "package://../vendor/toy_arm_description/meshes/link.stl",
+        "package://./meshes/link.stl",
+        "package:///etc/passwd",
+        "package://toy_arm_description",
+    ] {
+        let e = resolve(escaping, &urdf, &[data("vendor")]).unwrap_err();
+        assert!(e.refused.is_some() && e.searched.is_empty(), "{escaping}: {e}");
+        assert!(e.to_string().contains(escaping) && e.to_string().contains("refused"), "{e}");
+    }
 }
 
 #[test]

@@ -104,6 +104,8 @@
   expect: [problem_nan_goal.yaml, "problem.cost[0].goal", "finite"]
 - args: [solve, "{dir}/problem_unknown_map.yaml"]
   expect: [problem_unknown_map.yaml, "problem.cost[0].map", "unknown task map 'EffFrames'", "EffFrame,"]
+- args: [check, "{dir}/problem_package_escape.yaml"]
+  expect: [problem_package_escape.yaml, "robot.urdf", "is refused: its path must stay inside the package"]
 - args: [check, "{dir}/problem_goal_twice.yaml"]
   expect: [problem_goal_twice.yaml, "problem.cost[0].goal: the goal is given twice: here and as params.target"]
 - args: [solve, "{dir}/problem_overflowing_goal.yaml"]
