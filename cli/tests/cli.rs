@@ -376,3 +376,35 @@ fn the_bundled_configs_are_found_from_any_folder() {
     assert!(!out.status.success() && stderr.contains("mine.yaml"), "{stderr}");
     std::fs::remove_dir_all(&elsewhere).unwrap();
 }
+
+#[test]
+fn no_output_overwrites_an_input_or_another_output() {
+    let dir = std::env::temp_dir().join(format!("oxotica-clobber-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = dir.join("posts.yaml");
+    let text = std::fs::read_to_string(repo("configs/problems/lwr_posts_trajectory.yaml")).unwrap();
+    let robots = repo("configs/robots");
+    std::fs::write(&config, text.replace("../robots/", &format!("{}/", robots))).unwrap();
+    let path = |p: &std::path::Path| p.to_str().unwrap().to_string();
+    let before = std::fs::read(&config).unwrap();
+    // The trajectory written over its own config, or two outputs in one file.
+    let e = error_of(&["solve", &path(&config), "--trajectory", &path(&config)]);
+    assert!(e.contains("--trajectory") && e.contains("is the config"), "{e}");
+    let both = path(&dir.join("out.json"));
+    let e = error_of(&["solve", &path(&config), "--trajectory", &both, "--run-file", &both]);
+    assert!(e.contains("--run-file") && e.contains("is also --trajectory"), "{e}");
+    // A link to the config is the config (the old check compared names).
+    let hard = dir.join("hard.csv");
+    std::fs::hard_link(&config, &hard).unwrap();
+    let e = error_of(&["solve", &path(&config), "--trajectory", &path(&hard)]);
+    assert!(e.contains("is the config"), "{e}");
+    #[cfg(unix)]
+    {
+        let soft = dir.join("soft.csv");
+        std::os::unix::fs::symlink(&config, &soft).unwrap();
+        let e = error_of(&["solve", &path(&config), "--trajectory", &path(&soft)]);
+        assert!(e.contains("is the config"), "{e}");
+    }
+    assert_eq!(std::fs::read(&config).unwrap(), before, "the config is untouched");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -280,6 +280,9 @@ fn apply_schedules(
             let at = format!("{at}.schedule[{k}]");
             let err = |key: &str, message: String| ConfigError::new(entry_file, join_path(&at, key), message);
             let picked = schedule_steps(item, steps).map_err(|(key, why)| err(key, why))?;
+            if item.rho.is_none() && item.goal.is_none() && item.goal_to.is_none() && item.active.is_none() {
+                return Err(err("", "sets nothing at its steps: give rho, goal (with goal_to) or active".into()));
+            }
             if let Some(rho) = item.rho {
                 if kind != TaskKind::Cost {
                     return Err(err("rho", "a constraint has no weight; use active: false to leave steps out".into()));

@@ -655,6 +655,9 @@ fn for_each_task_entry(n: usize, m: usize, in_pattern: impl Fn(usize) -> bool, m
     }
 }
 
+/// The shortest time step a trajectory may take, seconds.
+pub const MIN_TAU: f64 = 1e-6;
+
 /// Checks the trajectory settings against the type and the robot's `n` joints.
 fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Result<(), ProblemError> {
     let bad = |key: &'static str, why: String| Err(ProblemError::Trajectory { key, why });
@@ -663,6 +666,11 @@ fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Re
     }
     if !(s.tau.is_finite() && s.tau > 0.0) {
         return bad("tau", format!("must be a positive time step in seconds, got {}", s.tau));
+    }
+    // The acceleration cost divides by tau^4: below a microsecond it overflows long before
+    // any robot needs such a step.
+    if s.tau < MIN_TAU {
+        return bad("tau", format!("{} s: at least {MIN_TAU} s", s.tau));
     }
     for (key, weights) in [("transition_weight", &s.velocity_weight), ("acceleration_weight", &s.acceleration_weight)] {
         if weights.len() != n {

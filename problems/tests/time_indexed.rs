@@ -269,6 +269,7 @@ fn bad_trajectory_configs_name_their_key() {
             "ConstrainedTimeIndexed",
         ),
         ("  type: ConstrainedTimeIndexed\n  steps: 5\n  velocity_limits: 0\n", "problem.velocity_limits", "positive"),
+        ("  type: TimeIndexed\n  steps: 5\n  tau: 1e-300\n", "problem.tau", "at least 0.000001 s"),
     ];
     let e = error(&config(&format!("  type: TimeIndexed\n  steps: 5\n{task}, rho: -2}}\n"), "LevenbergMarquardt"));
     assert_eq!(e.path, "problem.cost[0].rho", "{e}");
@@ -287,6 +288,7 @@ fn bad_trajectory_configs_name_their_key() {
         ("{final: true, goal: [1, 2]}", "problem.cost[0].schedule[0].goal", "7"),
         ("{final: true, goal_to: [1, 2, 3, 4, 5, 6, 7]}", "problem.cost[0].schedule[0].goal_to", "needs goal"),
         ("{steps: [2], goal: [1, 2, 3, 4, 5, 6, 7]}", "problem.cost[0].schedule", "step 1 has no goal"),
+        ("{final: true}", "problem.cost[0].schedule[0]", "sets nothing"),
     ];
     for (entry, path, message) in schedules {
         let e = error(&config(

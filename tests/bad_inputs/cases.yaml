@@ -238,7 +238,7 @@
 - args: [view, "{dir}/run_valid.json", --out, "{out}/page.html"]
   valid: true
 - args: [view, "{dir}/run_valid.json", --out, "{dir}/run_valid.json"]
-  expect: ["--out", "is the run file itself"]
+  expect: ["--out", "is the run file: it would be overwritten"]
 # `oxotica serve`.
 - args: [serve, --mode, nope, --out, "{out}"]
   expect: [spray.yaml, "no mode named 'nope'", "modes: direct, modulation_constant, modulation_kernel"]

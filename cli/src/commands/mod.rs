@@ -53,3 +53,35 @@ pub fn seconds(text: &str) -> Result<f64, String> {
         Err(e) => Err(e.to_string()),
     }
 }
+
+/// Whether `a` and `b` are one file: the same path once links are resolved, or (on Unix) the
+/// same device and inode (a hard link). A path that does not exist yet is no existing file.
+pub fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
+    let (Ok(ma), Ok(mb)) = (std::fs::metadata(a), std::fs::metadata(b)) else {
+        // One of them is not there yet: the same name (a new output named twice) is one file.
+        return a == b || matches!((a.canonicalize(), b.canonicalize()), (Ok(x), Ok(y)) if x == y);
+    };
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        ma.dev() == mb.dev() && ma.ino() == mb.ino()
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = (ma, mb);
+        matches!((a.canonicalize(), b.canonicalize()), (Ok(x), Ok(y)) if x == y)
+    }
+}
+
+/// Refuses outputs that are one of the inputs or each other: `(flag, path)` pairs.
+pub fn check_outputs(inputs: &[(&str, &std::path::Path)], outputs: &[(&str, &std::path::Path)]) -> anyhow::Result<()> {
+    for (k, &(flag, out)) in outputs.iter().enumerate() {
+        if let Some((what, _)) = inputs.iter().find(|(_, input)| same_file(out, input)) {
+            anyhow::bail!("{flag} '{}' is the {what}: it would be overwritten", out.display());
+        }
+        if let Some((other, _)) = outputs[..k].iter().find(|(_, earlier)| same_file(out, earlier)) {
+            anyhow::bail!("{flag} '{}' is also {other}: one file cannot hold both", out.display());
+        }
+    }
+    Ok(())
+}

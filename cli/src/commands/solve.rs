@@ -103,6 +103,15 @@ pub struct Summary {
 }
 
 pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
+    let mut inputs = vec![("config", args.config.as_path())];
+    if let Some(goals) = &args.goals {
+        inputs.push(("--goals file", goals.as_path()));
+    }
+    let outputs: Vec<(&str, &Path)> = [("--trajectory", &args.trajectory), ("--run-file", &args.run_file)]
+        .into_iter()
+        .filter_map(|(flag, path)| path.as_deref().map(|p| (flag, p)))
+        .collect();
+    super::check_outputs(&inputs, &outputs)?;
     let mut composed = match compose(&args.config, args.solver.as_deref(), &args.package_paths)? {
         Composed::EndPose(composed) => *composed,
         Composed::TimeIndexed(composed) => return solve_trajectory(args, *composed),

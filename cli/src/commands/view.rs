@@ -16,9 +16,7 @@ pub struct ViewArgs {
 
 pub fn view(args: &ViewArgs) -> anyhow::Result<PathBuf> {
     let out = args.out.clone().unwrap_or_else(|| args.run.with_extension("html"));
-    if out == args.run {
-        anyhow::bail!("--out: '{}' is the run file itself", out.display());
-    }
+    super::check_outputs(&[("run file", &args.run)], &[("--out", &out)])?;
     write_page(&args.run, &out)?;
     Ok(out)
 }
