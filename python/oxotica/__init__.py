@@ -102,7 +102,11 @@ def view(run_file: "str | os.PathLike[str]", out: "Optional[str | os.PathLike[st
     path. A file that is not a run file raises ``ExperimentError`` naming the key at fault."""
     run_file = os.fspath(run_file)
     page = os.fspath(out) if out is not None else os.path.splitext(run_file)[0] + ".html"
-    if os.path.abspath(page) == os.path.abspath(run_file):
+    # The same file by identity (a hard or symbolic link too), not only by name.
+    same = os.path.abspath(page) == os.path.abspath(run_file) or (
+        os.path.exists(page) and os.path.exists(run_file) and os.path.samefile(page, run_file)
+    )
+    if same:
         raise ValueError(f"out: '{page}' is the run file itself")
     _view_page(run_file, page)
     return page

@@ -1,6 +1,7 @@
 """Run files and their replay pages from Python: the experiments' `view=`, `oxotica.view`."""
 
 import json
+import os
 
 import oxotica
 import pytest
@@ -38,6 +39,10 @@ def test_a_python_driven_loop_writes_its_run_and_view_makes_pages(root, tmp_path
     assert oxotica.view(path).endswith("loop.html")
     with pytest.raises(ValueError, match="is the run file itself"):
         oxotica.view(path, path)
+    os.link(path, tmp_path / "hard.json")
+    with pytest.raises(ValueError, match="is the run file itself"):
+        oxotica.view(path, tmp_path / "hard.json")
+    assert json.loads(path.read_text())["runs"][0]["cycles"] == recorded
 
 
 def test_view_names_what_is_wrong_with_a_run_file(root, tmp_path):
