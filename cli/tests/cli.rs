@@ -14,6 +14,12 @@ fn oxotica(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_oxotica")).current_dir(root).args(args).output().expect("the binary runs")
 }
 
+/// A path of this test process's own under the temporary folder (`name` made unique).
+fn scratch(name: &str) -> PathBuf {
+    let (stem, extension) = name.split_once('.').map_or((name, String::new()), |(s, e)| (s, format!(".{e}")));
+    std::env::temp_dir().join(format!("oxotica-{stem}-{}{extension}", std::process::id()))
+}
+
 fn lwr_args<'a>(lwr: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
     let mut args = vec!["kinematics", "--urdf", lwr, "--frame", "lwr_flange"];
     args.extend_from_slice(extra);
@@ -55,7 +61,7 @@ fn negative_values_and_q_file_arrays() {
     let single = json_of(&oxotica(&lwr_args(&lwr, &["--q", "-0.5,0.3,0,-1.2,0,0.4,0"])));
     assert_eq!(single["q"][0], -0.5);
 
-    let file: PathBuf = std::env::temp_dir().join(format!("oxotica-q-{}.json", std::process::id()));
+    let file: PathBuf = scratch("q.json");
     std::fs::write(&file, "[[0,0,0,0,0,0,0], [-0.5,0.3,0,-1.2,0,0.4,0]]").unwrap();
     let many = json_of(&oxotica(&lwr_args(&lwr, &["--q-file", file.to_str().unwrap()])));
     std::fs::remove_file(&file).ok();
@@ -120,7 +126,7 @@ fn bad_input_gives_clear_errors() {
     let neither = error_of(&["kinematics", "--urdf", &lwr, "--frame", "lwr_flange"]);
     assert!(neither.contains("--q"), "{neither}");
 
-    let file = std::env::temp_dir().join(format!("oxotica-bad-q-{}.json", std::process::id()));
+    let file = scratch("bad-q.json");
     std::fs::write(&file, "[[0,0,0,0,0,0,0], [1,2]]").unwrap();
     let short_row = error_of(&lwr_args(&lwr, &["--q-file", file.to_str().unwrap()]));
     assert!(short_row.contains("configuration 1") && short_row.contains("2 values"), "{short_row}");
@@ -129,7 +135,7 @@ fn bad_input_gives_clear_errors() {
     assert!(not_array.contains("JSON array"), "{not_array}");
     std::fs::remove_file(&file).ok();
 
-    let unsupported = std::env::temp_dir().join(format!("oxotica-floating-{}.urdf", std::process::id()));
+    let unsupported = scratch("floating.urdf");
     std::fs::write(
         &unsupported,
         r#"<robot name="f"><link name="a"/><link name="b"/>
@@ -176,7 +182,7 @@ fn solve_every_bundled_config_and_check_prints_the_composition() {
 #[test]
 fn solve_goal_sets_and_solver_swap() {
     let config = repo("configs/problems/lwr_reach.yaml");
-    let goals = std::env::temp_dir().join(format!("oxotica-goals-{}.json", std::process::id()));
+    let goals = scratch("goals.json");
     std::fs::write(
         &goals,
         r#"[{"reach": {"position": [-0.73776, -0.165355, 0.345612], "quaternion": [-0.178646, -0.943193, 0.088332, 0.265839]}},
@@ -220,7 +226,7 @@ fn jacobians_command_passes_and_reports_one_map() {
 
 #[test]
 fn spray_writes_metrics_heatmaps_and_timing_files() {
-    let out = std::env::temp_dir().join(format!("oxotica-spray-cli-{}", std::process::id()));
+    let out = scratch("spray-cli");
     let scenario = repo("tests/data/spray_short.yaml");
     let run = oxotica(&["spray", &scenario, "--out", out.to_str().unwrap()]);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
@@ -242,7 +248,7 @@ fn spray_writes_metrics_heatmaps_and_timing_files() {
 
 #[test]
 fn package_path_finds_a_vendor_robot_and_its_meshes() {
-    let dir = std::env::temp_dir().join(format!("oxotica-cli-package-{}", std::process::id()));
+    let dir = scratch("cli-package");
     std::fs::create_dir_all(&dir).unwrap();
     let config = dir.join("toy.yaml");
     std::fs::write(
@@ -263,7 +269,7 @@ fn package_path_finds_a_vendor_robot_and_its_meshes() {
 
 #[test]
 fn an_overflowing_pose_is_an_error_and_huge_limits_benchmark() {
-    let dir = std::env::temp_dir().join(format!("oxotica-cli-huge-{}", std::process::id()));
+    let dir = scratch("cli-huge");
     std::fs::create_dir_all(&dir).unwrap();
     let urdf = dir.join("huge.urdf");
     let slide = |name: &str, parent: &str, child: &str| {
@@ -290,7 +296,7 @@ fn an_overflowing_pose_is_an_error_and_huge_limits_benchmark() {
 
 #[test]
 fn the_experiment_and_bench_commands_write_what_they_say() {
-    let out = std::env::temp_dir().join(format!("oxotica-cli-commands-{}", std::process::id()));
+    let out = scratch("cli-commands");
     let dir = |name: &str| out.join(name).to_str().unwrap().to_string();
     let grasp = oxotica(&["grasp", "--trials", "1", "--record", "--out", &dir("grasp")]);
     assert!(grasp.status.success(), "{}", String::from_utf8_lossy(&grasp.stderr));
@@ -334,7 +340,7 @@ fn the_experiment_and_bench_commands_write_what_they_say() {
 
 #[test]
 fn solve_writes_a_trajectory_csv_and_its_run_file() {
-    let dir = std::env::temp_dir().join(format!("oxotica-cli-trajectory-{}", std::process::id()));
+    let dir = scratch("cli-trajectory");
     std::fs::create_dir_all(&dir).unwrap();
     let (csv, run) = (dir.join("motion.csv"), dir.join("motion.json"));
     let config = repo("configs/problems/lwr_smooth_motion.yaml");
@@ -360,7 +366,7 @@ fn solve_writes_a_trajectory_csv_and_its_run_file() {
 fn the_bundled_configs_are_found_from_any_folder() {
     // Outside the repository the default and `configs/...` names are the embedded files; a
     // user's relative path stays relative to their folder.
-    let elsewhere = std::env::temp_dir().join(format!("oxotica-elsewhere-{}", std::process::id()));
+    let elsewhere = scratch("elsewhere");
     std::fs::create_dir_all(&elsewhere).unwrap();
     let run = |args: &[&str]| {
         let mut command = Command::new(env!("CARGO_BIN_EXE_oxotica"));
@@ -379,7 +385,7 @@ fn the_bundled_configs_are_found_from_any_folder() {
 
 #[test]
 fn no_output_overwrites_an_input_or_another_output() {
-    let dir = std::env::temp_dir().join(format!("oxotica-clobber-{}", std::process::id()));
+    let dir = scratch("clobber");
     std::fs::create_dir_all(&dir).unwrap();
     let config = dir.join("posts.yaml");
     let text = std::fs::read_to_string(repo("configs/problems/lwr_posts_trajectory.yaml")).unwrap();
