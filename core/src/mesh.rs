@@ -126,6 +126,7 @@ impl DocumentFrame {
 /// Reads `<asset><unit meter>` and `<up_axis>`, and returns the document with its unit set to
 /// 1 so that the loader composes node transforms in document units (scaled back afterwards).
 fn collada_frame(text: &str) -> Result<(DocumentFrame, String), String> {
+    crate::urdf_scan::check_depth(text)?;
     let doc = roxmltree::Document::parse(text).map_err(|e| e.to_string())?;
     let mut frame = DocumentFrame::default();
     let Some(asset) = doc.root_element().children().find(|n| n.has_tag_name("asset")) else {

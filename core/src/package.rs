@@ -90,7 +90,8 @@ fn is_package(folder: &Path, name: &str) -> bool {
     let Ok(text) = std::fs::read_to_string(folder.join("package.xml")) else {
         return false;
     };
-    roxmltree::Document::parse(&text).is_ok_and(|doc| {
-        doc.root_element().children().any(|n| n.has_tag_name("name") && n.text().is_some_and(|t| t.trim() == name))
-    })
+    crate::urdf_scan::check_depth(&text).is_ok()
+        && roxmltree::Document::parse(&text).is_ok_and(|doc| {
+            doc.root_element().children().any(|n| n.has_tag_name("name") && n.text().is_some_and(|t| t.trim() == name))
+        })
 }

@@ -318,6 +318,7 @@ impl RobotModel {
     pub fn with_srdf(mut self, srdf: &Path) -> Result<Self, ModelError> {
         let error = |what: String| ModelError::Srdf { path: srdf.to_path_buf(), what };
         let text = crate::files::read_text(srdf).map_err(|e| error(format!("cannot read: {e}")))?;
+        crate::urdf_scan::check_depth(&text).map_err(error)?;
         let doc = roxmltree::Document::parse(&text).map_err(|e| error(e.to_string()))?;
         for pair in doc.root_element().children().filter(|n| n.has_tag_name("disable_collisions")) {
             let link = |attribute: &str| {

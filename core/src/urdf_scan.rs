@@ -9,6 +9,18 @@ use roxmltree::Node;
 /// parser recurses per level (tens of thousands would overflow the stack).
 pub const MAX_URDF_DEPTH: usize = 64;
 
+/// How deep an SRDF, a COLLADA mesh or a `package.xml` may nest (a COLLADA node tree nests
+/// deeper than a URDF; thousands of levels overflow the XML readers' stacks).
+pub const MAX_XML_DEPTH: usize = 256;
+
+/// `text` checked to nest at most [`MAX_XML_DEPTH`] levels, before any XML parser reads it.
+pub(crate) fn check_depth(text: &str) -> Result<(), String> {
+    match too_deep(text, MAX_XML_DEPTH) {
+        Some(at) => Err(format!("elements nest deeper than {MAX_XML_DEPTH} at byte {at}")),
+        None => Ok(()),
+    }
+}
+
 /// The largest coordinate a joint or shape origin may have, m: a robot spans a few metres, and
 /// poses composed from origins near `f64::MAX` overflow.
 pub const MAX_ORIGIN_COORDINATE: f64 = 1e6;
@@ -149,7 +161,7 @@ fn check_numbers(element: &Node, owner: &str) -> Result<(), String> {
 /// The byte at which element nesting first exceeds `limit`, by a linear scan of the tags
 /// (comments, declarations, processing instructions and quoted attribute values skipped);
 /// malformed XML is left for the parser to report.
-fn too_deep(text: &str, limit: usize) -> Option<usize> {
+pub(crate) fn too_deep(text: &str, limit: usize) -> Option<usize> {
     let bytes = text.as_bytes();
     let (mut depth, mut i) = (0usize, 0usize);
     let skip_past = |from: usize, end: &str| text[from..].find(end).map_or(bytes.len(), |k| from + k + end.len());

@@ -253,3 +253,22 @@ fn visual_shapes_keep_their_colour_and_load_their_meshes_when_asked() {
     let lwr = Robot::from_urdf_file(data("../../configs/robots/kuka_lwr.urdf")).unwrap();
     assert_eq!(visual(&lwr, "lwr_link_1").rgba, Some([1.0, 0.45, 0.0, 1.0]));
 }
+
+#[test]
+fn xml_nested_thousands_deep_is_an_error_not_a_stack_overflow() {
+    let dir = std::env::temp_dir().join(format!("oxotica-deep-xml-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let deep = |root: &str| format!("<{root}>{}{}</{root}>", "<a>".repeat(100_000), "</a>".repeat(100_000));
+    // A COLLADA mesh.
+    let dae = dir.join("deep.dae");
+    std::fs::write(&dae, deep("COLLADA")).unwrap();
+    let e = oxotica_core::mesh::load_mesh(&dae).unwrap_err().to_string();
+    assert!(e.contains("deep.dae") && e.contains("nest deeper than"), "{e}");
+    // An SRDF.
+    let srdf = dir.join("deep.srdf");
+    std::fs::write(&srdf, deep("robot")).unwrap();
+    let robot = oxotica_core::RobotModel::from_urdf_file(data("vendor/toy_arm_description/urdf/toy_arm.urdf")).unwrap();
+    let e = robot.with_srdf(&srdf).expect_err("refused").to_string();
+    assert!(e.contains("deep.srdf") && e.contains("nest deeper than"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
