@@ -72,14 +72,18 @@ pub fn load_mesh(path: &Path) -> Result<MeshData, MeshError> {
     let bytes = crate::files::read_bytes(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
     let loader = mesh_loader::Loader::default().merge_meshes(true);
     let (scene, frame) = match format {
-        "stl" => (loader.load_stl_from_slice(&bytes, path).map_err(parse)?, DocumentFrame::default()),
-        "obj" => (loader.load_obj_from_slice(&bytes, path).map_err(parse)?, DocumentFrame::default()),
+        "stl" => {
+            (guarded(path, || loader.load_stl_from_slice(&bytes, path))?.map_err(parse)?, DocumentFrame::default())
+        }
+        "obj" => {
+            (guarded(path, || loader.load_obj_from_slice(&bytes, path))?.map_err(parse)?, DocumentFrame::default())
+        }
         _ => {
             let text = std::str::from_utf8(&bytes)
                 .map_err(|e| MeshError::Parse { path: path.to_path_buf(), message: format!("not UTF-8: {e}") })?;
             let (frame, unit_free) =
                 collada_frame(text).map_err(|message| MeshError::Parse { path: path.to_path_buf(), message })?;
-            (loader.load_collada_from_slice(unit_free.as_bytes(), path).map_err(parse)?, frame)
+            (guarded(path, || loader.load_collada_from_slice(unit_free.as_bytes(), path))?.map_err(parse)?, frame)
         }
     };
     let mut mesh = MeshData { vertices: Vec::new(), triangles: Vec::new() };
@@ -97,6 +101,37 @@ pub fn load_mesh(path: &Path) -> Result<MeshData, MeshError> {
         return Err(MeshError::Empty { path: path.to_path_buf() });
     }
     Ok(mesh)
+}
+
+thread_local! {
+    /// Whether this thread is inside the mesh reader, whose panics [`guarded`] turns into errors.
+    static READING_MESH: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs the mesh reader on `path`'s bytes with its panics (mesh-loader asserts on accessor
+/// counts, strides and indices of malformed COLLADA files) turned into an error naming the
+/// file; the panic's default report is kept off stderr for this thread alone.
+fn guarded<T>(path: &Path, read: impl FnOnce() -> T) -> Result<T, MeshError> {
+    static QUIET_HOOK: std::sync::Once = std::sync::Once::new();
+    QUIET_HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if !READING_MESH.with(|reading| reading.get()) {
+                previous(info);
+            }
+        }));
+    });
+    READING_MESH.with(|reading| reading.set(true));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(read));
+    READING_MESH.with(|reading| reading.set(false));
+    result.map_err(|panic| {
+        let what = panic
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| panic.downcast_ref::<&str>().copied())
+            .unwrap_or("a malformed file");
+        MeshError::Parse { path: path.to_path_buf(), message: format!("the mesh reader failed on it: {what}") }
+    })
 }
 
 /// A COLLADA document's unit (metres per unit) and up axis.

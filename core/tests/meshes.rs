@@ -116,12 +116,17 @@ fn a_mesh_is_loaded_once() {
 #[test]
 fn every_broken_mesh_is_an_error_naming_the_file() {
     type Expected = fn(&MeshError) -> bool;
-    let cases: [(&str, Expected); 5] = [
+    let cases: [(&str, Expected); 8] = [
         ("meshes/truncated.stl", |e| matches!(e, MeshError::Parse { .. })),
         ("meshes/empty.obj", |e| matches!(e, MeshError::Empty { .. })),
         ("meshes/nan.obj", |e| matches!(e, MeshError::NonFinite { index: 2, .. })),
         ("meshes/box.ply", |e| matches!(e, MeshError::Unsupported { .. })),
         ("meshes/missing.stl", |e| matches!(e, MeshError::Io { .. })),
+        // COLLADA that mesh-loader panics on (an index past its source, an accessor longer
+        // than its array, a zero stride): an error naming the file, no panic.
+        ("meshes/dae_bad_index.dae", |e| matches!(e, MeshError::Parse { .. })),
+        ("meshes/dae_bad_count.dae", |e| matches!(e, MeshError::Parse { .. })),
+        ("meshes/dae_zero_stride.dae", |e| matches!(e, MeshError::Parse { .. })),
     ];
     for (file, expected) in cases {
         let e = load_mesh(&data(file)).unwrap_err();

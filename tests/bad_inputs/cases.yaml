@@ -104,6 +104,8 @@
   expect: [problem_nan_goal.yaml, "problem.cost[0].goal", "finite"]
 - args: [solve, "{dir}/problem_unknown_map.yaml"]
   expect: [problem_unknown_map.yaml, "problem.cost[0].map", "unknown task map 'EffFrames'", "EffFrame,"]
+- args: [check, "{dir}/problem_malformed_dae.yaml"]
+  expect: [problem_malformed_dae.yaml, "scene[0].shape", "dae_bad_count.dae", "the mesh reader failed on it"]
 - args: [check, "{dir}/problem_package_escape.yaml"]
   expect: [problem_package_escape.yaml, "robot.urdf", "is refused: its path must stay inside the package"]
 - args: [check, "{dir}/problem_goal_twice.yaml"]
