@@ -29,7 +29,7 @@ use std::sync::Arc;
 
 use nalgebra::{DMatrix, Isometry3};
 use oxotica_core::{EvalContext, Goal, RecentStates, Robot, Scene};
-use oxotica_solvers::{CscView, EvaluationError, Jacobians, Problem, SparseJacobians};
+use oxotica_solvers::{CscView, EvaluationError, Jacobians, MAX_SPARSE_ENTRIES, Problem, SparseJacobians};
 
 use crate::problem_core::{Allowed, ProblemCore, TaskProblem};
 use crate::task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass};
@@ -336,7 +336,7 @@ impl TimeIndexedProblem {
     }
 
     /// Builds the three blocks' patterns for `rows` task rows per step.
-    fn build_pattern(&mut self, rows: StepRows) {
+    fn build_pattern(&mut self, rows: StepRows) -> Result<(), EvaluationError> {
         let (n, steps) = (self.joints(), self.settings.steps);
         let columns = n * steps;
         let [cost_rows, equality_rows, inequality_rows] = rows.tasks;
@@ -349,6 +349,16 @@ impl TimeIndexedProblem {
                 .filter(|(_, (task, _))| task.kind() == TaskKind::Cost)
                 .flat_map(|(k, (_, &m))| std::iter::repeat_n(k, m))
                 .collect();
+        // How many entries the pattern will hold, before any is allocated.
+        let mut count = 0usize;
+        for s in 0..steps {
+            let weighted_cost_rows = cost_row_task.iter().filter(|&&k| self.weighted[s * tasks + k]).count();
+            count = count.saturating_add(n * (weighted_cost_rows + equality_rows + inequality_rows));
+            for_each_row(&self.settings, n, s, |row| count += row.entries(n).count());
+            if count > MAX_SPARSE_ENTRIES {
+                return Err(EvaluationError::SparseTooLarge { steps });
+            }
+        }
         let mut entries: [Vec<(usize, usize)>; 3] = Default::default();
         let mut totals = [0usize; 3];
         for s in 0..steps {
@@ -374,6 +384,7 @@ impl TimeIndexedProblem {
         }
         self.rows = rows;
         self.row_weights = vec![0.0; cost_rows];
+        Ok(())
     }
 
     /// Writes step `s`'s task rows (the stack just evaluated at `x_s`) into the blocks at
@@ -632,10 +643,10 @@ impl TimeIndexedProblem {
             if rows != self.rows {
                 if s > 0 {
                     // A map's row count changed within one trajectory: rebuild and start over.
-                    self.build_pattern(rows);
+                    self.build_pattern(rows)?;
                     return self.evaluate_blocks(x, jacobians, costs_only);
                 }
-                self.build_pattern(rows);
+                self.build_pattern(rows)?;
             }
             self.copy_task_rows(s, &mut offsets, &mut cursors, jacobians, costs_only);
             self.copy_transition_rows(x, s, &mut offsets, &mut cursors, (jacobians, costs_only));

@@ -389,3 +389,19 @@ fn a_map_that_reads_the_policy_loops_last_solutions_is_refused_in_a_trajectory()
     ));
     assert_eq!(e.path, "problem.dt", "{e}");
 }
+
+#[test]
+fn a_trajectory_too_large_for_memory_is_an_error_before_it_allocates() {
+    // 300 avoidance rows at each of 10 000 steps: 21 M Jacobian entries, past the sparse limit;
+    // it aborted on a 1.7 GB allocation in `check` before.
+    let history: Vec<String> = (0..300).map(|k| format!("[1.5, {}, 1.0]", k as f64 * 0.01)).collect();
+    let text = config(
+        &format!(
+            "  type: ConstrainedTimeIndexed\n  steps: 10000\n  history: [{}]\n  cost:\n    - {{map: JointPose, params: {{nominal: {START:?}}}}}\n  inequality:\n    - {{map: AvoidLookAtSphere, params: {{frame: lwr_spray_nozzle, radius: 0.01}}}}\n",
+            history.join(", ")
+        ),
+        "Sqp",
+    );
+    let e = error(&text);
+    assert!(e.message.contains("sparse Jacobians would hold more than"), "{e}");
+}

@@ -19,7 +19,7 @@ pub mod sqp;
 pub mod subproblem;
 
 pub use problem::{
-    CscView, DenseJacobians, EvaluationError, Jacobians, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, Problem,
-    SparseJacobians,
+    CscView, DenseJacobians, EvaluationError, Jacobians, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, MAX_SPARSE_ENTRIES,
+    Problem, SparseJacobians,
 };
 pub use solver::{SetupError, SolveResult, Solver, SolverPlugin, Status, Unsupported};

@@ -194,7 +194,16 @@ pub enum EvaluationError {
         "cannot evaluate the problem: its {rows} rows x {dof} joints pass the limit of {MAX_DENSE_ENTRIES} dense Jacobian entries (a shorter history, fewer collision pairs or joints)"
     )]
     TooLarge { rows: usize, dof: usize },
+    /// A sparse problem's Jacobians would pass [`MAX_SPARSE_ENTRIES`].
+    #[error(
+        "cannot evaluate the problem: its sparse Jacobians would hold more than {MAX_SPARSE_ENTRIES} entries ({steps} steps; fewer steps, rows or collision pairs)"
+    )]
+    SparseTooLarge { steps: usize },
 }
+
+/// The most entries a sparse problem's Jacobians may hold together (a trajectory's: with their
+/// row indices and slots some 800 MB), checked before any is allocated.
+pub const MAX_SPARSE_ENTRIES: usize = 20_000_000;
 
 /// The most joints a problem may control: the solvers' systems are dense `n x n` (at the
 /// limit, 32 MB each, and a factorisation of some 10^9 operations per iteration).
