@@ -53,14 +53,6 @@ impl Composed {
             Composed::EndPose(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "an end-pose", "trajectory")),
         }
     }
-
-    /// The config file it was composed from.
-    pub fn file(&self) -> &Path {
-        match self {
-            Composed::EndPose(c) => &c.file,
-            Composed::TimeIndexed(c) => &c.file,
-        }
-    }
 }
 
 fn wrong_type(file: &Path, name: &str, is: &str, wanted: &str) -> ConfigError {

@@ -228,11 +228,6 @@ pub enum ProblemType {
 }
 
 impl ProblemType {
-    /// Whether the type is a trajectory (time-indexed) problem.
-    pub fn is_time_indexed(self) -> bool {
-        self.kinds().is_err()
-    }
-
     /// The end-pose kind it names, or the time-indexed one.
     pub fn kinds(self) -> Result<EndPoseKind, TimeIndexedKind> {
         match self {

@@ -111,15 +111,12 @@ fn solve_qp(
 }
 
 impl StepAlgebra for SparseStep {
-    fn fits(&mut self, _b: &mut StepBuffers, problem: &dyn Problem, (equalities, ..): (usize, usize, usize)) -> bool {
-        match problem.sparse_jacobians() {
-            Some(jacobians) => {
-                self.constraint_shape[0] == equalities
-                    && self.normal.fits(jacobians.cost)
-                    && self.constraint_shape == constraint_shape(&jacobians)
-            }
-            None => false,
-        }
+    /// The patterns it was built for: `J^T J`'s and the constraint Jacobians' sizes and entries
+    /// (the row counts included).
+    fn fits(&mut self, _b: &mut StepBuffers, problem: &dyn Problem, _rows: (usize, usize, usize)) -> bool {
+        problem.sparse_jacobians().is_some_and(|jacobians| {
+            self.normal.fits(jacobians.cost) && self.constraint_shape == constraint_shape(&jacobians)
+        })
     }
 
     fn begin(&mut self, trust: f64) {
