@@ -376,6 +376,10 @@ fn the_bundled_configs_are_found_from_any_folder() {
     let out = run(&["check", "configs/problems/lwr_posts_trajectory.yaml"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8_lossy(&out.stdout).contains(": ok"));
+    // The main job with no argument: the bundled spraying scenario, its input and robot.
+    let out = run(&["spray", "--out", "sprayed"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(elsewhere.join("sprayed/metrics.json").is_file() && elsewhere.join("sprayed/heatmaps.png").is_file());
     std::fs::write(elsewhere.join("mine.yaml"), "robot: {urdf: nowhere.urdf}\n").unwrap();
     let out = run(&["check", "mine.yaml"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
