@@ -5,6 +5,8 @@
 //! WebSocket.
 
 #[cfg(feature = "serve")]
+pub mod connection;
+#[cfg(feature = "serve")]
 pub mod guard;
 #[cfg(feature = "serve")]
 mod live;

@@ -32,6 +32,7 @@ use oxotica_experiments::run_file::{CycleView, RunFile, RunView};
 use serde::{Deserialize, Serialize};
 use tokio::sync::broadcast;
 
+use crate::connection::{BoundedListener, MessageBudget, ServeLimits};
 use crate::guard::{Guard, Refusal};
 use crate::live::{LiveScenario, load_scenario};
 use crate::page::{PageMode, html};
@@ -51,6 +52,9 @@ pub struct ServeOptions {
     /// Names besides the loopback ones and the bound address that requests may give as their
     /// `Host` (`name` or `name:port`), for a page opened from another machine.
     pub allow_hosts: Vec<String>,
+    /// Connections, timeouts and message rates ([`ServeLimits::default`] unless a test
+    /// shortens them).
+    pub limits: ServeLimits,
 }
 
 /// What a finished session did.
@@ -95,6 +99,7 @@ pub(crate) struct Shared {
     page: String,
     /// Who may reach the page and the socket.
     guard: Guard,
+    limits: ServeLimits,
 }
 
 impl Shared {
@@ -255,8 +260,10 @@ pub fn serve(options: &ServeOptions, ready: &mut dyn FnMut(SocketAddr)) -> Resul
         wall_size: header.wall.as_ref().map(|w| w.size),
         page: html(&header, PageMode::Live)?,
         guard: Guard::new(address, &options.allow_hosts),
+        limits: options.limits.clone(),
     });
     let app = Router::new().route("/", get(page)).route("/ws", get(socket)).with_state(shared.clone());
+    let listener = BoundedListener::new(listener, options.limits.clone());
     runtime.spawn(async move { axum::serve(listener, app).await });
     {
         let shared = shared.clone();
@@ -399,6 +406,10 @@ async fn socket(upgrade: WebSocketUpgrade, State(shared): State<Arc<Shared>>, he
 /// either side goes away.
 async fn client(mut socket: WebSocket, shared: Arc<Shared>) {
     let mut cycles = shared.cycles.subscribe();
+    let mut budget = MessageBudget::new(shared.limits.messages_per_second);
+    // Pings keep an open page from looking idle (the browser answers them by itself).
+    let mut ping = tokio::time::interval(shared.limits.idle / 3);
+    ping.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
     let mode = shared.mode();
     let hello = ServerMessage::Hello {
         kind: shared.kind,
@@ -413,6 +424,14 @@ async fn client(mut socket: WebSocket, shared: Arc<Shared>) {
     loop {
         tokio::select! {
             incoming = socket.recv() => {
+                if !budget.take(Instant::now()) {
+                    let message = format!(
+                        "more than {} messages a second: closing this connection",
+                        shared.limits.messages_per_second
+                    );
+                    let _ = socket.send(Message::Text(to_json(&ServerMessage::Error { message: &message }).into())).await;
+                    return;
+                }
                 let reply = match incoming {
                     Some(Ok(Message::Text(text))) => apply(&shared, &text).err(),
                     Some(Ok(Message::Binary(_))) => Some("binary messages are not understood; send JSON text".to_string()),
@@ -424,6 +443,11 @@ async fn client(mut socket: WebSocket, shared: Arc<Shared>) {
                     if socket.send(Message::Text(error.into())).await.is_err() {
                         return;
                     }
+                }
+            }
+            _ = ping.tick() => {
+                if socket.send(Message::Ping(Vec::new().into())).await.is_err() {
+                    return;
                 }
             }
             outgoing = cycles.recv() => match outgoing {

@@ -1,14 +1,18 @@
 //! `oxotica serve` end to end over raw HTTP: a foreign Host is refused (DNS rebinding), a
 //! handshake from a foreign Origin or without the page's session cookie is refused (cross-site
 //! WebSocket hijacking), the page's own handshake is accepted, and past the connection limit
-//! the server answers 503 while the session goes on and its recording is written.
+//! the server answers 503 while the session goes on and its recording is written. Under
+//! shortened limits: a connection that sends nothing is closed after the handshake timeout, a
+//! socket that floods is told why and closed, and with more idle connections open than the
+//! server holds the loop keeps its rate and the recording is written.
 
 use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::path::Path;
 use std::sync::mpsc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
+use oxotica_viewer::connection::ServeLimits;
 use oxotica_viewer::guard::{COOKIE, MAX_CONNECTIONS};
 use oxotica_viewer::serve::{ServeOptions, serve};
 
@@ -56,6 +60,7 @@ fn only_the_page_it_served_drives_the_session() {
         mode: None,
         seconds: Some(6.0),
         allow_hosts: Vec::new(),
+        limits: ServeLimits::default(),
     };
     let (bound, address) = mpsc::channel();
     let session = std::thread::spawn(move || serve(&options, &mut |a| bound.send(a).unwrap()));
@@ -91,5 +96,97 @@ fn only_the_page_it_served_drives_the_session() {
     // The session ends on time and writes its recording.
     let summary = session.join().unwrap().expect("the session ends cleanly");
     assert!(summary.cycles > 0 && summary.run_file.exists(), "{summary:?}");
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+/// The session's cookie, from the page served at `own`.
+fn session_cookie(address: SocketAddr, own: &str) -> String {
+    let page = get_page(address, own);
+    let set_cookie = page.lines().find(|l| l.to_ascii_lowercase().starts_with("set-cookie:")).expect("a cookie");
+    let token = set_cookie.split_once(&format!("{COOKIE}=")).unwrap().1.split(';').next().unwrap();
+    format!("{COOKIE}={token}")
+}
+
+/// A masked client text frame (RFC 6455 5.2; every client frame is masked).
+fn text_frame(text: &str) -> Vec<u8> {
+    let mask = [0x12u8, 0x34, 0x56, 0x78];
+    assert!(text.len() < 126);
+    let mut frame = vec![0x81, 0x80 | text.len() as u8];
+    frame.extend_from_slice(&mask);
+    frame.extend(text.bytes().enumerate().map(|(i, b)| b ^ mask[i % 4]));
+    frame
+}
+
+/// Reads until the peer closes (or `limit` passes); what it sent, and whether it closed.
+fn read_to_close(stream: &mut TcpStream, limit: Duration) -> (String, bool) {
+    stream.set_read_timeout(Some(Duration::from_millis(200))).unwrap();
+    let start = Instant::now();
+    let (mut text, mut buffer) = (String::new(), vec![0u8; 1 << 16]);
+    while start.elapsed() < limit {
+        match stream.read(&mut buffer) {
+            Ok(0) => return (text, true),
+            Ok(n) => text.push_str(&String::from_utf8_lossy(&buffer[..n])),
+            Err(e) if matches!(e.kind(), std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut) => {}
+            Err(_) => return (text, true), // reset
+        }
+    }
+    (text, false)
+}
+
+#[test]
+fn no_client_can_hold_the_server_or_flood_the_loop() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let out = std::env::temp_dir().join(format!("oxotica-serve-limits-{}", std::process::id()));
+    let limits = ServeLimits {
+        connections: 12,
+        handshake: Duration::from_secs(1),
+        idle: Duration::from_secs(2),
+        messages_per_second: 50.0,
+    };
+    let seconds = 8.0;
+    let options = ServeOptions {
+        scenario: root.join("configs/scenarios/spray.yaml"),
+        bind: "127.0.0.1:0".parse().unwrap(),
+        out: out.clone(),
+        mode: None,
+        seconds: Some(seconds),
+        allow_hosts: Vec::new(),
+        limits: limits.clone(),
+    };
+    let (bound, address) = mpsc::channel();
+    let session = std::thread::spawn(move || serve(&options, &mut |a| bound.send(a).unwrap()));
+    let address = address.recv_timeout(Duration::from_secs(60)).expect("the server comes up");
+    let own = format!("127.0.0.1:{}", address.port());
+    let cookie = session_cookie(address, &own);
+
+    // A connection that never sends its request is closed after the handshake timeout.
+    let mut silent = TcpStream::connect(address).unwrap();
+    let opened = Instant::now();
+    let (_, closed) = read_to_close(&mut silent, Duration::from_secs(5));
+    assert!(closed, "a silent connection stays open");
+    assert!(opened.elapsed() >= Duration::from_millis(900), "closed before its timeout: {:?}", opened.elapsed());
+
+    // A socket that floods past its allowance is told why and closed.
+    let (mut flood, response) = handshake(address, &own, &format!("http://{own}"), &cookie);
+    assert_eq!(status(&response), 101, "{response}");
+    let reset = text_frame(r#"{"type":"velocity","value":[0,0]}"#);
+    for _ in 0..400 {
+        if flood.write_all(&reset).is_err() {
+            break;
+        }
+    }
+    let (said, closed) = read_to_close(&mut flood, Duration::from_secs(5));
+    assert!(closed && said.contains("messages a second"), "closed {closed}: {said}");
+
+    // Twice the connections the server holds, all silent: the loop keeps its rate, the
+    // page is still served once the silent ones time out, and the recording is written.
+    let crowd: Vec<TcpStream> = (0..2 * limits.connections).map(|_| TcpStream::connect(address).unwrap()).collect();
+    let page = get_page(address, &own);
+    assert_eq!(status(&page), 200, "{}", &page[..page.len().min(300)]);
+    drop(crowd);
+    let summary = session.join().unwrap().expect("the session ends cleanly");
+    let expected = summary.rate * (seconds - 2.0);
+    assert!(summary.cycles as f64 >= expected, "{} cycles at {} Hz in {seconds} s", summary.cycles, summary.rate);
+    assert!(summary.run_file.exists(), "{summary:?}");
     std::fs::remove_dir_all(&out).unwrap();
 }

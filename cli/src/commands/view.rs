@@ -66,6 +66,7 @@ pub fn serve(args: &ServeArgs) -> anyhow::Result<()> {
         mode: args.mode.clone(),
         seconds: args.seconds,
         allow_hosts: args.allow_hosts.clone(),
+        limits: Default::default(),
     };
     let summary = serve(&options, &mut |address| {
         super::emit(&format!("serving http://{address}/ (open it in a browser; Ctrl-C ends the session)"));
