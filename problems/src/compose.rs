@@ -15,12 +15,12 @@ use oxotica_solvers::{Solver, SolverPlugin};
 
 use crate::config::{
     Config, ConfigError, EndPoseConfig, GoalConfig, MeshPolicy, ProblemKind, ScheduleEntry, ShapeConfig, TaskConfig,
-    build_plugin, join_path,
+    VelocityLimits, build_plugin, join_path,
 };
 use crate::end_pose::EndPoseProblem;
 use crate::problem_core::TaskProblem;
 use crate::task_stack::{ProblemError, Task, TaskKind};
-use crate::time_indexed::{TimeIndexedProblem, TrajectorySettings};
+use crate::time_indexed::{TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};
 
 /// A problem of type `P` ready to solve, with the solver its config names.
 pub struct ComposedProblem<P> {
@@ -207,7 +207,14 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
                 tau: t.tau,
                 velocity_weight: t.transition_weight.for_joints(n),
                 acceleration_weight: t.acceleration_weight.for_joints(n),
-                velocity_limits: t.velocity_limits.as_ref().map(|v| v.for_joints(n)),
+                velocity_limits: match &t.velocity_limits {
+                    // Only a constrained trajectory has linear rows to put the URDF's limits in.
+                    VelocityLimits::Model if kind == TimeIndexedKind::Constrained => {
+                        Some(robot.velocity_limits()).filter(|v| v.iter().any(|l| l.is_finite()))
+                    }
+                    VelocityLimits::Model | VelocityLimits::Off => None,
+                    VelocityLimits::Given(limits) => Some(limits.for_joints(n)),
+                },
             };
             if settings.steps > MAX_STEPS {
                 return Err(err("problem.steps", format!("{} steps: at most {MAX_STEPS}", settings.steps)));

@@ -327,8 +327,30 @@ pub struct TimeIndexedConfig {
     pub transition_weight: PerJoint,
     /// The weight of `|x_{t+1} - 2 x_t + x_{t-1}|^2 / tau^4`.
     pub acceleration_weight: PerJoint,
-    /// ConstrainedTimeIndexed: joint speed limits, rad/s (or m/s), as linear rows.
-    pub velocity_limits: Option<PerJoint>,
+    /// ConstrainedTimeIndexed: where the joint speed limits (linear rows) come from.
+    pub velocity_limits: VelocityLimits,
+}
+
+/// `problem.velocity_limits`: a ConstrainedTimeIndexed problem's joint speed limits.
+#[derive(Debug, Clone, PartialEq)]
+pub enum VelocityLimits {
+    /// The URDF's `<limit velocity>` of every joint that gives one (`urdf`, the default; a
+    /// joint without one is unlimited). Other time-indexed types have no linear rows and take
+    /// none.
+    Model,
+    /// No speed limits (`none`).
+    Off,
+    /// These, rad/s (m/s for prismatic joints): one for every joint or one per joint; `.inf`
+    /// leaves a joint unlimited.
+    Given(PerJoint),
+}
+
+/// What `velocity_limits:` may hold before it is typed: a word or numbers.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged, expecting = "a number, a list of one number per controlled joint, `urdf` or `none`")]
+enum RawVelocityLimits {
+    Word(String),
+    Values(PerJoint),
 }
 
 impl EndPoseConfig {
@@ -346,7 +368,7 @@ impl TimeIndexedConfig {
             tau: DEFAULT_TAU,
             transition_weight: PerJoint::All(DEFAULT_TRANSITION_WEIGHT),
             acceleration_weight: PerJoint::All(DEFAULT_ACCELERATION_WEIGHT),
-            velocity_limits: None,
+            velocity_limits: VelocityLimits::Model,
         }
     }
 }
@@ -389,7 +411,7 @@ struct RawProblemConfig {
     #[serde(default)]
     acceleration_weight: Option<PerJoint>,
     #[serde(default)]
-    velocity_limits: Option<PerJoint>,
+    velocity_limits: Option<RawVelocityLimits>,
 }
 
 impl RawProblemConfig {
@@ -434,11 +456,25 @@ impl RawProblemConfig {
                     return refuse("steps", &format!("{} needs steps: T, the states to solve for", kind.name()));
                 };
                 let defaults = TimeIndexedConfig::new(kind, steps);
+                let velocity_limits = match self.velocity_limits {
+                    None => defaults.velocity_limits.clone(),
+                    Some(RawVelocityLimits::Values(values)) => VelocityLimits::Given(values),
+                    Some(RawVelocityLimits::Word(word)) => match word.as_str() {
+                        "urdf" => VelocityLimits::Model,
+                        "none" => VelocityLimits::Off,
+                        _ => {
+                            return refuse(
+                                "velocity_limits",
+                                &format!("'{word}': give a number, one per joint, `urdf` (the default) or `none`"),
+                            );
+                        }
+                    },
+                };
                 ProblemKind::TimeIndexed(TimeIndexedConfig {
+                    velocity_limits,
                     tau: self.tau.unwrap_or(defaults.tau),
                     transition_weight: self.transition_weight.unwrap_or(defaults.transition_weight),
                     acceleration_weight: self.acceleration_weight.unwrap_or(defaults.acceleration_weight),
-                    velocity_limits: self.velocity_limits,
                     ..defaults
                 })
             }

@@ -16,7 +16,9 @@ pub mod time_indexed;
 mod transition_rows;
 
 pub use compose::{Composed, ComposedProblem, check_task, compose, load};
-pub use config::{Config, ConfigError, EndPoseConfig, PluginConfig, ProblemKind, ProblemType, TimeIndexedConfig};
+pub use config::{
+    Config, ConfigError, EndPoseConfig, PluginConfig, ProblemKind, ProblemType, TimeIndexedConfig, VelocityLimits,
+};
 pub use end_pose::{EndPoseKind, EndPoseProblem};
 pub use problem_core::{ProblemCore, TaskProblem};
 pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass, TaskStack};

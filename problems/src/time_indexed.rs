@@ -69,8 +69,16 @@ pub struct TrajectorySettings {
     pub velocity_weight: Vec<f64>,
     /// `A`'s diagonal (zeros: no acceleration cost).
     pub acceleration_weight: Vec<f64>,
-    /// Joint speed limits, rad/s or m/s (ConstrainedTimeIndexed only).
+    /// Joint speed limits, rad/s or m/s, +inf for an unlimited joint (ConstrainedTimeIndexed
+    /// only).
     pub velocity_limits: Option<Vec<f64>>,
+}
+
+impl TrajectorySettings {
+    /// The joints with a finite speed limit (each gives two rows per step).
+    pub fn limited_joints(&self) -> usize {
+        self.velocity_limits.as_ref().map_or(0, |limits| limits.iter().filter(|l| l.is_finite()).count())
+    }
 }
 
 /// A goal one task holds at one step.
@@ -701,8 +709,9 @@ fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Re
         if limits.len() != n {
             return bad("velocity_limits", format!("{} limits for {n} joints", limits.len()));
         }
-        if let Some(v) = limits.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
-            return bad("velocity_limits", format!("must be positive and finite, got {v}"));
+        // +inf leaves a joint unlimited (a URDF joint without `<limit velocity>`).
+        if let Some(v) = limits.iter().find(|v| !(**v > 0.0)) {
+            return bad("velocity_limits", format!("must be positive (or .inf for none), got {v}"));
         }
     }
     Ok(())
@@ -765,7 +774,7 @@ impl Problem for TimeIndexedProblem {
     fn constraint_blocks(&self) -> (bool, bool) {
         (
             self.core.stack().has(TaskKind::Equality),
-            self.core.stack().has(TaskKind::Inequality) || self.settings.velocity_limits.is_some(),
+            self.core.stack().has(TaskKind::Inequality) || self.settings.limited_joints() > 0,
         )
     }
 }

@@ -79,12 +79,15 @@ pub(crate) fn for_each_row(
         cost += n;
     }
     if let Some(limits) = &settings.velocity_limits {
+        // Rows for the limited joints alone (an unlimited one, +inf, has none).
+        let limited = settings.limited_joints();
         for (side, sign) in [1.0, -1.0].into_iter().enumerate() {
-            for (j, &limit) in limits.iter().enumerate().take(n) {
-                visit(&row(TaskKind::Inequality, side * n + j, j, sign, -(limit * tau), &difference));
+            let finite = limits.iter().enumerate().take(n).filter(|(_, l)| l.is_finite());
+            for (k, (j, &limit)) in finite.enumerate() {
+                visit(&row(TaskKind::Inequality, side * limited + k, j, sign, -(limit * tau), &difference));
             }
         }
-        inequality += 2 * n;
+        inequality += 2 * limited;
     }
     (cost, inequality)
 }

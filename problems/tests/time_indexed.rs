@@ -405,3 +405,52 @@ fn a_trajectory_too_large_for_memory_is_an_error_before_it_allocates() {
     let e = error(&text);
     assert!(e.message.contains("sparse Jacobians would hold more than"), "{e}");
 }
+
+/// The fastest joint speed of a solved trajectory over each joint's limit (> 1: too fast).
+fn worst_speed_ratio(composed: &mut ComposedProblem<TimeIndexedProblem>, limits: &[f64]) -> f64 {
+    let start = composed.problem.hold_start();
+    let result = composed.solver.solve(&mut composed.problem, &start);
+    assert_eq!(result.status, Status::Converged, "{result:?}");
+    let (steps, tau) = (composed.problem.settings().steps, composed.problem.settings().tau);
+    let mut worst = 0.0f64;
+    let mut previous = START.to_vec();
+    for t in 1..=steps {
+        let state = composed.problem.state(&result.x, t).to_vec();
+        for j in 0..7 {
+            worst = worst.max((state[j] - previous[j]).abs() / tau / limits[j]);
+        }
+        previous = state;
+    }
+    worst
+}
+
+#[test]
+fn a_constrained_trajectory_keeps_the_urdfs_speed_limits_unless_told_otherwise() {
+    // Reaching GOAL in 4 steps of 50 ms takes up to 0.7 rad / 0.2 s = 3.5 rad/s; the LWR's
+    // URDF allows 1.9 to 3.6 rad/s.
+    let problem = |limits: &str| {
+        format!(
+            "  type: ConstrainedTimeIndexed\n  steps: 4\n  tau: 0.05\n  transition_weight: 1.0e-4\n{limits}  cost:\n    - {{map: JointPose, name: goal, rho: 0.0, params: {{nominal: {GOAL:?}}}, schedule: [{{final: true, rho: 100.0}}]}}\n"
+        )
+    };
+    let mut default = trajectory(&config(&problem(""), "Sqp")).unwrap();
+    let urdf = default.problem.kinematics().robot().velocity_limits();
+    assert_eq!(default.problem.settings().velocity_limits.as_deref(), Some(&urdf[..]));
+    assert!(worst_speed_ratio(&mut default, &urdf) < 1.0 + 1e-6);
+    let mut named = trajectory(&config(&problem("  velocity_limits: urdf\n"), "Sqp")).unwrap();
+    assert_eq!(named.problem.settings().velocity_limits.as_deref(), Some(&urdf[..]));
+    // `none` lifts them, and the motion is then faster than the URDF allows (what the default
+    // used to do silently).
+    let mut off = trajectory(&config(&problem("  velocity_limits: none\n"), "Sqp")).unwrap();
+    assert_eq!(off.problem.settings().velocity_limits, None);
+    assert!(worst_speed_ratio(&mut off, &urdf) > 1.2);
+    // Given limits override the URDF's, .inf leaving a joint free.
+    let given = trajectory(&config(&problem("  velocity_limits: [1, 1, 1, 1, 1, 1, .inf]\n"), "Sqp")).unwrap();
+    assert_eq!(given.problem.settings().limited_joints(), 6);
+    let e = error(&config(&problem("  velocity_limits: fast\n"), "Sqp"));
+    assert_eq!(e.path, "problem.velocity_limits", "{e}");
+    assert!(e.message.contains("`urdf` (the default) or `none`"), "{e}");
+    // The other types have no linear rows: the URDF's limits are not theirs to keep.
+    let bounded = problem("").replace("ConstrainedTimeIndexed", "BoundedTimeIndexed");
+    assert_eq!(trajectory(&config(&bounded, "LevenbergMarquardt")).unwrap().problem.settings().velocity_limits, None);
+}

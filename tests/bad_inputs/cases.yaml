@@ -118,6 +118,8 @@
   expect: [problem_sqp_trust_below_initial.yaml, "solver.params.max_trust_radius: 0.1 is below initial_trust_radius (1)"]
 - args: [check, "{dir}/trajectory_motion_smooth.yaml"]
   expect: [trajectory_motion_smooth.yaml, "problem.cost[1].map", "task 'smooth': MotionSmooth reads the policy loop's last solutions", "transition_weight"]
+- args: [check, "{dir}/trajectory_velocity_limits_word.yaml"]
+  expect: [trajectory_velocity_limits_word.yaml, "problem.velocity_limits", "'fast'", "`urdf` (the default) or `none`"]
 - args: [check, "{dir}/trajectory_dt.yaml"]
   expect: [trajectory_dt.yaml, "problem.dt", "a trajectory's time step is tau"]
 - args: [solve, "{dir}/problem_bad_rho.yaml"]

@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use oxotica::problems::TaskProblem;
 use oxotica::problems::config::PerJoint;
-use oxotica::problems::{Composed, Config, ProblemKind, TimeIndexedKind, compose};
+use oxotica::problems::{Composed, Config, ProblemKind, TimeIndexedKind, VelocityLimits, compose};
 use oxotica::solvers::{Problem, Status};
 use oxotica_experiments::stats::median;
 
@@ -100,7 +100,7 @@ impl Variant {
             Variant::Unconstrained => {
                 if let ProblemKind::TimeIndexed(t) = &mut config.problem.kind {
                     t.kind = TimeIndexedKind::Bounded;
-                    t.velocity_limits = None;
+                    t.velocity_limits = VelocityLimits::Off;
                 }
                 config.problem.inequality.clear();
                 config.problem.equality.clear();
