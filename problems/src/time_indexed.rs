@@ -710,7 +710,7 @@ fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Re
             return bad("velocity_limits", format!("{} limits for {n} joints", limits.len()));
         }
         // +inf leaves a joint unlimited (a URDF joint without `<limit velocity>`).
-        if let Some(v) = limits.iter().find(|v| !(**v > 0.0)) {
+        if let Some(v) = limits.iter().find(|v| v.is_nan() || **v <= 0.0) {
             return bad("velocity_limits", format!("must be positive (or .inf for none), got {v}"));
         }
     }
