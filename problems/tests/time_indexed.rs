@@ -437,7 +437,7 @@ fn a_constrained_trajectory_keeps_the_urdfs_speed_limits_unless_told_otherwise()
     let urdf = default.problem.kinematics().robot().velocity_limits();
     assert_eq!(default.problem.settings().velocity_limits.as_deref(), Some(&urdf[..]));
     assert!(worst_speed_ratio(&mut default, &urdf) < 1.0 + 1e-6);
-    let mut named = trajectory(&config(&problem("  velocity_limits: urdf\n"), "Sqp")).unwrap();
+    let named = trajectory(&config(&problem("  velocity_limits: urdf\n"), "Sqp")).unwrap();
     assert_eq!(named.problem.settings().velocity_limits.as_deref(), Some(&urdf[..]));
     // `none` lifts them, and the motion is then faster than the URDF allows (what the default
     // used to do silently).
