@@ -16,6 +16,7 @@
 //! replay is exact to far below a pixel.
 
 use nalgebra::{Isometry3, Point3};
+use oxotica_core::robot::MAX_SHAPE_SIZE;
 use oxotica_core::{Geometry, JointKind, Robot, Scene};
 use serde::{Deserialize, Serialize};
 
@@ -351,42 +352,199 @@ impl RunFile {
         Ok(run)
     }
 
+    /// Every promise of `docs/run-file.md`, the first one broken named by its key.
     fn check(&self) -> Result<(), String> {
-        let links = self.robot.links.len();
-        let columns = self.robot.state.len();
-        if self.robot.root >= links {
-            return Err(format!("robot.root: {} is not a link (there are {links})", self.robot.root));
-        }
-        for (i, j) in self.robot.joints.iter().enumerate() {
-            if j.parent >= links || j.child >= links {
-                return Err(format!("robot.joints[{i}]: parent or child is not a link (there are {links})"));
-            }
-            if j.column.is_some_and(|c| c >= columns) {
-                return Err(format!("robot.joints[{i}].column: beyond the {columns} state columns"));
-            }
+        if !RUN_KINDS.contains(&self.kind.as_str()) {
+            return Err(format!("kind: '{}' is not one of {}", self.kind, RUN_KINDS.join(", ")));
         }
         if !(self.rate.is_finite() && self.rate > 0.0) {
             return Err(format!("rate: must be positive, got {}", self.rate));
         }
-        if let Some(wall) = &self.wall
-            && wall.nozzle_link >= links
-        {
-            return Err(format!("wall.nozzle_link: {} is not a link", wall.nozzle_link));
+        self.check_robot()?;
+        for (i, shape) in self.scene.iter().enumerate() {
+            check_shape(&format!("scene[{i}]"), shape)?;
         }
+        match (&self.wall, self.kind.as_str()) {
+            (None, "spray") => return Err("wall: a spraying run file needs its wall".into()),
+            (Some(wall), _) => self.check_wall(wall)?,
+            (None, _) => {}
+        }
+        if let Some(bin) = &self.bin {
+            check_finite("bin.centre", &bin.centre)?;
+            check_size("bin.half_size", &bin.half_size)?;
+            check_finite("bin.release_height", &[bin.release_height])?;
+        }
+        if self.runs.is_empty() {
+            return Err("runs: a run file holds at least one run".into());
+        }
+        let columns = self.robot.state.len();
         for (r, run) in self.runs.iter().enumerate() {
             for (c, cycle) in run.cycles.iter().enumerate() {
+                let at = format!("runs[{r}].cycles[{c}]");
                 if cycle.x.len() != columns {
-                    return Err(format!(
-                        "runs[{r}].cycles[{c}].x: {} values for {columns} state columns",
-                        cycle.x.len()
-                    ));
+                    return Err(format!("{at}.x: {} values for {columns} state columns", cycle.x.len()));
                 }
-                if let Some((i, _)) = cycle.moved.iter().find(|(i, _)| *i >= self.scene.len()) {
-                    return Err(format!("runs[{r}].cycles[{c}].moved: object {i} is not in the scene"));
+                check_finite(&format!("{at}.x"), &cycle.x)?;
+                for (key, point) in [("human", &cycle.human), ("target", &cycle.target), ("reached", &cycle.reached)] {
+                    if let Some(point) = point {
+                        check_finite(&format!("{at}.{key}"), point)?;
+                    }
+                }
+                for (m, (i, pose)) in cycle.moved.iter().enumerate() {
+                    if *i >= self.scene.len() {
+                        return Err(format!("{at}.moved[{m}]: object {i} is not in the scene"));
+                    }
+                    check_pose(&format!("{at}.moved[{m}]"), pose)?;
                 }
             }
         }
         Ok(())
+    }
+
+    /// Links, and joints in an order where each one's parent is placed (the root, or the child
+    /// of an earlier joint): so no link has two parents and no joint closes a cycle.
+    fn check_robot(&self) -> Result<(), String> {
+        let robot = &self.robot;
+        let (links, columns) = (robot.links.len(), robot.state.len());
+        if robot.root >= links {
+            return Err(format!("robot.root: {} is not a link (there are {links})", robot.root));
+        }
+        check_pose("robot.base", &robot.base)?;
+        for (l, link) in robot.links.iter().enumerate() {
+            for (v, visual) in link.visuals.iter().enumerate() {
+                check_shape(&format!("robot.links[{l}].visuals[{v}]"), visual)?;
+            }
+        }
+        let mut placed = vec![false; links];
+        placed[robot.root] = true;
+        for (i, j) in robot.joints.iter().enumerate() {
+            let at = format!("robot.joints[{i}]");
+            if j.parent >= links || j.child >= links {
+                return Err(format!("{at}: parent or child is not a link (there are {links})"));
+            }
+            if !placed[j.parent] {
+                return Err(format!(
+                    "{at}.parent: link {} is not placed yet (joints come parents first, from the root)",
+                    j.parent
+                ));
+            }
+            if placed[j.child] {
+                return Err(format!("{at}.child: link {} already has a parent (or is the root)", j.child));
+            }
+            placed[j.child] = true;
+            if !JOINT_KINDS.contains(&j.kind.as_str()) {
+                return Err(format!("{at}.kind: '{}' is not one of {}", j.kind, JOINT_KINDS.join(", ")));
+            }
+            check_pose(&format!("{at}.origin"), &j.origin)?;
+            check_finite(&format!("{at}.axis"), &j.axis)?;
+            if j.kind != "fixed" && j.axis.iter().map(|a| a * a).sum::<f64>() < 1e-12 {
+                return Err(format!("{at}.axis: a {} joint needs a non-zero axis", j.kind));
+            }
+            if j.column.is_some_and(|c| c >= columns) {
+                return Err(format!("{at}.column: beyond the {columns} state columns"));
+            }
+            check_finite(&format!("{at}.multiplier"), &[j.multiplier])?;
+            check_finite(&format!("{at}.offset"), &[j.offset])?;
+        }
+        Ok(())
+    }
+
+    fn check_wall(&self, wall: &WallView) -> Result<(), String> {
+        check_finite("wall.origin", &wall.origin)?;
+        for (key, axis) in [("wall.u", &wall.u), ("wall.v", &wall.v)] {
+            check_finite(key, axis)?;
+            if axis.iter().map(|a| a * a).sum::<f64>() < 1e-12 {
+                return Err(format!("{key}: must be a non-zero direction"));
+            }
+        }
+        check_size("wall.size", &wall.size)?;
+        check_size("wall.cell", &[wall.cell])?;
+        check_size("wall.sigma", &[wall.sigma])?;
+        check_size("wall.nominal_layer", &[wall.nominal_layer])?;
+        let [min, max] = wall.target_area;
+        check_finite("wall.target_area", &[min[0], min[1], max[0], max[1]])?;
+        if !(min[0] < max[0] && min[1] < max[1]) {
+            return Err("wall.target_area: min must be below max".into());
+        }
+        if wall.nozzle_link >= self.robot.links.len() {
+            return Err(format!("wall.nozzle_link: {} is not a link", wall.nozzle_link));
+        }
+        if !(wall.cone_half_angle > 0.0 && wall.cone_half_angle < std::f64::consts::FRAC_PI_2) {
+            return Err(format!("wall.cone_half_angle: must be in (0, pi/2), got {}", wall.cone_half_angle));
+        }
+        Ok(())
+    }
+}
+
+/// What a run file's `kind` may be.
+pub const RUN_KINDS: [&str; 4] = ["spray", "grasp", "solve", "live"];
+/// What a joint's `kind` may be (a continuous joint is written as revolute).
+pub const JOINT_KINDS: [&str; 3] = ["revolute", "prismatic", "fixed"];
+
+fn check_finite(key: &str, values: &[f64]) -> Result<(), String> {
+    match values.iter().position(|v| !oxotica_core::params::is_moderate(*v)) {
+        Some(i) => Err(format!("{key}: {} is not a moderate finite number", values[i])),
+        None => Ok(()),
+    }
+}
+
+/// Sizes: positive and at most [`MAX_SHAPE_SIZE`] m, as for a URDF's primitives.
+fn check_size(key: &str, values: &[f64]) -> Result<(), String> {
+    match values.iter().find(|v| !(v.is_finite() && **v > 0.0 && **v <= MAX_SHAPE_SIZE)) {
+        Some(v) => Err(format!("{key}: must be positive and at most {MAX_SHAPE_SIZE}, got {v}")),
+        None => Ok(()),
+    }
+}
+
+/// A position and a quaternion that is not zero (the viewer normalises it).
+fn check_pose(key: &str, pose: &Pose) -> Result<(), String> {
+    check_finite(key, pose)?;
+    if pose[3..].iter().map(|q| q * q).sum::<f64>() < 1e-12 {
+        return Err(format!("{key}: the quaternion [qx, qy, qz, qw] is zero"));
+    }
+    Ok(())
+}
+
+fn check_shape(key: &str, shape: &ShapeView) -> Result<(), String> {
+    check_pose(&format!("{key}.pose"), &shape.pose)?;
+    if let Some(rgba) = &shape.rgba
+        && let Some(c) = rgba.iter().find(|c| !(0.0..=1.0).contains(*c))
+    {
+        return Err(format!("{key}.rgba: components are 0 to 1, got {c}"));
+    }
+    let at = format!("{key}.geometry");
+    match &shape.geometry {
+        GeometryView::Box { size } => check_size(&at, size),
+        GeometryView::Sphere { radius } => check_size(&at, &[*radius]),
+        GeometryView::Cylinder { radius, length } => check_size(&at, &[*radius, *length]),
+        // A capsule of length 0 is a sphere.
+        GeometryView::Capsule { radius, length } => {
+            check_size(&at, &[*radius])?;
+            if !(*length >= 0.0 && *length <= MAX_SHAPE_SIZE) {
+                return Err(format!("{at}: a capsule's length is 0 to {MAX_SHAPE_SIZE}, got {length}"));
+            }
+            Ok(())
+        }
+        GeometryView::Plane { normal } => {
+            check_finite(&at, normal)?;
+            if normal.iter().map(|a| a * a).sum::<f64>() < 1e-12 {
+                return Err(format!("{at}.plane.normal: must be a non-zero direction"));
+            }
+            Ok(())
+        }
+        GeometryView::Mesh { vertices, triangles } => {
+            if vertices.len() % 3 != 0 || triangles.len() % 3 != 0 {
+                return Err(format!("{at}.mesh: vertices and triangles come in threes"));
+            }
+            if let Some(v) = vertices.iter().find(|v| !(v.is_finite() && v.abs() <= MAX_SHAPE_SIZE)) {
+                return Err(format!("{at}.mesh.vertices: coordinates are at most {MAX_SHAPE_SIZE} m, got {v}"));
+            }
+            let count = vertices.len() / 3;
+            if let Some(i) = triangles.iter().find(|i| **i as usize >= count) {
+                return Err(format!("{at}.mesh.triangles: vertex {i} of {count}"));
+            }
+            Ok(())
+        }
     }
 }
 

@@ -92,7 +92,21 @@ mod tests {
     fn a_hostile_title_stays_text_and_the_run_round_trips() {
         let robot = oxotica_core::Robot::from_urdf_file("../configs/robots/planar_3link.urdf").expect("the robot");
         let title = "</script><script>alert(1)</script> {{SCRIPT}}";
-        let run = RunFile::new("solve", title, 50.0, &robot, &oxotica_core::Scene::new());
+        let mut run = RunFile::new("solve", title, 50.0, &robot, &oxotica_core::Scene::new());
+        run.runs.push(oxotica_experiments::run_file::RunView {
+            name: "start".into(),
+            cycles: vec![oxotica_experiments::run_file::CycleView {
+                t: 0,
+                x: vec![0.0; robot.dof()],
+                human: None,
+                target: None,
+                reached: None,
+                moved: Vec::new(),
+                events: Vec::new(),
+                cycle_us: 0.0,
+            }],
+            metrics: serde_json::Value::Null,
+        });
         let page = html(&run, PageMode::Replay).expect("a page");
         // Only the page's own two script elements close.
         assert_eq!(page.matches("</script>").count(), 2);
