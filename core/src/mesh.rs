@@ -18,6 +18,7 @@ use parry3d_f64::shape::{SharedShape, SupportMap};
 use parry3d_f64::transformation::vhacd::VHACDParameters;
 
 use crate::collision::to_parry_vector;
+use crate::robot::MAX_SHAPE_SIZE;
 
 /// How a mesh becomes convex pieces for the distance queries.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, serde::Deserialize)]
@@ -29,6 +30,39 @@ pub enum Convexity {
     /// Several convex pieces from VHACD (follows concavities; slower to load: tens of ms).
     Decomposition,
 }
+
+/// How large a mesh may be: past a limit, loading it is an error naming the limit and the
+/// config key that raises it (`robot.mesh_limits.<key>`; scene meshes take the robot's). The
+/// defaults hold every vendor mesh we know (a Panda link is ~20 000 triangles) with room, and
+/// keep the worst case near a second: a hull's cost grows faster than its vertex count
+/// (100 000 vertices all on the hull, ~1 s; 300 000, ~8 s), VHACD's about linearly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MeshLimits {
+    /// Triangles in one mesh file (its size is checked first: at most 512 bytes a triangle).
+    pub triangles: usize,
+    /// Distinct vertices of a mesh made into one convex hull.
+    pub hull_vertices: usize,
+    /// Triangles of a mesh given a convex decomposition.
+    pub decomposition_triangles: usize,
+    /// Triangles in all of one robot's meshes, collision and visual.
+    pub robot_triangles: usize,
+}
+
+impl Default for MeshLimits {
+    fn default() -> Self {
+        MeshLimits {
+            triangles: 1_000_000,
+            hull_vertices: 100_000,
+            decomposition_triangles: 100_000,
+            robot_triangles: 4_000_000,
+        }
+    }
+}
+
+/// The bytes a mesh file may take per triangle of [`MeshLimits::triangles`] (ASCII STL, the
+/// wordiest format, takes ~250).
+const BYTES_PER_TRIANGLE: u64 = 512;
 
 /// A triangle mesh in metres, z up.
 #[derive(Debug, Clone, PartialEq)]
@@ -57,6 +91,20 @@ pub enum MeshError {
     Scale { path: PathBuf, scale: [f64; 3] },
     #[error("mesh '{path}' is flat or degenerate: it has no convex volume")]
     Degenerate { path: PathBuf },
+    #[error(
+        "mesh '{path}': {count} {what}, more than the limit of {limit} (simplify the mesh, or raise robot.mesh_limits.{key})"
+    )]
+    TooLarge { path: PathBuf, what: &'static str, count: u64, limit: u64, key: &'static str },
+    #[error(
+        "mesh '{path}': vertex {index} lies {distance:.3e} m from the mesh's origin; meshes reach at most {MAX_SHAPE_SIZE} m"
+    )]
+    TooFar { path: PathBuf, index: usize, distance: f64 },
+}
+
+impl MeshError {
+    fn too_large(path: &Path, what: &'static str, count: usize, limit: usize, key: &'static str) -> Self {
+        MeshError::TooLarge { path: path.to_path_buf(), what, count: count as u64, limit: limit as u64, key }
+    }
 }
 
 /// The mesh file's format, from its extension (case-insensitive).
@@ -65,11 +113,33 @@ fn format_of(path: &Path) -> Option<&'static str> {
     ["stl", "obj", "dae"].into_iter().find(|&e| e == extension)
 }
 
-/// Reads a mesh file: metres, z up, every vertex finite, at least one triangle.
-pub fn load_mesh(path: &Path) -> Result<MeshData, MeshError> {
+/// Reads a mesh file: metres, z up, within `limits`. One rule for every format: each vertex
+/// finite, each triangle naming vertices the file has (else the file is broken), triangles of
+/// zero area dropped, at least one triangle left.
+pub fn load_mesh(path: &Path, limits: &MeshLimits) -> Result<MeshData, MeshError> {
     let parse = |e: std::io::Error| MeshError::Parse { path: path.to_path_buf(), message: e.to_string() };
     let format = format_of(path).ok_or_else(|| MeshError::Unsupported { path: path.to_path_buf() })?;
-    let bytes = crate::files::read_bytes(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
+    // Sized before it is read: a file too big for its triangle limit is never loaded.
+    let io = |source| MeshError::Io { path: path.to_path_buf(), source };
+    let size = std::fs::metadata(path).map_err(io)?.len();
+    let most_bytes = BYTES_PER_TRIANGLE.saturating_mul(limits.triangles as u64).saturating_add(1 << 20);
+    if size > most_bytes {
+        return Err(MeshError::TooLarge {
+            path: path.to_path_buf(),
+            what: "bytes",
+            count: size,
+            limit: most_bytes,
+            key: "triangles",
+        });
+    }
+    let bytes = crate::files::read_bytes(path).map_err(io)?;
+    // A binary STL says how many triangles it holds before any is read.
+    if format == "stl" && !bytes.starts_with(b"solid") && bytes.len() >= 84 {
+        let count = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as usize;
+        if count > limits.triangles {
+            return Err(MeshError::too_large(path, "triangles", count, limits.triangles, "triangles"));
+        }
+    }
     let loader = mesh_loader::Loader::default().merge_meshes(true);
     let (scene, frame) = match format {
         "stl" => {
@@ -96,7 +166,18 @@ pub fn load_mesh(path: &Path) -> Result<MeshData, MeshError> {
         return Err(MeshError::NonFinite { path: path.to_path_buf(), index });
     }
     let count = mesh.vertices.len() as u32;
-    mesh.triangles.retain(|t| t.iter().all(|&i| i < count));
+    if let Some(t) = mesh.triangles.iter().position(|t| t.iter().any(|&i| i >= count)) {
+        let message = format!("triangle {t} names a vertex past the {count} it has");
+        return Err(MeshError::Parse { path: path.to_path_buf(), message });
+    }
+    let vertices = &mesh.vertices;
+    mesh.triangles.retain(|&[a, b, c]| {
+        let (a, b, c) = (vertices[a as usize], vertices[b as usize], vertices[c as usize]);
+        (b - a).cross(&(c - a)).norm_squared() > 0.0
+    });
+    if mesh.triangles.len() > limits.triangles {
+        return Err(MeshError::too_large(path, "triangles", mesh.triangles.len(), limits.triangles, "triangles"));
+    }
     if mesh.triangles.is_empty() {
         return Err(MeshError::Empty { path: path.to_path_buf() });
     }
@@ -199,6 +280,8 @@ pub struct ConvexMesh {
     pub convexity: Convexity,
     /// Vertices of the (scaled) mesh and its convex pieces, for bounds and inspection.
     pub vertex_count: usize,
+    /// Triangles of the mesh file (counted against [`MeshLimits::robot_triangles`]).
+    pub triangle_count: usize,
     pub pieces: usize,
     /// Radius of the smallest origin-centred sphere holding the mesh (pair culling).
     pub bounding_radius: f64,
@@ -357,8 +440,8 @@ impl PartialEq for ConvexMesh {
 /// Loaded meshes by file (canonical path), scale bits and what was made of them.
 type Cache<K, V> = LazyLock<Mutex<HashMap<K, Arc<V>>>>;
 
-static CONVEX: Cache<(PathBuf, [u64; 3], Convexity), ConvexMesh> = LazyLock::new(Default::default);
-static TRIANGLES: Cache<(PathBuf, [u64; 3]), MeshData> = LazyLock::new(Default::default);
+static CONVEX: Cache<(PathBuf, [u64; 3], Convexity, MeshLimits), ConvexMesh> = LazyLock::new(Default::default);
+static TRIANGLES: Cache<(PathBuf, [u64; 3], MeshLimits), MeshData> = LazyLock::new(Default::default);
 
 /// The cached value for `key`, or `load`'s, cached. (A poisoned lock still holds whole meshes:
 /// a load that panicked inserted nothing.)
@@ -387,24 +470,41 @@ fn canonical(path: &Path) -> PathBuf {
     path.canonicalize().unwrap_or_else(|_| path.to_path_buf())
 }
 
+/// The mesh at `path` read within `limits` and scaled, every vertex within [`MAX_SHAPE_SIZE`]
+/// of its origin, as primitives are.
+fn load_scaled(path: &Path, scale: &Vector3<f64>, limits: &MeshLimits) -> Result<MeshData, MeshError> {
+    let mut mesh = load_mesh(path, limits)?;
+    mesh.vertices.iter_mut().for_each(|v| v.coords.component_mul_assign(scale));
+    // Every vertex is finite (load_mesh) and the scale too: a norm past f64 is +inf, never NaN.
+    if let Some(index) = mesh.vertices.iter().position(|v| v.coords.norm() > MAX_SHAPE_SIZE) {
+        return Err(MeshError::TooFar {
+            path: path.to_path_buf(),
+            index,
+            distance: mesh.vertices[index].coords.norm(),
+        });
+    }
+    Ok(mesh)
+}
+
 /// The triangles of the mesh at `path` scaled by `scale` (for drawing), loaded once per
-/// `(file, scale)`.
-pub fn triangle_mesh(path: &Path, scale: Vector3<f64>) -> Result<Arc<MeshData>, MeshError> {
+/// `(file, scale, limits)`.
+pub fn triangle_mesh(path: &Path, scale: Vector3<f64>, limits: &MeshLimits) -> Result<Arc<MeshData>, MeshError> {
     check_scale(path, &scale)?;
-    cached(&TRIANGLES, (canonical(path), scale.map(f64::to_bits).into()), || {
-        let mut mesh = load_mesh(path)?;
-        mesh.vertices.iter_mut().for_each(|v| v.coords.component_mul_assign(&scale));
-        Ok(mesh)
-    })
+    cached(&TRIANGLES, (canonical(path), scale.map(f64::to_bits).into(), *limits), || load_scaled(path, &scale, limits))
 }
 
 /// The convex collision shape of the mesh at `path` scaled by `scale`, loaded once per
-/// `(file, scale, convexity)` for the whole process.
-pub fn convex_mesh(path: &Path, scale: Vector3<f64>, convexity: Convexity) -> Result<Arc<ConvexMesh>, MeshError> {
+/// `(file, scale, convexity, limits)` for the whole process.
+pub fn convex_mesh(
+    path: &Path,
+    scale: Vector3<f64>,
+    convexity: Convexity,
+    limits: &MeshLimits,
+) -> Result<Arc<ConvexMesh>, MeshError> {
     check_scale(path, &scale)?;
     let source = canonical(path);
-    cached(&CONVEX, (source.clone(), scale.map(f64::to_bits).into(), convexity), || {
-        build_convex(path, source, scale, convexity)
+    cached(&CONVEX, (source.clone(), scale.map(f64::to_bits).into(), convexity, *limits), || {
+        build_convex(path, source, scale, convexity, limits)
     })
 }
 
@@ -413,13 +513,28 @@ fn build_convex(
     source: PathBuf,
     scale: Vector3<f64>,
     convexity: Convexity,
+    limits: &MeshLimits,
 ) -> Result<ConvexMesh, MeshError> {
-    let data = load_mesh(path)?;
-    let vertices: Vec<_> = data.vertices.iter().map(|v| to_parry_vector(&v.coords.component_mul(&scale))).collect();
+    let data = load_scaled(path, &scale, limits)?;
+    let vertices: Vec<_> = data.vertices.iter().map(|v| to_parry_vector(&v.coords)).collect();
     let degenerate = || MeshError::Degenerate { path: path.to_path_buf() };
     let (shape, pieces) = match convexity {
-        Convexity::Hull => (SharedShape::convex_hull(&vertices).ok_or_else(degenerate)?, 1),
+        Convexity::Hull => {
+            // Counted without duplicates (an STL repeats each vertex for every triangle).
+            let distinct: std::collections::HashSet<[u64; 3]> =
+                data.vertices.iter().map(|v| v.coords.map(f64::to_bits).into()).collect();
+            if distinct.len() > limits.hull_vertices {
+                let (count, limit) = (distinct.len(), limits.hull_vertices);
+                return Err(MeshError::too_large(path, "distinct vertices for a hull", count, limit, "hull_vertices"));
+            }
+            (SharedShape::convex_hull(&vertices).ok_or_else(degenerate)?, 1)
+        }
         Convexity::Decomposition => {
+            if data.triangles.len() > limits.decomposition_triangles {
+                let (count, limit) = (data.triangles.len(), limits.decomposition_triangles);
+                let key = "decomposition_triangles";
+                return Err(MeshError::too_large(path, "triangles for a decomposition", count, limit, key));
+            }
             let params = VHACDParameters { resolution: 32, ..Default::default() };
             let decomposition =
                 parry3d_f64::transformation::vhacd::VHACD::decompose(&params, &vertices, &data.triangles, true);
@@ -440,8 +555,8 @@ fn build_convex(
     let support = shape
         .as_convex_polyhedron()
         .map(|hull| Arc::new(HullSupport::new(hull.points(), hull.edges().iter().map(|e| e.vertices))));
-    let vertex_count = vertices.len();
-    Ok(ConvexMesh { source, scale, convexity, vertex_count, pieces, bounding_radius, shape, support })
+    let (vertex_count, triangle_count) = (vertices.len(), data.triangles.len());
+    Ok(ConvexMesh { source, scale, convexity, vertex_count, triangle_count, pieces, bounding_radius, shape, support })
 }
 
 #[cfg(test)]

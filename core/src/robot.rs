@@ -247,6 +247,8 @@ pub struct MeshOptions {
     /// Also load the visual meshes' triangles (for drawing; off by default: a collision
     /// config should not fail on a missing visual file).
     pub visuals: bool,
+    /// How large each mesh, and all of them together, may be.
+    pub limits: crate::mesh::MeshLimits,
 }
 
 impl RobotModel {
@@ -291,6 +293,8 @@ impl RobotModel {
     /// Loads the mesh files the collision geometry names (`urdf` is the file they are relative
     /// to) as convex shapes; an error names the link, the URDF and every place searched.
     pub fn with_meshes(mut self, urdf: &Path, options: &MeshOptions) -> Result<Self, ModelError> {
+        let limits = &options.limits;
+        let mut triangles = 0usize;
         for link in &mut self.links {
             let convexity =
                 if options.decompose.contains(&link.name) { Convexity::Decomposition } else { options.convexity };
@@ -299,7 +303,8 @@ impl RobotModel {
                 let error = |what: String| ModelError::Mesh { link: link.name.clone(), urdf: urdf.to_path_buf(), what };
                 let path =
                     package::resolve(filename, urdf, &options.package_paths).map_err(|e| error(e.to_string()))?;
-                let mesh = mesh::convex_mesh(&path, *scale, convexity).map_err(|e| error(e.to_string()))?;
+                let mesh = mesh::convex_mesh(&path, *scale, convexity, limits).map_err(|e| error(e.to_string()))?;
+                triangles += mesh.triangle_count;
                 collision.geometry = Geometry::Convex(mesh);
             }
             for visual in link.visuals.iter_mut().filter(|_| options.visuals) {
@@ -307,7 +312,20 @@ impl RobotModel {
                 let error = |what: String| ModelError::Mesh { link: link.name.clone(), urdf: urdf.to_path_buf(), what };
                 let path =
                     package::resolve(filename, urdf, &options.package_paths).map_err(|e| error(e.to_string()))?;
-                visual.mesh = Some(mesh::triangle_mesh(&path, *scale).map_err(|e| error(e.to_string()))?);
+                let mesh = mesh::triangle_mesh(&path, *scale, limits).map_err(|e| error(e.to_string()))?;
+                triangles += mesh.triangles.len();
+                visual.mesh = Some(mesh);
+            }
+            if triangles > limits.robot_triangles {
+                return Err(ModelError::Mesh {
+                    link: link.name.clone(),
+                    urdf: urdf.to_path_buf(),
+                    what: format!(
+                        "the robot's meshes hold {triangles} triangles up to this link, more than the limit of {} \
+                         (simplify them, or raise robot.mesh_limits.robot_triangles)",
+                        limits.robot_triangles
+                    ),
+                });
             }
         }
         Ok(self)

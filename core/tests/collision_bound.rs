@@ -7,7 +7,7 @@ use std::path::Path;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use oxotica_core::Geometry;
 use oxotica_core::collision::{PlacedShape, bound_at_least, distance_lower_bound, placed_shape, separation};
-use oxotica_core::mesh::{Convexity, convex_mesh};
+use oxotica_core::mesh::{Convexity, MeshLimits, convex_mesh};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
@@ -18,6 +18,7 @@ fn shapes() -> Vec<(&'static str, PlacedShape)> {
         &Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/meshes/cylinder.stl"),
         Vector3::new(1.0, 1.0, 1.0),
         Convexity::Hull,
+        &MeshLimits::default(),
     )
     .unwrap();
     [

@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use nalgebra::{Isometry3, Vector3};
 use oxotica_core::collision::{PlacedShape, placed_shape, separation};
-use oxotica_core::mesh::{Convexity, MeshError, convex_mesh, load_mesh};
+use oxotica_core::mesh::{Convexity, MeshError, MeshLimits, convex_mesh, load_mesh};
 use oxotica_core::package::resolve;
 use oxotica_core::{Geometry, MeshOptions, ModelError, Robot};
 
@@ -17,7 +17,7 @@ fn data(path: &str) -> PathBuf {
 }
 
 fn mesh_shape(file: &str, scale: [f64; 3], convexity: Convexity) -> PlacedShape {
-    let mesh = convex_mesh(&data(file), Vector3::from(scale), convexity).unwrap();
+    let mesh = convex_mesh(&data(file), Vector3::from(scale), convexity, &MeshLimits::default()).unwrap();
     placed_shape(&Geometry::Convex(mesh), &Isometry3::identity()).unwrap()
 }
 
@@ -67,7 +67,7 @@ fn the_cylinder_mesh_matches_the_primitive_where_its_vertices_are() {
 #[test]
 fn collada_units_up_axis_and_node_offsets_are_honoured() {
     // The same box in centimetres with y up, its node 1 cm along the document's x.
-    let mesh = load_mesh(&data("meshes/box_cm_y_up.dae")).unwrap();
+    let mesh = load_mesh(&data("meshes/box_cm_y_up.dae"), &MeshLimits::default()).unwrap();
     let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
     for v in &mesh.vertices {
         for k in 0..3 {
@@ -87,7 +87,8 @@ fn the_urdf_scale_is_applied_and_a_zero_scale_refused() {
     let doubled = mesh_shape("meshes/box.stl", [2.0, 1.0, 1.0], Convexity::Hull);
     // The box now spans x in [-0.2, 0.2]: a probe at x = 0.3 is 0.1 - 0.01 away.
     assert!((distance_to(&doubled, [0.3, 0.0, 0.0]) - 0.09).abs() < 1e-6);
-    let e = convex_mesh(&data("meshes/box.stl"), Vector3::new(1.0, 0.0, 1.0), Convexity::Hull).unwrap_err();
+    let e = convex_mesh(&data("meshes/box.stl"), Vector3::new(1.0, 0.0, 1.0), Convexity::Hull, &MeshLimits::default())
+        .unwrap_err();
     assert!(matches!(e, MeshError::Scale { .. }) && e.to_string().contains("box.stl"), "{e}");
 }
 
@@ -106,10 +107,18 @@ fn a_concave_mesh_decomposes_and_its_hull_fills_the_corner() {
 
 #[test]
 fn a_mesh_is_loaded_once() {
-    let a = convex_mesh(&data("meshes/cylinder.obj"), Vector3::repeat(1.0), Convexity::Hull).unwrap();
-    let b = convex_mesh(&data("meshes/../meshes/cylinder.obj"), Vector3::repeat(1.0), Convexity::Hull).unwrap();
+    let a = convex_mesh(&data("meshes/cylinder.obj"), Vector3::repeat(1.0), Convexity::Hull, &MeshLimits::default())
+        .unwrap();
+    let b = convex_mesh(
+        &data("meshes/../meshes/cylinder.obj"),
+        Vector3::repeat(1.0),
+        Convexity::Hull,
+        &MeshLimits::default(),
+    )
+    .unwrap();
     assert!(Arc::ptr_eq(&a, &b));
-    let c = convex_mesh(&data("meshes/cylinder.obj"), Vector3::repeat(2.0), Convexity::Hull).unwrap();
+    let c = convex_mesh(&data("meshes/cylinder.obj"), Vector3::repeat(2.0), Convexity::Hull, &MeshLimits::default())
+        .unwrap();
     assert!(!Arc::ptr_eq(&a, &c), "another scale is another shape");
 }
 
@@ -129,7 +138,7 @@ fn every_broken_mesh_is_an_error_naming_the_file() {
         ("meshes/dae_zero_stride.dae", |e| matches!(e, MeshError::Parse { .. })),
     ];
     for (file, expected) in cases {
-        let e = load_mesh(&data(file)).unwrap_err();
+        let e = load_mesh(&data(file), &MeshLimits::default()).unwrap_err();
         assert!(expected(&e), "{file}: {e:?}");
         let name = Path::new(file).file_name().unwrap().to_str().unwrap();
         assert!(e.to_string().contains(name), "{file}: {e}");
@@ -224,7 +233,7 @@ fn links_passing_through_each_other_report_their_penetration() {
 fn degenerate_meshes_are_errors_not_panics() {
     for file in ["meshes/point.obj", "meshes/bad_index.obj"] {
         for convexity in [Convexity::Hull, Convexity::Decomposition] {
-            let result = convex_mesh(&data(file), Vector3::repeat(1.0), convexity);
+            let result = convex_mesh(&data(file), Vector3::repeat(1.0), convexity, &MeshLimits::default());
             let e = result.err().unwrap_or_else(|| panic!("{file} {convexity:?} has no volume"));
             assert!(e.to_string().contains(Path::new(file).file_name().unwrap().to_str().unwrap()), "{e}");
         }
@@ -232,7 +241,8 @@ fn degenerate_meshes_are_errors_not_panics() {
     // A flat plate is a valid convex polygon: its hull measures distances.
     let plate = mesh_shape("meshes/flat.obj", [1.0; 3], Convexity::Hull);
     assert!((distance_to(&plate, [0.5, 0.5, 0.2]) - 0.19).abs() < 1e-9);
-    let _ = convex_mesh(&data("meshes/flat.obj"), Vector3::repeat(1.0), Convexity::Decomposition); // no panic
+    let _ =
+        convex_mesh(&data("meshes/flat.obj"), Vector3::repeat(1.0), Convexity::Decomposition, &MeshLimits::default()); // no panic
 }
 
 #[test]
@@ -267,7 +277,7 @@ fn xml_nested_thousands_deep_is_an_error_not_a_stack_overflow() {
     // A COLLADA mesh.
     let dae = dir.join("deep.dae");
     std::fs::write(&dae, deep("COLLADA")).unwrap();
-    let e = oxotica_core::mesh::load_mesh(&dae).unwrap_err().to_string();
+    let e = oxotica_core::mesh::load_mesh(&dae, &MeshLimits::default()).unwrap_err().to_string();
     assert!(e.contains("deep.dae") && e.contains("nest deeper than"), "{e}");
     // An SRDF.
     let srdf = dir.join("deep.srdf");
@@ -276,4 +286,67 @@ fn xml_nested_thousands_deep_is_an_error_not_a_stack_overflow() {
     let e = robot.with_srdf(&srdf).expect_err("refused").to_string();
     assert!(e.contains("deep.srdf") && e.contains("nest deeper than"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A mesh file written to the temporary folder for one test.
+fn temporary_mesh(name: &str, text: &str) -> PathBuf {
+    let path = std::env::temp_dir().join(format!("oxotica-{}-{name}", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn meshes_past_their_limits_are_errors_naming_the_limit_and_its_key() {
+    let cylinder = data("meshes/cylinder.stl");
+    let mesh = load_mesh(&cylinder, &MeshLimits::default()).unwrap();
+    let (triangles, limits) = (mesh.triangles.len(), MeshLimits::default());
+    let too_large = |e: MeshError, key: &str| {
+        let text = e.to_string();
+        assert!(matches!(e, MeshError::TooLarge { .. }), "{text}");
+        assert!(text.contains("cylinder.stl") && text.contains(&format!("robot.mesh_limits.{key}")), "{text}");
+    };
+    // The binary STL's own count refuses it before its triangles are read.
+    too_large(load_mesh(&cylinder, &MeshLimits { triangles: triangles - 1, ..limits }).unwrap_err(), "triangles");
+    assert!(load_mesh(&cylinder, &MeshLimits { triangles, ..limits }).is_ok());
+    let hull = MeshLimits { hull_vertices: 10, ..limits };
+    too_large(convex_mesh(&cylinder, Vector3::repeat(1.0), Convexity::Hull, &hull).unwrap_err(), "hull_vertices");
+    let decomposition = MeshLimits { decomposition_triangles: 10, ..limits };
+    let e = convex_mesh(&cylinder, Vector3::repeat(1.0), Convexity::Decomposition, &decomposition).unwrap_err();
+    too_large(e, "decomposition_triangles");
+    // A file larger than its triangle limit allows is refused before it is read.
+    let big = temporary_mesh("big.obj", &"# padding\n".repeat(200_000));
+    let e = load_mesh(&big, &MeshLimits { triangles: 100, ..limits }).unwrap_err();
+    assert!(matches!(e, MeshError::TooLarge { what: "bytes", .. }), "{e}");
+    std::fs::remove_file(&big).unwrap();
+    // All of a robot's meshes together.
+    let urdf = data("vendor/toy_arm_description/urdf/toy_arm.urdf");
+    let options = MeshOptions { limits: MeshLimits { robot_triangles: 20, ..limits }, ..Default::default() };
+    let e = Robot::from_urdf_file_with_meshes(&urdf, &options).err().unwrap().to_string();
+    assert!(e.contains("robot.mesh_limits.robot_triangles") && e.contains("toy_arm.urdf"), "{e}");
+}
+
+#[test]
+fn every_format_follows_one_rule_for_degenerate_triangles_and_far_vertices() {
+    // A triangle naming a vertex the file lacks: the file is broken (was silently dropped).
+    let e = load_mesh(&data("meshes/bad_index.obj"), &MeshLimits::default()).unwrap_err();
+    assert!(matches!(e, MeshError::Parse { .. }) && e.to_string().contains("bad_index.obj"), "{e}");
+    // A zero-area triangle is dropped, in OBJ as in STL; a mesh of nothing else is empty.
+    let obj = temporary_mesh("sliver.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 2 5\n");
+    assert_eq!(load_mesh(&obj, &MeshLimits::default()).unwrap().triangles.len(), 2);
+    let stl = temporary_mesh(
+        "sliver.stl",
+        "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 2 0 0\nendloop\nendfacet\nendsolid s\n",
+    );
+    assert!(matches!(load_mesh(&stl, &MeshLimits::default()).unwrap_err(), MeshError::Empty { .. }));
+    // Vertices as far as primitives may reach (1000 m), scaled or not.
+    let far = temporary_mesh("far.obj", "v 0 0 0\nv 5000 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\n");
+    let e = convex_mesh(&far, Vector3::repeat(1.0), Convexity::Hull, &MeshLimits::default()).unwrap_err();
+    assert!(matches!(e, MeshError::TooFar { index: 1, .. }) && e.to_string().contains("at most 1000 m"), "{e}");
+    let small = temporary_mesh("small.obj", "v 0 0 0\nv 2 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\n");
+    assert!(convex_mesh(&small, Vector3::repeat(400.0), Convexity::Hull, &MeshLimits::default()).is_ok());
+    let e = convex_mesh(&small, Vector3::repeat(999.0), Convexity::Hull, &MeshLimits::default());
+    assert!(matches!(e, Err(MeshError::TooFar { index: 1, .. })), "{e:?}");
+    for path in [obj, stl, far, small] {
+        std::fs::remove_file(path).unwrap();
+    }
 }

@@ -98,6 +98,7 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             convexity,
             decompose: r.decompose.clone(),
             visuals: r.visual_meshes,
+            limits: r.mesh_limits,
         };
         model = model.with_meshes(&urdf, &options).map_err(|e| err("robot.urdf", e.to_string()))?;
     }
@@ -123,7 +124,8 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
     // Scene.
     let load_mesh = |name: &str, scale: [f64; 3], convex: Convexity| {
         let path = package::resolve(name, file, &package_paths).map_err(|e| format!("mesh: {e}"))?;
-        Ok(Geometry::Convex(mesh::convex_mesh(&path, scale.into(), convex).map_err(|e| e.to_string())?))
+        let limits = &config.robot.mesh_limits;
+        Ok(Geometry::Convex(mesh::convex_mesh(&path, scale.into(), convex, limits).map_err(|e| e.to_string())?))
     };
     let mut scene = Scene::new();
     for (i, object) in config.scene.iter().enumerate() {

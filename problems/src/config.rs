@@ -91,6 +91,10 @@ pub struct RobotConfig {
     /// problem should not fail on a missing visual file it never uses).
     #[serde(default)]
     pub visual_meshes: bool,
+    /// How large meshes may be (`triangles`, `hull_vertices`, `decomposition_triangles`,
+    /// `robot_triangles`; see `oxotica_core::mesh::MeshLimits`); the scene's meshes take these too.
+    #[serde(default)]
+    pub mesh_limits: oxotica_core::mesh::MeshLimits,
     /// An SRDF whose `<disable_collisions>` pairs SelfCollision leaves out (path or `package://`).
     #[serde(default)]
     pub srdf: Option<String>,

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use nalgebra::{DMatrix, Isometry3, Vector3};
-use oxotica_core::mesh::{Convexity, convex_mesh};
+use oxotica_core::mesh::{Convexity, MeshLimits, convex_mesh};
 use oxotica_core::testing::{JACOBIAN_TOLERANCE, TestEnvironment, check_jacobian, check_jacobian_in};
 use oxotica_core::{Geometry, MeshOptions, Robot, TaskMap};
 
@@ -55,7 +55,9 @@ fn the_hinge_and_the_aggregate_match_finite_differences_on_the_lwr() {
 #[test]
 fn collision_distance_against_a_mesh_obstacle_matches_finite_differences() {
     let mut env = TestEnvironment::standard(lwr());
-    let mesh = convex_mesh(&data("meshes/cylinder.stl"), Vector3::new(2.0, 2.0, 3.0), Convexity::Hull).unwrap();
+    let mesh =
+        convex_mesh(&data("meshes/cylinder.stl"), Vector3::new(2.0, 2.0, 3.0), Convexity::Hull, &MeshLimits::default())
+            .unwrap();
     env.scene.add("can", Isometry3::translation(0.45, -0.3, 0.6), Some(Geometry::Convex(mesh)), true).unwrap();
     let mut map = build_yaml(
         plugin("CollisionDistance"),
