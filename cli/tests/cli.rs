@@ -350,15 +350,44 @@ fn solve_writes_a_trajectory_csv_and_its_run_file() {
     assert!(text.contains("BoundedTimeIndexed: 50 steps of 7 joints") && text.contains("peak joint speed"), "{text}");
     let table = std::fs::read_to_string(&csv).unwrap();
     let lines: Vec<&str> = table.lines().collect();
-    assert_eq!(lines[0], "step,time_s,lwr_a1,lwr_a2,lwr_a3,lwr_a4,lwr_a5,lwr_a6,lwr_a7");
+    assert_eq!(lines[0], "goal_set,step,time_s,lwr_a1,lwr_a2,lwr_a3,lwr_a4,lwr_a5,lwr_a6,lwr_a7");
     assert_eq!(lines.len(), 52, "a header, the start and 50 steps");
     let values = |line: &str| -> Vec<f64> { line.split(',').map(|v| v.parse().unwrap()).collect() };
-    assert_eq!(values(lines[1])[2..], [0.0, -0.3, 0.0, 1.2, 0.0, -1.6, 0.0], "the start first");
+    assert_eq!(values(lines[1])[3..], [0.0, -0.3, 0.0, 1.2, 0.0, -1.6, 0.0], "the start first");
     let last = values(lines[51]);
-    assert!((last[1] - 2.0).abs() < 1e-9, "50 steps of 40 ms: {}", last[1]);
-    assert!((last[2] - 1.2).abs() < 1e-3, "the goal posture reached: {last:?}");
-    let run: Value = serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
-    assert_eq!(run["runs"][0]["cycles"].as_array().unwrap().len(), 51, "a cycle per step, the start included");
+    assert!((last[2] - 2.0).abs() < 1e-9, "50 steps of 40 ms: {}", last[2]);
+    assert!((last[3] - 1.2).abs() < 1e-3, "the goal posture reached: {last:?}");
+    let recording: Value = serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
+    assert_eq!(recording["runs"][0]["cycles"].as_array().unwrap().len(), 51, "a cycle per step, the start included");
+
+    // Two goal sets: two trajectories in the CSV and two runs, none lost.
+    let goals = dir.join("goals.json");
+    std::fs::write(
+        &goals,
+        r#"[{"goal_posture": [1.0, 0, 0, 0, 0, 0, 0]}, {"goal_posture": [-1.0, 0, 0, 0, 0, 0, 0]}]"#,
+    )
+    .unwrap();
+    let out = oxotica(&[
+        "solve",
+        &config,
+        "--goals",
+        goals.to_str().unwrap(),
+        "--trajectory",
+        csv.to_str().unwrap(),
+        "--run-file",
+        run.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<Vec<f64>> = table.lines().skip(1).map(values).collect();
+    assert_eq!(rows.len(), 2 * 51);
+    let (first, second) = (&rows[50], &rows[101]);
+    assert_eq!((first[0], first[1], second[0], second[1]), (0.0, 50.0, 1.0, 50.0));
+    assert!(first[3] > 0.5 && second[3] < -0.5, "each goal set's own motion: {first:?} {second:?}");
+    let recording: Value = serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
+    let runs = recording["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 2);
+    assert!(runs[1]["name"].as_str().unwrap().starts_with("goal set 1"), "{}", runs[1]["name"]);
     std::fs::remove_dir_all(&dir).ok();
 }
 

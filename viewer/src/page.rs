@@ -58,7 +58,7 @@ pub fn write_run_page(run: &RunFile, out: &std::path::Path) -> anyhow::Result<()
     if let Some(folder) = out.parent().filter(|f| !f.as_os_str().is_empty()) {
         std::fs::create_dir_all(folder).map_err(|e| anyhow::anyhow!("cannot create '{}': {e}", folder.display()))?;
     }
-    std::fs::write(out, html(run, PageMode::Replay)?)
+    oxotica_core::files::write_atomically(out, html(run, PageMode::Replay)?.as_bytes())
         .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", out.display()))
 }
 
@@ -70,7 +70,7 @@ pub fn write_run_file(run: &RunFile, path: &std::path::Path) -> anyhow::Result<s
         anyhow::bail!("'{}': give the run file a .json name (its page goes beside it as .html)", path.display());
     }
     write_run_page(run, &page)?;
-    std::fs::write(path, serde_json::to_string(run)?)
+    oxotica_core::files::write_atomically(path, serde_json::to_string(run)?.as_bytes())
         .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))?;
     Ok(page)
 }

@@ -324,7 +324,8 @@ fn run_session(
         if let Some(mut run) = finished {
             let k = recording.runs.len();
             let csv = out.join(format!("{k}_{mode}_input.csv"));
-            std::fs::write(&csv, run.input_csv).with_context(|| format!("cannot write '{}'", csv.display()))?;
+            oxotica_core::files::write_atomically(&csv, run.input_csv.as_bytes())
+                .with_context(|| format!("cannot write '{}'", csv.display()))?;
             inputs.push(csv);
             cycle_us.extend(run.cycle_us);
             run.view.name = format!("{k}: {}", run.view.name);
@@ -360,13 +361,12 @@ fn run_session(
     })
 }
 
-/// The run file and its replay page, each written whole to a temporary name and renamed, so a
-/// crash mid-write never leaves a broken recording.
+/// The run file and its replay page, each written whole or not at all, so a crash mid-write
+/// never leaves a broken recording.
 fn write_recording(run: &RunFile, path: &Path) -> Result<()> {
     let write = |path: &Path, text: String| -> Result<()> {
-        let partial = path.with_extension("partial");
-        std::fs::write(&partial, text).with_context(|| format!("cannot write '{}'", partial.display()))?;
-        std::fs::rename(&partial, path).with_context(|| format!("cannot write '{}'", path.display()))
+        oxotica_core::files::write_atomically(path, text.as_bytes())
+            .with_context(|| format!("cannot write '{}'", path.display()))
     };
     write(path, serde_json::to_string(run)?)?;
     write(&path.with_extension("html"), html(run, PageMode::Replay)?)

@@ -23,9 +23,11 @@ pub fn emit(text: &str) {
     }
 }
 
-/// Writes a file; the error names it.
+/// Writes a file whole or not at all ([`oxotica::model::files::write_atomically`]); the error
+/// names it.
 pub fn write_file(path: &std::path::Path, contents: impl AsRef<[u8]>) -> anyhow::Result<()> {
-    std::fs::write(path, contents).map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))
+    oxotica::model::files::write_atomically(path, contents.as_ref())
+        .map_err(|e| anyhow::anyhow!("cannot write '{}': {e}", path.display()))
 }
 
 /// Creates a folder and its parents; the error names it.

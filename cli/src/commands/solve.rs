@@ -156,7 +156,7 @@ fn read_goal_sets(args: &SolveArgs) -> Result<(&Path, Vec<GoalSet>)> {
 }
 
 /// `solve` for a time-indexed problem: each goal set (a goal for every step) solved from the
-/// start held at every step; the last trajectory written to `--trajectory` and the run file.
+/// start held at every step; each trajectory written to `--trajectory` (a `goal_set` column) and the run file (a run each).
 fn solve_trajectory(args: &SolveArgs, mut composed: ComposedProblem<TimeIndexedProblem>) -> Result<SolveReport> {
     let (goals_file, goal_sets) = read_goal_sets(args)?;
     let problem = &mut composed.problem;
@@ -176,13 +176,13 @@ fn solve_trajectory(args: &SolveArgs, mut composed: ComposedProblem<TimeIndexedP
         });
         solves.push(result);
     }
-    let last = &solves.last().expect("at least one goal set").x;
+    let motions: Vec<&[f64]> = solves.iter().map(|s| s.x.as_slice()).collect();
     if let Some(path) = &args.trajectory {
-        std::fs::write(path, trajectory_csv(problem, last))
+        oxotica::model::files::write_atomically(path, trajectory_csv(problem, &motions).as_bytes())
             .with_context(|| format!("cannot write --trajectory '{}'", path.display()))?;
     }
     if let Some(path) = &args.run_file {
-        write_trajectory_run_file(path, &args.config, &composed, last)?;
+        write_trajectory_run_file(path, &args.config, &composed, &motions)?;
     }
     let summary = summarise(&solves);
     Ok(SolveReport {
@@ -194,33 +194,43 @@ fn solve_trajectory(args: &SolveArgs, mut composed: ComposedProblem<TimeIndexedP
     })
 }
 
-/// The trajectory as CSV: a header `step,time_s,<joint names>`, then `x_0` (the start) to `x_T`.
-pub fn trajectory_csv(problem: &TimeIndexedProblem, trajectory: &[f64]) -> String {
+/// The trajectories as CSV, one per goal set: a header `goal_set,step,time_s,<joint names>`,
+/// then for each goal set `x_0` (the start) to `x_T`.
+pub fn trajectory_csv(problem: &TimeIndexedProblem, trajectories: &[&[f64]]) -> String {
     let robot = problem.kinematics().robot();
-    let mut out = format!("step,time_s,{}\n", robot.controlled_joint_names().join(","));
-    for t in 0..=problem.steps() {
-        let values: Vec<String> = problem.state(trajectory, t).iter().map(|v| format!("{v:.9}")).collect();
-        out += &format!("{t},{:.6},{}\n", t as f64 * problem.tau(), values.join(","));
+    let mut out = format!("goal_set,step,time_s,{}\n", robot.controlled_joint_names().join(","));
+    for (set, trajectory) in trajectories.iter().enumerate() {
+        for t in 0..=problem.steps() {
+            let values: Vec<String> = problem.state(trajectory, t).iter().map(|v| format!("{v:.9}")).collect();
+            out += &format!("{set},{t},{:.6},{}\n", t as f64 * problem.tau(), values.join(","));
+        }
     }
     out
 }
 
-/// A run file with one cycle per step of the trajectory, replayed at its own rate.
+/// A run file with one run per goal set, one cycle per step of its trajectory, replayed at the
+/// motion's own rate.
 fn write_trajectory_run_file(
     path: &Path,
     config: &Path,
     composed: &ComposedProblem<TimeIndexedProblem>,
-    trajectory: &[f64],
+    trajectories: &[&[f64]],
 ) -> Result<()> {
     use oxotica_experiments::run_file::{RunFile, RunView};
     let problem = &composed.problem;
     let title = format!("trajectory: {}", config.display());
     let rate = 1.0 / problem.tau();
     let mut run = RunFile::new("solve", &title, rate, problem.kinematics().robot(), problem.scene());
-    let cycles = (0..=problem.steps())
-        .map(|t| run_cycle(t, problem.state(trajectory, t), format!("step {t} of {}", problem.steps()), 0.0))
-        .collect();
-    run.runs.push(RunView { name: composed.solver_name.clone(), cycles, metrics: serde_json::Value::Null });
+    for (set, trajectory) in trajectories.iter().enumerate() {
+        let cycles = (0..=problem.steps())
+            .map(|t| run_cycle(t, problem.state(trajectory, t), format!("step {t} of {}", problem.steps()), 0.0))
+            .collect();
+        let name = match trajectories.len() {
+            1 => composed.solver_name.clone(),
+            _ => format!("goal set {set} ({})", composed.solver_name),
+        };
+        run.runs.push(RunView { name, cycles, metrics: serde_json::Value::Null });
+    }
     oxotica_viewer::page::write_run_file(&run, path)?;
     Ok(())
 }
