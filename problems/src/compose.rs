@@ -19,6 +19,7 @@ use crate::config::{
 };
 use crate::end_pose::EndPoseProblem;
 use crate::problem_core::TaskProblem;
+use crate::schedule::{self, Picked};
 use crate::task_stack::{ProblemError, Task, TaskKind};
 use crate::time_indexed::{TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};
 
@@ -265,7 +266,8 @@ fn apply_base_goals(
     Ok(())
 }
 
-/// Applies every task's schedule, in order; errors name the entry (`problem.cost[1].schedule[0].to`).
+/// Applies every task's schedule as if in order, each step set once ([`schedule::resolve`]);
+/// errors name the entry (`problem.cost[1].schedule[0].to`).
 fn apply_schedules(
     problem: &mut TimeIndexedProblem,
     config: &Config,
@@ -277,54 +279,116 @@ fn apply_schedules(
     let entries = entries.chain(p.inequality.iter().map(|e| (e, TaskKind::Inequality)));
     for ((entry, kind), (entry_file, at)) in entries.zip(origins) {
         let name = entry.task_name();
+        let err = |k: usize, key: &str, message: String| {
+            ConfigError::new(entry_file, join_path(&format!("{at}.schedule[{k}]"), key), message)
+        };
+        // Each item checked in order, its goals converted once; then each field resolved.
+        let mut picks = Vec::with_capacity(entry.schedule.len());
+        let (mut rho, mut goals, mut active) = (Vec::new(), Vec::new(), Vec::new());
         for (k, item) in entry.schedule.iter().enumerate() {
-            let at = format!("{at}.schedule[{k}]");
-            let err = |key: &str, message: String| ConfigError::new(entry_file, join_path(&at, key), message);
-            let picked = schedule_steps(item, steps).map_err(|(key, why)| err(key, why))?;
+            let picked = schedule_steps(item, steps).map_err(|(key, why)| err(k, key, why))?;
             if item.rho.is_none() && item.goal.is_none() && item.goal_to.is_none() && item.active.is_none() {
-                return Err(err("", "sets nothing at its steps: give rho, goal (with goal_to) or active".into()));
+                return Err(err(k, "", "sets nothing at its steps: give rho, goal (with goal_to) or active".into()));
             }
-            if let Some(rho) = item.rho {
+            if let Some(value) = item.rho {
                 if kind != TaskKind::Cost {
-                    return Err(err("rho", "a constraint has no weight; use active: false to leave steps out".into()));
+                    return Err(err(
+                        k,
+                        "rho",
+                        "a constraint has no weight; use active: false to leave steps out".into(),
+                    ));
                 }
-                for &t in &picked {
-                    problem
-                        .set_rho_at(name, t, rho)
-                        .map_err(|_| err("rho", format!("must be >= 0 and finite, got {rho}")))?;
+                if !(value.is_finite() && value >= 0.0) {
+                    return Err(err(k, "rho", format!("must be >= 0 and finite, got {value}")));
                 }
+                rho.push((k, value));
             }
+            let first = picked.first();
             if let Some(end) = &item.goal_to {
                 let Some(GoalConfig::Values(begin)) = &item.goal else {
-                    return Err(err("goal_to", "needs goal: a list of numbers to move from".into()));
+                    return Err(err(k, "goal_to", "needs goal: a list of numbers to move from".into()));
                 };
                 if begin.len() != end.len() {
-                    return Err(err("goal_to", format!("{} values; goal has {}", end.len(), begin.len())));
+                    return Err(err(k, "goal_to", format!("{} values; goal has {}", end.len(), begin.len())));
                 }
-                let mut goal = begin.clone();
-                for (k, &t) in picked.iter().enumerate() {
-                    let f = if picked.len() > 1 { k as f64 / (picked.len() - 1) as f64 } else { 1.0 };
-                    for (g, (a, b)) in goal.iter_mut().zip(begin.iter().zip(end)) {
-                        *g = a + f * (b - a);
-                    }
-                    problem.set_goal_at(name, t, Goal::Values(&goal)).map_err(|e| err("goal_to", e.to_string()))?;
+                for ends in [begin, end] {
+                    problem
+                        .set_goal_at(name, first, Goal::Values(ends))
+                        .map_err(|e| err(k, "goal_to", e.to_string()))?;
                 }
+                goals.push((k, ScheduledGoal::Along { begin: begin.clone(), end: end.clone() }));
             } else if let Some(goal) = &item.goal {
-                let set = goal.with_goal(|goal| picked.iter().try_for_each(|&t| problem.set_goal_at(name, t, goal)));
-                set.map_err(|e| err("goal", e))?.map_err(|e| err("goal", e.to_string()))?;
+                let goal = match goal {
+                    GoalConfig::Values(values) => ScheduledGoal::Values(values.clone()),
+                    GoalConfig::Pose(pose) => ScheduledGoal::Pose(pose.to_isometry().map_err(|e| err(k, "goal", e))?),
+                };
+                problem.set_goal_at(name, first, goal.at(0, 1).as_goal()).map_err(|e| err(k, "goal", e.to_string()))?;
+                goals.push((k, goal));
             }
-            if let Some(active) = item.active {
-                for &t in &picked {
-                    problem.set_active_at(name, t, active).map_err(|e| err("active", e.to_string()))?;
-                }
+            if let Some(value) = item.active {
+                active.push((k, value));
             }
+            picks.push(picked);
         }
+        schedule::resolve(steps, &picks_of(&picks, &rho), |c, t, _| {
+            problem.set_rho_at(name, t, rho[c].1).map_err(|e| err(rho[c].0, "rho", e.to_string()))
+        })?;
+        schedule::resolve(steps, &picks_of(&picks, &goals), |c, t, position| {
+            let (k, goal) = &goals[c];
+            let goal = goal.at(position, picks[*k].len());
+            problem.set_goal_at(name, t, goal.as_goal()).map_err(|e| err(*k, "goal", e.to_string()))
+        })?;
+        schedule::resolve(steps, &picks_of(&picks, &active), |c, t, _| {
+            problem.set_active_at(name, t, active[c].1).map_err(|e| err(active[c].0, "active", e.to_string()))
+        })?;
     }
     Ok(())
 }
 
+/// The steps of the items (`(item, value)`) that set one field.
+fn picks_of<'a, T>(picks: &'a [Picked], claims: &[(usize, T)]) -> Vec<&'a Picked> {
+    claims.iter().map(|(k, _)| &picks[*k]).collect()
+}
+
+/// A schedule entry's goal as given: fixed, or moving from `begin` to `end` over its steps.
+enum ScheduledGoal {
+    Values(Vec<f64>),
+    Pose(nalgebra::Isometry3<f64>),
+    Along { begin: Vec<f64>, end: Vec<f64> },
+}
+
+/// A goal at one step, ready to set.
+enum GoalAt<'a> {
+    Values(std::borrow::Cow<'a, [f64]>),
+    Pose(&'a nalgebra::Isometry3<f64>),
+}
+
+impl GoalAt<'_> {
+    fn as_goal(&self) -> Goal<'_> {
+        match self {
+            GoalAt::Values(values) => Goal::Values(values),
+            GoalAt::Pose(pose) => Goal::Pose(pose),
+        }
+    }
+}
+
+impl ScheduledGoal {
+    /// The goal at the `position`-th of `count` picked steps (`goal_to`: evenly from `begin`
+    /// at the first to `end` at the last; one step alone takes `end`).
+    fn at(&self, position: usize, count: usize) -> GoalAt<'_> {
+        match self {
+            ScheduledGoal::Values(values) => GoalAt::Values(values.as_slice().into()),
+            ScheduledGoal::Pose(pose) => GoalAt::Pose(pose),
+            ScheduledGoal::Along { begin, end } => {
+                let f = if count > 1 { position as f64 / (count - 1) as f64 } else { 1.0 };
+                GoalAt::Values(begin.iter().zip(end).map(|(a, b)| a + f * (b - a)).collect::<Vec<_>>().into())
+            }
+        }
+    }
+}
+
 /// The steps (`1..=steps`) a schedule entry picks, or the key at fault and why.
-fn schedule_steps(item: &ScheduleEntry, steps: usize) -> Result<Vec<usize>, (&'static str, String)> {
+fn schedule_steps(item: &ScheduleEntry, steps: usize) -> Result<Picked, (&'static str, String)> {
     let ranged = item.from.is_some() || item.to.is_some();
     let ways = [item.steps.is_some(), ranged, item.last].iter().filter(|&&w| w).count();
     if ways != 1 {
@@ -341,17 +405,17 @@ fn schedule_steps(item: &ScheduleEntry, steps: usize) -> Result<Vec<usize>, (&'s
         if list.is_empty() {
             return Err(("steps", "lists no step".into()));
         }
-        return list.iter().map(|&t| check("steps", t)).collect();
+        return list.iter().map(|&t| check("steps", t)).collect::<Result<_, _>>().map(Picked::List);
     }
     if item.last {
-        return Ok(vec![steps]);
+        return Ok(Picked::Range { from: steps, to: steps });
     }
     let from = check("from", item.from.unwrap_or(1))?;
     let to = check("to", item.to.unwrap_or(steps))?;
     if from > to {
         return Err(("to", format!("{to} is before from ({from})")));
     }
-    Ok((from..=to).collect())
+    Ok(Picked::Range { from, to })
 }
 
 /// Checks a task entry that another file (a scenario) adds to a problem: its map exists and

@@ -11,6 +11,7 @@ pub mod end_pose;
 pub mod goals;
 pub mod jacobian_suite;
 pub mod problem_core;
+mod schedule;
 pub mod task_stack;
 pub mod time_indexed;
 mod transition_rows;
