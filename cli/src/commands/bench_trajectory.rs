@@ -11,7 +11,7 @@ use anyhow::{Result, bail};
 use serde::Serialize;
 
 use oxotica::problems::TaskProblem;
-use oxotica::problems::config::PerJoint;
+use oxotica::problems::config::{PerJoint, ScheduleEntry};
 use oxotica::problems::{Composed, Config, ProblemKind, TimeIndexedKind, VelocityLimits, compose};
 use oxotica::solvers::{Problem, Status};
 use oxotica_experiments::stats::median;
@@ -21,8 +21,9 @@ pub struct TrajectoryBenchArgs {
     /// A time-indexed problem (default: the bundled reach between the grasping posts).
     #[arg(default_value = "configs/problems/lwr_posts_trajectory.yaml", value_parser = crate::bundled::parse)]
     pub config: PathBuf,
-    /// Trajectory lengths T to time.
-    #[arg(long, value_delimiter = ',', default_values_t = [25, 50, 100, 200])]
+    /// Trajectory lengths T to time (the config's motion in T steps: its schedules rescaled).
+    #[arg(long, value_delimiter = ',', default_values_t = [25, 50, 100, 200],
+          value_parser = crate::commands::count::<1, { oxotica::problems::compose::MAX_STEPS }>)]
     pub steps: Vec<usize>,
     /// Solves per T (the median is reported).
     #[arg(long, default_value_t = 5, value_parser = crate::commands::count::<1, 1000>)]
@@ -263,9 +264,18 @@ fn draw_figure(args: &TrajectoryBenchArgs, base: &Config, figure: &std::path::Pa
 /// The config's motion (its `steps x tau` seconds) in `steps` steps: `tau` shortened, the
 /// transition and acceleration weights scaled so that their sums approximate the same
 /// integrals (`sum |dx|^2 / tau^2 ~ (1/tau) int |x'|^2`, `sum |ddx|^2 / tau^4 ~ (1/tau^3)
-/// int |x''|^2`): a finer discretisation of the same problem.
+/// int |x''|^2`), and every schedule's steps moved to the same times ([`rescaled`]): a finer
+/// discretisation of the same problem.
 fn refined(base: &Config, steps: usize) -> Config {
     let mut config = base.clone();
+    let ProblemKind::TimeIndexed(t) = &mut config.problem.kind else { return config };
+    let base_steps = t.steps;
+    let p = &mut config.problem;
+    for entry in p.cost.iter_mut().chain(&mut p.equality).chain(&mut p.inequality) {
+        for item in &mut entry.schedule {
+            rescaled(item, base_steps, steps);
+        }
+    }
     let ProblemKind::TimeIndexed(t) = &mut config.problem.kind else { return config };
     let tau0 = t.tau;
     let tau = tau0 * t.steps as f64 / steps as f64;
@@ -278,6 +288,24 @@ fn refined(base: &Config, steps: usize) -> Config {
     t.steps = steps;
     t.tau = tau;
     config
+}
+
+/// A schedule entry of a `from`-step motion moved to `to` steps, by time. Step `t` stands for
+/// the interval `((t - 1) tau, t tau]`: a range keeps the new steps that end within its
+/// interval (at least one), a listed step becomes the new step nearest its time, `final`
+/// stays the last.
+fn rescaled(item: &mut ScheduleEntry, from: usize, to: usize) {
+    let ratio = to as f64 / from as f64;
+    if let Some(list) = &mut item.steps {
+        list.iter_mut().for_each(|t| *t = ((*t as f64 * ratio).round() as usize).clamp(1, to));
+        list.dedup();
+    }
+    if item.from.is_some() || item.to.is_some() {
+        let (first, last) = (item.from.unwrap_or(1), item.to.unwrap_or(from));
+        let first = (((first - 1) as f64 * ratio).floor() as usize + 1).min(to);
+        let last = ((last as f64 * ratio).floor() as usize).clamp(first, to);
+        (item.from, item.to) = (item.from.map(|_| first), item.to.map(|_| last));
+    }
 }
 
 /// The least-squares slope of `y` against `x`.
@@ -315,4 +343,49 @@ pub fn text(report: &TrajectoryBenchReport) -> String {
         out += &format!("{variant}: log-log slope of solve time against T {slope:.2}\n");
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn entry(text: &str) -> ScheduleEntry {
+        serde_yaml_ng::from_str(text).unwrap()
+    }
+
+    #[test]
+    fn schedules_move_to_the_same_times_in_another_number_of_steps() {
+        // Steps 11..=40 of 40 (the last three quarters) are steps 21..=80 of 80 and 6..=20 of 20.
+        let mut range = entry("{from: 11, to: 40, rho: 1}");
+        rescaled(&mut range, 40, 80);
+        assert_eq!((range.from, range.to), (Some(21), Some(80)));
+        let mut range = entry("{from: 11, to: 40, rho: 1}");
+        rescaled(&mut range, 40, 20);
+        assert_eq!((range.from, range.to), (Some(6), Some(20)));
+        // A range keeps at least one step, an open end stays open.
+        let mut narrow = entry("{from: 3, to: 3, rho: 1}");
+        rescaled(&mut narrow, 40, 10);
+        assert_eq!((narrow.from, narrow.to), (Some(1), Some(1)));
+        let mut open = entry("{to: 10, rho: 1}");
+        rescaled(&mut open, 40, 80);
+        assert_eq!((open.from, open.to), (None, Some(20)));
+        // Listed steps go to the nearest step of their time; final stays final.
+        let mut list = entry("{steps: [1, 20, 21, 40], rho: 1}");
+        rescaled(&mut list, 40, 10);
+        assert_eq!(list.steps, Some(vec![1, 5, 10]));
+        let mut last = entry("{final: true, rho: 1}");
+        rescaled(&mut last, 40, 7);
+        assert!(last.last && last.steps.is_none() && last.from.is_none());
+    }
+
+    #[test]
+    fn the_bundled_trajectories_compose_at_every_benchmarked_length() {
+        for config in ["configs/problems/lwr_posts_trajectory.yaml", "configs/problems/spray_stroke_trajectory.yaml"] {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(config);
+            let base = Config::from_file(&path).unwrap();
+            for steps in [7, 25, 50, 100, 200] {
+                compose(refined(&base, steps), &path).unwrap_or_else(|e| panic!("{config} at T = {steps}: {e}"));
+            }
+        }
+    }
 }
