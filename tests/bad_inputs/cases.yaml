@@ -217,6 +217,8 @@
   expect: ["unknown task map 'Nope'"]
 - args: [bench, kinematics, --batch, "0"]
   expect: ["--batch", "must be in 1..=100000"]
+- args: [bench, trajectory, --steps, "25,0"]
+  expect: ["--steps", "must be in 1..=10000"]
 
 # Paths that are not regular files: refused before any read (which would never end).
 - args: [solve, /dev/zero]
