@@ -117,8 +117,7 @@ fn format_of(path: &Path) -> Option<&'static str> {
 /// finite, each triangle naming vertices the file has (else the file is broken), triangles of
 /// zero area dropped, at least one triangle left.
 pub fn load_mesh(path: &Path, limits: &MeshLimits) -> Result<MeshData, MeshError> {
-    let parse = |e: std::io::Error| MeshError::Parse { path: path.to_path_buf(), message: e.to_string() };
-    let format = format_of(path).ok_or_else(|| MeshError::Unsupported { path: path.to_path_buf() })?;
+    format_of(path).ok_or_else(|| MeshError::Unsupported { path: path.to_path_buf() })?;
     // Sized before it is read: a file too big for its triangle limit is never loaded.
     let io = |source| MeshError::Io { path: path.to_path_buf(), source };
     let size = std::fs::metadata(path).map_err(io)?.len();
@@ -133,6 +132,14 @@ pub fn load_mesh(path: &Path, limits: &MeshLimits) -> Result<MeshData, MeshError
         });
     }
     let bytes = crate::files::read_bytes(path).map_err(io)?;
+    parse_mesh(&bytes, path, limits)
+}
+
+/// [`load_mesh`] on a file's bytes already read; `path` gives the format (by its extension)
+/// and names the file in errors.
+pub fn parse_mesh(bytes: &[u8], path: &Path, limits: &MeshLimits) -> Result<MeshData, MeshError> {
+    let parse = |e: std::io::Error| MeshError::Parse { path: path.to_path_buf(), message: e.to_string() };
+    let format = format_of(path).ok_or_else(|| MeshError::Unsupported { path: path.to_path_buf() })?;
     // A binary STL says how many triangles it holds before any is read.
     if format == "stl" && !bytes.starts_with(b"solid") && bytes.len() >= 84 {
         let count = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as usize;
@@ -142,14 +149,10 @@ pub fn load_mesh(path: &Path, limits: &MeshLimits) -> Result<MeshData, MeshError
     }
     let loader = mesh_loader::Loader::default().merge_meshes(true);
     let (scene, frame) = match format {
-        "stl" => {
-            (guarded(path, || loader.load_stl_from_slice(&bytes, path))?.map_err(parse)?, DocumentFrame::default())
-        }
-        "obj" => {
-            (guarded(path, || loader.load_obj_from_slice(&bytes, path))?.map_err(parse)?, DocumentFrame::default())
-        }
+        "stl" => (guarded(path, || loader.load_stl_from_slice(bytes, path))?.map_err(parse)?, DocumentFrame::default()),
+        "obj" => (guarded(path, || loader.load_obj_from_slice(bytes, path))?.map_err(parse)?, DocumentFrame::default()),
         _ => {
-            let text = std::str::from_utf8(&bytes)
+            let text = std::str::from_utf8(bytes)
                 .map_err(|e| MeshError::Parse { path: path.to_path_buf(), message: format!("not UTF-8: {e}") })?;
             let (frame, unit_free) =
                 collada_frame(text).map_err(|message| MeshError::Parse { path: path.to_path_buf(), message })?;

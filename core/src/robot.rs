@@ -333,11 +333,17 @@ impl RobotModel {
 
     /// Adds the `<disable_collisions>` pairs of an SRDF file (as MoveIt writes them); an
     /// unknown link is an error naming the file.
-    pub fn with_srdf(mut self, srdf: &Path) -> Result<Self, ModelError> {
+    pub fn with_srdf(self, srdf: &Path) -> Result<Self, ModelError> {
+        let text = crate::files::read_text(srdf)
+            .map_err(|e| ModelError::Srdf { path: srdf.to_path_buf(), what: format!("cannot read: {e}") })?;
+        self.with_srdf_text(&text, srdf)
+    }
+
+    /// [`RobotModel::with_srdf`] on SRDF text; errors name `srdf`.
+    pub fn with_srdf_text(mut self, text: &str, srdf: &Path) -> Result<Self, ModelError> {
         let error = |what: String| ModelError::Srdf { path: srdf.to_path_buf(), what };
-        let text = crate::files::read_text(srdf).map_err(|e| error(format!("cannot read: {e}")))?;
-        crate::urdf_scan::check_depth(&text).map_err(error)?;
-        let doc = roxmltree::Document::parse(&text).map_err(|e| error(e.to_string()))?;
+        crate::urdf_scan::check_depth(text).map_err(error)?;
+        let doc = roxmltree::Document::parse(text).map_err(|e| error(e.to_string()))?;
         for pair in doc.root_element().children().filter(|n| n.has_tag_name("disable_collisions")) {
             let link = |attribute: &str| {
                 let name = pair

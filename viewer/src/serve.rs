@@ -122,23 +122,43 @@ enum ClientMessage {
     Reset,
 }
 
-/// Applies a client's message; `Err` is the reply (nothing changed).
-fn apply(shared: &Shared, text: &str) -> Result<(), String> {
+/// What a page's message asks for, once checked ([`check_message`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Request {
+    /// One value per velocity axis, each within its top speed.
+    Velocity(Vec<f64>),
+    /// A point on the wall, within its size.
+    Point([f64; 2]),
+    /// One of the session's modes.
+    Mode(String),
+    Reset,
+}
+
+/// What a session takes from a page.
+pub struct Accepts<'a> {
+    /// The top speed of each velocity axis.
+    pub speeds: &'a [f64],
+    /// The wall's size (spraying), where points may go.
+    pub wall_size: Option<[f64; 2]>,
+    pub modes: &'a [String],
+}
+
+/// Reads and checks a page's message: `Err` is the reply (nothing changes). Velocities are
+/// clamped to their axes' top speeds; everything else out of range is refused.
+pub fn check_message(text: &str, accepts: &Accepts<'_>) -> Result<Request, String> {
     let message: ClientMessage = serde_json::from_str(text).map_err(|e| format!("bad message: {e}"))?;
-    let mut control = shared.control();
-    match message {
+    Ok(match message {
         ClientMessage::Velocity { value } => {
-            if value.len() != shared.speeds.len() {
-                return Err(format!("velocity: {} values; this scenario takes {}", value.len(), shared.speeds.len()));
+            if value.len() != accepts.speeds.len() {
+                return Err(format!("velocity: {} values; this scenario takes {}", value.len(), accepts.speeds.len()));
             }
             if !value.iter().all(|v| v.is_finite()) {
                 return Err("velocity: values must be finite".into());
             }
-            // Each axis at most its top speed.
-            control.velocity = value.iter().zip(&shared.speeds).map(|(v, top)| v.clamp(-top, *top)).collect();
+            Request::Velocity(value.iter().zip(accepts.speeds).map(|(v, top)| v.clamp(-top, *top)).collect())
         }
         ClientMessage::Point { value } => {
-            let Some([w, h]) = shared.wall_size else {
+            let Some([w, h]) = accepts.wall_size else {
                 return Err("point: this scenario has no wall; send velocities".into());
             };
             if !value.iter().all(|v| v.is_finite()) {
@@ -147,15 +167,28 @@ fn apply(shared: &Shared, text: &str) -> Result<(), String> {
             if !(0.0..=w).contains(&value[0]) || !(0.0..=h).contains(&value[1]) {
                 return Err(format!("point {value:?} is off the wall (0..{w}, 0..{h})"));
             }
-            control.point = Some(value);
+            Request::Point(value)
         }
         ClientMessage::Mode { name } => {
-            if !shared.modes.contains(&name) {
-                return Err(format!("no mode '{name}'; modes: {}", shared.modes.join(", ")));
+            if !accepts.modes.contains(&name) {
+                return Err(format!("no mode '{name}'; modes: {}", accepts.modes.join(", ")));
             }
-            control.restart = Some(name);
+            Request::Mode(name)
         }
-        ClientMessage::Reset => control.restart = Some(shared.mode()),
+        ClientMessage::Reset => Request::Reset,
+    })
+}
+
+/// Applies a client's message; `Err` is the reply (nothing changed).
+fn apply(shared: &Shared, text: &str) -> Result<(), String> {
+    let accepts = Accepts { speeds: &shared.speeds, wall_size: shared.wall_size, modes: &shared.modes };
+    let request = check_message(text, &accepts)?;
+    let mut control = shared.control();
+    match request {
+        Request::Velocity(value) => control.velocity = value,
+        Request::Point(value) => control.point = Some(value),
+        Request::Mode(name) => control.restart = Some(name),
+        Request::Reset => control.restart = Some(shared.mode()),
     }
     Ok(())
 }
