@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 /// A file name that resolves to no existing file, or a `package://` name refused before any
 /// search (one that would leave its package).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("'{filename}' {}", match .refused { Some(why) => format!("is refused: {why}"), None => format!("not found; searched: {}", searched_list(.searched)) })]
+#[error("'{filename}' {}", match .refused { Some(why) => format!("is refused: {why}"), None => format!("not found; searched: {}{}", searched_list(.searched), folders_note(.searched)) })]
 pub struct Unresolved {
     pub filename: String,
     /// Every candidate path tried, in order.
@@ -33,6 +33,15 @@ fn escapes_package(name: &str, inner: &str) -> Option<&'static str> {
     }
     let inside = Path::new(inner).components().all(|c| matches!(c, Component::Normal(_) | Component::CurDir));
     (!inside || inner.contains('\\')).then_some("its path must stay inside the package (no '..', no absolute part)")
+}
+
+/// The places searched that are folders, not files (a name that is a folder is no file).
+fn folders_note(searched: &[PathBuf]) -> String {
+    let folders: Vec<String> = searched.iter().filter(|p| p.is_dir()).map(|p| p.display().to_string()).collect();
+    match folders.len() {
+        0 => String::new(),
+        _ => format!(" ({} is a folder, not a file)", folders.join(", ")),
+    }
 }
 
 fn searched_list(searched: &[PathBuf]) -> String {

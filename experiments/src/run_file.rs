@@ -342,9 +342,10 @@ impl RunFile {
         if format != Some(RUN_FORMAT) {
             return Err(format!("not an oxotica run file (format: {format:?}, expected \"{RUN_FORMAT}\")"));
         }
-        let version = value.get("version").and_then(|v| v.as_u64());
-        if version != Some(RUN_VERSION as u64) {
-            return Err(format!("run file version {version:?}; this build reads version {RUN_VERSION}"));
+        let version = value.get("version");
+        if version.and_then(|v| v.as_u64()) != Some(RUN_VERSION as u64) {
+            let given = version.map_or_else(|| "none given".to_string(), |v| v.to_string());
+            return Err(format!("version: {given}; this build reads run files of version {RUN_VERSION}"));
         }
         let run: RunFile =
             serde_path_to_error::deserialize(value).map_err(|e| format!("{}: {}", e.path(), e.inner()))?;

@@ -221,6 +221,8 @@
   expect: ["--steps", "must be in 1..=10000"]
 
 # Paths that are not regular files: refused before any read (which would never end).
+- args: [check, "{dir}/urdf_is_a_folder.yaml"]
+  expect: [urdf_is_a_folder.yaml, "robot.urdf", "is a folder, not a file"]
 - args: [solve, /dev/zero]
   expect: ["/dev/zero", "not a regular file"]
 - args: [kinematics, --urdf, /dev/zero, --frame, a, --q, "0"]
@@ -232,7 +234,9 @@
 - args: [view, "{dir}/run_wrong_format.json", --out, "{out}/page.html"]
   expect: [run_wrong_format.json, "not an oxotica run file", "something-else"]
 - args: [view, "{dir}/run_wrong_version.json", --out, "{out}/page.html"]
-  expect: [run_wrong_version.json, "run file version Some(7)", "reads version 1"]
+  expect: [run_wrong_version.json, "version: 7;", "reads run files of version 1"]
+- args: [view, "{dir}/run_string_version.json", --out, "{out}/page.html"]
+  expect: [run_string_version.json, "version: \"1\";", "reads run files of version 1"]
 - args: [view, "{dir}/run_bad_joint_index.json", --out, "{out}/page.html"]
   expect: [run_bad_joint_index.json, "robot.joints[0]", "not a link (there are 2)"]
 - args: [view, "{dir}/run_bad_state_length.json", --out, "{out}/page.html"]
