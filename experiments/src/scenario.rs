@@ -15,6 +15,17 @@ use oxotica_problems::{Config, check_task};
 pub const MAX_RATE: f64 = 10_000.0;
 
 /// A scenario's `rate`: positive and at most [`MAX_RATE`].
+/// A file a scenario names (`problem:`, `input:`, a mode's `input:`): resolved as every path a
+/// config names is ([`oxotica_core::package::resolve`]: relative to the scenario's folder,
+/// absolute, `file://` or `package://NAME/...` kept inside its package); a missing one is an
+/// error naming the scenario, the key and every place searched.
+pub fn locate(file: &Path, key: &str, name: &Path) -> Result<std::path::PathBuf> {
+    let Some(text) = name.to_str() else {
+        bail!("'{}': {key}: the path {} is not UTF-8", file.display(), name.display());
+    };
+    oxotica_core::package::resolve(text, file, &[]).map_err(|e| anyhow::anyhow!("'{}': {key}: {e}", file.display()))
+}
+
 pub fn check_rate(rate: f64) -> Result<(), ParamError> {
     oxotica_core::params::positive("rate", rate)?;
     if rate > MAX_RATE {

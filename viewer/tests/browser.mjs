@@ -22,6 +22,8 @@ export async function launch() {
       "--disable-background-networking",
       "--disable-component-update",
       "--disable-sync",
+      // A foreign site's name that resolves to this machine (DNS rebinding, cross-site pages).
+      "--host-resolver-rules=MAP evil.example 127.0.0.1",
     ],
   });
 }

@@ -8,6 +8,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { execFileSync, spawn } from "node:child_process";
+import { createServer } from "node:http";
 import { mkdtempSync, readFileSync, statSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
@@ -356,4 +357,56 @@ test("the live grasping page moves and turns the gripper with the keyboard", asy
   const input = readFileSync(join(out, "0_direct_input.csv"), "utf8").trim().split("\n");
   assert.equal(input[0], "vx,vy,vz,yaw");
   assert.equal(input.length - 1, recording.runs[0].cycles.length);
+});
+
+test("a foreign page cannot drive the live session, and a foreign name gets no page", async () => {
+  const out = join(work, "serve-foreign");
+  const { server, url: served, log, exited } = startServer("configs/scenarios/spray.yaml", out);
+  // Another site on this machine: a page of its own that tries the session's socket.
+  const foreign = createServer((_, res) => {
+    res.setHeader("content-type", "text/html");
+    res.end("<!doctype html><title>foreign</title>");
+  });
+  await new Promise((done) => foreign.listen(0, "127.0.0.1", done));
+  try {
+    const url = new URL(await served);
+    // The person has the session open ...
+    const own = await openPage(browser, url.href);
+    await own.waitForFunction(() => window.oxotica.live.received > 5, null, { timeout: 10000 });
+    // ... and opens another site: on another port of 127.0.0.1 (the same site for cookies, so
+    // the session's cookie goes along and the Origin check must refuse it) and under a
+    // foreign name (no cookie, a foreign Origin).
+    const port = foreign.address().port;
+    for (const site of [`http://127.0.0.1:${port}/`, `http://evil.example:${port}/`]) {
+      const evil = await openPage(browser, site);
+      const attempt = await evil.evaluate(
+        (ws) =>
+          new Promise((done) => {
+            const socket = new WebSocket(ws);
+            let messages = 0;
+            socket.onmessage = () => messages++;
+            socket.onopen = () => socket.send('{"type":"velocity","value":[1,1]}');
+            setTimeout(() => done({ state: socket.readyState, messages }), 2000);
+          }),
+        `ws://${url.host}/ws`,
+      );
+      assert.equal(attempt.messages, 0, `${site} received the session's messages`);
+      assert.ok(attempt.state === 3, `${site}'s socket is closed (readyState ${attempt.state})`);
+      await evil.close();
+    }
+    // DNS rebinding: the server's own port under a foreign name gets no page.
+    const rebound = await browser.newPage();
+    const response = await rebound.goto(`http://evil.example:${url.port}/`);
+    assert.equal(response.status(), 403);
+    await rebound.close();
+    // The person's page is still driving.
+    const before = await own.evaluate(() => window.oxotica.live.received);
+    await own.waitForFunction((n) => window.oxotica.live.received > n + 10, before, { timeout: 10000 });
+    assert.deepEqual(own.problems, []);
+    await own.close();
+  } finally {
+    foreign.close();
+    server.kill("SIGINT");
+  }
+  assert.equal(await exited, 0, log());
 });

@@ -30,8 +30,7 @@ pub struct GraspScenario {
 impl GraspScenario {
     pub fn load(file: &Path) -> Result<Self> {
         let config = GraspConfig::from_file(file)?;
-        let folder = file.parent().unwrap_or(Path::new("."));
-        let problem_file = folder.join(&config.problem);
+        let problem_file = crate::scenario::locate(file, "problem", &config.problem)?;
         let mut problem = Config::from_file(&problem_file)?;
         if let oxotica_problems::ProblemKind::EndPose(end_pose) = &mut problem.problem.kind {
             end_pose.dt = 1.0 / config.rate; // (a trajectory config is refused when composed)
@@ -200,7 +199,11 @@ impl GraspScenario {
             t_end: cycles_max,
         };
         let replay = match &mode.input {
-            Some(file) => Some(read_commands(&self.file.parent().unwrap_or(Path::new(".")).join(file))?),
+            Some(file) => {
+                let key =
+                    format!("modes[{}].input", self.config.modes.iter().position(|m| m.name == mode.name).unwrap_or(0));
+                Some(read_commands(&crate::scenario::locate(&self.file, &key, file)?)?)
+            }
             None => None,
         };
         let mut input = Commands { operator, replay, live, dt, commands: Vec::new() };

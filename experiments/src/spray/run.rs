@@ -34,9 +34,9 @@ pub struct Scenario {
 impl Scenario {
     pub fn load(file: &Path) -> Result<Self> {
         let config = SprayConfig::from_file(file)?;
-        let folder = file.parent().unwrap_or(Path::new("."));
-        let input = read_input(&folder.join(&config.input))?;
-        let problem_file = folder.join(&config.problem);
+        let input_file = crate::scenario::locate(file, "input", &config.input)?;
+        let input = read_input(&input_file)?;
+        let problem_file = crate::scenario::locate(file, "problem", &config.problem)?;
         let mut problem = Config::from_file(&problem_file)?;
         // The control period is the scenario's: MotionSmooth differentiates over it.
         if let oxotica_problems::ProblemKind::EndPose(end_pose) = &mut problem.problem.kind {
@@ -46,7 +46,7 @@ impl Scenario {
         if mean_step(&input) <= 0.0 {
             bail!(
                 "'{}': the input never moves (the metrics' nominal layer needs a stroke: at least two distinct points)",
-                folder.join(&config.input).display()
+                input_file.display()
             );
         }
         Ok(Scenario { file: file.to_path_buf(), config, input, problem_file, problem })
