@@ -11,6 +11,7 @@ pub mod curvature;
 pub mod dense_qp;
 pub mod levenberg_marquardt;
 pub mod normal_equations;
+pub mod planning;
 pub mod problem;
 pub mod solver;
 pub mod sparse_cholesky;
@@ -18,6 +19,7 @@ pub mod sparse_qp;
 pub mod sqp;
 pub mod subproblem;
 
+pub use planning::{Plan, PlanStatus, Planner, PlannerPlugin, StateSpace};
 pub use problem::{
     CscView, DenseJacobians, EvaluationError, Jacobians, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, MAX_SPARSE_ENTRIES,
     Problem, SparseJacobians,

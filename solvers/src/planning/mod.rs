@@ -1,0 +1,207 @@
+//! Sampling-based motion planning over an abstract state space: the [`StateSpace`] a planner
+//! searches (bounds, which states are valid, the resolution motions are checked at), the
+//! [`Planner`] plugin kind, what a plan reports, and the checks every planner shares.
+//!
+//! A planner knows nothing of robots: `oxotica_problems::SamplingProblem` is the space of a
+//! robot among a scene's objects (valid: within the limits and clear of every object and of
+//! itself by a margin). A motion between two states is valid when every state along the
+//! straight joint-space segment at spacing `resolution` (the largest joint step) is, checked in
+//! bisection order so that a collision in the middle is found first ([`motion_valid`]).
+
+pub mod rrt_connect;
+pub mod simplify;
+
+use std::time::Duration;
+
+/// What a planner searches.
+pub trait StateSpace {
+    /// The number of joints.
+    fn dof(&self) -> usize;
+    /// Where states are sampled: finite lower and upper bounds per joint.
+    fn bounds(&self) -> (&[f64], &[f64]);
+    /// Whether the state is valid (within the bounds, free of collision).
+    fn is_valid(&mut self, x: &[f64]) -> bool;
+    /// Why a state is invalid, for the user (`None` when it is valid).
+    fn why_invalid(&mut self, x: &[f64]) -> Option<String>;
+    /// The largest joint step between the states checked along a motion.
+    fn resolution(&self) -> f64;
+    /// How many states were checked so far (each [`StateSpace::is_valid`] call).
+    fn checks(&self) -> usize;
+}
+
+/// How a plan ended.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+pub enum PlanStatus {
+    /// A valid path from the start to one of the goals.
+    Solved,
+    /// The time or iteration budget ran out first.
+    Timeout,
+    /// The start is invalid (the reason says why).
+    InvalidStart(String),
+    /// Every goal is invalid (the reason says why, of the first).
+    InvalidGoal(String),
+}
+
+/// A planner's answer.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    pub status: PlanStatus,
+    /// The states from the start to the goal reached (empty unless solved); each motion between
+    /// consecutive states is valid.
+    pub path: Vec<Vec<f64>>,
+    /// The path as the search found it, before simplification.
+    pub raw_path: Vec<Vec<f64>>,
+    pub iterations: usize,
+    /// States in the search trees at the end.
+    pub nodes: usize,
+    pub planning_time: Duration,
+    pub simplification_time: Duration,
+    /// States checked for validity, search and simplification.
+    pub checks: usize,
+}
+
+impl Plan {
+    /// Joint-space length of the path (sum of the segments' Euclidean lengths).
+    pub fn length(&self) -> f64 {
+        path_length(&self.path)
+    }
+}
+
+/// Joint-space length of a path (sum of the segments' Euclidean lengths).
+pub fn path_length(path: &[Vec<f64>]) -> f64 {
+    path.windows(2).map(|w| distance(&w[0], &w[1])).sum()
+}
+
+pub(crate) fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
+}
+
+/// A sampling-based planner.
+pub trait Planner: Send {
+    fn name(&self) -> &'static str;
+    /// A path from `start` to any of `goals` through valid states of `space`.
+    fn plan(&mut self, space: &mut dyn StateSpace, start: &[f64], goals: &[Vec<f64>]) -> Plan;
+}
+
+oxotica_core::plugin_kind! {
+    /// A registered planner plugin (its example parameters are its settings' defaults).
+    pub struct PlannerPlugin for dyn Planner, kind "planner"
+}
+
+/// Whether the straight motion from `a` to `b` is valid: `b` first, then the states between at
+/// a joint step of at most the space's resolution (a power of two of equal segments), in
+/// bisection order (the middle first, then
+/// the quarters, ...), so a collision anywhere is met after few checks. `a` is taken as valid.
+/// `scratch` holds the state being checked.
+pub fn motion_valid(space: &mut dyn StateSpace, a: &[f64], b: &[f64], scratch: &mut Vec<f64>) -> bool {
+    if !space.is_valid(b) {
+        return false;
+    }
+    let largest = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    // A power of two of segments, so each round halves the last one's intervals. (NaN or zero
+    // resolutions were refused when the space was made; past 2^20 segments, a motion is
+    // checked at 2^20: a segment of 1e6 resolutions is far longer than any planner extends.)
+    let segments = ((largest / space.resolution()).ceil() as usize).clamp(1, 1 << 20).next_power_of_two();
+    scratch.resize(a.len(), 0.0);
+    // Every k in 1..segments is `stride * odd` for exactly one power-of-two stride.
+    let mut stride = segments / 2;
+    while stride >= 1 {
+        let mut k = stride;
+        while k < segments {
+            let f = k as f64 / segments as f64;
+            for ((s, x), y) in scratch.iter_mut().zip(a).zip(b) {
+                *s = x + f * (y - x);
+            }
+            if !space.is_valid(scratch) {
+                return false;
+            }
+            k += 2 * stride;
+        }
+        stride /= 2;
+    }
+    true
+}
+
+/// The state `range` along the segment from `from` towards `to` (`to` itself when closer).
+pub(crate) fn steer(from: &[f64], to: &[f64], range: f64, out: &mut Vec<f64>) {
+    let d = distance(from, to);
+    out.clear();
+    if d <= range {
+        out.extend_from_slice(to);
+    } else {
+        let f = range / d;
+        out.extend(from.iter().zip(to).map(|(a, b)| a + f * (b - a)));
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// The unit square with round obstacles (centre, radius), checked at `resolution`.
+    pub struct Discs {
+        pub discs: Vec<([f64; 2], f64)>,
+        pub resolution: f64,
+        pub lower: Vec<f64>,
+        pub upper: Vec<f64>,
+        pub checks: usize,
+    }
+
+    impl Discs {
+        pub fn new(discs: Vec<([f64; 2], f64)>) -> Self {
+            Discs { discs, resolution: 0.005, lower: vec![0.0, 0.0], upper: vec![1.0, 1.0], checks: 0 }
+        }
+        fn inside(&self, x: &[f64]) -> Option<usize> {
+            self.discs.iter().position(|(c, r)| (x[0] - c[0]).hypot(x[1] - c[1]) < *r)
+        }
+    }
+
+    impl StateSpace for Discs {
+        fn dof(&self) -> usize {
+            2
+        }
+        fn bounds(&self) -> (&[f64], &[f64]) {
+            (&self.lower, &self.upper)
+        }
+        fn is_valid(&mut self, x: &[f64]) -> bool {
+            self.checks += 1;
+            x.iter().zip(&self.lower).zip(&self.upper).all(|((v, lo), hi)| v >= lo && v <= hi)
+                && self.inside(x).is_none()
+        }
+        fn why_invalid(&mut self, x: &[f64]) -> Option<String> {
+            self.inside(x).map(|i| format!("inside disc {i}"))
+        }
+        fn resolution(&self) -> f64 {
+            self.resolution
+        }
+        fn checks(&self) -> usize {
+            self.checks
+        }
+    }
+
+    /// Re-checks every segment of a path at a hundredth of the space's resolution.
+    pub fn path_is_valid(space: &mut Discs, path: &[Vec<f64>]) -> bool {
+        let coarse = space.resolution;
+        space.resolution = coarse / 100.0;
+        let mut scratch = Vec::new();
+        let ok = space.is_valid(&path[0]) && path.windows(2).all(|w| motion_valid(space, &w[0], &w[1], &mut scratch));
+        space.resolution = coarse;
+        ok
+    }
+
+    #[test]
+    fn a_motion_through_a_disc_is_invalid_and_the_middle_is_checked_first() {
+        let mut space = Discs::new(vec![([0.5, 0.5], 0.1)]);
+        let mut scratch = Vec::new();
+        assert!(!motion_valid(&mut space, &[0.1, 0.5], &[0.9, 0.5], &mut scratch));
+        // The endpoint, then the middle: two checks find the disc.
+        assert_eq!(space.checks, 2);
+        assert!(motion_valid(&mut space, &[0.1, 0.1], &[0.9, 0.1], &mut scratch));
+        // Every state between: 0.8 / 0.005 = 160 segments, rounded up to 256, 255 states between.
+        assert_eq!(space.checks, 2 + 1 + 255);
+        // A thin wall (thinner than the resolution's half) is still found at a fine resolution.
+        let mut thin = Discs::new(vec![([0.5, 0.5], 0.004)]);
+        thin.resolution = 0.001;
+        assert!(!motion_valid(&mut thin, &[0.1, 0.5], &[0.9, 0.5], &mut scratch));
+    }
+}
