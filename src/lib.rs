@@ -60,6 +60,11 @@ pub fn solver_plugins() -> Vec<&'static SolverPlugin> {
     SolverPlugin::all()
 }
 
+/// Every registered planner (the Sampling problem's solvers), sorted by name.
+pub fn planner_plugins() -> Vec<&'static oxotica_solvers::PlannerPlugin> {
+    oxotica_solvers::PlannerPlugin::all()
+}
+
 /// Every registered input shaper, sorted by name.
 pub fn input_shaper_plugins() -> Vec<&'static InputShaperPlugin> {
     InputShaperPlugin::all()

@@ -11,7 +11,8 @@ mod gamepad;
 
 use clap::{Parser, Subcommand};
 use commands::{
-    bench, bench_collision, bench_ik, bench_trajectory, emit, experiments, jacobians, kinematics, plugins, solve, view,
+    bench, bench_collision, bench_ik, bench_trajectory, emit, experiments, jacobians, kinematics, plan, plugins, solve,
+    view,
 };
 
 #[derive(Parser)]
@@ -29,6 +30,8 @@ enum Command {
     Solve(solve::SolveArgs),
     /// Validate a problem configuration and print the composed problem.
     Check(solve::CheckArgs),
+    /// Plan a path for a Sampling problem (RRT-Connect by default), simplified and re-checked.
+    Plan(plan::PlanArgs),
     /// Run the spraying scenario: every mode on the bundled human path, metrics and table.
     Spray(experiments::SprayArgs),
     /// Run the grasping scenario: every mode over several trials, metrics and table.
@@ -97,6 +100,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             }
         }
         Command::Check(args) => emit(&solve::check(&args)?),
+        Command::Plan(args) => {
+            let report = plan::plan(&args)?;
+            if args.json {
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                emit(&plan::text(&report));
+            }
+        }
         Command::Spray(args) => experiments::spray(&args)?,
         Command::Serve(args) => view::serve(&args)?,
         Command::View(args) => {

@@ -166,6 +166,13 @@ fn solve_every_bundled_config_and_check_prints_the_composition() {
     configs.sort();
     for config in configs {
         let name = &config;
+        if config.contains("_plan") {
+            // A Sampling problem: planned (plan_finds_a_clear_path_...), checked here.
+            let check = oxotica(&["check", &config]);
+            let text = String::from_utf8_lossy(&check.stdout);
+            assert!(check.status.success() && text.contains("start: valid") && text.contains("goal 0: valid"), "{text}");
+            continue;
+        }
         let report = json_of(&oxotica(&["solve", &config, "--json"]));
         assert_eq!(report["summary"]["success_rate"], 1.0, "{name}: {report}");
         assert_eq!(report["solves"][0]["status"], "Converged", "{name}");
@@ -446,4 +453,38 @@ fn no_output_overwrites_an_input_or_another_output() {
     }
     assert_eq!(std::fs::read(&config).unwrap(), before, "the config is untouched");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn plan_finds_a_clear_path_writes_it_and_replays_it() {
+    let dir = scratch("cli-plan");
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, run) = (dir.join("path.csv"), dir.join("plan.json"));
+    let config = repo("configs/problems/lwr_posts_plan.yaml");
+    let out =
+        oxotica(&["plan", &config, "--json", "--path", csv.to_str().unwrap(), "--run-file", run.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report = json_of(&out);
+    assert_eq!(report["status"], "Solved");
+    assert_eq!(report["rechecked"], true);
+    let path = report["path"].as_array().unwrap();
+    let (length, raw) = (report["length"].as_f64().unwrap(), report["raw_length"].as_f64().unwrap());
+    assert!(path.len() >= 2 && length <= raw + 1e-9, "{report}");
+    // The ends are the config's start and goal.
+    let state = |v: &Value| -> Vec<f64> { v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
+    assert_eq!(state(&path[0]), vec![-1.46981, 0.96160, 1.16906, 1.87818, 0.82207, -1.63398, 2.69890]);
+    assert_eq!(state(path.last().unwrap()), vec![1.2, 0.9, -1.1, 1.8, 0.8, -1.6, 0.0]);
+    // The waypoints as CSV, and a run file the viewer reads.
+    let table = std::fs::read_to_string(&csv).unwrap();
+    assert!(table.starts_with("waypoint,lwr_a1,"), "{table}");
+    assert_eq!(table.lines().count(), path.len() + 1);
+    let page = dir.join("again.html");
+    let view = oxotica(&["view", run.to_str().unwrap(), "--out", page.to_str().unwrap()]);
+    assert!(view.status.success(), "{}", String::from_utf8_lossy(&view.stderr));
+    // Seeded: the same seed the same path, another seed its own.
+    let again = json_of(&oxotica(&["plan", &config, "--json"]));
+    assert_eq!(again["path"], report["path"]);
+    let other = json_of(&oxotica(&["plan", &config, "--json", "--seed", "7"]));
+    assert_eq!(other["status"], "Solved");
+    std::fs::remove_dir_all(&dir).ok();
 }

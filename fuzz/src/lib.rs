@@ -56,14 +56,27 @@ pub fn urdf(data: &[u8]) {
 
 /// Problem YAML composition on any text, as if it were a file in `configs/problems/` (so its
 /// relative robot paths resolve): a `ConfigError` or a problem, which then evaluates its start
-/// state (an error or finite values); never a panic.
+/// state (an error or finite values), or for a Sampling problem checks its start and goals;
+/// never a panic.
 pub fn problem_yaml(data: &[u8]) {
+    use oxotica_solvers::StateSpace;
     let Ok(text) = std::str::from_utf8(data) else { return };
     let file = repo("configs/problems/fuzzed.yaml");
     let Ok(config) = Config::from_str(text, &file) else { return };
-    let Ok(mut composed) = compose(config, &file).and_then(Composed::end_pose) else { return };
-    let start = composed.problem.start().to_vec();
-    let _ = composed.problem.evaluate(&start, true);
+    match compose(config, &file) {
+        Ok(Composed::EndPose(mut composed)) => {
+            let start = composed.problem.start().to_vec();
+            let _ = composed.problem.evaluate(&start, true);
+        }
+        Ok(Composed::Sampling(mut composed)) => {
+            let start = composed.problem.start().to_vec();
+            let _ = composed.problem.why_invalid(&start);
+            for goal in composed.problem.goals().to_vec() {
+                let _ = composed.problem.why_invalid(&goal);
+            }
+        }
+        Ok(Composed::TimeIndexed(_)) | Err(_) => {}
+    }
 }
 
 /// The spraying and grasping scenario files on any text (the first byte picks which): an error

@@ -11,7 +11,7 @@ use oxotica_core::mesh::{self, Convexity};
 use oxotica_core::package;
 use oxotica_core::params::{positive, unit_vector};
 use oxotica_core::{Geometry, Goal, MeshOptions, Robot, RobotModel, Scene, TaskMapPlugin};
-use oxotica_solvers::{Solver, SolverPlugin};
+use oxotica_solvers::{Planner, PlannerPlugin, Solver, SolverPlugin};
 
 use crate::config::{
     Config, ConfigError, EndPoseConfig, GoalConfig, MeshPolicy, ProblemKind, ScheduleEntry, ShapeConfig, TaskConfig,
@@ -19,6 +19,7 @@ use crate::config::{
 };
 use crate::end_pose::EndPoseProblem;
 use crate::problem_core::TaskProblem;
+use crate::sampling::{SamplingError, SamplingProblem};
 use crate::schedule::{self, Picked};
 use crate::task_stack::{ProblemError, Task, TaskKind};
 use crate::time_indexed::{TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};
@@ -32,10 +33,20 @@ pub struct ComposedProblem<P> {
     pub file: PathBuf,
 }
 
+/// A sampling problem ready to plan, with the planner its config names (`solver:`).
+pub struct ComposedSampling {
+    pub problem: SamplingProblem,
+    pub planner: Box<dyn Planner>,
+    pub planner_name: String,
+    pub config: Config,
+    pub file: PathBuf,
+}
+
 /// The problem a config describes, of whichever type it names, with its solver.
 pub enum Composed {
     EndPose(Box<ComposedProblem<EndPoseProblem>>),
     TimeIndexed(Box<ComposedProblem<TimeIndexedProblem>>),
+    Sampling(Box<ComposedSampling>),
 }
 
 impl Composed {
@@ -44,6 +55,7 @@ impl Composed {
         match self {
             Composed::EndPose(composed) => Ok(*composed),
             Composed::TimeIndexed(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "a trajectory", "end-pose")),
+            Composed::Sampling(c) => Err(wrong_type(&c.file, "Sampling", "a planning", "end-pose")),
         }
     }
 
@@ -52,6 +64,25 @@ impl Composed {
         match self {
             Composed::TimeIndexed(composed) => Ok(*composed),
             Composed::EndPose(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "an end-pose", "trajectory")),
+            Composed::Sampling(c) => Err(wrong_type(&c.file, "Sampling", "a planning", "trajectory")),
+        }
+    }
+
+    /// The sampling problem; another type is refused, naming it.
+    pub fn sampling(self) -> Result<ComposedSampling, ConfigError> {
+        match self {
+            Composed::Sampling(composed) => Ok(*composed),
+            Composed::EndPose(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "an end-pose", "planning")),
+            Composed::TimeIndexed(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "a trajectory", "planning")),
+        }
+    }
+
+    /// The file it was composed from.
+    pub fn file(&self) -> &Path {
+        match self {
+            Composed::EndPose(c) => &c.file,
+            Composed::TimeIndexed(c) => &c.file,
+            Composed::Sampling(c) => &c.file,
         }
     }
 }
@@ -60,7 +91,9 @@ fn wrong_type(file: &Path, name: &str, is: &str, wanted: &str) -> ConfigError {
     ConfigError::new(
         file,
         "problem.type",
-        format!("{name} is {is} problem; this takes {wanted} problems (`oxotica solve` takes both)"),
+        format!(
+            "{name} is {is} problem; this takes {wanted} problems (`oxotica solve` solves end-pose and trajectory problems, `oxotica plan` Sampling ones)"
+        ),
     )
 }
 
@@ -190,6 +223,17 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             Err(err(&format!("problem.history[{i}]"), "must be finite".into()))
         }
     };
+    if let ProblemKind::Sampling(sampling) = &p.kind {
+        // A planner, not a solver: the plugin kind the type takes.
+        let (plugin, planner) =
+            config.solver.build::<PlannerPlugin>().map_err(|e| err(&join_path("solver", &e.path), e.message))?;
+        let (goals, margin, resolution) = (sampling.goals.clone(), sampling.margin, sampling.resolution);
+        let problem = SamplingProblem::new(robot, scene, start, goals, margin, resolution)
+            .map_err(|e: SamplingError| err(&e.key, e.why))?;
+        let planner_name = plugin.name.to_string();
+        let file = file.to_path_buf();
+        return Ok(Composed::Sampling(Box::new(ComposedSampling { problem, planner, planner_name, config, file })));
+    }
     let (plugin, solver) =
         config.solver.build::<SolverPlugin>().map_err(|e| err(&join_path("solver", &e.path), e.message))?;
     let solver_name = plugin.name.to_string();
@@ -203,6 +247,7 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
             Ok(Composed::EndPose(Box::new(ComposedProblem { problem, solver, solver_name, config, file })))
         }
+        ProblemKind::Sampling(_) => unreachable!("composed above"),
         ProblemKind::TimeIndexed(t) => {
             let (kind, n) = (t.kind, robot.dof());
             let settings = TrajectorySettings {

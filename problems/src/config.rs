@@ -229,18 +229,28 @@ pub enum ProblemType {
     BoundedTimeIndexed,
     /// ... with equality and inequality tasks per step and joint velocity limits.
     ConstrainedTimeIndexed,
+    /// A path through valid states (within the limits, free of collision) to a goal state, for
+    /// a sampling-based planner.
+    Sampling,
+}
+
+/// What a problem type is of: an end-pose kind, a time-indexed one, or a sampling problem.
+enum Family {
+    EndPose(EndPoseKind),
+    TimeIndexed(TimeIndexedKind),
+    Sampling,
 }
 
 impl ProblemType {
-    /// The end-pose kind it names, or the time-indexed one.
-    pub fn kinds(self) -> Result<EndPoseKind, TimeIndexedKind> {
+    fn family(self) -> Family {
         match self {
-            ProblemType::UnconstrainedEndPose => Ok(EndPoseKind::Unconstrained),
-            ProblemType::BoundedEndPose => Ok(EndPoseKind::Bounded),
-            ProblemType::EndPose => Ok(EndPoseKind::Constrained),
-            ProblemType::TimeIndexed => Err(TimeIndexedKind::Unconstrained),
-            ProblemType::BoundedTimeIndexed => Err(TimeIndexedKind::Bounded),
-            ProblemType::ConstrainedTimeIndexed => Err(TimeIndexedKind::Constrained),
+            ProblemType::UnconstrainedEndPose => Family::EndPose(EndPoseKind::Unconstrained),
+            ProblemType::BoundedEndPose => Family::EndPose(EndPoseKind::Bounded),
+            ProblemType::EndPose => Family::EndPose(EndPoseKind::Constrained),
+            ProblemType::TimeIndexed => Family::TimeIndexed(TimeIndexedKind::Unconstrained),
+            ProblemType::BoundedTimeIndexed => Family::TimeIndexed(TimeIndexedKind::Bounded),
+            ProblemType::ConstrainedTimeIndexed => Family::TimeIndexed(TimeIndexedKind::Constrained),
+            ProblemType::Sampling => Family::Sampling,
         }
     }
 }
@@ -309,6 +319,18 @@ pub struct ProblemConfig {
 pub enum ProblemKind {
     EndPose(EndPoseConfig),
     TimeIndexed(TimeIndexedConfig),
+    Sampling(SamplingConfig),
+}
+
+/// The keys of the sampling type.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SamplingConfig {
+    /// Goal states (`goal: [..]` is one); the planner reaches any of them.
+    pub goals: Vec<Vec<f64>>,
+    /// The clearance every valid state keeps, m.
+    pub margin: f64,
+    /// The largest joint step between the states checked along a motion.
+    pub resolution: f64,
 }
 
 /// The keys of the end-pose types.
@@ -383,6 +405,7 @@ impl ProblemKind {
         match self {
             ProblemKind::EndPose(e) => e.kind.name(),
             ProblemKind::TimeIndexed(t) => t.kind.name(),
+            ProblemKind::Sampling(_) => "Sampling",
         }
     }
     pub fn is_time_indexed(&self) -> bool {
@@ -416,14 +439,35 @@ struct RawProblemConfig {
     acceleration_weight: Option<PerJoint>,
     #[serde(default)]
     velocity_limits: Option<RawVelocityLimits>,
+    #[serde(default)]
+    goal: Option<Vec<f64>>,
+    #[serde(default)]
+    goals: Option<Vec<Vec<f64>>>,
+    #[serde(default)]
+    margin: Option<f64>,
+    #[serde(default)]
+    resolution: Option<f64>,
 }
 
 impl RawProblemConfig {
     /// The block typed by its `type`: a key the type does not take is an error naming it.
     fn typed(self, file: &Path) -> Result<ProblemConfig, ConfigError> {
         let refuse = |key: &str, why: &str| Err(ConfigError::new(file, format!("problem.{key}"), why));
-        let kind = match self.kind.kinds() {
-            Ok(kind) => {
+        let sampling_keys = [
+            ("goal", self.goal.is_some()),
+            ("goals", self.goals.is_some()),
+            ("margin", self.margin.is_some()),
+            ("resolution", self.resolution.is_some()),
+        ];
+        let family = self.kind.family();
+        if !matches!(family, Family::Sampling)
+            && let Some((key, _)) = sampling_keys.iter().find(|(_, given)| *given)
+        {
+            return refuse(key, "only the Sampling type takes it (a planner's goal states, margin and resolution)");
+        }
+        let kind = match family {
+            Family::Sampling => return self.sampling(file),
+            Family::EndPose(kind) => {
                 let trajectory_keys = [
                     ("steps", self.steps.is_some()),
                     ("tau", self.tau.is_some()),
@@ -449,7 +493,7 @@ impl RawProblemConfig {
                 }
                 ProblemKind::EndPose(EndPoseConfig { kind, dt: self.dt.unwrap_or(DEFAULT_DT) })
             }
-            Err(kind) => {
+            Family::TimeIndexed(kind) => {
                 if self.dt.is_some() {
                     return refuse(
                         "dt",
@@ -485,6 +529,37 @@ impl RawProblemConfig {
         };
         let RawProblemConfig { cost, equality, inequality, history, .. } = self;
         Ok(ProblemConfig { kind, cost, equality, inequality, history })
+    }
+
+    /// A `Sampling` block: goal states, margin and resolution; no tasks, no other type's keys.
+    fn sampling(self, file: &Path) -> Result<ProblemConfig, ConfigError> {
+        let refuse = |key: &str, why: &str| Err(ConfigError::new(file, format!("problem.{key}"), why));
+        let others = [
+            ("cost", !self.cost.is_empty()),
+            ("equality", !self.equality.is_empty()),
+            ("inequality", !self.inequality.is_empty()),
+            ("history", !self.history.is_empty()),
+            ("dt", self.dt.is_some()),
+            ("steps", self.steps.is_some()),
+            ("tau", self.tau.is_some()),
+            ("transition_weight", self.transition_weight.is_some()),
+            ("acceleration_weight", self.acceleration_weight.is_some()),
+            ("velocity_limits", self.velocity_limits.is_some()),
+        ];
+        if let Some((key, _)) = others.iter().find(|(_, given)| *given) {
+            return refuse(key, "a Sampling problem takes goal (or goals), margin and resolution only");
+        }
+        let goals = match (self.goal, self.goals) {
+            (Some(goal), None) => vec![goal],
+            (None, Some(goals)) if !goals.is_empty() => goals,
+            (None, Some(_)) => return refuse("goals", "lists no goal state"),
+            (Some(_), Some(_)) => return refuse("goals", "give goal (one state) or goals (several), not both"),
+            (None, None) => return refuse("goal", "Sampling needs a goal state: goal: [..] (or goals: [[..], ..])"),
+        };
+        let margin = self.margin.unwrap_or(0.0);
+        let resolution = self.resolution.unwrap_or(crate::sampling::DEFAULT_RESOLUTION);
+        let kind = ProblemKind::Sampling(SamplingConfig { goals, margin, resolution });
+        Ok(ProblemConfig { kind, cost: Vec::new(), equality: Vec::new(), inequality: Vec::new(), history: Vec::new() })
     }
 }
 

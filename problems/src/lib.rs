@@ -11,16 +11,18 @@ pub mod end_pose;
 pub mod goals;
 pub mod jacobian_suite;
 pub mod problem_core;
+pub mod sampling;
 mod schedule;
 pub mod task_stack;
 pub mod time_indexed;
 mod transition_rows;
 
-pub use compose::{Composed, ComposedProblem, check_task, compose, load};
+pub use compose::{Composed, ComposedProblem, ComposedSampling, check_task, compose, load};
 pub use config::{
     Config, ConfigError, EndPoseConfig, PluginConfig, ProblemKind, ProblemType, TimeIndexedConfig, VelocityLimits,
 };
 pub use end_pose::{EndPoseKind, EndPoseProblem};
 pub use problem_core::{ProblemCore, TaskProblem};
+pub use sampling::{Contact, SamplingError, SamplingProblem};
 pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass, TaskStack};
 pub use time_indexed::{StepGoal, TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};

@@ -211,6 +211,18 @@ fn every_bundled_config_solves() {
                 assert!(worst <= 5e-3, "{name}: a task inequality reaches {worst} between the steps");
                 continue;
             }
+            oxotica_problems::Composed::Sampling(mut composed) => {
+                // A planning problem: a path, each of its motions valid.
+                use oxotica_solvers::planning::{PlanStatus, motion_valid};
+                let (start, goals) = (composed.problem.start().to_vec(), composed.problem.goals().to_vec());
+                let plan = composed.planner.plan(&mut composed.problem, &start, &goals);
+                assert_eq!(plan.status, PlanStatus::Solved, "{name}");
+                let mut scratch = Vec::new();
+                for w in plan.path.windows(2) {
+                    assert!(motion_valid(&mut composed.problem, &w[0], &w[1], &mut scratch), "{name}: {w:?}");
+                }
+                continue;
+            }
         };
         let start = composed.problem.start().to_vec();
         let result = composed.solver.solve(&mut composed.problem, &start);

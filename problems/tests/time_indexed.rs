@@ -19,10 +19,7 @@ fn repo(path: &str) -> PathBuf {
 /// A trajectory config in configs/problems/ (so `../robots/` resolves), composed from text.
 fn trajectory(text: &str) -> Result<ComposedProblem<TimeIndexedProblem>, ConfigError> {
     let file = repo("configs/problems/inline-test.yaml");
-    match compose(Config::from_str(text, &file)?, &file)? {
-        Composed::TimeIndexed(composed) => Ok(*composed),
-        Composed::EndPose(_) => panic!("an end-pose problem:\n{text}"),
-    }
+    compose(Config::from_str(text, &file)?, &file)?.time_indexed()
 }
 
 fn error(text: &str) -> ConfigError {

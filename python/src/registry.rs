@@ -22,17 +22,17 @@ fn info<'py, P: Plugin>(py: Python<'py>, kind: &str, plugin: &P) -> PyResult<Bou
     Ok(d)
 }
 
-/// Every registered plugin (`kind`: `task_map`, `solver`, `input_shaper`, or all).
+/// Every registered plugin (`kind`: `task_map`, `solver`, `planner`, `input_shaper`, or all).
 #[pyfunction]
 #[pyo3(signature = (kind=None))]
 pub fn plugins<'py>(py: Python<'py>, kind: Option<&str>) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let mut out = Vec::new();
     let wanted = |k: &str| kind.is_none_or(|w| w == k);
     if let Some(k) = kind
-        && !["task_map", "solver", "input_shaper"].contains(&k)
+        && !["task_map", "solver", "planner", "input_shaper"].contains(&k)
     {
         return Err(pyo3::exceptions::PyValueError::new_err(format!(
-            "kind '{k}' is not one of task_map, solver, input_shaper"
+            "kind '{k}' is not one of task_map, solver, planner, input_shaper"
         )));
     }
     if wanted("task_map") {
@@ -43,6 +43,11 @@ pub fn plugins<'py>(py: Python<'py>, kind: Option<&str>) -> PyResult<Vec<Bound<'
     if wanted("solver") {
         for p in oxotica::solver_plugins() {
             out.push(info(py, "solver", p)?);
+        }
+    }
+    if wanted("planner") {
+        for p in oxotica::planner_plugins() {
+            out.push(info(py, "planner", p)?);
         }
     }
     if wanted("input_shaper") {

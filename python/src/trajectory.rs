@@ -63,6 +63,9 @@ impl Trajectory {
             Composed::EndPose(_) => Err(ConfigError::new_err(format!(
                 "{path}: problem.type: an end-pose problem; Trajectory takes the time-indexed types (use Problem)"
             ))),
+            Composed::Sampling(_) => Err(ConfigError::new_err(format!(
+                "{path}: problem.type: a Sampling problem; Trajectory takes the time-indexed types (plan it with `oxotica plan`)"
+            ))),
         }
     }
 

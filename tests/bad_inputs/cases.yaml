@@ -141,6 +141,28 @@
 - args: [solve, "{dir}/valid_huge_time_budget.yaml"]
   valid: true
 
+# Sampling problems (`oxotica plan`).
+- args: [plan, "{dir}/sampling_start_in_collision.yaml"]
+  expect: [sampling_start_in_collision.yaml, "robot.start is invalid", "'lwr_link_2' and 'crate' overlap by"]
+- args: [plan, "{dir}/sampling_zero_resolution.yaml"]
+  expect: [sampling_zero_resolution.yaml, "problem.resolution", "must be 1e-6 to 1"]
+- args: [plan, "{dir}/sampling_with_cost.yaml"]
+  expect: [sampling_with_cost.yaml, "problem.cost", "takes goal (or goals), margin and resolution only"]
+- args: [plan, "{dir}/sampling_goal_outside_limits.yaml"]
+  expect: [sampling_goal_outside_limits.yaml, "problem.goals[0]", "'lwr_a1' at 5 is outside its limits"]
+- args: [plan, "{dir}/sampling_no_goal.yaml"]
+  expect: [sampling_no_goal.yaml, "problem.goal", "needs a goal state"]
+- args: [plan, "{dir}/sampling_with_solver.yaml"]
+  expect: [sampling_with_solver.yaml, "solver.type", "unknown planner 'Sqp'", "RRTConnect"]
+- args: [plan, "{dir}/end_pose_with_goal.yaml"]
+  expect: [end_pose_with_goal.yaml, "problem.goal", "only the Sampling type takes it"]
+- args: [solve, configs/problems/lwr_posts_plan.yaml]
+  expect: [lwr_posts_plan.yaml, "planned, not solved", "oxotica plan"]
+- args: [plan, configs/problems/lwr_reach.yaml]
+  expect: [lwr_reach.yaml, "problem.type", "this takes planning problems"]
+- args: [plan, configs/problems/lwr_posts_plan.yaml, --seed, "x"]
+  expect: ["--seed", "invalid digit"]
+
 # Goal sets for `solve --goals`.
 # Time-indexed problems.
 - args: [solve, "{dir}/trajectory_no_steps.yaml"]

@@ -7,6 +7,7 @@ pub mod bench_trajectory;
 pub mod experiments;
 pub mod jacobians;
 pub mod kinematics;
+pub mod plan;
 pub mod plugins;
 pub mod solve;
 pub mod view;

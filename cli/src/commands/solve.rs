@@ -115,6 +115,13 @@ pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
     let mut composed = match compose(&args.config, args.solver.as_deref(), &args.package_paths)? {
         Composed::EndPose(composed) => *composed,
         Composed::TimeIndexed(composed) => return solve_trajectory(args, *composed),
+        Composed::Sampling(_) => {
+            anyhow::bail!(
+                "{}: a Sampling problem is planned, not solved: `oxotica plan {}`",
+                args.config.display(),
+                args.config.display()
+            )
+        }
     };
     if let Some(path) = &args.trajectory {
         anyhow::bail!(
@@ -366,6 +373,24 @@ pub fn check(args: &CheckArgs) -> Result<String> {
             });
             text += &task_table(problem.tasks(), problem.task_rows(), rhos);
             (text, composed.solver_name)
+        }
+        Composed::Sampling(mut composed) => {
+            use oxotica::solvers::StateSpace;
+            let problem = &mut composed.problem;
+            out += &robot_and_scene(problem.kinematics().robot(), problem.scene());
+            let (bodies, obstacles, pairs) = problem.sizes();
+            let mut text = format!(
+                "problem: Sampling, {bodies} robot shapes against {obstacles} obstacles and {pairs} self pairs, margin {} m, resolution {} (a sweep of at most {:.4} m between checked states)\n",
+                problem.margin(),
+                problem.resolution(),
+                problem.sweep_per_step() * problem.resolution()
+            );
+            let start = problem.start().to_vec();
+            text += &format!("start: {}\n", problem.why_invalid(&start).unwrap_or_else(|| "valid".into()));
+            for (i, goal) in problem.goals().to_vec().iter().enumerate() {
+                text += &format!("goal {i}: {}\n", problem.why_invalid(goal).unwrap_or_else(|| "valid".into()));
+            }
+            (text, composed.planner_name)
         }
     };
     out += &problem_text;

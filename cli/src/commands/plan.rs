@@ -1,0 +1,220 @@
+//! `oxotica plan`: a `Sampling` problem planned by its planner (RRT-Connect by default), the
+//! path simplified, re-checked at a tenth of the config's resolution, and written as waypoints
+//! and as a viewer run.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, bail};
+use serde::Serialize;
+
+use oxotica::problems::{ComposedSampling, SamplingProblem};
+use oxotica::solvers::planning::{PlanStatus, StateSpace, motion_valid, path_length};
+
+#[derive(Debug, clap::Args)]
+pub struct PlanArgs {
+    /// A `problem.type: Sampling` configuration (YAML; `configs/problems/NAME.yaml` is also
+    /// found bundled).
+    #[arg(value_parser = crate::bundled::parse)]
+    pub config: PathBuf,
+    /// The planner's seed (instead of the config's `solver.params.seed`).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the path's waypoints as CSV (`waypoint,<joint>...`, the start first).
+    #[arg(long, value_name = "FILE.csv")]
+    pub path: Option<PathBuf>,
+    /// Write a run file replaying the path (and its page beside it, `.html`).
+    #[arg(long, value_name = "FILE.json")]
+    pub run_file: Option<PathBuf>,
+    /// A folder holding ROS packages for `package://` names (repeatable).
+    #[arg(long = "package-path", value_name = "DIR")]
+    pub package_paths: Vec<PathBuf>,
+}
+
+/// The report of `oxotica plan`.
+#[derive(Debug, Serialize)]
+pub struct PlanReport {
+    pub config: String,
+    pub planner: String,
+    pub status: PlanStatus,
+    pub iterations: usize,
+    pub nodes: usize,
+    pub checks: usize,
+    pub planning_ms: f64,
+    pub simplification_ms: f64,
+    /// Joint-space lengths of the path found and of the simplified one.
+    pub raw_length: f64,
+    pub length: f64,
+    /// The simplified path, the start first.
+    pub path: Vec<Vec<f64>>,
+    /// Whether every segment passed the re-check at a tenth of the resolution.
+    pub rechecked: bool,
+}
+
+/// Every segment of `path` valid at a tenth of `problem`'s resolution.
+pub fn recheck(problem: &mut SamplingProblem, path: &[Vec<f64>]) -> bool {
+    let fine = problem.resolution() / 10.0;
+    let mut fine_problem = FineResolution { problem, resolution: fine };
+    let mut scratch = Vec::new();
+    path.first().is_some_and(|start| fine_problem.is_valid(start))
+        && path.windows(2).all(|w| motion_valid(&mut fine_problem, &w[0], &w[1], &mut scratch))
+}
+
+/// A space checked at another resolution.
+struct FineResolution<'a> {
+    problem: &'a mut SamplingProblem,
+    resolution: f64,
+}
+
+impl StateSpace for FineResolution<'_> {
+    fn dof(&self) -> usize {
+        self.problem.dof()
+    }
+    fn bounds(&self) -> (&[f64], &[f64]) {
+        self.problem.bounds()
+    }
+    fn is_valid(&mut self, x: &[f64]) -> bool {
+        self.problem.is_valid(x)
+    }
+    fn why_invalid(&mut self, x: &[f64]) -> Option<String> {
+        self.problem.why_invalid(x)
+    }
+    fn resolution(&self) -> f64 {
+        self.resolution
+    }
+    fn checks(&self) -> usize {
+        self.problem.checks()
+    }
+}
+
+fn compose(args: &PlanArgs) -> Result<ComposedSampling> {
+    let mut config = oxotica::problems::Config::from_file(&args.config)?;
+    if let Some(seed) = args.seed {
+        let mut params = match &config.solver.params {
+            serde_yaml_ng::Value::Mapping(m) => m.clone(),
+            _ => Default::default(),
+        };
+        params.insert("seed".into(), seed.into());
+        config.solver.params = serde_yaml_ng::Value::Mapping(params);
+    }
+    let here = std::env::current_dir()?;
+    let given = args.package_paths.iter().map(|p| here.join(p));
+    config.robot.package_paths = given.chain(config.robot.package_paths).collect();
+    Ok(oxotica::problems::compose(config, &args.config)?.sampling()?)
+}
+
+pub fn plan(args: &PlanArgs) -> Result<PlanReport> {
+    let outputs: Vec<(&str, &Path)> = [("--path", &args.path), ("--run-file", &args.run_file)]
+        .into_iter()
+        .filter_map(|(flag, path)| path.as_deref().map(|p| (flag, p)))
+        .collect();
+    super::check_outputs(&[("config", args.config.as_path())], &outputs)?;
+    let mut composed = compose(args)?;
+    let (start, goals) = (composed.problem.start().to_vec(), composed.problem.goals().to_vec());
+    let plan = composed.planner.plan(&mut composed.problem, &start, &goals);
+    let rechecked = plan.status == PlanStatus::Solved && recheck(&mut composed.problem, &plan.path);
+    let report = PlanReport {
+        config: args.config.display().to_string(),
+        planner: composed.planner_name.clone(),
+        status: plan.status.clone(),
+        iterations: plan.iterations,
+        nodes: plan.nodes,
+        checks: plan.checks,
+        planning_ms: plan.planning_time.as_secs_f64() * 1e3,
+        simplification_ms: plan.simplification_time.as_secs_f64() * 1e3,
+        raw_length: path_length(&plan.raw_path),
+        length: plan.length(),
+        path: plan.path,
+        rechecked,
+    };
+    match &report.status {
+        PlanStatus::Solved => {}
+        PlanStatus::Timeout => bail!(
+            "{}: no path within the budget ({} iterations, {:.0} ms; raise solver.params.max_iterations or time_budget)",
+            args.config.display(),
+            report.iterations,
+            report.planning_ms
+        ),
+        PlanStatus::InvalidStart(why) => bail!("{}: robot.start is invalid: {why}", args.config.display()),
+        PlanStatus::InvalidGoal(why) => bail!("{}: problem.goal is invalid: {why}", args.config.display()),
+    }
+    if !report.rechecked {
+        bail!(
+            "{}: the path failed its re-check at a tenth of problem.resolution: lower the resolution",
+            args.config.display()
+        );
+    }
+    if let Some(path) = &args.path {
+        super::write_file(path, path_csv(&composed.problem, &report.path))?;
+    }
+    if let Some(path) = &args.run_file {
+        write_run_file(path, &args.config, &composed, &report.path)?;
+    }
+    Ok(report)
+}
+
+fn path_csv(problem: &SamplingProblem, path: &[Vec<f64>]) -> String {
+    let names = problem.kinematics().robot().controlled_joint_names().join(",");
+    let mut out = format!("waypoint,{names}\n");
+    for (k, x) in path.iter().enumerate() {
+        let values: Vec<String> = x.iter().map(|v| format!("{v:.9}")).collect();
+        out += &format!("{k},{}\n", values.join(","));
+    }
+    out
+}
+
+/// The path replayed at 50 states a second, at most 0.02 rad between states.
+fn write_run_file(path: &Path, config: &Path, composed: &ComposedSampling, waypoints: &[Vec<f64>]) -> Result<()> {
+    use oxotica_experiments::run_file::{CycleView, RunFile, RunView, round6};
+    let problem = &composed.problem;
+    let title = format!("plan: {}", config.display());
+    let mut run = RunFile::new("solve", &title, 50.0, problem.kinematics().robot(), problem.scene());
+    let mut cycles = Vec::new();
+    let mut push = |x: Vec<f64>, event: Option<String>| {
+        let t = cycles.len();
+        cycles.push(CycleView {
+            t,
+            x: x.into_iter().map(round6).collect(),
+            human: None,
+            target: None,
+            reached: None,
+            moved: Vec::new(),
+            events: event.into_iter().collect(),
+            cycle_us: 0.0,
+        });
+    };
+    push(waypoints[0].clone(), Some("start".into()));
+    for (k, w) in waypoints.windows(2).enumerate() {
+        let largest = w[0].iter().zip(&w[1]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let steps = ((largest / 0.02).ceil() as usize).max(1);
+        for s in 1..=steps {
+            let f = s as f64 / steps as f64;
+            let x = w[0].iter().zip(&w[1]).map(|(a, b)| a + f * (b - a)).collect();
+            push(x, (s == steps).then(|| format!("waypoint {}", k + 1)));
+        }
+    }
+    run.runs.push(RunView { name: composed.planner_name.clone(), cycles, metrics: serde_json::Value::Null });
+    oxotica_viewer::page::write_run_file(&run, path)?;
+    Ok(())
+}
+
+pub fn text(report: &PlanReport) -> String {
+    format!(
+        "{} with {}: {:?} after {} iterations ({} states in the trees, {} validity checks)\n\
+         planning {:.2} ms, simplification {:.2} ms; path length {:.3} (found {:.3}), {} waypoints, \
+         re-checked at a tenth of the resolution",
+        report.config,
+        report.planner,
+        report.status,
+        report.iterations,
+        report.nodes,
+        report.checks,
+        report.planning_ms,
+        report.simplification_ms,
+        report.length,
+        report.raw_length,
+        report.path.len()
+    )
+}

@@ -1,0 +1,374 @@
+//! A robot among a scene's objects as the state space of a sampling-based planner (EXOTica's
+//! SamplingProblem; `problem.type: Sampling`).
+//!
+//! A state is **valid** when it is within the joint limits, every collision shape of the robot
+//! is at least `margin` from every colliding scene object, and no two shapes of the robot whose
+//! pair is checked (`RobotModel::collisions_checked`: not on one rigid body or adjacent bodies,
+//! not disabled by the SRDF) overlap. (The margin is the environment's: a wrist link and the
+//! gripper two joints on sit millimetres apart by design.) Each pair goes through the broad phase first
+//! (the shapes' bounds: a pair whose bounds are `margin` apart is clear) and then the exact
+//! distance of the convex shapes (GJK/EPA, as CollisionDistance computes it).
+//!
+//! A **motion** is checked at `resolution`: the largest joint step between the states checked
+//! along it (see `oxotica_solvers::planning::motion_valid`). Between two checked states a
+//! point of the robot at distance `r` from a joint's axis moves at most `r` times that joint's
+//! step, summed over the joints above it; so a motion cannot pass through an obstacle thinner
+//! than `resolution` times the sum of those lever arms ([`SamplingProblem::sweep_per_step`])
+//! without a checked state inside it. The default resolution (0.01 rad) with the LWR's ~1.2 m
+//! reach sweeps at most ~7 cm between checks at the tip in the worst case (every joint moving
+//! its full step the same way); a `margin` of half that sweep makes the check conservative.
+
+use std::sync::Arc;
+
+use nalgebra::Isometry3;
+use oxotica_core::collision::{PlacedBound, PlacedShape, bound_at_least, placed_shape, separation};
+use oxotica_core::{FrameId, FrameRequest, Kinematics, Robot, Scene};
+use oxotica_solvers::StateSpace;
+
+/// The default largest joint step between checked states, rad (m for prismatic joints).
+pub const DEFAULT_RESOLUTION: f64 = 0.01;
+
+/// Why a sampling problem cannot be made: the config key at fault and why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SamplingError {
+    pub key: String,
+    pub why: String,
+}
+
+fn refuse(key: impl Into<String>, why: impl Into<String>) -> SamplingError {
+    SamplingError { key: key.into(), why: why.into() }
+}
+
+/// One collision shape of the robot, on its link's frame.
+struct Body {
+    link: String,
+    frame: FrameId,
+    shape: PlacedShape,
+}
+
+/// A colliding scene object, fixed where the scene put it.
+struct Obstacle {
+    name: String,
+    pose: Isometry3<f64>,
+    shape: PlacedShape,
+    bound: PlacedBound,
+}
+
+/// What a state collides with: the pair and their signed distance (negative: overlap).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Contact {
+    pub a: String,
+    pub b: String,
+    pub distance: f64,
+}
+
+pub struct SamplingProblem {
+    kinematics: Kinematics,
+    scene: Scene,
+    start: Vec<f64>,
+    goals: Vec<Vec<f64>>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    margin: f64,
+    resolution: f64,
+    bodies: Vec<Body>,
+    obstacles: Vec<Obstacle>,
+    /// Body pairs checked against each other.
+    self_pairs: Vec<(usize, usize)>,
+    /// The bodies' bounds at the last state checked.
+    placed: Vec<PlacedBound>,
+    checks: usize,
+}
+
+impl SamplingProblem {
+    /// The space of `robot` among `scene`'s colliding objects; `goals` are joint states.
+    /// Unbounded joints (continuous) are sampled within `start +- pi`.
+    pub fn new(
+        robot: Arc<Robot>,
+        scene: Scene,
+        start: Vec<f64>,
+        goals: Vec<Vec<f64>>,
+        margin: f64,
+        resolution: f64,
+    ) -> Result<Self, SamplingError> {
+        let n = robot.dof();
+        if start.len() != n {
+            return Err(refuse("robot.start", format!("{} values for {n} joints", start.len())));
+        }
+        if goals.is_empty() {
+            return Err(refuse("problem.goal", "give a goal state (goal: [..]) or several (goals: [[..], ..])"));
+        }
+        for (i, goal) in goals.iter().enumerate() {
+            if goal.len() != n {
+                return Err(refuse(format!("problem.goals[{i}]"), format!("{} values for {n} joints", goal.len())));
+            }
+            if let Some(v) = goal.iter().find(|v| !v.is_finite()) {
+                return Err(refuse(format!("problem.goals[{i}]"), format!("must be finite, got {v}")));
+            }
+        }
+        if !(0.0..=1.0).contains(&margin) {
+            return Err(refuse("problem.margin", format!("must be 0 to 1 m, got {margin}")));
+        }
+        if !(1e-6..=1.0).contains(&resolution) {
+            return Err(refuse("problem.resolution", format!("must be 1e-6 to 1 (rad), got {resolution}")));
+        }
+        let (mut lower, mut upper) = robot.position_limits();
+        for j in 0..n {
+            if !lower[j].is_finite() {
+                lower[j] = start[j] - std::f64::consts::PI;
+            }
+            if !upper[j].is_finite() {
+                upper[j] = start[j] + std::f64::consts::PI;
+            }
+        }
+        let mut kinematics = Kinematics::new(robot.clone());
+        let model = robot.model();
+        let mut bodies = Vec::new();
+        for link in model.links() {
+            let shapes: Vec<PlacedShape> =
+                link.collisions().iter().filter_map(|c| placed_shape(&c.geometry, &c.origin)).collect();
+            if shapes.is_empty() {
+                continue;
+            }
+            let frame =
+                kinematics.add_frame(FrameRequest::link(link.name())).map_err(|e| refuse("robot", e.to_string()))?;
+            bodies.extend(shapes.into_iter().map(|shape| Body { link: link.name().to_string(), frame, shape }));
+        }
+        let link_index = |b: &Body| model.link_index(&b.link).expect("a body's link is the model's");
+        let mut self_pairs = Vec::new();
+        for a in 0..bodies.len() {
+            for b in a + 1..bodies.len() {
+                if model.collisions_checked(link_index(&bodies[a]), link_index(&bodies[b])) {
+                    self_pairs.push((a, b));
+                }
+            }
+        }
+        let obstacles = scene
+            .objects()
+            .filter(|(_, o)| o.collides())
+            .filter_map(|(_, o)| {
+                let shape = o.shape()?.clone();
+                Some(Obstacle {
+                    name: o.name().to_string(),
+                    pose: *o.pose(),
+                    bound: shape.bound.placed(o.pose()),
+                    shape,
+                })
+            })
+            .collect();
+        let placed = vec![PlacedBound::default(); bodies.len()];
+        let problem = SamplingProblem {
+            kinematics,
+            scene,
+            start,
+            goals,
+            lower,
+            upper,
+            margin,
+            resolution,
+            bodies,
+            obstacles,
+            self_pairs,
+            placed,
+            checks: 0,
+        };
+        if let Some(why) = problem.out_of_limits(&problem.start.clone()) {
+            return Err(refuse("robot.start", why));
+        }
+        for (i, goal) in problem.goals.clone().iter().enumerate() {
+            if let Some(why) = problem.out_of_limits(goal) {
+                return Err(refuse(format!("problem.goals[{i}]"), why));
+            }
+        }
+        Ok(problem)
+    }
+
+    pub fn start(&self) -> &[f64] {
+        &self.start
+    }
+    pub fn goals(&self) -> &[Vec<f64>] {
+        &self.goals
+    }
+    pub fn margin(&self) -> f64 {
+        self.margin
+    }
+    pub fn kinematics(&self) -> &Kinematics {
+        &self.kinematics
+    }
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+    /// How many robot shapes, scene obstacles and self pairs each check covers.
+    pub fn sizes(&self) -> (usize, usize, usize) {
+        (self.bodies.len(), self.obstacles.len(), self.self_pairs.len())
+    }
+
+    /// The joint outside its limits, if one is.
+    fn out_of_limits(&self, x: &[f64]) -> Option<String> {
+        let names = self.kinematics.robot().controlled_joint_names();
+        (0..x.len()).find(|&j| !(x[j] >= self.lower[j] && x[j] <= self.upper[j])).map(|j| {
+            format!("joint '{}' at {} is outside its limits [{}, {}]", names[j], x[j], self.lower[j], self.upper[j])
+        })
+    }
+
+    /// The first pair closer than the margin at state `x` (the robot's frames placed at `x`).
+    pub fn first_contact(&mut self, x: &[f64]) -> Option<Contact> {
+        if self.kinematics.update(x).is_err() {
+            return Some(Contact { a: "the kinematics".into(), b: "the state".into(), distance: f64::NAN });
+        }
+        for (i, body) in self.bodies.iter().enumerate() {
+            self.placed[i] = body.shape.bound.placed(self.kinematics.pose(body.frame));
+        }
+        let margin = self.margin;
+        let close = |d: Option<f64>| d.is_none_or(|d| d < margin);
+        for (i, body) in self.bodies.iter().enumerate() {
+            let pose = self.kinematics.pose(body.frame);
+            for obstacle in &self.obstacles {
+                if bound_at_least(&self.placed[i], &obstacle.bound, margin) {
+                    continue;
+                }
+                let d = separation(&body.shape, pose, &obstacle.shape, &obstacle.pose).map(|s| s.distance);
+                if close(d) {
+                    let distance = d.unwrap_or(f64::NAN);
+                    return Some(Contact { a: body.link.clone(), b: obstacle.name.clone(), distance });
+                }
+            }
+        }
+        for &(a, b) in &self.self_pairs {
+            if bound_at_least(&self.placed[a], &self.placed[b], 0.0) {
+                continue;
+            }
+            let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
+            let d = separation(&ba.shape, self.kinematics.pose(ba.frame), &bb.shape, self.kinematics.pose(bb.frame))
+                .map(|s| s.distance);
+            if d.is_none_or(|d| d < 0.0) {
+                return Some(Contact { a: ba.link.clone(), b: bb.link.clone(), distance: d.unwrap_or(f64::NAN) });
+            }
+        }
+        None
+    }
+
+    /// The most any point of the robot's collision shapes can move per unit of the largest
+    /// joint step, m/rad, at the start state: the sum over joints of the farthest shape's lever
+    /// arm about the joint (a bound on the sweep between checked states; see the module).
+    pub fn sweep_per_step(&mut self) -> f64 {
+        let start = self.start.clone();
+        let _ = self.kinematics.update(&start);
+        self.kinematics.update_jacobians();
+        // A frame's Jacobian column j is (v_j, w_j): a point p of its shapes moves by
+        // v_j + w_j x (p - o) per unit of joint j; |p - o| is at most the shape's offset in the
+        // frame plus its bounding sphere (and inflation).
+        let mut per_joint = vec![0.0f64; self.kinematics.dof()];
+        for body in &self.bodies {
+            let jacobian = self.kinematics.frame_jacobian(body.frame);
+            let sphere = body.shape.shape.compute_local_bounding_sphere();
+            let radius =
+                body.shape.local.translation.vector.norm() + sphere.center.length() + sphere.radius + body.shape.radius;
+            for (j, column) in jacobian.column_iter().enumerate() {
+                let v = column.fixed_rows::<3>(0).norm();
+                let w = column.fixed_rows::<3>(3).norm();
+                per_joint[j] = per_joint[j].max(v + w * radius);
+            }
+        }
+        per_joint.iter().sum()
+    }
+}
+
+impl StateSpace for SamplingProblem {
+    fn dof(&self) -> usize {
+        self.start.len()
+    }
+    fn bounds(&self) -> (&[f64], &[f64]) {
+        (&self.lower, &self.upper)
+    }
+    fn is_valid(&mut self, x: &[f64]) -> bool {
+        self.checks += 1;
+        self.out_of_limits(x).is_none() && self.first_contact(x).is_none()
+    }
+    fn why_invalid(&mut self, x: &[f64]) -> Option<String> {
+        if let Some(why) = self.out_of_limits(x) {
+            return Some(why);
+        }
+        self.first_contact(x).map(|c| {
+            if c.distance < 0.0 {
+                format!("'{}' and '{}' overlap by {:.4} m", c.a, c.b, -c.distance)
+            } else {
+                format!("'{}' and '{}' are {:.4} m apart, inside the margin of {} m", c.a, c.b, c.distance, self.margin)
+            }
+        })
+    }
+    fn resolution(&self) -> f64 {
+        self.resolution
+    }
+    fn checks(&self) -> usize {
+        self.checks
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::rngs::StdRng;
+    use rand::{RngExt, SeedableRng};
+
+    use super::*;
+
+    fn posts() -> SamplingProblem {
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems/lwr_posts_plan.yaml");
+        crate::load(&file).and_then(crate::Composed::sampling).expect("the bundled planning config").problem
+    }
+
+    /// Every pair's exact distance, no broad phase: in contact when an obstacle is nearer than
+    /// the margin or two checked shapes overlap.
+    fn brute_force_contact(p: &mut SamplingProblem, x: &[f64]) -> bool {
+        p.kinematics.update(x).unwrap();
+        let distance = |a: &PlacedShape, pa: &Isometry3<f64>, b: &PlacedShape, pb: &Isometry3<f64>| {
+            separation(a, pa, b, pb).expect("comparable shapes").distance
+        };
+        let obstacles = p.bodies.iter().any(|body| {
+            let pose = p.kinematics.pose(body.frame);
+            p.obstacles.iter().any(|o| distance(&body.shape, pose, &o.shape, &o.pose) < p.margin)
+        });
+        let own = p.self_pairs.iter().any(|&(a, b)| {
+            let (a, b) = (&p.bodies[a], &p.bodies[b]);
+            distance(&a.shape, p.kinematics.pose(a.frame), &b.shape, p.kinematics.pose(b.frame)) < 0.0
+        });
+        obstacles || own
+    }
+
+    #[test]
+    fn validity_with_the_broad_phase_is_validity_by_every_exact_distance() {
+        let mut problem = posts();
+        let mut rng = StdRng::seed_from_u64(11);
+        let (lower, upper) = (problem.lower.clone(), problem.upper.clone());
+        let (mut invalid, mut valid) = (0, 0);
+        for _ in 0..400 {
+            let x: Vec<f64> = lower.iter().zip(&upper).map(|(lo, hi)| lo + rng.random::<f64>() * (hi - lo)).collect();
+            let expected = !brute_force_contact(&mut problem, &x);
+            assert_eq!(problem.is_valid(&x), expected, "{x:?}: {:?}", problem.first_contact(&x));
+            if expected { valid += 1 } else { invalid += 1 }
+        }
+        // Both outcomes occur often enough for the comparison to mean something.
+        assert!(valid > 40 && invalid > 40, "{valid} valid, {invalid} invalid");
+    }
+
+    #[test]
+    fn the_sweep_bound_covers_what_the_robot_does_between_checked_states() {
+        // Points of the shapes move at most sweep_per_step per unit of the largest joint step
+        // near the start: checked on the frames' origins for small random steps.
+        let mut problem = posts();
+        let sweep = problem.sweep_per_step();
+        let start = problem.start.clone();
+        problem.kinematics.update(&start).unwrap();
+        let before: Vec<Isometry3<f64>> = problem.bodies.iter().map(|b| *problem.kinematics.pose(b.frame)).collect();
+        let mut rng = StdRng::seed_from_u64(5);
+        for _ in 0..50 {
+            let step = 1e-3;
+            let x: Vec<f64> = start.iter().map(|v| v + step * (2.0 * rng.random::<f64>() - 1.0)).collect();
+            problem.kinematics.update(&x).unwrap();
+            for (body, old) in problem.bodies.iter().zip(&before) {
+                let moved = (problem.kinematics.pose(body.frame).translation.vector - old.translation.vector).norm();
+                assert!(moved <= sweep * step * 1.01, "{moved} > {sweep} x {step}");
+            }
+        }
+    }
+}
