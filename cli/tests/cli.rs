@@ -170,7 +170,10 @@ fn solve_every_bundled_config_and_check_prints_the_composition() {
             // A Sampling problem: planned (plan_finds_a_clear_path_...), checked here.
             let check = oxotica(&["check", &config]);
             let text = String::from_utf8_lossy(&check.stdout);
-            assert!(check.status.success() && text.contains("start: valid") && text.contains("goal 0: valid"), "{text}");
+            assert!(
+                check.status.success() && text.contains("start: valid") && text.contains("goal 0: valid"),
+                "{text}"
+            );
             continue;
         }
         let report = json_of(&oxotica(&["solve", &config, "--json"]));
@@ -459,10 +462,11 @@ fn no_output_overwrites_an_input_or_another_output() {
 fn plan_finds_a_clear_path_writes_it_and_replays_it() {
     let dir = scratch("cli-plan");
     std::fs::create_dir_all(&dir).unwrap();
-    let (csv, run) = (dir.join("path.csv"), dir.join("plan.json"));
+    let (csv, run, timed) = (dir.join("path.csv"), dir.join("plan.json"), dir.join("timed.csv"));
     let config = repo("configs/problems/lwr_posts_plan.yaml");
+    let (csv_arg, run_arg, timed_arg) = (csv.to_str().unwrap(), run.to_str().unwrap(), timed.to_str().unwrap());
     let out =
-        oxotica(&["plan", &config, "--json", "--path", csv.to_str().unwrap(), "--run-file", run.to_str().unwrap()]);
+        oxotica(&["plan", &config, "--json", "--path", csv_arg, "--run-file", run_arg, "--trajectory", timed_arg]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let report = json_of(&out);
     assert_eq!(report["status"], "Solved");
@@ -478,6 +482,24 @@ fn plan_finds_a_clear_path_writes_it_and_replays_it() {
     let table = std::fs::read_to_string(&csv).unwrap();
     assert!(table.starts_with("waypoint,lwr_a1,"), "{table}");
     assert_eq!(table.lines().count(), path.len() + 1);
+    // In time: every 20 ms from rest to rest, within the LWR's velocity limits (URDF).
+    let limits = [1.919862, 1.919862, 2.234021, 2.234021, 3.560472, 3.211406, 3.211406];
+    let rows: Vec<Vec<f64>> = std::fs::read_to_string(&timed)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert!((rows.last().unwrap()[0] - report["duration_s"].as_f64().unwrap()).abs() < 1e-6);
+    assert_eq!(rows.last().unwrap()[1..], state(path.last().unwrap())[..]);
+    for w in rows.windows(2).filter(|w| w[1][0] - w[0][0] > 0.019) {
+        for j in 0..7 {
+            let speed = (w[1][j + 1] - w[0][j + 1]).abs() / (w[1][0] - w[0][0]);
+            assert!(speed <= limits[j] * (1.0 + 1e-6), "joint {j} at {} s: {speed} rad/s", w[1][0]);
+        }
+    }
+    let recording: Value = serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
+    assert_eq!(recording["runs"][0]["cycles"].as_array().unwrap().len(), rows.len());
     let page = dir.join("again.html");
     let view = oxotica(&["view", run.to_str().unwrap(), "--out", page.to_str().unwrap()]);
     assert!(view.status.success(), "{}", String::from_utf8_lossy(&view.stderr));

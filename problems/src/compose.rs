@@ -228,7 +228,8 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
         let (plugin, planner) =
             config.solver.build::<PlannerPlugin>().map_err(|e| err(&join_path("solver", &e.path), e.message))?;
         let (goals, margin, resolution) = (sampling.goals.clone(), sampling.margin, sampling.resolution);
-        let problem = SamplingProblem::new(robot, scene, start, goals, margin, resolution)
+        let acceleration = sampling.acceleration_limits.for_joints(robot.dof());
+        let problem = SamplingProblem::new(robot, scene, start, goals, margin, resolution, acceleration)
             .map_err(|e: SamplingError| err(&e.key, e.why))?;
         let planner_name = plugin.name.to_string();
         let file = file.to_path_buf();

@@ -331,7 +331,12 @@ pub struct SamplingConfig {
     pub margin: f64,
     /// The largest joint step between the states checked along a motion.
     pub resolution: f64,
+    /// Joint acceleration limits for the path's time parameterisation, rad/s^2 (or m/s^2).
+    pub acceleration_limits: PerJoint,
 }
+
+/// The default joint acceleration limit of a planned path's timing, rad/s^2.
+pub const DEFAULT_ACCELERATION_LIMIT: f64 = 2.0;
 
 /// The keys of the end-pose types.
 #[derive(Debug, Clone, PartialEq)]
@@ -447,6 +452,8 @@ struct RawProblemConfig {
     margin: Option<f64>,
     #[serde(default)]
     resolution: Option<f64>,
+    #[serde(default)]
+    acceleration_limits: Option<PerJoint>,
 }
 
 impl RawProblemConfig {
@@ -458,12 +465,16 @@ impl RawProblemConfig {
             ("goals", self.goals.is_some()),
             ("margin", self.margin.is_some()),
             ("resolution", self.resolution.is_some()),
+            ("acceleration_limits", self.acceleration_limits.is_some()),
         ];
         let family = self.kind.family();
         if !matches!(family, Family::Sampling)
             && let Some((key, _)) = sampling_keys.iter().find(|(_, given)| *given)
         {
-            return refuse(key, "only the Sampling type takes it (a planner's goal states, margin and resolution)");
+            return refuse(
+                key,
+                "only the Sampling type takes it (a planner's goal states, margin, resolution and timing)",
+            );
         }
         let kind = match family {
             Family::Sampling => return self.sampling(file),
@@ -547,7 +558,10 @@ impl RawProblemConfig {
             ("velocity_limits", self.velocity_limits.is_some()),
         ];
         if let Some((key, _)) = others.iter().find(|(_, given)| *given) {
-            return refuse(key, "a Sampling problem takes goal (or goals), margin and resolution only");
+            return refuse(
+                key,
+                "a Sampling problem takes goal (or goals), margin, resolution and acceleration_limits only",
+            );
         }
         let goals = match (self.goal, self.goals) {
             (Some(goal), None) => vec![goal],
@@ -558,7 +572,8 @@ impl RawProblemConfig {
         };
         let margin = self.margin.unwrap_or(0.0);
         let resolution = self.resolution.unwrap_or(crate::sampling::DEFAULT_RESOLUTION);
-        let kind = ProblemKind::Sampling(SamplingConfig { goals, margin, resolution });
+        let acceleration_limits = self.acceleration_limits.unwrap_or(PerJoint::All(DEFAULT_ACCELERATION_LIMIT));
+        let kind = ProblemKind::Sampling(SamplingConfig { goals, margin, resolution, acceleration_limits });
         Ok(ProblemConfig { kind, cost: Vec::new(), equality: Vec::new(), inequality: Vec::new(), history: Vec::new() })
     }
 }

@@ -24,6 +24,7 @@ use nalgebra::Isometry3;
 use oxotica_core::collision::{PlacedBound, PlacedShape, bound_at_least, placed_shape, separation};
 use oxotica_core::{FrameId, FrameRequest, Kinematics, Robot, Scene};
 use oxotica_solvers::StateSpace;
+use oxotica_solvers::planning::timing::{TimedPath, trapezoidal};
 
 /// The default largest joint step between checked states, rad (m for prismatic joints).
 pub const DEFAULT_RESOLUTION: f64 = 0.01;
@@ -71,6 +72,9 @@ pub struct SamplingProblem {
     upper: Vec<f64>,
     margin: f64,
     resolution: f64,
+    /// The timing's limits: the URDF's velocities and the config's accelerations.
+    velocity_limits: Vec<f64>,
+    acceleration_limits: Vec<f64>,
     bodies: Vec<Body>,
     obstacles: Vec<Obstacle>,
     /// Body pairs checked against each other.
@@ -81,8 +85,9 @@ pub struct SamplingProblem {
 }
 
 impl SamplingProblem {
-    /// The space of `robot` among `scene`'s colliding objects; `goals` are joint states.
-    /// Unbounded joints (continuous) are sampled within `start +- pi`.
+    /// The space of `robot` among `scene`'s colliding objects; `goals` are joint states,
+    /// `acceleration_limits` one per joint (for [`SamplingProblem::timed`]). Unbounded joints
+    /// (continuous) are sampled within `start +- pi`.
     pub fn new(
         robot: Arc<Robot>,
         scene: Scene,
@@ -90,8 +95,16 @@ impl SamplingProblem {
         goals: Vec<Vec<f64>>,
         margin: f64,
         resolution: f64,
+        acceleration_limits: Vec<f64>,
     ) -> Result<Self, SamplingError> {
         let n = robot.dof();
+        if acceleration_limits.len() != n {
+            let why = format!("{} limits for {n} joints", acceleration_limits.len());
+            return Err(refuse("problem.acceleration_limits", why));
+        }
+        if let Some(a) = acceleration_limits.iter().find(|a| !(a.is_finite() && **a > 0.0)) {
+            return Err(refuse("problem.acceleration_limits", format!("must be positive and finite, got {a}")));
+        }
         if start.len() != n {
             return Err(refuse("robot.start", format!("{} values for {n} joints", start.len())));
         }
@@ -166,6 +179,8 @@ impl SamplingProblem {
             upper,
             margin,
             resolution,
+            velocity_limits: robot.velocity_limits(),
+            acceleration_limits,
             bodies,
             obstacles,
             self_pairs,
@@ -201,6 +216,17 @@ impl SamplingProblem {
     /// How many robot shapes, scene obstacles and self pairs each check covers.
     pub fn sizes(&self) -> (usize, usize, usize) {
         (self.bodies.len(), self.obstacles.len(), self.self_pairs.len())
+    }
+
+    /// `path` in time, rest to rest at each waypoint, within the URDF's velocity limits and the
+    /// config's acceleration limits, sampled every `dt` s (see
+    /// `oxotica_solvers::planning::timing`).
+    pub fn timed(&self, path: &[Vec<f64>], dt: f64) -> Result<TimedPath, String> {
+        let names = self.kinematics.robot().controlled_joint_names();
+        if let Some(j) = self.velocity_limits.iter().position(|v| !v.is_finite()) {
+            return Err(format!("joint '{}' has no <limit velocity> in the URDF: the path cannot be timed", names[j]));
+        }
+        trapezoidal(path, &self.velocity_limits, &self.acceleration_limits, dt).map_err(|e| e.to_string())
     }
 
     /// The joint outside its limits, if one is.

@@ -147,7 +147,7 @@
 - args: [plan, "{dir}/sampling_zero_resolution.yaml"]
   expect: [sampling_zero_resolution.yaml, "problem.resolution", "must be 1e-6 to 1"]
 - args: [plan, "{dir}/sampling_with_cost.yaml"]
-  expect: [sampling_with_cost.yaml, "problem.cost", "takes goal (or goals), margin and resolution only"]
+  expect: [sampling_with_cost.yaml, "problem.cost", "takes goal (or goals), margin, resolution and acceleration_limits only"]
 - args: [plan, "{dir}/sampling_goal_outside_limits.yaml"]
   expect: [sampling_goal_outside_limits.yaml, "problem.goals[0]", "'lwr_a1' at 5 is outside its limits"]
 - args: [plan, "{dir}/sampling_no_goal.yaml"]

@@ -8,6 +8,7 @@ use anyhow::{Result, bail};
 use serde::Serialize;
 
 use oxotica::problems::{ComposedSampling, SamplingProblem};
+use oxotica::solvers::planning::timing::TimedPath;
 use oxotica::solvers::planning::{PlanStatus, StateSpace, motion_valid, path_length};
 
 #[derive(Debug, clap::Args)]
@@ -25,7 +26,14 @@ pub struct PlanArgs {
     /// Write the path's waypoints as CSV (`waypoint,<joint>...`, the start first).
     #[arg(long, value_name = "FILE.csv")]
     pub path: Option<PathBuf>,
-    /// Write a run file replaying the path (and its page beside it, `.html`).
+    /// Write the path in time as CSV (`time_s,<joint>...` every `--time-step`): rest to rest
+    /// at each waypoint within the URDF's velocity and the config's acceleration limits.
+    #[arg(long, value_name = "FILE.csv")]
+    pub trajectory: Option<PathBuf>,
+    /// The trajectory's time step, seconds (also the run file's).
+    #[arg(long, default_value_t = 0.02, value_parser = super::seconds)]
+    pub time_step: f64,
+    /// Write a run file replaying the trajectory (and its page beside it, `.html`).
     #[arg(long, value_name = "FILE.json")]
     pub run_file: Option<PathBuf>,
     /// A folder holding ROS packages for `package://` names (repeatable).
@@ -51,6 +59,8 @@ pub struct PlanReport {
     pub path: Vec<Vec<f64>>,
     /// Whether every segment passed the re-check at a tenth of the resolution.
     pub rechecked: bool,
+    /// The timed path's duration, seconds.
+    pub duration_s: f64,
 }
 
 /// Every segment of `path` valid at a tenth of `problem`'s resolution.
@@ -106,10 +116,11 @@ fn compose(args: &PlanArgs) -> Result<ComposedSampling> {
 }
 
 pub fn plan(args: &PlanArgs) -> Result<PlanReport> {
-    let outputs: Vec<(&str, &Path)> = [("--path", &args.path), ("--run-file", &args.run_file)]
-        .into_iter()
-        .filter_map(|(flag, path)| path.as_deref().map(|p| (flag, p)))
-        .collect();
+    let outputs: Vec<(&str, &Path)> =
+        [("--path", &args.path), ("--trajectory", &args.trajectory), ("--run-file", &args.run_file)]
+            .into_iter()
+            .filter_map(|(flag, path)| path.as_deref().map(|p| (flag, p)))
+            .collect();
     super::check_outputs(&[("config", args.config.as_path())], &outputs)?;
     let mut composed = compose(args)?;
     let (start, goals) = (composed.problem.start().to_vec(), composed.problem.goals().to_vec());
@@ -128,7 +139,9 @@ pub fn plan(args: &PlanArgs) -> Result<PlanReport> {
         length: plan.length(),
         path: plan.path,
         rechecked,
+        duration_s: 0.0,
     };
+    let mut report = report;
     match &report.status {
         PlanStatus::Solved => {}
         PlanStatus::Timeout => bail!(
@@ -146,11 +159,19 @@ pub fn plan(args: &PlanArgs) -> Result<PlanReport> {
             args.config.display()
         );
     }
+    let timed = composed
+        .problem
+        .timed(&report.path, args.time_step)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", args.config.display()))?;
+    report.duration_s = timed.duration;
     if let Some(path) = &args.path {
         super::write_file(path, path_csv(&composed.problem, &report.path))?;
     }
+    if let Some(path) = &args.trajectory {
+        super::write_file(path, trajectory_csv(&composed.problem, &timed))?;
+    }
     if let Some(path) = &args.run_file {
-        write_run_file(path, &args.config, &composed, &report.path)?;
+        write_run_file(path, &args.config, &composed, &timed, args.time_step)?;
     }
     Ok(report)
 }
@@ -165,36 +186,42 @@ fn path_csv(problem: &SamplingProblem, path: &[Vec<f64>]) -> String {
     out
 }
 
-/// The path replayed at 50 states a second, at most 0.02 rad between states.
-fn write_run_file(path: &Path, config: &Path, composed: &ComposedSampling, waypoints: &[Vec<f64>]) -> Result<()> {
+fn trajectory_csv(problem: &SamplingProblem, timed: &TimedPath) -> String {
+    let names = problem.kinematics().robot().controlled_joint_names().join(",");
+    let mut out = format!("time_s,{names}\n");
+    for (t, x) in timed.times.iter().zip(&timed.states) {
+        let values: Vec<String> = x.iter().map(|v| format!("{v:.9}")).collect();
+        out += &format!("{t:.6},{}\n", values.join(","));
+    }
+    out
+}
+
+/// The timed path replayed at its own speed: a cycle per time step.
+fn write_run_file(path: &Path, config: &Path, composed: &ComposedSampling, timed: &TimedPath, dt: f64) -> Result<()> {
     use oxotica_experiments::run_file::{CycleView, RunFile, RunView, round6};
     let problem = &composed.problem;
     let title = format!("plan: {}", config.display());
-    let mut run = RunFile::new("solve", &title, 50.0, problem.kinematics().robot(), problem.scene());
-    let mut cycles = Vec::new();
-    let mut push = |x: Vec<f64>, event: Option<String>| {
-        let t = cycles.len();
-        cycles.push(CycleView {
+    let mut run = RunFile::new("solve", &title, 1.0 / dt, problem.kinematics().robot(), problem.scene());
+    let last = timed.states.len() - 1;
+    let cycles = timed
+        .states
+        .iter()
+        .enumerate()
+        .map(|(t, x)| CycleView {
             t,
-            x: x.into_iter().map(round6).collect(),
+            x: x.iter().copied().map(round6).collect(),
             human: None,
             target: None,
             reached: None,
             moved: Vec::new(),
-            events: event.into_iter().collect(),
+            events: match t {
+                0 => vec!["start".into()],
+                t if t == last => vec![format!("goal at {:.2} s", timed.duration)],
+                _ => Vec::new(),
+            },
             cycle_us: 0.0,
-        });
-    };
-    push(waypoints[0].clone(), Some("start".into()));
-    for (k, w) in waypoints.windows(2).enumerate() {
-        let largest = w[0].iter().zip(&w[1]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-        let steps = ((largest / 0.02).ceil() as usize).max(1);
-        for s in 1..=steps {
-            let f = s as f64 / steps as f64;
-            let x = w[0].iter().zip(&w[1]).map(|(a, b)| a + f * (b - a)).collect();
-            push(x, (s == steps).then(|| format!("waypoint {}", k + 1)));
-        }
-    }
+        })
+        .collect();
     run.runs.push(RunView { name: composed.planner_name.clone(), cycles, metrics: serde_json::Value::Null });
     oxotica_viewer::page::write_run_file(&run, path)?;
     Ok(())
@@ -204,7 +231,7 @@ pub fn text(report: &PlanReport) -> String {
     format!(
         "{} with {}: {:?} after {} iterations ({} states in the trees, {} validity checks)\n\
          planning {:.2} ms, simplification {:.2} ms; path length {:.3} (found {:.3}), {} waypoints, \
-         re-checked at a tenth of the resolution",
+         re-checked at a tenth of the resolution; {:.2} s at the velocity and acceleration limits",
         report.config,
         report.planner,
         report.status,
@@ -215,6 +242,7 @@ pub fn text(report: &PlanReport) -> String {
         report.simplification_ms,
         report.length,
         report.raw_length,
-        report.path.len()
+        report.path.len(),
+        report.duration_s
     )
 }

@@ -10,6 +10,7 @@
 
 pub mod rrt_connect;
 pub mod simplify;
+pub mod timing;
 
 use std::time::Duration;
 
