@@ -166,7 +166,7 @@ fn solve_every_bundled_config_and_check_prints_the_composition() {
     configs.sort();
     for config in configs {
         let name = &config;
-        if config.contains("_plan") {
+        if config.ends_with("_plan.yaml") {
             // A Sampling problem: planned (plan_finds_a_clear_path_...), checked here.
             let check = oxotica(&["check", &config]);
             let text = String::from_utf8_lossy(&check.stdout);

@@ -14,8 +14,8 @@ use oxotica_core::{Geometry, Goal, MeshOptions, Robot, RobotModel, Scene, TaskMa
 use oxotica_solvers::{Planner, PlannerPlugin, Solver, SolverPlugin};
 
 use crate::config::{
-    Config, ConfigError, EndPoseConfig, GoalConfig, MeshPolicy, ProblemKind, ScheduleEntry, ShapeConfig, TaskConfig,
-    VelocityLimits, build_plugin, join_path,
+    Config, ConfigError, EndPoseConfig, GoalConfig, InitialTrajectory, MeshPolicy, ProblemKind, ScheduleEntry,
+    ShapeConfig, TaskConfig, VelocityLimits, build_plugin, join_path,
 };
 use crate::end_pose::EndPoseProblem;
 use crate::problem_core::TaskProblem;
@@ -251,7 +251,9 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
         ProblemKind::Sampling(_) => unreachable!("composed above"),
         ProblemKind::TimeIndexed(t) => {
             let (kind, n) = (t.kind, robot.dof());
+            let initial = initial_waypoints(&t.initial, &start, &robot, &file, &package_paths)?;
             let settings = TrajectorySettings {
+                initial,
                 steps: t.steps,
                 tau: t.tau,
                 velocity_weight: t.transition_weight.for_joints(n),
@@ -289,6 +291,88 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             Ok(Composed::TimeIndexed(Box::new(ComposedProblem { problem, solver, solver_name, config, file })))
         }
     }
+}
+
+/// The waypoints `problem.initial` names (`None`: the start held), the start first.
+fn initial_waypoints(
+    initial: &InitialTrajectory,
+    start: &[f64],
+    robot: &Robot,
+    file: &Path,
+    package_paths: &[PathBuf],
+) -> Result<Option<Vec<Vec<f64>>>, ConfigError> {
+    let err = |key: &str, message: String| ConfigError::new(file, format!("problem.initial.{key}"), message);
+    let locate =
+        |key: &str, name: &str| package::resolve(name, file, package_paths).map_err(|e| err(key, e.to_string()));
+    Ok(Some(match initial {
+        InitialTrajectory::Held => return Ok(None),
+        InitialTrajectory::Straight(goal) => vec![start.to_vec(), goal.clone()],
+        InitialTrajectory::File(name) => {
+            let path = locate("file", name)?;
+            let text =
+                oxotica_core::files::read_text(&path).map_err(|e| err("file", format!("'{}': {e}", path.display())))?;
+            let mut rows =
+                waypoints_csv(&text, robot).map_err(|e| err("file", format!("'{}': {e}", path.display())))?;
+            // The solve starts at the start: the file's first state leads there.
+            rows.insert(0, start.to_vec());
+            rows
+        }
+        InitialTrajectory::Plan(name) => {
+            let path = locate("plan", name)?;
+            let mut planning = load(&path)?.sampling()?;
+            if planning.problem.start() != start {
+                return Err(err(
+                    "plan",
+                    format!("'{}' plans from another robot.start than this problem's", path.display()),
+                ));
+            }
+            let goals = planning.problem.goals().to_vec();
+            let plan = planning.planner.plan(&mut planning.problem, start, &goals);
+            if plan.status != oxotica_solvers::PlanStatus::Solved {
+                return Err(err("plan", format!("'{}': the planner ended {:?}", path.display(), plan.status)));
+            }
+            plan.path
+        }
+    }))
+}
+
+/// States from CSV text: a header (a first column of times or indices, then joint names, in
+/// any order, every controlled joint among them), then one row of numbers per state.
+fn waypoints_csv(text: &str, robot: &Robot) -> Result<Vec<Vec<f64>>, String> {
+    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+    let header: Vec<&str> = lines.next().ok_or("no header line")?.split(',').map(str::trim).collect();
+    let columns: Vec<usize> = robot
+        .controlled_joint_names()
+        .iter()
+        .map(|joint| {
+            header
+                .iter()
+                .skip(1)
+                .position(|h| h == joint)
+                .map(|c| c + 1)
+                .ok_or_else(|| format!("no column for joint '{joint}'"))
+        })
+        .collect::<Result<_, _>>()?;
+    let rows: Vec<Vec<f64>> = lines
+        .enumerate()
+        .map(|(i, line)| {
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            if cells.len() != header.len() {
+                return Err(format!("line {}: {} values for {} columns", i + 2, cells.len(), header.len()));
+            }
+            columns
+                .iter()
+                .map(|&c| match cells[c].parse::<f64>() {
+                    Ok(v) if v.is_finite() => Ok(v),
+                    _ => Err(format!("line {}: '{}' is not a finite number", i + 2, cells[c])),
+                })
+                .collect()
+        })
+        .collect::<Result<_, _>>()?;
+    if rows.is_empty() {
+        return Err("no states".into());
+    }
+    Ok(rows)
 }
 
 /// The most steps a trajectory may have (a 7-joint arm's 70 000 states: some 100 MB of rows).

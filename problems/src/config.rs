@@ -360,6 +360,23 @@ pub struct TimeIndexedConfig {
     pub acceleration_weight: PerJoint,
     /// ConstrainedTimeIndexed: where the joint speed limits (linear rows) come from.
     pub velocity_limits: VelocityLimits,
+    /// Where the solve starts.
+    pub initial: InitialTrajectory,
+}
+
+/// `problem.initial`: the trajectory a time-indexed solve starts from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum InitialTrajectory {
+    /// The start state at every step (`held`, the default).
+    Held,
+    /// A straight joint-space line from the start to this state (`{straight: [..]}`).
+    Straight(Vec<f64>),
+    /// A CSV of states, resampled (`{file: path.csv}`: a header naming the joints, a first
+    /// column of times or indices, as `oxotica plan --trajectory` or `--path` writes it).
+    File(String),
+    /// The path a Sampling config's planner finds from this problem's start (`{plan:
+    /// config.yaml}`): plan, then optimise.
+    Plan(String),
 }
 
 /// `problem.velocity_limits`: a ConstrainedTimeIndexed problem's joint speed limits.
@@ -374,6 +391,36 @@ pub enum VelocityLimits {
     /// These, rad/s (m/s for prismatic joints): one for every joint or one per joint; `.inf`
     /// leaves a joint unlimited.
     Given(PerJoint),
+}
+
+/// What `initial:` may hold before it is typed: `held`, or a map of one key.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged, expecting = "`held`, {straight: [..]}, {file: path.csv} or {plan: config.yaml}")]
+enum RawInitial {
+    Word(String),
+    Map {
+        #[serde(default)]
+        straight: Option<Vec<f64>>,
+        #[serde(default)]
+        file: Option<String>,
+        #[serde(default)]
+        plan: Option<String>,
+    },
+}
+
+impl RawInitial {
+    fn typed(self) -> Result<InitialTrajectory, String> {
+        match self {
+            RawInitial::Word(word) if word == "held" => Ok(InitialTrajectory::Held),
+            RawInitial::Word(word) => {
+                Err(format!("'{word}': give held, {{straight: [..]}}, {{file: ..}} or {{plan: ..}}"))
+            }
+            RawInitial::Map { straight: Some(goal), file: None, plan: None } => Ok(InitialTrajectory::Straight(goal)),
+            RawInitial::Map { straight: None, file: Some(file), plan: None } => Ok(InitialTrajectory::File(file)),
+            RawInitial::Map { straight: None, file: None, plan: Some(plan) } => Ok(InitialTrajectory::Plan(plan)),
+            RawInitial::Map { .. } => Err("give one of straight, file or plan".into()),
+        }
+    }
 }
 
 /// What `velocity_limits:` may hold before it is typed: a word or numbers.
@@ -400,6 +447,7 @@ impl TimeIndexedConfig {
             transition_weight: PerJoint::All(DEFAULT_TRANSITION_WEIGHT),
             acceleration_weight: PerJoint::All(DEFAULT_ACCELERATION_WEIGHT),
             velocity_limits: VelocityLimits::Model,
+            initial: InitialTrajectory::Held,
         }
     }
 }
@@ -445,6 +493,8 @@ struct RawProblemConfig {
     #[serde(default)]
     velocity_limits: Option<RawVelocityLimits>,
     #[serde(default)]
+    initial: Option<RawInitial>,
+    #[serde(default)]
     goal: Option<Vec<f64>>,
     #[serde(default)]
     goals: Option<Vec<Vec<f64>>>,
@@ -485,6 +535,7 @@ impl RawProblemConfig {
                     ("transition_weight", self.transition_weight.is_some()),
                     ("acceleration_weight", self.acceleration_weight.is_some()),
                     ("velocity_limits", self.velocity_limits.is_some()),
+                    ("initial", self.initial.is_some()),
                 ];
                 if let Some((key, _)) = trajectory_keys.iter().find(|(_, given)| *given) {
                     return refuse(
@@ -529,8 +580,14 @@ impl RawProblemConfig {
                         }
                     },
                 };
+                let initial = match self.initial.clone().map(RawInitial::typed) {
+                    None => InitialTrajectory::Held,
+                    Some(Ok(initial)) => initial,
+                    Some(Err(why)) => return refuse("initial", &why),
+                };
                 ProblemKind::TimeIndexed(TimeIndexedConfig {
                     velocity_limits,
+                    initial,
                     tau: self.tau.unwrap_or(defaults.tau),
                     transition_weight: self.transition_weight.unwrap_or(defaults.transition_weight),
                     acceleration_weight: self.acceleration_weight.unwrap_or(defaults.acceleration_weight),
@@ -556,6 +613,7 @@ impl RawProblemConfig {
             ("transition_weight", self.transition_weight.is_some()),
             ("acceleration_weight", self.acceleration_weight.is_some()),
             ("velocity_limits", self.velocity_limits.is_some()),
+            ("initial", self.initial.is_some()),
         ];
         if let Some((key, _)) = others.iter().find(|(_, given)| *given) {
             return refuse(

@@ -72,6 +72,9 @@ pub struct TrajectorySettings {
     /// Joint speed limits, rad/s or m/s, +inf for an unlimited joint (ConstrainedTimeIndexed
     /// only).
     pub velocity_limits: Option<Vec<f64>>,
+    /// Waypoints the solve starts along ([`TimeIndexedProblem::initial_trajectory`]): `None`
+    /// holds the start at every step.
+    pub initial: Option<Vec<Vec<f64>>>,
 }
 
 impl TrajectorySettings {
@@ -261,6 +264,33 @@ impl TimeIndexedProblem {
     /// A start trajectory: `x_0` held at every step.
     pub fn hold_start(&self) -> Vec<f64> {
         self.core.start().repeat(self.settings.steps)
+    }
+
+    /// Where a solve starts: the start held at every step, or the settings' waypoints
+    /// resampled at `T` equal arc lengths (`x_t` at `t / T` of the way; `x_T` the last one).
+    pub fn initial_trajectory(&self) -> Vec<f64> {
+        let Some(path) = self.settings.initial.as_ref().filter(|p| p.len() >= 2) else {
+            return self.hold_start();
+        };
+        let steps = self.settings.steps;
+        let lengths: Vec<f64> = path
+            .windows(2)
+            .map(|w| w[0].iter().zip(&w[1]).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt())
+            .collect();
+        let total: f64 = lengths.iter().sum();
+        let mut out = Vec::with_capacity(steps * self.joints());
+        let (mut segment, mut before) = (0, 0.0);
+        for t in 1..=steps {
+            let s = total * t as f64 / steps as f64;
+            while segment + 1 < lengths.len() && s > before + lengths[segment] {
+                before += lengths[segment];
+                segment += 1;
+            }
+            let f = if lengths[segment] > 0.0 { ((s - before) / lengths[segment]).clamp(0.0, 1.0) } else { 1.0 };
+            let (a, b) = (&path[segment], &path[segment + 1]);
+            out.extend(a.iter().zip(b).map(|(x, y)| x + f * (y - x)));
+        }
+        out
     }
 
     /// Sets a task's goal at step `step` (`1..=T`: the step that solves `x_step`), checked
@@ -697,6 +727,14 @@ fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Re
         }
         if let Some(w) = weights.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
             return bad(key, format!("weights must be finite and >= 0, got {w}"));
+        }
+    }
+    if let Some(path) = &s.initial {
+        if let Some(w) = path.iter().find(|w| w.len() != n) {
+            return bad("initial", format!("a waypoint of {} values for {n} joints", w.len()));
+        }
+        if let Some(v) = path.iter().flatten().find(|v| !v.is_finite()) {
+            return bad("initial", format!("waypoints must be finite, got {v}"));
         }
     }
     if let Some(limits) = &s.velocity_limits {

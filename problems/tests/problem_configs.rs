@@ -201,9 +201,10 @@ fn every_bundled_config_solves() {
         let mut composed = match oxotica_problems::load(&file).unwrap() {
             oxotica_problems::Composed::EndPose(composed) => *composed,
             oxotica_problems::Composed::TimeIndexed(mut composed) => {
-                // A trajectory: solved from the start held at every step, its constraints met
-                // at the steps and, sampled ten times finer, between them (within 5 mm).
-                let start = composed.problem.hold_start();
+                // A trajectory: solved from its initial trajectory (the start held at every
+                // step unless `initial` says otherwise), its constraints met at the steps and,
+                // sampled ten times finer, between them (within 5 mm).
+                let start = composed.problem.initial_trajectory();
                 let result = composed.solver.solve(&mut composed.problem, &start);
                 assert_eq!(result.status, Status::Converged, "{name}: {result:?}");
                 assert!(result.max_violation <= 1e-6, "{name}: {result:?}");

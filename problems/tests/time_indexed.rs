@@ -451,3 +451,61 @@ fn a_constrained_trajectory_keeps_the_urdfs_speed_limits_unless_told_otherwise()
     let bounded = problem("").replace("ConstrainedTimeIndexed", "BoundedTimeIndexed");
     assert_eq!(trajectory(&config(&bounded, "LevenbergMarquardt")).unwrap().problem.settings().velocity_limits, None);
 }
+
+#[test]
+fn a_solve_starts_along_a_straight_line_a_file_or_a_planned_path() {
+    let problem = |initial: &str| {
+        format!(
+            "  type: BoundedTimeIndexed\n  steps: 4\n{initial}  cost:\n    - {{map: JointPose, name: goal, rho: 0.0, params: {{nominal: {GOAL:?}}}, schedule: [{{final: true, rho: 10.0}}]}}\n"
+        )
+    };
+    // Held: the start at every step (the default, as before).
+    let held = trajectory(&config(&problem(""), "LevenbergMarquardt")).unwrap();
+    assert_eq!(held.problem.initial_trajectory(), held.problem.hold_start());
+    // Straight: x_t = start + t / T (goal - start).
+    let straight =
+        trajectory(&config(&problem(&format!("  initial: {{straight: {GOAL:?}}}\n")), "LevenbergMarquardt")).unwrap();
+    let x = straight.problem.initial_trajectory();
+    for t in 1..=4 {
+        for j in 0..7 {
+            let expected = START[j] + t as f64 / 4.0 * (GOAL[j] - START[j]);
+            assert!((x[(t - 1) * 7 + j] - expected).abs() < 1e-12, "step {t} joint {j}");
+        }
+    }
+    // A file: columns by name, in any order; resampled by arc length from the start.
+    let csv = std::env::temp_dir().join(format!("oxotica-initial-{}.csv", std::process::id()));
+    let names = ["lwr_a7", "lwr_a6", "lwr_a5", "lwr_a4", "lwr_a3", "lwr_a2", "lwr_a1"];
+    let reversed: Vec<String> = GOAL.iter().rev().map(|v| v.to_string()).collect();
+    std::fs::write(&csv, format!("time_s,{}\n1.0,{}\n", names.join(","), reversed.join(","))).unwrap();
+    let from_file =
+        trajectory(&config(&problem(&format!("  initial: {{file: {}}}\n", csv.display())), "LevenbergMarquardt"))
+            .unwrap();
+    assert_eq!(from_file.problem.initial_trajectory(), x, "the same line as straight");
+    std::fs::write(&csv, "time_s,lwr_a1\n0.0,1.0\n").unwrap();
+    let e = error(&config(&problem(&format!("  initial: {{file: {}}}\n", csv.display())), "LevenbergMarquardt"));
+    assert!(e.path == "problem.initial.file" && e.message.contains("no column for joint 'lwr_a2'"), "{e}");
+    std::fs::remove_file(&csv).unwrap();
+    let e = error(&config(&problem("  initial: warm\n"), "LevenbergMarquardt"));
+    assert!(e.path == "problem.initial" && e.message.contains("'warm'"), "{e}");
+    let e = error(&config(&problem("  initial: {straight: [1, 2]}\n"), "LevenbergMarquardt"));
+    assert!(e.path == "problem.initial" && e.message.contains("2 values for 7 joints"), "{e}");
+}
+
+#[test]
+fn plan_then_optimise_starts_on_the_planners_path_and_converges_clear_of_the_posts() {
+    let file = repo("configs/problems/lwr_posts_plan_then_optimise.yaml");
+    let mut composed = oxotica_problems::load(&file).and_then(Composed::time_indexed).unwrap();
+    let initial = composed.problem.initial_trajectory();
+    // The planned path ends at the planning config's goal; its states are collision-free, so
+    // the start of the solve already meets the clearance at every step.
+    let last = &initial[initial.len() - 7..];
+    let goal = [1.2, 0.9, -1.1, 1.8, 0.8, -1.6, 0.0];
+    assert!(last.iter().zip(goal).all(|(a, b)| (a - b).abs() < 1e-9), "{last:?}");
+    composed.problem.evaluate(&initial, false).unwrap();
+    assert!(composed.problem.max_violation() <= 1e-9, "{}", composed.problem.max_violation());
+    let result = composed.solver.solve(&mut composed.problem, &initial);
+    assert_eq!(result.status, Status::Converged, "{result:?}");
+    assert!(result.max_violation <= 1e-6);
+    let worst = composed.problem.worst_between_steps(&result.x, 10).unwrap();
+    assert!(worst <= 5e-3, "a clearance row reaches {worst} between the steps");
+}

@@ -152,7 +152,7 @@ impl Trajectory {
             let p = &composed.problem;
             match x0 {
                 Some(x0) => trajectory_values(x0, "x0", p.steps(), p.joints())?,
-                None => p.hold_start(),
+                None => p.initial_trajectory(),
             }
         };
         py.detach(|| {

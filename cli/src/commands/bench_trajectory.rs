@@ -160,7 +160,7 @@ pub fn trajectory(args: &TrajectoryBenchArgs) -> Result<TrajectoryBenchReport> {
                 bail!("not a time-indexed problem");
             };
             let problem = &mut composed.problem;
-            let start = problem.hold_start();
+            let start = problem.initial_trajectory();
             let mut times = Vec::with_capacity(args.reps);
             let mut last = None;
             for _ in 0..args.reps {
@@ -224,7 +224,7 @@ fn draw_figure(args: &TrajectoryBenchArgs, base: &Config, figure: &std::path::Pa
         let Composed::TimeIndexed(mut composed) = compose(config, &args.config)? else {
             bail!("not a time-indexed problem");
         };
-        let start = composed.problem.hold_start();
+        let start = composed.problem.initial_trajectory();
         let result = composed.solver.solve(&mut composed.problem, &start);
         let problem = &composed.problem;
         let mut kinematics = Kinematics::new(problem.kinematics().robot().clone());

@@ -167,7 +167,7 @@ fn read_goal_sets(args: &SolveArgs) -> Result<(&Path, Vec<GoalSet>)> {
 fn solve_trajectory(args: &SolveArgs, mut composed: ComposedProblem<TimeIndexedProblem>) -> Result<SolveReport> {
     let (goals_file, goal_sets) = read_goal_sets(args)?;
     let problem = &mut composed.problem;
-    let start = problem.hold_start();
+    let start = problem.initial_trajectory();
     let mut solves = Vec::with_capacity(goal_sets.len());
     let mut trajectories = Vec::with_capacity(goal_sets.len());
     for (i, set) in goal_sets.iter().enumerate() {
@@ -350,12 +350,12 @@ pub fn check(args: &CheckArgs) -> Result<String> {
             (text, composed.solver_name)
         }
         Composed::TimeIndexed(mut composed) => {
-            let start = composed.problem.hold_start();
+            let start = composed.problem.initial_trajectory();
             composed.problem.evaluate(&start, false)?;
             let problem = &composed.problem;
             out += &robot_and_scene(problem.kinematics().robot(), problem.scene());
             let mut text = format!(
-                "problem: {}, {} steps of {} s; the start held: cost {:.4e}, violation {:.3e}; rows: {} cost, {} equality, {} inequality\n",
+                "problem: {}, {} steps of {} s; the initial trajectory: cost {:.4e}, violation {:.3e}; rows: {} cost, {} equality, {} inequality\n",
                 problem.kind().name(),
                 problem.steps(),
                 problem.tau(),
