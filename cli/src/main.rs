@@ -11,8 +11,8 @@ mod gamepad;
 
 use clap::{Parser, Subcommand};
 use commands::{
-    bench, bench_collision, bench_ik, bench_trajectory, emit, experiments, jacobians, kinematics, plan, plugins, solve,
-    view,
+    bench, bench_collision, bench_ik, bench_planning, bench_trajectory, emit, experiments, jacobians, kinematics, plan,
+    plugins, solve, view,
 };
 
 #[derive(Parser)]
@@ -76,6 +76,8 @@ enum BenchCommand {
     Collision(bench_collision::CollisionBenchArgs),
     /// Time-indexed solves over T = 25 .. 200, with and without the collision constraints.
     Trajectory(bench_trajectory::TrajectoryBenchArgs),
+    /// A planner on a family of problems: the config's start to random valid goal states.
+    Planning(bench_planning::PlanningBenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -183,6 +185,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 emit(&serde_json::to_string_pretty(&report)?);
             } else {
                 emit(&bench_trajectory::text(&report));
+            }
+        }
+        Command::Bench { which: BenchCommand::Planning(args), json } => {
+            let report = bench_planning::planning(&args)?;
+            if json {
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                emit(&bench_planning::text(&report));
             }
         }
         Command::Bench { which: BenchCommand::TaskMaps(args), json } => {

@@ -510,3 +510,12 @@ fn plan_finds_a_clear_path_writes_it_and_replays_it() {
     assert_eq!(other["status"], "Solved");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn bench_planning_solves_a_family_of_goals_and_rechecks_every_path() {
+    let report = json_of(&oxotica(&["bench", "planning", "--problems", "8", "--seed", "3", "--json"]));
+    assert_eq!(report["problems"], 8);
+    assert_eq!(report["solved"], 8, "{report}");
+    assert_eq!(report["recheck_failures"], 0, "{report}");
+    assert!(report["median_length"].as_f64().unwrap() <= report["median_raw_length"].as_f64().unwrap() + 1e-9);
+}

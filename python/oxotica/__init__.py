@@ -2,7 +2,7 @@
 
 URDF robots with exact forward kinematics and Jacobians (``Robot``), problems composed from
 YAML with task maps that have analytic Jacobians (``Problem``), trajectories over T steps
-(``Trajectory``), Levenberg-Marquardt, an SQP and an augmented Lagrangian (``Problem.solve``,
+(``Trajectory``), sampling-based planning among a scene's objects (``Planner``: RRT-Connect), Levenberg-Marquardt, an SQP and an augmented Lagrangian (``Problem.solve``,
 ``Problem.solve_many`` in parallel with the GIL released),
 the plugin registry (``plugins``), the finite-difference Jacobian suite (``check_jacobians``)
 and the paper's shared-autonomy experiments (``oxotica.experiments``).
@@ -24,6 +24,8 @@ from ._oxotica import (
     InputShaper,
     KinematicsError,
     OxoticaError,
+    Plan,
+    Planner,
     Problem,
     ProblemError,
     Robot,
@@ -122,6 +124,8 @@ __all__ = [
     "check_task_map",
     "register_task_map",
     "OxoticaError",
+    "Plan",
+    "Planner",
     "Problem",
     "ProblemError",
     "Robot",

@@ -129,6 +129,39 @@ class TrajectoryResult:
     @property
     def success(self) -> bool: ...
 
+class Plan:
+    """What ``Planner.plan`` found: a status, the simplified path and its costs."""
+
+    status: str
+    reason: str
+    iterations: int
+    nodes: int
+    checks: int
+    planning_time: float
+    simplification_time: float
+    length: float
+    raw_length: float
+    @property
+    def path(self) -> FloatArray: ...
+    @property
+    def success(self) -> bool: ...
+
+class Planner:
+    """A Sampling problem composed from YAML with its planner (RRTConnect)."""
+
+    @staticmethod
+    def from_yaml(
+        path: str, seed: Optional[int] = None, package_paths: Optional[Sequence[str]] = None
+    ) -> "Planner": ...
+    @property
+    def joints(self) -> List[str]: ...
+    @property
+    def planner_name(self) -> str: ...
+    def plan(self, start: Optional[ArrayLike] = None, goal: Optional[ArrayLike] = None) -> Plan: ...
+    def is_valid(self, state: ArrayLike) -> bool: ...
+    def why_invalid(self, state: ArrayLike) -> Optional[str]: ...
+    def timed(self, path: ArrayLike, dt: float = 0.02) -> Tuple[List[float], FloatArray]: ...
+
 class Trajectory:
     """A time-indexed (trajectory) problem composed from YAML: T states tau seconds apart."""
 

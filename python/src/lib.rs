@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 
 mod arrays;
 mod errors;
+mod planner;
 mod problem;
 mod registry;
 mod robot;
@@ -24,6 +25,8 @@ fn _oxotica(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<problem::SolveResult>()?;
     m.add_class::<trajectory::Trajectory>()?;
     m.add_class::<trajectory::TrajectoryResult>()?;
+    m.add_class::<planner::Planner>()?;
+    m.add_class::<planner::Plan>()?;
     m.add_class::<shaper::InputShaper>()?;
     m.add_function(wrap_pyfunction!(robot::restore_robot, m)?)?;
     m.add_function(wrap_pyfunction!(problem::restore_problem, m)?)?;

@@ -13,8 +13,9 @@ def test_plugins_list_every_kind():
     built_in = [p for p in maps if not p["run_time"]]
     assert len(built_in) == 15 and all(p["doc"] for p in maps)
     assert "frame: lwr_grasp_frame" in next(p for p in maps if p["name"] == "EffPos")["example_params"]
+    assert [p["name"] for p in oxotica.plugins("planner")] == ["RRTConnect"]
     with pytest.raises(ValueError, match="not one of"):
-        oxotica.plugins("planner")
+        oxotica.plugins("integrator")
 
 
 def test_every_registered_map_passes_the_finite_difference_suite():

@@ -201,10 +201,8 @@ impl Planner for RrtConnect {
         let mut search = Search { space, range: self.settings.range, scratch: Vec::new(), step: Vec::new() };
         let mut sample = vec![0.0; n];
         // A motion straight from the start to a goal needs no tree.
-        let direct = (0..from_goals.len()).find(|&g| {
-            motion_valid(search.space, start, from_goals.state(g), &mut search.scratch)
-                && motion_valid(search.space, from_goals.state(g), start, &mut search.scratch)
-        });
+        let direct = (0..from_goals.len())
+            .find(|&g| motion_valid(search.space, start, from_goals.state(g), &mut search.scratch));
         let mut joined = direct.map(|g| (0, g));
         let mut start_is_a = true;
         while joined.is_none() && plan.iterations < self.settings.max_iterations {
