@@ -61,6 +61,9 @@ pub fn planning(args: &PlanningBenchArgs) -> Result<PlanningBenchReport> {
     };
     let mut problem = composed.problem;
     let start = problem.start().to_vec();
+    if let Some(why) = problem.why_invalid(&start) {
+        anyhow::bail!("{}: robot.start is invalid: {why}", args.config.display());
+    }
     let (lower, upper) = {
         let (l, u) = problem.bounds();
         (l.to_vec(), u.to_vec())
