@@ -529,15 +529,7 @@ impl RawProblemConfig {
         let kind = match family {
             Family::Sampling => return self.sampling(file),
             Family::EndPose(kind) => {
-                let trajectory_keys = [
-                    ("steps", self.steps.is_some()),
-                    ("tau", self.tau.is_some()),
-                    ("transition_weight", self.transition_weight.is_some()),
-                    ("acceleration_weight", self.acceleration_weight.is_some()),
-                    ("velocity_limits", self.velocity_limits.is_some()),
-                    ("initial", self.initial.is_some()),
-                ];
-                if let Some((key, _)) = trajectory_keys.iter().find(|(_, given)| *given) {
+                if let Some((key, _)) = self.trajectory_keys().iter().find(|(_, given)| *given) {
                     return refuse(
                         key,
                         "only time-indexed types (TimeIndexed, BoundedTimeIndexed, ConstrainedTimeIndexed) take it",
@@ -599,6 +591,18 @@ impl RawProblemConfig {
         Ok(ProblemConfig { kind, cost, equality, inequality, history })
     }
 
+    /// The time-indexed types' own keys, with whether each is given.
+    fn trajectory_keys(&self) -> [(&'static str, bool); 6] {
+        [
+            ("steps", self.steps.is_some()),
+            ("tau", self.tau.is_some()),
+            ("transition_weight", self.transition_weight.is_some()),
+            ("acceleration_weight", self.acceleration_weight.is_some()),
+            ("velocity_limits", self.velocity_limits.is_some()),
+            ("initial", self.initial.is_some()),
+        ]
+    }
+
     /// A `Sampling` block: goal states, margin and resolution; no tasks, no other type's keys.
     fn sampling(self, file: &Path) -> Result<ProblemConfig, ConfigError> {
         let refuse = |key: &str, why: &str| Err(ConfigError::new(file, format!("problem.{key}"), why));
@@ -608,14 +612,8 @@ impl RawProblemConfig {
             ("inequality", !self.inequality.is_empty()),
             ("history", !self.history.is_empty()),
             ("dt", self.dt.is_some()),
-            ("steps", self.steps.is_some()),
-            ("tau", self.tau.is_some()),
-            ("transition_weight", self.transition_weight.is_some()),
-            ("acceleration_weight", self.acceleration_weight.is_some()),
-            ("velocity_limits", self.velocity_limits.is_some()),
-            ("initial", self.initial.is_some()),
         ];
-        if let Some((key, _)) = others.iter().find(|(_, given)| *given) {
+        if let Some((key, _)) = others.iter().chain(&self.trajectory_keys()).find(|(_, given)| *given) {
             return refuse(
                 key,
                 "a Sampling problem takes goal (or goals), margin, resolution and acceleration_limits only",
@@ -725,6 +723,17 @@ pub struct PluginConfig {
 impl PluginConfig {
     pub fn new(kind: &str) -> Self {
         PluginConfig { kind: kind.into(), params: serde_yaml_ng::Value::Null }
+    }
+
+    /// Sets one parameter (`seed` from a command line), keeping the others; a `params` that is
+    /// not a mapping is replaced by one (building it would have failed anyway).
+    pub fn set_param(&mut self, key: &str, value: impl Into<serde_yaml_ng::Value>) {
+        let mut params = match &self.params {
+            serde_yaml_ng::Value::Mapping(m) => m.clone(),
+            _ => Default::default(),
+        };
+        params.insert(key.into(), value.into());
+        self.params = serde_yaml_ng::Value::Mapping(params);
     }
 
     /// Finds the plugin named by `type` and builds it from `params`.

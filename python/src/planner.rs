@@ -83,12 +83,7 @@ impl Planner {
         let file = std::path::absolute(path).map_err(|e| ConfigError::new_err(format!("{path}: {e}")))?;
         let mut config = Config::from_file(&file).map_err(config_error)?;
         if let Some(seed) = seed {
-            let mut params = match &config.solver.params {
-                serde_yaml_ng::Value::Mapping(m) => m.clone(),
-                _ => Default::default(),
-            };
-            params.insert("seed".into(), seed.into());
-            config.solver.params = serde_yaml_ng::Value::Mapping(params);
+            config.solver.set_param("seed", seed);
         }
         let given = package_paths.unwrap_or_default().into_iter().map(PathBuf::from);
         config.robot.package_paths = given.chain(config.robot.package_paths).collect();

@@ -93,12 +93,7 @@ pub fn planning(args: &PlanningBenchArgs) -> Result<PlanningBenchReport> {
         }
         // Each problem its own planner seed.
         let mut seeded = config.clone();
-        let mut params = match &seeded.solver.params {
-            serde_yaml_ng::Value::Mapping(m) => m.clone(),
-            _ => Default::default(),
-        };
-        params.insert("seed".into(), (k as u64).into());
-        seeded.solver.params = serde_yaml_ng::Value::Mapping(params);
+        seeded.solver.set_param("seed", k as u64);
         let (plugin, mut planner) = seeded
             .solver
             .build::<oxotica::solvers::PlannerPlugin>()

@@ -102,12 +102,7 @@ impl StateSpace for FineResolution<'_> {
 fn compose(args: &PlanArgs) -> Result<ComposedSampling> {
     let mut config = oxotica::problems::Config::from_file(&args.config)?;
     if let Some(seed) = args.seed {
-        let mut params = match &config.solver.params {
-            serde_yaml_ng::Value::Mapping(m) => m.clone(),
-            _ => Default::default(),
-        };
-        params.insert("seed".into(), seed.into());
-        config.solver.params = serde_yaml_ng::Value::Mapping(params);
+        config.solver.set_param("seed", seed);
     }
     let here = std::env::current_dir()?;
     let given = args.package_paths.iter().map(|p| here.join(p));
