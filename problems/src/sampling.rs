@@ -20,7 +20,7 @@
 
 use std::sync::Arc;
 
-use nalgebra::Isometry3;
+use nalgebra::{Isometry3, Point3};
 use oxotica_core::collision::{PlacedBound, PlacedShape, bound_at_least, placed_shape, separation};
 use oxotica_core::{FrameId, FrameRequest, Kinematics, Robot, Scene};
 use oxotica_solvers::StateSpace;
@@ -45,6 +45,8 @@ struct Body {
     link: String,
     frame: FrameId,
     shape: PlacedShape,
+    /// A sphere holding the (inflated) shape: its centre in the link frame and radius.
+    sphere: (Point3<f64>, f64),
 }
 
 /// A colliding scene object, fixed where the scene put it.
@@ -53,6 +55,25 @@ struct Obstacle {
     pose: Isometry3<f64>,
     shape: PlacedShape,
     bound: PlacedBound,
+    /// A sphere holding it, world frame (an infinite radius for a half-space).
+    sphere: (Point3<f64>, f64),
+}
+
+/// A sphere holding `shape` (inflated), in its owner's frame: the cheapest test of a pair,
+/// tried before the bounds and the exact distance.
+fn bounding_sphere(shape: &PlacedShape) -> (Point3<f64>, f64) {
+    if shape.shape.as_halfspace().is_some() {
+        return (Point3::origin(), f64::INFINITY);
+    }
+    let sphere = shape.shape.compute_local_bounding_sphere();
+    let centre = shape.local * Point3::new(sphere.center.x, sphere.center.y, sphere.center.z);
+    (centre, sphere.radius + shape.radius)
+}
+
+/// Whether two spheres are at least `margin` apart (so are the shapes they hold).
+fn spheres_apart(a: &(Point3<f64>, f64), b: &(Point3<f64>, f64), margin: f64) -> bool {
+    let reach = a.1 + b.1 + margin;
+    reach.is_finite() && (a.0 - b.0).norm_squared() >= reach * reach
 }
 
 /// What a state collides with: the pair and their signed distance (negative: overlap).
@@ -79,8 +100,9 @@ pub struct SamplingProblem {
     obstacles: Vec<Obstacle>,
     /// Body pairs checked against each other.
     self_pairs: Vec<(usize, usize)>,
-    /// The bodies' bounds at the last state checked.
+    /// The bodies' bounds and bounding spheres (world) at the last state checked.
     placed: Vec<PlacedBound>,
+    spheres: Vec<(Point3<f64>, f64)>,
     checks: usize,
 }
 
@@ -145,7 +167,12 @@ impl SamplingProblem {
             }
             let frame =
                 kinematics.add_frame(FrameRequest::link(link.name())).map_err(|e| refuse("robot", e.to_string()))?;
-            bodies.extend(shapes.into_iter().map(|shape| Body { link: link.name().to_string(), frame, shape }));
+            bodies.extend(shapes.into_iter().map(|shape| Body {
+                link: link.name().to_string(),
+                frame,
+                sphere: bounding_sphere(&shape),
+                shape,
+            }));
         }
         let link_index = |b: &Body| model.link_index(&b.link).expect("a body's link is the model's");
         let mut self_pairs = Vec::new();
@@ -161,15 +188,18 @@ impl SamplingProblem {
             .filter(|(_, o)| o.collides())
             .filter_map(|(_, o)| {
                 let shape = o.shape()?.clone();
+                let (centre, radius) = bounding_sphere(&shape);
                 Some(Obstacle {
                     name: o.name().to_string(),
                     pose: *o.pose(),
                     bound: shape.bound.placed(o.pose()),
+                    sphere: (o.pose() * centre, radius),
                     shape,
                 })
             })
             .collect();
         let placed = vec![PlacedBound::default(); bodies.len()];
+        let spheres = vec![(Point3::origin(), 0.0); bodies.len()];
         let problem = SamplingProblem {
             kinematics,
             scene,
@@ -185,6 +215,7 @@ impl SamplingProblem {
             obstacles,
             self_pairs,
             placed,
+            spheres,
             checks: 0,
         };
         if let Some(why) = problem.out_of_limits(&problem.start.clone()) {
@@ -243,14 +274,20 @@ impl SamplingProblem {
             return Some(Contact { a: "the kinematics".into(), b: "the state".into(), distance: f64::NAN });
         }
         for (i, body) in self.bodies.iter().enumerate() {
-            self.placed[i] = body.shape.bound.placed(self.kinematics.pose(body.frame));
+            let pose = self.kinematics.pose(body.frame);
+            self.placed[i] = body.shape.bound.placed(pose);
+            self.spheres[i] = (pose * body.sphere.0, body.sphere.1);
         }
         let margin = self.margin;
         let close = |d: Option<f64>| d.is_none_or(|d| d < margin);
+        // Each pair: spheres, then the bounds, then the exact distance; the first two only
+        // ever clear a pair that is clear.
         for (i, body) in self.bodies.iter().enumerate() {
             let pose = self.kinematics.pose(body.frame);
             for obstacle in &self.obstacles {
-                if bound_at_least(&self.placed[i], &obstacle.bound, margin) {
+                if spheres_apart(&self.spheres[i], &obstacle.sphere, margin)
+                    || bound_at_least(&self.placed[i], &obstacle.bound, margin)
+                {
                     continue;
                 }
                 let d = separation(&body.shape, pose, &obstacle.shape, &obstacle.pose).map(|s| s.distance);
@@ -261,7 +298,9 @@ impl SamplingProblem {
             }
         }
         for &(a, b) in &self.self_pairs {
-            if bound_at_least(&self.placed[a], &self.placed[b], 0.0) {
+            if spheres_apart(&self.spheres[a], &self.spheres[b], 0.0)
+                || bound_at_least(&self.placed[a], &self.placed[b], 0.0)
+            {
                 continue;
             }
             let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
