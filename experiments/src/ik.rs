@@ -14,7 +14,7 @@ use oxotica_core::{FrameRequest, Kinematics};
 use oxotica_problems::config::{Config, TaskConfig};
 use oxotica_solvers::{Problem, SolveResult, Status};
 
-use crate::stats::median;
+use crate::stats::{median, quantile};
 use oxotica_problems::TaskProblem;
 
 /// What one benchmark run compares.
@@ -71,11 +71,6 @@ pub struct IkRun {
     pub qp_iterations_per_iteration: f64,
     /// Share of solves that also satisfy every inequality row (for the K-row runs).
     pub feasible_rate: f64,
-}
-
-fn quantile(values: &mut [f64], q: f64) -> f64 {
-    values.sort_by(f64::total_cmp);
-    values[((values.len() - 1) as f64 * q).round() as usize]
 }
 
 /// Random targets: the grasp frame's pose at uniformly random states within the limits.

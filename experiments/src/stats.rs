@@ -17,6 +17,15 @@ pub fn median(values: &mut [f64]) -> f64 {
     if values.len() % 2 == 1 { values[mid] } else { 0.5 * (values[mid - 1] + values[mid]) }
 }
 
+/// The `q`-quantile (0 to 1, the nearest rank; NaN for no values); sorts `values`.
+pub fn quantile(values: &mut [f64], q: f64) -> f64 {
+    values.sort_by(f64::total_cmp);
+    match values.len() {
+        0 => f64::NAN,
+        n => values[((n - 1) as f64 * q.clamp(0.0, 1.0)).round() as usize],
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -27,5 +36,11 @@ mod tests {
         assert_eq!(median(&mut [4.0, 1.0, 2.0, 3.0]), 2.5);
         assert!(median(&mut []).is_nan());
         assert_eq!(mean_sd(&[1.0, 3.0]), (2.0, 1.0));
+        let mut values: Vec<f64> = (0..=100).rev().map(f64::from).collect();
+        assert_eq!(
+            (quantile(&mut values, 0.95), quantile(&mut values, 1.0), quantile(&mut values, 0.0)),
+            (95.0, 100.0, 0.0)
+        );
+        assert!(quantile(&mut [], 0.5).is_nan());
     }
 }

@@ -29,6 +29,7 @@ use axum::http::{HeaderMap, StatusCode, header};
 use axum::response::{Html, IntoResponse, Response};
 use axum::routing::get;
 use oxotica_experiments::run_file::{CycleView, RunFile, RunView};
+use oxotica_experiments::stats::quantile;
 use serde::{Deserialize, Serialize};
 use tokio::sync::broadcast;
 
@@ -374,11 +375,7 @@ fn run_session(
         }
         control.point = None;
     }
-    let stats = |mut v: Vec<f64>| {
-        v.sort_by(f64::total_cmp);
-        let at = |q: f64| v.get(((v.len() as f64 - 1.0) * q).round() as usize).copied().unwrap_or(f64::NAN);
-        (at(0.5), at(0.99), at(1.0))
-    };
+    let stats = |mut v: Vec<f64>| (quantile(&mut v, 0.5), quantile(&mut v, 0.99), quantile(&mut v, 1.0));
     let cycles = cycle_us.len();
     let (median_lateness_us, p99_lateness_us, max_lateness_us) = stats(lateness);
     Ok(SessionSummary {

@@ -13,7 +13,7 @@ use serde::Serialize;
 use oxotica::problems::Composed;
 use oxotica::solvers::StateSpace;
 use oxotica::solvers::planning::{PlanStatus, motion_valid};
-use oxotica_experiments::stats::median;
+use oxotica_experiments::stats::{median, quantile};
 
 #[derive(Debug, clap::Args)]
 pub struct PlanningBenchArgs {
@@ -47,11 +47,6 @@ pub struct PlanningBenchReport {
     pub median_length: f64,
     pub median_raw_length: f64,
     pub median_checks: f64,
-}
-
-fn quantile(values: &mut [f64], q: f64) -> f64 {
-    values.sort_by(f64::total_cmp);
-    values.get(((values.len() as f64 - 1.0) * q).round() as usize).copied().unwrap_or(f64::NAN)
 }
 
 pub fn planning(args: &PlanningBenchArgs) -> Result<PlanningBenchReport> {

@@ -128,12 +128,11 @@ impl Search<'_> {
     fn extend(&mut self, tree: &mut Tree, target: &[f64]) -> Extended {
         let near = tree.nearest(target);
         steer(tree.state(near), target, self.range, &mut self.step);
-        let from = tree.state(near).to_vec();
-        if !motion_valid(self.space, &from, &self.step, &mut self.scratch) {
+        if !motion_valid(self.space, tree.state(near), &self.step, &mut self.scratch) {
             return Extended::Trapped;
         }
         let reached = distance(&self.step, target) == 0.0;
-        let new = tree.add(&self.step.clone(), near);
+        let new = tree.add(&self.step, near);
         if reached { Extended::Reached(new) } else { Extended::Advanced(new) }
     }
 
@@ -219,11 +218,10 @@ impl Planner for RrtConnect {
                 Extended::Trapped => None,
                 Extended::Advanced(i) | Extended::Reached(i) => Some(i),
             };
-            if let Some(new) = new {
-                let target = a.state(new).to_vec();
-                if let Some(met) = search.connect(b, &target) {
-                    joined = Some(if start_is_a { (new, met) } else { (met, new) });
-                }
+            if let Some(new) = new
+                && let Some(met) = search.connect(b, a.state(new))
+            {
+                joined = Some(if start_is_a { (new, met) } else { (met, new) });
             }
             start_is_a = !start_is_a;
         }
