@@ -11,7 +11,7 @@ mod gamepad;
 
 use clap::{Parser, Subcommand};
 use commands::{
-    bench, bench_collision, bench_ik, bench_planning, bench_trajectory, emit, experiments, jacobians, kinematics, plan,
+    bench, bench_collision, bench_ik, bench_motionbenchmaker, bench_planning, bench_trajectory, emit, experiments, jacobians, kinematics, plan,
     plugins, solve, view,
 };
 
@@ -78,6 +78,8 @@ enum BenchCommand {
     Trajectory(bench_trajectory::TrajectoryBenchArgs),
     /// A planner on a family of problems: the config's start to random valid goal states.
     Planning(bench_planning::PlanningBenchArgs),
+    /// MotionBenchMaker's problems (VAMP's archives of MoveIt scenes and requests), per family.
+    Motionbenchmaker(bench_motionbenchmaker::MotionBenchMakerArgs),
 }
 
 fn main() -> ExitCode {
@@ -185,6 +187,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 emit(&serde_json::to_string_pretty(&report)?);
             } else {
                 emit(&bench_trajectory::text(&report));
+            }
+        }
+        Command::Bench { which: BenchCommand::Motionbenchmaker(args), json } => {
+            let report = bench_motionbenchmaker::motionbenchmaker(&args)?;
+            if json {
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                emit(&bench_motionbenchmaker::text(&report));
             }
         }
         Command::Bench { which: BenchCommand::Planning(args), json } => {

@@ -10,6 +10,7 @@
 pub mod files;
 pub mod grasp;
 pub mod ik;
+pub mod motionbenchmaker;
 #[cfg(feature = "plots")]
 pub mod plots;
 pub mod run_file;

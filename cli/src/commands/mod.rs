@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod bench_collision;
 pub mod bench_ik;
+pub mod bench_motionbenchmaker;
 pub mod bench_planning;
 pub mod bench_trajectory;
 pub mod experiments;

@@ -1,0 +1,387 @@
+//! `oxotica bench motionbenchmaker`: MotionBenchMaker's problems (a scene and a joint-space
+//! request each, in MoveIt's YAML, read by `oxotica_experiments::motionbenchmaker`) planned by
+//! the config's planner for the config's robot, per scene family: how many are valid (start and
+//! goal clear by our exact collision shapes), solved, and solved paths that also pass the
+//! re-check at a tenth of the resolution; median and p95 planning + simplification time; path
+//! lengths. `--export DIR` writes every problem as an oxotica config (and `index.json`), for
+//! `oxotica plan` and for peers run on the same problems (`python/bench/ompl_planning.py`).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use serde::Serialize;
+
+use oxotica::problems::config::{Config, ProblemKind};
+use oxotica::problems::{Composed, SamplingProblem};
+use oxotica::solvers::StateSpace;
+use oxotica::solvers::planning::{Plan, PlanStatus, path_length};
+use oxotica_experiments::motionbenchmaker::{self, Problem};
+use oxotica_experiments::stats::{median, quantile};
+
+/// How far outside a joint limit a start or goal may be and still count, clamped onto it (the
+/// archives round to 1e-5 rad; MoveIt itself takes 0.05 rad, `start_state_max_bounds_error`).
+const LIMIT_TOLERANCE: f64 = 1e-4;
+
+#[derive(Debug, clap::Args)]
+pub struct MotionBenchMakerArgs {
+    /// The robot's Sampling config: the URDF and SRDF, the planning group as `robot.joints`,
+    /// the margin, the resolution and the planner (its scene, start and goal are replaced).
+    #[arg(default_value = "benchmarks/motionbenchmaker/ur5/plan.yaml")]
+    pub config: PathBuf,
+    /// The problems: VAMP's `problems.tar.bz2`, or the folder it unpacks to (default: the
+    /// `problems.tar.bz2` beside the config).
+    #[arg(long)]
+    pub problems: Option<PathBuf>,
+    /// Only these scene families (folder names, e.g. `box_ur5,cage_ur5`).
+    #[arg(long, value_delimiter = ',')]
+    pub families: Vec<String>,
+    /// At most this many problems of each family (the first by index).
+    #[arg(long, value_parser = crate::commands::count::<1, 100_000>)]
+    pub per_family: Option<usize>,
+    /// Write each problem as a config `DIR/<family>/<index>.yaml`, and `DIR/index.json`.
+    #[arg(long)]
+    pub export: Option<PathBuf>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// The figures of a set of problems.
+#[derive(Debug, Default, Serialize)]
+pub struct Summary {
+    pub problems: usize,
+    /// Start and goal valid.
+    pub valid: usize,
+    pub solved: usize,
+    /// Solved paths that failed the re-check at a tenth of the resolution.
+    pub recheck_failures: usize,
+    pub median_ms: f64,
+    pub p95_ms: f64,
+    pub max_ms: f64,
+    pub median_planning_ms: f64,
+    pub median_simplification_ms: f64,
+    pub median_length: f64,
+    pub median_raw_length: f64,
+    pub median_checks: f64,
+}
+
+/// Collects plans into a [`Summary`].
+#[derive(Debug, Default)]
+pub struct Tally {
+    pub problems: usize,
+    pub valid: usize,
+    pub recheck_failures: usize,
+    total: Vec<f64>,
+    planning: Vec<f64>,
+    simplification: Vec<f64>,
+    lengths: Vec<f64>,
+    raw_lengths: Vec<f64>,
+    checks: Vec<f64>,
+}
+
+impl Tally {
+    /// A solved plan, and whether it passed the re-check.
+    pub fn solved(&mut self, plan: &Plan, rechecked: bool) {
+        if !rechecked {
+            self.recheck_failures += 1;
+        }
+        let (p, s) = (plan.planning_time.as_secs_f64() * 1e3, plan.simplification_time.as_secs_f64() * 1e3);
+        self.total.push(p + s);
+        self.planning.push(p);
+        self.simplification.push(s);
+        self.lengths.push(plan.length());
+        self.raw_lengths.push(path_length(&plan.raw_path));
+        self.checks.push(plan.checks as f64);
+    }
+
+    pub fn summary(&self) -> Summary {
+        let (mut total, mut planning, mut simplification) = (self.total.clone(), self.planning.clone(), self.simplification.clone());
+        Summary {
+            problems: self.problems,
+            valid: self.valid,
+            solved: self.total.len(),
+            recheck_failures: self.recheck_failures,
+            median_ms: median(&mut total),
+            p95_ms: quantile(&mut total, 0.95),
+            max_ms: quantile(&mut total, 1.0),
+            median_planning_ms: median(&mut planning),
+            median_simplification_ms: median(&mut simplification),
+            median_length: median(&mut self.lengths.clone()),
+            median_raw_length: median(&mut self.raw_lengths.clone()),
+            median_checks: median(&mut self.checks.clone()),
+        }
+    }
+}
+
+#[derive(Debug, Serialize)]
+pub struct FamilyReport {
+    pub family: String,
+    #[serde(flatten)]
+    pub summary: Summary,
+}
+
+/// A problem left out or failed, and why.
+#[derive(Debug, Serialize)]
+pub struct Unsolved {
+    pub family: String,
+    pub index: u32,
+    /// Not a problem to plan: its start or goal is in collision or outside the limits.
+    pub invalid: bool,
+    pub why: String,
+}
+
+#[derive(Debug, Serialize)]
+pub struct MotionBenchMakerReport {
+    pub config: String,
+    pub problems_file: String,
+    pub planner: String,
+    pub families: Vec<FamilyReport>,
+    pub all: Summary,
+    /// Invalid problems (start or goal in collision or outside the limits) and failed plans.
+    pub unsolved: Vec<Unsolved>,
+}
+
+/// The problem's config: the base config with the problem's scene, start, goal and the
+/// non-group joints held where its start state has them.
+fn problem_config(base: &Config, problem: &Problem, space: &SamplingProblem) -> Result<Config, String> {
+    let robot = space.kinematics().robot();
+    let group: Vec<String> = robot.controlled_joint_names().iter().map(|s| s.to_string()).collect();
+    let (lower, upper) = space.bounds();
+    let state = |values: &BTreeMap<String, f64>, what: &str| -> Result<Vec<f64>, String> {
+        group
+            .iter()
+            .enumerate()
+            .map(|(j, name)| {
+                let v = *values.get(name).ok_or_else(|| format!("the {what} does not give joint '{name}'"))?;
+                // Within the tolerance a value is moved onto its limit; beyond it the
+                // problem's composition refuses it, naming the joint.
+                let inside = v >= lower[j] - LIMIT_TOLERANCE && v <= upper[j] + LIMIT_TOLERANCE;
+                Ok(if inside { v.clamp(lower[j], upper[j]) } else { v })
+            })
+            .collect()
+    };
+    let mut config = base.clone();
+    config.robot.start = Some(state(&problem.start, "start state")?);
+    let goal = state(&problem.goal, "goal")?;
+    let model = robot.model();
+    config.robot.held = problem
+        .start
+        .iter()
+        .filter(|(name, _)| !group.contains(name))
+        .filter(|(name, _)| {
+            model.joint_index(name).is_some_and(|j| model.joints()[j].kind().is_movable() && model.joints()[j].mimic().is_none())
+        })
+        .map(|(name, v)| (name.clone(), *v))
+        .collect();
+    config.scene = problem.objects.clone();
+    let ProblemKind::Sampling(sampling) = &mut config.problem.kind else {
+        return Err("problem.type must be Sampling".into());
+    };
+    sampling.goals = vec![goal];
+    Ok(config)
+}
+
+/// A config as YAML, for `--export`: absolute file names, so it plans from anywhere.
+fn export_text(config: &Config, base_file: &Path) -> Result<String> {
+    let dir = base_file.parent().unwrap_or(Path::new("."));
+    let absolute = |name: &str| -> String {
+        if name.starts_with("package://") {
+            return name.to_string();
+        }
+        let path = dir.join(name);
+        std::fs::canonicalize(&path).unwrap_or(path).display().to_string()
+    };
+    let r = &config.robot;
+    let ProblemKind::Sampling(sampling) = &config.problem.kind else { anyhow::bail!("not a Sampling config") };
+    let scene: Vec<serde_json::Value> = config
+        .scene
+        .iter()
+        .map(|o| {
+            let shape = match &o.shape {
+                Some(oxotica::problems::config::ShapeConfig::Box { size }) => serde_json::json!({"box": {"size": size}}),
+                Some(oxotica::problems::config::ShapeConfig::Sphere { radius }) => {
+                    serde_json::json!({"sphere": {"radius": radius}})
+                }
+                Some(oxotica::problems::config::ShapeConfig::Cylinder { radius, length }) => {
+                    serde_json::json!({"cylinder": {"radius": radius, "length": length}})
+                }
+                _ => serde_json::Value::Null,
+            };
+            serde_json::json!({"name": o.name, "shape": shape,
+                "pose": {"position": o.pose.position, "quaternion": o.pose.quaternion}})
+        })
+        .collect();
+    let mut robot = serde_json::json!({"urdf": absolute(&r.urdf), "joints": r.joints, "start": r.start});
+    if let Some(srdf) = &r.srdf {
+        robot["srdf"] = absolute(srdf).into();
+    }
+    if !r.held.is_empty() {
+        robot["held"] = serde_json::to_value(&r.held)?;
+    }
+    let document = serde_json::json!({
+        "robot": robot,
+        "scene": scene,
+        "problem": {"type": "Sampling", "goal": sampling.goals[0], "margin": sampling.margin,
+                    "resolution": sampling.resolution},
+        "solver": {"type": config.solver.kind, "params": config.solver.params},
+    });
+    Ok(serde_yaml_ng::to_string(&document)?)
+}
+
+pub fn motionbenchmaker(args: &MotionBenchMakerArgs) -> Result<MotionBenchMakerReport> {
+    let base = Config::from_file(&args.config)?;
+    let Composed::Sampling(composed) = oxotica::problems::compose(base.clone(), &args.config)? else {
+        anyhow::bail!("{}: problem.type must be Sampling", args.config.display());
+    };
+    let planner_name = composed.planner_name.clone();
+    let space = composed.problem;
+    let root = {
+        let model = space.kinematics().robot().model();
+        model.links()[model.root_link()].name().to_string()
+    };
+    let problems_file = match &args.problems {
+        Some(p) => p.clone(),
+        None => args.config.parent().unwrap_or(Path::new(".")).join("problems.tar.bz2"),
+    };
+    let mut problems = motionbenchmaker::read(&problems_file, &root)?;
+    if !args.families.is_empty() {
+        if let Some(unknown) = args.families.iter().find(|f| !problems.iter().any(|p| &p.family == *f)) {
+            let known: std::collections::BTreeSet<&str> = problems.iter().map(|p| p.family.as_str()).collect();
+            anyhow::bail!("--families: no family '{unknown}' in {}; it has {known:?}", problems_file.display());
+        }
+        problems.retain(|p| args.families.contains(&p.family));
+    }
+    if let Some(n) = args.per_family {
+        let mut seen: BTreeMap<String, usize> = BTreeMap::new();
+        problems.retain(|p| {
+            let count = seen.entry(p.family.clone()).or_default();
+            *count += 1;
+            *count <= n
+        });
+    }
+    let bar = if args.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(problems.len() as u64) };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg:>24} [{bar:40}] {pos}/{len} problems ({eta})")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    let mut families: BTreeMap<String, Tally> = BTreeMap::new();
+    let mut all = Tally::default();
+    let mut unsolved = Vec::new();
+    let mut index = Vec::new();
+    for (k, problem) in problems.iter().enumerate() {
+        bar.set_message(problem.family.clone());
+        bar.inc(1);
+        let tally = families.entry(problem.family.clone()).or_default();
+        tally.problems += 1;
+        all.problems += 1;
+        let mut refuse = |invalid: bool, why: String| {
+            unsolved.push(Unsolved { family: problem.family.clone(), index: problem.index, invalid, why })
+        };
+        let mut config = match problem_config(&base, problem, &space) {
+            Ok(config) => config,
+            Err(why) => {
+                refuse(true, why);
+                continue;
+            }
+        };
+        // Each problem its own planner seed.
+        config.solver.set_param("seed", k as u64);
+        if let Some(dir) = &args.export {
+            let file = dir.join(&problem.family).join(format!("{:04}.yaml", problem.index));
+            super::create_dir(file.parent().expect("a family folder"))?;
+            super::write_file(&file, export_text(&config, &args.config)?)?;
+            index.push(serde_json::json!({"family": problem.family, "index": problem.index, "config": file}));
+        }
+        let composed = match oxotica::problems::compose(config, &args.config).and_then(Composed::sampling) {
+            Ok(c) => c,
+            Err(e) => {
+                refuse(true, e.to_string());
+                continue;
+            }
+        };
+        let (mut space, mut planner) = (composed.problem, composed.planner);
+        let start = space.start().to_vec();
+        let goal = space.goals()[0].clone();
+        if let Some(why) = space.why_invalid(&start) {
+            refuse(true, format!("start: {why}"));
+            continue;
+        }
+        if let Some(why) = space.why_invalid(&goal) {
+            refuse(true, format!("goal: {why}"));
+            continue;
+        }
+        tally.valid += 1;
+        all.valid += 1;
+        let plan = planner.plan(&mut space, &start, std::slice::from_ref(&goal));
+        if plan.status != PlanStatus::Solved {
+            refuse(false, format!("{:?} after {} iterations", plan.status, plan.iterations));
+            continue;
+        }
+        let rechecked = super::plan::recheck(&mut space, &plan.path);
+        if !rechecked {
+            refuse(false, "the path failed the re-check at a tenth of the resolution".into());
+        }
+        tally.solved(&plan, rechecked);
+        all.solved(&plan, rechecked);
+    }
+    bar.finish_and_clear();
+    if let Some(dir) = &args.export {
+        super::write_file(&dir.join("index.json"), serde_json::to_string_pretty(&index)?)
+            .context("the export's index")?;
+    }
+    Ok(MotionBenchMakerReport {
+        config: args.config.display().to_string(),
+        problems_file: problems_file.display().to_string(),
+        planner: planner_name,
+        families: families.into_iter().map(|(family, t)| FamilyReport { family, summary: t.summary() }).collect(),
+        all: all.summary(),
+        unsolved,
+    })
+}
+
+pub fn text(r: &MotionBenchMakerReport) -> String {
+    let mut out = format!(
+        "{} on {} with {}\n{:<24} {:>5} {:>5} {:>7} {:>8} {:>9} {:>9} {:>9} {:>9} {:>7}\n",
+        r.problems_file,
+        r.config,
+        r.planner,
+        "family",
+        "all",
+        "valid",
+        "solved",
+        "recheck",
+        "median ms",
+        "p95 ms",
+        "plan ms",
+        "simpl ms",
+        "length"
+    );
+    let row = |name: &str, s: &Summary| {
+        format!(
+            "{:<24} {:>5} {:>5} {:>6.1}% {:>8} {:>9.3} {:>9.3} {:>9.3} {:>9.3} {:>7.3}\n",
+            name,
+            s.problems,
+            s.valid,
+            100.0 * s.solved as f64 / s.valid.max(1) as f64,
+            s.recheck_failures,
+            s.median_ms,
+            s.p95_ms,
+            s.median_planning_ms,
+            s.median_simplification_ms,
+            s.median_length
+        )
+    };
+    for f in &r.families {
+        out += &row(&f.family, &f.summary);
+    }
+    out += &row("all", &r.all);
+    let failed = r.unsolved.iter().filter(|u| !u.invalid).count();
+    out += &format!(
+        "{} invalid problems left out, {} valid problems unsolved or failing the re-check (--json lists them)",
+        r.unsolved.len() - failed,
+        failed
+    );
+    out
+}
