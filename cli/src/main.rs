@@ -11,8 +11,8 @@ mod gamepad;
 
 use clap::{Parser, Subcommand};
 use commands::{
-    bench, bench_collision, bench_ik, bench_motionbenchmaker, bench_planning, bench_trajectory, emit, experiments, jacobians, kinematics, plan,
-    plugins, solve, view,
+    bench, bench_collision, bench_ik, bench_motionbenchmaker, bench_planning, bench_trajectory, emit, experiments,
+    jacobians, kinematics, plan, plugins, solve, view,
 };
 
 #[derive(Parser)]

@@ -330,9 +330,10 @@ pub struct HullSupport {
     /// Neighbours of vertex `i`: `neighbours[starts[i]..starts[i + 1]]`.
     starts: Vec<u32>,
     neighbours: Vec<u32>,
-    /// The farthest vertex along each of 26 directions (cube faces, edges and corners): a
-    /// climb starts from the best of these and the last answer.
-    landmarks: Vec<u32>,
+    /// The farthest vertex along each of the 26 directions of a cube's faces, edges and
+    /// corners (index `9 (x + 1) + 3 (y + 1) + (z + 1)`; the centre unused): a climb starts
+    /// from the better of the landmark nearest the direction and the last answer.
+    landmarks: [u32; 27],
     /// Where the last climb ended.
     last: AtomicU32,
 }
@@ -353,33 +354,39 @@ impl HullSupport {
             neighbours.extend_from_slice(list);
             starts.push(neighbours.len() as u32);
         }
-        let mut landmarks = Vec::new();
-        for x in -1..=1 {
-            for y in -1..=1 {
-                for z in -1..=1 {
-                    if (x, y, z) == (0, 0, 0) {
-                        continue;
-                    }
+        let mut landmarks = [0u32; 27];
+        for x in -1..=1i32 {
+            for y in -1..=1i32 {
+                for z in -1..=1i32 {
                     let dir = Vector::new(f64::from(x), f64::from(y), f64::from(z));
                     let farthest =
                         (0..vertices.len()).max_by(|&a, &b| vertices[a].dot(dir).total_cmp(&vertices[b].dot(dir)));
-                    landmarks.push(farthest.unwrap_or(0) as u32);
+                    landmarks[(9 * (x + 1) + 3 * (y + 1) + (z + 1)) as usize] = farthest.unwrap_or(0) as u32;
                 }
             }
         }
-        landmarks.sort_unstable();
-        landmarks.dedup();
         HullSupport { vertices: vertices.to_vec(), starts, neighbours, landmarks, last: AtomicU32::new(0) }
     }
 }
 
 impl SupportMap for HullSupport {
     fn local_support_point(&self, dir: Vector) -> Vector {
-        let last = self.last.load(Ordering::Relaxed);
-        let (mut at, mut best) = std::iter::once(last)
-            .chain(self.landmarks.iter().copied())
-            .map(|v| (v as usize, self.vertices[v as usize].dot(dir)))
-            .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+        // The cube direction nearest `dir`: a component counts when it is at least
+        // tan(22.5 deg) of the largest.
+        let largest = dir.x.abs().max(dir.y.abs()).max(dir.z.abs());
+        let step = |c: f64| {
+            if c.abs() < 0.4142 * largest {
+                1
+            } else if c > 0.0 {
+                2
+            } else {
+                0
+            }
+        };
+        let landmark = self.landmarks[9 * step(dir.x) + 3 * step(dir.y) + step(dir.z)] as usize;
+        let last = self.last.load(Ordering::Relaxed) as usize;
+        let (from_last, from_landmark) = (self.vertices[last].dot(dir), self.vertices[landmark].dot(dir));
+        let (mut at, mut best) = if from_last >= from_landmark { (last, from_last) } else { (landmark, from_landmark) };
         loop {
             let (from, to) = (self.starts[at] as usize, self.starts[at + 1] as usize);
             let step = self.neighbours[from..to]

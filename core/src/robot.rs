@@ -834,6 +834,24 @@ impl Robot {
     pub fn drives(&self) -> &[JointDrive] {
         &self.drives
     }
+    /// Whether the state moves links `a` and `b` (model indices) relative to each other: some
+    /// joint between them in the tree follows the state (a controlled joint or a mimic of
+    /// one). Links with none between them keep one relative pose whatever the state.
+    pub fn moves_relative(&self, a: usize, b: usize) -> bool {
+        let driven_above = |mut link: usize| {
+            let mut joints = Vec::new();
+            while let Some(j) = self.model.links[link].parent_joint {
+                if self.drives[j].column.is_some() {
+                    joints.push(j);
+                }
+                link = self.model.joints[j].parent_link;
+            }
+            joints.sort_unstable();
+            joints
+        };
+        driven_above(a) != driven_above(b)
+    }
+
     /// Lower and upper position limits of the state vector's entries.
     pub fn position_limits(&self) -> (Vec<f64>, Vec<f64>) {
         self.controlled.iter().map(|&j| self.model.joints[j].position_limits()).unzip()

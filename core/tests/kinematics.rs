@@ -303,3 +303,17 @@ fn same_request_twice_gives_the_same_frame() {
     assert_ne!(a, c);
     assert_eq!(kin.frame_count(), 2);
 }
+
+#[test]
+fn links_move_relative_to_each_other_only_across_a_joint_the_state_drives() {
+    // planar_j2 held: link 1 and link 2 keep one relative pose, link 3 moves against both.
+    let robot = Robot::from_urdf_file(robot_path("planar_3link.urdf"))
+        .unwrap()
+        .with_controlled_joints(&["planar_j1", "planar_j3"])
+        .unwrap();
+    let link = |name: &str| robot.model().link_index(name).unwrap();
+    assert!(!robot.moves_relative(link("planar_link_1"), link("planar_link_2")));
+    assert!(robot.moves_relative(link("planar_link_2"), link("planar_link_3")));
+    assert!(robot.moves_relative(link("planar_base"), link("planar_link_1")));
+    assert!(!robot.moves_relative(link("planar_link_3"), link("planar_tip")));
+}

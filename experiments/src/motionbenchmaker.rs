@@ -174,7 +174,8 @@ fn scene_objects(scene: &Scene, file: &str, root: &str) -> Result<Vec<ObjectConf
             return Err(error(file, format!("{at}: meshes and planes are not supported, only primitives")));
         }
         if object.primitives.len() != object.primitive_poses.len() {
-            let why = format!("{} primitives but {} primitive_poses", object.primitives.len(), object.primitive_poses.len());
+            let why =
+                format!("{} primitives but {} primitive_poses", object.primitives.len(), object.primitive_poses.len());
             return Err(error(file, format!("{at}: {why}")));
         }
         let base = match &object.pose {
@@ -206,7 +207,9 @@ fn primitive_shape(p: &Primitive) -> Result<ShapeConfig, String> {
     if let Some(bad) = d.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
         return Err(format!("dimensions must be positive and finite, got {bad}"));
     }
-    let want = |n: usize| if d.len() == n { Ok(()) } else { Err(format!("a {} takes {n} dimensions, got {}", p.kind, d.len())) };
+    let want = |n: usize| {
+        if d.len() == n { Ok(()) } else { Err(format!("a {} takes {n} dimensions, got {}", p.kind, d.len())) }
+    };
     match p.kind.as_str() {
         "box" => want(3).map(|_| ShapeConfig::Box { size: [d[0], d[1], d[2]] }),
         "sphere" => want(1).map(|_| ShapeConfig::Sphere { radius: d[0] }),
@@ -263,7 +266,8 @@ fn problem_files(path: &Path) -> Result<BTreeMap<(String, String), (String, Stri
             }
             for file in read_dir(&family)? {
                 if file.extension().is_some_and(|e| e == "yaml") {
-                    let text = oxotica_core::files::read_text(&file).map_err(|e| error(file.display().to_string(), e.to_string()))?;
+                    let text = oxotica_core::files::read_text(&file)
+                        .map_err(|e| error(file.display().to_string(), e.to_string()))?;
                     keep(&file, text);
                 }
             }
@@ -293,7 +297,8 @@ fn problem_files(path: &Path) -> Result<BTreeMap<(String, String), (String, Stri
 }
 
 fn read_dir(dir: &Path) -> Result<Vec<PathBuf>, Error> {
-    let entries = fs::read_dir(dir).map_err(|e| error(dir.display().to_string(), format!("cannot read the folder: {e}")))?;
+    let entries =
+        fs::read_dir(dir).map_err(|e| error(dir.display().to_string(), format!("cannot read the folder: {e}")))?;
     let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
     paths.sort();
     Ok(paths)
@@ -331,9 +336,10 @@ pub fn read(path: &Path, root: &str) -> Result<Vec<Problem>, Error> {
         let Some((request_file, request_text)) = requests.remove(&(family.clone(), *index)) else {
             return Err(error(scene_file.as_str(), format!("no request{index:04}.yaml beside it")));
         };
-        let scene: Scene = parse_yaml(scene_text, Path::new(scene_file.as_str())).map_err(|e| error(scene_file.as_str(), e.to_string()))?;
-        let request: Request =
-            parse_yaml(request_text, Path::new(request_file.as_str())).map_err(|e| error(request_file.as_str(), e.to_string()))?;
+        let scene: Scene = parse_yaml(scene_text, Path::new(scene_file.as_str()))
+            .map_err(|e| error(scene_file.as_str(), e.to_string()))?;
+        let request: Request = parse_yaml(request_text, Path::new(request_file.as_str()))
+            .map_err(|e| error(request_file.as_str(), e.to_string()))?;
         let (start, goal) = request_states(&request, request_file)?;
         problems.push(Problem {
             family: family.clone(),
@@ -393,9 +399,13 @@ world:
         assert!(scene(&cone).unwrap_err().to_string().contains("primitive type 'cone'"));
         let flat = SCENE.replace("[0.2, 0.4, 0.6]", "[0.2, 0.0, 0.6]");
         assert!(scene(&flat).unwrap_err().to_string().contains("positive and finite"));
-        let missing_pose = SCENE.replace("        - {position: [0, 0.1, 0], orientation: [0, 0, 0.7071067811865476, 0.7071067811865476]}\n", "");
+        let missing_pose = SCENE.replace(
+            "        - {position: [0, 0.1, 0], orientation: [0, 0, 0.7071067811865476, 0.7071067811865476]}\n",
+            "",
+        );
         assert!(scene(&missing_pose).unwrap_err().to_string().contains("2 primitives but 1 primitive_poses"));
-        let zero_quaternion = SCENE.replace("orientation: [0, 0, 0, 1]}\n      primitives", "orientation: [0, 0, 0, 0]}\n      primitives");
+        let zero_quaternion = SCENE
+            .replace("orientation: [0, 0, 0, 1]}\n      primitives", "orientation: [0, 0, 0, 0]}\n      primitives");
         assert!(scene(&zero_quaternion).unwrap_err().to_string().contains("pose: a pose must be finite"));
     }
 

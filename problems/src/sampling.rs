@@ -20,8 +20,9 @@
 
 use std::sync::Arc;
 
+use nalgebra::Vector3;
 use nalgebra::{Isometry3, Point3};
-use oxotica_core::collision::{PlacedBound, PlacedShape, bound_at_least, placed_shape, separation};
+use oxotica_core::collision::{PlacedBound, PlacedShape, bound_at_least, certainly_apart, placed_shape, separation};
 use oxotica_core::{FrameId, FrameRequest, Kinematics, Robot, Scene};
 use oxotica_solvers::StateSpace;
 use oxotica_solvers::planning::timing::{TimedPath, trapezoidal};
@@ -103,6 +104,10 @@ pub struct SamplingProblem {
     /// The bodies' bounds and bounding spheres (world) at the last state checked.
     placed: Vec<PlacedBound>,
     spheres: Vec<(Point3<f64>, f64)>,
+    /// Each pair's last direction proving it apart (body-major for the obstacles, then the
+    /// self pairs): where the next check of the pair starts.
+    obstacle_directions: Vec<Vector3<f64>>,
+    self_directions: Vec<Vector3<f64>>,
     checks: usize,
 }
 
@@ -175,15 +180,25 @@ impl SamplingProblem {
             }));
         }
         let link_index = |b: &Body| model.link_index(&b.link).expect("a body's link is the model's");
+        // Pairs the state cannot move relative to each other (a gripper held open, say) are
+        // decided once, here: apart, they are never checked again; overlapping, they stay (every
+        // state is invalid, and the start's check names them).
+        let _ = kinematics.update(&start);
+        let overlap = |a: &Body, b: &Body| {
+            let (pa, pb) = (kinematics.pose(a.frame), kinematics.pose(b.frame));
+            separation(&a.shape, pa, &b.shape, pb).is_none_or(|s| s.distance < 0.0)
+        };
         let mut self_pairs = Vec::new();
         for a in 0..bodies.len() {
             for b in a + 1..bodies.len() {
-                if model.collisions_checked(link_index(&bodies[a]), link_index(&bodies[b])) {
+                let (la, lb) = (link_index(&bodies[a]), link_index(&bodies[b]));
+                if model.collisions_checked(la, lb) && (robot.moves_relative(la, lb) || overlap(&bodies[a], &bodies[b]))
+                {
                     self_pairs.push((a, b));
                 }
             }
         }
-        let obstacles = scene
+        let obstacles: Vec<Obstacle> = scene
             .objects()
             .filter(|(_, o)| o.collides())
             .filter_map(|(_, o)| {
@@ -199,6 +214,8 @@ impl SamplingProblem {
             })
             .collect();
         let placed = vec![PlacedBound::default(); bodies.len()];
+        let obstacle_directions = vec![Vector3::zeros(); bodies.len() * obstacles.len()];
+        let self_directions = vec![Vector3::zeros(); self_pairs.len()];
         let spheres = vec![(Point3::origin(), 0.0); bodies.len()];
         let problem = SamplingProblem {
             kinematics,
@@ -216,6 +233,8 @@ impl SamplingProblem {
             self_pairs,
             placed,
             spheres,
+            obstacle_directions,
+            self_directions,
             checks: 0,
         };
         if let Some(why) = problem.out_of_limits(&problem.start.clone()) {
@@ -280,14 +299,19 @@ impl SamplingProblem {
         }
         let margin = self.margin;
         let close = |d: Option<f64>| d.is_none_or(|d| d < margin);
-        // Each pair: spheres, then the bounds, then the exact distance; the first two only
-        // ever clear a pair that is clear.
+        // Each pair: spheres, then the bounds, then GJK stopped at a proof of the gap, then the
+        // exact distance; the first three only ever clear a pair that is clear.
+        let n_obstacles = self.obstacles.len();
         for (i, body) in self.bodies.iter().enumerate() {
             let pose = self.kinematics.pose(body.frame);
-            for obstacle in &self.obstacles {
+            for (o, obstacle) in self.obstacles.iter().enumerate() {
                 if spheres_apart(&self.spheres[i], &obstacle.sphere, margin)
                     || bound_at_least(&self.placed[i], &obstacle.bound, margin)
                 {
+                    continue;
+                }
+                let direction = &mut self.obstacle_directions[i * n_obstacles + o];
+                if certainly_apart(&body.shape, pose, &obstacle.shape, &obstacle.pose, margin, direction) {
                     continue;
                 }
                 let d = separation(&body.shape, pose, &obstacle.shape, &obstacle.pose).map(|s| s.distance);
@@ -297,15 +321,18 @@ impl SamplingProblem {
                 }
             }
         }
-        for &(a, b) in &self.self_pairs {
+        for (k, &(a, b)) in self.self_pairs.iter().enumerate() {
             if spheres_apart(&self.spheres[a], &self.spheres[b], 0.0)
                 || bound_at_least(&self.placed[a], &self.placed[b], 0.0)
             {
                 continue;
             }
             let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
-            let d = separation(&ba.shape, self.kinematics.pose(ba.frame), &bb.shape, self.kinematics.pose(bb.frame))
-                .map(|s| s.distance);
+            let (pa, pb) = (self.kinematics.pose(ba.frame), self.kinematics.pose(bb.frame));
+            if certainly_apart(&ba.shape, pa, &bb.shape, pb, 0.0, &mut self.self_directions[k]) {
+                continue;
+            }
+            let d = separation(&ba.shape, pa, &bb.shape, pb).map(|s| s.distance);
             if d.is_none_or(|d| d < 0.0) {
                 return Some(Contact { a: ba.link.clone(), b: bb.link.clone(), distance: d.unwrap_or(f64::NAN) });
             }

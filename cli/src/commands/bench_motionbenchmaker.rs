@@ -96,7 +96,8 @@ impl Tally {
     }
 
     pub fn summary(&self) -> Summary {
-        let (mut total, mut planning, mut simplification) = (self.total.clone(), self.planning.clone(), self.simplification.clone());
+        let (mut total, mut planning, mut simplification) =
+            (self.total.clone(), self.planning.clone(), self.simplification.clone());
         Summary {
             problems: self.problems,
             valid: self.valid,
@@ -170,7 +171,9 @@ fn problem_config(base: &Config, problem: &Problem, space: &SamplingProblem) -> 
         .iter()
         .filter(|(name, _)| !group.contains(name))
         .filter(|(name, _)| {
-            model.joint_index(name).is_some_and(|j| model.joints()[j].kind().is_movable() && model.joints()[j].mimic().is_none())
+            model
+                .joint_index(name)
+                .is_some_and(|j| model.joints()[j].kind().is_movable() && model.joints()[j].mimic().is_none())
         })
         .map(|(name, v)| (name.clone(), *v))
         .collect();
@@ -199,7 +202,9 @@ fn export_text(config: &Config, base_file: &Path) -> Result<String> {
         .iter()
         .map(|o| {
             let shape = match &o.shape {
-                Some(oxotica::problems::config::ShapeConfig::Box { size }) => serde_json::json!({"box": {"size": size}}),
+                Some(oxotica::problems::config::ShapeConfig::Box { size }) => {
+                    serde_json::json!({"box": {"size": size}})
+                }
                 Some(oxotica::problems::config::ShapeConfig::Sphere { radius }) => {
                     serde_json::json!({"sphere": {"radius": radius}})
                 }
@@ -260,7 +265,8 @@ pub fn motionbenchmaker(args: &MotionBenchMakerArgs) -> Result<MotionBenchMakerR
             *count <= n
         });
     }
-    let bar = if args.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(problems.len() as u64) };
+    let bar =
+        if args.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(problems.len() as u64) };
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg:>24} [{bar:40}] {pos}/{len} problems ({eta})")
             .expect("a valid template")

@@ -147,6 +147,42 @@ pub fn separation(
     })
 }
 
+/// Whether two placed shapes are certainly more than `margin` apart: GJK stops at the first
+/// direction whose support points prove a gap beyond `margin` (plus both inflations), without
+/// converging to the closest points. `false` means "not proven": ask [`separation`]. Only for
+/// convex shapes with a support function (a half-space is never proven apart here).
+///
+/// `direction` (world frame) is where the search starts and gets the proving direction back:
+/// the pair's last one makes the next, nearby state's proof one support query in the common
+/// case. It changes how fast the answer comes, never the answer: only a proven gap says `true`.
+pub fn certainly_apart(
+    a: &PlacedShape,
+    owner_a: &Isometry3<f64>,
+    b: &PlacedShape,
+    owner_b: &Isometry3<f64>,
+    margin: f64,
+    direction: &mut Vector3<f64>,
+) -> bool {
+    use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
+    let (Some(g1), Some(g2)) = (support_map(a), support_map(b)) else { return false };
+    let pose_a = owner_a * a.local;
+    let pos12 = to_parry_pose(&pose_a).inv_mul(&to_parry_pose(&(owner_b * b.local)));
+    let local = pose_a.rotation.inverse() * *direction;
+    let start = match to_parry_vector(&local).try_normalize() {
+        Some(d) => d,
+        None => pos12.translation.try_normalize().unwrap_or(Vector::X),
+    };
+    let mut simplex = VoronoiSimplex::new();
+    simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, start));
+    match gjk::closest_points(&pos12, g1, g2, margin + a.radius + b.radius, false, &mut simplex) {
+        GJKResult::NoIntersection(found) => {
+            *direction = pose_a.rotation * from_parry_vector(found);
+            true
+        }
+        _ => false,
+    }
+}
+
 /// A prediction beyond any distance in a workspace makes parry report separated pairs too.
 const PREDICTION: f64 = 1e6;
 
@@ -264,6 +300,37 @@ mod tests {
         assert!((s.distance - expected).abs() < 1e-12, "{} vs {expected}", s.distance);
         assert!((s.normal_a + Vector3::z()).norm() < 1e-9);
         assert!((s.point_b.z - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn certainly_apart_only_says_so_of_pairs_apart_by_the_margin() {
+        // Random poses of a box and a capsule: a proof of the gap agrees with the exact
+        // distance, and pairs well apart are proven (from any starting direction).
+        let cuboid =
+            placed_shape(&Geometry::Box { size: Vector3::new(0.4, 0.2, 0.1) }, &Isometry3::identity()).unwrap();
+        let capsule = placed_shape(&Geometry::Capsule { radius: 0.05, length: 0.3 }, &Isometry3::identity()).unwrap();
+        let mut seed = 7u64;
+        let mut random = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let (mut proven, mut far) = (0, 0);
+        for _ in 0..2000 {
+            let pose = Isometry3::new(
+                Vector3::new(random(), random(), random()),
+                Vector3::new(3.0 * random(), 3.0 * random(), 3.0 * random()),
+            );
+            let margin = 0.05 * (random() + 0.5);
+            let exact = separation(&cuboid, &Isometry3::identity(), &capsule, &pose).unwrap().distance;
+            let mut direction = Vector3::new(random(), random(), random());
+            let apart = certainly_apart(&cuboid, &Isometry3::identity(), &capsule, &pose, margin, &mut direction);
+            assert!(!apart || exact > margin - 1e-9, "proven apart at {exact} < margin {margin}");
+            if exact > margin + 0.01 {
+                far += 1;
+                proven += usize::from(apart);
+            }
+        }
+        assert!(far > 300 && proven == far, "{proven} of {far} pairs well apart proven");
     }
 
     #[test]
