@@ -17,8 +17,14 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
-use oxotica_problems::config::{ObjectConfig, PoseConfig, ShapeConfig, parse_yaml};
+use oxotica_problems::SamplingProblem;
+use oxotica_problems::config::{Config, ObjectConfig, PoseConfig, ProblemKind, ShapeConfig, parse_yaml};
+use oxotica_solvers::StateSpace;
 use serde::Deserialize;
+
+/// How far outside a joint limit a start or goal may be and still count, clamped onto it (the
+/// archives round to 1e-5 rad; MoveIt itself takes 0.05 rad, `start_state_max_bounds_error`).
+const LIMIT_TOLERANCE: f64 = 1e-4;
 
 /// The most a problem file may hold, and the most the archive may unpack to (a bzip2 bomb is
 /// refused, not unpacked).
@@ -354,6 +360,48 @@ pub fn read(path: &Path, root: &str) -> Result<Vec<Problem>, Error> {
         return Err(error(file.as_str(), format!("no scene{index:04}.yaml beside it in '{family}'")));
     }
     Ok(problems)
+}
+
+/// The problem's config: `base` (a Sampling config of the robot; `space` is its problem) with the problem's scene, start, goal and the
+/// non-group joints held where its start state has them.
+pub fn config(base: &Config, problem: &Problem, space: &SamplingProblem) -> Result<Config, String> {
+    let robot = space.kinematics().robot();
+    let group: Vec<String> = robot.controlled_joint_names().iter().map(|s| s.to_string()).collect();
+    let (lower, upper) = space.bounds();
+    let state = |values: &BTreeMap<String, f64>, what: &str| -> Result<Vec<f64>, String> {
+        group
+            .iter()
+            .enumerate()
+            .map(|(j, name)| {
+                let v = *values.get(name).ok_or_else(|| format!("the {what} does not give joint '{name}'"))?;
+                // Within the tolerance a value is moved onto its limit; beyond it the
+                // problem's composition refuses it, naming the joint.
+                let inside = v >= lower[j] - LIMIT_TOLERANCE && v <= upper[j] + LIMIT_TOLERANCE;
+                Ok(if inside { v.clamp(lower[j], upper[j]) } else { v })
+            })
+            .collect()
+    };
+    let mut config = base.clone();
+    config.robot.start = Some(state(&problem.start, "start state")?);
+    let goal = state(&problem.goal, "goal")?;
+    let model = robot.model();
+    config.robot.held = problem
+        .start
+        .iter()
+        .filter(|(name, _)| !group.contains(name))
+        .filter(|(name, _)| {
+            model
+                .joint_index(name)
+                .is_some_and(|j| model.joints()[j].kind().is_movable() && model.joints()[j].mimic().is_none())
+        })
+        .map(|(name, v)| (name.clone(), *v))
+        .collect();
+    config.scene = problem.objects.clone();
+    let ProblemKind::Sampling(sampling) = &mut config.problem.kind else {
+        return Err("problem.type must be Sampling".into());
+    };
+    sampling.goals = vec![goal];
+    Ok(config)
 }
 
 #[cfg(test)]

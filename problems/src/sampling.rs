@@ -22,7 +22,10 @@ use std::sync::Arc;
 
 use nalgebra::Vector3;
 use nalgebra::{Isometry3, Point3};
-use oxotica_core::collision::{PlacedBound, PlacedShape, bound_at_least, certainly_apart, placed_shape, separation};
+use oxotica_core::collision::{
+    FixedShape, PlacedBound, PlacedShape, Sphere, bound_at_least, certainly_apart, placed_shape, separation,
+    sphere_cover,
+};
 use oxotica_core::{FrameId, FrameRequest, Kinematics, Robot, Scene};
 use oxotica_solvers::StateSpace;
 use oxotica_solvers::planning::timing::{TimedPath, trapezoidal};
@@ -48,6 +51,11 @@ struct Body {
     shape: PlacedShape,
     /// A sphere holding the (inflated) shape: its centre in the link frame and radius.
     sphere: (Point3<f64>, f64),
+    /// Spheres whose union holds the shape (`sphere_cover`), link frame: a pair they prove
+    /// apart needs no GJK. Empty for a shape they do not cover.
+    cover: Vec<Sphere>,
+    /// Where its spheres sit in the placed covers.
+    covers_at: std::ops::Range<usize>,
 }
 
 /// A colliding scene object, fixed where the scene put it.
@@ -55,6 +63,8 @@ struct Obstacle {
     name: String,
     pose: Isometry3<f64>,
     shape: PlacedShape,
+    /// The same, for telling spheres clear of it.
+    fixed: FixedShape,
     bound: PlacedBound,
     /// A sphere holding it, world frame (an infinite radius for a half-space).
     sphere: (Point3<f64>, f64),
@@ -101,9 +111,13 @@ pub struct SamplingProblem {
     obstacles: Vec<Obstacle>,
     /// Body pairs checked against each other.
     self_pairs: Vec<(usize, usize)>,
+    /// Pairs the state cannot move, found apart at set-up and not checked again.
+    decided_pairs: Vec<(usize, usize)>,
     /// The bodies' bounds and bounding spheres (world) at the last state checked.
     placed: Vec<PlacedBound>,
     spheres: Vec<(Point3<f64>, f64)>,
+    /// Every body's cover spheres (world) at the last state checked.
+    placed_covers: Vec<Sphere>,
     /// Each pair's last direction proving it apart (body-major for the obstacles, then the
     /// self pairs): where the next check of the pair starts.
     obstacle_directions: Vec<Vector3<f64>>,
@@ -176,6 +190,8 @@ impl SamplingProblem {
                 link: link.name().to_string(),
                 frame,
                 sphere: bounding_sphere(&shape),
+                cover: sphere_cover(&shape).unwrap_or_default(),
+                covers_at: 0..0,
                 shape,
             }));
         }
@@ -188,13 +204,17 @@ impl SamplingProblem {
             let (pa, pb) = (kinematics.pose(a.frame), kinematics.pose(b.frame));
             separation(&a.shape, pa, &b.shape, pb).is_none_or(|s| s.distance < 0.0)
         };
-        let mut self_pairs = Vec::new();
+        let (mut self_pairs, mut decided_pairs) = (Vec::new(), Vec::new());
         for a in 0..bodies.len() {
             for b in a + 1..bodies.len() {
                 let (la, lb) = (link_index(&bodies[a]), link_index(&bodies[b]));
-                if model.collisions_checked(la, lb) && (robot.moves_relative(la, lb) || overlap(&bodies[a], &bodies[b]))
-                {
+                if !model.collisions_checked(la, lb) {
+                    continue;
+                }
+                if robot.moves_relative(la, lb) || overlap(&bodies[a], &bodies[b]) {
                     self_pairs.push((a, b));
+                } else {
+                    decided_pairs.push((a, b));
                 }
             }
         }
@@ -207,12 +227,19 @@ impl SamplingProblem {
                 Some(Obstacle {
                     name: o.name().to_string(),
                     pose: *o.pose(),
+                    fixed: FixedShape::new(&shape, o.pose()),
                     bound: shape.bound.placed(o.pose()),
                     sphere: (o.pose() * centre, radius),
                     shape,
                 })
             })
             .collect();
+        let mut covers = 0;
+        for body in &mut bodies {
+            body.covers_at = covers..covers + body.cover.len();
+            covers += body.cover.len();
+        }
+        let placed_covers = vec![Sphere { centre: Point3::origin(), radius: 0.0 }; covers];
         let placed = vec![PlacedBound::default(); bodies.len()];
         let obstacle_directions = vec![Vector3::zeros(); bodies.len() * obstacles.len()];
         let self_directions = vec![Vector3::zeros(); self_pairs.len()];
@@ -231,8 +258,10 @@ impl SamplingProblem {
             bodies,
             obstacles,
             self_pairs,
+            decided_pairs,
             placed,
             spheres,
+            placed_covers,
             obstacle_directions,
             self_directions,
             checks: 0,
@@ -296,6 +325,9 @@ impl SamplingProblem {
             let pose = self.kinematics.pose(body.frame);
             self.placed[i] = body.shape.bound.placed(pose);
             self.spheres[i] = (pose * body.sphere.0, body.sphere.1);
+            for (placed, s) in self.placed_covers[body.covers_at.clone()].iter_mut().zip(&body.cover) {
+                *placed = Sphere { centre: pose * s.centre, radius: s.radius };
+            }
         }
         let margin = self.margin;
         let close = |d: Option<f64>| d.is_none_or(|d| d < margin);
@@ -308,6 +340,10 @@ impl SamplingProblem {
                 if spheres_apart(&self.spheres[i], &obstacle.sphere, margin)
                     || bound_at_least(&self.placed[i], &obstacle.bound, margin)
                 {
+                    continue;
+                }
+                let cover = &self.placed_covers[body.covers_at.clone()];
+                if !cover.is_empty() && cover.iter().all(|s| obstacle.fixed.clear_of(s, margin)) {
                     continue;
                 }
                 let direction = &mut self.obstacle_directions[i * n_obstacles + o];
@@ -328,6 +364,10 @@ impl SamplingProblem {
                 continue;
             }
             let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
+            let (ca, cb) = (&self.placed_covers[ba.covers_at.clone()], &self.placed_covers[bb.covers_at.clone()]);
+            if !ca.is_empty() && !cb.is_empty() && ca.iter().all(|s| cb.iter().all(|t| s.apart(t, 0.0))) {
+                continue;
+            }
             let (pa, pb) = (self.kinematics.pose(ba.frame), self.kinematics.pose(bb.frame));
             if certainly_apart(&ba.shape, pa, &bb.shape, pb, 0.0, &mut self.self_directions[k]) {
                 continue;
@@ -335,6 +375,33 @@ impl SamplingProblem {
             let d = separation(&ba.shape, pa, &bb.shape, pb).map(|s| s.distance);
             if d.is_none_or(|d| d < 0.0) {
                 return Some(Contact { a: ba.link.clone(), b: bb.link.clone(), distance: d.unwrap_or(f64::NAN) });
+            }
+        }
+        None
+    }
+
+    /// What [`SamplingProblem::first_contact`] answers, by every pair's exact distance with
+    /// no broad phase and no proof of a gap: the reference the fast checks are tested against.
+    pub fn exact_contact(&mut self, x: &[f64]) -> Option<Contact> {
+        self.kinematics.update(x).ok()?;
+        let distance = |a: &PlacedShape, pa: &Isometry3<f64>, b: &PlacedShape, pb: &Isometry3<f64>| {
+            separation(a, pa, b, pb).map_or(f64::NAN, |s| s.distance)
+        };
+        for body in &self.bodies {
+            let pose = self.kinematics.pose(body.frame);
+            for o in &self.obstacles {
+                let d = distance(&body.shape, pose, &o.shape, &o.pose);
+                if d.is_nan() || d < self.margin {
+                    return Some(Contact { a: body.link.clone(), b: o.name.clone(), distance: d });
+                }
+            }
+        }
+        // Every checked pair, those decided at set-up included.
+        for &(a, b) in self.self_pairs.iter().chain(&self.decided_pairs) {
+            let (a, b) = (&self.bodies[a], &self.bodies[b]);
+            let d = distance(&a.shape, self.kinematics.pose(a.frame), &b.shape, self.kinematics.pose(b.frame));
+            if d.is_nan() || d < 0.0 {
+                return Some(Contact { a: a.link.clone(), b: b.link.clone(), distance: d });
             }
         }
         None
@@ -409,24 +476,6 @@ mod tests {
         crate::load(&file).and_then(crate::Composed::sampling).expect("the bundled planning config").problem
     }
 
-    /// Every pair's exact distance, no broad phase: in contact when an obstacle is nearer than
-    /// the margin or two checked shapes overlap.
-    fn brute_force_contact(p: &mut SamplingProblem, x: &[f64]) -> bool {
-        p.kinematics.update(x).unwrap();
-        let distance = |a: &PlacedShape, pa: &Isometry3<f64>, b: &PlacedShape, pb: &Isometry3<f64>| {
-            separation(a, pa, b, pb).expect("comparable shapes").distance
-        };
-        let obstacles = p.bodies.iter().any(|body| {
-            let pose = p.kinematics.pose(body.frame);
-            p.obstacles.iter().any(|o| distance(&body.shape, pose, &o.shape, &o.pose) < p.margin)
-        });
-        let own = p.self_pairs.iter().any(|&(a, b)| {
-            let (a, b) = (&p.bodies[a], &p.bodies[b]);
-            distance(&a.shape, p.kinematics.pose(a.frame), &b.shape, p.kinematics.pose(b.frame)) < 0.0
-        });
-        obstacles || own
-    }
-
     #[test]
     fn validity_with_the_broad_phase_is_validity_by_every_exact_distance() {
         let mut problem = posts();
@@ -435,7 +484,7 @@ mod tests {
         let (mut invalid, mut valid) = (0, 0);
         for _ in 0..400 {
             let x: Vec<f64> = lower.iter().zip(&upper).map(|(lo, hi)| lo + rng.random::<f64>() * (hi - lo)).collect();
-            let expected = !brute_force_contact(&mut problem, &x);
+            let expected = problem.exact_contact(&x).is_none();
             assert_eq!(problem.is_valid(&x), expected, "{x:?}: {:?}", problem.first_contact(&x));
             if expected { valid += 1 } else { invalid += 1 }
         }

@@ -12,16 +12,12 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use serde::Serialize;
 
+use oxotica::problems::Composed;
 use oxotica::problems::config::{Config, ProblemKind};
-use oxotica::problems::{Composed, SamplingProblem};
 use oxotica::solvers::StateSpace;
 use oxotica::solvers::planning::{Plan, PlanStatus, path_length};
-use oxotica_experiments::motionbenchmaker::{self, Problem};
+use oxotica_experiments::motionbenchmaker;
 use oxotica_experiments::stats::{median, quantile};
-
-/// How far outside a joint limit a start or goal may be and still count, clamped onto it (the
-/// archives round to 1e-5 rad; MoveIt itself takes 0.05 rad, `start_state_max_bounds_error`).
-const LIMIT_TOLERANCE: f64 = 1e-4;
 
 #[derive(Debug, clap::Args)]
 pub struct MotionBenchMakerArgs {
@@ -143,48 +139,6 @@ pub struct MotionBenchMakerReport {
     pub unsolved: Vec<Unsolved>,
 }
 
-/// The problem's config: the base config with the problem's scene, start, goal and the
-/// non-group joints held where its start state has them.
-fn problem_config(base: &Config, problem: &Problem, space: &SamplingProblem) -> Result<Config, String> {
-    let robot = space.kinematics().robot();
-    let group: Vec<String> = robot.controlled_joint_names().iter().map(|s| s.to_string()).collect();
-    let (lower, upper) = space.bounds();
-    let state = |values: &BTreeMap<String, f64>, what: &str| -> Result<Vec<f64>, String> {
-        group
-            .iter()
-            .enumerate()
-            .map(|(j, name)| {
-                let v = *values.get(name).ok_or_else(|| format!("the {what} does not give joint '{name}'"))?;
-                // Within the tolerance a value is moved onto its limit; beyond it the
-                // problem's composition refuses it, naming the joint.
-                let inside = v >= lower[j] - LIMIT_TOLERANCE && v <= upper[j] + LIMIT_TOLERANCE;
-                Ok(if inside { v.clamp(lower[j], upper[j]) } else { v })
-            })
-            .collect()
-    };
-    let mut config = base.clone();
-    config.robot.start = Some(state(&problem.start, "start state")?);
-    let goal = state(&problem.goal, "goal")?;
-    let model = robot.model();
-    config.robot.held = problem
-        .start
-        .iter()
-        .filter(|(name, _)| !group.contains(name))
-        .filter(|(name, _)| {
-            model
-                .joint_index(name)
-                .is_some_and(|j| model.joints()[j].kind().is_movable() && model.joints()[j].mimic().is_none())
-        })
-        .map(|(name, v)| (name.clone(), *v))
-        .collect();
-    config.scene = problem.objects.clone();
-    let ProblemKind::Sampling(sampling) = &mut config.problem.kind else {
-        return Err("problem.type must be Sampling".into());
-    };
-    sampling.goals = vec![goal];
-    Ok(config)
-}
-
 /// A config as YAML, for `--export`: absolute file names, so it plans from anywhere.
 fn export_text(config: &Config, base_file: &Path) -> Result<String> {
     let dir = base_file.parent().unwrap_or(Path::new("."));
@@ -285,7 +239,7 @@ pub fn motionbenchmaker(args: &MotionBenchMakerArgs) -> Result<MotionBenchMakerR
         let mut refuse = |invalid: bool, why: String| {
             unsolved.push(Unsolved { family: problem.family.clone(), index: problem.index, invalid, why })
         };
-        let mut config = match problem_config(&base, problem, &space) {
+        let mut config = match motionbenchmaker::config(&base, problem, &space) {
             Ok(config) => config,
             Err(why) => {
                 refuse(true, why);

@@ -15,7 +15,9 @@ use crate::mesh::HullSupport;
 use crate::robot::Geometry;
 
 mod bound;
+mod spheres;
 pub use bound::{Bound, PlacedBound, bound_at_least, distance_lower_bound};
+pub use spheres::{FixedShape, Sphere, sphere_cover};
 
 pub fn to_parry_vector(v: &Vector3<f64>) -> Vector {
     Vector::new(v.x, v.y, v.z)
