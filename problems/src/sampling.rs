@@ -26,7 +26,7 @@ use oxotica_core::collision::{
     FixedShape, PlacedBound, PlacedShape, Sphere, bound_at_least, certainly_apart, placed_shape, separation,
     sphere_cover,
 };
-use oxotica_core::{FrameId, FrameRequest, Kinematics, Robot, Scene};
+use oxotica_core::{FrameId, FrameRequest, JointKind, Kinematics, Robot, Scene};
 use oxotica_solvers::StateSpace;
 use oxotica_solvers::planning::timing::{TimedPath, trapezoidal};
 
@@ -111,6 +111,8 @@ pub struct SamplingProblem {
     obstacles: Vec<Obstacle>,
     /// Body pairs checked against each other.
     self_pairs: Vec<(usize, usize)>,
+    /// [`sweep_bound`] of the bodies.
+    sweep: f64,
     /// Pairs the state cannot move, found apart at set-up and not checked again.
     decided_pairs: Vec<(usize, usize)>,
     /// The bodies' bounds and bounding spheres (world) at the last state checked.
@@ -241,6 +243,7 @@ impl SamplingProblem {
         }
         let placed_covers = vec![Sphere { centre: Point3::origin(), radius: 0.0 }; covers];
         let placed = vec![PlacedBound::default(); bodies.len()];
+        let sweep = sweep_bound(&robot, &bodies);
         let obstacle_directions = vec![Vector3::zeros(); bodies.len() * obstacles.len()];
         let self_directions = vec![Vector3::zeros(); self_pairs.len()];
         let spheres = vec![(Point3::origin(), 0.0); bodies.len()];
@@ -257,6 +260,7 @@ impl SamplingProblem {
             acceleration_limits,
             bodies,
             obstacles,
+            sweep,
             self_pairs,
             decided_pairs,
             placed,
@@ -318,6 +322,12 @@ impl SamplingProblem {
 
     /// The first pair closer than the margin at state `x` (the robot's frames placed at `x`).
     pub fn first_contact(&mut self, x: &[f64]) -> Option<Contact> {
+        self.first_contact_within(x, self.margin)
+    }
+
+    /// The first pair of the robot and the scene nearer than `margin`, or of the robot's own
+    /// shapes overlapping, at `x`.
+    fn first_contact_within(&mut self, x: &[f64], margin: f64) -> Option<Contact> {
         if self.kinematics.update(x).is_err() {
             return Some(Contact { a: "the kinematics".into(), b: "the state".into(), distance: f64::NAN });
         }
@@ -329,7 +339,6 @@ impl SamplingProblem {
                 *placed = Sphere { centre: pose * s.centre, radius: s.radius };
             }
         }
-        let margin = self.margin;
         let close = |d: Option<f64>| d.is_none_or(|d| d < margin);
         // Each pair: spheres, then the bounds, then GJK stopped at a proof of the gap, then the
         // exact distance; the first three only ever clear a pair that is clear.
@@ -408,29 +417,41 @@ impl SamplingProblem {
     }
 
     /// The most any point of the robot's collision shapes can move per unit of the largest
-    /// joint step, m/rad, at the start state: the sum over joints of the farthest shape's lever
-    /// arm about the joint (a bound on the sweep between checked states; see the module).
-    pub fn sweep_per_step(&mut self) -> f64 {
-        let start = self.start.clone();
-        let _ = self.kinematics.update(&start);
-        self.kinematics.update_jacobians();
-        // A frame's Jacobian column j is (v_j, w_j): a point p of its shapes moves by
-        // v_j + w_j x (p - o) per unit of joint j; |p - o| is at most the shape's offset in the
-        // frame plus its bounding sphere (and inflation).
-        let mut per_joint = vec![0.0f64; self.kinematics.dof()];
-        for body in &self.bodies {
-            let jacobian = self.kinematics.frame_jacobian(body.frame);
-            let sphere = body.shape.shape.compute_local_bounding_sphere();
-            let radius =
-                body.shape.local.translation.vector.norm() + sphere.center.length() + sphere.radius + body.shape.radius;
-            for (j, column) in jacobian.column_iter().enumerate() {
-                let v = column.fixed_rows::<3>(0).norm();
-                let w = column.fixed_rows::<3>(3).norm();
-                per_joint[j] = per_joint[j].max(v + w * radius);
-            }
-        }
-        per_joint.iter().sum()
+    /// joint step, m/rad, in any state (see the module).
+    pub fn sweep_per_step(&self) -> f64 {
+        self.sweep
     }
+}
+
+/// The most any point of `bodies` moves per unit of the largest joint step, in any state: per
+/// body, the sum over the joints the state drives above it of the farthest its points can be
+/// from the joint (a revolute joint moves a point at distance `r` by `r` per radian; a prismatic
+/// one by 1 per metre), that distance bounded by the joint origins' offsets down the chain plus
+/// the travel of prismatic joints between, plus the body's own bounding sphere.
+fn sweep_bound(robot: &Robot, bodies: &[Body]) -> f64 {
+    let model = robot.model();
+    let drives = robot.drives();
+    bodies
+        .iter()
+        .map(|body| {
+            let mut reach = body.sphere.0.coords.norm() + body.sphere.1;
+            let mut sweep = 0.0;
+            let mut link = model.link_index(&body.link).expect("a body's link is the model's");
+            while let Some(j) = model.links()[link].parent_joint() {
+                let joint = &model.joints()[j];
+                let (lower, upper) = joint.position_limits();
+                let travel = if joint.kind() == JointKind::Prismatic { lower.abs().max(upper.abs()) } else { 0.0 };
+                if drives[j].column.is_some() {
+                    let per_unit = if joint.kind() == JointKind::Prismatic { 1.0 } else { reach };
+                    sweep += drives[j].multiplier.abs() * per_unit;
+                }
+                // An unbounded prismatic joint leaves no bound: the sweep is infinite.
+                reach += travel + joint.origin().translation.vector.norm();
+                link = joint.parent_link();
+            }
+            sweep
+        })
+        .fold(0.0, f64::max)
 }
 
 impl StateSpace for SamplingProblem {
@@ -458,6 +479,13 @@ impl StateSpace for SamplingProblem {
     }
     fn resolution(&self) -> f64 {
         self.resolution
+    }
+    fn sweep_per_step(&self) -> Option<f64> {
+        self.sweep.is_finite().then_some(self.sweep)
+    }
+    fn is_clear_by(&mut self, x: &[f64], spare: f64) -> bool {
+        self.checks += 1;
+        self.out_of_limits(x).is_none() && self.first_contact_within(x, self.margin + spare).is_none()
     }
     fn checks(&self) -> usize {
         self.checks
@@ -494,22 +522,81 @@ mod tests {
 
     #[test]
     fn the_sweep_bound_covers_what_the_robot_does_between_checked_states() {
-        // Points of the shapes move at most sweep_per_step per unit of the largest joint step
-        // near the start: checked on the frames' origins for small random steps.
+        // Anywhere in the space, no point of the shapes (their bounding spheres' extreme
+        // points, along each axis) moves farther than sweep_per_step times the largest joint
+        // step, for small random steps.
         let mut problem = posts();
         let sweep = problem.sweep_per_step();
-        let start = problem.start.clone();
-        problem.kinematics.update(&start).unwrap();
-        let before: Vec<Isometry3<f64>> = problem.bodies.iter().map(|b| *problem.kinematics.pose(b.frame)).collect();
+        let (lower, upper) = (problem.lower.clone(), problem.upper.clone());
         let mut rng = StdRng::seed_from_u64(5);
-        for _ in 0..50 {
+        let points = |p: &mut SamplingProblem, x: &[f64]| -> Vec<Point3<f64>> {
+            p.kinematics.update(x).unwrap();
+            p.bodies
+                .iter()
+                .flat_map(|b| {
+                    let pose = *p.kinematics.pose(b.frame);
+                    let (c, r) = b.sphere;
+                    [Vector3::x(), Vector3::y(), Vector3::z(), -Vector3::x(), -Vector3::y(), -Vector3::z()]
+                        .map(|d| pose * (c + d * r))
+                })
+                .collect()
+        };
+        let mut largest_ratio = 0.0f64;
+        for _ in 0..200 {
+            let x: Vec<f64> = lower.iter().zip(&upper).map(|(lo, hi)| lo + rng.random::<f64>() * (hi - lo)).collect();
             let step = 1e-3;
-            let x: Vec<f64> = start.iter().map(|v| v + step * (2.0 * rng.random::<f64>() - 1.0)).collect();
-            problem.kinematics.update(&x).unwrap();
-            for (body, old) in problem.bodies.iter().zip(&before) {
-                let moved = (problem.kinematics.pose(body.frame).translation.vector - old.translation.vector).norm();
-                assert!(moved <= sweep * step * 1.01, "{moved} > {sweep} x {step}");
+            let y: Vec<f64> = x.iter().map(|v| v + step * (2.0 * rng.random::<f64>() - 1.0)).collect();
+            let largest = x.iter().zip(&y).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            let (before, after) = (points(&mut problem, &x), points(&mut problem, &y));
+            for (a, b) in before.iter().zip(&after) {
+                let ratio = (b - a).norm() / largest;
+                assert!(ratio <= sweep, "a point moved {ratio} m/rad > {sweep}");
+                largest_ratio = largest_ratio.max(ratio);
             }
         }
+        // And not absurdly loose (random steps seldom line every joint up the worst way).
+        assert!(sweep < 5.0 * largest_ratio, "bound {sweep}, largest seen {largest_ratio}");
+    }
+
+    #[test]
+    fn a_motion_past_a_thin_wall_between_checked_states_is_refused() {
+        // A wall of 1 mm across the path of the LWR's tip, checked at a coarse resolution (half a
+        // radian a step: the tip moves farther than the gripper is thick): at the resolution alone the
+        // states checked fall either side of it; with the clearance they must keep, it is met.
+        let mut problem = posts();
+        problem.obstacles.clear();
+        problem.margin = 0.0;
+        problem.resolution = 0.5;
+        let start = problem.start.clone();
+        let mut other = start.clone();
+        other[0] += 2.0;
+        let mut scratch = Vec::new();
+        assert!(oxotica_solvers::planning::motion_valid(&mut problem, &start, &other, &mut scratch));
+        // The wall where the tip is an eighth of the way along, between two checked states.
+        let tip_at = |p: &mut SamplingProblem, f: f64| {
+            let x: Vec<f64> = start.iter().zip(&other).map(|(a, b)| a + f * (b - a)).collect();
+            p.kinematics.update(&x).unwrap();
+            p.bodies.iter().map(|b| p.kinematics.pose(b.frame).translation.vector).last().unwrap()
+        };
+        let mid = tip_at(&mut problem, 0.125);
+        let normal = (tip_at(&mut problem, 0.13) - tip_at(&mut problem, 0.12)).normalize();
+        let wall = oxotica_core::Geometry::Box { size: Vector3::new(0.001, 0.1, 0.1) };
+        let turn = nalgebra::UnitQuaternion::rotation_between(&Vector3::x(), &normal).unwrap();
+        let pose = Isometry3::from_parts(nalgebra::Translation3::from(mid), turn);
+        let shape = placed_shape(&wall, &Isometry3::identity()).unwrap();
+        problem.obstacles.push(Obstacle {
+            name: "wall".into(),
+            pose,
+            bound: shape.bound.placed(&pose),
+            sphere: (pose * bounding_sphere(&shape).0, bounding_sphere(&shape).1),
+            fixed: FixedShape::new(&shape, &pose),
+            shape,
+        });
+        problem.obstacle_directions = vec![Vector3::zeros(); problem.bodies.len() * problem.obstacles.len()];
+        assert!(problem.is_valid(&start) && problem.is_valid(&other));
+        assert!(!oxotica_solvers::planning::motion_valid(&mut problem, &start, &other, &mut scratch));
+        // Without the sweep bound, the checks at the resolution step over the wall.
+        problem.sweep = f64::INFINITY;
+        assert!(oxotica_solvers::planning::motion_valid(&mut problem, &start, &other, &mut scratch));
     }
 }

@@ -103,6 +103,33 @@ impl Planner {
         self.lock().planner_name.clone()
     }
 
+    /// The states sampled from: lower and upper bounds per joint (the joint limits; start
+    /// +- pi for unbounded joints).
+    #[getter]
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        let composed = self.lock();
+        let (lower, upper) = composed.problem.bounds();
+        (lower.to_vec(), upper.to_vec())
+    }
+
+    /// The largest joint step between the states checked along a motion.
+    #[getter]
+    fn resolution(&self) -> f64 {
+        self.lock().problem.resolution()
+    }
+
+    /// The config's start state.
+    #[getter]
+    fn start(&self) -> Vec<f64> {
+        self.lock().problem.start().to_vec()
+    }
+
+    /// The config's goal states.
+    #[getter]
+    fn goals(&self) -> Vec<Vec<f64>> {
+        self.lock().problem.goals().to_vec()
+    }
+
     /// A path from `start` (default: the config's) to `goal` (default: the config's goals;
     /// one state, or several rows: any is reached). The GIL is released while it plans.
     #[pyo3(signature = (start=None, goal=None))]

@@ -14,6 +14,11 @@ GOAL = [1.2, 0.9, -1.1, 1.8, 0.8, -1.6, 0.0]
 def test_a_path_round_the_posts_is_valid_along_its_length_and_seeded(root):
     planner = oxotica.Planner.from_yaml(str(root / "configs/problems/lwr_posts_plan.yaml"))
     assert planner.planner_name == "RRTConnect" and planner.joints[0] == "lwr_a1"
+    lower, upper = planner.bounds
+    assert len(lower) == 7 and all(lo < hi for lo, hi in zip(lower, upper))
+    assert planner.resolution == 0.01
+    np.testing.assert_allclose(planner.start, START)
+    np.testing.assert_allclose(planner.goals, [GOAL])
     plan = planner.plan()
     assert plan.success, plan
     path = plan.path

@@ -28,6 +28,17 @@ pub trait StateSpace {
     fn resolution(&self) -> f64;
     /// How many states were checked so far (each [`StateSpace::is_valid`] call).
     fn checks(&self) -> usize;
+    /// How far any point of the robot can move per unit of the largest joint step, for any
+    /// state (m/rad), when the space knows: [`motion_valid`] then asks each state it checks to
+    /// be clear by half a step's sweep. `None` (the default): valid is enough.
+    fn sweep_per_step(&self) -> Option<f64> {
+        None
+    }
+    /// Whether `x` is valid and `spare` farther from every obstacle than validity asks.
+    fn is_clear_by(&mut self, x: &[f64], spare: f64) -> bool {
+        let _ = spare;
+        self.is_valid(x)
+    }
 }
 
 /// How a plan ended.
@@ -91,29 +102,61 @@ oxotica_core::plugin_kind! {
 
 /// Whether the straight motion from `a` to `b` is valid: `b` first, then the states between at
 /// a joint step of at most the space's resolution (a power of two of equal segments), in
-/// bisection order (the middle first, then
-/// the quarters, ...), so a collision anywhere is met after few checks. `a` is taken as valid.
-/// `scratch` holds the state being checked.
+/// bisection order (the middle first, then the quarters, ...), so a collision anywhere is met
+/// after few checks. `a` is taken as valid. `scratch` holds the states being checked.
+///
+/// When the space bounds its sweep ([`StateSpace::sweep_per_step`]), each checked state (`a`
+/// and `b` too) is asked to be clear by half a step's sweep: then nothing of the robot reaches
+/// an obstacle within half a step of it, and the checked states' halves cover the motion. A
+/// valid state nearer than that has the half steps around it checked at a tenth of the step.
 pub fn motion_valid(space: &mut dyn StateSpace, a: &[f64], b: &[f64], scratch: &mut Vec<f64>) -> bool {
-    if !space.is_valid(b) {
-        return false;
-    }
     let largest = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
     // A power of two of segments, so each round halves the last one's intervals. (NaN or zero
     // resolutions were refused when the space was made; past 2^20 segments, a motion is
     // checked at 2^20: a segment of 1e6 resolutions is far longer than any planner extends.)
     let segments = ((largest / space.resolution()).ceil() as usize).clamp(1, 1 << 20).next_power_of_two();
-    scratch.resize(a.len(), 0.0);
+    let spare = space.sweep_per_step().map(|sweep| sweep * largest / segments as f64 / 2.0);
+    let n = a.len();
+    scratch.resize(n, 0.0);
+    // The state at `k` segments (fractional near a close state) along the motion.
+    let at = |k: f64, out: &mut Vec<f64>| {
+        let f = k / segments as f64;
+        for ((s, x), y) in out.iter_mut().zip(a).zip(b) {
+            *s = x + f * (y - x);
+        }
+    };
+    // Whether the state at `k` is valid and the half steps around it are clear.
+    let check = |space: &mut dyn StateSpace, k: usize, scratch: &mut Vec<f64>, known_valid: bool| -> bool {
+        at(k as f64, scratch);
+        let Some(spare) = spare else { return known_valid || space.is_valid(scratch) };
+        if space.is_clear_by(scratch, spare) {
+            return true;
+        }
+        if !known_valid && !space.is_valid(scratch) {
+            return false;
+        }
+        // Close to something: the half steps either side at a tenth of the step.
+        (1..=5).flat_map(|j| [-(j as f64), j as f64]).all(|j| {
+            let k = k as f64 + j / 10.0;
+            if !(0.0..=segments as f64).contains(&k) {
+                return true;
+            }
+            at(k, scratch);
+            space.is_valid(scratch)
+        })
+    };
+    if !check(space, segments, scratch, false) {
+        return false;
+    }
+    if spare.is_some() && !check(space, 0, scratch, true) {
+        return false;
+    }
     // Every k in 1..segments is `stride * odd` for exactly one power-of-two stride.
     let mut stride = segments / 2;
     while stride >= 1 {
         let mut k = stride;
         while k < segments {
-            let f = k as f64 / segments as f64;
-            for ((s, x), y) in scratch.iter_mut().zip(a).zip(b) {
-                *s = x + f * (y - x);
-            }
-            if !space.is_valid(scratch) {
+            if !check(space, k, scratch, false) {
                 return false;
             }
             k += 2 * stride;
