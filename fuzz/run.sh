@@ -11,7 +11,7 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-    targets=(urdf problem_yaml scenario_yaml goals_json input_csv run_file dense_qp mesh srdf server)
+    targets=(urdf problem_yaml scenario_yaml goals_json input_csv run_file dense_qp mesh srdf server motionbenchmaker)
 fi
 # cargo fuzz passes -Z flags to rustc; the stable toolchain takes them with this set.
 export RUSTC_BOOTSTRAP=1

@@ -257,12 +257,13 @@ fn request_states(request: &Request, file: &str) -> Result<(BTreeMap<String, f64
 fn problem_files(path: &Path) -> Result<BTreeMap<(String, String), (String, String)>, Error> {
     let shown = path.display().to_string();
     let mut files = BTreeMap::new();
-    let mut keep = |member: &Path, text: String| {
+    // A member is shown as `archive:member`, a file of a folder by its path.
+    let mut keep = |member: &Path, shown_as: String, text: String| {
         let parts: Vec<&str> = member.iter().filter_map(|p| p.to_str()).collect();
         if let [.., family, name] = parts[..]
             && name.ends_with(".yaml")
         {
-            files.insert((family.to_string(), name.to_string()), (format!("{shown}:{}", member.display()), text));
+            files.insert((family.to_string(), name.to_string()), (shown_as, text));
         }
     };
     if path.is_dir() {
@@ -274,7 +275,7 @@ fn problem_files(path: &Path) -> Result<BTreeMap<(String, String), (String, Stri
                 if file.extension().is_some_and(|e| e == "yaml") {
                     let text = oxotica_core::files::read_text(&file)
                         .map_err(|e| error(file.display().to_string(), e.to_string()))?;
-                    keep(&file, text);
+                    keep(&file, file.display().to_string(), text);
                 }
             }
         }
@@ -285,7 +286,7 @@ fn problem_files(path: &Path) -> Result<BTreeMap<(String, String), (String, Stri
     let mut tar = tar::Archive::new(unpacked);
     let entries = tar.entries().map_err(|e| error(&shown, format!("not a tar.bz2 archive: {e}")))?;
     for entry in entries {
-        let mut entry = entry.map_err(|e| error(&shown, format!("a damaged archive: {e}")))?;
+        let mut entry = entry.map_err(|e| error(&shown, format!("not a readable tar.bz2 archive: {e}")))?;
         if !entry.header().entry_type().is_file() {
             continue;
         }
@@ -297,7 +298,8 @@ fn problem_files(path: &Path) -> Result<BTreeMap<(String, String), (String, Stri
         entry
             .read_to_string(&mut text)
             .map_err(|e| error(&shown, format!("{}: cannot read as UTF-8 text: {e}", member.display())))?;
-        keep(&member, text);
+        let shown_as = format!("{shown}:{}", member.display());
+        keep(&member, shown_as, text);
     }
     Ok(files)
 }
@@ -321,6 +323,29 @@ fn classify(name: &str) -> Option<(bool, u32)> {
     Some((is_scene, digits.parse().ok()?))
 }
 
+/// One problem from a scene's and a request's text (the files' names for errors); `root` is
+/// the robot's root link. Its family and index are left empty.
+pub fn parse(
+    scene_text: &str,
+    scene_file: &str,
+    request_text: &str,
+    request_file: &str,
+    root: &str,
+) -> Result<Problem, Error> {
+    let scene: Scene = parse_yaml(scene_text, Path::new(scene_file)).map_err(|e| error(scene_file, e.to_string()))?;
+    let request: Request =
+        parse_yaml(request_text, Path::new(request_file)).map_err(|e| error(request_file, e.to_string()))?;
+    let (start, goal) = request_states(&request, request_file)?;
+    Ok(Problem {
+        family: String::new(),
+        index: 0,
+        objects: scene_objects(&scene, scene_file, root)?,
+        start,
+        goal,
+        group: request.group_name,
+    })
+}
+
 /// Every problem of the archive or folder at `path`, by family and index; `root` is the
 /// robot's root link. A scene without its request (or the other way round) is an error.
 pub fn read(path: &Path, root: &str) -> Result<Vec<Problem>, Error> {
@@ -342,19 +367,9 @@ pub fn read(path: &Path, root: &str) -> Result<Vec<Problem>, Error> {
         let Some((request_file, request_text)) = requests.remove(&(family.clone(), *index)) else {
             return Err(error(scene_file.as_str(), format!("no request{index:04}.yaml beside it")));
         };
-        let scene: Scene = parse_yaml(scene_text, Path::new(scene_file.as_str()))
-            .map_err(|e| error(scene_file.as_str(), e.to_string()))?;
-        let request: Request = parse_yaml(request_text, Path::new(request_file.as_str()))
-            .map_err(|e| error(request_file.as_str(), e.to_string()))?;
-        let (start, goal) = request_states(&request, request_file)?;
-        problems.push(Problem {
-            family: family.clone(),
-            index: *index,
-            objects: scene_objects(&scene, scene_file, root)?,
-            start,
-            goal,
-            group: request.group_name,
-        });
+        let mut problem = parse(scene_text, scene_file, request_text, request_file, root)?;
+        (problem.family, problem.index) = (family.clone(), *index);
+        problems.push(problem);
     }
     if let Some(((family, index), (file, _))) = requests.into_iter().next() {
         return Err(error(file.as_str(), format!("no scene{index:04}.yaml beside it in '{family}'")));

@@ -33,6 +33,7 @@ pub const TARGETS: &[(&str, fn(&[u8]))] = &[
     ("mesh", mesh),
     ("srdf", srdf),
     ("server", server),
+    ("motionbenchmaker", motionbenchmaker),
 ];
 
 /// The URDF loader on any text: an error or a model, and a model's kinematics at a state made
@@ -290,6 +291,32 @@ pub fn server(data: &[u8]) {
         Ok(Request::Mode(name)) => assert!(modes.contains(&name)),
         Ok(Request::Reset) | Err(_) => {}
     }
+}
+
+/// A MotionBenchMaker scene and request (split at the first NUL byte): an error naming the
+/// file, or a problem whose objects have a shape, finite poses and positive sizes and whose
+/// joint values are finite; never a panic.
+pub fn motionbenchmaker(data: &[u8]) {
+    use oxotica_problems::config::ShapeConfig;
+    let Ok(text) = std::str::from_utf8(data) else { return };
+    let (scene, request) = text.split_once('\0').unwrap_or((text, ""));
+    let Ok(problem) =
+        oxotica_experiments::motionbenchmaker::parse(scene, "scene.yaml", request, "request.yaml", "base_link")
+    else {
+        return;
+    };
+    for object in &problem.objects {
+        let pose = object.pose.to_isometry().expect("an accepted pose is a pose");
+        assert!(pose.translation.vector.iter().all(|v| v.is_finite()));
+        let sizes: Vec<f64> = match object.shape.as_ref().expect("every object has a shape") {
+            ShapeConfig::Box { size } => size.to_vec(),
+            ShapeConfig::Sphere { radius } => vec![*radius],
+            ShapeConfig::Cylinder { radius, length } => vec![*radius, *length],
+            other => panic!("a shape MoveIt's primitives do not make: {other:?}"),
+        };
+        assert!(sizes.iter().all(|s| s.is_finite() && *s > 0.0), "{sizes:?}");
+    }
+    assert!(problem.start.values().chain(problem.goal.values()).all(|v| v.is_finite()));
 }
 
 #[cfg(test)]

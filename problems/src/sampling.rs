@@ -10,13 +10,12 @@
 //! distance of the convex shapes (GJK/EPA, as CollisionDistance computes it).
 //!
 //! A **motion** is checked at `resolution`: the largest joint step between the states checked
-//! along it (see `oxotica_solvers::planning::motion_valid`). Between two checked states a
-//! point of the robot at distance `r` from a joint's axis moves at most `r` times that joint's
-//! step, summed over the joints above it; so a motion cannot pass through an obstacle thinner
-//! than `resolution` times the sum of those lever arms ([`SamplingProblem::sweep_per_step`])
-//! without a checked state inside it. The default resolution (0.01 rad) with the LWR's ~1.2 m
-//! reach sweeps at most ~7 cm between checks at the tip in the worst case (every joint moving
-//! its full step the same way); a `margin` of half that sweep makes the check conservative.
+//! along it (see `oxotica_solvers::planning::motion_valid`). Whatever the state, a point of a
+//! robot shape moves at most the shape's sweep ([`body_sweep`]: its lever arms about the
+//! joints above it, bounded down the chain) times the largest joint step; each checked state
+//! must keep every shape clear of the scene by half a step's sweep of that shape beyond the
+//! margin, so no shape reaches an obstacle between checked states: a motion cannot pass through
+//! an obstacle however thin. (Self-collision between checked states is not covered.)
 
 use std::sync::Arc;
 
@@ -56,6 +55,8 @@ struct Body {
     cover: Vec<Sphere>,
     /// Where its spheres sit in the placed covers.
     covers_at: std::ops::Range<usize>,
+    /// How far its points move per unit of the largest joint step, m/rad ([`body_sweep`]).
+    sweep: f64,
 }
 
 /// A colliding scene object, fixed where the scene put it.
@@ -111,7 +112,7 @@ pub struct SamplingProblem {
     obstacles: Vec<Obstacle>,
     /// Body pairs checked against each other.
     self_pairs: Vec<(usize, usize)>,
-    /// [`sweep_bound`] of the bodies.
+    /// The largest [`body_sweep`] of the bodies.
     sweep: f64,
     /// Pairs the state cannot move, found apart at set-up and not checked again.
     decided_pairs: Vec<(usize, usize)>,
@@ -194,6 +195,7 @@ impl SamplingProblem {
                 sphere: bounding_sphere(&shape),
                 cover: sphere_cover(&shape).unwrap_or_default(),
                 covers_at: 0..0,
+                sweep: 0.0,
                 shape,
             }));
         }
@@ -243,7 +245,10 @@ impl SamplingProblem {
         }
         let placed_covers = vec![Sphere { centre: Point3::origin(), radius: 0.0 }; covers];
         let placed = vec![PlacedBound::default(); bodies.len()];
-        let sweep = sweep_bound(&robot, &bodies);
+        for body in &mut bodies {
+            body.sweep = body_sweep(&robot, body);
+        }
+        let sweep = bodies.iter().map(|b| b.sweep).fold(0.0, f64::max);
         let obstacle_directions = vec![Vector3::zeros(); bodies.len() * obstacles.len()];
         let self_directions = vec![Vector3::zeros(); self_pairs.len()];
         let spheres = vec![(Point3::origin(), 0.0); bodies.len()];
@@ -322,12 +327,13 @@ impl SamplingProblem {
 
     /// The first pair closer than the margin at state `x` (the robot's frames placed at `x`).
     pub fn first_contact(&mut self, x: &[f64]) -> Option<Contact> {
-        self.first_contact_within(x, self.margin)
+        self.first_contact_within(x, 0.0)
     }
 
-    /// The first pair of the robot and the scene nearer than `margin`, or of the robot's own
-    /// shapes overlapping, at `x`.
-    fn first_contact_within(&mut self, x: &[f64], margin: f64) -> Option<Contact> {
+    /// The first pair of the robot and the scene nearer than the margin plus `spare` times the
+    /// shape's share of the largest sweep (a shape that moves less needs less), or of the
+    /// robot's own shapes overlapping, at `x`.
+    fn first_contact_within(&mut self, x: &[f64], spare: f64) -> Option<Contact> {
         if self.kinematics.update(x).is_err() {
             return Some(Contact { a: "the kinematics".into(), b: "the state".into(), distance: f64::NAN });
         }
@@ -339,12 +345,13 @@ impl SamplingProblem {
                 *placed = Sphere { centre: pose * s.centre, radius: s.radius };
             }
         }
-        let close = |d: Option<f64>| d.is_none_or(|d| d < margin);
         // Each pair: spheres, then the bounds, then GJK stopped at a proof of the gap, then the
         // exact distance; the first three only ever clear a pair that is clear.
         let n_obstacles = self.obstacles.len();
         for (i, body) in self.bodies.iter().enumerate() {
             let pose = self.kinematics.pose(body.frame);
+            let margin = if spare > 0.0 { self.margin + spare * body.sweep / self.sweep } else { self.margin };
+            let close = |d: Option<f64>| d.is_none_or(|d| d < margin);
             for (o, obstacle) in self.obstacles.iter().enumerate() {
                 if spheres_apart(&self.spheres[i], &obstacle.sphere, margin)
                     || bound_at_least(&self.placed[i], &obstacle.bound, margin)
@@ -389,6 +396,16 @@ impl SamplingProblem {
         None
     }
 
+    /// Whether `path`'s states and the motions between them are valid when checked at a joint
+    /// step of `resolution`, state by state only (no sweep bound): an independent re-check of
+    /// a planner's answer, finer than it planned at.
+    pub fn path_valid_at(&mut self, path: &[Vec<f64>], resolution: f64) -> bool {
+        let mut fine = AtResolution { problem: self, resolution };
+        let mut scratch = Vec::new();
+        path.first().is_some_and(|start| fine.is_valid(start))
+            && path.windows(2).all(|w| oxotica_solvers::planning::motion_valid(&mut fine, &w[0], &w[1], &mut scratch))
+    }
+
     /// What [`SamplingProblem::first_contact`] answers, by every pair's exact distance with
     /// no broad phase and no proof of a gap: the reference the fast checks are tested against.
     pub fn exact_contact(&mut self, x: &[f64]) -> Option<Contact> {
@@ -423,35 +440,30 @@ impl SamplingProblem {
     }
 }
 
-/// The most any point of `bodies` moves per unit of the largest joint step, in any state: per
-/// body, the sum over the joints the state drives above it of the farthest its points can be
-/// from the joint (a revolute joint moves a point at distance `r` by `r` per radian; a prismatic
-/// one by 1 per metre), that distance bounded by the joint origins' offsets down the chain plus
-/// the travel of prismatic joints between, plus the body's own bounding sphere.
-fn sweep_bound(robot: &Robot, bodies: &[Body]) -> f64 {
+/// The most any point of `body` moves per unit of the largest joint step, in any state: the
+/// sum over the joints the state drives above it of the farthest its points can be from the
+/// joint (a revolute joint moves a point at distance `r` by `r` per radian; a prismatic one by 1
+/// per metre), that distance bounded by the joint origins' offsets down the chain plus the
+/// travel of prismatic joints between, plus the body's own bounding sphere.
+fn body_sweep(robot: &Robot, body: &Body) -> f64 {
     let model = robot.model();
     let drives = robot.drives();
-    bodies
-        .iter()
-        .map(|body| {
-            let mut reach = body.sphere.0.coords.norm() + body.sphere.1;
-            let mut sweep = 0.0;
-            let mut link = model.link_index(&body.link).expect("a body's link is the model's");
-            while let Some(j) = model.links()[link].parent_joint() {
-                let joint = &model.joints()[j];
-                let (lower, upper) = joint.position_limits();
-                let travel = if joint.kind() == JointKind::Prismatic { lower.abs().max(upper.abs()) } else { 0.0 };
-                if drives[j].column.is_some() {
-                    let per_unit = if joint.kind() == JointKind::Prismatic { 1.0 } else { reach };
-                    sweep += drives[j].multiplier.abs() * per_unit;
-                }
-                // An unbounded prismatic joint leaves no bound: the sweep is infinite.
-                reach += travel + joint.origin().translation.vector.norm();
-                link = joint.parent_link();
-            }
-            sweep
-        })
-        .fold(0.0, f64::max)
+    let mut reach = body.sphere.0.coords.norm() + body.sphere.1;
+    let mut sweep = 0.0;
+    let mut link = model.link_index(&body.link).expect("a body's link is the model's");
+    while let Some(j) = model.links()[link].parent_joint() {
+        let joint = &model.joints()[j];
+        let (lower, upper) = joint.position_limits();
+        let travel = if joint.kind() == JointKind::Prismatic { lower.abs().max(upper.abs()) } else { 0.0 };
+        if drives[j].column.is_some() {
+            let per_unit = if joint.kind() == JointKind::Prismatic { 1.0 } else { reach };
+            sweep += drives[j].multiplier.abs() * per_unit;
+        }
+        // An unbounded prismatic joint leaves no bound: the sweep is infinite.
+        reach += travel + joint.origin().translation.vector.norm();
+        link = joint.parent_link();
+    }
+    sweep
 }
 
 impl StateSpace for SamplingProblem {
@@ -485,10 +497,37 @@ impl StateSpace for SamplingProblem {
     }
     fn is_clear_by(&mut self, x: &[f64], spare: f64) -> bool {
         self.checks += 1;
-        self.out_of_limits(x).is_none() && self.first_contact_within(x, self.margin + spare).is_none()
+        self.out_of_limits(x).is_none() && self.first_contact_within(x, spare).is_none()
     }
     fn checks(&self) -> usize {
         self.checks
+    }
+}
+
+/// The space checked state by state at another resolution.
+struct AtResolution<'a> {
+    problem: &'a mut SamplingProblem,
+    resolution: f64,
+}
+
+impl StateSpace for AtResolution<'_> {
+    fn dof(&self) -> usize {
+        self.problem.dof()
+    }
+    fn bounds(&self) -> (&[f64], &[f64]) {
+        self.problem.bounds()
+    }
+    fn is_valid(&mut self, x: &[f64]) -> bool {
+        self.problem.is_valid(x)
+    }
+    fn why_invalid(&mut self, x: &[f64]) -> Option<String> {
+        self.problem.why_invalid(x)
+    }
+    fn resolution(&self) -> f64 {
+        self.resolution
+    }
+    fn checks(&self) -> usize {
+        self.problem.checks()
     }
 }
 
@@ -527,6 +566,7 @@ mod tests {
         // step, for small random steps.
         let mut problem = posts();
         let sweep = problem.sweep_per_step();
+        let sweeps: Vec<f64> = problem.bodies.iter().flat_map(|b| [b.sweep; 6]).collect();
         let (lower, upper) = (problem.lower.clone(), problem.upper.clone());
         let mut rng = StdRng::seed_from_u64(5);
         let points = |p: &mut SamplingProblem, x: &[f64]| -> Vec<Point3<f64>> {
@@ -548,9 +588,9 @@ mod tests {
             let y: Vec<f64> = x.iter().map(|v| v + step * (2.0 * rng.random::<f64>() - 1.0)).collect();
             let largest = x.iter().zip(&y).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
             let (before, after) = (points(&mut problem, &x), points(&mut problem, &y));
-            for (a, b) in before.iter().zip(&after) {
+            for ((a, b), own) in before.iter().zip(&after).zip(&sweeps) {
                 let ratio = (b - a).norm() / largest;
-                assert!(ratio <= sweep, "a point moved {ratio} m/rad > {sweep}");
+                assert!(ratio <= *own && *own <= sweep, "a point moved {ratio} m/rad > {own}");
                 largest_ratio = largest_ratio.max(ratio);
             }
         }

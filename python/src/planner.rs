@@ -199,6 +199,20 @@ impl Planner {
         Ok(composed.problem.is_valid(&x))
     }
 
+    /// Whether a path (`k x n`) is valid state by state at a joint step of `resolution`
+    /// (default: a tenth of the problem's): the re-check of any planner's answer.
+    #[pyo3(signature = (path, resolution=None))]
+    fn path_valid(&self, path: &Bound<'_, PyAny>, resolution: Option<f64>) -> PyResult<bool> {
+        let mut composed = self.lock();
+        let n = composed.problem.dof();
+        let rows = rows(path, "path", n)?;
+        let resolution = resolution.unwrap_or(composed.problem.resolution() / 10.0);
+        if !(resolution.is_finite() && resolution >= 1e-7) {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!("resolution must be at least 1e-7, got {resolution}")));
+        }
+        Ok(composed.problem.path_valid_at(&rows, resolution))
+    }
+
     /// Why a state is invalid (the joint out of its limits, the pair in contact), or None.
     fn why_invalid(&self, state: &Bound<'_, PyAny>) -> PyResult<Option<String>> {
         let mut composed = self.lock();

@@ -31,6 +31,11 @@ def test_a_path_round_the_posts_is_valid_along_its_length_and_seeded(root):
         steps = int(np.ceil(np.abs(b - a).max() / 0.002))
         for f in np.linspace(0.0, 1.0, steps + 1):
             assert planner.is_valid(a + f * (b - a)), planner.why_invalid(a + f * (b - a))
+    assert planner.path_valid(path) and planner.path_valid(path, resolution=0.005)
+    # Straight through the posts from the start to the goal is not.
+    assert not planner.path_valid([START, GOAL])
+    with pytest.raises(ValueError):
+        planner.path_valid(path, resolution=0.0)
     again = oxotica.Planner.from_yaml(str(root / "configs/problems/lwr_posts_plan.yaml")).plan()
     np.testing.assert_array_equal(again.path, path)
     # Its own start and goal given explicitly; several goals: any is reached.

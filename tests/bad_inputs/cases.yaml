@@ -306,3 +306,15 @@
   expect: [problem_visual_meshes_valid.yaml, "neither a spraying scenario", "nor a grasping one"]
 - args: [serve, "{dir}/spray_nan_rate.yaml", --out, "{out}"]
   expect: [spray_nan_rate.yaml, "rate: must be positive, got NaN"]
+
+# MotionBenchMaker problems (`bench motionbenchmaker --problems`): an archive or a folder.
+- args: [bench, motionbenchmaker, --problems, "{dir}/mbm_not_an_archive.tar.bz2", --quiet]
+  expect: [mbm_not_an_archive.tar.bz2, "not a readable tar.bz2 archive"]
+- args: [bench, motionbenchmaker, --problems, "{dir}/mbm_cone", --quiet]
+  expect: [mbm_cone/problems/box_ur5/scene0001.yaml, "('Can1').primitives[0]", "primitive type 'cone' is not supported"]
+- args: [bench, motionbenchmaker, --problems, "{dir}/mbm_orphan_scene", --quiet]
+  expect: [mbm_orphan_scene/problems/box_ur5/scene0001.yaml, "no request0001.yaml beside it"]
+- args: [bench, motionbenchmaker, --problems, "{dir}/mbm_nan_goal", --quiet]
+  expect: [mbm_nan_goal/problems/box_ur5/request0001.yaml, "joint 'elbow_joint' is not finite"]
+- args: [bench, motionbenchmaker, --families, no_such_family, --quiet]
+  expect: ["--families: no family 'no_such_family'"]

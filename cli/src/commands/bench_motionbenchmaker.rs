@@ -178,14 +178,22 @@ fn export_text(config: &Config, base_file: &Path) -> Result<String> {
     if !r.held.is_empty() {
         robot["held"] = serde_json::to_value(&r.held)?;
     }
-    let document = serde_json::json!({
-        "robot": robot,
-        "scene": scene,
-        "problem": {"type": "Sampling", "goal": sampling.goals[0], "margin": sampling.margin,
-                    "resolution": sampling.resolution},
-        "solver": {"type": config.solver.kind, "params": config.solver.params},
-    });
-    Ok(serde_yaml_ng::to_string(&document)?)
+    // The sections in the order a person writes them.
+    let sections = [
+        ("robot", robot),
+        ("scene", serde_json::Value::Array(scene)),
+        (
+            "problem",
+            serde_json::json!({"type": "Sampling", "goal": sampling.goals[0], "margin": sampling.margin,
+                               "resolution": sampling.resolution}),
+        ),
+        ("solver", serde_json::json!({"type": config.solver.kind, "params": config.solver.params})),
+    ];
+    let mut text = String::new();
+    for (key, value) in sections {
+        text += &serde_yaml_ng::to_string(&serde_json::json!({ key: value }))?;
+    }
+    Ok(text)
 }
 
 pub fn motionbenchmaker(args: &MotionBenchMakerArgs) -> Result<MotionBenchMakerReport> {

@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use oxotica::problems::{ComposedSampling, SamplingProblem};
 use oxotica::solvers::planning::timing::TimedPath;
-use oxotica::solvers::planning::{PlanStatus, StateSpace, motion_valid, path_length};
+use oxotica::solvers::planning::{PlanStatus, StateSpace, path_length};
 
 #[derive(Debug, clap::Args)]
 pub struct PlanArgs {
@@ -66,37 +66,7 @@ pub struct PlanReport {
 /// Every segment of `path` valid at a tenth of `problem`'s resolution.
 pub fn recheck(problem: &mut SamplingProblem, path: &[Vec<f64>]) -> bool {
     let fine = problem.resolution() / 10.0;
-    let mut fine_problem = FineResolution { problem, resolution: fine };
-    let mut scratch = Vec::new();
-    path.first().is_some_and(|start| fine_problem.is_valid(start))
-        && path.windows(2).all(|w| motion_valid(&mut fine_problem, &w[0], &w[1], &mut scratch))
-}
-
-/// A space checked at another resolution.
-struct FineResolution<'a> {
-    problem: &'a mut SamplingProblem,
-    resolution: f64,
-}
-
-impl StateSpace for FineResolution<'_> {
-    fn dof(&self) -> usize {
-        self.problem.dof()
-    }
-    fn bounds(&self) -> (&[f64], &[f64]) {
-        self.problem.bounds()
-    }
-    fn is_valid(&mut self, x: &[f64]) -> bool {
-        self.problem.is_valid(x)
-    }
-    fn why_invalid(&mut self, x: &[f64]) -> Option<String> {
-        self.problem.why_invalid(x)
-    }
-    fn resolution(&self) -> f64 {
-        self.resolution
-    }
-    fn checks(&self) -> usize {
-        self.problem.checks()
-    }
+    problem.path_valid_at(path, fine)
 }
 
 fn compose(args: &PlanArgs) -> Result<ComposedSampling> {

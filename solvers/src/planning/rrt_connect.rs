@@ -127,6 +127,11 @@ struct Search<'a> {
 impl Search<'_> {
     fn extend(&mut self, tree: &mut Tree, target: &[f64]) -> Extended {
         let near = tree.nearest(target);
+        self.extend_from(tree, near, target)
+    }
+
+    /// A step from node `near` towards `target`.
+    fn extend_from(&mut self, tree: &mut Tree, near: usize, target: &[f64]) -> Extended {
         steer(tree.state(near), target, self.range, &mut self.step);
         if !motion_valid(self.space, tree.state(near), &self.step, &mut self.scratch) {
             return Extended::Trapped;
@@ -137,10 +142,13 @@ impl Search<'_> {
     }
 
     fn connect(&mut self, tree: &mut Tree, target: &[f64]) -> Option<usize> {
+        let mut step = self.extend(tree, target);
         loop {
-            match self.extend(tree, target) {
+            match step {
                 Extended::Trapped => return None,
-                Extended::Advanced(_) => {}
+                // The new state is nearer the target than the one it grew from, which was the
+                // nearest of the tree: it is the nearest now, no search needed.
+                Extended::Advanced(new) => step = self.extend_from(tree, new, target),
                 Extended::Reached(i) => return Some(i),
             }
         }
