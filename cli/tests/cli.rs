@@ -519,3 +519,24 @@ fn bench_planning_solves_a_family_of_goals_and_rechecks_every_path() {
     assert_eq!(report["recheck_failures"], 0, "{report}");
     assert!(report["median_length"].as_f64().unwrap() <= report["median_raw_length"].as_f64().unwrap() + 1e-9);
 }
+
+#[test]
+fn bench_motionbenchmaker_plans_the_bundled_problems_and_exports_them_as_configs() {
+    let dir = std::env::temp_dir().join(format!("oxotica-mbm-{}", std::process::id()));
+    let export = dir.to_str().unwrap();
+    let args = ["bench", "motionbenchmaker", "--families", "box_ur5,table_pick_ur5", "--per-family", "2", "--quiet"];
+    let report = json_of(&oxotica(&[&args[..], &["--json", "--export", export]].concat()));
+    let families = report["families"].as_array().unwrap();
+    assert_eq!(families.len(), 2, "{report}");
+    assert_eq!(report["all"]["problems"], 4);
+    assert_eq!(report["all"]["solved"], report["all"]["valid"], "{report}");
+    assert_eq!(report["all"]["recheck_failures"], 0, "{report}");
+    // Every problem is a config of its own that plans as the benchmark did.
+    let index: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
+    assert_eq!(index.as_array().unwrap().len(), 4);
+    let config = index[0]["config"].as_str().unwrap();
+    let plan = json_of(&oxotica(&["plan", config, "--json"]));
+    assert_eq!(plan["status"], "Solved", "{plan}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -224,7 +224,11 @@ fn primitive_shape(p: &Primitive) -> Result<ShapeConfig, String> {
     }
 }
 
-fn request_states(request: &Request, file: &str) -> Result<(BTreeMap<String, f64>, BTreeMap<String, f64>), Error> {
+/// Joint values by name.
+type JointValues = BTreeMap<String, f64>;
+
+/// The request's start state and goal.
+fn request_states(request: &Request, file: &str) -> Result<(JointValues, JointValues), Error> {
     let js = &request.start_state.joint_state;
     if js.name.len() != js.position.len() {
         let why = format!("start_state.joint_state: {} names but {} positions", js.name.len(), js.position.len());
@@ -253,8 +257,11 @@ fn request_states(request: &Request, file: &str) -> Result<(BTreeMap<String, f64
     Ok((start, values))
 }
 
-/// The problem files, by `family/name`, from an archive or a folder.
-fn problem_files(path: &Path) -> Result<BTreeMap<(String, String), (String, String)>, Error> {
+/// Each problem file's text and the name it is shown by, by `(family, file name)`.
+type ProblemFiles = BTreeMap<(String, String), (String, String)>;
+
+/// The problem files from an archive or a folder.
+fn problem_files(path: &Path) -> Result<ProblemFiles, Error> {
     let shown = path.display().to_string();
     let mut files = BTreeMap::new();
     // A member is shown as `archive:member`, a file of a folder by its path.

@@ -616,7 +616,7 @@ mod tests {
         let tip_at = |p: &mut SamplingProblem, f: f64| {
             let x: Vec<f64> = start.iter().zip(&other).map(|(a, b)| a + f * (b - a)).collect();
             p.kinematics.update(&x).unwrap();
-            p.bodies.iter().map(|b| p.kinematics.pose(b.frame).translation.vector).last().unwrap()
+            p.kinematics.pose(p.bodies.last().unwrap().frame).translation.vector
         };
         let mid = tip_at(&mut problem, 0.125);
         let normal = (tip_at(&mut problem, 0.13) - tip_at(&mut problem, 0.12)).normalize();

@@ -12,12 +12,13 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use serde::Serialize;
 
+use super::bench_planning::{Summary, Tally};
+
 use oxotica::problems::Composed;
 use oxotica::problems::config::{Config, ProblemKind};
 use oxotica::solvers::StateSpace;
-use oxotica::solvers::planning::{Plan, PlanStatus, path_length};
+use oxotica::solvers::planning::PlanStatus;
 use oxotica_experiments::motionbenchmaker;
-use oxotica_experiments::stats::{median, quantile};
 
 #[derive(Debug, clap::Args)]
 pub struct MotionBenchMakerArgs {
@@ -41,74 +42,6 @@ pub struct MotionBenchMakerArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
-}
-
-/// The figures of a set of problems.
-#[derive(Debug, Default, Serialize)]
-pub struct Summary {
-    pub problems: usize,
-    /// Start and goal valid.
-    pub valid: usize,
-    pub solved: usize,
-    /// Solved paths that failed the re-check at a tenth of the resolution.
-    pub recheck_failures: usize,
-    pub median_ms: f64,
-    pub p95_ms: f64,
-    pub max_ms: f64,
-    pub median_planning_ms: f64,
-    pub median_simplification_ms: f64,
-    pub median_length: f64,
-    pub median_raw_length: f64,
-    pub median_checks: f64,
-}
-
-/// Collects plans into a [`Summary`].
-#[derive(Debug, Default)]
-pub struct Tally {
-    pub problems: usize,
-    pub valid: usize,
-    pub recheck_failures: usize,
-    total: Vec<f64>,
-    planning: Vec<f64>,
-    simplification: Vec<f64>,
-    lengths: Vec<f64>,
-    raw_lengths: Vec<f64>,
-    checks: Vec<f64>,
-}
-
-impl Tally {
-    /// A solved plan, and whether it passed the re-check.
-    pub fn solved(&mut self, plan: &Plan, rechecked: bool) {
-        if !rechecked {
-            self.recheck_failures += 1;
-        }
-        let (p, s) = (plan.planning_time.as_secs_f64() * 1e3, plan.simplification_time.as_secs_f64() * 1e3);
-        self.total.push(p + s);
-        self.planning.push(p);
-        self.simplification.push(s);
-        self.lengths.push(plan.length());
-        self.raw_lengths.push(path_length(&plan.raw_path));
-        self.checks.push(plan.checks as f64);
-    }
-
-    pub fn summary(&self) -> Summary {
-        let (mut total, mut planning, mut simplification) =
-            (self.total.clone(), self.planning.clone(), self.simplification.clone());
-        Summary {
-            problems: self.problems,
-            valid: self.valid,
-            solved: self.total.len(),
-            recheck_failures: self.recheck_failures,
-            median_ms: median(&mut total),
-            p95_ms: quantile(&mut total, 0.95),
-            max_ms: quantile(&mut total, 1.0),
-            median_planning_ms: median(&mut planning),
-            median_simplification_ms: median(&mut simplification),
-            median_length: median(&mut self.lengths.clone()),
-            median_raw_length: median(&mut self.raw_lengths.clone()),
-            median_checks: median(&mut self.checks.clone()),
-        }
-    }
 }
 
 #[derive(Debug, Serialize)]

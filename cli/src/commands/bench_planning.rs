@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use oxotica::problems::Composed;
 use oxotica::solvers::StateSpace;
-use oxotica::solvers::planning::{PlanStatus, motion_valid};
+use oxotica::solvers::planning::{Plan, PlanStatus, motion_valid, path_length};
 use oxotica_experiments::stats::{median, quantile};
 
 #[derive(Debug, clap::Args)]
@@ -32,21 +32,78 @@ pub struct PlanningBenchArgs {
 pub struct PlanningBenchReport {
     pub config: String,
     pub planner: String,
-    pub problems: usize,
     /// Problems whose straight motion from the start is already valid (no search needed).
     pub direct: usize,
+    #[serde(flatten)]
+    pub summary: Summary,
+}
+
+/// The figures of a set of problems.
+#[derive(Debug, Default, Serialize)]
+pub struct Summary {
+    pub problems: usize,
+    /// Start and goal valid.
+    pub valid: usize,
     pub solved: usize,
     /// Solved paths that failed the re-check at a tenth of the resolution.
     pub recheck_failures: usize,
     pub median_ms: f64,
     pub p95_ms: f64,
     pub max_ms: f64,
-    /// Of the planning alone, and of the simplification alone.
     pub median_planning_ms: f64,
     pub median_simplification_ms: f64,
     pub median_length: f64,
     pub median_raw_length: f64,
     pub median_checks: f64,
+}
+
+/// Collects plans into a [`Summary`].
+#[derive(Debug, Default)]
+pub struct Tally {
+    pub problems: usize,
+    pub valid: usize,
+    pub recheck_failures: usize,
+    total: Vec<f64>,
+    planning: Vec<f64>,
+    simplification: Vec<f64>,
+    lengths: Vec<f64>,
+    raw_lengths: Vec<f64>,
+    checks: Vec<f64>,
+}
+
+impl Tally {
+    /// A solved plan, and whether it passed the re-check.
+    pub fn solved(&mut self, plan: &Plan, rechecked: bool) {
+        if !rechecked {
+            self.recheck_failures += 1;
+        }
+        let (p, s) = (plan.planning_time.as_secs_f64() * 1e3, plan.simplification_time.as_secs_f64() * 1e3);
+        self.total.push(p + s);
+        self.planning.push(p);
+        self.simplification.push(s);
+        self.lengths.push(plan.length());
+        self.raw_lengths.push(path_length(&plan.raw_path));
+        self.checks.push(plan.checks as f64);
+    }
+
+    pub fn summary(&self) -> Summary {
+        let (mut total, mut planning, mut simplification) =
+            (self.total.clone(), self.planning.clone(), self.simplification.clone());
+        Summary {
+            problems: self.problems,
+            valid: self.valid,
+            solved: self.total.len(),
+            recheck_failures: self.recheck_failures,
+            median_ms: median(&mut total),
+            p95_ms: quantile(&mut total, 0.95),
+            max_ms: quantile(&mut total, 1.0),
+            median_planning_ms: median(&mut planning),
+            median_simplification_ms: median(&mut simplification),
+            median_length: median(&mut self.lengths.clone()),
+            median_raw_length: median(&mut self.raw_lengths.clone()),
+            median_checks: median(&mut self.checks.clone()),
+        }
+    }
 }
 
 pub fn planning(args: &PlanningBenchArgs) -> Result<PlanningBenchReport> {
@@ -78,9 +135,8 @@ pub fn planning(args: &PlanningBenchArgs) -> Result<PlanningBenchReport> {
         }
     }
     let mut scratch = Vec::new();
-    let (mut direct, mut solved, mut recheck_failures) = (0, 0, 0);
-    let (mut total, mut planning, mut simplification, mut lengths, mut raw_lengths, mut checks) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut direct = 0;
+    let mut tally = Tally { problems: goals.len(), valid: goals.len(), ..Tally::default() };
     let mut planner_name = String::new();
     for (k, goal) in goals.iter().enumerate() {
         if motion_valid(&mut problem, &start, goal, &mut scratch) {
@@ -95,40 +151,21 @@ pub fn planning(args: &PlanningBenchArgs) -> Result<PlanningBenchReport> {
             .map_err(|e| anyhow::anyhow!("solver.{}: {}", e.path, e.message))?;
         planner_name = plugin.name.to_string();
         let plan = planner.plan(&mut problem, &start, std::slice::from_ref(goal));
-        if plan.status != PlanStatus::Solved {
-            continue;
+        if plan.status == PlanStatus::Solved {
+            let rechecked = super::plan::recheck(&mut problem, &plan.path);
+            tally.solved(&plan, rechecked);
         }
-        solved += 1;
-        if !super::plan::recheck(&mut problem, &plan.path) {
-            recheck_failures += 1;
-        }
-        let (p, s) = (plan.planning_time.as_secs_f64() * 1e3, plan.simplification_time.as_secs_f64() * 1e3);
-        total.push(p + s);
-        planning.push(p);
-        simplification.push(s);
-        lengths.push(plan.length());
-        raw_lengths.push(oxotica::solvers::planning::path_length(&plan.raw_path));
-        checks.push(plan.checks as f64);
     }
     Ok(PlanningBenchReport {
         config: args.config.display().to_string(),
         planner: planner_name,
-        problems: goals.len(),
         direct,
-        solved,
-        recheck_failures,
-        median_ms: median(&mut total.clone()),
-        p95_ms: quantile(&mut total.clone(), 0.95),
-        max_ms: quantile(&mut total, 1.0),
-        median_planning_ms: median(&mut planning),
-        median_simplification_ms: median(&mut simplification),
-        median_length: median(&mut lengths),
-        median_raw_length: median(&mut raw_lengths),
-        median_checks: median(&mut checks),
+        summary: tally.summary(),
     })
 }
 
 pub fn text(r: &PlanningBenchReport) -> String {
+    let s = &r.summary;
     format!(
         "{} with {}: {} random valid goals ({} reachable by a straight motion)\n\
          solved {} ({:.1}%), {} failed the re-check at a tenth of the resolution\n\
@@ -136,18 +173,18 @@ pub fn text(r: &PlanningBenchReport) -> String {
          path length median {:.3} (as found {:.3}); validity checks median {:.0}",
         r.config,
         r.planner,
-        r.problems,
+        s.problems,
         r.direct,
-        r.solved,
-        100.0 * r.solved as f64 / r.problems.max(1) as f64,
-        r.recheck_failures,
-        r.median_ms,
-        r.p95_ms,
-        r.max_ms,
-        r.median_planning_ms,
-        r.median_simplification_ms,
-        r.median_length,
-        r.median_raw_length,
-        r.median_checks
+        s.solved,
+        100.0 * s.solved as f64 / s.problems.max(1) as f64,
+        s.recheck_failures,
+        s.median_ms,
+        s.p95_ms,
+        s.max_ms,
+        s.median_planning_ms,
+        s.median_simplification_ms,
+        s.median_length,
+        s.median_raw_length,
+        s.median_checks
     )
 }

@@ -199,7 +199,6 @@ mod tests {
     use super::*;
     use crate::collision::placed_shape;
     use crate::robot::Geometry;
-    use parry3d_f64::query::PointQuery;
 
     fn covered(spheres: &[Sphere], p: &Point3<f64>) -> bool {
         spheres.iter().any(|s| (p - s.centre).norm() <= s.radius)
