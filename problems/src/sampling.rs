@@ -15,7 +15,8 @@
 //! joints above it, bounded down the chain) times the largest joint step; each checked state
 //! must keep every shape clear of the scene by half a step's sweep of that shape beyond the
 //! margin, so no shape reaches an obstacle between checked states: a motion cannot pass through
-//! an obstacle however thin. (Self-collision between checked states is not covered.)
+//! an obstacle however thin. Two shapes of the robot keep their share too: what the joints
+//! between them can move them relative to each other ([`pair_sweep`]).
 
 use std::sync::Arc;
 
@@ -114,6 +115,8 @@ pub struct SamplingProblem {
     self_pairs: Vec<(usize, usize)>,
     /// The largest [`body_sweep`] of the bodies.
     sweep: f64,
+    /// Each self pair's [`pair_sweep`].
+    self_sweeps: Vec<f64>,
     /// Pairs the state cannot move, found apart at set-up and not checked again.
     decided_pairs: Vec<(usize, usize)>,
     /// The bodies' bounds and bounding spheres (world) at the last state checked.
@@ -245,10 +248,12 @@ impl SamplingProblem {
         }
         let placed_covers = vec![Sphere { centre: Point3::origin(), radius: 0.0 }; covers];
         let placed = vec![PlacedBound::default(); bodies.len()];
-        for body in &mut bodies {
-            body.sweep = body_sweep(&robot, body);
+        let per_joint: Vec<Vec<(usize, f64)>> = bodies.iter().map(|b| body_sweep(&robot, b)).collect();
+        for (body, terms) in bodies.iter_mut().zip(&per_joint) {
+            body.sweep = terms.iter().map(|(_, s)| s).sum();
         }
         let sweep = bodies.iter().map(|b| b.sweep).fold(0.0, f64::max);
+        let self_sweeps: Vec<f64> = self_pairs.iter().map(|&(a, b)| pair_sweep(&per_joint[a], &per_joint[b])).collect();
         let obstacle_directions = vec![Vector3::zeros(); bodies.len() * obstacles.len()];
         let self_directions = vec![Vector3::zeros(); self_pairs.len()];
         let spheres = vec![(Point3::origin(), 0.0); bodies.len()];
@@ -266,6 +271,7 @@ impl SamplingProblem {
             bodies,
             obstacles,
             sweep,
+            self_sweeps,
             self_pairs,
             decided_pairs,
             placed,
@@ -374,22 +380,24 @@ impl SamplingProblem {
             }
         }
         for (k, &(a, b)) in self.self_pairs.iter().enumerate() {
-            if spheres_apart(&self.spheres[a], &self.spheres[b], 0.0)
-                || bound_at_least(&self.placed[a], &self.placed[b], 0.0)
+            // Two shapes of the robot may touch; asked for spare, they keep their share of it.
+            let margin = if spare > 0.0 { spare * self.self_sweeps[k] / self.sweep } else { 0.0 };
+            if spheres_apart(&self.spheres[a], &self.spheres[b], margin)
+                || bound_at_least(&self.placed[a], &self.placed[b], margin)
             {
                 continue;
             }
             let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
             let (ca, cb) = (&self.placed_covers[ba.covers_at.clone()], &self.placed_covers[bb.covers_at.clone()]);
-            if !ca.is_empty() && !cb.is_empty() && ca.iter().all(|s| cb.iter().all(|t| s.apart(t, 0.0))) {
+            if !ca.is_empty() && !cb.is_empty() && ca.iter().all(|s| cb.iter().all(|t| s.apart(t, margin))) {
                 continue;
             }
             let (pa, pb) = (self.kinematics.pose(ba.frame), self.kinematics.pose(bb.frame));
-            if certainly_apart(&ba.shape, pa, &bb.shape, pb, 0.0, &mut self.self_directions[k]) {
+            if certainly_apart(&ba.shape, pa, &bb.shape, pb, margin, &mut self.self_directions[k]) {
                 continue;
             }
             let d = separation(&ba.shape, pa, &bb.shape, pb).map(|s| s.distance);
-            if d.is_none_or(|d| d < 0.0) {
+            if d.is_none_or(|d| d < margin) {
                 return Some(Contact { a: ba.link.clone(), b: bb.link.clone(), distance: d.unwrap_or(f64::NAN) });
             }
         }
@@ -440,16 +448,16 @@ impl SamplingProblem {
     }
 }
 
-/// The most any point of `body` moves per unit of the largest joint step, in any state: the
-/// sum over the joints the state drives above it of the farthest its points can be from the
+/// The most any point of `body` moves per unit of the largest joint step, in any state, joint
+/// by joint (their sum is the body's sweep): over the joints the state drives above it, of the farthest its points can be from the
 /// joint (a revolute joint moves a point at distance `r` by `r` per radian; a prismatic one by 1
 /// per metre), that distance bounded by the joint origins' offsets down the chain plus the
 /// travel of prismatic joints between, plus the body's own bounding sphere.
-fn body_sweep(robot: &Robot, body: &Body) -> f64 {
+fn body_sweep(robot: &Robot, body: &Body) -> Vec<(usize, f64)> {
     let model = robot.model();
     let drives = robot.drives();
     let mut reach = body.sphere.0.coords.norm() + body.sphere.1;
-    let mut sweep = 0.0;
+    let mut per_joint = Vec::new();
     let mut link = model.link_index(&body.link).expect("a body's link is the model's");
     while let Some(j) = model.links()[link].parent_joint() {
         let joint = &model.joints()[j];
@@ -457,13 +465,23 @@ fn body_sweep(robot: &Robot, body: &Body) -> f64 {
         let travel = if joint.kind() == JointKind::Prismatic { lower.abs().max(upper.abs()) } else { 0.0 };
         if drives[j].column.is_some() {
             let per_unit = if joint.kind() == JointKind::Prismatic { 1.0 } else { reach };
-            sweep += drives[j].multiplier.abs() * per_unit;
+            per_joint.push((j, drives[j].multiplier.abs() * per_unit));
         }
         // An unbounded prismatic joint leaves no bound: the sweep is infinite.
         reach += travel + joint.origin().translation.vector.norm();
         link = joint.parent_link();
     }
-    sweep
+    per_joint
+}
+
+/// How much two bodies can move relative to each other per unit of the largest joint step: the
+/// joints above both move them together, so only the others' terms count (each body's points
+/// move that much in the frame of the link where their chains meet).
+fn pair_sweep(a: &[(usize, f64)], b: &[(usize, f64)]) -> f64 {
+    let own = |x: &[(usize, f64)], other: &[(usize, f64)]| -> f64 {
+        x.iter().filter(|(j, _)| !other.iter().any(|(k, _)| k == j)).map(|(_, s)| s).sum()
+    };
+    own(a, b) + own(b, a)
 }
 
 impl StateSpace for SamplingProblem {

@@ -34,7 +34,8 @@ pub trait StateSpace {
     fn sweep_per_step(&self) -> Option<f64> {
         None
     }
-    /// Whether `x` is valid and `spare` farther from every obstacle than validity asks.
+    /// Whether `x` is valid and `spare` farther from every obstacle than validity asks (a
+    /// space may share it out: a part of the robot that moves less needs less).
     fn is_clear_by(&mut self, x: &[f64], spare: f64) -> bool {
         let _ = spare;
         self.is_valid(x)
