@@ -21,7 +21,7 @@ use crate::collision::to_parry_vector;
 use crate::robot::MAX_SHAPE_SIZE;
 
 /// How a mesh becomes convex pieces for the distance queries.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, serde::Deserialize, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Convexity {
     /// One piece: the convex hull (exact distances outside the hull; concavities are filled).

@@ -16,7 +16,7 @@ use std::fs;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use nalgebra::Isometry3;
 use oxotica_problems::SamplingProblem;
 use oxotica_problems::config::{Config, ObjectConfig, PoseConfig, ProblemKind, ShapeConfig, parse_yaml};
 use oxotica_solvers::StateSpace;
@@ -117,14 +117,9 @@ struct Pose {
 }
 
 impl Pose {
+    /// Checked as a config's pose is (finite, moderate, a non-zero quaternion).
     fn isometry(&self) -> Result<Isometry3<f64>, String> {
-        let [x, y, z, w] = self.orientation;
-        let q = Quaternion::new(w, x, y, z);
-        if !(q.coords.iter().chain(&self.position).all(|v| v.is_finite()) && q.norm() > 1e-9) {
-            return Err("a pose must be finite with a non-zero quaternion".into());
-        }
-        let [px, py, pz] = self.position;
-        Ok(Isometry3::from_parts(Translation3::new(px, py, pz), UnitQuaternion::from_quaternion(q)))
+        PoseConfig { position: self.position, rpy: None, quaternion: Some(self.orientation) }.to_isometry()
     }
 }
 
@@ -476,7 +471,12 @@ world:
         assert!(scene(&missing_pose).unwrap_err().to_string().contains("2 primitives but 1 primitive_poses"));
         let zero_quaternion = SCENE
             .replace("orientation: [0, 0, 0, 1]}\n      primitives", "orientation: [0, 0, 0, 0]}\n      primitives");
-        assert!(scene(&zero_quaternion).unwrap_err().to_string().contains("pose: a pose must be finite"));
+        assert!(
+            scene(&zero_quaternion)
+                .unwrap_err()
+                .to_string()
+                .contains("pose: quaternion [x, y, z, w] must be finite and non-zero")
+        );
     }
 
     #[test]

@@ -28,7 +28,7 @@ use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use oxotica_core::params::{immoderate, is_moderate};
 use oxotica_core::plugin::{ExampleParams, Plugin, erased_serde};
 use oxotica_core::{ParamError, inventory};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::end_pose::EndPoseKind;
 use crate::time_indexed::TimeIndexedKind;
@@ -121,14 +121,14 @@ pub enum MeshPolicy {
 
 /// A pose: `position` plus either `rpy` (fixed-axis roll, pitch, yaw, rad) or `quaternion`
 /// (`[x, y, z, w]`); both default to no rotation.
-#[derive(Debug, Clone, Default, Deserialize)]
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct PoseConfig {
     #[serde(default)]
     pub position: [f64; 3],
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rpy: Option<[f64; 3]>,
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub quaternion: Option<[f64; 4]>,
 }
 
@@ -160,12 +160,13 @@ impl PoseConfig {
     }
 }
 
-#[derive(Debug, Clone, Deserialize)]
+/// Written back (`Serialize`) as a config reads it, e.g. by `oxotica bench motionbenchmaker --export`.
+#[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectConfig {
     pub name: String,
     /// No shape: a marker (a target frame, say). Written as a one-key map: `{box: {size: [..]}}`.
-    #[serde(default, with = "serde_yaml_ng::with::singleton_map")]
+    #[serde(default, with = "serde_yaml_ng::with::singleton_map", skip_serializing_if = "Option::is_none")]
     pub shape: Option<ShapeConfig>,
     #[serde(default)]
     pub pose: PoseConfig,
@@ -179,7 +180,7 @@ fn yes() -> bool {
 }
 
 /// A primitive shape; cylinders and capsules along the object's z axis.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum ShapeConfig {
     Box {

@@ -5,9 +5,12 @@
 //! is at least `margin` from every colliding scene object, and no two shapes of the robot whose
 //! pair is checked (`RobotModel::collisions_checked`: not on one rigid body or adjacent bodies,
 //! not disabled by the SRDF) overlap. (The margin is the environment's: a wrist link and the
-//! gripper two joints on sit millimetres apart by design.) Each pair goes through the broad phase first
-//! (the shapes' bounds: a pair whose bounds are `margin` apart is clear) and then the exact
-//! distance of the convex shapes (GJK/EPA, as CollisionDistance computes it).
+//! gripper two joints on sit millimetres apart by design.) Each pair goes through the cheapest
+//! tests first, each of which only ever clears a pair that is clear: the shapes' bounding
+//! spheres, their bounds, their sphere covers (`collision::sphere_cover`), GJK stopped at the
+//! first direction proving the gap (`collision::certainly_apart`); only then the exact distance
+//! of the convex shapes (GJK/EPA, as CollisionDistance computes it). Pairs the state cannot
+//! move relative to each other are decided once, when the problem is made.
 //!
 //! A **motion** is checked at `resolution`: the largest joint step between the states checked
 //! along it (see `oxotica_solvers::planning::motion_valid`). Whatever the state, a point of a
@@ -49,8 +52,8 @@ struct Body {
     link: String,
     frame: FrameId,
     shape: PlacedShape,
-    /// A sphere holding the (inflated) shape: its centre in the link frame and radius.
-    sphere: (Point3<f64>, f64),
+    /// A sphere holding the (inflated) shape, link frame.
+    sphere: Sphere,
     /// Spheres whose union holds the shape (`sphere_cover`), link frame: a pair they prove
     /// apart needs no GJK. Empty for a shape they do not cover.
     cover: Vec<Sphere>,
@@ -69,24 +72,18 @@ struct Obstacle {
     fixed: FixedShape,
     bound: PlacedBound,
     /// A sphere holding it, world frame (an infinite radius for a half-space).
-    sphere: (Point3<f64>, f64),
+    sphere: Sphere,
 }
 
 /// A sphere holding `shape` (inflated), in its owner's frame: the cheapest test of a pair,
 /// tried before the bounds and the exact distance.
-fn bounding_sphere(shape: &PlacedShape) -> (Point3<f64>, f64) {
+fn bounding_sphere(shape: &PlacedShape) -> Sphere {
     if shape.shape.as_halfspace().is_some() {
-        return (Point3::origin(), f64::INFINITY);
+        return Sphere { centre: Point3::origin(), radius: f64::INFINITY };
     }
     let sphere = shape.shape.compute_local_bounding_sphere();
     let centre = shape.local * Point3::new(sphere.center.x, sphere.center.y, sphere.center.z);
-    (centre, sphere.radius + shape.radius)
-}
-
-/// Whether two spheres are at least `margin` apart (so are the shapes they hold).
-fn spheres_apart(a: &(Point3<f64>, f64), b: &(Point3<f64>, f64), margin: f64) -> bool {
-    let reach = a.1 + b.1 + margin;
-    reach.is_finite() && (a.0 - b.0).norm_squared() >= reach * reach
+    Sphere { centre, radius: sphere.radius + shape.radius }
 }
 
 /// What a state collides with: the pair and their signed distance (negative: overlap).
@@ -121,7 +118,7 @@ pub struct SamplingProblem {
     decided_pairs: Vec<(usize, usize)>,
     /// The bodies' bounds and bounding spheres (world) at the last state checked.
     placed: Vec<PlacedBound>,
-    spheres: Vec<(Point3<f64>, f64)>,
+    spheres: Vec<Sphere>,
     /// Every body's cover spheres (world) at the last state checked.
     placed_covers: Vec<Sphere>,
     /// Each pair's last direction proving it apart (body-major for the obstacles, then the
@@ -230,13 +227,13 @@ impl SamplingProblem {
             .filter(|(_, o)| o.collides())
             .filter_map(|(_, o)| {
                 let shape = o.shape()?.clone();
-                let (centre, radius) = bounding_sphere(&shape);
+                let Sphere { centre, radius } = bounding_sphere(&shape);
                 Some(Obstacle {
                     name: o.name().to_string(),
                     pose: *o.pose(),
                     fixed: FixedShape::new(&shape, o.pose()),
                     bound: shape.bound.placed(o.pose()),
-                    sphere: (o.pose() * centre, radius),
+                    sphere: Sphere { centre: o.pose() * centre, radius },
                     shape,
                 })
             })
@@ -256,7 +253,7 @@ impl SamplingProblem {
         let self_sweeps: Vec<f64> = self_pairs.iter().map(|&(a, b)| pair_sweep(&per_joint[a], &per_joint[b])).collect();
         let obstacle_directions = vec![Vector3::zeros(); bodies.len() * obstacles.len()];
         let self_directions = vec![Vector3::zeros(); self_pairs.len()];
-        let spheres = vec![(Point3::origin(), 0.0); bodies.len()];
+        let spheres = vec![Sphere { centre: Point3::origin(), radius: 0.0 }; bodies.len()];
         let problem = SamplingProblem {
             kinematics,
             scene,
@@ -346,7 +343,7 @@ impl SamplingProblem {
         for (i, body) in self.bodies.iter().enumerate() {
             let pose = self.kinematics.pose(body.frame);
             self.placed[i] = body.shape.bound.placed(pose);
-            self.spheres[i] = (pose * body.sphere.0, body.sphere.1);
+            self.spheres[i] = Sphere { centre: pose * body.sphere.centre, radius: body.sphere.radius };
             for (placed, s) in self.placed_covers[body.covers_at.clone()].iter_mut().zip(&body.cover) {
                 *placed = Sphere { centre: pose * s.centre, radius: s.radius };
             }
@@ -359,7 +356,7 @@ impl SamplingProblem {
             let margin = if spare > 0.0 { self.margin + spare * body.sweep / self.sweep } else { self.margin };
             let close = |d: Option<f64>| d.is_none_or(|d| d < margin);
             for (o, obstacle) in self.obstacles.iter().enumerate() {
-                if spheres_apart(&self.spheres[i], &obstacle.sphere, margin)
+                if self.spheres[i].apart(&obstacle.sphere, margin)
                     || bound_at_least(&self.placed[i], &obstacle.bound, margin)
                 {
                     continue;
@@ -382,7 +379,7 @@ impl SamplingProblem {
         for (k, &(a, b)) in self.self_pairs.iter().enumerate() {
             // Two shapes of the robot may touch; asked for spare, they keep their share of it.
             let margin = if spare > 0.0 { spare * self.self_sweeps[k] / self.sweep } else { 0.0 };
-            if spheres_apart(&self.spheres[a], &self.spheres[b], margin)
+            if self.spheres[a].apart(&self.spheres[b], margin)
                 || bound_at_least(&self.placed[a], &self.placed[b], margin)
             {
                 continue;
@@ -449,14 +446,14 @@ impl SamplingProblem {
 }
 
 /// The most any point of `body` moves per unit of the largest joint step, in any state, joint
-/// by joint (their sum is the body's sweep): over the joints the state drives above it, of the farthest its points can be from the
-/// joint (a revolute joint moves a point at distance `r` by `r` per radian; a prismatic one by 1
-/// per metre), that distance bounded by the joint origins' offsets down the chain plus the
-/// travel of prismatic joints between, plus the body's own bounding sphere.
+/// by joint (the terms' sum is the body's sweep). A joint the state drives above the body moves
+/// a point at distance `r` from it by `r` per radian (a prismatic one: 1 per metre); `r` is at
+/// most the joint origins' offsets down the chain, plus the travel of prismatic joints between,
+/// plus the body's own bounding sphere.
 fn body_sweep(robot: &Robot, body: &Body) -> Vec<(usize, f64)> {
     let model = robot.model();
     let drives = robot.drives();
-    let mut reach = body.sphere.0.coords.norm() + body.sphere.1;
+    let mut reach = body.sphere.centre.coords.norm() + body.sphere.radius;
     let mut per_joint = Vec::new();
     let mut link = model.link_index(&body.link).expect("a body's link is the model's");
     while let Some(j) = model.links()[link].parent_joint() {
@@ -562,6 +559,34 @@ mod tests {
     }
 
     #[test]
+    fn ten_thousand_obstacles_out_of_reach_change_nothing() {
+        // The posts' problem with 10^4 small balls on a grid 2-3 m away: the same path, found
+        // after the same checks, and no state checked against them beyond their spheres.
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems/lwr_posts_plan.yaml");
+        let config = crate::Config::from_file(&file).unwrap();
+        let plan = |config: crate::Config| {
+            let mut composed = crate::compose(config, &file).and_then(crate::Composed::sampling).unwrap();
+            let (start, goals) = (composed.problem.start().to_vec(), composed.problem.goals().to_vec());
+            let plan = composed.planner.plan(&mut composed.problem, &start, &goals);
+            (plan.path, plan.checks, composed.problem.sizes().1)
+        };
+        let mut crowded = config.clone();
+        crowded.scene.extend((0..10_000).map(|k| crate::config::ObjectConfig {
+            name: format!("ball_{k}"),
+            shape: Some(crate::config::ShapeConfig::Sphere { radius: 0.002 }),
+            pose: crate::config::PoseConfig {
+                position: [2.0 + 0.01 * (k % 100) as f64, 0.01 * (k / 100) as f64 - 0.5, 0.5],
+                ..Default::default()
+            },
+            collides: true,
+        }));
+        let (path, checks, obstacles) = plan(config);
+        let (crowded_path, crowded_checks, crowded_obstacles) = plan(crowded);
+        assert_eq!(crowded_obstacles, obstacles + 10_000);
+        assert_eq!((crowded_path, crowded_checks), (path, checks));
+    }
+
+    #[test]
     fn validity_with_the_broad_phase_is_validity_by_every_exact_distance() {
         let mut problem = posts();
         let mut rng = StdRng::seed_from_u64(11);
@@ -593,7 +618,7 @@ mod tests {
                 .iter()
                 .flat_map(|b| {
                     let pose = *p.kinematics.pose(b.frame);
-                    let (c, r) = b.sphere;
+                    let Sphere { centre: c, radius: r } = b.sphere;
                     [Vector3::x(), Vector3::y(), Vector3::z(), -Vector3::x(), -Vector3::y(), -Vector3::z()]
                         .map(|d| pose * (c + d * r))
                 })
@@ -646,7 +671,7 @@ mod tests {
             name: "wall".into(),
             pose,
             bound: shape.bound.placed(&pose),
-            sphere: (pose * bounding_sphere(&shape).0, bounding_sphere(&shape).1),
+            sphere: Sphere { centre: pose * bounding_sphere(&shape).centre, radius: bounding_sphere(&shape).radius },
             fixed: FixedShape::new(&shape, &pose),
             shape,
         });

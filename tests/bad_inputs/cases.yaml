@@ -318,3 +318,6 @@
   expect: [mbm_nan_goal/problems/box_ur5/request0001.yaml, "joint 'elbow_joint' is not finite"]
 - args: [bench, motionbenchmaker, --families, no_such_family, --quiet]
   expect: ["--families: no family 'no_such_family'"]
+# An empty scene is a problem like any other (the bundled UR5 config has none).
+- args: [plan, benchmarks/motionbenchmaker/ur5/plan.yaml]
+  valid: true

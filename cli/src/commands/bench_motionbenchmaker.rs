@@ -84,26 +84,6 @@ fn export_text(config: &Config, base_file: &Path) -> Result<String> {
     };
     let r = &config.robot;
     let ProblemKind::Sampling(sampling) = &config.problem.kind else { anyhow::bail!("not a Sampling config") };
-    let scene: Vec<serde_json::Value> = config
-        .scene
-        .iter()
-        .map(|o| {
-            let shape = match &o.shape {
-                Some(oxotica::problems::config::ShapeConfig::Box { size }) => {
-                    serde_json::json!({"box": {"size": size}})
-                }
-                Some(oxotica::problems::config::ShapeConfig::Sphere { radius }) => {
-                    serde_json::json!({"sphere": {"radius": radius}})
-                }
-                Some(oxotica::problems::config::ShapeConfig::Cylinder { radius, length }) => {
-                    serde_json::json!({"cylinder": {"radius": radius, "length": length}})
-                }
-                _ => serde_json::Value::Null,
-            };
-            serde_json::json!({"name": o.name, "shape": shape,
-                "pose": {"position": o.pose.position, "quaternion": o.pose.quaternion}})
-        })
-        .collect();
     let mut robot = serde_json::json!({"urdf": absolute(&r.urdf), "joints": r.joints, "start": r.start});
     if let Some(srdf) = &r.srdf {
         robot["srdf"] = absolute(srdf).into();
@@ -114,7 +94,7 @@ fn export_text(config: &Config, base_file: &Path) -> Result<String> {
     // The sections in the order a person writes them.
     let sections = [
         ("robot", robot),
-        ("scene", serde_json::Value::Array(scene)),
+        ("scene", serde_json::to_value(&config.scene)?),
         (
             "problem",
             serde_json::json!({"type": "Sampling", "goal": sampling.goals[0], "margin": sampling.margin,
