@@ -2,17 +2,16 @@
 //! simplified path as a `k x n` array (the start first) in a `Plan`, `is_valid` /
 //! `why_invalid` check single states, `timed` puts a path in time.
 
-use std::path::PathBuf;
 use std::sync::Mutex;
 
 use numpy::PyArray2;
-use oxotica::problems::{ComposedSampling, Config, compose};
-use oxotica::solvers::planning::PlanStatus;
+use oxotica::problems::{ComposedSampling, compose};
 use oxotica::solvers::StateSpace;
+use oxotica::solvers::planning::PlanStatus;
 use pyo3::prelude::*;
 
 use crate::arrays::{rows, rows_unchecked, vector, vector_unchecked};
-use crate::errors::{ConfigError, config_error};
+use crate::errors::config_error;
 
 /// A sampling-based planning problem (`problem.type: Sampling`) composed from a YAML config,
 /// with the planner its `solver` names (RRTConnect).
@@ -80,13 +79,10 @@ impl Planner {
     #[staticmethod]
     #[pyo3(signature = (path, seed=None, package_paths=None))]
     fn from_yaml(path: &str, seed: Option<u64>, package_paths: Option<Vec<String>>) -> PyResult<Self> {
-        let file = std::path::absolute(path).map_err(|e| ConfigError::new_err(format!("{path}: {e}")))?;
-        let mut config = Config::from_file(&file).map_err(config_error)?;
+        let (file, mut config) = crate::problem::read_config(path, package_paths)?;
         if let Some(seed) = seed {
             config.solver.set_param("seed", seed);
         }
-        let given = package_paths.unwrap_or_default().into_iter().map(PathBuf::from);
-        config.robot.package_paths = given.chain(config.robot.package_paths).collect();
         let composed = compose(config, &file).and_then(oxotica::problems::Composed::sampling).map_err(config_error)?;
         Ok(Planner { composed: Mutex::new(composed) })
     }
@@ -133,7 +129,12 @@ impl Planner {
     /// A path from `start` (default: the config's) to `goal` (default: the config's goals;
     /// one state, or several rows: any is reached). The GIL is released while it plans.
     #[pyo3(signature = (start=None, goal=None))]
-    fn plan(&self, py: Python<'_>, start: Option<&Bound<'_, PyAny>>, goal: Option<&Bound<'_, PyAny>>) -> PyResult<Plan> {
+    fn plan(
+        &self,
+        py: Python<'_>,
+        start: Option<&Bound<'_, PyAny>>,
+        goal: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Plan> {
         let (start, goals) = {
             let composed = self.lock();
             let n = composed.problem.dof();
@@ -142,7 +143,10 @@ impl Planner {
                     if v.len() == n {
                         Ok(v)
                     } else {
-                        Err(pyo3::exceptions::PyValueError::new_err(format!("start: {} values for {n} joints", v.len())))
+                        Err(pyo3::exceptions::PyValueError::new_err(format!(
+                            "start: {} values for {n} joints",
+                            v.len()
+                        )))
                     }
                 })?,
                 None => composed.problem.start().to_vec(),
@@ -208,7 +212,9 @@ impl Planner {
         let rows = rows(path, "path", n)?;
         let resolution = resolution.unwrap_or(composed.problem.resolution() / 10.0);
         if !(resolution.is_finite() && resolution >= 1e-7) {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!("resolution must be at least 1e-7, got {resolution}")));
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "resolution must be at least 1e-7, got {resolution}"
+            )));
         }
         Ok(composed.problem.path_valid_at(&rows, resolution))
     }
@@ -232,8 +238,8 @@ impl Planner {
         let composed = self.lock();
         let path = rows(path, "path", composed.problem.dof())?;
         let timed = composed.problem.timed(&path, dt).map_err(pyo3::exceptions::PyValueError::new_err)?;
-        let states =
-            PyArray2::from_vec2(py, &timed.states).map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+        let states = PyArray2::from_vec2(py, &timed.states)
+            .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
         Ok((timed.times, states))
     }
 }

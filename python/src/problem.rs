@@ -174,6 +174,16 @@ fn solver_named(name: &str, composed: &ComposedProblem<EndPoseProblem>) -> PyRes
     Ok(solver)
 }
 
+/// A config file's path made absolute and the config read from it, with `package_paths`
+/// searched before its own (`Planner.from_yaml`, `Trajectory.from_yaml`).
+pub(crate) fn read_config(path: &str, package_paths: Option<Vec<String>>) -> PyResult<(PathBuf, Config)> {
+    let file = std::path::absolute(path).map_err(|e| ConfigError::new_err(format!("{path}: {e}")))?;
+    let mut config = Config::from_file(&file).map_err(config_error)?;
+    let given = package_paths.unwrap_or_default().into_iter().map(PathBuf::from);
+    config.robot.package_paths = given.chain(config.robot.package_paths).collect();
+    Ok((file, config))
+}
+
 #[pymethods]
 impl Problem {
     /// Composes the problem of a YAML file (paths in it relative to the file). `solver`

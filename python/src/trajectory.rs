@@ -2,12 +2,11 @@
 //! activity per step changed between solves; `solve` gives the whole trajectory as a
 //! `(T + 1) x n` array (the start first) in a `TrajectoryResult`.
 
-use std::path::PathBuf;
 use std::sync::Mutex;
 
 use numpy::{PyArray2, PyArrayMethods};
 use oxotica::model::Goal;
-use oxotica::problems::{Composed, ComposedProblem, Config, TimeIndexedProblem, compose};
+use oxotica::problems::{Composed, ComposedProblem, TimeIndexedProblem, compose};
 use pyo3::prelude::*;
 
 use crate::arrays::{rows, vector};
@@ -51,13 +50,10 @@ impl Trajectory {
     #[staticmethod]
     #[pyo3(signature = (path, solver=None, package_paths=None))]
     fn from_yaml(path: &str, solver: Option<String>, package_paths: Option<Vec<String>>) -> PyResult<Self> {
-        let file = std::path::absolute(path).map_err(|e| ConfigError::new_err(format!("{path}: {e}")))?;
-        let mut config = Config::from_file(&file).map_err(config_error)?;
+        let (file, mut config) = crate::problem::read_config(path, package_paths)?;
         if let Some(name) = &solver {
             config = config.with_solver(name);
         }
-        let given = package_paths.unwrap_or_default().into_iter().map(PathBuf::from);
-        config.robot.package_paths = given.chain(config.robot.package_paths).collect();
         match compose(config, &file).map_err(config_error)? {
             Composed::TimeIndexed(composed) => Ok(Trajectory { composed: Mutex::new(*composed) }),
             Composed::EndPose(_) => Err(ConfigError::new_err(format!(
