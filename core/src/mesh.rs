@@ -9,7 +9,6 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::{Arc, LazyLock, Mutex};
 
 use nalgebra::{Point3, Vector3};
@@ -320,10 +319,10 @@ impl ConvexMesh {
     }
 }
 
-/// A convex hull's support function by hill climbing on its vertex graph: from the last
-/// answer, step to a neighbour further along the direction until none is. On a convex
-/// polytope a vertex no neighbour improves on is the farthest, so this is exact, and from a
-/// nearby direction it takes a few steps instead of a scan of every vertex (parry's
+/// A convex hull's support function by hill climbing on its vertex graph: from the vertex
+/// farthest along the nearest of 26 fixed directions, step to a neighbour further along the
+/// direction until none is. On a convex polytope a vertex no neighbour improves on is the
+/// farthest, so this is exact, and it takes a few steps instead of a scan of every vertex (parry's
 /// `ConvexPolyhedron` scans them all: ~3 us a pair at 300 vertices).
 pub struct HullSupport {
     vertices: Vec<Vector>,
@@ -332,10 +331,8 @@ pub struct HullSupport {
     neighbours: Vec<u32>,
     /// The farthest vertex along each of the 26 directions of a cube's faces, edges and
     /// corners (index `9 (x + 1) + 3 (y + 1) + (z + 1)`; the centre unused): a climb starts
-    /// from the better of the landmark nearest the direction and the last answer.
+    /// from the landmark nearest the direction.
     landmarks: [u32; 27],
-    /// Where the last climb ended.
-    last: AtomicU32,
 }
 
 impl HullSupport {
@@ -365,7 +362,7 @@ impl HullSupport {
                 }
             }
         }
-        HullSupport { vertices: vertices.to_vec(), starts, neighbours, landmarks, last: AtomicU32::new(0) }
+        HullSupport { vertices: vertices.to_vec(), starts, neighbours, landmarks }
     }
 }
 
@@ -384,9 +381,10 @@ impl SupportMap for HullSupport {
             }
         };
         let landmark = self.landmarks[9 * step(dir.x) + 3 * step(dir.y) + step(dir.z)] as usize;
-        let last = self.last.load(Ordering::Relaxed) as usize;
-        let (from_last, from_landmark) = (self.vertices[last].dot(dir), self.vertices[landmark].dot(dir));
-        let (mut at, mut best) = if from_last >= from_landmark { (last, from_last) } else { (landmark, from_landmark) };
+        // The start depends on the direction alone, so the answer does too (also among
+        // vertices tied along it, and whichever thread asked before): the distance a map
+        // reports does not depend on what was queried earlier.
+        let (mut at, mut best) = (landmark, self.vertices[landmark].dot(dir));
         loop {
             let (from, to) = (self.starts[at] as usize, self.starts[at + 1] as usize);
             let step = self.neighbours[from..to]
@@ -399,7 +397,6 @@ impl SupportMap for HullSupport {
                 None => break,
             }
         }
-        self.last.store(at as u32, Ordering::Relaxed);
         self.vertices[at]
     }
 }
