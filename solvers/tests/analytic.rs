@@ -268,6 +268,39 @@ fn an_infeasible_constraint_set_ends_infeasible() {
 }
 
 #[test]
+fn elastic_mode_carries_a_solve_past_a_linearisation_it_cannot_meet() {
+    // min (x - 3)^2 with x^2 <= 1, from x = 10: the linearisation 99 + 20 d <= 0 needs a step
+    // of 4.95, past the largest trust region (2). Without the elastic mode the solve ends there.
+    let mut problem = Analytic::new(1, (1, 0, 1), |x, rows| {
+        distance_to(&[3.0], x, rows);
+        norm_squared_row(x, 1.0, &mut rows.ineq, &mut rows.jin);
+        true
+    });
+    for (name, settings) in sqp_variants(Default::default()) {
+        let stopped = sqp(settings.clone()).solve(&mut problem, &[10.0]);
+        assert_eq!(stopped.status, Status::Infeasible, "{name}: {stopped:?}");
+        let elastic = sqp(SqpSettings { elastic: true, ..settings }).solve(&mut problem, &[10.0]);
+        assert_eq!(elastic.status, Status::Converged, "{name}: {elastic:?}");
+        assert_near(&elastic.x, &[1.0], 1e-6, &name);
+    }
+    // Constraints nothing can meet (x >= 1 and x <= -1) still end Infeasible, not in a failure
+    // or at the iteration limit: the relaxed steps stop reducing the violation.
+    let mut contradictory = Analytic::new(1, (1, 0, 2), |x, rows| {
+        distance_to(&[0.0], x, rows);
+        rows.ineq[0] = 1.0 - x[0];
+        rows.jin[(0, 0)] = -1.0;
+        rows.ineq[1] = x[0] + 1.0;
+        rows.jin[(1, 0)] = 1.0;
+        true
+    });
+    for (name, settings) in sqp_variants(SqpSettings { elastic: true, max_iterations: 200, ..Default::default() }) {
+        let result = sqp(settings).solve(&mut contradictory, &[0.0]);
+        assert_eq!(result.status, Status::Infeasible, "{name}: {result:?}");
+        assert!(result.max_violation >= 1.0 - 1e-9 && result.iterations < 200, "{name}: {result:?}");
+    }
+}
+
+#[test]
 fn budgets_that_run_out_say_so() {
     let few = lm(LevenbergMarquardtSettings { max_iterations: 2, ..Default::default() })
         .solve(&mut rosenbrock(), &[-1.2, 1.0]);

@@ -21,7 +21,17 @@
 //! that reach it and shrinks after cut steps. Stops on a step below `step_tolerance` with the
 //! constraints satisfied to `feasibility_tolerance` (or a feasible step that lowers the merit by
 //! less than `relative_decrease_tolerance`), the iteration limit or the time budget; an
-//! infeasible QP at the largest trust region ends as `Infeasible`.
+//! infeasible QP at the largest trust region ends as `Infeasible`, unless `elastic`.
+//!
+//! `elastic: true`: a QP infeasible at the largest trust region is solved again with the
+//! violated rows relaxed, each linearisation asked to remove only a share of its violation
+//! (`J_eq d = -(1 - k) c_eq`, and `J_in d <= -(1 - k) c_in` where `c_in > 0`, for `k` = 0.5,
+//! then 0.9, then 1: the last always feasible, `d = 0` meets it); the step and the merit's
+//! predicted decrease take that share. A relaxed QP in the manner of Powell's and of Byrd and
+//! Omojokun's normal step: like TrajOpt's l1 elastic variables, it keeps the solve reducing the
+//! violation where the linearisation cannot remove it at once. A solve whose relaxed step
+//! vanishes, or that finds no decrease, with the constraints unmet reports `Infeasible` (a local
+//! minimum of the violation).
 //!
 //! The iteration, the merit and its line search, the damping, the trust region, restarts and
 //! the relaxed start are here, once; the QP's algebra is a [`StepAlgebra`], one per file:
@@ -123,6 +133,9 @@ pub struct SqpSettings {
     /// The relaxed solve's `relative_decrease_tolerance` (LevenbergMarquardt's default): a
     /// start for the SQP needs no precise optimum (a trajectory's tail of tiny LM steps).
     pub relaxed_tolerance: f64,
+    /// An infeasible QP at the largest trust region is solved again with its violated rows
+    /// relaxed (see the module's doc) instead of ending the solve.
+    pub elastic: bool,
 }
 
 impl Default for SqpSettings {
@@ -150,6 +163,7 @@ impl Default for SqpSettings {
             seed: 0,
             relaxed_start: false,
             relaxed_tolerance: LevenbergMarquardtSettings::default().relative_decrease_tolerance,
+            elastic: false,
         }
     }
 }
@@ -349,6 +363,32 @@ impl Workspace {
     }
 }
 
+/// The shares of each violated row's value a relaxed QP lets its linearisation keep, in order.
+const ELASTIC_SHARES: [f64; 3] = [0.5, 0.9, 1.0];
+
+/// The QP at `x` once more with the violated rows relaxed (`elastic`), the first share of
+/// [`ELASTIC_SHARES`] whose QP is feasible; its step goes to `qp.b.step`. Returns the share of
+/// the violation the step removes to first order (`1 - k`), `None` when every QP fails.
+fn relaxed_step(qp: &mut Workspace, problem: &dyn Problem) -> Option<f64> {
+    // The second-order correction's QP takes constraint values of our choosing, from `x`
+    // (the saved Jacobians are `x`'s; a zero step subtracts nothing from the values).
+    qp.algebra.save_constraint_jacobians(problem);
+    qp.b.step.fill(0.0);
+    for keep in ELASTIC_SHARES {
+        for (relaxed, &c) in qp.b.corrected_equality.iter_mut().zip(problem.equality()) {
+            *relaxed = (1.0 - keep) * c;
+        }
+        for (relaxed, &c) in qp.b.corrected_inequality.iter_mut().zip(problem.inequality()) {
+            *relaxed = if c > 0.0 { (1.0 - keep) * c } else { c };
+        }
+        if qp.algebra.second_order_correction(&mut qp.b, problem) {
+            qp.b.step.copy_from_slice(&qp.b.correction);
+            return Some(1.0 - keep);
+        }
+    }
+    None
+}
+
 /// `sum |c_eq| + sum max(c_in, 0)` over every row.
 fn l1_violation(problem: &dyn Problem) -> f64 {
     problem.equality().iter().map(|v| v.abs()).sum::<f64>()
@@ -545,12 +585,21 @@ fn iterate(
             status = (Status::Converged, "cost below cost_tolerance, constraints met");
             break;
         }
+        // The share of the violation the step removes to first order (less when relaxed).
+        let mut removed = 1.0;
         match qp.solve_step(problem, lower, upper, trust, damping) {
             QpOutcome::Solved => {}
             QpOutcome::Infeasible if trust < s.max_trust_radius => {
                 trust = s.max_trust_radius; // the linearised constraints may need a longer step
                 continue;
             }
+            QpOutcome::Infeasible if s.elastic => match relaxed_step(qp, problem) {
+                Some(share) => removed = share,
+                None => {
+                    status = (Status::NumericalFailure, "the relaxed QP solve failed");
+                    break;
+                }
+            },
             QpOutcome::Infeasible => {
                 status = (Status::Infeasible, "the QP is infeasible at the largest trust region");
                 break;
@@ -567,14 +616,21 @@ fn iterate(
             status = (Status::Converged, "step below step_tolerance, constraints met");
             break;
         }
+        if step_size <= s.step_tolerance && removed < 1.0 {
+            status = (
+                Status::Infeasible,
+                "the relaxed step vanishes with the constraints unmet (a local minimum of the violation)",
+            );
+            break;
+        }
         penalty = penalty.max(1.1 * multiplier);
         let merit = 0.5 * problem.cost() + penalty * violation;
         // Directional derivative of the merit along a step that meets the linearisation.
         let linear = qp.b.gradient.iter().zip(&qp.b.step).map(|(g, d)| g * d).sum::<f64>();
-        let slope = linear - penalty * violation;
+        let slope = linear - penalty * removed * violation;
         // The merit's decrease the Gauss–Newton model predicts for the full step.
         let curvature = qp.algebra.model_curvature(&qp.b, problem);
-        let predicted = -(linear + 0.5 * curvature) + penalty * violation;
+        let predicted = -(linear + 0.5 * curvature) + penalty * removed * violation;
         let mut alpha = 1.0;
         let mut accepted = false;
         if s.second_order_correction {
@@ -650,6 +706,8 @@ fn iterate(
             if trust < 1e-10 {
                 status = if problem.max_violation() <= s.feasibility_tolerance {
                     (Status::Converged, "no merit decrease within the smallest trust region, constraints met")
+                } else if s.elastic {
+                    (Status::Infeasible, "no merit decrease within the smallest trust region, constraints unmet")
                 } else {
                     (Status::NumericalFailure, "no merit decrease within the smallest trust region")
                 };

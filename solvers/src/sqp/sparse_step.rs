@@ -2,7 +2,10 @@
 //! fixed pattern (Gauss–Newton's Hessian), the inequality rows screened to those whose
 //! linearisation can reach 0 within the step's reach, the QP to our sparse interior point
 //! (from a working set of the screened rows) or to Clarabel (every screened row, rebuilt when
-//! the set changes). Nothing dense in the problem's size.
+//! the set changes). Nothing dense in the problem's size. Our interior point has no
+//! infeasibility certificate: a QP it cannot solve goes to Clarabel, which tells an infeasible
+//! QP from a failure (built when first needed and when the screened rows change: the one path
+//! that allocates after set-up, taken only after a failure).
 
 use super::{QpSolverChoice, SqpSettings, StepAlgebra, StepBuffers};
 use crate::clarabel_qp::{ClarabelOptions, ClarabelQp};
@@ -11,6 +14,9 @@ use crate::problem::{Problem, SparseJacobians};
 use crate::solver::SetupError;
 use crate::sparse_qp::SparseIpQp;
 use crate::subproblem::{QpBackend, QpMatrices, QpOutcome, Subproblem};
+
+/// Clarabel over the screened rows it was built for (see the module's doc).
+type Fallback = Option<(Vec<usize>, Box<ClarabelQp>)>;
 
 pub(super) struct SparseStep {
     backend: QpBackend,
@@ -36,6 +42,8 @@ pub(super) struct SparseStep {
     /// The rows the QP takes: Clarabel's pattern, or the interior point's working set.
     selected: Vec<usize>,
     options: ClarabelOptions,
+    /// Clarabel over the screened rows it was built for, for the QPs our interior point fails.
+    fallback: Fallback,
 }
 
 /// Rows and entries of the equality and inequality Jacobians.
@@ -86,6 +94,7 @@ impl SparseStep {
             moved_yet: false,
             selected: every_row,
             options,
+            fallback: None,
             hessian,
             normal,
         })
@@ -93,9 +102,10 @@ impl SparseStep {
 }
 
 /// Solves `sub` into `step`: our interior point from a working set (`selected`) of the
-/// `screened` rows, Clarabel over `selected`. Returns the outcome and the QP's iterations.
+/// `screened` rows, Clarabel over `selected`; a QP our interior point fails goes to the
+/// `fallback` Clarabel over the screened rows. Returns the outcome and the QP's iterations.
 fn solve_qp(
-    backend: &mut QpBackend,
+    (backend, fallback, options): (&mut QpBackend, &mut Fallback, ClarabelOptions),
     (screened, selected): (&[usize], &mut Vec<usize>),
     sub: Subproblem,
     step: &mut [f64],
@@ -107,7 +117,23 @@ fn solve_qp(
         }
         clarabel => clarabel.solve(&Subproblem { selected, ..sub }, step, multipliers),
     };
-    (outcome, backend.iterations())
+    let mut iterations = backend.iterations();
+    if outcome == QpOutcome::Failed && matches!(backend, QpBackend::SparseInteriorPoint(_)) {
+        let QpMatrices::Sparse { hessian, equality_jacobian, inequality_jacobian } = sub.matrices else {
+            return (outcome, iterations);
+        };
+        if fallback.as_ref().is_none_or(|(rows, _)| rows != screened) {
+            match ClarabelQp::sparse(hessian, equality_jacobian, inequality_jacobian, screened, options) {
+                Ok(qp) => *fallback = Some((screened.to_vec(), Box::new(qp))),
+                Err(_) => return (outcome, iterations),
+            }
+        }
+        let (_, qp) = fallback.as_mut().expect("built above");
+        let outcome = qp.solve(&Subproblem { selected: screened, ..sub }, step, multipliers);
+        iterations += qp.iterations();
+        return (outcome, iterations);
+    }
+    (outcome, iterations)
 }
 
 impl StepAlgebra for SparseStep {
@@ -186,7 +212,8 @@ impl StepAlgebra for SparseStep {
             upper: &b.step_upper,
         };
         let rows = (&self.screened[..], &mut self.selected);
-        let (outcome, iterations) = solve_qp(&mut self.backend, rows, sub, &mut b.step, &mut b.multipliers);
+        let qp = (&mut self.backend, &mut self.fallback, self.options);
+        let (outcome, iterations) = solve_qp(qp, rows, sub, &mut b.step, &mut b.multipliers);
         b.qp_iterations += iterations;
         outcome
     }
@@ -227,7 +254,8 @@ impl StepAlgebra for SparseStep {
             upper: &b.step_upper,
         };
         let rows = (&self.screened[..], &mut self.selected);
-        let (outcome, iterations) = solve_qp(&mut self.backend, rows, sub, &mut b.correction, &mut b.multipliers);
+        let qp = (&mut self.backend, &mut self.fallback, self.options);
+        let (outcome, iterations) = solve_qp(qp, rows, sub, &mut b.correction, &mut b.multipliers);
         b.qp_iterations += iterations;
         outcome == QpOutcome::Solved
     }
