@@ -109,7 +109,9 @@ oxotica_core::plugin_kind! {
 /// When the space bounds its sweep ([`StateSpace::sweep_per_step`]), each checked state (`a`
 /// and `b` too) is asked to be clear by half a step's sweep: then nothing of the robot reaches
 /// an obstacle within half a step of it, and the checked states' halves cover the motion. A
-/// valid state nearer than that has the half steps around it checked at a tenth of the step.
+/// state clear by a half (a quarter) of that, with the states a half (a quarter) step apart
+/// out to half a step either side clear by as much, covers its half steps too; any other
+/// valid state nearer has the half steps around it checked at a tenth of the step.
 pub fn motion_valid(space: &mut dyn StateSpace, a: &[f64], b: &[f64], scratch: &mut Vec<f64>) -> bool {
     let largest = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
     // A power of two of segments, so each round halves the last one's intervals. (NaN or zero
@@ -133,7 +135,31 @@ pub fn motion_valid(space: &mut dyn StateSpace, a: &[f64], b: &[f64], scratch: &
         if space.is_clear_by(scratch, spare) {
             return true;
         }
-        if !known_valid && !space.is_valid(scratch) {
+        // Clear by a share q of that: nothing comes near within q/2 of a step of it, and the
+        // states q apart out to half a step either side, clear by as much, cover the rest (for
+        // q = 1/2: 4 checks where the tenths below take 12). Whatever these accept, the
+        // tenths would have: the answer is the same, found sooner.
+        let mut clear = false;
+        for q in [0.5, 0.25] {
+            clear = clear || space.is_clear_by(scratch, q * spare);
+            if !clear {
+                continue;
+            }
+            let count = (0.5 / q).round() as i32;
+            let covered = (1..=count).flat_map(|i| [-i, i]).all(|i| {
+                let k = k as f64 + i as f64 * q;
+                if !(0.0..=segments as f64).contains(&k) {
+                    return true;
+                }
+                at(k, scratch);
+                space.is_clear_by(scratch, q * spare)
+            });
+            if covered {
+                return true;
+            }
+            at(k as f64, scratch);
+        }
+        if !clear && !known_valid && !space.is_valid(scratch) {
             return false;
         }
         // Close to something: the half steps either side at a tenth of the step.
