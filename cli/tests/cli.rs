@@ -540,3 +540,42 @@ fn bench_motionbenchmaker_plans_the_bundled_problems_and_exports_them_as_configs
     assert_eq!(plan["status"], "Solved", "{plan}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn bench_motionbenchmaker_optimises_the_plans_and_re_checks_the_trajectories() {
+    let template = repo("benchmarks/motionbenchmaker/ur5/optimise.yaml");
+    let args = ["bench", "motionbenchmaker", "--families", "box_ur5", "--per-family", "2", "--quiet", "--json"];
+    let report = json_of(&oxotica(&[&args[..], &["--optimise", &template]].concat()));
+    let optimised = &report["all_optimised"];
+    // Every solved, re-checked plan seeds one trajectory; each failure is listed with its reason.
+    assert_eq!(optimised["seeded"], report["all"]["solved"], "{report}");
+    let (seeded, succeeded) = (optimised["seeded"].as_u64().unwrap(), optimised["succeeded"].as_u64().unwrap());
+    assert!(succeeded >= 1 && succeeded <= seeded, "{report}");
+    let failures = report["unsolved"].as_array().unwrap();
+    let optimiser_failures = failures.iter().filter(|u| u["why"].as_str().unwrap().starts_with("optimised:")).count();
+    assert_eq!(optimiser_failures as u64, seeded - succeeded, "{report}");
+    for key in ["median_optimise_ms", "median_total_ms", "median_peak_jerk", "median_plan_peak_jerk"] {
+        assert!(optimised[key].as_f64().unwrap() > 0.0, "{key}: {report}");
+    }
+    // Planning + optimising takes longer than planning alone.
+    assert!(optimised["median_total_ms"].as_f64().unwrap() > optimised["median_optimise_ms"].as_f64().unwrap());
+    assert_eq!(report["families"][0]["optimised"]["seeded"], optimised["seeded"]);
+}
+
+#[test]
+fn bench_motionbenchmaker_refuses_an_optimise_config_it_cannot_use() {
+    let planning = repo("benchmarks/motionbenchmaker/ur5/plan.yaml");
+    let args = ["bench", "motionbenchmaker", "--per-family", "1", "--quiet", "--optimise"];
+    assert!(error_of(&[&args[..], &[&planning]].concat()).contains("takes a time-indexed problem"));
+    // A trajectory without a task named `goal`: nothing to give the problem's goal to.
+    let ur5 = repo("benchmarks/motionbenchmaker/ur5");
+    let text = std::fs::read_to_string(format!("{ur5}/optimise.yaml")).unwrap();
+    let text = text
+        .replace("name: goal", "name: target")
+        .replace("urdf: ur5.urdf", &format!("urdf: {ur5}/ur5.urdf"))
+        .replace("srdf: ur5.srdf", &format!("srdf: {ur5}/ur5.srdf"));
+    let file = scratch("no_goal.yaml");
+    std::fs::write(&file, text).unwrap();
+    assert!(error_of(&[&args[..], &[file.to_str().unwrap()]].concat()).contains("a task named 'goal'"));
+    std::fs::remove_file(&file).ok();
+}

@@ -13,12 +13,15 @@ use anyhow::{Context, Result};
 use serde::Serialize;
 
 use super::bench_planning::{Summary, Tally};
+use super::plan_then_optimise::{Optimised, Optimiser, SeedKind};
 
 use oxotica::problems::Composed;
 use oxotica::problems::config::{Config, ProblemKind};
-use oxotica::solvers::StateSpace;
-use oxotica::solvers::planning::PlanStatus;
+use oxotica::solvers::planning::timing::{TimedPath, peak_jerk};
+use oxotica::solvers::planning::{Plan, PlanStatus};
+use oxotica::solvers::{StateSpace, Status};
 use oxotica_experiments::motionbenchmaker;
+use oxotica_experiments::stats::{median, quantile};
 
 #[derive(Debug, clap::Args)]
 pub struct MotionBenchMakerArgs {
@@ -39,6 +42,11 @@ pub struct MotionBenchMakerArgs {
     /// Write each problem as a config `DIR/<family>/<index>.yaml`, and `DIR/index.json`.
     #[arg(long)]
     pub export: Option<PathBuf>,
+    /// Plan, then optimise: each solved plan seeds this time-indexed config's trajectory
+    /// (its problem and solver blocks; the robot and scene are the problem's), re-checked like
+    /// the plans (see `plan_then_optimise`).
+    #[arg(long, value_name = "CONFIG.yaml")]
+    pub optimise: Option<PathBuf>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -49,6 +57,118 @@ pub struct FamilyReport {
     pub family: String,
     #[serde(flatten)]
     pub summary: Summary,
+    /// With `--optimise`: the trajectories seeded by the solved plans.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub optimised: Option<OptimisedSummary>,
+}
+
+/// The optimised trajectories of a set of problems, beside their plans.
+#[derive(Debug, Default, Serialize)]
+pub struct OptimisedSummary {
+    /// Plans (solved and re-checked) given to the optimiser.
+    pub seeded: usize,
+    /// Trajectories at the goal, within the velocity limits, passing the re-check.
+    pub succeeded: usize,
+    /// Of those, the solves that converged (the others stopped short of a margin).
+    pub converged: usize,
+    /// How the solves ended (the solver's status and reason, every seeded problem).
+    pub statuses: BTreeMap<String, usize>,
+    /// Seeds (the plans timed from rest to rest) that pass the re-check on their own.
+    pub seeds_rechecked: usize,
+    /// Successes whose optimised motion failed the re-check: pulled back part of the way to
+    /// the seed, or all of it; and successes from the resting seed (the flowing one failed).
+    pub blended: usize,
+    pub seed_returned: usize,
+    pub from_resting_seed: usize,
+    /// The solves with the motion checks and blends, and the solves alone.
+    pub median_optimise_ms: f64,
+    pub p95_optimise_ms: f64,
+    pub median_solve_ms: f64,
+    /// Planning + simplification + optimisation.
+    pub median_total_ms: f64,
+    pub median_iterations: f64,
+    /// Joint-space lengths: the optimised trajectory's and its plan's.
+    pub median_length: f64,
+    pub median_plan_length: f64,
+    /// Peak joint jerk (rad/s^3, rest to rest, at the trajectory's time step): the optimised
+    /// trajectory's and the plan timed rest to rest at each waypoint, sampled at the same step.
+    pub median_peak_jerk: f64,
+    pub median_plan_peak_jerk: f64,
+    /// Durations, s: the optimised trajectory's and the timed plan's.
+    pub median_duration_s: f64,
+    pub median_plan_duration_s: f64,
+}
+
+/// Collects optimised trajectories into an [`OptimisedSummary`].
+#[derive(Debug, Default)]
+struct OptimisedTally {
+    seeded: usize,
+    succeeded: usize,
+    converged: usize,
+    statuses: BTreeMap<String, usize>,
+    seeds_rechecked: usize,
+    blended: usize,
+    seed_returned: usize,
+    from_resting_seed: usize,
+    /// One row per success: optimise ms, total ms, iterations, length, plan length, jerk,
+    /// plan jerk, duration, plan duration, solve ms.
+    rows: Vec<[f64; 10]>,
+}
+
+impl OptimisedTally {
+    fn add(&mut self, plan: &Plan, optimised: &Optimised, timed_plan: &TimedPath) {
+        self.seeded += 1;
+        *self.statuses.entry(format!("{:?}: {}", optimised.status, optimised.reason)).or_default() += 1;
+        self.seeds_rechecked += usize::from(optimised.seed_rechecked);
+        if !optimised.succeeded() {
+            return;
+        }
+        self.succeeded += 1;
+        self.converged += usize::from(optimised.status == Status::Converged);
+        self.blended += usize::from(optimised.blend > 0.0 && optimised.blend < 1.0);
+        self.seed_returned += usize::from(optimised.blend == 0.0);
+        self.from_resting_seed += usize::from(optimised.seed == SeedKind::Resting);
+        let ms = optimised.time.as_secs_f64() * 1e3;
+        let planning = (plan.planning_time + plan.simplification_time).as_secs_f64() * 1e3;
+        self.rows.push([
+            ms,
+            planning + ms,
+            optimised.iterations as f64,
+            optimised.length,
+            plan.length(),
+            optimised.peak_jerk,
+            peak_jerk(&timed_plan.states, optimised.tau),
+            optimised.duration_s,
+            timed_plan.duration,
+            optimised.solve_time.as_secs_f64() * 1e3,
+        ]);
+    }
+
+    fn summary(&self) -> OptimisedSummary {
+        let column = |k: usize| -> Vec<f64> { self.rows.iter().map(|r| r[k]).collect() };
+        let m = |k: usize| median(&mut column(k));
+        OptimisedSummary {
+            seeded: self.seeded,
+            succeeded: self.succeeded,
+            converged: self.converged,
+            statuses: self.statuses.clone(),
+            seeds_rechecked: self.seeds_rechecked,
+            blended: self.blended,
+            seed_returned: self.seed_returned,
+            from_resting_seed: self.from_resting_seed,
+            median_optimise_ms: m(0),
+            p95_optimise_ms: quantile(&mut column(0), 0.95),
+            median_solve_ms: m(9),
+            median_total_ms: m(1),
+            median_iterations: m(2),
+            median_length: m(3),
+            median_plan_length: m(4),
+            median_peak_jerk: m(5),
+            median_plan_peak_jerk: m(6),
+            median_duration_s: m(7),
+            median_plan_duration_s: m(8),
+        }
+    }
 }
 
 /// A problem left out or failed, and why.
@@ -68,6 +188,11 @@ pub struct MotionBenchMakerReport {
     pub planner: String,
     pub families: Vec<FamilyReport>,
     pub all: Summary,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub all_optimised: Option<OptimisedSummary>,
+    /// The `--optimise` config.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub optimise: Option<String>,
     /// Invalid problems (start or goal in collision or outside the limits) and failed plans.
     pub unsolved: Vec<Unsolved>,
 }
@@ -147,8 +272,11 @@ pub fn motionbenchmaker(args: &MotionBenchMakerArgs) -> Result<MotionBenchMakerR
             .expect("a valid template")
             .progress_chars("=> "),
     );
+    let optimiser = args.optimise.as_deref().map(Optimiser::new).transpose()?;
     let mut families: BTreeMap<String, Tally> = BTreeMap::new();
+    let mut optimised: BTreeMap<String, OptimisedTally> = BTreeMap::new();
     let mut all = Tally::default();
+    let mut all_optimised = OptimisedTally::default();
     let mut unsolved = Vec::new();
     let mut index = Vec::new();
     for (k, problem) in problems.iter().enumerate() {
@@ -175,7 +303,7 @@ pub fn motionbenchmaker(args: &MotionBenchMakerArgs) -> Result<MotionBenchMakerR
             super::write_file(&file, export_text(&config, &args.config)?)?;
             index.push(serde_json::json!({"family": problem.family, "index": problem.index, "config": file}));
         }
-        let composed = match oxotica::problems::compose(config, &args.config).and_then(Composed::sampling) {
+        let composed = match oxotica::problems::compose(config.clone(), &args.config).and_then(Composed::sampling) {
             Ok(c) => c,
             Err(e) => {
                 refuse(true, e.to_string());
@@ -206,6 +334,27 @@ pub fn motionbenchmaker(args: &MotionBenchMakerArgs) -> Result<MotionBenchMakerR
         }
         tally.solved(&plan, rechecked);
         all.solved(&plan, rechecked);
+        if let (Some(optimiser), true) = (&optimiser, rechecked) {
+            let result = optimiser.optimise(&config, &args.config, &plan, &goal, &mut space)?;
+            let timed = space.timed(&plan.path, result.tau).map_err(anyhow::Error::msg)?;
+            if !result.succeeded() {
+                let why = format!(
+                    "optimised: {:?}, violation {:.2e}, {:.2e} from the goal, {:.3} of the speed limit, re-check {}",
+                    result.status,
+                    result.max_violation,
+                    result.goal_error,
+                    result.speed_ratio,
+                    match result.failing_step {
+                        Some(t) => format!("failed from step {t} to {}", t + 1),
+                        None if result.rechecked => "passed".into(),
+                        None => "failed".into(),
+                    }
+                );
+                refuse(false, why);
+            }
+            optimised.entry(problem.family.clone()).or_default().add(&plan, &result, &timed);
+            all_optimised.add(&plan, &result, &timed);
+        }
     }
     bar.finish_and_clear();
     if let Some(dir) = &args.export {
@@ -216,8 +365,16 @@ pub fn motionbenchmaker(args: &MotionBenchMakerArgs) -> Result<MotionBenchMakerR
         config: args.config.display().to_string(),
         problems_file: problems_file.display().to_string(),
         planner: planner_name,
-        families: families.into_iter().map(|(family, t)| FamilyReport { family, summary: t.summary() }).collect(),
+        families: families
+            .into_iter()
+            .map(|(family, t)| {
+                let optimised = optimiser.as_ref().map(|_| optimised.remove(&family).unwrap_or_default().summary());
+                FamilyReport { family, summary: t.summary(), optimised }
+            })
+            .collect(),
         all: all.summary(),
+        all_optimised: optimiser.as_ref().map(|_| all_optimised.summary()),
+        optimise: args.optimise.as_ref().map(|p| p.display().to_string()),
         unsolved,
     })
 }
@@ -258,6 +415,48 @@ pub fn text(r: &MotionBenchMakerReport) -> String {
         out += &row(&f.family, &f.summary);
     }
     out += &row("all", &r.all);
+    if let Some(all) = &r.all_optimised {
+        out += &format!(
+            "\nplan, then optimise with {}\n{:<24} {:>6} {:>8} {:>8} {:>8} {:>8} {:>8} {:>5} {:>15} {:>19} {:>13}\n",
+            r.optimise.as_deref().unwrap_or(""),
+            "family",
+            "seeded",
+            "success",
+            "opt ms",
+            "p95 ms",
+            "solve ms",
+            "total ms",
+            "iters",
+            "length (plan)",
+            "peak jerk (plan)",
+            "duration s"
+        );
+        let row = |name: &str, o: &OptimisedSummary| {
+            format!(
+                "{:<24} {:>6} {:>7.1}% {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>5.0} {:>6.3} ({:>6.3}) {:>8.3e} ({:>8.3e}) {:>5.2} ({:>5.2})\n",
+                name,
+                o.seeded,
+                100.0 * o.succeeded as f64 / o.seeded.max(1) as f64,
+                o.median_optimise_ms,
+                o.p95_optimise_ms,
+                o.median_solve_ms,
+                o.median_total_ms,
+                o.median_iterations,
+                o.median_length,
+                o.median_plan_length,
+                o.median_peak_jerk,
+                o.median_plan_peak_jerk,
+                o.median_duration_s,
+                o.median_plan_duration_s
+            )
+        };
+        for f in &r.families {
+            if let Some(o) = &f.optimised {
+                out += &row(&f.family, o);
+            }
+        }
+        out += &row("all", all);
+    }
     let failed = r.unsolved.iter().filter(|u| !u.invalid).count();
     out += &format!(
         "{} invalid problems left out, {} valid problems unsolved or failing the re-check (--json lists them)",

@@ -10,6 +10,7 @@ pub mod experiments;
 pub mod jacobians;
 pub mod kinematics;
 pub mod plan;
+pub mod plan_then_optimise;
 pub mod plugins;
 pub mod solve;
 pub mod view;
