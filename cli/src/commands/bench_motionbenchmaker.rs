@@ -65,7 +65,8 @@ pub struct FamilyReport {
 /// The optimised trajectories of a set of problems, beside their plans.
 #[derive(Debug, Default, Serialize)]
 pub struct OptimisedSummary {
-    /// Plans (solved and re-checked) given to the optimiser.
+    /// Plans (solved and re-checked) given to the optimiser (a problem it could not set up
+    /// counts, as a failure).
     pub seeded: usize,
     /// Trajectories at the goal, within the velocity limits, passing the re-check.
     pub succeeded: usize,
@@ -75,8 +76,9 @@ pub struct OptimisedSummary {
     pub statuses: BTreeMap<String, usize>,
     /// Seeds (the plans timed from rest to rest) that pass the re-check on their own.
     pub seeds_rechecked: usize,
-    /// Successes whose optimised motion failed the re-check: pulled back part of the way to
-    /// the seed, or all of it; and successes from the resting seed (the flowing one failed).
+    /// Successes whose optimised motion failed the planner's motion check: pulled back part of
+    /// the way to the seed, or all of it; and successes from the resting seed (the flowing
+    /// one failed).
     pub blended: usize,
     pub seed_returned: usize,
     pub from_resting_seed: usize,
@@ -335,24 +337,34 @@ pub fn motionbenchmaker(args: &MotionBenchMakerArgs) -> Result<MotionBenchMakerR
         tally.solved(&plan, rechecked);
         all.solved(&plan, rechecked);
         if let (Some(optimiser), true) = (&optimiser, rechecked) {
-            let result = optimiser.optimise(&config, &args.config, &plan, &goal, &mut space)?;
+            let family = optimised.entry(problem.family.clone()).or_default();
+            let result = match optimiser.optimise(&config, &args.config, &plan, &goal, &mut space) {
+                Ok(result) => result,
+                Err(e) => {
+                    family.seeded += 1;
+                    all_optimised.seeded += 1;
+                    refuse(false, format!("optimise: {e:#}"));
+                    continue;
+                }
+            };
             let timed = space.timed(&plan.path, result.tau).map_err(anyhow::Error::msg)?;
             if !result.succeeded() {
                 let why = format!(
-                    "optimised: {:?}, violation {:.2e}, {:.2e} from the goal, {:.3} of the speed limit, re-check {}",
+                    "optimised: {:?}, violation {:.2e}, {:.2e} from the goal, {:.3} of the speed limit, motions {}, re-check {}",
                     result.status,
                     result.max_violation,
                     result.goal_error,
                     result.speed_ratio,
-                    match result.failing_step {
-                        Some(t) => format!("failed from step {t} to {}", t + 1),
-                        None if result.rechecked => "passed".into(),
-                        None => "failed".into(),
-                    }
+                    match (result.failing_step, result.motions_valid) {
+                        (None, _) => "valid".to_string(),
+                        (Some(t), true) => format!("valid once blended (the optimised one failed from step {t})"),
+                        (Some(t), false) => format!("failing from step {t} to {}, blends too", t + 1),
+                    },
+                    if result.rechecked { "passed" } else { "failed" },
                 );
                 refuse(false, why);
             }
-            optimised.entry(problem.family.clone()).or_default().add(&plan, &result, &timed);
+            family.add(&plan, &result, &timed);
             all_optimised.add(&plan, &result, &timed);
         }
     }
