@@ -249,17 +249,21 @@ fn sqp_reaches_the_kkt_point_of_an_active_inequality() {
     assert_near(&free.x, &[2.0, 2.0], 1e-6, "inactive disc");
 }
 
-#[test]
-fn an_infeasible_constraint_set_ends_infeasible() {
-    // x0 >= 1 and x0 <= -1.
-    let mut problem = Analytic::new(1, (1, 0, 2), |x, rows| {
+/// min x^2 with x >= 1 and x <= -1: constraints nothing meets.
+fn contradictory() -> Analytic {
+    Analytic::new(1, (1, 0, 2), |x, rows| {
         distance_to(&[0.0], x, rows);
         rows.ineq[0] = 1.0 - x[0];
         rows.jin[(0, 0)] = -1.0;
         rows.ineq[1] = x[0] + 1.0;
         rows.jin[(1, 0)] = 1.0;
         true
-    });
+    })
+}
+
+#[test]
+fn an_infeasible_constraint_set_ends_infeasible() {
+    let mut problem = contradictory();
     for (name, settings) in sqp_variants(Default::default()) {
         let result = sqp(settings).solve(&mut problem, &[0.0]);
         assert_eq!(result.status, Status::Infeasible, "{name}: {result:?}");
@@ -285,14 +289,7 @@ fn elastic_mode_carries_a_solve_past_a_linearisation_it_cannot_meet() {
     }
     // Constraints nothing can meet (x >= 1 and x <= -1) still end Infeasible, not in a failure
     // or at the iteration limit: the relaxed steps stop reducing the violation.
-    let mut contradictory = Analytic::new(1, (1, 0, 2), |x, rows| {
-        distance_to(&[0.0], x, rows);
-        rows.ineq[0] = 1.0 - x[0];
-        rows.jin[(0, 0)] = -1.0;
-        rows.ineq[1] = x[0] + 1.0;
-        rows.jin[(1, 0)] = 1.0;
-        true
-    });
+    let mut contradictory = contradictory();
     for (name, settings) in sqp_variants(SqpSettings { elastic: true, max_iterations: 200, ..Default::default() }) {
         let result = sqp(settings).solve(&mut contradictory, &[0.0]);
         assert_eq!(result.status, Status::Infeasible, "{name}: {result:?}");
