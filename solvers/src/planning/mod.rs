@@ -275,4 +275,86 @@ pub(crate) mod tests {
         thin.resolution = 0.001;
         assert!(!motion_valid(&mut thin, &[0.1, 0.5], &[0.9, 0.5], &mut scratch));
     }
+
+    /// The disc world with a bound on the sweep (a point moves at most sqrt 2 times the
+    /// largest joint step) and clearances, as a robot's space has them.
+    struct SweptDiscs(Discs);
+
+    impl StateSpace for SweptDiscs {
+        fn dof(&self) -> usize {
+            2
+        }
+        fn bounds(&self) -> (&[f64], &[f64]) {
+            self.0.bounds()
+        }
+        fn is_valid(&mut self, x: &[f64]) -> bool {
+            self.0.is_valid(x)
+        }
+        fn why_invalid(&mut self, x: &[f64]) -> Option<String> {
+            self.0.why_invalid(x)
+        }
+        fn resolution(&self) -> f64 {
+            self.0.resolution
+        }
+        fn checks(&self) -> usize {
+            self.0.checks
+        }
+        fn sweep_per_step(&self) -> Option<f64> {
+            Some(std::f64::consts::SQRT_2)
+        }
+        fn is_clear_by(&mut self, x: &[f64], spare: f64) -> bool {
+            self.0.checks += 1;
+            self.0.is_valid(x) && self.0.discs.iter().all(|(c, r)| (x[0] - c[0]).hypot(x[1] - c[1]) - r > spare)
+        }
+    }
+
+    /// `motion_valid` as it was before near states covered their half steps by halves and
+    /// quarters: every near state's half steps checked at tenths.
+    fn motion_valid_by_tenths(space: &mut SweptDiscs, a: &[f64], b: &[f64]) -> bool {
+        let largest = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        let segments = ((largest / space.resolution()).ceil() as usize).max(1).next_power_of_two();
+        let spare = std::f64::consts::SQRT_2 * largest / segments as f64 / 2.0;
+        let at = |k: f64| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x + k / segments as f64 * (y - x)).collect() };
+        (0..=segments).all(|k| {
+            let x = at(k as f64);
+            if space.is_clear_by(&x, spare) {
+                return true;
+            }
+            (k == 0 || space.is_valid(&x))
+                && (1..=5).flat_map(|j| [-(j as f64), j as f64]).all(|j| {
+                    let k = k as f64 + j / 10.0;
+                    !(0.0..=segments as f64).contains(&k) || space.is_valid(&at(k))
+                })
+        })
+    }
+
+    #[test]
+    fn covering_near_states_by_halves_and_quarters_gives_the_tenths_answer_with_fewer_checks() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+        let discs = (0..25).map(|_| ([rng.random::<f64>(), rng.random::<f64>()], 0.02 + 0.08 * rng.random::<f64>()));
+        let mut space = SweptDiscs(Discs::new(discs.collect()));
+        space.0.resolution = 0.02;
+        let (mut scratch, mut agreed, mut valid) = (Vec::new(), 0, 0);
+        let (mut now, mut before) = (0, 0);
+        while agreed < 2000 {
+            let a = [rng.random::<f64>(), rng.random::<f64>()];
+            let b = [a[0] + 0.6 * (rng.random::<f64>() - 0.5), a[1] + 0.6 * (rng.random::<f64>() - 0.5)];
+            if !space.is_valid(&a) || !space.is_valid(&b) {
+                continue;
+            }
+            let start = space.checks();
+            let fast = motion_valid(&mut space, &a, &b, &mut scratch);
+            now += space.checks() - start;
+            let start = space.checks();
+            let reference = motion_valid_by_tenths(&mut space, &a, &b);
+            before += space.checks() - start;
+            assert_eq!(fast, reference, "{a:?} -> {b:?}");
+            agreed += 1;
+            valid += usize::from(fast);
+        }
+        // Both kinds of motion among them, and the cheaper check cheaper.
+        assert!(valid > 200 && valid < 1800, "{valid} valid of 2000");
+        assert!(now < before, "{now} checks against {before}");
+    }
 }
