@@ -579,3 +579,30 @@ fn bench_motionbenchmaker_refuses_an_optimise_config_it_cannot_use() {
     assert!(error_of(&[&args[..], &[file.to_str().unwrap()]].concat()).contains("a task named 'goal'"));
     std::fs::remove_file(&file).ok();
 }
+
+#[test]
+fn plan_optimise_writes_the_optimised_trajectory_at_its_own_time_step() {
+    let ur5 = repo("benchmarks/motionbenchmaker/ur5");
+    let (config, template) = (format!("{ur5}/plan.yaml"), format!("{ur5}/optimise.yaml"));
+    let csv = scratch("optimised.csv");
+    let args = ["plan", &config, "--optimise", &template, "--json", "--trajectory", csv.to_str().unwrap()];
+    let report = json_of(&oxotica(&args));
+    let optimised = &report["optimised"];
+    assert_eq!(optimised["steps"], 60, "{report}");
+    let tau = optimised["tau"].as_f64().unwrap();
+    // The CSV holds x_0 .. x_60, tau apart, from the start to the goal.
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<Vec<f64>> =
+        text.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 61);
+    assert!((rows[60][0] - 60.0 * tau).abs() < 1e-5, "{:?}", rows[60]);
+    let path = report["path"].as_array().unwrap();
+    let goal: Vec<f64> = path.last().unwrap().as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    for (j, g) in goal.iter().enumerate() {
+        assert!((rows[60][j + 1] - g).abs() < 1e-6, "joint {j}: {} vs {g}", rows[60][j + 1]);
+        assert!((rows[0][j + 1] - report["path"][0][j].as_f64().unwrap()).abs() < 1e-9);
+    }
+    std::fs::remove_file(&csv).ok();
+    // A template that is not a trajectory is refused before anything is planned.
+    assert!(error_of(&["plan", &config, "--optimise", &config]).contains("takes a time-indexed problem"));
+}

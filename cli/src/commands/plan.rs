@@ -39,6 +39,29 @@ pub struct PlanArgs {
     /// A folder holding ROS packages for `package://` names (repeatable).
     #[arg(long = "package-path", value_name = "DIR")]
     pub package_paths: Vec<PathBuf>,
+    /// Plan, then optimise: the plan seeds this time-indexed template's trajectory (its problem
+    /// and solver blocks, with a task named `goal`; see `bench motionbenchmaker --optimise`),
+    /// which `--trajectory` and `--run-file` then write, at its own time step.
+    #[arg(long, value_name = "TEMPLATE.yaml")]
+    pub optimise: Option<PathBuf>,
+}
+
+/// With `--optimise`: the trajectory optimised from the plan.
+#[derive(Debug, Serialize)]
+pub struct OptimisedReport {
+    pub status: oxotica::solvers::Status,
+    pub reason: String,
+    pub iterations: usize,
+    /// The solves, motion checks and blends (not the set-up nor the re-check).
+    pub optimise_ms: f64,
+    pub seed: super::plan_then_optimise::SeedKind,
+    /// 1: the optimised motion; 0: its seed; between, a blend of the two.
+    pub blend: f64,
+    pub tau: f64,
+    pub steps: usize,
+    pub length: f64,
+    pub peak_jerk: f64,
+    pub duration_s: f64,
 }
 
 /// The report of `oxotica plan`.
@@ -61,6 +84,8 @@ pub struct PlanReport {
     pub rechecked: bool,
     /// The timed path's duration, seconds.
     pub duration_s: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub optimised: Option<OptimisedReport>,
 }
 
 /// Every segment of `path` valid at a tenth of `problem`'s resolution.
@@ -86,8 +111,15 @@ pub fn plan(args: &PlanArgs) -> Result<PlanReport> {
             .into_iter()
             .filter_map(|(flag, path)| path.as_deref().map(|p| (flag, p)))
             .collect();
-    super::check_outputs(&[("config", args.config.as_path())], &outputs)?;
+    let inputs: Vec<(&str, &Path)> =
+        [("config", Some(args.config.as_path())), ("--optimise", args.optimise.as_deref())]
+            .into_iter()
+            .filter_map(|(what, path)| path.map(|p| (what, p)))
+            .collect();
+    super::check_outputs(&inputs, &outputs)?;
     let mut composed = compose(args)?;
+    // A template that cannot be used is reported before anything is planned.
+    let optimiser = args.optimise.as_deref().map(super::plan_then_optimise::Optimiser::new).transpose()?;
     let (start, goals) = (composed.problem.start().to_vec(), composed.problem.goals().to_vec());
     let plan = composed.planner.plan(&mut composed.problem, &start, &goals);
     let rechecked = plan.status == PlanStatus::Solved && recheck(&mut composed.problem, &plan.path);
@@ -102,9 +134,10 @@ pub fn plan(args: &PlanArgs) -> Result<PlanReport> {
         simplification_ms: plan.simplification_time.as_secs_f64() * 1e3,
         raw_length: path_length(&plan.raw_path),
         length: plan.length(),
-        path: plan.path,
+        path: plan.path.clone(),
         rechecked,
         duration_s: 0.0,
+        optimised: None,
     };
     let mut report = report;
     match &report.status {
@@ -124,11 +157,44 @@ pub fn plan(args: &PlanArgs) -> Result<PlanReport> {
             args.config.display()
         );
     }
-    let timed = composed
+    let mut timed = composed
         .problem
         .timed(&report.path, args.time_step)
         .map_err(|e| anyhow::anyhow!("{}: {e}", args.config.display()))?;
     report.duration_s = timed.duration;
+    let mut time_step = args.time_step;
+    if let (Some(optimiser), Some(template)) = (&optimiser, &args.optimise) {
+        let goal = plan.path.last().expect("a solved path").clone();
+        let result = optimiser.optimise(&composed.config, &args.config, &plan, &goal, &mut composed.problem)?;
+        if !result.succeeded() {
+            bail!(
+                "{}: the optimised trajectory ({:?}: {}) does not {}",
+                template.display(),
+                result.status,
+                result.reason,
+                if result.rechecked { "end at the goal within the velocity limits" } else { "pass the re-check" }
+            );
+        }
+        time_step = result.tau;
+        timed = TimedPath {
+            times: (0..result.states.len()).map(|t| t as f64 * result.tau).collect(),
+            duration: result.duration_s,
+            states: result.states.clone(),
+        };
+        report.optimised = Some(OptimisedReport {
+            status: result.status,
+            reason: result.reason,
+            iterations: result.iterations,
+            optimise_ms: result.time.as_secs_f64() * 1e3,
+            seed: result.seed,
+            blend: result.blend,
+            tau: result.tau,
+            steps: result.states.len() - 1,
+            length: result.length,
+            peak_jerk: result.peak_jerk,
+            duration_s: result.duration_s,
+        });
+    }
     if let Some(path) = &args.path {
         super::write_file(path, path_csv(&composed.problem, &report.path))?;
     }
@@ -136,7 +202,7 @@ pub fn plan(args: &PlanArgs) -> Result<PlanReport> {
         super::write_file(path, trajectory_csv(&composed.problem, &timed))?;
     }
     if let Some(path) = &args.run_file {
-        write_run_file(path, &args.config, &composed, &timed, args.time_step)?;
+        write_run_file(path, &args.config, &composed, &timed, time_step)?;
     }
     Ok(report)
 }
@@ -193,7 +259,24 @@ fn write_run_file(path: &Path, config: &Path, composed: &ComposedSampling, timed
 }
 
 pub fn text(report: &PlanReport) -> String {
-    format!(
+    let optimised = report.optimised.as_ref().map_or(String::new(), |o| {
+        format!(
+            "\noptimised: {:?} after {} iterations ({}), {:.2} ms; {} steps of {:.3} s, length {:.3}, \
+             peak jerk {:.3} rad/s^3, {:.2} s; from the {} seed, blend {}, re-checked",
+            o.status,
+            o.iterations,
+            o.reason,
+            o.optimise_ms,
+            o.steps,
+            o.tau,
+            o.length,
+            o.peak_jerk,
+            o.duration_s,
+            format!("{:?}", o.seed).to_lowercase(),
+            o.blend
+        )
+    });
+    let planned = format!(
         "{} with {}: {:?} after {} iterations ({} states in the trees, {} validity checks)\n\
          planning {:.2} ms, simplification {:.2} ms; path length {:.3} (found {:.3}), {} waypoints, \
          re-checked at a tenth of the resolution; {:.2} s at the velocity and acceleration limits",
@@ -209,5 +292,6 @@ pub fn text(report: &PlanReport) -> String {
         report.raw_length,
         report.path.len(),
         report.duration_s
-    )
+    );
+    planned + &optimised
 }
