@@ -16,7 +16,7 @@ problem:
   type: Sampling
   goal: [1.2, 0.9, -1.1, 1.8, 0.8, -1.6, 0.0]
   margin: 0.01
-  resolution: 0.01
+  resolution: 0.002
 solver:
   type: RRTConnect
   params: {seed: 0, range: 0.5}

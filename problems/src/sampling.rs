@@ -7,34 +7,36 @@
 //! not disabled by the SRDF) overlap. (The margin is the environment's: a wrist link and the
 //! gripper two joints on sit millimetres apart by design.) Each pair goes through the cheapest
 //! tests first, each of which only ever clears a pair that is clear: the shapes' bounding
-//! spheres, their bounds, their sphere covers (`collision::sphere_cover`), GJK stopped at the
-//! first direction proving the gap (`collision::certainly_apart`); only then the exact distance
-//! of the convex shapes (GJK/EPA, as CollisionDistance computes it). Pairs the state cannot
-//! move relative to each other are decided once, when the problem is made.
+//! spheres, their bounds, their sphere covers (`collision::sphere_cover`); only then GJK's
+//! distance of the convex shapes (`collision::gap_up_to`, stopped once the pair is proven far
+//! enough). Pairs the state cannot move relative to each other are decided once, when the
+//! problem is made; the pair that decided the last check goes first in the next.
 //!
-//! A **motion** is checked at `resolution`: the largest joint step between the states checked
-//! along it (see `oxotica_solvers::planning::motion_valid`). Whatever the state, a point of a
-//! robot shape moves at most the shape's sweep ([`body_sweep`]: its lever arms about the
-//! joints above it, bounded down the chain) times the largest joint step; each checked state
-//! must keep every shape clear of the scene by half a step's sweep of that shape beyond the
-//! margin, so no shape reaches an obstacle between checked states: a motion cannot pass through
-//! an obstacle however thin. Two shapes of the robot keep their share too: what the joints
-//! between them can move them relative to each other ([`pair_sweep`]).
+//! A **motion** is proven clear along its whole length, not state by state (see
+//! `oxotica_solvers::planning::motion_valid`). Whatever the state, a point of a robot shape
+//! moves at most `sum_j reach_j |dq_j|` for a change `dq` of the joints ([`body_levers`]: its
+//! lever arm about each joint above it, bounded down the chain), and two shapes of the robot
+//! relative to each other by the levers of the joints between them ([`pair_levers`]). A shape
+//! `d` from the scene stays clear by the margin for a move along `dq` of `(d - margin) /
+//! sweep`: the free step of the state ([`StateSpace::free_step`]), the smallest over every
+//! pair. A piece of a motion is clear when its ends' free steps cover it, so a motion cannot
+//! pass through an obstacle however thin; pieces are halved down to `resolution` (the largest
+//! joint step), below which a piece not proven is refused.
 
 use std::sync::Arc;
 
 use nalgebra::Vector3;
 use nalgebra::{Isometry3, Point3};
 use oxotica_core::collision::{
-    FixedShape, PlacedBound, PlacedShape, Sphere, bound_at_least, certainly_apart, placed_shape, separation,
-    sphere_cover,
+    FixedShape, PlacedBound, PlacedShape, Sphere, bound_at_least, gap_up_to, placed_shape, separation, sphere_cover,
 };
 use oxotica_core::{FrameId, FrameRequest, JointKind, Kinematics, Robot, Scene};
 use oxotica_solvers::StateSpace;
 use oxotica_solvers::planning::timing::{TimedPath, trapezoidal};
 
-/// The default largest joint step between checked states, rad (m for prismatic joints).
-pub const DEFAULT_RESOLUTION: f64 = 0.01;
+/// The default resolution: pieces of a motion this short (the largest joint step, rad, m for
+/// prismatic joints) are not halved further.
+pub const DEFAULT_RESOLUTION: f64 = 0.002;
 
 /// Why a sampling problem cannot be made: the config key at fault and why.
 #[derive(Debug, Clone, PartialEq)]
@@ -59,7 +61,9 @@ struct Body {
     cover: Vec<Sphere>,
     /// Where its spheres sit in the placed covers.
     covers_at: std::ops::Range<usize>,
-    /// How far its points move per unit of the largest joint step, m/rad ([`body_sweep`]).
+    /// What moves its points ([`body_levers`]).
+    levers: Vec<Lever>,
+    /// How far its points move per unit of the largest joint step, m/rad: its levers' sum.
     sweep: f64,
 }
 
@@ -86,6 +90,17 @@ fn bounding_sphere(shape: &PlacedShape) -> Sphere {
     Sphere { centre, radius: sphere.radius + shape.radius }
 }
 
+/// The pair a check found too close: a body and an obstacle, or two bodies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Pair {
+    /// The kinematics could not place the robot at the state.
+    Kinematics,
+    /// A body and a scene obstacle.
+    Obstacle(usize, usize),
+    /// A self pair, by its index.
+    Bodies(usize),
+}
+
 /// What a state collides with: the pair and their signed distance (negative: overlap).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Contact {
@@ -110,10 +125,12 @@ pub struct SamplingProblem {
     obstacles: Vec<Obstacle>,
     /// Body pairs checked against each other.
     self_pairs: Vec<(usize, usize)>,
-    /// The largest [`body_sweep`] of the bodies.
+    /// The largest sweep of the bodies.
     sweep: f64,
-    /// Each self pair's [`pair_sweep`].
-    self_sweeps: Vec<f64>,
+    /// What moves each self pair's bodies relative to each other ([`pair_levers`]).
+    self_levers: Vec<Vec<Lever>>,
+    /// Each body's sweep along the motion being proven (scratch of [`StateSpace::free_step`]).
+    body_sweeps: Vec<f64>,
     /// Pairs the state cannot move, found apart at set-up and not checked again.
     decided_pairs: Vec<(usize, usize)>,
     /// The bodies' bounds and bounding spheres (world) at the last state checked.
@@ -125,6 +142,8 @@ pub struct SamplingProblem {
     /// self pairs): where the next check of the pair starts.
     obstacle_directions: Vec<Vector3<f64>>,
     self_directions: Vec<Vector3<f64>>,
+    /// The pair that decided the last check (its step, or its contact).
+    deciding: Option<Pair>,
     checks: usize,
 }
 
@@ -195,6 +214,7 @@ impl SamplingProblem {
                 sphere: bounding_sphere(&shape),
                 cover: sphere_cover(&shape).unwrap_or_default(),
                 covers_at: 0..0,
+                levers: Vec::new(),
                 sweep: 0.0,
                 shape,
             }));
@@ -245,12 +265,14 @@ impl SamplingProblem {
         }
         let placed_covers = vec![Sphere { centre: Point3::origin(), radius: 0.0 }; covers];
         let placed = vec![PlacedBound::default(); bodies.len()];
-        let per_joint: Vec<Vec<(usize, f64)>> = bodies.iter().map(|b| body_sweep(&robot, b)).collect();
-        for (body, terms) in bodies.iter_mut().zip(&per_joint) {
-            body.sweep = terms.iter().map(|(_, s)| s).sum();
+        for body in &mut bodies {
+            body.levers = body_levers(&robot, body);
+            body.sweep = body.levers.iter().map(|l| l.reach).sum();
         }
         let sweep = bodies.iter().map(|b| b.sweep).fold(0.0, f64::max);
-        let self_sweeps: Vec<f64> = self_pairs.iter().map(|&(a, b)| pair_sweep(&per_joint[a], &per_joint[b])).collect();
+        let self_levers: Vec<Vec<Lever>> =
+            self_pairs.iter().map(|&(a, b)| pair_levers(&bodies[a].levers, &bodies[b].levers)).collect();
+        let body_sweeps = vec![0.0; bodies.len()];
         let obstacle_directions = vec![Vector3::zeros(); bodies.len() * obstacles.len()];
         let self_directions = vec![Vector3::zeros(); self_pairs.len()];
         let spheres = vec![Sphere { centre: Point3::origin(), radius: 0.0 }; bodies.len()];
@@ -268,7 +290,8 @@ impl SamplingProblem {
             bodies,
             obstacles,
             sweep,
-            self_sweeps,
+            self_levers,
+            body_sweeps,
             self_pairs,
             decided_pairs,
             placed,
@@ -276,6 +299,7 @@ impl SamplingProblem {
             placed_covers,
             obstacle_directions,
             self_directions,
+            deciding: None,
             checks: 0,
         };
         if let Some(why) = problem.out_of_limits(&problem.start.clone()) {
@@ -330,15 +354,40 @@ impl SamplingProblem {
 
     /// The first pair closer than the margin at state `x` (the robot's frames placed at `x`).
     pub fn first_contact(&mut self, x: &[f64]) -> Option<Contact> {
-        self.first_contact_within(x, 0.0)
+        // The kinematics stay at `x` for the pair's distance.
+        let (a, b) = match self.free_step_or_contact(x, &[], 0.0).err()? {
+            Pair::Kinematics => {
+                return Some(Contact { a: "the kinematics".into(), b: "the state".into(), distance: f64::NAN });
+            }
+            Pair::Obstacle(i, o) => {
+                let (body, obstacle) = (&self.bodies[i], &self.obstacles[o]);
+                let d = separation(&body.shape, self.kinematics.pose(body.frame), &obstacle.shape, &obstacle.pose);
+                (body, (obstacle.name.clone(), d))
+            }
+            Pair::Bodies(k) => {
+                let (i, j) = self.self_pairs[k];
+                let (ba, bb) = (&self.bodies[i], &self.bodies[j]);
+                let d =
+                    separation(&ba.shape, self.kinematics.pose(ba.frame), &bb.shape, self.kinematics.pose(bb.frame));
+                (ba, (bb.link.clone(), d))
+            }
+        };
+        let (b, d) = b;
+        Some(Contact { a: a.link.clone(), b, distance: d.map_or(f64::NAN, |s| s.distance) })
     }
 
-    /// The first pair of the robot and the scene nearer than the margin plus `spare` times the
-    /// shape's share of the largest sweep (a shape that moves less needs less), or of the
-    /// robot's own shapes overlapping, at `x`.
-    fn first_contact_within(&mut self, x: &[f64], spare: f64) -> Option<Contact> {
+    /// At a valid state `x`, how far the motion along `direction` (a change of the joints) can
+    /// go either way and stay clear, as a multiple of `direction`, capped at `want`: a robot
+    /// shape `d` from the scene (`d` at least the margin) whose levers sweep it `s` along the
+    /// direction stays clear for `(d - margin) / s`; two shapes of the robot, for their distance
+    /// over what moves them apart. The smallest of these over every pair, found by the cheapest
+    /// tests that decide it: a pair whose bounding spheres, bounds or sphere covers are already
+    /// farther apart than the answer so far needs is not looked at more closely; only the
+    /// others get GJK's distance. With `want = 0`, validity alone. The pair too close (`Err`)
+    /// when `x` is invalid.
+    fn free_step_or_contact(&mut self, x: &[f64], direction: &[f64], want: f64) -> Result<f64, Pair> {
         if self.kinematics.update(x).is_err() {
-            return Some(Contact { a: "the kinematics".into(), b: "the state".into(), distance: f64::NAN });
+            return Err(Pair::Kinematics);
         }
         for (i, body) in self.bodies.iter().enumerate() {
             let pose = self.kinematics.pose(body.frame);
@@ -347,58 +396,110 @@ impl SamplingProblem {
             for (placed, s) in self.placed_covers[body.covers_at.clone()].iter_mut().zip(&body.cover) {
                 *placed = Sphere { centre: pose * s.centre, radius: s.radius };
             }
+            self.body_sweeps[i] = if want > 0.0 { swept(&body.levers, direction) } else { 0.0 };
         }
-        // Each pair: spheres, then the bounds, then GJK stopped at a proof of the gap, then the
-        // exact distance; the first three only ever clear a pair that is clear.
-        let n_obstacles = self.obstacles.len();
-        for (i, body) in self.bodies.iter().enumerate() {
-            let pose = self.kinematics.pose(body.frame);
-            let margin = if spare > 0.0 { self.margin + spare * body.sweep / self.sweep } else { self.margin };
-            let close = |d: Option<f64>| d.is_none_or(|d| d < margin);
-            for (o, obstacle) in self.obstacles.iter().enumerate() {
-                if self.spheres[i].apart(&obstacle.sphere, margin)
-                    || bound_at_least(&self.placed[i], &obstacle.bound, margin)
+        // The pair that decided the last check goes first: nearby states are decided by the
+        // same pair, and the smaller the step so far, the sooner the others are culled.
+        let first = self.deciding;
+        let mut step = want;
+        let take = |problem: &mut Self, pair: Pair, step: &mut f64| -> Result<(), Pair> {
+            let allowed = problem.pair_step(pair, *step, direction).inspect_err(|_| problem.deciding = Some(pair))?;
+            if allowed < *step {
+                (*step, problem.deciding) = (allowed, Some(pair));
+            }
+            Ok(())
+        };
+        if let Some(pair) = first {
+            take(self, pair, &mut step)?;
+        }
+        let (bodies, obstacles, self_pairs) = self.sizes();
+        let scene_pairs = (0..bodies).flat_map(|i| (0..obstacles).map(move |o| Pair::Obstacle(i, o)));
+        for pair in scene_pairs.chain((0..self_pairs).map(Pair::Bodies)) {
+            if Some(pair) != first {
+                take(self, pair, &mut step)?;
+            }
+        }
+        Ok(step.max(0.0))
+    }
+
+    /// The step one pair allows along `direction`, at most `step` (see
+    /// [`SamplingProblem::free_step_or_contact`]); `Err` when it is too close.
+    fn pair_step(&mut self, pair: Pair, step: f64, direction: &[f64]) -> Result<f64, Pair> {
+        // The step a pair `gap` apart allows, for shapes moving `sweep` apart per unit of step.
+        let allows =
+            |gap: f64, margin: f64, sweep: f64| if sweep > 0.0 { (gap - margin) / sweep } else { f64::INFINITY };
+        match pair {
+            Pair::Kinematics => Ok(step),
+            Pair::Obstacle(i, o) => {
+                let (body, obstacle) = (&self.bodies[i], &self.obstacles[o]);
+                let (pose, sweep, margin) = (self.kinematics.pose(body.frame), self.body_sweeps[i], self.margin);
+                // Farther than this, the pair leaves the step as it is.
+                let needed = margin + step * sweep;
+                if self.spheres[i].apart(&obstacle.sphere, needed)
+                    || bound_at_least(&self.placed[i], &obstacle.bound, needed)
                 {
-                    continue;
+                    return Ok(step);
                 }
+                // A cheap bound that keeps at least half the step is taken as it is.
+                let enough = margin + 0.5 * step * sweep;
                 let cover = &self.placed_covers[body.covers_at.clone()];
-                if !cover.is_empty() && cover.iter().all(|s| obstacle.fixed.clear_of(s, margin)) {
-                    continue;
+                if !cover.is_empty() {
+                    let mut gap = f64::INFINITY;
+                    for s in cover {
+                        gap = gap.min(obstacle.fixed.gap(s));
+                        if gap < enough {
+                            break;
+                        }
+                    }
+                    if gap >= enough {
+                        return Ok(step.min(allows(gap, margin, sweep)));
+                    }
                 }
-                let direction = &mut self.obstacle_directions[i * n_obstacles + o];
-                if certainly_apart(&body.shape, pose, &obstacle.shape, &obstacle.pose, margin, direction) {
-                    continue;
+                let warm = &mut self.obstacle_directions[i * self.obstacles.len() + o];
+                let gap = gap_up_to(&body.shape, pose, &obstacle.shape, &obstacle.pose, needed, warm);
+                if gap.is_nan() || gap < margin {
+                    return Err(pair);
                 }
-                let d = separation(&body.shape, pose, &obstacle.shape, &obstacle.pose).map(|s| s.distance);
-                if close(d) {
-                    let distance = d.unwrap_or(f64::NAN);
-                    return Some(Contact { a: body.link.clone(), b: obstacle.name.clone(), distance });
+                Ok(step.min(allows(gap, margin, sweep)))
+            }
+            Pair::Bodies(k) => {
+                let (a, b) = self.self_pairs[k];
+                let sweep = if step > 0.0 { swept(&self.self_levers[k], direction) } else { 0.0 };
+                let needed = step * sweep;
+                let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
+                if self.spheres[a].apart(&self.spheres[b], needed)
+                    || bound_at_least(&self.placed[a], &self.placed[b], needed)
+                {
+                    return Ok(step);
                 }
+                // The covers' nearest spheres, taken as they are when they keep half the step.
+                let (ca, cb) = (&self.placed_covers[ba.covers_at.clone()], &self.placed_covers[bb.covers_at.clone()]);
+                if !ca.is_empty() && !cb.is_empty() {
+                    let enough = 0.5 * needed;
+                    let mut gap = f64::INFINITY;
+                    'pairs: for s in ca {
+                        for t in cb {
+                            if !s.apart(t, gap.min(needed)) {
+                                gap = gap.min((s.centre - t.centre).norm() - s.radius - t.radius);
+                                if gap < enough {
+                                    break 'pairs;
+                                }
+                            }
+                        }
+                    }
+                    if gap >= enough {
+                        return Ok(step.min(allows(gap, 0.0, sweep)));
+                    }
+                }
+                let (pa, pb) = (self.kinematics.pose(ba.frame), self.kinematics.pose(bb.frame));
+                let gap = gap_up_to(&ba.shape, pa, &bb.shape, pb, needed, &mut self.self_directions[k]);
+                // Two shapes of the robot may touch (the margin is the environment's).
+                if gap.is_nan() || gap < 0.0 {
+                    return Err(pair);
+                }
+                Ok(step.min(allows(gap, 0.0, sweep)))
             }
         }
-        for (k, &(a, b)) in self.self_pairs.iter().enumerate() {
-            // Two shapes of the robot may touch; asked for spare, they keep their share of it.
-            let margin = if spare > 0.0 { spare * self.self_sweeps[k] / self.sweep } else { 0.0 };
-            if self.spheres[a].apart(&self.spheres[b], margin)
-                || bound_at_least(&self.placed[a], &self.placed[b], margin)
-            {
-                continue;
-            }
-            let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
-            let (ca, cb) = (&self.placed_covers[ba.covers_at.clone()], &self.placed_covers[bb.covers_at.clone()]);
-            if !ca.is_empty() && !cb.is_empty() && ca.iter().all(|s| cb.iter().all(|t| s.apart(t, margin))) {
-                continue;
-            }
-            let (pa, pb) = (self.kinematics.pose(ba.frame), self.kinematics.pose(bb.frame));
-            if certainly_apart(&ba.shape, pa, &bb.shape, pb, margin, &mut self.self_directions[k]) {
-                continue;
-            }
-            let d = separation(&ba.shape, pa, &bb.shape, pb).map(|s| s.distance);
-            if d.is_none_or(|d| d < margin) {
-                return Some(Contact { a: ba.link.clone(), b: bb.link.clone(), distance: d.unwrap_or(f64::NAN) });
-            }
-        }
-        None
     }
 
     /// Whether `path`'s states and the motions between them are valid when checked at a joint
@@ -406,7 +507,7 @@ impl SamplingProblem {
     /// a planner's answer, finer than it planned at.
     pub fn path_valid_at(&mut self, path: &[Vec<f64>], resolution: f64) -> bool {
         let mut fine = AtResolution { problem: self, resolution };
-        let mut scratch = Vec::new();
+        let mut scratch = oxotica_solvers::planning::MotionScratch::default();
         path.first().is_some_and(|start| fine.is_valid(start))
             && path.windows(2).all(|w| oxotica_solvers::planning::motion_valid(&mut fine, &w[0], &w[1], &mut scratch))
     }
@@ -445,40 +546,54 @@ impl SamplingProblem {
     }
 }
 
-/// The most any point of `body` moves per unit of the largest joint step, in any state, joint
-/// by joint (the terms' sum is the body's sweep). A joint the state drives above the body moves
-/// a point at distance `r` from it by `r` per radian (a prismatic one: 1 per metre); `r` is at
-/// most the joint origins' offsets down the chain, plus the travel of prismatic joints between,
-/// plus the body's own bounding sphere.
-fn body_sweep(robot: &Robot, body: &Body) -> Vec<(usize, f64)> {
+/// One joint's share of how far a body's points can move: the state column that drives the
+/// joint and the most a point moves per unit of that column, in any state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Lever {
+    joint: usize,
+    column: usize,
+    reach: f64,
+}
+
+/// How far the points of `body` can move, joint by joint. A joint the state drives above the
+/// body moves a point at distance `r` from it by `r` per radian (a prismatic one: 1 per metre),
+/// times the joint's multiplier; `r` is at most the joint origins' offsets down the chain,
+/// plus the travel of prismatic joints between, plus the body's own bounding sphere. A motion
+/// that changes the columns by `d` moves the body's points at most `sum reach |d[column]|`.
+fn body_levers(robot: &Robot, body: &Body) -> Vec<Lever> {
     let model = robot.model();
     let drives = robot.drives();
     let mut reach = body.sphere.centre.coords.norm() + body.sphere.radius;
-    let mut per_joint = Vec::new();
+    let mut levers = Vec::new();
     let mut link = model.link_index(&body.link).expect("a body's link is the model's");
     while let Some(j) = model.links()[link].parent_joint() {
         let joint = &model.joints()[j];
         let (lower, upper) = joint.position_limits();
         let travel = if joint.kind() == JointKind::Prismatic { lower.abs().max(upper.abs()) } else { 0.0 };
-        if drives[j].column.is_some() {
+        if let Some(column) = drives[j].column {
             let per_unit = if joint.kind() == JointKind::Prismatic { 1.0 } else { reach };
-            per_joint.push((j, drives[j].multiplier.abs() * per_unit));
+            levers.push(Lever { joint: j, column, reach: drives[j].multiplier.abs() * per_unit });
         }
         // An unbounded prismatic joint leaves no bound: the sweep is infinite.
         reach += travel + joint.origin().translation.vector.norm();
         link = joint.parent_link();
     }
-    per_joint
+    levers
 }
 
-/// How much two bodies can move relative to each other per unit of the largest joint step: the
-/// joints above both move them together, so only the others' terms count (each body's points
-/// move that much in the frame of the link where their chains meet).
-fn pair_sweep(a: &[(usize, f64)], b: &[(usize, f64)]) -> f64 {
-    let own = |x: &[(usize, f64)], other: &[(usize, f64)]| -> f64 {
-        x.iter().filter(|(j, _)| !other.iter().any(|(k, _)| k == j)).map(|(_, s)| s).sum()
+/// What moves two bodies relative to each other: the joints above both move them together, so
+/// only the others' levers count (each body's points move that much in the frame of the link
+/// where their chains meet).
+fn pair_levers(a: &[Lever], b: &[Lever]) -> Vec<Lever> {
+    let own = |x: &[Lever], other: &[Lever]| -> Vec<Lever> {
+        x.iter().filter(|l| !other.iter().any(|k| k.joint == l.joint)).copied().collect()
     };
-    own(a, b) + own(b, a)
+    [own(a, b), own(b, a)].concat()
+}
+
+/// How far a motion that changes the columns by `direction` moves points with these levers.
+fn swept(levers: &[Lever], direction: &[f64]) -> f64 {
+    levers.iter().map(|l| l.reach * direction[l.column].abs()).sum()
 }
 
 impl StateSpace for SamplingProblem {
@@ -490,7 +605,7 @@ impl StateSpace for SamplingProblem {
     }
     fn is_valid(&mut self, x: &[f64]) -> bool {
         self.checks += 1;
-        self.out_of_limits(x).is_none() && self.first_contact(x).is_none()
+        self.out_of_limits(x).is_none() && self.free_step_or_contact(x, &[], 0.0).is_ok()
     }
     fn why_invalid(&mut self, x: &[f64]) -> Option<String> {
         if let Some(why) = self.out_of_limits(x) {
@@ -510,9 +625,12 @@ impl StateSpace for SamplingProblem {
     fn sweep_per_step(&self) -> Option<f64> {
         self.sweep.is_finite().then_some(self.sweep)
     }
-    fn is_clear_by(&mut self, x: &[f64], spare: f64) -> bool {
+    fn free_step(&mut self, x: &[f64], direction: &[f64], want: f64) -> Option<f64> {
         self.checks += 1;
-        self.out_of_limits(x).is_none() && self.first_contact_within(x, spare).is_none()
+        if self.out_of_limits(x).is_some() {
+            return None;
+        }
+        self.free_step_or_contact(x, direction, want).ok()
     }
     fn checks(&self) -> usize {
         self.checks
@@ -605,11 +723,11 @@ mod tests {
     #[test]
     fn the_sweep_bound_covers_what_the_robot_does_between_checked_states() {
         // Anywhere in the space, no point of the shapes (their bounding spheres' extreme
-        // points, along each axis) moves farther than sweep_per_step times the largest joint
-        // step, for small random steps.
+        // points, along each axis) moves farther than its levers allow for the joints' change
+        // (which is itself at most the body's sweep times the largest joint step), for small
+        // random steps.
         let mut problem = posts();
         let sweep = problem.sweep_per_step();
-        let sweeps: Vec<f64> = problem.bodies.iter().flat_map(|b| [b.sweep; 6]).collect();
         let (lower, upper) = (problem.lower.clone(), problem.upper.clone());
         let mut rng = StdRng::seed_from_u64(5);
         let points = |p: &mut SamplingProblem, x: &[f64]| -> Vec<Point3<f64>> {
@@ -629,12 +747,16 @@ mod tests {
             let x: Vec<f64> = lower.iter().zip(&upper).map(|(lo, hi)| lo + rng.random::<f64>() * (hi - lo)).collect();
             let step = 1e-3;
             let y: Vec<f64> = x.iter().map(|v| v + step * (2.0 * rng.random::<f64>() - 1.0)).collect();
-            let largest = x.iter().zip(&y).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            let change: Vec<f64> = x.iter().zip(&y).map(|(a, b)| b - a).collect();
+            let largest = change.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+            let own: Vec<f64> = problem.bodies.iter().flat_map(|b| [swept(&b.levers, &change); 6]).collect();
+            let body_sweeps: Vec<f64> = problem.bodies.iter().flat_map(|b| [b.sweep; 6]).collect();
             let (before, after) = (points(&mut problem, &x), points(&mut problem, &y));
-            for ((a, b), own) in before.iter().zip(&after).zip(&sweeps) {
-                let ratio = (b - a).norm() / largest;
-                assert!(ratio <= *own && *own <= sweep, "a point moved {ratio} m/rad > {own}");
-                largest_ratio = largest_ratio.max(ratio);
+            for (((a, b), own), body) in before.iter().zip(&after).zip(&own).zip(&body_sweeps) {
+                let moved = (b - a).norm();
+                assert!(moved <= *own, "a point moved {moved} m, its levers allow {own}");
+                assert!(*own <= body * largest && *body <= sweep, "levers {own}, sweep {body} x {largest}");
+                largest_ratio = largest_ratio.max(moved / largest);
             }
         }
         // And not absurdly loose (random steps seldom line every joint up the worst way).
@@ -642,18 +764,54 @@ mod tests {
     }
 
     #[test]
+    fn every_state_within_a_free_step_is_valid_by_every_exact_distance() {
+        // Random valid states of the posts and the clutter, random directions: any state
+        // within the free step either way is valid by the exact distances of every pair, and
+        // the free steps are not all vanishing.
+        for file in ["lwr_posts_plan.yaml", "lwr_clutter_plan.yaml"] {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems").join(file);
+            let mut problem = crate::load(&path).and_then(crate::Composed::sampling).unwrap().problem;
+            let mut rng = StdRng::seed_from_u64(3);
+            let (lower, upper) = (problem.lower.clone(), problem.upper.clone());
+            let (mut states, mut tried, mut far) = (0, 0, 0);
+            while states < 150 {
+                let x: Vec<f64> =
+                    lower.iter().zip(&upper).map(|(lo, hi)| lo + rng.random::<f64>() * (hi - lo)).collect();
+                let direction: Vec<f64> = x.iter().map(|_| 0.6 * (rng.random::<f64>() - 0.5)).collect();
+                let Some(free) = problem.free_step(&x, &direction, 1.0) else {
+                    assert!(problem.exact_contact(&x).is_some(), "{file}: {x:?} refused, but nothing is close");
+                    continue;
+                };
+                states += 1;
+                far += usize::from(free > 0.05);
+                for _ in 0..8 {
+                    let u = free * (2.0 * rng.random::<f64>() - 1.0);
+                    let y: Vec<f64> = x.iter().zip(&direction).map(|(x, d)| x + u * d).collect();
+                    if problem.out_of_limits(&y).is_some() {
+                        continue;
+                    }
+                    tried += 1;
+                    let contact = problem.exact_contact(&y);
+                    assert!(contact.is_none(), "{file}: {u} of {free} along {direction:?} from {x:?}: {contact:?}");
+                }
+            }
+            assert!(tried > 600 && far > 30, "{file}: {tried} states tried, {far} of 150 free steps past 0.05");
+        }
+    }
+
+    #[test]
     fn a_motion_past_a_thin_wall_between_checked_states_is_refused() {
-        // A wall of 1 mm across the path of the LWR's tip, checked at a coarse resolution (half a
-        // radian a step: the tip moves farther than the gripper is thick): at the resolution alone the
-        // states checked fall either side of it; with the clearance they must keep, it is met.
+        // A wall of 1 mm across the path of the LWR's tip. Checked state by state at a coarse
+        // resolution (half a radian a step: the tip moves farther than the gripper is thick),
+        // the states checked fall either side of it; proven from the free steps, the motion is
+        // refused however coarse the resolution, and taken without the wall.
         let mut problem = posts();
         problem.obstacles.clear();
         problem.margin = 0.0;
-        problem.resolution = 0.5;
         let start = problem.start.clone();
         let mut other = start.clone();
         other[0] += 2.0;
-        let mut scratch = Vec::new();
+        let mut scratch = oxotica_solvers::planning::MotionScratch::default();
         assert!(oxotica_solvers::planning::motion_valid(&mut problem, &start, &other, &mut scratch));
         // The wall where the tip is an eighth of the way along, between two checked states.
         let tip_at = |p: &mut SamplingProblem, f: f64| {
@@ -676,8 +834,12 @@ mod tests {
             shape,
         });
         problem.obstacle_directions = vec![Vector3::zeros(); problem.bodies.len() * problem.obstacles.len()];
+        problem.deciding = None;
         assert!(problem.is_valid(&start) && problem.is_valid(&other));
-        assert!(!oxotica_solvers::planning::motion_valid(&mut problem, &start, &other, &mut scratch));
+        for resolution in [0.01, 0.5] {
+            problem.resolution = resolution;
+            assert!(!oxotica_solvers::planning::motion_valid(&mut problem, &start, &other, &mut scratch));
+        }
         // Without the sweep bound, the checks at the resolution step over the wall.
         problem.sweep = f64::INFINITY;
         assert!(oxotica_solvers::planning::motion_valid(&mut problem, &start, &other, &mut scratch));

@@ -218,7 +218,7 @@ fn every_bundled_config_solves() {
                 let (start, goals) = (composed.problem.start().to_vec(), composed.problem.goals().to_vec());
                 let plan = composed.planner.plan(&mut composed.problem, &start, &goals);
                 assert_eq!(plan.status, PlanStatus::Solved, "{name}");
-                let mut scratch = Vec::new();
+                let mut scratch = oxotica_solvers::planning::MotionScratch::default();
                 for w in plan.path.windows(2) {
                     assert!(motion_valid(&mut composed.problem, &w[0], &w[1], &mut scratch), "{name}: {w:?}");
                 }

@@ -16,7 +16,7 @@ def test_a_path_round_the_posts_is_valid_along_its_length_and_seeded(root):
     assert planner.planner_name == "RRTConnect" and planner.joints[0] == "lwr_a1"
     lower, upper = planner.bounds
     assert len(lower) == 7 and all(lo < hi for lo, hi in zip(lower, upper))
-    assert planner.resolution == 0.01
+    assert planner.resolution == 0.002
     np.testing.assert_allclose(planner.start, START)
     np.testing.assert_allclose(planner.goals, [GOAL])
     plan = planner.plan()

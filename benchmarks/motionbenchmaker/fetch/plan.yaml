@@ -13,7 +13,7 @@ problem:
   type: Sampling
   goal: [0.05580749394926036, 0.2319594187719277, -0.7632272745271215, 0.7273950815863892, 1.421938462868271, 2.57193125373631, 0.4549567580598895, -3.14159]
   margin: 0.0
-  resolution: 0.01
+  resolution: 0.002
 solver:
   type: RRTConnect
   params: {seed: 0, range: 0.5, time_budget: 10}

@@ -12,7 +12,7 @@ problem:
   type: Sampling
   goal: [0.9336416146846011, -0.5824480244040625, 1.388226503542144, -2.373286155290119, -1.565913804796145, -0.270010021897558]
   margin: 0.0
-  resolution: 0.01
+  resolution: 0.002
 solver:
   type: RRTConnect
   params: {seed: 0, range: 0.5, time_budget: 10}

@@ -134,7 +134,7 @@ pub fn planning(args: &PlanningBenchArgs) -> Result<PlanningBenchReport> {
             goals.push(x);
         }
     }
-    let mut scratch = Vec::new();
+    let mut scratch = oxotica::solvers::planning::MotionScratch::default();
     let mut direct = 0;
     let mut tally = Tally { problems: goals.len(), valid: goals.len(), ..Tally::default() };
     let mut planner_name = String::new();

@@ -241,7 +241,7 @@ impl Optimiser {
         // The pipeline's own check, the planner's motion check (its resolution and clearance):
         // a motion that fails is pulled back towards the seed, a blend of the two keeping the
         // velocity limits (linear rows both meet), the start and the goal.
-        let mut scratch = Vec::new();
+        let mut scratch = oxotica::solvers::planning::MotionScratch::default();
         let mut first_invalid = |states: &[Vec<f64>]| {
             (0..states.len() - 1).find(|&t| !motion_valid(space, &states[t], &states[t + 1], &mut scratch))
         };

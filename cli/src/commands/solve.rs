@@ -380,7 +380,7 @@ pub fn check(args: &CheckArgs) -> Result<String> {
             out += &robot_and_scene(problem.kinematics().robot(), problem.scene());
             let (bodies, obstacles, pairs) = problem.sizes();
             let mut text = format!(
-                "problem: Sampling, {bodies} robot shapes against {obstacles} obstacles and {pairs} self pairs, margin {} m, resolution {} (a sweep of at most {:.4} m between checked states)\n",
+                "problem: Sampling, {bodies} robot shapes against {obstacles} obstacles and {pairs} self pairs, margin {} m, resolution {} (motions proven clear down to pieces sweeping at most {:.4} m)\n",
                 problem.margin(),
                 problem.resolution(),
                 problem.sweep_per_step() * problem.resolution()

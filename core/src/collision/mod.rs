@@ -149,24 +149,29 @@ pub fn separation(
     })
 }
 
-/// Whether two placed shapes are certainly more than `margin` apart: GJK stops at the first
-/// direction whose support points prove a gap beyond `margin` (plus both inflations), without
-/// converging to the closest points. `false` means "not proven": ask [`separation`]. Only for
-/// convex shapes with a support function (a half-space is never proven apart here).
+/// A lower bound on the signed distance between two placed shapes, capped at `limit`: `limit`
+/// when they are at least that far apart, otherwise their distance (GJK run to convergence,
+/// less its relative tolerance), and negative when they overlap or touch (within
+/// [`DEGENERATE`]: a degenerate GJK stop on overlapping polytopes reads as touching, so
+/// touching counts as overlap). What a free-step bound needs: how far each pair is, up to
+/// what matters.
 ///
-/// `direction` (world frame) is where the search starts and gets the proving direction back:
-/// the pair's last one makes the next, nearby state's proof one support query in the common
-/// case. It changes how fast the answer comes, never the answer: only a proven gap says `true`.
-pub fn certainly_apart(
+/// `direction` (world frame) warm-starts the search and gets the last separating direction
+/// back: a pair's last one makes the next, nearby state's search short. It changes how fast
+/// the answer comes, not the answer.
+pub fn gap_up_to(
     a: &PlacedShape,
     owner_a: &Isometry3<f64>,
     b: &PlacedShape,
     owner_b: &Isometry3<f64>,
-    margin: f64,
+    limit: f64,
     direction: &mut Vector3<f64>,
-) -> bool {
+) -> f64 {
     use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
-    let (Some(g1), Some(g2)) = (support_map(a), support_map(b)) else { return false };
+    let (Some(g1), Some(g2)) = (support_map(a), support_map(b)) else {
+        // A half-space: parry's exact query.
+        return separation(a, owner_a, b, owner_b).map_or(f64::NEG_INFINITY, |s| s.distance.min(limit));
+    };
     let pose_a = owner_a * a.local;
     let pos12 = to_parry_pose(&pose_a).inv_mul(&to_parry_pose(&(owner_b * b.local)));
     let local = pose_a.rotation.inverse() * *direction;
@@ -174,14 +179,24 @@ pub fn certainly_apart(
         Some(d) => d,
         None => pos12.translation.try_normalize().unwrap_or(Vector::X),
     };
+    let radii = a.radius + b.radius;
     let mut simplex = VoronoiSimplex::new();
     simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, start));
-    match gjk::closest_points(&pos12, g1, g2, margin + a.radius + b.radius, false, &mut simplex) {
+    match gjk::closest_points(&pos12, g1, g2, limit + radii, true, &mut simplex) {
         GJKResult::NoIntersection(found) => {
             *direction = pose_a.rotation * from_parry_vector(found);
-            true
+            limit
         }
-        _ => false,
+        GJKResult::ClosestPoints(p1, p2, normal) => {
+            *direction = pose_a.rotation * from_parry_vector(normal);
+            let core = (p2 - p1).length();
+            if core <= DEGENERATE {
+                return -f64::MIN_POSITIVE;
+            }
+            // GJK stops within a relative 1.5e-7 of the distance (from above).
+            (core * (1.0 - 1e-6) - radii).min(limit)
+        }
+        _ => -f64::MIN_POSITIVE,
     }
 }
 
@@ -305,34 +320,41 @@ mod tests {
     }
 
     #[test]
-    fn certainly_apart_only_says_so_of_pairs_apart_by_the_margin() {
-        // Random poses of a box and a capsule: a proof of the gap agrees with the exact
-        // distance, and pairs well apart are proven (from any starting direction).
+    fn gap_up_to_is_the_distance_below_its_limit_and_the_limit_above() {
+        // Random poses of a box and a capsule: below the limit the gap is the exact distance
+        // (never more), above it the limit, and an overlap is negative.
         let cuboid =
             placed_shape(&Geometry::Box { size: Vector3::new(0.4, 0.2, 0.1) }, &Isometry3::identity()).unwrap();
         let capsule = placed_shape(&Geometry::Capsule { radius: 0.05, length: 0.3 }, &Isometry3::identity()).unwrap();
-        let mut seed = 7u64;
+        let mut seed = 11u64;
         let mut random = || {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
-        let (mut proven, mut far) = (0, 0);
+        let (mut below, mut above, mut overlapping) = (0, 0, 0);
         for _ in 0..2000 {
             let pose = Isometry3::new(
                 Vector3::new(random(), random(), random()),
                 Vector3::new(3.0 * random(), 3.0 * random(), 3.0 * random()),
             );
-            let margin = 0.05 * (random() + 0.5);
+            let limit = 0.2 * (random() + 0.5);
             let exact = separation(&cuboid, &Isometry3::identity(), &capsule, &pose).unwrap().distance;
             let mut direction = Vector3::new(random(), random(), random());
-            let apart = certainly_apart(&cuboid, &Isometry3::identity(), &capsule, &pose, margin, &mut direction);
-            assert!(!apart || exact > margin - 1e-9, "proven apart at {exact} < margin {margin}");
-            if exact > margin + 0.01 {
-                far += 1;
-                proven += usize::from(apart);
+            let gap = gap_up_to(&cuboid, &Isometry3::identity(), &capsule, &pose, limit, &mut direction);
+            if exact < 0.0 {
+                overlapping += 1;
+                assert!(gap < 0.0, "overlapping by {exact}, gap {gap}");
+            } else if exact < limit {
+                below += 1;
+                // Short of it by at most the 1e-6 of the cores' distance it gives up to GJK's tolerance.
+                let cores = exact + capsule.radius;
+                assert!(gap <= exact && gap >= exact - 1e-6 * cores - 1e-12, "gap {gap}, distance {exact}");
+            } else {
+                above += 1;
+                assert!(gap == limit || (exact - limit < 1e-9 && gap <= exact), "gap {gap}, limit {limit}, {exact}");
             }
         }
-        assert!(far > 300 && proven == far, "{proven} of {far} pairs well apart proven");
+        assert!(below > 200 && above > 200 && overlapping > 100, "{below} below, {above} above, {overlapping} overlap");
     }
 
     #[test]

@@ -45,12 +45,12 @@ impl FixedShape {
         }
     }
 
-    /// Whether sphere `s` (world) is at least `margin` from the shape: parry's point query
-    /// (exact for primitives, hulls and half-spaces alike).
+    /// The distance from sphere `s` (world) to the shape, negative when they overlap: parry's
+    /// point query (exact for primitives, hulls and half-spaces alike).
     #[inline]
-    pub fn clear_of(&self, s: &Sphere, margin: f64) -> bool {
+    pub fn gap(&self, s: &Sphere) -> f64 {
         let centre = super::to_parry_vector(&s.centre.coords);
-        self.shape.distance_to_point(&self.pose, centre, true) >= s.radius + self.radius + margin
+        self.shape.distance_to_point(&self.pose, centre, true) - s.radius - self.radius
     }
 }
 

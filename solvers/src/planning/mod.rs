@@ -4,9 +4,11 @@
 //!
 //! A planner knows nothing of robots: `oxotica_problems::SamplingProblem` is the space of a
 //! robot among a scene's objects (valid: within the limits and clear of every object and of
-//! itself by a margin). A motion between two states is valid when every state along the
-//! straight joint-space segment at spacing `resolution` (the largest joint step) is, checked in
-//! bisection order so that a collision in the middle is found first ([`motion_valid`]).
+//! itself by a margin). A motion between two states is valid when the straight joint-space
+//! segment between them is proven clear from the free steps of states along it (a space that
+//! bounds how far the robot sweeps), or when every state along it at spacing `resolution` (the
+//! largest joint step) is valid; checked in bisection order so that a collision in the middle
+//! is found first ([`motion_valid`]).
 
 pub mod rrt_connect;
 pub mod simplify;
@@ -29,16 +31,19 @@ pub trait StateSpace {
     /// How many states were checked so far (each [`StateSpace::is_valid`] call).
     fn checks(&self) -> usize;
     /// How far any point of the robot can move per unit of the largest joint step, for any
-    /// state (m/rad), when the space knows: [`motion_valid`] then asks each state it checks to
-    /// be clear by half a step's sweep. `None` (the default): valid is enough.
+    /// state (m/rad), when the space knows: [`motion_valid`] then proves motions clear along
+    /// their whole length from [`StateSpace::free_step`]. `None` (the default): motions are
+    /// checked state by state at the resolution.
     fn sweep_per_step(&self) -> Option<f64> {
         None
     }
-    /// Whether `x` is valid and `spare` farther from every obstacle than validity asks (a
-    /// space may share it out: a part of the robot that moves less needs less).
-    fn is_clear_by(&mut self, x: &[f64], spare: f64) -> bool {
-        let _ = spare;
-        self.is_valid(x)
+    /// At a valid state, how far the motion along `direction` (a change of the joints) can go
+    /// either way with every state on it valid, as a multiple of `direction`, at most `want`
+    /// (a space may stop looking once it knows that much); `None` when `x` is invalid. The
+    /// default knows only validity: 0.
+    fn free_step(&mut self, x: &[f64], direction: &[f64], want: f64) -> Option<f64> {
+        let _ = (direction, want);
+        self.is_valid(x).then_some(0.0)
     }
 }
 
@@ -101,94 +106,86 @@ oxotica_core::plugin_kind! {
     pub struct PlannerPlugin for dyn Planner, kind "planner"
 }
 
-/// Whether the straight motion from `a` to `b` is valid: `b` first, then the states between at
-/// a joint step of at most the space's resolution (a power of two of equal segments), in
-/// bisection order (the middle first, then the quarters, ...), so a collision anywhere is met
-/// after few checks. `a` is taken as valid. `scratch` holds the states being checked.
+/// What [`motion_valid`] works in, kept between calls so that a check allocates nothing once
+/// warm.
+#[derive(Debug, Default, Clone)]
+pub struct MotionScratch {
+    state: Vec<f64>,
+    direction: Vec<f64>,
+    pieces: Vec<Piece>,
+}
+
+/// A piece of a motion still to prove: its ends as fractions of the motion, the free step
+/// known at each end (a fraction of the motion too), and how many halvings made it.
+#[derive(Debug, Clone, Copy)]
+struct Piece {
+    from: f64,
+    to: f64,
+    free_from: f64,
+    free_to: f64,
+    depth: u32,
+}
+
+/// Past this many halvings (2^20 pieces) a motion is not cut further.
+const DEEPEST: u32 = 20;
+
+/// Whether the straight motion from `a` to `b` is valid. `b` is checked first, then the
+/// motion is halved in bisection order (the middle first, then the quarters, ...), so a
+/// collision anywhere is met after few checks. `a` is taken as valid.
 ///
-/// When the space bounds its sweep ([`StateSpace::sweep_per_step`]), each checked state (`a`
-/// and `b` too) is asked to be clear by half a step's sweep: then nothing of the robot reaches
-/// an obstacle within half a step of it, and the checked states' halves cover the motion. A
-/// state clear by a half (a quarter) of that, with the states a half (a quarter) step apart
-/// out to half a step either side clear by as much, covers its half steps too; any other
-/// valid state nearer has the half steps around it checked at a tenth of the step.
-pub fn motion_valid(space: &mut dyn StateSpace, a: &[f64], b: &[f64], scratch: &mut Vec<f64>) -> bool {
+/// When the space bounds its sweep ([`StateSpace::sweep_per_step`]), a piece is proven clear
+/// when the free steps of its two ends ([`StateSpace::free_step`]) add up to its length: every
+/// state of it is within its nearer end's free step. The proof holds along the whole motion,
+/// not at sampled states: nothing passes through an obstacle however thin. A piece shorter
+/// than the resolution that is not proven is refused: a motion is refused when it comes within
+/// about half a resolution's sweep of an obstacle. Otherwise the motion is valid when every
+/// state at a joint step of at most the resolution (a power of two of equal pieces) is.
+pub fn motion_valid(space: &mut dyn StateSpace, a: &[f64], b: &[f64], scratch: &mut MotionScratch) -> bool {
     let largest = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
-    // A power of two of segments, so each round halves the last one's intervals. (NaN or zero
-    // resolutions were refused when the space was made; past 2^20 segments, a motion is
-    // checked at 2^20: a segment of 1e6 resolutions is far longer than any planner extends.)
-    let segments = ((largest / space.resolution()).ceil() as usize).clamp(1, 1 << 20).next_power_of_two();
-    let spare = space.sweep_per_step().map(|sweep| sweep * largest / segments as f64 / 2.0);
-    let n = a.len();
-    scratch.resize(n, 0.0);
-    // The state at `k` segments (fractional near a close state) along the motion.
-    let at = |k: f64, out: &mut Vec<f64>| {
-        let f = k / segments as f64;
-        for ((s, x), y) in out.iter_mut().zip(a).zip(b) {
-            *s = x + f * (y - x);
-        }
+    let (swept, resolution) = (space.sweep_per_step().is_some(), space.resolution());
+    let MotionScratch { state, direction, pieces } = scratch;
+    direction.clear();
+    direction.extend(a.iter().zip(b).map(|(x, y)| y - x));
+    // The free step at a state as a fraction of the motion (0 where the space proves
+    // nothing), `None` when the state is invalid.
+    let free = |space: &mut dyn StateSpace, x: &[f64], direction: &[f64], want: f64| {
+        if swept { space.free_step(x, direction, want) } else { space.is_valid(x).then_some(0.0) }
     };
-    // Whether the state at `k` is valid and the half steps around it are clear.
-    let check = |space: &mut dyn StateSpace, k: usize, scratch: &mut Vec<f64>, known_valid: bool| -> bool {
-        at(k as f64, scratch);
-        let Some(spare) = spare else { return known_valid || space.is_valid(scratch) };
-        if space.is_clear_by(scratch, spare) {
-            return true;
+    let Some(free_to) = free(space, b, direction, 1.0) else { return false };
+    let free_from = if swept {
+        match space.free_step(a, direction, 1.0) {
+            Some(step) => step,
+            None => return false,
         }
-        // Clear by a share q of that: nothing comes near within q/2 of a step of it, and the
-        // states q apart out to half a step either side, clear by as much, cover the rest (for
-        // q = 1/2: 4 checks where the tenths below take 12). Whatever these accept, the
-        // tenths would have: the answer is the same, found sooner.
-        let mut clear = false;
-        for q in [0.5, 0.25] {
-            clear = clear || space.is_clear_by(scratch, q * spare);
-            if !clear {
-                continue;
-            }
-            let count = (0.5 / q).round() as i32;
-            let covered = (1..=count).flat_map(|i| [-i, i]).all(|i| {
-                let k = k as f64 + i as f64 * q;
-                if !(0.0..=segments as f64).contains(&k) {
-                    return true;
-                }
-                at(k, scratch);
-                space.is_clear_by(scratch, q * spare)
-            });
-            if covered {
-                return true;
-            }
-            at(k as f64, scratch);
-        }
-        if !clear && !known_valid && !space.is_valid(scratch) {
-            return false;
-        }
-        // Close to something: the half steps either side at a tenth of the step.
-        (1..=5).flat_map(|j| [-(j as f64), j as f64]).all(|j| {
-            let k = k as f64 + j / 10.0;
-            if !(0.0..=segments as f64).contains(&k) {
-                return true;
-            }
-            at(k, scratch);
-            space.is_valid(scratch)
-        })
+    } else {
+        0.0
     };
-    if !check(space, segments, scratch, false) {
-        return false;
-    }
-    if spare.is_some() && !check(space, 0, scratch, true) {
-        return false;
-    }
-    // Every k in 1..segments is `stride * odd` for exactly one power-of-two stride.
-    let mut stride = segments / 2;
-    while stride >= 1 {
-        let mut k = stride;
-        while k < segments {
-            if !check(space, k, scratch, false) {
+    state.resize(a.len(), 0.0);
+    pieces.clear();
+    pieces.push(Piece { from: 0.0, to: 1.0, free_from, free_to, depth: 0 });
+    // First in, first out: each round of halvings is checked before the next.
+    let mut next = 0;
+    while let Some(&piece) = pieces.get(next) {
+        next += 1;
+        let part = piece.to - piece.from;
+        if piece.free_from + piece.free_to >= part {
+            continue;
+        }
+        if part * largest <= resolution || piece.depth >= DEEPEST {
+            // Sampled: both ends are valid states a resolution apart. Swept: not proven.
+            if swept {
                 return false;
             }
-            k += 2 * stride;
+            continue;
         }
-        stride /= 2;
+        let middle = 0.5 * (piece.from + piece.to);
+        for ((s, x), d) in state.iter_mut().zip(a).zip(direction.iter()) {
+            *s = x + middle * d;
+        }
+        let Some(free_middle) = free(space, state, direction, part / 2.0) else { return false };
+        let depth = piece.depth + 1;
+        pieces.push(Piece { to: middle, free_to: free_middle, depth, ..piece });
+        pieces.push(Piece { from: middle, free_from: free_middle, depth, ..piece });
     }
     true
 }
@@ -254,7 +251,7 @@ pub(crate) mod tests {
     pub fn path_is_valid(space: &mut Discs, path: &[Vec<f64>]) -> bool {
         let coarse = space.resolution;
         space.resolution = coarse / 100.0;
-        let mut scratch = Vec::new();
+        let mut scratch = MotionScratch::default();
         let ok = space.is_valid(&path[0]) && path.windows(2).all(|w| motion_valid(space, &w[0], &w[1], &mut scratch));
         space.resolution = coarse;
         ok
@@ -263,7 +260,7 @@ pub(crate) mod tests {
     #[test]
     fn a_motion_through_a_disc_is_invalid_and_the_middle_is_checked_first() {
         let mut space = Discs::new(vec![([0.5, 0.5], 0.1)]);
-        let mut scratch = Vec::new();
+        let mut scratch = MotionScratch::default();
         assert!(!motion_valid(&mut space, &[0.1, 0.5], &[0.9, 0.5], &mut scratch));
         // The endpoint, then the middle: two checks find the disc.
         assert_eq!(space.checks, 2);
@@ -277,8 +274,15 @@ pub(crate) mod tests {
     }
 
     /// The disc world with a bound on the sweep (a point moves at most sqrt 2 times the
-    /// largest joint step) and clearances, as a robot's space has them.
+    /// largest joint step) and exact free steps, as a robot's space has them.
     struct SweptDiscs(Discs);
+
+    impl SweptDiscs {
+        /// The distance from `x` to the nearest disc (negative inside one).
+        fn clearance(&self, x: &[f64]) -> f64 {
+            self.0.discs.iter().map(|(c, r)| (x[0] - c[0]).hypot(x[1] - c[1]) - r).fold(f64::INFINITY, f64::min)
+        }
+    }
 
     impl StateSpace for SweptDiscs {
         fn dof(&self) -> usize {
@@ -302,59 +306,54 @@ pub(crate) mod tests {
         fn sweep_per_step(&self) -> Option<f64> {
             Some(std::f64::consts::SQRT_2)
         }
-        fn is_clear_by(&mut self, x: &[f64], spare: f64) -> bool {
-            self.0.checks += 1;
-            self.0.is_valid(x) && self.0.discs.iter().all(|(c, r)| (x[0] - c[0]).hypot(x[1] - c[1]) - r > spare)
+        fn free_step(&mut self, x: &[f64], direction: &[f64], want: f64) -> Option<f64> {
+            let length = direction[0].hypot(direction[1]);
+            self.0.is_valid(x).then(|| if length > 0.0 { (self.clearance(x) / length).min(want) } else { want })
         }
     }
 
-    /// `motion_valid` as it was before near states covered their half steps by halves and
-    /// quarters: every near state's half steps checked at tenths.
-    fn motion_valid_by_tenths(space: &mut SweptDiscs, a: &[f64], b: &[f64]) -> bool {
-        let largest = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
-        let segments = ((largest / space.resolution()).ceil() as usize).max(1).next_power_of_two();
-        let spare = std::f64::consts::SQRT_2 * largest / segments as f64 / 2.0;
-        let at = |k: f64| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x + k / segments as f64 * (y - x)).collect() };
-        (0..=segments).all(|k| {
-            let x = at(k as f64);
-            if space.is_clear_by(&x, spare) {
-                return true;
-            }
-            (k == 0 || space.is_valid(&x))
-                && (1..=5).flat_map(|j| [-(j as f64), j as f64]).all(|j| {
-                    let k = k as f64 + j / 10.0;
-                    !(0.0..=segments as f64).contains(&k) || space.is_valid(&at(k))
-                })
-        })
-    }
-
     #[test]
-    fn covering_near_states_by_halves_and_quarters_gives_the_tenths_answer_with_fewer_checks() {
+    fn a_proven_motion_is_clear_everywhere_and_a_refused_one_comes_within_half_a_resolution() {
         use rand::{RngExt, SeedableRng};
         let mut rng = rand::rngs::StdRng::seed_from_u64(7);
         let discs = (0..25).map(|_| ([rng.random::<f64>(), rng.random::<f64>()], 0.02 + 0.08 * rng.random::<f64>()));
         let mut space = SweptDiscs(Discs::new(discs.collect()));
         space.0.resolution = 0.02;
-        let (mut scratch, mut agreed, mut valid) = (Vec::new(), 0, 0);
-        let (mut now, mut before) = (0, 0);
-        while agreed < 2000 {
+        let near = std::f64::consts::SQRT_2 * space.0.resolution / 2.0;
+        let (mut scratch, mut motions, mut valid, mut proven_checks, mut sampled_checks) =
+            (MotionScratch::default(), 0, 0, 0, 0);
+        while motions < 2000 {
             let a = [rng.random::<f64>(), rng.random::<f64>()];
             let b = [a[0] + 0.6 * (rng.random::<f64>() - 0.5), a[1] + 0.6 * (rng.random::<f64>() - 0.5)];
             if !space.is_valid(&a) || !space.is_valid(&b) {
                 continue;
             }
             let start = space.checks();
-            let fast = motion_valid(&mut space, &a, &b, &mut scratch);
-            now += space.checks() - start;
+            let proven = motion_valid(&mut space, &a, &b, &mut scratch);
+            proven_checks += space.checks() - start;
+            // The motion's nearest approach to a disc, from 10^4 states along it.
+            let nearest = (0..=10_000)
+                .map(|k| {
+                    let f = k as f64 / 10_000.0;
+                    space.clearance(&[a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])])
+                })
+                .fold(f64::INFINITY, f64::min);
+            if proven {
+                assert!(nearest >= 0.0, "{a:?} -> {b:?} proven, but it enters a disc by {}", -nearest);
+            } else {
+                assert!(nearest < near, "{a:?} -> {b:?} refused, yet {nearest} from every disc");
+            }
+            // What checking each state at the resolution costs.
             let start = space.checks();
-            let reference = motion_valid_by_tenths(&mut space, &a, &b);
-            before += space.checks() - start;
-            assert_eq!(fast, reference, "{a:?} -> {b:?}");
-            agreed += 1;
-            valid += usize::from(fast);
+            let mut sampled = Discs { discs: space.0.discs.clone(), checks: 0, ..Discs::new(vec![]) };
+            sampled.resolution = space.0.resolution;
+            motion_valid(&mut sampled, &a, &b, &mut scratch);
+            sampled_checks += sampled.checks + space.checks() - start;
+            motions += 1;
+            valid += usize::from(proven);
         }
-        // Both kinds of motion among them, and the cheaper check cheaper.
+        // Both kinds of motion among them, and the proofs take fewer checks than the states.
         assert!(valid > 200 && valid < 1800, "{valid} valid of 2000");
-        assert!(now < before, "{now} checks against {before}");
+        assert!(2 * proven_checks < sampled_checks, "{proven_checks} checks against {sampled_checks}");
     }
 }

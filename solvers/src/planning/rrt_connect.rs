@@ -16,7 +16,9 @@ use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use serde::{Deserialize, Serialize};
 
-use super::{Plan, PlanStatus, Planner, PlannerPlugin, StateSpace, distance, motion_valid, simplify, steer};
+use super::{
+    MotionScratch, Plan, PlanStatus, Planner, PlannerPlugin, StateSpace, distance, motion_valid, simplify, steer,
+};
 use crate::solver::deadline_after;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -120,7 +122,7 @@ enum Extended {
 struct Search<'a> {
     space: &'a mut dyn StateSpace,
     range: f64,
-    scratch: Vec<f64>,
+    scratch: MotionScratch,
     step: Vec<f64>,
 }
 
@@ -205,7 +207,8 @@ impl Planner for RrtConnect {
             let (l, u) = space.bounds();
             (l.to_vec(), u.to_vec())
         };
-        let mut search = Search { space, range: self.settings.range, scratch: Vec::new(), step: Vec::new() };
+        let mut search =
+            Search { space, range: self.settings.range, scratch: MotionScratch::default(), step: Vec::new() };
         let mut sample = vec![0.0; n];
         // A motion straight from the start to a goal needs no tree.
         let direct = (0..from_goals.len())

@@ -14,11 +14,11 @@
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
-use super::{StateSpace, distance, motion_valid, path_length};
+use super::{MotionScratch, StateSpace, distance, motion_valid, path_length};
 
 /// The simplified `path` (see the [module](self)).
 pub fn simplify(space: &mut dyn StateSpace, path: Vec<Vec<f64>>, attempts: usize, seed: u64) -> Vec<Vec<f64>> {
-    let mut scratch = Vec::new();
+    let mut scratch = MotionScratch::default();
     let mut path = reduce(space, path, &mut scratch);
     let mut rng = StdRng::seed_from_u64(seed ^ 0x5151_7f4a);
     for _ in 0..attempts {
@@ -64,7 +64,7 @@ fn point_at(path: &[Vec<f64>], mut s: f64) -> (usize, Vec<f64>) {
 }
 
 /// From each kept state, the farthest later state reached by a valid straight motion.
-fn reduce(space: &mut dyn StateSpace, path: Vec<Vec<f64>>, scratch: &mut Vec<f64>) -> Vec<Vec<f64>> {
+fn reduce(space: &mut dyn StateSpace, path: Vec<Vec<f64>>, scratch: &mut MotionScratch) -> Vec<Vec<f64>> {
     if path.len() < 3 {
         return path;
     }
