@@ -10,6 +10,7 @@
 //! largest joint step) is valid; checked in bisection order so that a collision in the middle
 //! is found first ([`motion_valid`]).
 
+pub mod nearest;
 pub mod rrt_connect;
 pub mod simplify;
 pub mod timing;

@@ -16,6 +16,7 @@ use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use serde::{Deserialize, Serialize};
 
+use super::nearest::KdTree;
 use super::{
     MotionScratch, Plan, PlanStatus, Planner, PlannerPlugin, StateSpace, distance, motion_valid, simplify, steer,
 };
@@ -73,18 +74,21 @@ struct Tree {
     states: Vec<f64>,
     parents: Vec<usize>,
     n: usize,
+    index: KdTree,
 }
 
 const ROOT: usize = usize::MAX;
 
 impl Tree {
     fn new(n: usize) -> Self {
-        Tree { states: Vec::new(), parents: Vec::new(), n }
+        Tree { states: Vec::new(), parents: Vec::new(), n, index: KdTree::new(n) }
     }
     fn add(&mut self, x: &[f64], parent: usize) -> usize {
         self.states.extend_from_slice(x);
         self.parents.push(parent);
-        self.parents.len() - 1
+        let added = self.parents.len() - 1;
+        self.index.add(&self.states, added);
+        added
     }
     fn state(&self, i: usize) -> &[f64] {
         &self.states[i * self.n..(i + 1) * self.n]
@@ -92,11 +96,9 @@ impl Tree {
     fn len(&self) -> usize {
         self.parents.len()
     }
-    fn nearest(&self, x: &[f64]) -> usize {
-        (0..self.len())
-            .map(|i| (i, self.state(i).iter().zip(x).map(|(a, b)| (a - b) * (a - b)).sum::<f64>()))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .map_or(0, |(i, _)| i)
+    /// The state nearest `x` (the first added among equally near ones).
+    fn nearest(&mut self, x: &[f64]) -> usize {
+        self.index.nearest(&self.states, x).map_or(0, |(i, _)| i)
     }
     /// From node `i` back to its root.
     fn to_root(&self, mut i: usize) -> Vec<Vec<f64>> {
