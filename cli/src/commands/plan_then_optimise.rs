@@ -3,8 +3,8 @@
 //! problem), and the optimised trajectory counts only if it ends at the goal, keeps the
 //! velocity limits and passes the same exact re-check as a plan (every state within the joint
 //! limits and clear, every motion between consecutive steps checked at a tenth of the planning
-//! resolution). An optimised motion that fails the planner's own motion check (at the planning
-//! resolution, with its clearance: what a deployed pipeline would run) is pulled back towards
+//! resolution). An optimised motion that fails the planner's own motion check (proven clear at
+//! the planning resolution: what a deployed pipeline would run) is pulled back towards
 //! its seed (the first of [`BLENDS`] that passes; the seed itself last). The template's clearance
 //! margins are the optimiser's means to that end, not part of it: a solve that stops short of
 //! a margin in a passage narrower than it (the SQP's `Infeasible`) still counts when its
