@@ -138,8 +138,8 @@ const DEEPEST: u32 = 20;
 /// when the free steps of its two ends ([`StateSpace::free_step`]) add up to its length: every
 /// state of it is within its nearer end's free step. The proof holds along the whole motion,
 /// not at sampled states: nothing passes through an obstacle however thin. A piece shorter
-/// than the resolution that is not proven is refused: a motion is refused when it comes within
-/// about half a resolution's sweep of an obstacle. Otherwise the motion is valid when every
+/// than the resolution that is not proven is refused: a motion that comes within about half a
+/// resolution's sweep of an obstacle may be refused. Otherwise the motion is valid when every
 /// state at a joint step of at most the resolution (a power of two of equal pieces) is.
 pub fn motion_valid(space: &mut dyn StateSpace, a: &[f64], b: &[f64], scratch: &mut MotionScratch) -> bool {
     let largest = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
