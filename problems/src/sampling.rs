@@ -635,6 +635,11 @@ impl StateSpace for SamplingProblem {
     fn checks(&self) -> usize {
         self.checks
     }
+    fn forget(&mut self) {
+        self.deciding = None;
+        self.obstacle_directions.fill(Vector3::zeros());
+        self.self_directions.fill(Vector3::zeros());
+    }
 }
 
 /// The space checked state by state at another resolution.
@@ -702,6 +707,35 @@ mod tests {
         let (crowded_path, crowded_checks, crowded_obstacles) = plan(crowded);
         assert_eq!(crowded_obstacles, obstacles + 10_000);
         assert_eq!((crowded_path, crowded_checks), (path, checks));
+    }
+
+    #[test]
+    fn a_plan_does_not_depend_on_what_was_checked_before_it() {
+        // Random goals in the clutter planned one after another on one problem (as `bench
+        // planning` does) and each on a problem of its own: the same paths, after the same
+        // checks. The checks of one plan leave traces (the deciding pair, the pairs' search
+        // directions) that the next one forgets.
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems/lwr_clutter_plan.yaml");
+        let fresh = || crate::load(&file).and_then(crate::Composed::sampling).unwrap();
+        let composed = fresh();
+        let (mut shared, mut planner) = (composed.problem, composed.planner);
+        let start = shared.start().to_vec();
+        let mut rng = StdRng::seed_from_u64(4);
+        let (lower, upper) = (shared.lower.clone(), shared.upper.clone());
+        let mut solved = 0;
+        while solved < 12 {
+            let goal: Vec<f64> =
+                lower.iter().zip(&upper).map(|(lo, hi)| lo + rng.random::<f64>() * (hi - lo)).collect();
+            if !shared.is_valid(&goal) {
+                continue;
+            }
+            let after_others = planner.plan(&mut shared, &start, std::slice::from_ref(&goal));
+            let mut alone = fresh().problem;
+            let on_its_own = planner.plan(&mut alone, &start, std::slice::from_ref(&goal));
+            assert_eq!(after_others.path, on_its_own.path, "goal {goal:?}");
+            assert_eq!(after_others.checks, on_its_own.checks, "goal {goal:?}");
+            solved += usize::from(on_its_own.status == oxotica_solvers::planning::PlanStatus::Solved);
+        }
     }
 
     #[test]

@@ -46,6 +46,10 @@ pub trait StateSpace {
         let _ = (direction, want);
         self.is_valid(x).then_some(0.0)
     }
+    /// Forgets what earlier checks left behind to speed up later ones (which pair to look at
+    /// first, where each pair's search starts), so that what a plan finds does not depend on
+    /// what was checked before it. Planners call it when they start.
+    fn forget(&mut self) {}
 }
 
 /// How a plan ended.

@@ -165,6 +165,7 @@ impl Planner for RrtConnect {
     }
 
     fn plan(&mut self, space: &mut dyn StateSpace, start: &[f64], goals: &[Vec<f64>]) -> Plan {
+        space.forget();
         let begun = Instant::now();
         let checks_before = space.checks();
         let n = space.dof();
