@@ -355,25 +355,24 @@ impl SamplingProblem {
     /// The first pair closer than the margin at state `x` (the robot's frames placed at `x`).
     pub fn first_contact(&mut self, x: &[f64]) -> Option<Contact> {
         // The kinematics stay at `x` for the pair's distance.
-        let (a, b) = match self.free_step_or_contact(x, &[], 0.0).err()? {
+        let (a, b, d) = match self.free_step_or_contact(x, &[], 0.0).err()? {
             Pair::Kinematics => {
                 return Some(Contact { a: "the kinematics".into(), b: "the state".into(), distance: f64::NAN });
             }
             Pair::Obstacle(i, o) => {
                 let (body, obstacle) = (&self.bodies[i], &self.obstacles[o]);
                 let d = separation(&body.shape, self.kinematics.pose(body.frame), &obstacle.shape, &obstacle.pose);
-                (body, (obstacle.name.clone(), d))
+                (&body.link, &obstacle.name, d)
             }
             Pair::Bodies(k) => {
                 let (i, j) = self.self_pairs[k];
                 let (ba, bb) = (&self.bodies[i], &self.bodies[j]);
                 let d =
                     separation(&ba.shape, self.kinematics.pose(ba.frame), &bb.shape, self.kinematics.pose(bb.frame));
-                (ba, (bb.link.clone(), d))
+                (&ba.link, &bb.link, d)
             }
         };
-        let (b, d) = b;
-        Some(Contact { a: a.link.clone(), b, distance: d.map_or(f64::NAN, |s| s.distance) })
+        Some(Contact { a: a.clone(), b: b.clone(), distance: d.map_or(f64::NAN, |s| s.distance) })
     }
 
     /// At a valid state `x`, how far the motion along `direction` (a change of the joints) can

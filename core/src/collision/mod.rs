@@ -158,7 +158,7 @@ pub fn separation(
 ///
 /// `direction` (world frame) warm-starts the search and gets the last separating direction
 /// back: a pair's last one makes the next, nearby state's search short. It changes how fast
-/// the answer comes, not the answer.
+/// the answer comes, and the answer only within GJK's tolerance.
 pub fn gap_up_to(
     a: &PlacedShape,
     owner_a: &Isometry3<f64>,
