@@ -43,14 +43,11 @@ impl KdTree {
             let mut at = 0;
             loop {
                 let Node { state, axis: split, below, above } = self.nodes[at];
-                let side = if x[split] < states[state * self.dim + split] { below } else { above };
+                let goes_below = x[split] < states[state * self.dim + split];
+                let side = if goes_below { below } else { above };
                 if side == NONE {
                     let slot = &mut self.nodes[at];
-                    if x[split] < states[state * self.dim + split] {
-                        slot.below = node
-                    } else {
-                        slot.above = node
-                    }
+                    *(if goes_below { &mut slot.below } else { &mut slot.above }) = node;
                     axis = (split + 1) % self.dim;
                     break;
                 }
