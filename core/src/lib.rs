@@ -21,6 +21,7 @@
 //! ```
 
 pub mod collision;
+pub mod dynamics;
 pub mod error;
 pub mod files;
 pub mod kinematics;
@@ -34,11 +35,13 @@ pub mod task_map;
 pub mod testing;
 mod urdf_scan;
 
+pub use dynamics::{Dynamics, DynamicsError};
 pub use error::{KinematicsError, ModelError, ParamError};
 pub use kinematics::{FrameId, FrameRequest, Kinematics};
 pub use plugin::{ExampleParams, FromParams, Plugin};
 pub use robot::{
-    CollisionShape, Geometry, Joint, JointDrive, JointKind, Link, MeshOptions, Mimic, Robot, RobotModel, VisualShape,
+    CollisionShape, Geometry, Inertial, Joint, JointDrive, JointKind, Link, MeshOptions, Mimic, Robot, RobotModel,
+    VisualShape,
 };
 pub use scene::{EnvironmentHistory, ObjectId, Scene, SceneError, SceneObject};
 pub use task_map::{EvalContext, Goal, GoalError, RecentStates, TaskMap, TaskMapError, TaskMapPlugin};

@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use crate::error::ModelError;
 use crate::mesh::{self, ConvexMesh, Convexity, MeshData};
@@ -59,6 +59,9 @@ pub struct Joint {
     lower: f64,
     upper: f64,
     velocity: f64,
+    effort: f64,
+    damping: f64,
+    friction: f64,
     mimic: Option<Mimic>,
 }
 
@@ -93,8 +96,42 @@ impl Joint {
     pub fn velocity_limit(&self) -> f64 {
         self.velocity
     }
+    /// Effort limit (N m or N, the URDF `<limit effort>`); `inf` when the URDF gives none or 0.
+    pub fn effort_limit(&self) -> f64 {
+        self.effort
+    }
+    /// Viscous damping and Coulomb friction of the URDF `<dynamics>` (0 when absent), as
+    /// read: checked when dynamics are built.
+    pub fn damping_and_friction(&self) -> (f64, f64) {
+        (self.damping, self.friction)
+    }
     pub fn mimic(&self) -> Option<&Mimic> {
         self.mimic.as_ref()
+    }
+}
+
+/// A link's mass properties (the URDF `<inertial>`), in the link frame: the mass, the centre of
+/// mass and the rotational inertia about the centre of mass (the URDF tensor, given in the
+/// `<inertial><origin>` frame, rotated into the link's axes: `R I R^T`). Stored as read;
+/// [`crate::dynamics::Dynamics::new`] checks that it is physical.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inertial {
+    pub mass: f64,
+    pub com: Vector3<f64>,
+    pub inertia: Matrix3<f64>,
+}
+
+impl Inertial {
+    fn from_urdf(inertial: &urdf_rs::Inertial) -> Self {
+        let i = &inertial.inertia;
+        let tensor = Matrix3::new(i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz);
+        let [r, p, y] = inertial.origin.rpy.0;
+        let rotation = UnitQuaternion::from_euler_angles(r, p, y).to_rotation_matrix().into_inner();
+        Inertial {
+            mass: inertial.mass.value,
+            com: Vector3::from(inertial.origin.xyz.0),
+            inertia: rotation * tensor * rotation.transpose(),
+        }
     }
 }
 
@@ -203,6 +240,7 @@ pub struct Link {
     parent_joint: Option<usize>,
     collisions: Vec<CollisionShape>,
     visuals: Vec<VisualShape>,
+    inertial: Option<Inertial>,
 }
 
 impl Link {
@@ -218,6 +256,10 @@ impl Link {
     }
     pub fn visuals(&self) -> &[VisualShape] {
         &self.visuals
+    }
+    /// The URDF `<inertial>`; `None` when the link has none.
+    pub fn inertial(&self) -> Option<&Inertial> {
+        self.inertial.as_ref()
     }
 }
 
@@ -269,14 +311,22 @@ impl RobotModel {
     fn parse(text: &str, origin: Option<&Path>) -> Result<Self, ModelError> {
         let text = text.trim_start_matches('\u{feff}'); // a byte-order mark is not XML
         let parse_error = |message: String| ModelError::Parse { origin: origin.map(Path::to_path_buf), message };
-        let missing_limits = urdf_scan::scan_urdf(text).map_err(parse_error)?;
+        let scan = urdf_scan::scan_urdf(text).map_err(parse_error)?;
         let urdf = urdf_rs::read_from_string(text).map_err(|e| parse_error(e.to_string()))?;
         let mut model = Self::from_urdf(&urdf).map_err(|source| match origin {
             Some(path) => ModelError::InFile { path: path.to_path_buf(), source: Box::new(source) },
             None => source,
         })?;
+        for link in &mut model.links {
+            let present = scan.links_with_inertial.contains(&link.name);
+            link.inertial = match (present, link.inertial) {
+                (false, _) => None,
+                (true, Some(inertial)) => Some(inertial),
+                (true, None) => Some(Inertial { mass: 0.0, com: Vector3::zeros(), inertia: Matrix3::zeros() }),
+            };
+        }
         // urdf-rs reads an absent `lower` / `upper` as 0; the URDF means "no limit given".
-        for (joint, lower, upper) in missing_limits {
+        for (joint, lower, upper) in scan.missing_limits {
             if let Some(j) = model.joint_index(&joint) {
                 let joint = &mut model.joints[j];
                 if lower {
@@ -406,6 +456,10 @@ impl RobotModel {
                 parent_joint: None,
                 collisions: convert_collisions(link)?,
                 visuals: convert_visuals(link, &urdf.materials)?,
+                // urdf-rs reads an absent `<inertial>` as all zeros: parsed text corrects this
+                // from the elements present (`parse`); a zero inertial reads as none.
+                inertial: Some(Inertial::from_urdf(&link.inertial))
+                    .filter(|i| i.mass != 0.0 || i.inertia != Matrix3::zeros()),
             });
         }
 
@@ -614,6 +668,9 @@ fn convert_joint(joint: &urdf_rs::Joint, parent_link: usize, child_link: usize) 
     }
     // URDF < 1.2 defaults a missing velocity limit to 0; read that as "no limit given".
     let velocity = if limit.velocity > 0.0 { limit.velocity } else { f64::INFINITY };
+    // The same for effort (the fixed and continuous joints of many URDFs leave it at 0).
+    let effort = if limit.effort != 0.0 { limit.effort } else { f64::INFINITY };
+    let (damping, friction) = joint.dynamics.as_ref().map_or((0.0, 0.0), |d| (d.damping, d.friction));
     Ok(Joint {
         name: joint.name.clone(),
         kind,
@@ -624,6 +681,9 @@ fn convert_joint(joint: &urdf_rs::Joint, parent_link: usize, child_link: usize) 
         lower,
         upper,
         velocity,
+        effort,
+        damping,
+        friction,
         mimic: None,
     })
 }

@@ -62,11 +62,18 @@ const NUMBER_ATTRIBUTES: [(&str, &str, usize); 30] = [
     ("inertia", "iyz", 1),
 ];
 
+/// What the URDF's text says that urdf-rs's parse loses.
+pub(crate) struct UrdfScan {
+    /// The joints whose `<limit>` (or a revolute or prismatic joint's missing `<limit>`) leaves
+    /// out `lower` or `upper`: `(joint, lower, upper)`, true where absent.
+    pub missing_limits: Vec<(String, bool, bool)>,
+    /// The links that have an `<inertial>` element (urdf-rs reads an absent one as zeros).
+    pub links_with_inertial: std::collections::HashSet<String>,
+}
+
 /// Checks the URDF's XML before it is parsed (well-formed, at most [`MAX_URDF_DEPTH`] deep, each
-/// joint and link well-formed) and lists the joints whose `<limit>` (or a revolute or
-/// prismatic joint's missing `<limit>`) leaves out `lower` or
-/// `upper`: `(joint, lower, upper)`, true where absent.
-pub(crate) fn scan_urdf(text: &str) -> Result<Vec<(String, bool, bool)>, String> {
+/// joint and link well-formed) and reads what urdf-rs's parse loses ([`UrdfScan`]).
+pub(crate) fn scan_urdf(text: &str) -> Result<UrdfScan, String> {
     // Before any XML parser: they recurse per level too.
     if let Some(at) = too_deep(text, MAX_URDF_DEPTH) {
         return Err(format!(
@@ -79,6 +86,7 @@ pub(crate) fn scan_urdf(text: &str) -> Result<Vec<(String, bool, bool)>, String>
         return Err(format!("the root element is <{}>; a URDF's is <robot>", root.tag_name().name()));
     }
     let mut missing = Vec::new();
+    let mut links_with_inertial = std::collections::HashSet::new();
     // Only the robot's own children: <transmission> and <gazebo> hold <joint> elements too.
     for node in root.children().filter(|n| n.is_element()) {
         let kind = node.tag_name().name();
@@ -89,6 +97,9 @@ pub(crate) fn scan_urdf(text: &str) -> Result<Vec<(String, bool, bool)>, String>
             return Err(format!("a <{kind}> (line {}) has no name attribute", line_of(&node)));
         };
         let owner = format!("{kind} '{name}'");
+        if kind == "link" && node.children().any(|c| c.has_tag_name("inertial")) {
+            links_with_inertial.insert(name.to_string());
+        }
         if kind == "joint" {
             check_joint(&node, &owner)?;
             match node.children().find(|c| c.has_tag_name("limit")) {
@@ -109,7 +120,7 @@ pub(crate) fn scan_urdf(text: &str) -> Result<Vec<(String, bool, bool)>, String>
             check_numbers(&element, &owner)?;
         }
     }
-    Ok(missing)
+    Ok(UrdfScan { missing_limits: missing, links_with_inertial })
 }
 
 fn line_of(node: &Node) -> u32 {
