@@ -12,7 +12,8 @@ pub use nalgebra;
 pub use oxotica_autonomy as autonomy;
 pub use oxotica_core as model;
 pub use oxotica_core::{
-    FrameId, FrameRequest, Kinematics, KinematicsError, MeshOptions, ModelError, Robot, RobotModel,
+    Dynamics, DynamicsError, FrameId, FrameRequest, Kinematics, KinematicsError, MeshOptions, ModelError, Robot,
+    RobotModel,
 };
 pub use oxotica_problems as problems;
 pub use oxotica_solvers as solvers;

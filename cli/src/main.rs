@@ -11,8 +11,8 @@ mod gamepad;
 
 use clap::{Parser, Subcommand};
 use commands::{
-    bench, bench_collision, bench_ik, bench_motionbenchmaker, bench_planning, bench_trajectory, emit, experiments,
-    jacobians, kinematics, plan, plugins, solve, view,
+    bench, bench_collision, bench_dynamics, bench_ik, bench_motionbenchmaker, bench_planning, bench_trajectory, emit,
+    experiments, jacobians, kinematics, plan, plugins, solve, view,
 };
 
 #[derive(Parser)]
@@ -68,6 +68,8 @@ enum Command {
 enum BenchCommand {
     /// Forward kinematics of every link plus the tip Jacobian, per call.
     Kinematics(bench::KinematicsBenchArgs),
+    /// RNEA, CRBA, ABA and their derivatives per call (the bundled Panda by default).
+    Dynamics(bench_dynamics::DynamicsBenchArgs),
     /// One evaluation of the spraying set of task maps (phi and J, 469 history points).
     TaskMaps(bench::TaskMapsBenchArgs),
     /// Pose IK on random reachable targets with each solver, and SQP with K sphere rows.
@@ -163,6 +165,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     t.p90_ns,
                     report.fk_all_frames.median_ns
                 ));
+            }
+        }
+        Command::Bench { which: BenchCommand::Dynamics(args), json } => {
+            let report = bench_dynamics::dynamics(&args)?;
+            if json {
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                emit(&bench_dynamics::text(&report));
             }
         }
         Command::Bench { which: BenchCommand::Ik(args), json } => {

@@ -10,8 +10,14 @@ use oxotica_core::{Dynamics, DynamicsError, Robot};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
+/// An example-robot-data URDF: the bundled ones under configs/robots, the others test data.
 fn vendor(file: &str) -> String {
-    format!("{}/../tests/data/vendor/example-robot-data/{file}", env!("CARGO_MANIFEST_DIR"))
+    let root = env!("CARGO_MANIFEST_DIR");
+    let bundled = format!("{root}/../configs/robots/{file}");
+    match std::path::Path::new(&bundled).exists() {
+        true => bundled,
+        false => format!("{root}/../tests/data/vendor/example-robot-data/{file}"),
+    }
 }
 
 /// The arms and the joints oxotica controls on each (grippers held), as the reference has them.

@@ -163,3 +163,24 @@ fn trajectory_iterations_allocate_nothing() {
         );
     }
 }
+
+#[test]
+fn the_dynamics_and_their_derivatives_allocate_nothing() {
+    let urdf = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/robots/panda.urdf");
+    let joints: Vec<String> = (1..=7).map(|i| format!("panda_joint{i}")).collect();
+    let robot = oxotica_core::Robot::from_urdf_file(urdf).unwrap().with_controlled_joints(&joints).unwrap();
+    let mut dynamics = oxotica_core::Dynamics::new(std::sync::Arc::new(robot)).unwrap();
+    let (q, v, a) = ([0.1, -0.5, 0.3, -2.0, 0.2, 1.5, 0.4], [0.5; 7], [-1.0; 7]);
+    let before = allocations();
+    for _ in 0..10 {
+        dynamics.rnea(&q, &v, &a).unwrap();
+        dynamics.gravity_torques(&q).unwrap();
+        dynamics.mass_matrix(&q).unwrap();
+        dynamics.aba(&q, &v, &a).unwrap();
+        dynamics.rnea_derivatives(&q, &v, &a).unwrap();
+        dynamics.aba_derivatives(&q, &v, &a).unwrap();
+    }
+    let allocations = allocations() - before;
+    assert_eq!(allocations, 0, "the dynamics allocated {allocations} times");
+    assert!(dynamics.aba(&q, &v, &a).unwrap().iter().all(|x| x.is_finite() && *x != 0.0));
+}

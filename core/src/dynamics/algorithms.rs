@@ -1,6 +1,7 @@
 //! RNEA, CRBA and ABA over the bodies (the recursions of the module's doc), on checked inputs.
 
-use super::spatial::{Force, Motion};
+use super::derivatives::WorldInertia;
+use super::spatial::{Force, Motion, Placement};
 use super::{Dynamics, DynamicsError};
 
 impl Dynamics {
@@ -65,29 +66,29 @@ impl Dynamics {
         }
     }
 
-    /// The composite-rigid-body algorithm: `M(q)`, both triangles.
+    /// The composite-rigid-body algorithm, in world axes: `M(q)`, both triangles. Composite
+    /// inertias in one frame are plain sums (see `derivatives.rs`).
     pub(super) fn run_crba(&mut self, q: &[f64]) {
         self.place(q);
-        for (composite, body) in self.composite.iter_mut().zip(&self.bodies) {
-            *composite = body.inertia;
+        let root = Placement::from_isometry(self.robot.base_pose());
+        for b in 0..self.bodies.len() {
+            let body = &self.bodies[b];
+            let parent = body.parent.map_or(root, |p| self.world[p].placement);
+            let placement = parent.compose(&self.placements[b]);
+            let t = &mut self.world[b];
+            t.axis = placement.act_motion(&body.subspace);
+            t.inertia = WorldInertia::of(&body.inertia.placed(&placement));
+            t.placement = placement;
         }
         for b in (0..self.bodies.len()).rev() {
-            let body = &self.bodies[b];
-            let mut force = self.composite[b].apply(&body.subspace);
-            self.mass[(body.column, body.column)] = body.subspace.dot(&force);
-            let mut j = b;
-            while let Some(p) = self.bodies[j].parent {
-                force = self.placements[j].act_force(&force);
-                let entry = self.bodies[p].subspace.dot(&force);
-                self.mass[(body.column, self.bodies[p].column)] = entry;
-                self.mass[(self.bodies[p].column, body.column)] = entry;
-                j = p;
-            }
-            if let Some(p) = body.parent {
-                let placed = self.composite[b].placed(&self.placements[b]);
-                self.composite[p] = self.composite[p] + placed;
+            let t = &mut self.world[b];
+            t.inertia_axis = t.inertia.apply(&t.axis);
+            let inertia = t.inertia;
+            if let Some(p) = self.bodies[b].parent {
+                self.world[p].inertia.add(&inertia);
             }
         }
+        self.fill_mass();
     }
 
     /// The articulated-body algorithm: `ddq = FD(q, v, tau)`.
@@ -98,7 +99,7 @@ impl Dynamics {
             let joint_velocity = body.subspace * v[body.column];
             let velocity = self.parent_seen_from(b, &self.velocities, Motion::ZERO) + joint_velocity;
             self.coriolis[b] = velocity.cross(&joint_velocity);
-            self.articulated[b] = body.inertia.matrix();
+            self.articulated[b] = body.inertia_matrix;
             let momentum = body.inertia.apply(&velocity);
             self.bias[b] = velocity.cross_force(&momentum);
             self.velocities[b] = velocity;

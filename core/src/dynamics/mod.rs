@@ -21,16 +21,16 @@
 //! * RNEA: `v_i = X_i^-1 v_p + S_i qd_i`, `a_i = X_i^-1 a_p + S_i qdd_i + v_i x S_i qd_i`
 //!   (`a_root = -g`, so gravity enters as an acceleration of the root),
 //!   `f_i = I_i a_i + v_i x* I_i v_i`; backwards `tau_i = S_i . F_i`, `F_p += X_i F_i`.
-//! * CRBA: composite inertias `Ic_p += X_i Ic_i`, `M_ii = S_i . Ic_i S_i`, and up the chain
-//!   `M_ij = S_j . (X ... Ic_i S_i)`.
+//! * CRBA: in world axes, where composite inertias are sums, `Yc_p += Yc_i`, and
+//!   `M_ik = J_k . Yc_i J_i` for `k` above or at `i` (`J` the world axes' motion subspaces).
 //! * ABA: articulated inertias `IA` and bias forces `pA` backwards
 //!   (`U = IA S`, `D = S . U`, `u = tau - S . pA`, `Ia = IA - U U^T / D`,
 //!   `pa = pA + Ia c + U u / D`), then `qdd = (u - U . (X^-1 a_p + c)) / D` forwards.
-//! * Derivatives of RNEA ([`Dynamics::rnea_derivatives`]): the recursion differentiated in
-//!   forward mode, one joint `k` at a time, through the only two places `q_k` enters:
-//!   `d(X_k^-1 m)/dq_k = -S_k x X_k^-1 m` and `d(X_k f)/dq_k = X_k (S_k x* f)`; with `v_k`,
-//!   through `S_k qd_k`. The perturbation runs forward over `k`'s subtree and back to the
-//!   root: `O(n d)` per joint for a tree of depth `d`. `d tau / d a = M`.
+//! * Derivatives of RNEA ([`Dynamics::rnea_derivatives`]): in world axes, where turning joint
+//!   `k` moves its subtree rigidly about its axis; one forward and one backward pass give
+//!   per-body vectors, and each entry of `dtau/dq`, `dtau/dv` is two dot products
+//!   (derived in `derivatives.rs`; Carpentier & Mansard, RSS 2018, reach the same cost
+//!   another way). `d tau / d a = M`.
 //! * Derivatives of ABA ([`Dynamics::aba_derivatives`]): `a = FD(q, v, tau)` satisfies
 //!   `RNEA(q, v, a) = tau`, so `da/dq = -M^-1 dRNEA/dq`, `da/dv = -M^-1 dRNEA/dv`,
 //!   `da/dtau = M^-1`, all at `(q, v, a)`; `M^-1` from a Cholesky factor of the CRBA's `M`.
@@ -48,7 +48,7 @@ use nalgebra::{DMatrix, DVector, Matrix6, Vector3, Vector6};
 
 use crate::robot::Robot;
 use model::Body;
-use spatial::{Force, Motion, Placement, SpatialInertia};
+use spatial::{Force, Motion, Placement};
 
 /// Standard gravity, m/s^2 (Pinocchio's default too).
 pub const STANDARD_GRAVITY: f64 = 9.81;
@@ -104,6 +104,8 @@ pub struct Dynamics {
     bodies: Vec<Body>,
     /// `-g` in the root link's axes: the root's fictitious acceleration.
     root_acceleration: Motion,
+    /// `g` in world axes.
+    gravity_world: Vector3<f64>,
     // Per body, in body order: the last evaluation's kinematics and forces.
     placements: Vec<Placement>,
     /// Joint velocities `qd_b`, in body order.
@@ -119,11 +121,8 @@ pub struct Dynamics {
     inertia_axis: Vec<Vector6<f64>>,
     pivot: Vec<f64>,
     reduced_torque: Vec<f64>,
-    composite: Vec<SpatialInertia>,
-    // Forward-mode perturbations of the derivative passes.
-    d_velocity: Vec<Motion>,
-    d_acceleration: Vec<Motion>,
-    d_force: Vec<Force>,
+    // The derivative passes' world-frame terms.
+    world: Vec<derivatives::WorldTerms>,
     // Results, in state order.
     tau: DVector<f64>,
     ddq: DVector<f64>,
@@ -158,10 +157,8 @@ impl Dynamics {
             inertia_axis: vec![Vector6::zeros(); b],
             pivot: vec![0.0; b],
             reduced_torque: vec![0.0; b],
-            composite: vec![SpatialInertia::ZERO; b],
-            d_velocity: vec![Motion::ZERO; b],
-            d_acceleration: vec![Motion::ZERO; b],
-            d_force: vec![Force::ZERO; b],
+            world: vec![derivatives::WorldTerms::default(); b],
+            gravity_world: Vector3::zeros(),
             tau: DVector::zeros(n),
             ddq: DVector::zeros(n),
             mass: square(),
@@ -185,6 +182,7 @@ impl Dynamics {
     }
 
     fn set_gravity(&mut self, g: Vector3<f64>) {
+        self.gravity_world = g;
         let in_root = self.robot.base_pose().rotation.inverse() * g;
         self.root_acceleration = Motion::new(-in_root, Vector3::zeros());
     }
@@ -242,8 +240,8 @@ impl Dynamics {
         self.check("q", q)?;
         self.check("v", v)?;
         self.check("a", a)?;
-        self.run_rnea(q, v, a);
-        self.run_rnea_derivatives();
+        self.place(q);
+        self.run_rnea_derivatives(v, a, false);
         Ok(RneaDerivatives { dtau_dq: &self.dtau_dq, dtau_dv: &self.dtau_dv })
     }
 
@@ -253,7 +251,7 @@ impl Dynamics {
         self.check("v", v)?;
         self.check("tau", tau)?;
         self.run_aba(q, v, tau)?;
-        self.run_aba_derivatives(q, v)?;
+        self.run_aba_derivatives(v)?;
         Ok(AbaDerivatives { ddq: &self.ddq, ddq_dq: &self.ddq_dq, ddq_dv: &self.ddq_dv, minv: &self.minv })
     }
 

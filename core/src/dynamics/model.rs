@@ -26,6 +26,8 @@ pub(crate) struct Body {
     pub subspace: Motion,
     /// Everything this joint moves rigidly, in its frame.
     pub inertia: SpatialInertia,
+    /// The same as a 6x6 matrix (ABA starts from it).
+    pub inertia_matrix: nalgebra::Matrix6<f64>,
     /// Bodies `b..subtree_end` are this body and its descendants (bodies in depth-first order).
     pub subtree_end: usize,
 }
@@ -82,6 +84,7 @@ pub(crate) fn build_bodies(robot: &Robot) -> Result<Vec<Body>, DynamicsError> {
                 revolute,
                 subspace,
                 inertia: SpatialInertia::ZERO,
+                inertia_matrix: nalgebra::Matrix6::zeros(),
                 subtree_end: 0,
             });
             let child = &links[joint.child_link()];
@@ -128,7 +131,8 @@ pub(crate) fn build_bodies(robot: &Robot) -> Result<Vec<Body>, DynamicsError> {
             checked_inertia(inertial).map_err(|what| DynamicsError::BadInertial { link: link.name().into(), what })?;
         bodies[b].inertia = bodies[b].inertia + inertia.placed(&placement);
     }
-    for body in &bodies {
+    for body in &mut bodies {
+        body.inertia_matrix = body.inertia.matrix();
         if body.inertia.mass <= 0.0 {
             return Err(DynamicsError::Massless { joint: joints[body.joint].name().into() });
         }

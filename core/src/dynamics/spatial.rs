@@ -189,11 +189,27 @@ impl Placement {
         x
     }
 
-    /// An articulated (6x6) inertia of the child in parent coordinates: `X^-T I X^-1` with
-    /// `X^-1` the child-from-parent motion transform.
+    /// An articulated (6x6, symmetric) inertia of the child in parent coordinates,
+    /// `X^-T I X^-1` with `X^-1` the child-from-parent motion transform, by 3x3 blocks: with
+    /// `I = [[A, B], [B^T, C]]` turned (`A' = R A R^T`, ...) and `P = [p]x`, the result is
+    /// `[[A', B' - A' P], [., C' + P B' - (P A' + B'^T) P]]` (`P A' = -(A' P)^T`).
     pub fn act_articulated(&self, inertia: &Matrix6<f64>) -> Matrix6<f64> {
-        let x = self.inv_motion_matrix();
-        x.transpose() * inertia * x
+        let r = &self.rotation;
+        let turn = |block: Matrix3<f64>| r * block * r.transpose();
+        let a = turn(inertia.fixed_view::<3, 3>(0, 0).into_owned());
+        let b = turn(inertia.fixed_view::<3, 3>(0, 3).into_owned());
+        let c = turn(inertia.fixed_view::<3, 3>(3, 3).into_owned());
+        let p = self.translation.cross_matrix();
+        let ap = a * p;
+        let top_right = b - ap;
+        let left = b.transpose() - ap.transpose(); // P A' + B'^T
+        let bottom_right = c + p * b - left * p;
+        let mut out = Matrix6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a);
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&top_right);
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&top_right.transpose());
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&bottom_right);
+        out
     }
 }
 

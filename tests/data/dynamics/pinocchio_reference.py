@@ -5,7 +5,7 @@ Not run by the tests (they read the committed output); re-run it when the states
     python3 -m venv /tmp/pin && /tmp/pin/bin/pip install pin==4.1.0 numpy
     /tmp/pin/bin/python tests/data/dynamics/pinocchio_reference.py
 
-For each arm (URDFs from example-robot-data, tests/data/vendor/example-robot-data) it locks the
+For each arm (URDFs from example-robot-data, tests/data/vendor/example-robot-data and configs/robots) it locks the
 joints oxotica holds (grippers) at 0, draws STATES random states (q uniform within the limits,
 continuous joints in [-pi, pi]; v, a uniform in [-2, 2] and [-5, 5]; tau = rnea(q, v, a') for
 another random a') and writes rnea, crba (symmetrised), aba, computeRNEADerivatives and
@@ -24,6 +24,7 @@ import pinocchio as pin
 
 HERE = pathlib.Path(__file__).resolve().parent
 VENDOR = HERE.parent / "vendor" / "example-robot-data"
+BUNDLED = HERE.parent.parent.parent / "configs" / "robots"  # panda.urdf is a bundled robot
 STATES = 200
 SEED = 20261221
 
@@ -55,7 +56,7 @@ def main():
     rng = np.random.default_rng(SEED)
     out = {}
     for file, joints in ARMS:
-        model = reduced(VENDOR / file, joints)
+        model = reduced(BUNDLED / file if (BUNDLED / file).exists() else VENDOR / file, joints)
         data = model.createData()
         ids = [model.getJointId(j) for j in joints]
         iq = [model.joints[i].idx_q for i in ids]
