@@ -21,6 +21,7 @@
 //! ```
 
 pub mod collision;
+pub mod dense;
 pub mod dynamics;
 pub mod error;
 pub mod files;

@@ -8,6 +8,7 @@
 pub mod augmented_lagrangian;
 pub mod clarabel_qp;
 pub mod curvature;
+pub mod ddp;
 pub mod dense_qp;
 pub mod levenberg_marquardt;
 pub mod normal_equations;

@@ -237,8 +237,8 @@ impl Dynamics {
         self.ddq = a;
         self.invert_mass()?;
         let n = self.dof();
-        negated_product(self.minv.as_slice(), self.dtau_dq.as_slice(), self.ddq_dq.as_mut_slice(), n);
-        negated_product(self.minv.as_slice(), self.dtau_dv.as_slice(), self.ddq_dv.as_mut_slice(), n);
+        crate::dense::negated_product(self.minv.as_slice(), self.dtau_dq.as_slice(), self.ddq_dq.as_mut_slice(), n);
+        crate::dense::negated_product(self.minv.as_slice(), self.dtau_dv.as_slice(), self.ddq_dv.as_mut_slice(), n);
         Ok(())
     }
 
@@ -246,72 +246,11 @@ impl Dynamics {
     fn invert_mass(&mut self) -> Result<(), DynamicsError> {
         let n = self.dof();
         self.cholesky.copy_from(&self.mass);
-        if let Err(j) = cholesky_in_place(self.cholesky.as_mut_slice(), n) {
+        if let Err(j) = crate::dense::cholesky_in_place(self.cholesky.as_mut_slice(), n) {
             let b = self.bodies.iter().position(|b| b.column == j).unwrap_or(0);
             return Err(DynamicsError::Singular { joint: self.joint_name(b), pivot: self.cholesky[(j, j)] });
         }
-        invert_from_cholesky(self.cholesky.as_slice(), self.minv.as_mut_slice(), n);
+        crate::dense::invert_from_cholesky(self.cholesky.as_slice(), self.minv.as_mut_slice(), n);
         Ok(())
-    }
-}
-
-/// `L` with `L L^T = M` in the lower triangle of the column-major `n x n` slice `m` (the upper
-/// triangle is left as it was); `Err(j)` when pivot `j` is not positive (left in `m[j, j]`).
-fn cholesky_in_place(m: &mut [f64], n: usize) -> Result<(), usize> {
-    for j in 0..n {
-        let mut pivot = m[j * n + j];
-        for k in 0..j {
-            pivot -= m[k * n + j] * m[k * n + j];
-        }
-        if pivot.is_nan() || pivot <= 0.0 {
-            m[j * n + j] = pivot;
-            return Err(j);
-        }
-        let diagonal = pivot.sqrt();
-        m[j * n + j] = diagonal;
-        for i in j + 1..n {
-            let mut sum = m[j * n + i];
-            for k in 0..j {
-                sum -= m[k * n + i] * m[k * n + j];
-            }
-            m[j * n + i] = sum / diagonal;
-        }
-    }
-    Ok(())
-}
-
-/// `out = (L L^T)^-1` (column-major), each column through `L y = e_c` and `L^T x = y`.
-fn invert_from_cholesky(l: &[f64], out: &mut [f64], n: usize) {
-    for c in 0..n {
-        let column = &mut out[c * n..(c + 1) * n];
-        column.fill(0.0);
-        for i in c..n {
-            let mut sum = if i == c { 1.0 } else { 0.0 };
-            for k in c..i {
-                sum -= l[k * n + i] * column[k];
-            }
-            column[i] = sum / l[i * n + i];
-        }
-        for i in (0..n).rev() {
-            let mut sum = column[i];
-            for k in i + 1..n {
-                sum -= l[i * n + k] * column[k];
-            }
-            column[i] = sum / l[i * n + i];
-        }
-    }
-}
-
-/// `out = -a b` for column-major `n x n` slices.
-fn negated_product(a: &[f64], b: &[f64], out: &mut [f64], n: usize) {
-    for c in 0..n {
-        let column = &mut out[c * n..(c + 1) * n];
-        column.fill(0.0);
-        for k in 0..n {
-            let factor = -b[c * n + k];
-            for (o, x) in column.iter_mut().zip(&a[k * n..(k + 1) * n]) {
-                *o += x * factor;
-            }
-        }
     }
 }

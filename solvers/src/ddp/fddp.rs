@@ -1,0 +1,524 @@
+//! Feasibility-driven DDP (Mastalli et al., "Crocoddyl: an efficient and versatile framework
+//! for multi-contact optimal control", ICRA 2020), with Box-FDDP's control limits.
+//!
+//! The trajectory is multiple-shooting: states `xs` and controls `us` may leave gaps
+//! `g_0 = x_0 - xs_0`, `g_{t+1} = f_t(xs_t, us_t) - xs_{t+1}`. The backward pass is DDP's on
+//! the local quadratic model with the gaps in the value gradient (`Vx_t += Vxx_t g_t`):
+//! `Q_uu = L_uu + F_u^T V'_xx F_u (+ reg)`, `k = Q_uu^-1 Q_u`, `K = Q_uu^-1 Q_xu^T`,
+//! `V_x = Q_x - Q_xu k + K^T (Q_uu k - Q_u)`, `V_xx = Q_xx - Q_xu K - K^T Q_xu^T + K^T Q_uu K`
+//! (`+ reg`); with control limits `k` comes from the box QP of `(Q_uu, Q_u)` on
+//! `[lower - u, upper - u]` and the clamped rows of `K` are zero. The forward pass rolls out
+//! `u = us - alpha k - K (x - xs)` from `x = f(...) + (alpha - 1) g` (closing the gaps by
+//! `alpha`; a full step closes them), controls clamped into the limits; a step is taken
+//! when the cost falls by a tenth of the expected improvement
+//! `alpha (d1 + alpha d2 / 2)` (or, while gaps stay open, rises by less than twice it).
+//! The regularisation falls after long steps and rises after the shortest and after a
+//! backward pass with an indefinite `Q_uu`. Stops when feasible with `sum_t |Q_u|^2` (free
+//! components, with limits) below `stop_tolerance`.
+
+use std::time::{Duration, Instant};
+
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+
+use super::box_qp::BoxQp;
+use super::{NodeDerivatives, NodeError, ShootingProblem};
+use crate::solver::Status;
+use oxotica_core::dense::{cholesky_in_place, solve_with_cholesky};
+
+/// FDDP's settings (Crocoddyl's defaults).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FddpSettings {
+    pub max_iterations: usize,
+    /// Converged when feasible and `sum_t |Q_u,t|^2` falls below this.
+    pub stop_tolerance: f64,
+    pub regularization_initial: f64,
+    pub regularization_min: f64,
+    pub regularization_max: f64,
+    pub regularization_factor: f64,
+    /// Seconds the solve may take (`None`: no budget).
+    pub time_limit: Option<f64>,
+}
+
+impl Default for FddpSettings {
+    fn default() -> Self {
+        FddpSettings {
+            max_iterations: 100,
+            stop_tolerance: 1e-9,
+            regularization_initial: 1e-9,
+            regularization_min: 1e-9,
+            regularization_max: 1e9,
+            regularization_factor: 10.0,
+            time_limit: None,
+        }
+    }
+}
+
+/// Accept a descent step that achieves this fraction of the expected improvement.
+const ACCEPT_STEP: f64 = 0.1;
+/// While gaps are open, accept a cost rise up to this multiple of the expected one.
+const ACCEPT_NEGATIVE_STEP: f64 = 2.0;
+/// Lower the regularisation after steps longer than this.
+const LONG_STEP: f64 = 0.5;
+/// An expected improvement this small is none (accept whatever the step gives).
+const GRADIENT_THRESHOLD: f64 = 1e-12;
+/// Step lengths tried: 1, 1/2, ..., 1/512.
+const STEP_LENGTHS: usize = 10;
+
+/// The outcome of a solve.
+#[derive(Debug, Clone, Serialize)]
+pub struct ShootingResult {
+    pub xs: Vec<Vec<f64>>,
+    pub us: Vec<Vec<f64>>,
+    pub status: Status,
+    pub iterations: usize,
+    pub cost: f64,
+    /// `sum_t |Q_u,t|^2` of the last backward pass.
+    pub stop: f64,
+    /// The largest gap `|g_t|_inf` left.
+    pub max_gap: f64,
+    pub solve_time: Duration,
+    /// Why it stopped.
+    pub message: String,
+}
+
+/// The solver with every buffer its iterations use (sized by [`Fddp::new`] for one problem's
+/// dimensions; reused across solves of that size).
+pub struct Fddp {
+    pub settings: FddpSettings,
+    horizon: usize,
+    nx: usize,
+    nu: usize,
+    derivatives: Vec<NodeDerivatives>,
+    xs: Vec<DVector<f64>>,
+    us: Vec<DVector<f64>>,
+    xs_try: Vec<DVector<f64>>,
+    us_try: Vec<DVector<f64>>,
+    gaps: Vec<DVector<f64>>,
+    vx: Vec<DVector<f64>>,
+    vxx: Vec<DMatrix<f64>>,
+    k: Vec<DVector<f64>>,
+    gains: Vec<DMatrix<f64>>,
+    /// `Q_u . k` and `k^T Q_uu k` per node (the expected improvement's terms).
+    qu_k: Vec<f64>,
+    k_quu_k: Vec<f64>,
+    // One node's temporaries.
+    qx: DVector<f64>,
+    qu: DVector<f64>,
+    qxx: DMatrix<f64>,
+    qxu: DMatrix<f64>,
+    quu: DMatrix<f64>,
+    quu_factor: DMatrix<f64>,
+    fx_vxx: DMatrix<f64>,
+    fu_vxx: DMatrix<f64>,
+    quu_k: DVector<f64>,
+    row: DVector<f64>,
+    reduced: Vec<f64>,
+    dx: DVector<f64>,
+    vxx_dx: DVector<f64>,
+    box_qp: BoxQp,
+    bounds: Option<(Vec<f64>, Vec<f64>)>,
+    lower_step: Vec<f64>,
+    upper_step: Vec<f64>,
+}
+
+impl Fddp {
+    /// Buffers for `problem`'s dimensions; its control limits make this Box-FDDP.
+    pub fn new(problem: &dyn ShootingProblem, settings: FddpSettings) -> Self {
+        let (t, nx, nu) = (problem.horizon(), problem.state_dim(), problem.control_dim());
+        let vectors = |count: usize, n: usize| vec![DVector::zeros(n); count];
+        Fddp {
+            settings,
+            horizon: t,
+            nx,
+            nu,
+            derivatives: (0..=t).map(|_| NodeDerivatives::new(nx, nu)).collect(),
+            xs: vectors(t + 1, nx),
+            us: vectors(t, nu),
+            xs_try: vectors(t + 1, nx),
+            us_try: vectors(t, nu),
+            gaps: vectors(t + 1, nx),
+            vx: vectors(t + 1, nx),
+            vxx: vec![DMatrix::zeros(nx, nx); t + 1],
+            k: vectors(t, nu),
+            gains: vec![DMatrix::zeros(nu, nx); t],
+            qu_k: vec![0.0; t],
+            k_quu_k: vec![0.0; t],
+            qx: DVector::zeros(nx),
+            qu: DVector::zeros(nu),
+            qxx: DMatrix::zeros(nx, nx),
+            qxu: DMatrix::zeros(nx, nu),
+            quu: DMatrix::zeros(nu, nu),
+            quu_factor: DMatrix::zeros(nu, nu),
+            fx_vxx: DMatrix::zeros(nx, nx),
+            fu_vxx: DMatrix::zeros(nu, nx),
+            quu_k: DVector::zeros(nu),
+            row: DVector::zeros(nu),
+            reduced: vec![0.0; nu],
+            dx: DVector::zeros(nx),
+            vxx_dx: DVector::zeros(nx),
+            box_qp: BoxQp::new(nu),
+            bounds: problem.control_bounds().map(|(lo, hi)| (lo.to_vec(), hi.to_vec())),
+            lower_step: vec![0.0; nu],
+            upper_step: vec![0.0; nu],
+        }
+    }
+
+    /// Solves from the initial guess (`xs`: `T + 1` states, `us`: `T` controls; empty lists
+    /// start from `x_0` held and zero controls); `feasible` says `xs` is `us`'s rollout.
+    pub fn solve(
+        &mut self,
+        problem: &mut dyn ShootingProblem,
+        xs: &[Vec<f64>],
+        us: &[Vec<f64>],
+        feasible: bool,
+    ) -> ShootingResult {
+        let start = Instant::now();
+        let deadline = crate::solver::deadline_after(start, self.settings.time_limit);
+        let x0 = problem.initial_state().to_vec();
+        for t in 0..=self.horizon {
+            self.xs[t].copy_from_slice(xs.get(t).map_or(&x0, |x| x));
+        }
+        for t in 0..self.horizon {
+            match us.get(t) {
+                Some(u) => self.us[t].copy_from_slice(u),
+                None => self.us[t].fill(0.0),
+            }
+            if let Some((lo, hi)) = &self.bounds {
+                crate::solver::clamp_into(self.us[t].as_mut_slice(), lo, hi);
+            }
+        }
+        let mut is_feasible = feasible && us.len() == self.horizon;
+        let mut was_feasible = false;
+        let mut regularization = self.settings.regularization_initial;
+        let mut cost = f64::NAN;
+        let mut stop = f64::INFINITY;
+        let mut recalc = true;
+        let mut outcome = (Status::IterationLimit, "iteration limit reached");
+        let mut iterations = 0;
+        'iterations: for iteration in 0..self.settings.max_iterations {
+            iterations = iteration + 1;
+            if deadline.is_some_and(|d| Instant::now() >= d) {
+                outcome = (Status::TimeLimit, "time limit reached");
+                break;
+            }
+            if recalc {
+                match self.calc_derivatives(problem, &x0, is_feasible, was_feasible) {
+                    Ok(c) => cost = c,
+                    Err(_) => {
+                        outcome = (Status::NumericalFailure, "the dynamics or costs failed at the current trajectory");
+                        break;
+                    }
+                }
+            }
+            // Backward passes until one succeeds.
+            loop {
+                match self.backward_pass(regularization, is_feasible) {
+                    Ok(s) => {
+                        stop = s;
+                        break;
+                    }
+                    Err(()) => {
+                        regularization = (regularization * self.settings.regularization_factor)
+                            .min(self.settings.regularization_max);
+                        if regularization >= self.settings.regularization_max {
+                            outcome =
+                                (Status::NumericalFailure, "Q_uu stayed indefinite at the largest regularisation");
+                            break 'iterations;
+                        }
+                    }
+                }
+            }
+            if was_feasible && stop < self.settings.stop_tolerance {
+                outcome = (Status::Converged, "sum |Q_u|^2 below stop_tolerance");
+                iterations -= 1; // this pass only confirmed the last step
+                break;
+            }
+            let (dg, dq) = self.gap_terms(is_feasible);
+            recalc = false;
+            let mut length = 1.0;
+            for attempt in 0..STEP_LENGTHS {
+                length = 0.5f64.powi(attempt as i32);
+                let Ok(trial_cost) = self.forward_pass(problem, &x0, length, is_feasible) else { continue };
+                let dv = self.trial_gap_term(is_feasible);
+                let (d1, d2) = (dg + dv, dq - 2.0 * dv);
+                let expected = length * (d1 + 0.5 * length * d2);
+                let actual = cost - trial_cost;
+                let accept = if expected > 0.0 {
+                    d1 < GRADIENT_THRESHOLD || actual > ACCEPT_STEP * expected
+                } else {
+                    d1 < GRADIENT_THRESHOLD || actual < ACCEPT_NEGATIVE_STEP * expected
+                };
+                if accept {
+                    was_feasible = is_feasible;
+                    is_feasible = was_feasible || length == 1.0;
+                    std::mem::swap(&mut self.xs, &mut self.xs_try);
+                    std::mem::swap(&mut self.us, &mut self.us_try);
+                    cost = trial_cost;
+                    recalc = true;
+                    break;
+                }
+            }
+            if length > LONG_STEP {
+                regularization =
+                    (regularization / self.settings.regularization_factor).max(self.settings.regularization_min);
+            }
+            if length == 0.5f64.powi(STEP_LENGTHS as i32 - 1) {
+                regularization =
+                    (regularization * self.settings.regularization_factor).min(self.settings.regularization_max);
+                if regularization >= self.settings.regularization_max {
+                    outcome = (Status::NumericalFailure, "no step length decreased the cost");
+                    break;
+                }
+            }
+        }
+        // The trajectory's own cost and gaps (the last accepted step's, recomputed).
+        let (cost, max_gap) = match self.calc_derivatives(problem, &x0, false, false) {
+            Ok(c) => (c, self.gaps.iter().map(|g| g.amax()).fold(0.0, f64::max)),
+            Err(_) => (cost, f64::NAN),
+        };
+        ShootingResult {
+            xs: self.xs.iter().map(|x| x.as_slice().to_vec()).collect(),
+            us: self.us.iter().map(|u| u.as_slice().to_vec()).collect(),
+            status: outcome.0,
+            iterations,
+            cost,
+            stop,
+            max_gap,
+            solve_time: start.elapsed(),
+            message: outcome.1.to_string(),
+        }
+    }
+
+    /// Every node's derivatives at `(xs, us)`, the gaps (zero when feasible), the cost.
+    fn calc_derivatives(
+        &mut self,
+        problem: &mut dyn ShootingProblem,
+        x0: &[f64],
+        is_feasible: bool,
+        was_feasible: bool,
+    ) -> Result<f64, NodeError> {
+        let mut cost = 0.0;
+        for t in 0..self.horizon {
+            let d = &mut self.derivatives[t];
+            problem.running_derivatives(t, self.xs[t].as_slice(), self.us[t].as_slice(), d)?;
+            cost += d.cost;
+        }
+        let terminal = &mut self.derivatives[self.horizon];
+        problem.terminal_derivatives(self.xs[self.horizon].as_slice(), terminal)?;
+        cost += terminal.cost;
+        if !is_feasible {
+            for (g, (x, x0)) in self.gaps[0].iter_mut().zip(self.xs[0].iter().zip(x0)) {
+                *g = x0 - x;
+            }
+            for t in 0..self.horizon {
+                let (next, x) = (&self.derivatives[t].next, &self.xs[t + 1]);
+                self.gaps[t + 1].copy_from(next);
+                self.gaps[t + 1] -= x;
+            }
+        } else if !was_feasible {
+            self.gaps.iter_mut().for_each(|g| g.fill(0.0));
+        }
+        if !cost.is_finite() {
+            return Err(NodeError { node: self.horizon, message: format!("the cost is {cost}") });
+        }
+        Ok(cost)
+    }
+
+    /// The backward pass; `Ok(sum |Q_u|^2)`, `Err` when a `Q_uu` is not positive definite.
+    fn backward_pass(&mut self, regularization: f64, is_feasible: bool) -> Result<f64, ()> {
+        let (nx, nu, t_end) = (self.nx, self.nu, self.horizon);
+        let terminal = &self.derivatives[t_end];
+        self.vxx[t_end].copy_from(&terminal.lxx);
+        add_diagonal(&mut self.vxx[t_end], regularization);
+        self.vx[t_end].copy_from(&terminal.lx);
+        if !is_feasible {
+            self.vx[t_end].gemv(1.0, &self.vxx[t_end], &self.gaps[t_end], 1.0);
+        }
+        let mut stop = 0.0;
+        for t in (0..t_end).rev() {
+            let d = &self.derivatives[t];
+            let (vx_next, vxx_next) = (&self.vx[t + 1], &self.vxx[t + 1]);
+            self.fx_vxx.gemm_tr(1.0, &d.fx, vxx_next, 0.0);
+            self.fu_vxx.gemm_tr(1.0, &d.fu, vxx_next, 0.0);
+            self.qxx.copy_from(&d.lxx);
+            self.qxx.gemm(1.0, &self.fx_vxx, &d.fx, 1.0);
+            self.qxu.copy_from(&d.lxu);
+            self.qxu.gemm(1.0, &self.fx_vxx, &d.fu, 1.0);
+            self.quu.copy_from(&d.luu);
+            self.quu.gemm(1.0, &self.fu_vxx, &d.fu, 1.0);
+            self.qx.copy_from(&d.lx);
+            self.qx.gemv_tr(1.0, &d.fx, vx_next, 1.0);
+            self.qu.copy_from(&d.lu);
+            self.qu.gemv_tr(1.0, &d.fu, vx_next, 1.0);
+            add_diagonal(&mut self.quu, regularization);
+            if !self.qu.iter().all(|v| v.is_finite()) || !self.quu.iter().all(|v| v.is_finite()) {
+                return Err(());
+            }
+            let (k, gains) = (&mut self.k[t], &mut self.gains[t]);
+            match &self.bounds {
+                None => {
+                    self.quu_factor.copy_from(&self.quu);
+                    cholesky_in_place(self.quu_factor.as_mut_slice(), nu).map_err(|_| ())?;
+                    k.copy_from(&self.qu);
+                    solve_with_cholesky(self.quu_factor.as_slice(), k.as_mut_slice(), nu);
+                    for j in 0..nx {
+                        for i in 0..nu {
+                            self.row[i] = self.qxu[(j, i)];
+                        }
+                        solve_with_cholesky(self.quu_factor.as_slice(), self.row.as_mut_slice(), nu);
+                        gains.set_column(j, &self.row);
+                    }
+                    stop += self.qu.norm_squared();
+                }
+                Some((lower, upper)) => {
+                    let u = &self.us[t];
+                    for i in 0..nu {
+                        self.lower_step[i] = lower[i] - u[i];
+                        self.upper_step[i] = upper[i] - u[i];
+                    }
+                    // Warm start from the last pass's step (-k).
+                    for i in 0..nu {
+                        self.row[i] = -k[i];
+                    }
+                    let qp = &mut self.box_qp;
+                    qp.solve(
+                        self.quu.as_slice(),
+                        self.qu.as_slice(),
+                        &self.lower_step,
+                        &self.upper_step,
+                        self.row.as_slice(),
+                    )?;
+                    for i in 0..nu {
+                        k[i] = -qp.x[i];
+                    }
+                    // Free rows: H_ff^-1 Q_xu^T rows; clamped rows: zero.
+                    gains.fill(0.0);
+                    let m = qp.free_count;
+                    let reduced = &mut self.reduced[..m];
+                    for j in 0..nx {
+                        for (r, i) in (0..nu).filter(|&i| qp.free[i]).enumerate() {
+                            reduced[r] = self.qxu[(j, i)];
+                        }
+                        solve_with_cholesky(&qp.factor[..m * m], reduced, m);
+                        for (r, i) in (0..nu).filter(|&i| qp.free[i]).enumerate() {
+                            gains[(i, j)] = reduced[r];
+                        }
+                    }
+                    stop += (0..nu).filter(|&i| qp.free[i]).map(|i| self.qu[i].powi(2)).sum::<f64>();
+                }
+            }
+            // Value function: V_x = Q_x - Q_xu k + K^T (Q_uu k - Q_u), V_xx as in the module doc.
+            self.quu_k.gemv(1.0, &self.quu, k, 0.0);
+            self.qu_k[t] = self.qu.dot(k);
+            self.k_quu_k[t] = k.dot(&self.quu_k);
+            let (vx, vxx) = (&mut self.vx[t], &mut self.vxx[t]);
+            vx.copy_from(&self.qx);
+            vx.gemv(-1.0, &self.qxu, k, 1.0);
+            self.quu_k -= &self.qu;
+            vx.gemv_tr(1.0, gains, &self.quu_k, 1.0);
+            // Q_xx - 2 Q_xu K + K^T Q_uu K, symmetrised: Q_xx - Q_xu K - (Q_xu K)^T + K^T Q_uu K.
+            vxx.copy_from(&self.qxx);
+            vxx.gemm(-2.0, &self.qxu, gains, 1.0);
+            self.fu_vxx.gemm(1.0, &self.quu, gains, 0.0); // scratch: Q_uu K
+            vxx.gemm_tr(1.0, gains, &self.fu_vxx, 1.0);
+            symmetrise(vxx);
+            add_diagonal(vxx, regularization);
+            if !is_feasible {
+                vx.gemv(1.0, vxx, &self.gaps[t], 1.0);
+            }
+            if !vx.iter().all(|v| v.is_finite()) {
+                return Err(());
+            }
+        }
+        Ok(stop)
+    }
+
+    /// `(dg, dq)`: the expected improvement's terms of the controls and of the gaps.
+    fn gap_terms(&mut self, is_feasible: bool) -> (f64, f64) {
+        let mut dg: f64 = self.qu_k.iter().sum();
+        let mut dq: f64 = -self.k_quu_k.iter().sum::<f64>();
+        if !is_feasible {
+            for t in 0..=self.horizon {
+                dg -= self.vx[t].dot(&self.gaps[t]);
+                self.dx.gemv(1.0, &self.vxx[t], &self.gaps[t], 0.0);
+                dq += self.gaps[t].dot(&self.dx);
+            }
+        }
+        (dg, dq)
+    }
+
+    /// `-sum_t g_t . V_xx,t (xs_t - xs_try,t)`: how the trial's shift of states moves the
+    /// expected improvement while gaps are open.
+    fn trial_gap_term(&mut self, is_feasible: bool) -> f64 {
+        if is_feasible {
+            return 0.0;
+        }
+        let mut dv = 0.0;
+        for t in 0..=self.horizon {
+            self.dx.copy_from(&self.xs[t]);
+            self.dx -= &self.xs_try[t];
+            self.vxx_dx.gemv(1.0, &self.vxx[t], &self.dx, 0.0);
+            dv -= self.gaps[t].dot(&self.vxx_dx);
+        }
+        dv
+    }
+
+    /// The rollout at step length `alpha` into `xs_try`, `us_try`; its cost.
+    fn forward_pass(
+        &mut self,
+        problem: &mut dyn ShootingProblem,
+        x0: &[f64],
+        alpha: f64,
+        is_feasible: bool,
+    ) -> Result<f64, NodeError> {
+        let mut cost = 0.0;
+        let close = is_feasible || alpha == 1.0;
+        self.dx.copy_from_slice(x0); // the next state of the rollout
+        for t in 0..=self.horizon {
+            let x_try = &mut self.xs_try[t];
+            x_try.copy_from(&self.dx);
+            if !close {
+                x_try.axpy(alpha - 1.0, &self.gaps[t], 1.0);
+            }
+            if t == self.horizon {
+                cost += problem.terminal(x_try.as_slice())?;
+                break;
+            }
+            let u_try = &mut self.us_try[t];
+            u_try.copy_from(&self.us[t]);
+            u_try.axpy(-alpha, &self.k[t], 1.0);
+            // - K (x_try - xs), with dx as the difference first, the next state after.
+            self.dx.copy_from(x_try);
+            self.dx -= &self.xs[t];
+            u_try.gemv(-1.0, &self.gains[t], &self.dx, 1.0);
+            if let Some((lo, hi)) = &self.bounds {
+                crate::solver::clamp_into(u_try.as_mut_slice(), lo, hi);
+            }
+            let step_cost = problem.running(t, x_try.as_slice(), u_try.as_slice(), self.dx.as_mut_slice())?;
+            cost += step_cost;
+            if !cost.is_finite() || !self.dx.iter().all(|v| v.is_finite()) {
+                return Err(NodeError { node: t, message: "the rollout diverged".into() });
+            }
+        }
+        Ok(cost)
+    }
+}
+
+fn add_diagonal(m: &mut DMatrix<f64>, value: f64) {
+    for i in 0..m.nrows() {
+        m[(i, i)] += value;
+    }
+}
+
+fn symmetrise(m: &mut DMatrix<f64>) {
+    let n = m.nrows();
+    for j in 0..n {
+        for i in j + 1..n {
+            let mean = 0.5 * (m[(i, j)] + m[(j, i)]);
+            m[(i, j)] = mean;
+            m[(j, i)] = mean;
+        }
+    }
+}

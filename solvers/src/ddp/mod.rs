@@ -1,0 +1,75 @@
+//! Optimal control by differential dynamic programming: the [`ShootingProblem`] interface
+//! (Crocoddyl's action models: a state transition and a cost per node, with their
+//! derivatives) and the feasibility-driven DDP solver [`Fddp`], with control limits by a
+//! projected-Newton box QP in the backward pass (Box-FDDP).
+//!
+//! A shooting problem has `T` running nodes `x_{t+1} = f_t(x_t, u_t)`, cost `l_t(x_t, u_t)`,
+//! and a terminal cost `l_T(x_T)`; states are vectors (`x (+) dx = x + dx`).
+
+mod box_qp;
+mod fddp;
+
+use nalgebra::{DMatrix, DVector};
+
+pub use fddp::{Fddp, FddpSettings, ShootingResult};
+
+/// What a node's evaluation could not do (a state with no finite dynamics, say).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("node {node}: {message}")]
+pub struct NodeError {
+    pub node: usize,
+    pub message: String,
+}
+
+/// A node's transition and cost with their derivatives (`Fx = df/dx`, `Lxu = d2l/dxdu`, ...).
+/// The terminal node leaves the control blocks empty.
+#[derive(Debug, Clone)]
+pub struct NodeDerivatives {
+    pub next: DVector<f64>,
+    pub cost: f64,
+    pub fx: DMatrix<f64>,
+    pub fu: DMatrix<f64>,
+    pub lx: DVector<f64>,
+    pub lu: DVector<f64>,
+    pub lxx: DMatrix<f64>,
+    pub lxu: DMatrix<f64>,
+    pub luu: DMatrix<f64>,
+}
+
+impl NodeDerivatives {
+    /// Zeroed blocks for a node with `nx` states and `nu` controls.
+    pub fn new(nx: usize, nu: usize) -> Self {
+        NodeDerivatives {
+            next: DVector::zeros(nx),
+            cost: 0.0,
+            fx: DMatrix::zeros(nx, nx),
+            fu: DMatrix::zeros(nx, nu),
+            lx: DVector::zeros(nx),
+            lu: DVector::zeros(nu),
+            lxx: DMatrix::zeros(nx, nx),
+            lxu: DMatrix::zeros(nx, nu),
+            luu: DMatrix::zeros(nu, nu),
+        }
+    }
+}
+
+/// A discrete-time optimal control problem over `T` running nodes and a terminal one.
+pub trait ShootingProblem {
+    /// `T`: the running nodes (controls).
+    fn horizon(&self) -> usize;
+    fn state_dim(&self) -> usize;
+    fn control_dim(&self) -> usize;
+    /// `x_0`, the state the first node starts from.
+    fn initial_state(&self) -> &[f64];
+    /// Control limits `(lower, upper)`, if the problem has them.
+    fn control_bounds(&self) -> Option<(&[f64], &[f64])>;
+    /// Node `t`'s transition into `next` and its cost.
+    fn running(&mut self, t: usize, x: &[f64], u: &[f64], next: &mut [f64]) -> Result<f64, NodeError>;
+    /// Node `t`'s transition, cost and their derivatives.
+    fn running_derivatives(&mut self, t: usize, x: &[f64], u: &[f64], d: &mut NodeDerivatives)
+    -> Result<(), NodeError>;
+    /// The terminal cost.
+    fn terminal(&mut self, x: &[f64]) -> Result<f64, NodeError>;
+    /// The terminal cost and its derivatives (`lx`, `lxx`, `cost`).
+    fn terminal_derivatives(&mut self, x: &[f64], d: &mut NodeDerivatives) -> Result<(), NodeError>;
+}
