@@ -11,16 +11,17 @@ use oxotica_core::mesh::{self, Convexity};
 use oxotica_core::package;
 use oxotica_core::params::{positive, unit_vector};
 use oxotica_core::{Geometry, Goal, MeshOptions, Robot, RobotModel, Scene, TaskMapPlugin};
-use oxotica_solvers::{Planner, PlannerPlugin, Solver, SolverPlugin};
+use oxotica_solvers::{Planner, PlannerPlugin, ShootingSolver, ShootingSolverPlugin, Solver, SolverPlugin};
 
 use crate::config::{
-    Config, ConfigError, EndPoseConfig, GoalConfig, InitialTrajectory, MeshPolicy, ProblemKind, ScheduleEntry,
-    ShapeConfig, TaskConfig, VelocityLimits, build_plugin, join_path,
+    Config, ConfigError, ControlLimits, EndPoseConfig, GoalConfig, InitialTrajectory, MeshPolicy, ProblemKind,
+    ScheduleEntry, ShapeConfig, ShootingConfig, TaskConfig, VelocityLimits, build_plugin, join_path,
 };
 use crate::end_pose::EndPoseProblem;
 use crate::problem_core::TaskProblem;
 use crate::sampling::{SamplingError, SamplingProblem};
 use crate::schedule::{self, Picked};
+use crate::shooting::{DynamicShootingProblem, ShootingSettings};
 use crate::task_stack::{ProblemError, Task, TaskKind};
 use crate::time_indexed::{TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};
 
@@ -42,11 +43,21 @@ pub struct ComposedSampling {
     pub file: PathBuf,
 }
 
+/// A shooting problem ready to solve, with the shooting solver its config names.
+pub struct ComposedShooting {
+    pub problem: DynamicShootingProblem,
+    pub solver: Box<dyn ShootingSolver>,
+    pub solver_name: String,
+    pub config: Config,
+    pub file: PathBuf,
+}
+
 /// The problem a config describes, of whichever type it names, with its solver.
 pub enum Composed {
     EndPose(Box<ComposedProblem<EndPoseProblem>>),
     TimeIndexed(Box<ComposedProblem<TimeIndexedProblem>>),
     Sampling(Box<ComposedSampling>),
+    Shooting(Box<ComposedShooting>),
 }
 
 impl Composed {
@@ -56,6 +67,9 @@ impl Composed {
             Composed::EndPose(composed) => Ok(*composed),
             Composed::TimeIndexed(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "a trajectory", "end-pose")),
             Composed::Sampling(c) => Err(wrong_type(&c.file, "Sampling", "a planning", "end-pose")),
+            Composed::Shooting(c) => {
+                Err(wrong_type(&c.file, "DynamicTimeIndexedShooting", "a dynamics (shooting)", "end-pose"))
+            }
         }
     }
 
@@ -65,6 +79,9 @@ impl Composed {
             Composed::TimeIndexed(composed) => Ok(*composed),
             Composed::EndPose(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "an end-pose", "trajectory")),
             Composed::Sampling(c) => Err(wrong_type(&c.file, "Sampling", "a planning", "trajectory")),
+            Composed::Shooting(c) => {
+                Err(wrong_type(&c.file, "DynamicTimeIndexedShooting", "a dynamics (shooting)", "trajectory"))
+            }
         }
     }
 
@@ -74,6 +91,19 @@ impl Composed {
             Composed::Sampling(composed) => Ok(*composed),
             Composed::EndPose(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "an end-pose", "planning")),
             Composed::TimeIndexed(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "a trajectory", "planning")),
+            Composed::Shooting(c) => {
+                Err(wrong_type(&c.file, "DynamicTimeIndexedShooting", "a dynamics (shooting)", "planning"))
+            }
+        }
+    }
+
+    /// The shooting problem; another type is refused, naming it.
+    pub fn shooting(self) -> Result<ComposedShooting, ConfigError> {
+        match self {
+            Composed::Shooting(composed) => Ok(*composed),
+            Composed::EndPose(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "an end-pose", "shooting")),
+            Composed::TimeIndexed(c) => Err(wrong_type(&c.file, c.problem.kind().name(), "a trajectory", "shooting")),
+            Composed::Sampling(c) => Err(wrong_type(&c.file, "Sampling", "a planning", "shooting")),
         }
     }
 
@@ -83,6 +113,7 @@ impl Composed {
             Composed::EndPose(c) => &c.file,
             Composed::TimeIndexed(c) => &c.file,
             Composed::Sampling(c) => &c.file,
+            Composed::Shooting(c) => &c.file,
         }
     }
 }
@@ -92,7 +123,7 @@ fn wrong_type(file: &Path, name: &str, is: &str, wanted: &str) -> ConfigError {
         file,
         "problem.type",
         format!(
-            "{name} is {is} problem; this takes {wanted} problems (`oxotica solve` solves end-pose and trajectory problems, `oxotica plan` Sampling ones)"
+            "{name} is {is} problem; this takes {wanted} problems (`oxotica solve` solves end-pose, trajectory and shooting problems, `oxotica plan` Sampling ones)"
         ),
     )
 }
@@ -235,6 +266,21 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
         let file = file.to_path_buf();
         return Ok(Composed::Sampling(Box::new(ComposedSampling { problem, planner, planner_name, config, file })));
     }
+    if let ProblemKind::Shooting(shooting) = &p.kind {
+        return compose_shooting(shooting, robot, scene, tasks, start, config.clone(), file, &origins)
+            .map(|c| Composed::Shooting(Box::new(c)));
+    }
+    if ShootingSolverPlugin::find(&config.solver.kind).is_ok() {
+        return Err(err(
+            "solver.type",
+            format!(
+                "{} solves DynamicTimeIndexedShooting problems; this is a {} problem: use one of {}",
+                config.solver.kind,
+                p.kind.name(),
+                SolverPlugin::all().iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+            ),
+        ));
+    }
     let (plugin, solver) =
         config.solver.build::<SolverPlugin>().map_err(|e| err(&join_path("solver", &e.path), e.message))?;
     let solver_name = plugin.name.to_string();
@@ -248,7 +294,7 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             solver.supports(&problem).map_err(|e| err("solver.type", e.to_string()))?;
             Ok(Composed::EndPose(Box::new(ComposedProblem { problem, solver, solver_name, config, file })))
         }
-        ProblemKind::Sampling(_) => unreachable!("composed above"),
+        ProblemKind::Sampling(_) | ProblemKind::Shooting(_) => unreachable!("composed above"),
         ProblemKind::TimeIndexed(t) => {
             let (kind, n) = (t.kind, robot.dof());
             let initial = initial_waypoints(&t.initial, &start, &robot, &file, &package_paths)?;
@@ -291,6 +337,129 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
             Ok(Composed::TimeIndexed(Box::new(ComposedProblem { problem, solver, solver_name, config, file })))
         }
     }
+}
+
+/// A `DynamicTimeIndexedShooting` problem and its shooting solver (FDDP, BoxFDDP).
+#[allow(clippy::too_many_arguments)]
+fn compose_shooting(
+    shooting: &ShootingConfig,
+    robot: Arc<Robot>,
+    scene: Scene,
+    tasks: Vec<Task>,
+    start: Vec<f64>,
+    config: Config,
+    file: &Path,
+    origins: &[(&Path, String)],
+) -> Result<ComposedShooting, ConfigError> {
+    let err = |path: &str, message: String| ConfigError::new(file, path, message);
+    let n = robot.dof();
+    if shooting.steps > MAX_STEPS {
+        return Err(err("problem.steps", format!("{} steps: at most {MAX_STEPS}", shooting.steps)));
+    }
+    let per_joint = |key: &str, values: &crate::config::PerJoint| {
+        let values = values.for_joints(n);
+        match values.len() == n {
+            true => Ok(values),
+            false => {
+                Err(err(&format!("problem.{key}"), format!("{} values; the robot controls {n} joints", values.len())))
+            }
+        }
+    };
+    let weights = |key: &str, values: &crate::config::PerJoint| {
+        let values = per_joint(key, values)?;
+        match values.iter().position(|w| !(w.is_finite() && *w >= 0.0)) {
+            Some(i) => {
+                Err(err(&format!("problem.{key}[{i}]"), format!("a weight must be finite and >= 0, got {}", values[i])))
+            }
+            None => Ok(values),
+        }
+    };
+    let state = |position: &str, p, velocity: &str, v| -> Result<Vec<f64>, ConfigError> {
+        Ok(weights(position, p)?.into_iter().chain(weights(velocity, v)?).collect())
+    };
+    let control_limits = match &shooting.control_limits {
+        ControlLimits::Off => None,
+        ControlLimits::Model => {
+            let dynamics_limits: Vec<f64> =
+                robot.controlled_joints().iter().map(|&j| robot.model().joints()[j].effort_limit()).collect();
+            dynamics_limits
+                .iter()
+                .any(|l| l.is_finite())
+                .then(|| (dynamics_limits.iter().map(|l| -l).collect(), dynamics_limits))
+        }
+        ControlLimits::Symmetric(values) => {
+            let upper = per_joint("control_limits", values)?;
+            if let Some(i) = upper.iter().position(|l| l.is_nan() || *l < 0.0) {
+                return Err(err(&format!("problem.control_limits[{i}]"), format!("must be >= 0, got {}", upper[i])));
+            }
+            Some((upper.iter().map(|l| -l).collect(), upper))
+        }
+    };
+    let settings = ShootingSettings {
+        steps: shooting.steps,
+        tau: shooting.tau,
+        integrator: shooting.integrator,
+        state_weight: state(
+            "position_weight",
+            &shooting.position_weight,
+            "velocity_weight",
+            &shooting.velocity_weight,
+        )?,
+        control_weight: weights("control_weight", &shooting.control_weight)?,
+        terminal_state_weight: state(
+            "terminal_position_weight",
+            &shooting.terminal_position_weight,
+            "terminal_velocity_weight",
+            &shooting.terminal_velocity_weight,
+        )?,
+        control_limits,
+        start_velocity: shooting.start_velocity.clone().unwrap_or_else(|| vec![0.0; n]),
+    };
+    let mut problem = DynamicShootingProblem::new(robot, scene, tasks, start, settings).map_err(|e| match &e {
+        ProblemError::Trajectory { key, why } => err(&format!("problem.{key}"), why.clone()),
+        ProblemError::Start(what) => err("robot.start", what.clone()),
+        _ => err("problem", e.to_string()),
+    })?;
+    // Schedules: weights per node (step s of 1..=T is the node at x_s, `final` the terminal).
+    for (entry, (entry_file, at)) in config.problem.cost.iter().zip(origins) {
+        for (k, item) in entry.schedule.iter().enumerate() {
+            let item_err = |key: &str, message: String| {
+                ConfigError::new(entry_file, join_path(&format!("{at}.schedule[{k}]"), key), message)
+            };
+            if item.goal.is_some() || item.goal_to.is_some() || item.active.is_some() {
+                return Err(item_err(
+                    "",
+                    "a shooting problem's schedule sets rho per node (goals per node are not supported)".into(),
+                ));
+            }
+            let Some(rho) = item.rho else { return Err(item_err("rho", "sets nothing: give rho".into())) };
+            let picked = schedule_steps(item, shooting.steps).map_err(|(key, why)| item_err(key, why))?;
+            let nodes: Vec<usize> = match picked {
+                Picked::Range { from, to } => (from..=to).collect(),
+                Picked::List(list) => list,
+            };
+            for node in nodes {
+                problem.set_weight_at(entry.task_name(), node, rho).map_err(|e| item_err("rho", e.to_string()))?;
+            }
+        }
+    }
+    let (plugin, solver) = match config.solver.build::<ShootingSolverPlugin>() {
+        Ok(built) => built,
+        Err(e) if SolverPlugin::find(&config.solver.kind).is_ok() => {
+            return Err(err(
+                "solver.type",
+                format!(
+                    "{} solves kinematic problems; DynamicTimeIndexedShooting takes one of {} ({})",
+                    config.solver.kind,
+                    ShootingSolverPlugin::all().iter().map(|s| s.name).collect::<Vec<_>>().join(", "),
+                    e.message
+                ),
+            ));
+        }
+        Err(e) => return Err(err(&join_path("solver", &e.path), e.message)),
+    };
+    let solver_name = plugin.name.to_string();
+    Ok(ComposedShooting { problem, solver, solver_name, config, file: file.to_path_buf() })
 }
 
 /// The waypoints `problem.initial` names (`None`: the start held), the start first.

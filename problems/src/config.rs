@@ -233,6 +233,9 @@ pub enum ProblemType {
     /// A path through valid states (within the limits, free of collision) to a goal state, for
     /// a sampling-based planner.
     Sampling,
+    /// The robot's dynamics over `steps` nodes: state (q, v), control torques, costs per node,
+    /// for FDDP / BoxFDDP.
+    DynamicTimeIndexedShooting,
 }
 
 /// What a problem type is of: an end-pose kind, a time-indexed one, or a sampling problem.
@@ -240,6 +243,7 @@ enum Family {
     EndPose(EndPoseKind),
     TimeIndexed(TimeIndexedKind),
     Sampling,
+    Shooting,
 }
 
 impl ProblemType {
@@ -252,6 +256,7 @@ impl ProblemType {
             ProblemType::BoundedTimeIndexed => Family::TimeIndexed(TimeIndexedKind::Bounded),
             ProblemType::ConstrainedTimeIndexed => Family::TimeIndexed(TimeIndexedKind::Constrained),
             ProblemType::Sampling => Family::Sampling,
+            ProblemType::DynamicTimeIndexedShooting => Family::Shooting,
         }
     }
 }
@@ -321,7 +326,42 @@ pub enum ProblemKind {
     EndPose(EndPoseConfig),
     TimeIndexed(TimeIndexedConfig),
     Sampling(SamplingConfig),
+    Shooting(ShootingConfig),
 }
+
+/// The keys of the shooting type (see `crate::shooting` for the costs they weigh).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShootingConfig {
+    pub steps: usize,
+    pub tau: f64,
+    pub integrator: crate::shooting::Integrator,
+    /// Running cost on `q - q_start`, on `v`, and on the torques `u`; terminal ones on
+    /// `q - q_start` and `v`.
+    pub position_weight: PerJoint,
+    pub velocity_weight: PerJoint,
+    pub control_weight: PerJoint,
+    pub terminal_position_weight: PerJoint,
+    pub terminal_velocity_weight: PerJoint,
+    pub control_limits: ControlLimits,
+    pub start_velocity: Option<Vec<f64>>,
+}
+
+/// Where a shooting problem's torque limits come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ControlLimits {
+    /// The URDF's effort limits (`urdf`, the default).
+    Model,
+    /// None (`none`).
+    Off,
+    /// `+-` these, one number or one per joint.
+    Symmetric(PerJoint),
+}
+
+/// The shooting type's defaults.
+pub const DEFAULT_SHOOTING_TAU: f64 = 0.01;
+pub const DEFAULT_SHOOTING_VELOCITY_WEIGHT: f64 = 1e-2;
+pub const DEFAULT_SHOOTING_CONTROL_WEIGHT: f64 = 1e-4;
+pub const DEFAULT_SHOOTING_TERMINAL_VELOCITY_WEIGHT: f64 = 1.0;
 
 /// The keys of the sampling type.
 #[derive(Debug, Clone, PartialEq)]
@@ -460,6 +500,7 @@ impl ProblemKind {
             ProblemKind::EndPose(e) => e.kind.name(),
             ProblemKind::TimeIndexed(t) => t.kind.name(),
             ProblemKind::Sampling(_) => "Sampling",
+            ProblemKind::Shooting(_) => "DynamicTimeIndexedShooting",
         }
     }
     pub fn is_time_indexed(&self) -> bool {
@@ -505,6 +546,22 @@ struct RawProblemConfig {
     resolution: Option<f64>,
     #[serde(default)]
     acceleration_limits: Option<PerJoint>,
+    #[serde(default)]
+    integrator: Option<String>,
+    #[serde(default)]
+    position_weight: Option<PerJoint>,
+    #[serde(default)]
+    velocity_weight: Option<PerJoint>,
+    #[serde(default)]
+    control_weight: Option<PerJoint>,
+    #[serde(default)]
+    terminal_position_weight: Option<PerJoint>,
+    #[serde(default)]
+    terminal_velocity_weight: Option<PerJoint>,
+    #[serde(default)]
+    control_limits: Option<RawVelocityLimits>,
+    #[serde(default)]
+    start_velocity: Option<Vec<f64>>,
 }
 
 impl RawProblemConfig {
@@ -519,6 +576,11 @@ impl RawProblemConfig {
             ("acceleration_limits", self.acceleration_limits.is_some()),
         ];
         let family = self.kind.family();
+        if !matches!(family, Family::Shooting)
+            && let Some((key, _)) = self.shooting_keys().iter().find(|(_, given)| *given)
+        {
+            return refuse(key, "only the DynamicTimeIndexedShooting type takes it (the dynamics' weights and limits)");
+        }
         if !matches!(family, Family::Sampling)
             && let Some((key, _)) = sampling_keys.iter().find(|(_, given)| *given)
         {
@@ -529,6 +591,7 @@ impl RawProblemConfig {
         }
         let kind = match family {
             Family::Sampling => return self.sampling(file),
+            Family::Shooting => return self.shooting(file),
             Family::EndPose(kind) => {
                 if let Some((key, _)) = self.trajectory_keys().iter().find(|(_, given)| *given) {
                     return refuse(
@@ -602,6 +665,85 @@ impl RawProblemConfig {
             ("velocity_limits", self.velocity_limits.is_some()),
             ("initial", self.initial.is_some()),
         ]
+    }
+
+    /// The shooting type's own keys, with whether each is given.
+    fn shooting_keys(&self) -> [(&'static str, bool); 8] {
+        [
+            ("integrator", self.integrator.is_some()),
+            ("position_weight", self.position_weight.is_some()),
+            ("velocity_weight", self.velocity_weight.is_some()),
+            ("control_weight", self.control_weight.is_some()),
+            ("terminal_position_weight", self.terminal_position_weight.is_some()),
+            ("terminal_velocity_weight", self.terminal_velocity_weight.is_some()),
+            ("control_limits", self.control_limits.is_some()),
+            ("start_velocity", self.start_velocity.is_some()),
+        ]
+    }
+
+    /// A `DynamicTimeIndexedShooting` block: steps, tau, the integrator, weights, limits and
+    /// cost tasks; no constraints (yet), no other type's keys.
+    fn shooting(self, file: &Path) -> Result<ProblemConfig, ConfigError> {
+        let refuse = |key: &str, why: &str| Err(ConfigError::new(file, format!("problem.{key}"), why));
+        let others = [
+            ("equality", !self.equality.is_empty()),
+            ("inequality", !self.inequality.is_empty()),
+            ("dt", self.dt.is_some()),
+            ("transition_weight", self.transition_weight.is_some()),
+            ("acceleration_weight", self.acceleration_weight.is_some()),
+            ("velocity_limits", self.velocity_limits.is_some()),
+            ("initial", self.initial.is_some()),
+            ("goal", self.goal.is_some()),
+            ("goals", self.goals.is_some()),
+            ("margin", self.margin.is_some()),
+            ("resolution", self.resolution.is_some()),
+            ("acceleration_limits", self.acceleration_limits.is_some()),
+        ];
+        if let Some((key, _)) = others.iter().find(|(_, given)| *given) {
+            return refuse(
+                key,
+                "a DynamicTimeIndexedShooting problem takes steps, tau, integrator, the position, velocity and \
+                 control weights (and terminal ones), control_limits, start_velocity and cost tasks",
+            );
+        }
+        let Some(steps) = self.steps else {
+            return refuse("steps", "DynamicTimeIndexedShooting needs steps: T, the nodes (controls) to solve for");
+        };
+        let integrator = match self.integrator.as_deref() {
+            None | Some("semi_implicit_euler") => crate::shooting::Integrator::SemiImplicitEuler,
+            Some(other) => {
+                return refuse("integrator", &format!("'{other}' is not an integrator: give semi_implicit_euler"));
+            }
+        };
+        let control_limits = match self.control_limits {
+            None => ControlLimits::Model,
+            Some(RawVelocityLimits::Values(values)) => ControlLimits::Symmetric(values),
+            Some(RawVelocityLimits::Word(word)) => match word.as_str() {
+                "urdf" => ControlLimits::Model,
+                "none" => ControlLimits::Off,
+                _ => {
+                    return refuse(
+                        "control_limits",
+                        &format!("'{word}': give a number, one per joint, `urdf` (the default) or `none`"),
+                    );
+                }
+            },
+        };
+        let all = |value: Option<PerJoint>, default: f64| value.unwrap_or(PerJoint::All(default));
+        let kind = ProblemKind::Shooting(ShootingConfig {
+            steps,
+            tau: self.tau.unwrap_or(DEFAULT_SHOOTING_TAU),
+            integrator,
+            position_weight: all(self.position_weight, 0.0),
+            velocity_weight: all(self.velocity_weight, DEFAULT_SHOOTING_VELOCITY_WEIGHT),
+            control_weight: all(self.control_weight, DEFAULT_SHOOTING_CONTROL_WEIGHT),
+            terminal_position_weight: all(self.terminal_position_weight, 0.0),
+            terminal_velocity_weight: all(self.terminal_velocity_weight, DEFAULT_SHOOTING_TERMINAL_VELOCITY_WEIGHT),
+            control_limits,
+            start_velocity: self.start_velocity,
+        });
+        let RawProblemConfig { cost, history, .. } = self;
+        Ok(ProblemConfig { kind, cost, equality: Vec::new(), inequality: Vec::new(), history })
     }
 
     /// A `Sampling` block: goal states, margin and resolution; no tasks, no other type's keys.

@@ -13,6 +13,7 @@ pub mod jacobian_suite;
 pub mod problem_core;
 pub mod sampling;
 mod schedule;
+pub mod shooting;
 pub mod task_stack;
 pub mod time_indexed;
 mod transition_rows;
@@ -24,5 +25,6 @@ pub use config::{
 pub use end_pose::{EndPoseKind, EndPoseProblem};
 pub use problem_core::{ProblemCore, TaskProblem};
 pub use sampling::{Contact, SamplingError, SamplingProblem};
+pub use shooting::{DynamicShootingProblem, Integrator, ShootingSettings};
 pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass, TaskStack};
 pub use time_indexed::{StepGoal, TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};

@@ -130,7 +130,7 @@ pub enum ProblemError {
     Step { task: String, step: usize, steps: usize },
     /// A bad trajectory setting (`steps`, `tau`, the transition weights, velocity limits).
     #[error("{key}: {why}")]
-    Trajectory { key: &'static str, why: String },
+    Trajectory { key: String, why: String },
 }
 
 /// Stacked rows of one block and their Jacobian.

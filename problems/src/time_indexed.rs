@@ -709,7 +709,7 @@ pub const MIN_TAU: f64 = 1e-6;
 
 /// Checks the trajectory settings against the type and the robot's `n` joints.
 fn check_settings(kind: TimeIndexedKind, n: usize, s: &TrajectorySettings) -> Result<(), ProblemError> {
-    let bad = |key: &'static str, why: String| Err(ProblemError::Trajectory { key, why });
+    let bad = |key: &str, why: String| Err(ProblemError::Trajectory { key: key.into(), why });
     if s.steps == 0 {
         return bad("steps", "must be at least 1".into());
     }

@@ -212,6 +212,24 @@ fn every_bundled_config_solves() {
                 assert!(worst <= 5e-3, "{name}: a task inequality reaches {worst} between the steps");
                 continue;
             }
+            oxotica_problems::Composed::Shooting(mut composed) => {
+                // A dynamics problem: FDDP converges with its gaps closed and its torque limits kept.
+                use oxotica_solvers::ShootingProblem;
+                let gravity = composed.problem.gravity_controls().unwrap();
+                let us = vec![gravity; composed.problem.horizon()];
+                let result = composed.solver.solve(&mut composed.problem, &[], &us, false);
+                assert_eq!(result.status, Status::Converged, "{name}: {}", result.message);
+                assert!(result.max_gap < 1e-9, "{name}: gap {}", result.max_gap);
+                if let Some((lower, upper)) = composed.problem.control_bounds() {
+                    for u in &result.us {
+                        assert!(
+                            u.iter().zip(lower.iter().zip(upper)).all(|(u, (lo, hi))| lo <= u && u <= hi),
+                            "{name}"
+                        );
+                    }
+                }
+                continue;
+            }
             oxotica_problems::Composed::Sampling(mut composed) => {
                 // A planning problem: a path, each of its motions valid.
                 use oxotica_solvers::planning::{PlanStatus, motion_valid};

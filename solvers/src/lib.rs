@@ -20,6 +20,7 @@ pub mod sparse_qp;
 pub mod sqp;
 pub mod subproblem;
 
+pub use ddp::{ShootingProblem, ShootingSolver, ShootingSolverPlugin};
 pub use planning::{Plan, PlanStatus, Planner, PlannerPlugin, StateSpace};
 pub use problem::{
     CscView, DenseJacobians, EvaluationError, Jacobians, MAX_DENSE_ENTRIES, MAX_DENSE_VARIABLES, MAX_SPARSE_ENTRIES,

@@ -114,7 +114,7 @@ fn riccati(p: &Lqr) -> Vec<f64> {
 fn fddp_solves_an_lqr_in_one_step_even_from_a_trajectory_with_gaps() {
     let mut problem = lqr();
     let expected = riccati(&problem);
-    let mut solver = Fddp::new(&problem, FddpSettings::default());
+    let mut solver = Fddp::new(FddpSettings::default());
     // A guess far from any rollout: every state a wrong constant.
     let guess: Vec<Vec<f64>> = (0..=problem.horizon).map(|_| vec![3.0, 2.0]).collect();
     let result = solver.solve(&mut problem, &guess, &[], false);
@@ -205,7 +205,7 @@ fn a_pendulum_swings_up_and_box_fddp_keeps_the_torque_limit_exactly() {
     for limit in [None, Some(4.0)] {
         let mut problem =
             Pendulum { horizon: 300, dt: 0.02, x0: vec![0.0, 0.0], limit: limit.map(|l: f64| (vec![-l], vec![l])) };
-        let mut solver = Fddp::new(&problem, FddpSettings { max_iterations: 300, ..FddpSettings::default() });
+        let mut solver = Fddp::with_box_limits(FddpSettings { max_iterations: 300, ..FddpSettings::default() });
         let result = solver.solve(&mut problem, &[], &[], false);
         assert_eq!(result.status, Status::Converged, "limit {limit:?}: {} after {}", result.message, result.iterations);
         let last = result.xs.last().unwrap();

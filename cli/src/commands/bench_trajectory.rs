@@ -255,7 +255,7 @@ fn draw_figure(args: &TrajectoryBenchArgs, base: &Config, figure: &std::path::Pa
     }
     let steps = match &base.problem.kind {
         ProblemKind::TimeIndexed(t) => t.steps,
-        ProblemKind::EndPose(_) | ProblemKind::Sampling(_) => 0,
+        ProblemKind::EndPose(_) | ProblemKind::Sampling(_) | ProblemKind::Shooting(_) => 0,
     };
     let title = format!("{}: {steps} steps", args.config.display());
     trajectory_paths(figure, &title, &paths, &posts)

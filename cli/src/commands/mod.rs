@@ -14,6 +14,7 @@ pub mod plan;
 pub mod plan_then_optimise;
 pub mod plugins;
 pub mod solve;
+pub mod solve_shooting;
 pub mod view;
 
 /// Prints one block of output; a closed pipe (`oxotica plugins | head`) ends quietly.

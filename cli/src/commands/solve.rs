@@ -78,6 +78,9 @@ pub struct SolveReport {
     /// A time-indexed problem's trajectories, one per solve.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub trajectories: Vec<TrajectorySummary>,
+    /// A shooting problem's solve (then `solves` is empty).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shooting: Option<super::solve_shooting::ShootingReport>,
 }
 
 /// What a solved trajectory looks like.
@@ -115,6 +118,26 @@ pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
     let mut composed = match compose(&args.config, args.solver.as_deref(), &args.package_paths)? {
         Composed::EndPose(composed) => *composed,
         Composed::TimeIndexed(composed) => return solve_trajectory(args, *composed),
+        Composed::Shooting(composed) => {
+            let (config, solver) = (args.config.display().to_string(), composed.solver_name.clone());
+            let report = super::solve_shooting::solve_shooting(args, *composed)?;
+            let success = report.result.status == oxotica::solvers::Status::Converged
+                && report.peak_torque_ratio.is_none_or(|r| r <= 1.0);
+            let summary = Summary {
+                solves: 1,
+                success_rate: if success { 1.0 } else { 0.0 },
+                median_solve_time: report.result.solve_time.as_secs_f64(),
+                median_iterations: report.result.iterations as f64,
+            };
+            return Ok(SolveReport {
+                config,
+                solver,
+                solves: Vec::new(),
+                summary,
+                trajectories: Vec::new(),
+                shooting: Some(report),
+            });
+        }
         Composed::Sampling(_) => {
             anyhow::bail!(
                 "{}: a Sampling problem is planned, not solved: `oxotica plan {}`",
@@ -147,6 +170,7 @@ pub fn solve(args: &SolveArgs) -> Result<SolveReport> {
         solves,
         summary,
         trajectories: Vec::new(),
+        shooting: None,
     })
 }
 
@@ -198,6 +222,7 @@ fn solve_trajectory(args: &SolveArgs, mut composed: ComposedProblem<TimeIndexedP
         solves,
         summary,
         trajectories,
+        shooting: None,
     })
 }
 
@@ -292,6 +317,9 @@ fn summarise(solves: &[SolveResult]) -> Summary {
 }
 
 pub fn solve_text(report: &SolveReport) -> String {
+    if let Some(shooting) = &report.shooting {
+        return super::solve_shooting::text(&report.config, &report.solver, shooting);
+    }
     let mut out = format!("{} with {}\n", report.config, report.solver);
     for (i, s) in report.solves.iter().enumerate() {
         out += &format!(
@@ -372,6 +400,25 @@ pub fn check(args: &CheckArgs) -> Result<String> {
                 if low == high { format!("{low}") } else { format!("{low}..{high}") }
             });
             text += &task_table(problem.tasks(), problem.task_rows(), rhos);
+            (text, composed.solver_name)
+        }
+        Composed::Shooting(composed) => {
+            let problem = &composed.problem;
+            out += &robot_and_scene(problem.core().kinematics().robot(), problem.core().scene());
+            let s = problem.settings();
+            let limits = match &s.control_limits {
+                Some((_, upper)) => format!("torque limits {:?}", upper),
+                None => "no torque limits".into(),
+            };
+            let mut text = format!(
+                "problem: DynamicTimeIndexedShooting, {} nodes of {} s, state (q, v) of {}, {:?}; {limits}\n",
+                s.steps,
+                s.tau,
+                2 * problem.dynamics().dof(),
+                s.integrator
+            );
+            let rhos = problem.core().tasks().iter().map(|task| format!("{}", task.rho()));
+            text += &task_table(problem.core().tasks(), &vec![0; problem.core().tasks().len()], rhos);
             (text, composed.solver_name)
         }
         Composed::Sampling(mut composed) => {

@@ -83,10 +83,48 @@ pub struct ShootingResult {
     pub message: String,
 }
 
-/// The solver with every buffer its iterations use (sized by [`Fddp::new`] for one problem's
-/// dimensions; reused across solves of that size).
+/// FDDP (controls unlimited) or Box-FDDP (the problem's control limits kept), with the buffers
+/// of the last problem size it solved (made again when the size changes).
 pub struct Fddp {
     pub settings: FddpSettings,
+    /// Whether the problem's control limits are kept (Box-FDDP).
+    pub box_limits: bool,
+    work: Option<Workspace>,
+}
+
+impl Fddp {
+    /// FDDP: control limits, if the problem has any, are not enforced.
+    pub fn new(settings: FddpSettings) -> Self {
+        Fddp { settings, box_limits: false, work: None }
+    }
+
+    /// Box-FDDP: the problem's control limits hold at every node.
+    pub fn with_box_limits(settings: FddpSettings) -> Self {
+        Fddp { settings, box_limits: true, work: None }
+    }
+
+    /// Solves from the initial guess (`xs`: `T + 1` states, `us`: `T` controls; shorter lists
+    /// are completed with `x_0` held and zero controls); `feasible` says `xs` is `us`'s rollout.
+    pub fn solve(
+        &mut self,
+        problem: &mut dyn ShootingProblem,
+        xs: &[Vec<f64>],
+        us: &[Vec<f64>],
+        feasible: bool,
+    ) -> ShootingResult {
+        let size = (problem.horizon(), problem.state_dim(), problem.control_dim());
+        let bounds = problem.control_bounds().filter(|_| self.box_limits).map(|(lo, hi)| (lo.to_vec(), hi.to_vec()));
+        match &mut self.work {
+            Some(work) if (work.horizon, work.nx, work.nu) == size => work.bounds = bounds,
+            _ => self.work = Some(Workspace::new(size, bounds)),
+        }
+        let work = self.work.as_mut().expect("made above");
+        work.solve(&self.settings, problem, xs, us, feasible)
+    }
+}
+
+/// The buffers of one problem size.
+struct Workspace {
     horizon: usize,
     nx: usize,
     nu: usize,
@@ -123,13 +161,10 @@ pub struct Fddp {
     upper_step: Vec<f64>,
 }
 
-impl Fddp {
-    /// Buffers for `problem`'s dimensions; its control limits make this Box-FDDP.
-    pub fn new(problem: &dyn ShootingProblem, settings: FddpSettings) -> Self {
-        let (t, nx, nu) = (problem.horizon(), problem.state_dim(), problem.control_dim());
+impl Workspace {
+    fn new((t, nx, nu): (usize, usize, usize), bounds: Option<(Vec<f64>, Vec<f64>)>) -> Self {
         let vectors = |count: usize, n: usize| vec![DVector::zeros(n); count];
-        Fddp {
-            settings,
+        Workspace {
             horizon: t,
             nx,
             nu,
@@ -159,23 +194,22 @@ impl Fddp {
             dx: DVector::zeros(nx),
             vxx_dx: DVector::zeros(nx),
             box_qp: BoxQp::new(nu),
-            bounds: problem.control_bounds().map(|(lo, hi)| (lo.to_vec(), hi.to_vec())),
+            bounds,
             lower_step: vec![0.0; nu],
             upper_step: vec![0.0; nu],
         }
     }
 
-    /// Solves from the initial guess (`xs`: `T + 1` states, `us`: `T` controls; empty lists
-    /// start from `x_0` held and zero controls); `feasible` says `xs` is `us`'s rollout.
-    pub fn solve(
+    fn solve(
         &mut self,
+        settings: &FddpSettings,
         problem: &mut dyn ShootingProblem,
         xs: &[Vec<f64>],
         us: &[Vec<f64>],
         feasible: bool,
     ) -> ShootingResult {
         let start = Instant::now();
-        let deadline = crate::solver::deadline_after(start, self.settings.time_limit);
+        let deadline = crate::solver::deadline_after(start, settings.time_limit);
         let x0 = problem.initial_state().to_vec();
         for t in 0..=self.horizon {
             self.xs[t].copy_from_slice(xs.get(t).map_or(&x0, |x| x));
@@ -191,13 +225,13 @@ impl Fddp {
         }
         let mut is_feasible = feasible && us.len() == self.horizon;
         let mut was_feasible = false;
-        let mut regularization = self.settings.regularization_initial;
+        let mut regularization = settings.regularization_initial;
         let mut cost = f64::NAN;
         let mut stop = f64::INFINITY;
         let mut recalc = true;
         let mut outcome = (Status::IterationLimit, "iteration limit reached");
         let mut iterations = 0;
-        'iterations: for iteration in 0..self.settings.max_iterations {
+        'iterations: for iteration in 0..settings.max_iterations {
             iterations = iteration + 1;
             if deadline.is_some_and(|d| Instant::now() >= d) {
                 outcome = (Status::TimeLimit, "time limit reached");
@@ -220,9 +254,9 @@ impl Fddp {
                         break;
                     }
                     Err(()) => {
-                        regularization = (regularization * self.settings.regularization_factor)
-                            .min(self.settings.regularization_max);
-                        if regularization >= self.settings.regularization_max {
+                        regularization =
+                            (regularization * settings.regularization_factor).min(settings.regularization_max);
+                        if regularization >= settings.regularization_max {
                             outcome =
                                 (Status::NumericalFailure, "Q_uu stayed indefinite at the largest regularisation");
                             break 'iterations;
@@ -230,7 +264,7 @@ impl Fddp {
                     }
                 }
             }
-            if was_feasible && stop < self.settings.stop_tolerance {
+            if was_feasible && stop < settings.stop_tolerance {
                 outcome = (Status::Converged, "sum |Q_u|^2 below stop_tolerance");
                 iterations -= 1; // this pass only confirmed the last step
                 break;
@@ -261,13 +295,11 @@ impl Fddp {
                 }
             }
             if length > LONG_STEP {
-                regularization =
-                    (regularization / self.settings.regularization_factor).max(self.settings.regularization_min);
+                regularization = (regularization / settings.regularization_factor).max(settings.regularization_min);
             }
             if length == 0.5f64.powi(STEP_LENGTHS as i32 - 1) {
-                regularization =
-                    (regularization * self.settings.regularization_factor).min(self.settings.regularization_max);
-                if regularization >= self.settings.regularization_max {
+                regularization = (regularization * settings.regularization_factor).min(settings.regularization_max);
+                if regularization >= settings.regularization_max {
                     outcome = (Status::NumericalFailure, "no step length decreased the cost");
                     break;
                 }

@@ -13,6 +13,8 @@ use nalgebra::{DMatrix, DVector};
 
 pub use fddp::{Fddp, FddpSettings, ShootingResult};
 
+use oxotica_core::{FromParams, ParamError, inventory};
+
 /// What a node's evaluation could not do (a state with no finite dynamics, say).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("node {node}: {message}")]
@@ -73,3 +75,94 @@ pub trait ShootingProblem {
     /// The terminal cost and its derivatives (`lx`, `lxx`, `cost`).
     fn terminal_derivatives(&mut self, x: &[f64], d: &mut NodeDerivatives) -> Result<(), NodeError>;
 }
+
+/// A solver of shooting problems.
+pub trait ShootingSolver: Send {
+    fn name(&self) -> &'static str;
+    /// Solves from the initial guess (`xs`: up to `T + 1` states, `us`: up to `T` controls;
+    /// the rest `x_0` held and zero controls); `feasible` says `xs` is `us`'s rollout.
+    fn solve(
+        &mut self,
+        problem: &mut dyn ShootingProblem,
+        xs: &[Vec<f64>],
+        us: &[Vec<f64>],
+        feasible: bool,
+    ) -> ShootingResult;
+}
+
+oxotica_core::plugin_kind! {
+    /// A registered solver of shooting problems (its example parameters are its settings' defaults).
+    pub struct ShootingSolverPlugin for dyn ShootingSolver, kind "shooting solver"
+}
+
+impl FromParams for Fddp {
+    type Params = FddpSettings;
+    fn from_params(params: FddpSettings) -> Result<Self, ParamError> {
+        check_settings(&params)?;
+        Ok(Fddp::new(params))
+    }
+}
+
+/// Box-FDDP: [`Fddp`] keeping the problem's control limits.
+pub struct BoxFddp(pub Fddp);
+
+impl FromParams for BoxFddp {
+    type Params = FddpSettings;
+    fn from_params(params: FddpSettings) -> Result<Self, ParamError> {
+        check_settings(&params)?;
+        Ok(BoxFddp(Fddp::with_box_limits(params)))
+    }
+}
+
+fn check_settings(s: &FddpSettings) -> Result<(), ParamError> {
+    let positive = |key: &str, v: f64| {
+        if v.is_finite() && v > 0.0 { Ok(()) } else { Err(ParamError::at(key, format!("must be positive, got {v}"))) }
+    };
+    positive("stop_tolerance", s.stop_tolerance)?;
+    positive("regularization_initial", s.regularization_initial)?;
+    positive("regularization_min", s.regularization_min)?;
+    positive("regularization_max", s.regularization_max)?;
+    if !(s.regularization_factor.is_finite() && s.regularization_factor > 1.0) {
+        return Err(ParamError::at("regularization_factor", format!("must be > 1, got {}", s.regularization_factor)));
+    }
+    if s.regularization_min > s.regularization_max {
+        return Err(ParamError::at("regularization_min", "must not exceed regularization_max"));
+    }
+    if let Some(t) = s.time_limit {
+        positive("time_limit", t)?;
+    }
+    Ok(())
+}
+
+impl ShootingSolver for Fddp {
+    fn name(&self) -> &'static str {
+        "FDDP"
+    }
+    fn solve(
+        &mut self,
+        problem: &mut dyn ShootingProblem,
+        xs: &[Vec<f64>],
+        us: &[Vec<f64>],
+        feasible: bool,
+    ) -> ShootingResult {
+        Fddp::solve(self, problem, xs, us, feasible)
+    }
+}
+
+impl ShootingSolver for BoxFddp {
+    fn name(&self) -> &'static str {
+        "BoxFDDP"
+    }
+    fn solve(
+        &mut self,
+        problem: &mut dyn ShootingProblem,
+        xs: &[Vec<f64>],
+        us: &[Vec<f64>],
+        feasible: bool,
+    ) -> ShootingResult {
+        self.0.solve(problem, xs, us, feasible)
+    }
+}
+
+inventory::submit! { ShootingSolverPlugin::with_defaults::<Fddp>("FDDP", "Feasibility-driven DDP (Mastalli et al. 2020): multiple shooting whose gaps close as it goes; control limits not enforced.") }
+inventory::submit! { ShootingSolverPlugin::with_defaults::<BoxFddp>("BoxFDDP", "FDDP with the control limits kept by a projected-Newton box QP in the backward pass (Box-FDDP).") }

@@ -1,0 +1,105 @@
+//! `oxotica solve` on a `DynamicTimeIndexedShooting` config: FDDP / Box-FDDP from the start
+//! held under gravity-compensating torques, the result's summary, its trajectory as CSV.
+
+use anyhow::{Context, Result};
+use serde::Serialize;
+
+use oxotica::problems::compose::ComposedShooting;
+use oxotica::solvers::ShootingProblem;
+use oxotica::solvers::ddp::ShootingResult;
+
+use super::solve::SolveArgs;
+
+/// What a shooting solve gave.
+#[derive(Debug, Serialize)]
+pub struct ShootingReport {
+    pub steps: usize,
+    pub tau: f64,
+    pub joints: usize,
+    pub result: ShootingResult,
+    /// Solve time over iterations, s.
+    pub time_per_iteration: f64,
+    /// The largest `|u_i| / limit_i` over the nodes (`None` without limits).
+    pub peak_torque_ratio: Option<f64>,
+    /// The last node's state `(q, v)`.
+    pub last: Vec<f64>,
+}
+
+pub fn solve_shooting(args: &SolveArgs, mut composed: ComposedShooting) -> Result<ShootingReport> {
+    if args.goals.is_some() || args.run_file.is_some() {
+        anyhow::bail!(
+            "{}: a shooting problem takes neither --goals nor --run-file (yet); --trajectory writes its states and torques",
+            args.config.display()
+        );
+    }
+    let problem = &mut composed.problem;
+    let gravity = problem.gravity_controls().context("gravity compensation at the start")?;
+    let us = vec![gravity; problem.horizon()];
+    let result = composed.solver.solve(problem, &[], &us, false);
+    let n = problem.control_dim();
+    let peak_torque_ratio = problem.control_bounds().map(|(_, upper)| {
+        let ratio = |u: &Vec<f64>| (0..n).map(|i| u[i].abs() / upper[i]).fold(0.0, f64::max);
+        result.us.iter().map(ratio).fold(0.0, f64::max)
+    });
+    if let Some(path) = &args.trajectory {
+        let names = problem.core().kinematics().robot().controlled_joint_names();
+        oxotica::model::files::write_atomically(path, csv(&names, problem.settings().tau, &result).as_bytes())
+            .with_context(|| format!("cannot write --trajectory '{}'", path.display()))?;
+    }
+    Ok(ShootingReport {
+        steps: problem.horizon(),
+        tau: problem.settings().tau,
+        joints: n,
+        time_per_iteration: result.solve_time.as_secs_f64() / result.iterations.max(1) as f64,
+        peak_torque_ratio,
+        last: result.xs.last().cloned().unwrap_or_default(),
+        result,
+    })
+}
+
+/// `node,time_s,q_<joint>...,v_<joint>...,tau_<joint>...` (the last node has no torque).
+fn csv(names: &[&str], tau: f64, result: &ShootingResult) -> String {
+    let mut out = String::from("node,time_s");
+    for prefix in ["q", "v", "tau"] {
+        for name in names {
+            out += &format!(",{prefix}_{name}");
+        }
+    }
+    out.push('\n');
+    for (t, x) in result.xs.iter().enumerate() {
+        out += &format!("{t},{:.6}", t as f64 * tau);
+        let u = result.us.get(t);
+        for v in x.iter().chain(u.into_iter().flatten()) {
+            out += &format!(",{v:.9}");
+        }
+        if u.is_none() {
+            out += &",".repeat(names.len());
+        }
+        out.push('\n');
+    }
+    out
+}
+
+pub fn text(config: &str, solver: &str, r: &ShootingReport) -> String {
+    let s = &r.result;
+    let values = |x: &[f64]| x.iter().map(|v| format!("{v:.5}")).collect::<Vec<_>>().join(", ");
+    let limits = match r.peak_torque_ratio {
+        Some(ratio) => format!("peak torque {:.1}% of the limit", 100.0 * ratio),
+        None => "no torque limits".into(),
+    };
+    format!(
+        "{config} with {solver}\n{:?} ({}) after {} iterations, cost {:.6e}, sum |Q_u|^2 {:.2e}, largest gap {:.1e}\n    {} nodes of {} s, {} joints; solve {:.2} ms ({:.1} us per iteration); {limits}\n    x_T = [{}]",
+        s.status,
+        s.message,
+        s.iterations,
+        s.cost,
+        s.stop,
+        s.max_gap,
+        r.steps,
+        r.tau,
+        r.joints,
+        s.solve_time.as_secs_f64() * 1e3,
+        r.time_per_iteration * 1e6,
+        values(&r.last)
+    )
+}

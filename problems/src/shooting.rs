@@ -1,0 +1,332 @@
+//! `DynamicTimeIndexedShooting` (EXOTica's name): a robot's rigid-body dynamics over `T` nodes
+//! of `tau` seconds, state `x = (q, v)`, control `u = tau` (joint torques), solved by FDDP.
+//!
+//! * Transition (semi-implicit Euler, the integrator of Crocoddyl's `IntegratedActionModelEuler`):
+//!   `a = ABA(q, v, u)`, `v' = v + tau a`, `q' = q + tau v'`, so that
+//!   `F_x = [[1 + tau^2 a_q, tau 1 + tau^2 a_v], [tau a_q, 1 + tau a_v]]`,
+//!   `F_u = [[tau^2 M^-1], [tau M^-1]]` from the ABA derivatives.
+//! * Running cost, integrated over the node: `l = tau (1/2 sum_i w_t,i |r_i(q)|^2 +
+//!   1/2 |x - x_ref|^2_Q + 1/2 |u|^2_R)`, with `r_i` the cost tasks' residuals (any task map,
+//!   evaluated on `q`: Gauss-Newton, `l_qq ~ tau sum w J^T J`), `x_ref = (q_start, 0)`, `Q`, `R`
+//!   diagonal. Terminal cost `1/2 sum_i w_T,i |r_i|^2 + 1/2 |x - x_ref|^2_Qf`.
+//! * A task's weight is its `rho` at every node unless its schedule sets it: step `s` of
+//!   `1..=T` is the node at `x_s` (`final` the terminal node); node 0 keeps `rho`.
+//! * Control limits: the URDF's effort limits by default (Box-FDDP keeps them exactly).
+
+use std::sync::Arc;
+
+use nalgebra::{DMatrix, DVector};
+use oxotica_core::{Dynamics, DynamicsError, EvalContext, RecentStates, Robot, Scene};
+use oxotica_solvers::ddp::{NodeDerivatives, NodeError, ShootingProblem};
+
+use crate::problem_core::{Allowed, ProblemCore};
+use crate::task_stack::{ProblemError, Task, TaskKind};
+
+/// How a node integrates the dynamics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Integrator {
+    /// `v' = v + tau a`, `q' = q + tau v'`.
+    SemiImplicitEuler,
+}
+
+/// The keys of a shooting problem.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShootingSettings {
+    pub steps: usize,
+    pub tau: f64,
+    pub integrator: Integrator,
+    /// Diagonal of `Q` (`2n`: positions then velocities), of `R` (`n`) and of `Qf` (`2n`).
+    pub state_weight: Vec<f64>,
+    pub control_weight: Vec<f64>,
+    pub terminal_state_weight: Vec<f64>,
+    /// `(lower, upper)` per joint; `None`: no limits.
+    pub control_limits: Option<(Vec<f64>, Vec<f64>)>,
+    /// The initial velocity (zeros by default).
+    pub start_velocity: Vec<f64>,
+}
+
+/// A shooting problem: the dynamics, the cost tasks on `q` and the weights per node.
+pub struct DynamicShootingProblem {
+    core: ProblemCore,
+    dynamics: Dynamics,
+    settings: ShootingSettings,
+    x0: Vec<f64>,
+    x_ref: Vec<f64>,
+    /// `weights[t][i] / rho_i`: the multiple of task `i`'s stacked (`sqrt(rho)`-weighted) rows
+    /// at node `t` (`t = T` the terminal node).
+    multipliers: Vec<Vec<f64>>,
+    recent: RecentStates,
+    // Scratch.
+    residual_gradient: DVector<f64>,
+    gauss_newton: DMatrix<f64>,
+}
+
+impl DynamicShootingProblem {
+    pub fn new(
+        robot: Arc<Robot>,
+        scene: Scene,
+        tasks: Vec<Task>,
+        start: Vec<f64>,
+        settings: ShootingSettings,
+    ) -> Result<Self, ProblemError> {
+        let n = robot.dof();
+        let trajectory = |key: &str, why: String| ProblemError::Trajectory { key: key.into(), why };
+        if settings.steps == 0 {
+            return Err(trajectory("steps", "must be at least 1".into()));
+        }
+        if !(settings.tau.is_finite() && settings.tau > 0.0) {
+            return Err(trajectory("tau", format!("must be a positive time step in seconds, got {}", settings.tau)));
+        }
+        for (key, values, len) in [
+            ("state_weight", &settings.state_weight, 2 * n),
+            ("control_weight", &settings.control_weight, n),
+            ("terminal_state_weight", &settings.terminal_state_weight, 2 * n),
+            ("start_velocity", &settings.start_velocity, n),
+        ] {
+            if values.len() != len {
+                return Err(trajectory(
+                    key,
+                    format!("{} values; give {len} (the robot controls {n} joints)", values.len()),
+                ));
+            }
+            if let Some(i) = values.iter().position(|w| !w.is_finite() || (key != "start_velocity" && *w < 0.0)) {
+                return Err(trajectory(&format!("{key}[{i}]"), format!("must be finite and >= 0, got {}", values[i])));
+            }
+        }
+        if let Some((lower, upper)) = &settings.control_limits {
+            for i in 0..n {
+                if lower[i].is_nan() || upper[i].is_nan() || lower[i] > upper[i] {
+                    return Err(trajectory(
+                        &format!("control_limits[{i}]"),
+                        format!(
+                            "[{}, {}] is not an interval (joint '{}')",
+                            lower[i],
+                            upper[i],
+                            robot.controlled_joint_names()[i]
+                        ),
+                    ));
+                }
+            }
+        }
+        let dynamics = Dynamics::new(robot.clone()).map_err(|e| trajectory("robot", e.to_string()))?;
+        let allowed =
+            Allowed { name: "DynamicTimeIndexedShooting", bounded: false, constraints: false, recent_states: false };
+        let recent = RecentStates::at_rest(&start);
+        let core = ProblemCore::new(allowed, robot, scene, tasks, start.clone())?;
+        let x0: Vec<f64> = start.iter().chain(&settings.start_velocity).copied().collect();
+        let x_ref: Vec<f64> = start.iter().copied().chain(std::iter::repeat_n(0.0, n)).collect();
+        let multipliers = vec![vec![1.0; core.tasks().len()]; settings.steps + 1];
+        Ok(DynamicShootingProblem {
+            core,
+            dynamics,
+            x0,
+            x_ref,
+            multipliers,
+            recent,
+            residual_gradient: DVector::zeros(n),
+            gauss_newton: DMatrix::zeros(n, n),
+            settings,
+        })
+    }
+
+    pub fn settings(&self) -> &ShootingSettings {
+        &self.settings
+    }
+    pub fn core(&self) -> &ProblemCore {
+        &self.core
+    }
+    pub fn dynamics(&self) -> &Dynamics {
+        &self.dynamics
+    }
+
+    /// Sets task `task`'s weight at node `node` (`0..=T`, `T` terminal; 0 leaves it out there).
+    pub fn set_weight_at(&mut self, task: &str, node: usize, weight: f64) -> Result<(), ProblemError> {
+        let id = self.core.task_id(task)?;
+        let rho = self.core.tasks()[id.index()].rho();
+        if !(weight.is_finite() && weight >= 0.0) {
+            return Err(ProblemError::Weight { task: task.into(), index: Some(id.index()), rho: weight });
+        }
+        self.multipliers[node][id.index()] = weight / rho;
+        Ok(())
+    }
+
+    /// The torques that hold the start still: gravity compensation, a natural first guess.
+    pub fn gravity_controls(&mut self) -> Result<Vec<f64>, DynamicsError> {
+        let n = self.dynamics.dof();
+        Ok(self.dynamics.gravity_torques(&self.x0[..n])?.as_slice().to_vec())
+    }
+
+    /// Evaluates the cost tasks at `q`; returns `1/2 sum_i m_i |s_i|^2`, and with `derivatives`
+    /// fills `residual_gradient = sum m_i J_i^T s_i`, `gauss_newton = sum m_i J_i^T J_i`.
+    fn task_cost(&mut self, node: usize, q: &[f64], derivatives: bool) -> Result<f64, NodeError> {
+        let error = |message: String| NodeError { node, message };
+        let kinematics = self.core.kinematics_mut();
+        kinematics.update(q).map_err(|e| error(e.to_string()))?;
+        if derivatives {
+            kinematics.update_jacobians();
+        }
+        let (kinematics, scene, stack) = self.core.parts();
+        let ctx = EvalContext { x: q, kinematics, scene, recent: &self.recent, dt: self.settings.tau };
+        stack.evaluate_blocks(&ctx, derivatives, true).map_err(|e| error(e.to_string()))?;
+        let values = stack.values(TaskKind::Cost);
+        let jacobian = stack.jacobian(TaskKind::Cost);
+        let multipliers = &self.multipliers[node];
+        let mut cost = 0.0;
+        if derivatives {
+            self.residual_gradient.fill(0.0);
+            self.gauss_newton.fill(0.0);
+        }
+        let mut row = 0;
+        for (i, &rows) in stack.task_rows().iter().enumerate() {
+            if stack.tasks()[i].kind() != TaskKind::Cost {
+                continue;
+            }
+            let m = multipliers[i];
+            let s = &values[row..row + rows];
+            cost += 0.5 * m * s.iter().map(|v| v * v).sum::<f64>();
+            if derivatives && m != 0.0 {
+                let j = jacobian.rows(row, rows);
+                for (c, g) in self.residual_gradient.iter_mut().enumerate() {
+                    *g += m * j.column(c).iter().zip(s).map(|(a, b)| a * b).sum::<f64>();
+                }
+                self.gauss_newton.gemm_tr(m, &j, &j, 1.0);
+            }
+            row += rows;
+        }
+        Ok(cost)
+    }
+
+    /// `1/2 |x - x_ref|^2_W` and, with `derivatives`, adds `scale W (x - x_ref)` and `scale W` to
+    /// `lx`, `lxx`.
+    fn state_cost(&self, x: &[f64], weight: &[f64], d: Option<(&mut DVector<f64>, &mut DMatrix<f64>, f64)>) -> f64 {
+        let mut cost = 0.0;
+        let mut d = d;
+        for i in 0..x.len() {
+            let e = x[i] - self.x_ref[i];
+            cost += 0.5 * weight[i] * e * e;
+            if let Some((lx, lxx, scale)) = d.as_mut() {
+                lx[i] += *scale * weight[i] * e;
+                lxx[(i, i)] += *scale * weight[i];
+            }
+        }
+        cost
+    }
+
+    /// `a = ABA(q, v, u)` and the semi-implicit Euler step into `next`.
+    fn integrate(&mut self, node: usize, x: &[f64], u: &[f64], next: &mut [f64]) -> Result<(), NodeError> {
+        let n = self.dynamics.dof();
+        let (q, v) = x.split_at(n);
+        let a = self.dynamics.aba(q, v, u).map_err(|e| NodeError { node, message: e.to_string() })?;
+        let tau = self.settings.tau;
+        for i in 0..n {
+            let v_next = v[i] + tau * a[i];
+            next[n + i] = v_next;
+            next[i] = q[i] + tau * v_next;
+        }
+        Ok(())
+    }
+}
+
+impl ShootingProblem for DynamicShootingProblem {
+    fn horizon(&self) -> usize {
+        self.settings.steps
+    }
+    fn state_dim(&self) -> usize {
+        2 * self.dynamics.dof()
+    }
+    fn control_dim(&self) -> usize {
+        self.dynamics.dof()
+    }
+    fn initial_state(&self) -> &[f64] {
+        &self.x0
+    }
+    fn control_bounds(&self) -> Option<(&[f64], &[f64])> {
+        self.settings.control_limits.as_ref().map(|(lo, hi)| (lo.as_slice(), hi.as_slice()))
+    }
+
+    fn running(&mut self, t: usize, x: &[f64], u: &[f64], next: &mut [f64]) -> Result<f64, NodeError> {
+        self.integrate(t, x, u, next)?;
+        let n = self.dynamics.dof();
+        let tasks = self.task_cost(t, &x[..n], false)?;
+        let state = self.state_cost(x, &self.settings.state_weight, None);
+        let control: f64 = u.iter().zip(&self.settings.control_weight).map(|(u, r)| 0.5 * r * u * u).sum();
+        Ok(self.settings.tau * (tasks + state + control))
+    }
+
+    fn running_derivatives(
+        &mut self,
+        t: usize,
+        x: &[f64],
+        u: &[f64],
+        d: &mut NodeDerivatives,
+    ) -> Result<(), NodeError> {
+        let n = self.dynamics.dof();
+        let tau = self.settings.tau;
+        let (q, v) = x.split_at(n);
+        let derivatives =
+            self.dynamics.aba_derivatives(q, v, u).map_err(|e| NodeError { node: t, message: e.to_string() })?;
+        let (a, a_q, a_v, minv) = (derivatives.ddq, derivatives.ddq_dq, derivatives.ddq_dv, derivatives.minv);
+        for i in 0..n {
+            let v_next = v[i] + tau * a[i];
+            d.next[n + i] = v_next;
+            d.next[i] = q[i] + tau * v_next;
+        }
+        // F_x, F_u of the module's doc.
+        d.fx.fill(0.0);
+        for c in 0..n {
+            for r in 0..n {
+                d.fx[(r, c)] = tau * tau * a_q[(r, c)];
+                d.fx[(r, n + c)] = tau * tau * a_v[(r, c)];
+                d.fx[(n + r, c)] = tau * a_q[(r, c)];
+                d.fx[(n + r, n + c)] = tau * a_v[(r, c)];
+                d.fu[(r, c)] = tau * tau * minv[(r, c)];
+                d.fu[(n + r, c)] = tau * minv[(r, c)];
+            }
+            d.fx[(c, c)] += 1.0;
+            d.fx[(c, n + c)] += tau;
+            d.fx[(n + c, n + c)] += 1.0;
+        }
+        let tasks = self.task_cost(t, q, true)?;
+        d.lx.fill(0.0);
+        d.lxx.fill(0.0);
+        for c in 0..n {
+            d.lx[c] = tau * self.residual_gradient[c];
+            for r in 0..n {
+                d.lxx[(r, c)] = tau * self.gauss_newton[(r, c)];
+            }
+        }
+        let state = self.state_cost(x, &self.settings.state_weight, Some((&mut d.lx, &mut d.lxx, tau)));
+        let mut control = 0.0;
+        d.luu.fill(0.0);
+        for (i, (&r, &u)) in self.settings.control_weight.iter().zip(u).enumerate() {
+            control += 0.5 * r * u * u;
+            d.lu[i] = tau * r * u;
+            d.luu[(i, i)] = tau * r;
+        }
+        d.lxu.fill(0.0);
+        d.cost = tau * (tasks + state + control);
+        Ok(())
+    }
+
+    fn terminal(&mut self, x: &[f64]) -> Result<f64, NodeError> {
+        let n = self.dynamics.dof();
+        let tasks = self.task_cost(self.settings.steps, &x[..n], false)?;
+        Ok(tasks + self.state_cost(x, &self.settings.terminal_state_weight, None))
+    }
+
+    fn terminal_derivatives(&mut self, x: &[f64], d: &mut NodeDerivatives) -> Result<(), NodeError> {
+        let n = self.dynamics.dof();
+        let tasks = self.task_cost(self.settings.steps, &x[..n], true)?;
+        d.lx.fill(0.0);
+        d.lxx.fill(0.0);
+        for c in 0..n {
+            d.lx[c] = self.residual_gradient[c];
+            for r in 0..n {
+                d.lxx[(r, c)] = self.gauss_newton[(r, c)];
+            }
+        }
+        let state = self.state_cost(x, &self.settings.terminal_state_weight, Some((&mut d.lx, &mut d.lxx, 1.0)));
+        d.cost = tasks + state;
+        Ok(())
+    }
+}

@@ -1,0 +1,167 @@
+//! DynamicTimeIndexedShooting: every node's derivatives against central differences, the
+//! bundled swing-up and reach solved as their configs promise, and bad input refused by name.
+
+use std::path::{Path, PathBuf};
+
+use oxotica_problems::compose::ComposedShooting;
+use oxotica_solvers::ddp::NodeDerivatives;
+use oxotica_solvers::{ShootingProblem, Status};
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
+}
+
+fn load(config: &str) -> ComposedShooting {
+    oxotica_problems::load(&repo(config)).unwrap().shooting().unwrap()
+}
+
+/// Central differences of a running node's transition and cost in each of `x`'s and `u`'s
+/// entries, against the analytic `F_x`, `F_u`, `L_x`, `L_u`.
+fn worst_node_error(problem: &mut dyn ShootingProblem, t: usize, x: &[f64], u: &[f64]) -> [f64; 4] {
+    let (nx, nu) = (problem.state_dim(), problem.control_dim());
+    let mut d = NodeDerivatives::new(nx, nu);
+    problem.running_derivatives(t, x, u, &mut d).unwrap();
+    let h = 1e-6;
+    let mut next_plus = vec![0.0; nx];
+    let mut next_minus = vec![0.0; nx];
+    let mut errors = [0.0f64; 4];
+    let scale = |a: f64, b: f64| (a - b).abs() / b.abs().max(1.0);
+    for i in 0..nx + nu {
+        let (mut xp, mut up) = (x.to_vec(), u.to_vec());
+        let (mut xm, mut um) = (x.to_vec(), u.to_vec());
+        if i < nx {
+            xp[i] += h;
+            xm[i] -= h;
+        } else {
+            up[i - nx] += h;
+            um[i - nx] -= h;
+        }
+        let cost_plus = problem.running(t, &xp, &up, &mut next_plus).unwrap();
+        let cost_minus = problem.running(t, &xm, &um, &mut next_minus).unwrap();
+        for r in 0..nx {
+            let numeric = (next_plus[r] - next_minus[r]) / (2.0 * h);
+            let analytic = if i < nx { d.fx[(r, i)] } else { d.fu[(r, i - nx)] };
+            let k = if i < nx { 0 } else { 1 };
+            errors[k] = errors[k].max(scale(analytic, numeric));
+        }
+        let numeric = (cost_plus - cost_minus) / (2.0 * h);
+        if i < nx {
+            errors[2] = errors[2].max(scale(d.lx[i], numeric));
+        } else {
+            errors[3] = errors[3].max(scale(d.lu[i - nx], numeric));
+        }
+    }
+    errors
+}
+
+#[test]
+fn every_node_derivative_matches_central_differences() {
+    use rand::rngs::StdRng;
+    use rand::{RngExt, SeedableRng};
+    let mut composed = load("configs/problems/panda_reach_dynamics.yaml");
+    let problem = &mut composed.problem;
+    let (nx, nu) = (problem.state_dim(), problem.control_dim());
+    let mut rng = StdRng::seed_from_u64(5);
+    let mut worst = [0.0f64; 4];
+    for _ in 0..20 {
+        let x: Vec<f64> =
+            (0..nx).map(|i| if i < nu { 2.0 * rng.random::<f64>() - 1.0 } else { rng.random::<f64>() - 0.5 }).collect();
+        let u: Vec<f64> = (0..nu).map(|_| 20.0 * (rng.random::<f64>() - 0.5)).collect();
+        let t = rng.random_range(0..problem.horizon());
+        for (w, e) in worst.iter_mut().zip(worst_node_error(problem, t, &x, &u)) {
+            *w = w.max(e);
+        }
+    }
+    for (name, error) in ["F_x", "F_u", "L_x", "L_u"].iter().zip(worst) {
+        // The costs' Gauss-Newton Hessian is not checked here: L_x is exact, L_xx approximate.
+        assert!(error < 1e-6, "{name} differs from central differences by {error:e}");
+    }
+}
+
+#[test]
+fn the_pendulum_swings_up_within_its_torque_limit() {
+    let mut composed = load("configs/problems/pendulum_swing_up.yaml");
+    assert_eq!(composed.solver_name, "BoxFDDP");
+    let (_, upper) = composed.problem.control_bounds().map(|(l, u)| (l.to_vec(), u.to_vec())).unwrap();
+    assert_eq!(upper, vec![2.0], "the URDF's effort limit");
+    let result = composed.solver.solve(&mut composed.problem, &[], &[], false);
+    assert_eq!(result.status, Status::Converged, "{}", result.message);
+    let last = result.xs.last().unwrap();
+    assert!((last[0] - std::f64::consts::PI).abs() < 1e-2 && last[1].abs() < 1e-2, "ends at {last:?}");
+    let peak = result.us.iter().map(|u| u[0].abs()).fold(0.0, f64::max);
+    assert!(peak <= 2.0, "peak torque {peak}");
+    // m g l = 4.9 N m > 2: it cannot lift the arm directly, so the limit binds while pumping.
+    assert_eq!(peak, 2.0);
+    assert!(result.max_gap < 1e-12);
+}
+
+#[test]
+fn the_panda_reaches_its_point_at_rest() {
+    let mut composed = load("configs/problems/panda_reach_dynamics.yaml");
+    let gravity = composed.problem.gravity_controls().unwrap();
+    let us = vec![gravity; composed.problem.horizon()];
+    let result = composed.solver.solve(&mut composed.problem, &[], &us, false);
+    assert_eq!(result.status, Status::Converged, "{}", result.message);
+    let last = result.xs.last().unwrap();
+    let robot = composed.problem.core().kinematics().robot().clone();
+    let mut kinematics = oxotica_core::Kinematics::new(robot);
+    let tcp = kinematics.add_frame(oxotica_core::FrameRequest::link("panda_hand_tcp")).unwrap();
+    kinematics.update(&last[..7]).unwrap();
+    let reached = kinematics.pose(tcp).translation.vector;
+    let miss = (reached - nalgebra::Vector3::new(0.4, 0.3, 0.4)).norm();
+    assert!(miss < 5e-3, "the hand ends {miss} m from the goal");
+    assert!(last[7..].iter().all(|v| v.abs() < 2e-2), "at rest: {:?}", &last[7..]);
+}
+
+fn config_error(yaml: &str) -> String {
+    let file = repo("configs/problems/inline.yaml");
+    let config = oxotica_problems::Config::from_str(yaml, &file);
+    match config.and_then(|c| oxotica_problems::compose(c, &file)) {
+        Ok(_) => panic!("accepted: {yaml}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn bad_shooting_configs_are_refused_by_name() {
+    let base = r#"
+robot: {urdf: ../robots/pendulum.urdf}
+problem:
+  type: DynamicTimeIndexedShooting
+  steps: 10
+  KEY
+  cost: [{map: JointPose, params: {nominal: [3.0]}}]
+solver: {type: SOLVER}
+"#;
+    let with = |key: &str, solver: &str| base.replace("KEY", key).replace("SOLVER", solver);
+    let cases = [
+        (with("tau: 0.0", "BoxFDDP"), "problem.tau: must be a positive time step"),
+        (with("tau: .nan", "BoxFDDP"), "problem.tau"),
+        (with("integrator: rk5", "BoxFDDP"), "'rk5' is not an integrator"),
+        (with("control_limits: -1.0", "BoxFDDP"), "problem.control_limits[0]: must be >= 0"),
+        (with("control_weight: [1, 2]", "BoxFDDP"), "problem.control_weight: 2 values"),
+        (with("velocity_weight: -1.0", "BoxFDDP"), "velocity_weight"),
+        (with("margin: 0.1", "BoxFDDP"), "only the Sampling type takes it"),
+        (with("tau: 0.01", "Sqp"), "Sqp solves kinematic problems; DynamicTimeIndexedShooting takes one of"),
+        (with("tau: 0.01", "FDDP, params: {regularization_factor: 0.5}"), "regularization_factor: must be > 1"),
+        (
+            base.replace("steps: 10", "steps: 0").replace("KEY", "").replace("SOLVER", "FDDP"),
+            "problem.steps: must be at least 1",
+        ),
+    ];
+    for (yaml, expected) in cases {
+        let message = config_error(&yaml);
+        assert!(message.contains(expected), "expected '{expected}' in: {message}");
+    }
+    // A kinematic problem given a shooting solver, and a robot without inertials.
+    let reach = std::fs::read_to_string(repo("configs/problems/lwr_reach.yaml")).unwrap();
+    let message = config_error(&reach.replace("type: LevenbergMarquardt", "type: FDDP"));
+    assert!(
+        message.contains("FDDP solves DynamicTimeIndexedShooting problems; this is a BoundedEndPose problem"),
+        "{message}"
+    );
+    let lwr =
+        with("tau: 0.01", "FDDP").replace("pendulum.urdf", "kuka_lwr.urdf").replace("[3.0]", "[0, 0, 0, 0, 0, 0, 0]");
+    let message = config_error(&lwr);
+    assert!(message.contains("has no <inertial>"), "{message}");
+}
