@@ -274,7 +274,7 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
         return Err(err(
             "solver.type",
             format!(
-                "{} solves DynamicTimeIndexedShooting problems; this is a {} problem: use one of {}",
+                "{} solves DynamicTimeIndexedShooting problems; this problem is {}: use one of {}",
                 config.solver.kind,
                 p.kind.name(),
                 SolverPlugin::all().iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
@@ -416,6 +416,8 @@ fn compose_shooting(
         start_velocity: shooting.start_velocity.clone().unwrap_or_else(|| vec![0.0; n]),
     };
     let mut problem = DynamicShootingProblem::new(robot, scene, tasks, start, settings).map_err(|e| match &e {
+        // The dynamics read the URDF's inertials: an error there is the URDF's.
+        ProblemError::Trajectory { key, why } if key == "robot" => err("robot.urdf", why.clone()),
         ProblemError::Trajectory { key, why } => err(&format!("problem.{key}"), why.clone()),
         ProblemError::Start(what) => err("robot.start", what.clone()),
         _ => err("problem", e.to_string()),

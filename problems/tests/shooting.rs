@@ -157,7 +157,7 @@ solver: {type: SOLVER}
     let reach = std::fs::read_to_string(repo("configs/problems/lwr_reach.yaml")).unwrap();
     let message = config_error(&reach.replace("type: LevenbergMarquardt", "type: FDDP"));
     assert!(
-        message.contains("FDDP solves DynamicTimeIndexedShooting problems; this is a BoundedEndPose problem"),
+        message.contains("FDDP solves DynamicTimeIndexedShooting problems; this problem is BoundedEndPose"),
         "{message}"
     );
     let lwr =

@@ -321,3 +321,23 @@
 # An empty scene is a problem like any other (the bundled UR5 config has none).
 - args: [plan, benchmarks/motionbenchmaker/ur5/plan.yaml]
   valid: true
+
+# Dynamics (DynamicTimeIndexedShooting) and the URDF inertials they read.
+- args: [solve, "{dir}/shooting_no_inertials.yaml"]
+  expect: [shooting_no_inertials.yaml, "robot.urdf", "link 'lwr_link_1' has no <inertial>", "lwr_a1"]
+- args: [solve, "{dir}/shooting_zero_tau.yaml"]
+  expect: [shooting_zero_tau.yaml, "problem.tau", "must be a positive time step"]
+- args: [solve, "{dir}/shooting_zero_steps.yaml"]
+  expect: [shooting_zero_steps.yaml, "problem.steps", "at least 1"]
+- args: [solve, "{dir}/shooting_misspelt_integrator.yaml"]
+  expect: [shooting_misspelt_integrator.yaml, "problem.integrator", "'semi_implicit_eulr' is not an integrator"]
+- args: [solve, "{dir}/shooting_negative_control_limit.yaml"]
+  expect: [shooting_negative_control_limit.yaml, "problem.control_limits[0]", "must be >= 0"]
+- args: [solve, "{dir}/shooting_with_sqp.yaml"]
+  expect: [shooting_with_sqp.yaml, "solver.type", "Sqp solves kinematic problems", "FDDP", "BoxFDDP"]
+- args: [solve, "{dir}/end_pose_with_fddp.yaml"]
+  expect: [end_pose_with_fddp.yaml, "solver.type", "FDDP solves DynamicTimeIndexedShooting problems", "EndPose"]
+- args: [solve, "{dir}/shooting_negative_mass.yaml"]
+  expect: [shooting_negative_mass.yaml, "link 'arm'", "mass -1 is not a finite non-negative number"]
+- args: [solve, "{dir}/shooting_indefinite_inertia.yaml"]
+  expect: [shooting_indefinite_inertia.yaml, "link 'arm'", "not positive semi-definite"]

@@ -88,7 +88,7 @@ pub fn text(config: &str, solver: &str, r: &ShootingReport) -> String {
         None => "no torque limits".into(),
     };
     format!(
-        "{config} with {solver}\n{:?} ({}) after {} iterations, cost {:.6e}, sum |Q_u|^2 {:.2e}, largest gap {:.1e}\n    {} nodes of {} s, {} joints; solve {:.2} ms ({:.1} us per iteration); {limits}\n    x_T = [{}]",
+        "{config} with {solver}\n{:?} ({}) after {} iterations, cost {:.9e}, expected improvement {:.2e}, largest gap {:.1e}\n    {} nodes of {} s, {} joints; solve {:.2} ms ({:.1} us per iteration); {limits}\n    x_T = [{}]",
         s.status,
         s.message,
         s.iterations,

@@ -13,8 +13,9 @@
 //! when the cost falls by a tenth of the expected improvement
 //! `alpha (d1 + alpha d2 / 2)` (or, while gaps stay open, rises by less than twice it).
 //! The regularisation falls after long steps and rises after the shortest and after a
-//! backward pass with an indefinite `Q_uu`. Stops when feasible with `sum_t |Q_u|^2` (free
-//! components, with limits) below `stop_tolerance`.
+//! backward pass with an indefinite `Q_uu`. Stops when the last step started feasible and a
+//! full step's expected improvement `|d1 + d2 / 2|` falls below `stop_tolerance` (Crocoddyl
+//! 3's criterion: the value function's predicted reduction).
 
 use std::time::{Duration, Instant};
 
@@ -31,7 +32,7 @@ use oxotica_core::dense::{cholesky_in_place, solve_with_cholesky};
 #[serde(deny_unknown_fields, default)]
 pub struct FddpSettings {
     pub max_iterations: usize,
-    /// Converged when feasible and `sum_t |Q_u,t|^2` falls below this.
+    /// Converged when feasible and a full step's expected improvement falls below this.
     pub stop_tolerance: f64,
     pub regularization_initial: f64,
     pub regularization_min: f64,
@@ -74,7 +75,7 @@ pub struct ShootingResult {
     pub status: Status,
     pub iterations: usize,
     pub cost: f64,
-    /// `sum_t |Q_u,t|^2` of the last backward pass.
+    /// The last full step's expected improvement `|d1 + d2 / 2|`.
     pub stop: f64,
     /// The largest gap `|g_t|_inf` left.
     pub max_gap: f64,
@@ -150,6 +151,9 @@ struct Workspace {
     quu_factor: DMatrix<f64>,
     fx_vxx: DMatrix<f64>,
     fu_vxx: DMatrix<f64>,
+    fx_t: DMatrix<f64>,
+    fu_t: DMatrix<f64>,
+    gains_t: DMatrix<f64>,
     quu_k: DVector<f64>,
     row: DVector<f64>,
     reduced: Vec<f64>,
@@ -188,6 +192,9 @@ impl Workspace {
             quu_factor: DMatrix::zeros(nu, nu),
             fx_vxx: DMatrix::zeros(nx, nx),
             fu_vxx: DMatrix::zeros(nu, nx),
+            fx_t: DMatrix::zeros(nx, nx),
+            fu_t: DMatrix::zeros(nu, nx),
+            gains_t: DMatrix::zeros(nx, nu),
             quu_k: DVector::zeros(nu),
             row: DVector::zeros(nu),
             reduced: vec![0.0; nu],
@@ -249,10 +256,7 @@ impl Workspace {
             // Backward passes until one succeeds.
             loop {
                 match self.backward_pass(regularization, is_feasible) {
-                    Ok(s) => {
-                        stop = s;
-                        break;
-                    }
+                    Ok(()) => break,
                     Err(()) => {
                         regularization =
                             (regularization * settings.regularization_factor).min(settings.regularization_max);
@@ -264,12 +268,8 @@ impl Workspace {
                     }
                 }
             }
-            if was_feasible && stop < settings.stop_tolerance {
-                outcome = (Status::Converged, "sum |Q_u|^2 below stop_tolerance");
-                iterations -= 1; // this pass only confirmed the last step
-                break;
-            }
             let (dg, dq) = self.gap_terms(is_feasible);
+            let mut improvement = (dg, dq);
             recalc = false;
             let mut length = 1.0;
             for attempt in 0..STEP_LENGTHS {
@@ -277,6 +277,7 @@ impl Workspace {
                 let Ok(trial_cost) = self.forward_pass(problem, &x0, length, is_feasible) else { continue };
                 let dv = self.trial_gap_term(is_feasible);
                 let (d1, d2) = (dg + dv, dq - 2.0 * dv);
+                improvement = (d1, d2);
                 let expected = length * (d1 + 0.5 * length * d2);
                 let actual = cost - trial_cost;
                 let accept = if expected > 0.0 {
@@ -303,6 +304,11 @@ impl Workspace {
                     outcome = (Status::NumericalFailure, "no step length decreased the cost");
                     break;
                 }
+            }
+            stop = (improvement.0 + 0.5 * improvement.1).abs();
+            if was_feasible && stop < settings.stop_tolerance {
+                outcome = (Status::Converged, "expected improvement below stop_tolerance");
+                break;
             }
         }
         // The trajectory's own cost and gaps (the last accepted step's, recomputed).
@@ -358,8 +364,8 @@ impl Workspace {
         Ok(cost)
     }
 
-    /// The backward pass; `Ok(sum |Q_u|^2)`, `Err` when a `Q_uu` is not positive definite.
-    fn backward_pass(&mut self, regularization: f64, is_feasible: bool) -> Result<f64, ()> {
+    /// The backward pass; `Err` when a `Q_uu` is not positive definite.
+    fn backward_pass(&mut self, regularization: f64, is_feasible: bool) -> Result<(), ()> {
         let (nx, nu, t_end) = (self.nx, self.nu, self.horizon);
         let terminal = &self.derivatives[t_end];
         self.vxx[t_end].copy_from(&terminal.lxx);
@@ -368,12 +374,15 @@ impl Workspace {
         if !is_feasible {
             self.vx[t_end].gemv(1.0, &self.vxx[t_end], &self.gaps[t_end], 1.0);
         }
-        let mut stop = 0.0;
         for t in (0..t_end).rev() {
             let d = &self.derivatives[t];
             let (vx_next, vxx_next) = (&self.vx[t + 1], &self.vxx[t + 1]);
-            self.fx_vxx.gemm_tr(1.0, &d.fx, vxx_next, 0.0);
-            self.fu_vxx.gemm_tr(1.0, &d.fu, vxx_next, 0.0);
+            // Transposed copies first: nalgebra's plain products use the packed kernels,
+            // its transposed ones do not.
+            d.fx.transpose_to(&mut self.fx_t);
+            d.fu.transpose_to(&mut self.fu_t);
+            self.fx_vxx.gemm(1.0, &self.fx_t, vxx_next, 0.0);
+            self.fu_vxx.gemm(1.0, &self.fu_t, vxx_next, 0.0);
             self.qxx.copy_from(&d.lxx);
             self.qxx.gemm(1.0, &self.fx_vxx, &d.fx, 1.0);
             self.qxu.copy_from(&d.lxu);
@@ -402,7 +411,6 @@ impl Workspace {
                         solve_with_cholesky(self.quu_factor.as_slice(), self.row.as_mut_slice(), nu);
                         gains.set_column(j, &self.row);
                     }
-                    stop += self.qu.norm_squared();
                 }
                 Some((lower, upper)) => {
                     let u = &self.us[t];
@@ -438,7 +446,6 @@ impl Workspace {
                             gains[(i, j)] = reduced[r];
                         }
                     }
-                    stop += (0..nu).filter(|&i| qp.free[i]).map(|i| self.qu[i].powi(2)).sum::<f64>();
                 }
             }
             // Value function: V_x = Q_x - Q_xu k + K^T (Q_uu k - Q_u), V_xx as in the module doc.
@@ -454,7 +461,8 @@ impl Workspace {
             vxx.copy_from(&self.qxx);
             vxx.gemm(-2.0, &self.qxu, gains, 1.0);
             self.fu_vxx.gemm(1.0, &self.quu, gains, 0.0); // scratch: Q_uu K
-            vxx.gemm_tr(1.0, gains, &self.fu_vxx, 1.0);
+            gains.transpose_to(&mut self.gains_t);
+            vxx.gemm(1.0, &self.gains_t, &self.fu_vxx, 1.0);
             symmetrise(vxx);
             add_diagonal(vxx, regularization);
             if !is_feasible {
@@ -464,7 +472,7 @@ impl Workspace {
                 return Err(());
             }
         }
-        Ok(stop)
+        Ok(())
     }
 
     /// `(dg, dq)`: the expected improvement's terms of the controls and of the gaps.

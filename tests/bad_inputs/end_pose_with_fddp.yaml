@@ -1,0 +1,7 @@
+robot:
+  urdf: ../../configs/robots/kuka_lwr.urdf
+problem:
+  type: EndPose
+  cost:
+    - {map: JointPose, params: {nominal: [0, 0, 0, 0, 0, 0, 0]}}
+solver: {type: FDDP}
