@@ -56,6 +56,10 @@ pub struct DynamicShootingProblem {
     /// at node `t` (`t = T` the terminal node).
     multipliers: Vec<Vec<f64>>,
     recent: RecentStates,
+    /// Per running node, the last `running` call's `(x, u)` and the accelerations ABA gave
+    /// there (`2n + n + n` values): a rollout's derivatives at the same point reuse them.
+    rollout: Vec<f64>,
+    rollout_valid: Vec<bool>,
     // Scratch.
     residual_gradient: DVector<f64>,
     gauss_newton: DMatrix<f64>,
@@ -123,6 +127,8 @@ impl DynamicShootingProblem {
             x_ref,
             multipliers,
             recent,
+            rollout: vec![0.0; settings.steps * 4 * n],
+            rollout_valid: vec![false; settings.steps],
             residual_gradient: DVector::zeros(n),
             gauss_newton: DMatrix::zeros(n, n),
             settings,
@@ -212,11 +218,18 @@ impl DynamicShootingProblem {
         cost
     }
 
-    /// `a = ABA(q, v, u)` and the semi-implicit Euler step into `next`.
+    /// `a = ABA(q, v, u)` and the semi-implicit Euler step into `next`; `(x, u, a)` kept for
+    /// the node's derivatives.
     fn integrate(&mut self, node: usize, x: &[f64], u: &[f64], next: &mut [f64]) -> Result<(), NodeError> {
         let n = self.dynamics.dof();
         let (q, v) = x.split_at(n);
+        self.rollout_valid[node] = false;
         let a = self.dynamics.aba(q, v, u).map_err(|e| NodeError { node, message: e.to_string() })?;
+        let kept = &mut self.rollout[node * 4 * n..(node + 1) * 4 * n];
+        kept[..2 * n].copy_from_slice(x);
+        kept[2 * n..3 * n].copy_from_slice(u);
+        kept[3 * n..].copy_from_slice(a.as_slice());
+        self.rollout_valid[node] = true;
         let tau = self.settings.tau;
         for i in 0..n {
             let v_next = v[i] + tau * a[i];

@@ -29,6 +29,27 @@ pub struct DynamicsBenchArgs {
     /// Calls per batch.
     #[arg(long, default_value_t = 1000, value_parser = crate::commands::count::<1, 100_000>)]
     pub batch: usize,
+    /// The shooting problem FDDP solves at each horizon (its `steps` replaced).
+    #[arg(long, default_value = "configs/problems/panda_reach_dynamics.yaml", value_parser = crate::bundled::parse)]
+    pub shooting: PathBuf,
+    /// Horizons `T` FDDP is timed at.
+    #[arg(long, value_delimiter = ',', default_values_t = [100usize, 30])]
+    pub horizons: Vec<usize>,
+    /// Solves timed per horizon (the median is reported).
+    #[arg(long, default_value_t = 20, value_parser = crate::commands::count::<1, 10_000>)]
+    pub solves: usize,
+}
+
+/// FDDP (controls unlimited) on the shooting problem at one horizon.
+#[derive(Debug, Serialize)]
+pub struct FddpTiming {
+    pub horizon: usize,
+    pub iterations: usize,
+    pub cost: f64,
+    pub status: String,
+    /// Median over the solves, s.
+    pub solve_time: f64,
+    pub time_per_iteration: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -43,6 +64,7 @@ pub struct DynamicsBenchReport {
     pub aba: Timing,
     pub rnea_derivatives: Timing,
     pub aba_derivatives: Timing,
+    pub fddp: Vec<FddpTiming>,
 }
 
 pub fn dynamics(args: &DynamicsBenchArgs) -> Result<DynamicsBenchReport> {
@@ -89,6 +111,7 @@ pub fn dynamics(args: &DynamicsBenchArgs) -> Result<DynamicsBenchReport> {
         let [q, v, _] = state(i);
         black_box(dynamics.aba_derivatives(black_box(q), v, &taus[i % taus.len()]).expect("checked states").ddq_dq);
     });
+    let fddp = args.horizons.iter().map(|&t| fddp_timing(&args.shooting, t, args.solves)).collect::<Result<_>>()?;
     Ok(DynamicsBenchReport {
         benchmark: "dynamics",
         robot: robot.model().name().to_string(),
@@ -100,6 +123,38 @@ pub fn dynamics(args: &DynamicsBenchArgs) -> Result<DynamicsBenchReport> {
         aba,
         rnea_derivatives,
         aba_derivatives,
+        fddp,
+    })
+}
+
+/// FDDP from the start held under gravity compensation, `solves` times at horizon `steps`.
+fn fddp_timing(config: &std::path::Path, steps: usize, solves: usize) -> Result<FddpTiming> {
+    use oxotica::problems::{Config, ProblemKind};
+    use oxotica::solvers::ShootingProblem;
+    let mut parsed = Config::from_file(config)?.with_solver("FDDP");
+    match &mut parsed.problem.kind {
+        ProblemKind::Shooting(shooting) => shooting.steps = steps,
+        _ => anyhow::bail!("{}: not a DynamicTimeIndexedShooting problem", config.display()),
+    }
+    let mut composed = oxotica::problems::compose(parsed, config)?.shooting()?;
+    let gravity = composed.problem.gravity_controls()?;
+    let us = vec![gravity; composed.problem.horizon()];
+    let mut times = Vec::with_capacity(solves);
+    let mut last = None;
+    for _ in 0..solves {
+        let result = composed.solver.solve(&mut composed.problem, &[], &us, false);
+        times.push(result.solve_time.as_secs_f64());
+        last = Some(result);
+    }
+    let result = last.expect("at least one solve");
+    let solve_time = oxotica_experiments::stats::median(&mut times);
+    Ok(FddpTiming {
+        horizon: steps,
+        iterations: result.iterations,
+        cost: result.cost,
+        status: format!("{:?}", result.status),
+        solve_time,
+        time_per_iteration: solve_time / result.iterations.max(1) as f64,
     })
 }
 
@@ -113,5 +168,16 @@ pub fn text(report: &DynamicsBenchReport) -> String {
     out += &row("ABA", &report.aba);
     out += &row("RNEA derivatives", &report.rnea_derivatives);
     out += &row("ABA derivatives", &report.aba_derivatives);
+    for f in &report.fddp {
+        out += &format!(
+            "FDDP, T = {}: {} ({} iterations, cost {:.9e}): median solve {:.2} ms, {:.1} us per iteration\n",
+            f.horizon,
+            f.status,
+            f.iterations,
+            f.cost,
+            f.solve_time * 1e3,
+            f.time_per_iteration * 1e6
+        );
+    }
     out
 }

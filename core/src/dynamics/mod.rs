@@ -255,6 +255,25 @@ impl Dynamics {
         Ok(AbaDerivatives { ddq: &self.ddq, ddq_dq: &self.ddq_dq, ddq_dv: &self.ddq_dv, minv: &self.minv })
     }
 
+    /// [`Dynamics::aba_derivatives`] at `(q, v, tau)` given `ddq`, the accelerations an earlier
+    /// [`Dynamics::aba`] at that same `(q, v, tau)` gave (a rollout's, reused by its
+    /// derivatives): the articulated-body pass is skipped. A `ddq` that is not `FD(q, v, tau)`
+    /// gives the derivatives at another point.
+    pub fn aba_derivatives_from(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        ddq: &[f64],
+    ) -> Result<AbaDerivatives<'_>, DynamicsError> {
+        self.check("q", q)?;
+        self.check("v", v)?;
+        self.check("ddq", ddq)?;
+        self.place(q);
+        self.ddq.copy_from_slice(ddq);
+        self.run_aba_derivatives(v)?;
+        Ok(AbaDerivatives { ddq: &self.ddq, ddq_dq: &self.ddq_dq, ddq_dv: &self.ddq_dv, minv: &self.minv })
+    }
+
     /// `x` has one finite value per joint.
     fn check(&self, what: &'static str, x: &[f64]) -> Result<(), DynamicsError> {
         let names = || self.robot.controlled_joint_names();
