@@ -12,7 +12,7 @@ mod gamepad;
 use clap::{Parser, Subcommand};
 use commands::{
     bench, bench_collision, bench_dynamics, bench_ik, bench_motionbenchmaker, bench_planning, bench_trajectory, emit,
-    experiments, jacobians, kinematics, plan, plugins, solve, view,
+    experiments, jacobians, kinematics, mpc, plan, plugins, solve, view,
 };
 
 #[derive(Parser)]
@@ -30,6 +30,9 @@ enum Command {
     Solve(solve::SolveArgs),
     /// Validate a problem configuration and print the composed problem.
     Check(solve::CheckArgs),
+    /// Model-predictive control of a DynamicTimeIndexedShooting robot, simulated: a moving
+    /// reference tracked by re-solving a short horizon each cycle.
+    Mpc(mpc::MpcArgs),
     /// Plan a path for a Sampling problem (RRT-Connect by default), simplified and re-checked.
     Plan(plan::PlanArgs),
     /// Run the spraying scenario: every mode on the bundled human path, metrics and table.
@@ -106,6 +109,15 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             }
         }
         Command::Check(args) => emit(&solve::check(&args)?),
+        Command::Mpc(args) => {
+            let mut report = mpc::mpc(&args)?;
+            if args.json {
+                report.cycles.clear();
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                emit(&mpc::text(&report));
+            }
+        }
         Command::Plan(args) => {
             let report = plan::plan(&args)?;
             if args.json {

@@ -10,6 +10,7 @@ pub mod config;
 pub mod end_pose;
 pub mod goals;
 pub mod jacobian_suite;
+pub mod mpc;
 pub mod problem_core;
 pub mod sampling;
 mod schedule;

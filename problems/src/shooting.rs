@@ -16,11 +16,11 @@
 use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector};
-use oxotica_core::{Dynamics, DynamicsError, EvalContext, RecentStates, Robot, Scene};
+use oxotica_core::{Dynamics, DynamicsError, EvalContext, Goal, RecentStates, Robot, Scene};
 use oxotica_solvers::ddp::{NodeDerivatives, NodeError, ShootingProblem};
 
 use crate::problem_core::{Allowed, ProblemCore};
-use crate::task_stack::{ProblemError, Task, TaskKind};
+use crate::task_stack::{ProblemError, Task, TaskId, TaskKind};
 
 /// How a node integrates the dynamics.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -153,6 +153,42 @@ impl DynamicShootingProblem {
             return Err(ProblemError::Weight { task: task.into(), index: Some(id.index()), rho: weight });
         }
         self.multipliers[node][id.index()] = weight / rho;
+        Ok(())
+    }
+
+    /// A task's goal, at every node (allocation-free with a [`TaskId`]).
+    pub fn set_goal_of(&mut self, id: TaskId, goal: Goal<'_>) -> Result<(), ProblemError> {
+        self.core.stack_mut().set_goal_of(id, goal)
+    }
+
+    pub fn task_id(&self, name: &str) -> Result<TaskId, ProblemError> {
+        self.core.task_id(name)
+    }
+
+    /// Task `id`'s residual `phi(q)` (unweighted) at `q`.
+    pub fn task_residual(&mut self, id: TaskId, q: &[f64]) -> Result<Vec<f64>, ProblemError> {
+        let error = |e: String| ProblemError::Start(e);
+        self.core.kinematics_mut().update(q).map_err(|e| error(e.to_string()))?;
+        let (kinematics, scene, stack) = self.core.parts();
+        let ctx = EvalContext { x: q, kinematics, scene, recent: &self.recent, dt: self.settings.tau };
+        stack.evaluate_blocks(&ctx, false, true).map_err(|e| error(e.to_string()))?;
+        let rows = stack.task_rows();
+        let offset: usize =
+            (0..id.index()).filter(|&i| stack.tasks()[i].kind() == TaskKind::Cost).map(|i| rows[i]).sum();
+        let weight = stack.tasks()[id.index()].rho().sqrt();
+        Ok(stack.values(TaskKind::Cost)[offset..offset + rows[id.index()]].iter().map(|v| v / weight).collect())
+    }
+
+    /// The state the first node starts from (a model-predictive loop's measured state).
+    pub fn set_initial_state(&mut self, x: &[f64]) -> Result<(), ProblemError> {
+        if x.len() != self.x0.len() || x.iter().any(|v| !v.is_finite()) {
+            return Err(ProblemError::Start(format!(
+                "the initial state needs {} finite values (q then v), got {:?}",
+                self.x0.len(),
+                x
+            )));
+        }
+        self.x0.copy_from_slice(x);
         Ok(())
     }
 

@@ -165,3 +165,28 @@ solver: {type: SOLVER}
     let message = config_error(&lwr);
     assert!(message.contains("has no <inertial>"), "{message}");
 }
+
+#[test]
+fn model_predictive_control_tracks_a_moving_point_within_the_torque_limits() {
+    use oxotica_problems::mpc::{MpcSettings, run_mpc};
+    let mut composed = load("configs/problems/panda_track_dynamics.yaml");
+    let settings = MpcSettings {
+        task: "reach".into(),
+        frame: "panda_hand_tcp".into(),
+        radius: 0.1,
+        period: 2.0,
+        duration: 1.0,
+        iterations: 1,
+        plant_substeps: 10,
+        settle: 0.3,
+    };
+    let report = run_mpc(&mut composed, &settings).unwrap();
+    assert_eq!(report.cycles.len(), 100);
+    // The reference moves at 0.31 m/s; one iteration a cycle keeps within 2 cm of it.
+    assert!(report.mean_error < 0.02 && report.max_error < 0.03, "{} / {}", report.mean_error, report.max_error);
+    assert!(report.peak_torque_ratio.unwrap() <= 1.0);
+    // The frame really moved round: the reference's last point is 0.1 m * sqrt(2) from its first.
+    let (first, last) = (report.cycles[0].position, report.cycles[99].position);
+    let moved = ((last[0] - first[0]).powi(2) + (last[1] - first[1]).powi(2)).sqrt();
+    assert!(moved > 0.1, "the hand moved {moved} m");
+}

@@ -10,6 +10,7 @@ pub mod bench_trajectory;
 pub mod experiments;
 pub mod jacobians;
 pub mod kinematics;
+pub mod mpc;
 pub mod plan;
 pub mod plan_then_optimise;
 pub mod plugins;

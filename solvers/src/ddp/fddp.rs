@@ -311,9 +311,9 @@ impl Workspace {
                 break;
             }
         }
-        // The trajectory's own cost and gaps (the last accepted step's, recomputed).
-        let (cost, max_gap) = match self.calc_derivatives(problem, &x0, false, false) {
-            Ok(c) => (c, self.gaps.iter().map(|g| g.amax()).fold(0.0, f64::max)),
+        // The trajectory's own cost and gaps (values only: no derivatives).
+        let (cost, max_gap) = match self.evaluate(problem, &x0) {
+            Ok(evaluated) => evaluated,
             Err(_) => (cost, f64::NAN),
         };
         ShootingResult {
@@ -327,6 +327,19 @@ impl Workspace {
             solve_time: start.elapsed(),
             message: outcome.1.to_string(),
         }
+    }
+
+    /// The cost of `(xs, us)` and its largest gap, from the nodes' values alone.
+    fn evaluate(&mut self, problem: &mut dyn ShootingProblem, x0: &[f64]) -> Result<(f64, f64), NodeError> {
+        let mut max_gap = self.xs[0].iter().zip(x0).map(|(x, x0)| (x0 - x).abs()).fold(0.0, f64::max);
+        let mut cost = 0.0;
+        for t in 0..self.horizon {
+            cost += problem.running(t, self.xs[t].as_slice(), self.us[t].as_slice(), self.dx.as_mut_slice())?;
+            self.dx -= &self.xs[t + 1];
+            max_gap = max_gap.max(self.dx.amax());
+        }
+        cost += problem.terminal(self.xs[self.horizon].as_slice())?;
+        Ok((cost, max_gap))
     }
 
     /// Every node's derivatives at `(xs, us)`, the gaps (zero when feasible), the cost.
