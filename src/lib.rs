@@ -67,6 +67,11 @@ pub fn planner_plugins() -> Vec<&'static oxotica_solvers::PlannerPlugin> {
 }
 
 /// Every registered input shaper, sorted by name.
+/// Every registered solver of shooting (dynamics) problems: FDDP, BoxFDDP, and any linked in.
+pub fn shooting_solver_plugins() -> Vec<&'static oxotica_solvers::ShootingSolverPlugin> {
+    oxotica_solvers::ShootingSolverPlugin::all()
+}
+
 pub fn input_shaper_plugins() -> Vec<&'static InputShaperPlugin> {
     InputShaperPlugin::all()
 }

@@ -53,6 +53,14 @@ pub fn urdf(data: &[u8]) {
     if kinematics.update(&state).is_ok() {
         kinematics.update_jacobians();
     }
+    // The dynamics of its inertials: refused naming a link or joint, or evaluated (an error or
+    // numbers) at that state, at rest and moving.
+    if let Ok(mut dynamics) = oxotica_core::Dynamics::new(robot.clone()) {
+        let moving = vec![0.5; robot.dof()];
+        let _ = dynamics.rnea(&state, &moving, &moving);
+        let _ = dynamics.aba_derivatives(&state, &moving, &moving);
+        let _ = dynamics.mass_matrix(&state);
+    }
 }
 
 /// Problem YAML composition on any text, as if it were a file in `configs/problems/` (so its
@@ -75,6 +83,18 @@ pub fn problem_yaml(data: &[u8]) {
             for goal in composed.problem.goals().to_vec() {
                 let _ = composed.problem.why_invalid(&goal);
             }
+        }
+        Ok(Composed::Shooting(mut composed)) => {
+            // The first node and the terminal one at the start, under gravity compensation.
+            use oxotica_solvers::ShootingProblem;
+            use oxotica_solvers::ddp::NodeDerivatives;
+            let problem = &mut composed.problem;
+            let (nx, nu) = (problem.state_dim(), problem.control_dim());
+            let x0 = problem.initial_state().to_vec();
+            let u = problem.gravity_controls().unwrap_or_else(|_| vec![0.0; nu]);
+            let mut d = NodeDerivatives::new(nx, nu);
+            let _ = problem.running_derivatives(0, &x0, &u, &mut d);
+            let _ = problem.terminal_derivatives(&x0, &mut d);
         }
         Ok(Composed::TimeIndexed(_)) | Err(_) => {}
     }

@@ -37,6 +37,20 @@ class Robot:
     def links(self) -> List[str]: ...
     @property
     def limits(self) -> Tuple[FloatArray, FloatArray]: ...
+    def rnea(self, q: ArrayLike, v: ArrayLike, a: ArrayLike) -> FloatArray:
+        """Inverse dynamics: the torques ``M(q) a + C(q, v) v + g(q)`` (needs the URDF's inertials)."""
+    def gravity(self, q: ArrayLike) -> FloatArray:
+        """The gravity torques ``g(q)``."""
+    def crba(self, q: ArrayLike) -> FloatArray:
+        """The n x n joint-space mass matrix ``M(q)``."""
+    def aba(self, q: ArrayLike, v: ArrayLike, tau: ArrayLike) -> FloatArray:
+        """Forward dynamics: the accelerations ``M^-1 (tau - C v - g)``."""
+    def rnea_derivatives(self, q: ArrayLike, v: ArrayLike, a: ArrayLike) -> Tuple[FloatArray, FloatArray]:
+        """``(dtau/dq, dtau/dv)`` of RNEA, analytic."""
+    def aba_derivatives(
+        self, q: ArrayLike, v: ArrayLike, tau: ArrayLike
+    ) -> Tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """``(ddq, dddq/dq, dddq/dv, M^-1)`` of ABA, analytic."""
     def pose(self, frame: str, q: ArrayLike) -> FloatArray:
         """4x4 pose of link ``frame`` in the world at ``q``."""
     def jacobian(self, frame: str, q: ArrayLike) -> FloatArray:
@@ -170,6 +184,29 @@ class Planner:
     def why_invalid(self, state: ArrayLike) -> Optional[str]: ...
     def path_valid(self, path: ArrayLike, resolution: Optional[float] = None) -> bool: ...
     def timed(self, path: ArrayLike, dt: float = 0.02) -> Tuple[List[float], FloatArray]: ...
+
+class ShootingResult:
+    """A shooting solve: ``xs`` (T + 1 x 2n: q then v), ``us`` (T x n torques)."""
+
+    xs: FloatArray
+    us: FloatArray
+    status: str
+    iterations: int
+    cost: float
+    max_gap: float
+    solve_time: float
+
+class Shooting:
+    """A DynamicTimeIndexedShooting problem composed from YAML with its solver (FDDP, BoxFDDP)."""
+
+    @staticmethod
+    def from_yaml(
+        path: str, solver: Optional[str] = None, package_paths: Optional[Sequence[str]] = None
+    ) -> "Shooting": ...
+    @property
+    def steps(self) -> int: ...
+    def solve(self, us: Optional[ArrayLike] = None) -> ShootingResult:
+        """Solves from the start held under ``us`` (default: gravity compensation)."""
 
 class Trajectory:
     """A time-indexed (trajectory) problem composed from YAML: T states tau seconds apart."""

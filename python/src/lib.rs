@@ -12,6 +12,7 @@ mod problem;
 mod registry;
 mod robot;
 mod shaper;
+mod shooting;
 mod task_map;
 mod trajectory;
 
@@ -27,6 +28,8 @@ fn _oxotica(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<trajectory::TrajectoryResult>()?;
     m.add_class::<planner::Planner>()?;
     m.add_class::<planner::Plan>()?;
+    m.add_class::<shooting::Shooting>()?;
+    m.add_class::<shooting::ShootingResult>()?;
     m.add_class::<shaper::InputShaper>()?;
     m.add_function(wrap_pyfunction!(robot::restore_robot, m)?)?;
     m.add_function(wrap_pyfunction!(problem::restore_problem, m)?)?;

@@ -54,6 +54,8 @@ pub struct Robot {
     robot: Arc<oxotica::Robot>,
     source: RobotSource,
     frames: Mutex<Frames>,
+    /// Built on the first dynamics call (a URDF without inertials still does kinematics).
+    dynamics: Mutex<Option<oxotica::Dynamics>>,
 }
 
 impl Robot {
@@ -76,7 +78,22 @@ impl Robot {
             ids: HashMap::new(),
             jacobian: Matrix6xX::zeros(robot.dof()),
         };
-        Ok(Robot { robot, source, frames: Mutex::new(frames) })
+        Ok(Robot { robot, source, frames: Mutex::new(frames), dynamics: Mutex::new(None) })
+    }
+
+    /// Runs `f` on the robot's dynamics, built on first use; errors become `UrdfError` (an
+    /// inertial) or `ValueError` (a state).
+    fn with_dynamics<T>(
+        &self,
+        f: impl FnOnce(&mut oxotica::Dynamics) -> Result<T, oxotica::DynamicsError>,
+    ) -> PyResult<T> {
+        let mut guard = self.dynamics.lock().unwrap_or_else(|p| p.into_inner());
+        if guard.is_none() {
+            let built = oxotica::Dynamics::new(self.robot.clone())
+                .map_err(|e| crate::errors::UrdfError::new_err(e.to_string()))?;
+            *guard = Some(built);
+        }
+        f(guard.as_mut().expect("built above")).map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
     fn state(&self, q: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
@@ -132,6 +149,86 @@ impl Robot {
     fn limits<'py>(&self, py: Python<'py>) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
         let (lower, upper) = self.robot.position_limits();
         (lower.into_pyarray(py), upper.into_pyarray(py))
+    }
+
+    /// Inverse dynamics (RNEA): the torques `M(q) a + C(q, v) v + g(q)`.
+    fn rnea<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+        a: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (q, v, a) =
+            (self.state(q)?, vector(v, "v", Some(self.robot.dof()))?, vector(a, "a", Some(self.robot.dof()))?);
+        let tau = self.with_dynamics(|d| Ok(d.rnea(&q, &v, &a)?.as_slice().to_vec()))?;
+        Ok(tau.into_pyarray(py))
+    }
+
+    /// The gravity torques `g(q)`.
+    fn gravity<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let q = self.state(q)?;
+        Ok(self.with_dynamics(|d| Ok(d.gravity_torques(&q)?.as_slice().to_vec()))?.into_pyarray(py))
+    }
+
+    /// The joint-space mass matrix `M(q)` (CRBA), n x n.
+    fn crba<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.state(q)?;
+        let mass = self.with_dynamics(|d| Ok(d.mass_matrix(&q)?.clone()))?;
+        Ok(matrix_array(py, &mass))
+    }
+
+    /// Forward dynamics (ABA): the accelerations `M^-1 (tau - C v - g)`.
+    fn aba<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let n = self.robot.dof();
+        let (q, v, tau) = (self.state(q)?, vector(v, "v", Some(n))?, vector(tau, "tau", Some(n))?);
+        Ok(self.with_dynamics(|d| Ok(d.aba(&q, &v, &tau)?.as_slice().to_vec()))?.into_pyarray(py))
+    }
+
+    /// `(dtau/dq, dtau/dv)` of RNEA at `(q, v, a)`, analytic.
+    fn rnea_derivatives<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+        a: &Bound<'py, PyAny>,
+    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+        let n = self.robot.dof();
+        let (q, v, a) = (self.state(q)?, vector(v, "v", Some(n))?, vector(a, "a", Some(n))?);
+        let (dq, dv) = self.with_dynamics(|d| {
+            let r = d.rnea_derivatives(&q, &v, &a)?;
+            Ok((r.dtau_dq.clone(), r.dtau_dv.clone()))
+        })?;
+        Ok((matrix_array(py, &dq), matrix_array(py, &dv)))
+    }
+
+    /// `(ddq, dddq/dq, dddq/dv, M^-1)` of ABA at `(q, v, tau)`, analytic.
+    #[allow(clippy::type_complexity)]
+    fn aba_derivatives<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<(
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray2<f64>>,
+        Bound<'py, PyArray2<f64>>,
+        Bound<'py, PyArray2<f64>>,
+    )> {
+        let n = self.robot.dof();
+        let (q, v, tau) = (self.state(q)?, vector(v, "v", Some(n))?, vector(tau, "tau", Some(n))?);
+        let (ddq, dq, dv, minv) = self.with_dynamics(|d| {
+            let r = d.aba_derivatives(&q, &v, &tau)?;
+            Ok((r.ddq.as_slice().to_vec(), r.ddq_dq.clone(), r.ddq_dv.clone(), r.minv.clone()))
+        })?;
+        Ok((ddq.into_pyarray(py), matrix_array(py, &dq), matrix_array(py, &dv), matrix_array(py, &minv)))
     }
 
     /// The 4x4 pose of link `frame` in the world at state `q`.

@@ -62,6 +62,9 @@ impl Trajectory {
             Composed::Sampling(_) => Err(ConfigError::new_err(format!(
                 "{path}: problem.type: a Sampling problem; Trajectory takes the time-indexed types (plan it with `oxotica plan`)"
             ))),
+            Composed::Shooting(_) => Err(ConfigError::new_err(format!(
+                "{path}: problem.type: a DynamicTimeIndexedShooting problem; Trajectory takes the time-indexed types (use Shooting)"
+            ))),
         }
     }
 

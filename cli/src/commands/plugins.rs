@@ -37,8 +37,9 @@ pub fn list() -> Vec<PluginInfo> {
     let maps = oxotica::task_map_plugins().into_iter().map(|p| info("task_map", p));
     let solvers = oxotica::solver_plugins().into_iter().map(|p| info("solver", p));
     let planners = oxotica::planner_plugins().into_iter().map(|p| info("planner", p));
+    let shooting = oxotica::shooting_solver_plugins().into_iter().map(|p| info("shooting_solver", p));
     let shapers = oxotica::input_shaper_plugins().into_iter().map(|p| info("input_shaper", p));
-    maps.chain(solvers).chain(planners).chain(shapers).collect()
+    maps.chain(solvers).chain(planners).chain(shooting).chain(shapers).collect()
 }
 
 pub fn text(plugins: &[PluginInfo]) -> String {

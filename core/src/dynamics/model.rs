@@ -151,8 +151,10 @@ fn checked_inertia(inertial: &Inertial) -> Result<SpatialInertia, String> {
     if !com.iter().chain(inertia.iter()).all(|v| v.is_finite()) {
         return Err("<inertial> origin or inertia is not finite".into());
     }
+    // The eigenvalues of the tensor scaled to entries of at most 1 (an iterative solver on
+    // entries near f64::MAX would overflow), scaled back.
     let scale = inertia.abs().max().max(f64::MIN_POSITIVE);
-    let mut moments: Vec<f64> = SymmetricEigen::new(inertia).eigenvalues.iter().copied().collect();
+    let mut moments: Vec<f64> = SymmetricEigen::new(inertia / scale).eigenvalues.iter().map(|m| m * scale).collect();
     moments.sort_by(f64::total_cmp);
     let tolerance = INERTIA_TOLERANCE * scale;
     let tensor = || {

@@ -1,0 +1,63 @@
+"""Robot dynamics (RNEA, CRBA, ABA, their derivatives) and Shooting problems from Python."""
+
+import numpy as np
+import pytest
+
+import oxotica
+
+PANDA_JOINTS = [f"panda_joint{i}" for i in range(1, 8)]
+
+
+@pytest.fixture
+def panda(root):
+    return oxotica.Robot.from_urdf(str(root / "configs/robots/panda.urdf"), joints=PANDA_JOINTS)
+
+
+def test_the_algorithms_agree(panda):
+    rng = np.random.default_rng(3)
+    q, v, a = rng.uniform(-1, 1, 7), rng.uniform(-2, 2, 7), rng.uniform(-5, 5, 7)
+    tau = panda.rnea(q, v, a)
+    mass = panda.crba(q)
+    assert mass.shape == (7, 7)
+    np.testing.assert_allclose(mass, mass.T)
+    np.testing.assert_allclose(mass @ a + panda.rnea(q, v, np.zeros(7)), tau, atol=1e-10)
+    np.testing.assert_allclose(panda.aba(q, v, tau), a, atol=1e-9)
+    np.testing.assert_allclose(panda.gravity(q), panda.rnea(q, np.zeros(7), np.zeros(7)), atol=1e-12)
+
+
+def test_derivatives_match_finite_differences(panda):
+    rng = np.random.default_rng(5)
+    q, v, a = rng.uniform(-1, 1, 7), rng.uniform(-2, 2, 7), rng.uniform(-5, 5, 7)
+    dq, dv = panda.rnea_derivatives(q, v, a)
+    h = 1e-6
+    numeric = np.column_stack([(panda.rnea(q + h * e, v, a) - panda.rnea(q - h * e, v, a)) / (2 * h) for e in np.eye(7)])
+    np.testing.assert_allclose(dq, numeric, atol=1e-5)
+    numeric = np.column_stack([(panda.rnea(q, v + h * e, a) - panda.rnea(q, v - h * e, a)) / (2 * h) for e in np.eye(7)])
+    np.testing.assert_allclose(dv, numeric, atol=1e-5)
+    tau = panda.rnea(q, v, a)
+    ddq, ddq_dq, ddq_dv, minv = panda.aba_derivatives(q, v, tau)
+    np.testing.assert_allclose(ddq, a, atol=1e-9)
+    np.testing.assert_allclose(minv, np.linalg.inv(panda.crba(q)), atol=1e-8)
+    np.testing.assert_allclose(ddq_dq, -minv @ dq, atol=1e-8)
+
+
+def test_bad_input_is_an_error(panda, lwr_urdf):
+    with pytest.raises(ValueError):
+        panda.rnea(np.zeros(6), np.zeros(7), np.zeros(7))
+    with pytest.raises(ValueError, match="not finite"):
+        panda.aba(np.zeros(7), np.zeros(7), np.full(7, np.nan))
+    lwr = oxotica.Robot.from_urdf(lwr_urdf)
+    with pytest.raises(oxotica.UrdfError, match="has no <inertial>"):
+        lwr.gravity(np.zeros(7))
+
+
+def test_the_pendulum_swings_up(root):
+    shooting = oxotica.Shooting.from_yaml(str(root / "configs/problems/pendulum_swing_up.yaml"))
+    assert shooting.steps == 300
+    result = shooting.solve()
+    assert result.status == "Converged"
+    assert result.xs.shape == (301, 2) and result.us.shape == (300, 1)
+    np.testing.assert_allclose(result.xs[-1], [np.pi, 0.0], atol=1e-2)
+    assert np.abs(result.us).max() <= 2.0
+    with pytest.raises(oxotica.ConfigError, match="Shooting"):
+        oxotica.Trajectory.from_yaml(str(root / "configs/problems/pendulum_swing_up.yaml"))
