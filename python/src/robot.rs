@@ -48,6 +48,12 @@ impl Frames {
     }
 }
 
+/// Two n x n arrays: a derivative pair.
+type MatrixPair<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
+/// Forward dynamics and its derivatives: `(ddq, dddq/dq, dddq/dv, M^-1)`.
+type AbaDerivatives<'py> =
+    (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
+
 /// A robot model from a URDF, with the joints that make up its state.
 #[pyclass(module = "oxotica._oxotica", frozen)]
 pub struct Robot {
@@ -198,7 +204,7 @@ impl Robot {
         q: &Bound<'py, PyAny>,
         v: &Bound<'py, PyAny>,
         a: &Bound<'py, PyAny>,
-    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+    ) -> PyResult<MatrixPair<'py>> {
         let n = self.robot.dof();
         let (q, v, a) = (self.state(q)?, vector(v, "v", Some(n))?, vector(a, "a", Some(n))?);
         let (dq, dv) = self.with_dynamics(|d| {
@@ -209,19 +215,13 @@ impl Robot {
     }
 
     /// `(ddq, dddq/dq, dddq/dv, M^-1)` of ABA at `(q, v, tau)`, analytic.
-    #[allow(clippy::type_complexity)]
     fn aba_derivatives<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         v: &Bound<'py, PyAny>,
         tau: &Bound<'py, PyAny>,
-    ) -> PyResult<(
-        Bound<'py, PyArray1<f64>>,
-        Bound<'py, PyArray2<f64>>,
-        Bound<'py, PyArray2<f64>>,
-        Bound<'py, PyArray2<f64>>,
-    )> {
+    ) -> PyResult<AbaDerivatives<'py>> {
         let n = self.robot.dof();
         let (q, v, tau) = (self.state(q)?, vector(v, "v", Some(n))?, vector(tau, "tau", Some(n))?);
         let (ddq, dq, dv, minv) = self.with_dynamics(|d| {
