@@ -178,6 +178,16 @@ fn solve_every_bundled_config_and_check_prints_the_composition() {
         }
         let report = json_of(&oxotica(&["solve", &config, "--json"]));
         assert_eq!(report["summary"]["success_rate"], 1.0, "{name}: {report}");
+        if let Some(shooting) = report.get("shooting") {
+            // A dynamics problem: FDDP converged, gaps closed, torques within their limits.
+            assert_eq!(shooting["result"]["status"], "Converged", "{name}");
+            assert!(shooting["result"]["max_gap"].as_f64().is_some_and(|g| g < 1e-9), "{name}: {shooting}");
+            assert!(shooting["peak_torque_ratio"].as_f64().is_none_or(|r| r <= 1.0), "{name}");
+            let check = oxotica(&["check", &config]);
+            let text = String::from_utf8_lossy(&check.stdout);
+            assert!(check.status.success() && text.contains("DynamicTimeIndexedShooting"), "{text}");
+            continue;
+        }
         assert_eq!(report["solves"][0]["status"], "Converged", "{name}");
         assert!(report["solves"][0]["reason"].as_str().is_some_and(|r| r.contains("tolerance")), "{name}: {report}");
         let check = oxotica(&["check", &config]);

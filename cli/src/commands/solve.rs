@@ -268,7 +268,7 @@ fn write_trajectory_run_file(
 }
 
 /// One run-file cycle showing state `x`.
-fn run_cycle(t: usize, x: &[f64], event: String, seconds: f64) -> oxotica_experiments::run_file::CycleView {
+pub(crate) fn run_cycle(t: usize, x: &[f64], event: String, seconds: f64) -> oxotica_experiments::run_file::CycleView {
     use oxotica_experiments::run_file::{CycleView, round6};
     CycleView {
         t,

@@ -26,9 +26,9 @@ pub struct ShootingReport {
 }
 
 pub fn solve_shooting(args: &SolveArgs, mut composed: ComposedShooting) -> Result<ShootingReport> {
-    if args.goals.is_some() || args.run_file.is_some() {
+    if args.goals.is_some() {
         anyhow::bail!(
-            "{}: a shooting problem takes neither --goals nor --run-file (yet); --trajectory writes its states and torques",
+            "{}: a shooting problem takes no --goals (yet); --trajectory writes its states and torques",
             args.config.display()
         );
     }
@@ -46,6 +46,11 @@ pub fn solve_shooting(args: &SolveArgs, mut composed: ComposedShooting) -> Resul
         oxotica::model::files::write_atomically(path, csv(&names, problem.settings().tau, &result).as_bytes())
             .with_context(|| format!("cannot write --trajectory '{}'", path.display()))?;
     }
+    if let Some(path) = &args.run_file {
+        let title = format!("dynamics: {}", args.config.display());
+        write_run_file(path, &title, &composed.solver_name, &composed.problem, &result.xs)?;
+    }
+    let problem = &composed.problem;
     Ok(ShootingReport {
         steps: problem.horizon(),
         tau: problem.settings().tau,
@@ -55,6 +60,26 @@ pub fn solve_shooting(args: &SolveArgs, mut composed: ComposedShooting) -> Resul
         last: result.xs.last().cloned().unwrap_or_default(),
         result,
     })
+}
+
+/// A run file replaying the states' positions node by node, at the problem's own rate (and its
+/// replay page beside it).
+pub fn write_run_file(
+    path: &std::path::Path,
+    title: &str,
+    name: &str,
+    problem: &oxotica::problems::DynamicShootingProblem,
+    xs: &[Vec<f64>],
+) -> Result<()> {
+    use oxotica_experiments::run_file::{RunFile, RunView};
+    let (core, n) = (problem.core(), problem.control_dim());
+    let mut run = RunFile::new("solve", title, 1.0 / problem.settings().tau, core.kinematics().robot(), core.scene());
+    let last = xs.len().saturating_sub(1);
+    let cycles =
+        xs.iter().enumerate().map(|(t, x)| super::solve::run_cycle(t, &x[..n], format!("node {t} of {last}"), 0.0)).collect();
+    run.runs.push(RunView { name: name.to_string(), cycles, metrics: serde_json::Value::Null });
+    oxotica_viewer::page::write_run_file(&run, path)?;
+    Ok(())
 }
 
 /// `node,time_s,q_<joint>...,v_<joint>...,tau_<joint>...` (the last node has no torque).
