@@ -44,6 +44,8 @@ pub struct MpcCycle {
     pub position: [f64; 3],
     pub error: f64,
     pub torque: Vec<f64>,
+    /// The plant's state `(q, v)` at the cycle's start.
+    pub state: Vec<f64>,
     /// Shift + goal + solve, s.
     pub compute: f64,
 }
@@ -128,6 +130,7 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
             position: [position.x, position.y, position.z],
             error: (position - reference).norm(),
             torque: u.clone(),
+            state: x.clone(),
             compute,
         });
         // The plant: the torque held over the node, ABA at the finer step.

@@ -39,6 +39,10 @@ pub struct MpcArgs {
     /// Write every cycle as CSV (time, reference, position, error, compute time, torques).
     #[arg(long, value_name = "FILE.csv")]
     pub log: Option<PathBuf>,
+    /// Also write a run file of the plant's motion with the reference point (and its replay
+    /// page beside it) for the viewer.
+    #[arg(long, value_name = "FILE.json")]
+    pub run_file: Option<PathBuf>,
     /// Print JSON (without the cycles) instead of text.
     #[arg(long)]
     pub json: bool,
@@ -69,6 +73,33 @@ pub fn mpc(args: &MpcArgs) -> Result<MpcReport> {
         settle: args.period.min(args.duration / 2.0),
     };
     let report = run_mpc(&mut composed, &settings).with_context(|| format!("{}", args.config.display()))?;
+    if let Some(path) = &args.run_file {
+        use oxotica_experiments::run_file::{CycleView, RunFile, RunView, round6};
+        let (core, n) = (composed.problem.core(), composed.problem.settings().start_velocity.len());
+        let title = format!("mpc: {}", args.config.display());
+        let mut run = RunFile::new("mpc", &title, 1.0 / report.tau, core.kinematics().robot(), core.scene());
+        let cycles = report
+            .cycles
+            .iter()
+            .enumerate()
+            .map(|(t, c)| CycleView {
+                t,
+                x: c.state[..n].iter().copied().map(round6).collect(),
+                human: None,
+                target: Some(c.reference),
+                reached: Some(c.position),
+                moved: Vec::new(),
+                events: vec![format!("{:.1} mm behind", c.error * 1e3)],
+                cycle_us: round6(c.compute * 1e6),
+            })
+            .collect();
+        run.runs.push(RunView {
+            name: format!("MPC, T = {}", report.horizon),
+            cycles,
+            metrics: serde_json::Value::Null,
+        });
+        oxotica_viewer::page::write_run_file(&run, path)?;
+    }
     if let Some(path) = &args.log {
         oxotica::model::files::write_atomically(path, csv(&report).as_bytes())
             .with_context(|| format!("cannot write --log '{}'", path.display()))?;

@@ -75,8 +75,11 @@ pub fn write_run_file(
     let (core, n) = (problem.core(), problem.control_dim());
     let mut run = RunFile::new("solve", title, 1.0 / problem.settings().tau, core.kinematics().robot(), core.scene());
     let last = xs.len().saturating_sub(1);
-    let cycles =
-        xs.iter().enumerate().map(|(t, x)| super::solve::run_cycle(t, &x[..n], format!("node {t} of {last}"), 0.0)).collect();
+    let cycles = xs
+        .iter()
+        .enumerate()
+        .map(|(t, x)| super::solve::run_cycle(t, &x[..n], format!("node {t} of {last}"), 0.0))
+        .collect();
     run.runs.push(RunView { name: name.to_string(), cycles, metrics: serde_json::Value::Null });
     oxotica_viewer::page::write_run_file(&run, path)?;
     Ok(())
