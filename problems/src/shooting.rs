@@ -312,8 +312,14 @@ impl ShootingProblem for DynamicShootingProblem {
         let n = self.dynamics.dof();
         let tau = self.settings.tau;
         let (q, v) = x.split_at(n);
-        let derivatives =
-            self.dynamics.aba_derivatives(q, v, u).map_err(|e| NodeError { node: t, message: e.to_string() })?;
+        // The rollout's accelerations at this very (x, u), if it left them: ABA is not run again.
+        let kept = &self.rollout[t * 4 * n..(t + 1) * 4 * n];
+        let same = self.rollout_valid[t] && kept[..2 * n] == *x && kept[2 * n..3 * n] == *u;
+        let derivatives = match same {
+            true => self.dynamics.aba_derivatives_from(q, v, &kept[3 * n..]),
+            false => self.dynamics.aba_derivatives(q, v, u),
+        };
+        let derivatives = derivatives.map_err(|e| NodeError { node: t, message: e.to_string() })?;
         let (a, a_q, a_v, minv) = (derivatives.ddq, derivatives.ddq_dq, derivatives.ddq_dv, derivatives.minv);
         for i in 0..n {
             let v_next = v[i] + tau * a[i];
