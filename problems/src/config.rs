@@ -711,8 +711,12 @@ impl RawProblemConfig {
         };
         let integrator = match self.integrator.as_deref() {
             None | Some("semi_implicit_euler") => crate::shooting::Integrator::SemiImplicitEuler,
+            Some("rk4") => crate::shooting::Integrator::RungeKutta4,
             Some(other) => {
-                return refuse("integrator", &format!("'{other}' is not an integrator: give semi_implicit_euler"));
+                return refuse(
+                    "integrator",
+                    &format!("'{other}' is not an integrator: give semi_implicit_euler or rk4"),
+                );
             }
         };
         let control_limits = match self.control_limits {

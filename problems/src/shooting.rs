@@ -4,7 +4,12 @@
 //! * Transition (semi-implicit Euler, the integrator of Crocoddyl's `IntegratedActionModelEuler`):
 //!   `a = ABA(q, v, u)`, `v' = v + tau a`, `q' = q + tau v'`, so that
 //!   `F_x = [[1 + tau^2 a_q, tau 1 + tau^2 a_v], [tau a_q, 1 + tau a_v]]`,
-//!   `F_u = [[tau^2 M^-1], [tau M^-1]]` from the ABA derivatives.
+//!   `F_u = [[tau^2 M^-1], [tau M^-1]]` from the ABA derivatives. Or classic Runge-Kutta
+//!   (`rk4`): with `f(x) = (v, ABA(q, v, u))`, `k1 = f(x)`, `k2 = f(x + tau/2 k1)`,
+//!   `k3 = f(x + tau/2 k2)`, `k4 = f(x + tau k3)`, `x' = x + tau/6 (k1 + 2 k2 + 2 k3 + k4)`; by
+//!   the chain rule, with `A_i = [[0, 1], [a_q, a_v]]` and `B_i = [[0], [M^-1]]` at stage `i`,
+//!   `dk_i/dx = A_i (1 + c_i dk_{i-1}/dx)`, `dk_i/du = A_i c_i dk_{i-1}/du + B_i`
+//!   (`c = 0, tau/2, tau/2, tau`). The costs are taken at the node's start either way.
 //! * Running cost, integrated over the node: `l = tau (1/2 sum_i w_t,i |r_i(q)|^2 +
 //!   1/2 |x - x_ref|^2_Q + 1/2 |u|^2_R)`, with `r_i` the cost tasks' residuals (any task map,
 //!   evaluated on `q`: Gauss-Newton, `l_qq ~ tau sum w J^T J`), `x_ref = (q_start, 0)`, `Q`, `R`
@@ -27,7 +32,56 @@ use crate::task_stack::{ProblemError, Task, TaskId, TaskKind};
 pub enum Integrator {
     /// `v' = v + tau a`, `q' = q + tau v'`.
     SemiImplicitEuler,
+    /// Classic fourth-order Runge-Kutta (four ABA evaluations a node).
+    RungeKutta4,
 }
+
+/// What the Runge-Kutta nodes work in (sized once).
+struct StageBuffers {
+    point: Vec<f64>,
+    k: [Vec<f64>; 4],
+    dk_x: DMatrix<f64>,
+    dk_u: DMatrix<f64>,
+    previous_x: DMatrix<f64>,
+    previous_u: DMatrix<f64>,
+    sum_x: DMatrix<f64>,
+    sum_u: DMatrix<f64>,
+    a_q: DMatrix<f64>,
+    a_v: DMatrix<f64>,
+    minv: DMatrix<f64>,
+}
+
+impl StageBuffers {
+    fn new(n: usize) -> Self {
+        let (square, tall) = (|| DMatrix::zeros(2 * n, 2 * n), || DMatrix::zeros(2 * n, n));
+        StageBuffers {
+            point: vec![0.0; 2 * n],
+            k: std::array::from_fn(|_| vec![0.0; 2 * n]),
+            dk_x: square(),
+            dk_u: tall(),
+            previous_x: square(),
+            previous_u: tall(),
+            sum_x: square(),
+            sum_u: tall(),
+            a_q: DMatrix::zeros(n, n),
+            a_v: DMatrix::zeros(n, n),
+            minv: DMatrix::zeros(n, n),
+        }
+    }
+}
+
+/// `out = A m` with `A = [[0, 1], [a_q, a_v]]` (`m` has `2n` rows).
+fn apply_stage(a_q: &DMatrix<f64>, a_v: &DMatrix<f64>, m: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    let n = a_q.nrows();
+    out.rows_mut(0, n).copy_from(&m.rows(n, n));
+    let mut bottom = out.rows_mut(n, n);
+    bottom.gemm(1.0, a_q, &m.rows(0, n), 0.0);
+    bottom.gemm(1.0, a_v, &m.rows(n, n), 1.0);
+}
+
+/// The stage weights and offsets of classic Runge-Kutta (offsets in units of `tau`).
+const RK4_WEIGHTS: [f64; 4] = [1.0, 2.0, 2.0, 1.0];
+const RK4_OFFSETS: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
 
 /// The keys of a shooting problem.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,6 +114,7 @@ pub struct DynamicShootingProblem {
     /// there (`2n + n + n` values): a rollout's derivatives at the same point reuse them.
     rollout: Vec<f64>,
     rollout_valid: Vec<bool>,
+    stages: StageBuffers,
     // Scratch.
     residual_gradient: DVector<f64>,
     gauss_newton: DMatrix<f64>,
@@ -129,6 +184,7 @@ impl DynamicShootingProblem {
             recent,
             rollout: vec![0.0; settings.steps * 4 * n],
             rollout_valid: vec![false; settings.steps],
+            stages: StageBuffers::new(n),
             residual_gradient: DVector::zeros(n),
             gauss_newton: DMatrix::zeros(n, n),
             settings,
@@ -260,6 +316,9 @@ impl DynamicShootingProblem {
         let n = self.dynamics.dof();
         let (q, v) = x.split_at(n);
         self.rollout_valid[node] = false;
+        if self.settings.integrator == Integrator::RungeKutta4 {
+            return self.runge_kutta(node, x, u, next, false);
+        }
         let a = self.dynamics.aba(q, v, u).map_err(|e| NodeError { node, message: e.to_string() })?;
         let kept = &mut self.rollout[node * 4 * n..(node + 1) * 4 * n];
         kept[..2 * n].copy_from_slice(x);
@@ -312,6 +371,18 @@ impl ShootingProblem for DynamicShootingProblem {
         let n = self.dynamics.dof();
         let tau = self.settings.tau;
         let (q, v) = x.split_at(n);
+        if self.settings.integrator == Integrator::RungeKutta4 {
+            self.runge_kutta(t, x, u, d.next.as_mut_slice(), true)?;
+            let s = &self.stages;
+            d.fx.copy_from(&s.sum_x);
+            d.fx *= tau / 6.0;
+            for i in 0..2 * n {
+                d.fx[(i, i)] += 1.0;
+            }
+            d.fu.copy_from(&s.sum_u);
+            d.fu *= tau / 6.0;
+            return self.running_cost_derivatives(t, x, u, d);
+        }
         // The rollout's accelerations at this very (x, u), if it left them: ABA is not run again.
         let kept = &self.rollout[t * 4 * n..(t + 1) * 4 * n];
         let same = self.rollout_valid[t] && kept[..2 * n] == *x && kept[2 * n..3 * n] == *u;
@@ -341,26 +412,7 @@ impl ShootingProblem for DynamicShootingProblem {
             d.fx[(c, n + c)] += tau;
             d.fx[(n + c, n + c)] += 1.0;
         }
-        let tasks = self.task_cost(t, q, true)?;
-        d.lx.fill(0.0);
-        d.lxx.fill(0.0);
-        for c in 0..n {
-            d.lx[c] = tau * self.residual_gradient[c];
-            for r in 0..n {
-                d.lxx[(r, c)] = tau * self.gauss_newton[(r, c)];
-            }
-        }
-        let state = self.state_cost(x, &self.settings.state_weight, Some((&mut d.lx, &mut d.lxx, tau)));
-        let mut control = 0.0;
-        d.luu.fill(0.0);
-        for (i, (&r, &u)) in self.settings.control_weight.iter().zip(u).enumerate() {
-            control += 0.5 * r * u * u;
-            d.lu[i] = tau * r * u;
-            d.luu[(i, i)] = tau * r;
-        }
-        d.lxu.fill(0.0);
-        d.cost = tau * (tasks + state + control);
-        Ok(())
+        self.running_cost_derivatives(t, x, u, d)
     }
 
     fn terminal(&mut self, x: &[f64]) -> Result<f64, NodeError> {
@@ -382,6 +434,109 @@ impl ShootingProblem for DynamicShootingProblem {
         }
         let state = self.state_cost(x, &self.settings.terminal_state_weight, Some((&mut d.lx, &mut d.lxx, 1.0)));
         d.cost = tasks + state;
+        Ok(())
+    }
+}
+
+impl DynamicShootingProblem {
+    /// A running node's cost and its derivatives (`lx`, `lu`, `lxx`, `luu`, `lxu`, `cost`).
+    fn running_cost_derivatives(
+        &mut self,
+        t: usize,
+        x: &[f64],
+        u: &[f64],
+        d: &mut NodeDerivatives,
+    ) -> Result<(), NodeError> {
+        let n = self.dynamics.dof();
+        let tau = self.settings.tau;
+        let tasks = self.task_cost(t, &x[..n], true)?;
+        d.lx.fill(0.0);
+        d.lxx.fill(0.0);
+        for c in 0..n {
+            d.lx[c] = tau * self.residual_gradient[c];
+            for r in 0..n {
+                d.lxx[(r, c)] = tau * self.gauss_newton[(r, c)];
+            }
+        }
+        let state = self.state_cost(x, &self.settings.state_weight, Some((&mut d.lx, &mut d.lxx, tau)));
+        let mut control = 0.0;
+        d.luu.fill(0.0);
+        for (i, (&r, &u)) in self.settings.control_weight.iter().zip(u).enumerate() {
+            control += 0.5 * r * u * u;
+            d.lu[i] = tau * r * u;
+            d.luu[(i, i)] = tau * r;
+        }
+        d.lxu.fill(0.0);
+        d.cost = tau * (tasks + state + control);
+        Ok(())
+    }
+
+    /// One Runge-Kutta node at `(x, u)`: `next`, and with `derivatives` the weighted sums
+    /// `sum_i w_i dk_i/dx`, `sum_i w_i dk_i/du` in the stage buffers (the module's doc).
+    fn runge_kutta(
+        &mut self,
+        node: usize,
+        x: &[f64],
+        u: &[f64],
+        next: &mut [f64],
+        derivatives: bool,
+    ) -> Result<(), NodeError> {
+        let n = self.dynamics.dof();
+        let tau = self.settings.tau;
+        let error = |e: oxotica_core::DynamicsError| NodeError { node, message: e.to_string() };
+        let s = &mut self.stages;
+        if derivatives {
+            s.sum_x.fill(0.0);
+            s.sum_u.fill(0.0);
+        }
+        for stage in 0..4 {
+            let offset = RK4_OFFSETS[stage] * tau;
+            s.point.copy_from_slice(x);
+            if stage > 0 {
+                for (p, k) in s.point.iter_mut().zip(&s.k[stage - 1]) {
+                    *p += offset * k;
+                }
+            }
+            let (q, v) = s.point.split_at(n);
+            let a = if derivatives {
+                let d = self.dynamics.aba_derivatives(q, v, u).map_err(error)?;
+                s.a_q.copy_from(d.ddq_dq);
+                s.a_v.copy_from(d.ddq_dv);
+                s.minv.copy_from(d.minv);
+                d.ddq
+            } else {
+                self.dynamics.aba(q, v, u).map_err(error)?
+            };
+            s.k[stage][..n].copy_from_slice(v);
+            s.k[stage][n..].copy_from_slice(a.as_slice());
+            if derivatives {
+                // P = 1 + c dk_{i-1}/dx (1 at the first stage), then dk_i/dx = A_i P.
+                if stage == 0 {
+                    s.previous_x.fill_with_identity();
+                    s.previous_u.fill(0.0);
+                } else {
+                    s.previous_x.copy_from(&s.dk_x);
+                    s.previous_x *= offset;
+                    for i in 0..2 * n {
+                        s.previous_x[(i, i)] += 1.0;
+                    }
+                    s.previous_u.copy_from(&s.dk_u);
+                    s.previous_u *= offset;
+                }
+                apply_stage(&s.a_q, &s.a_v, &s.previous_x, &mut s.dk_x);
+                apply_stage(&s.a_q, &s.a_v, &s.previous_u, &mut s.dk_u);
+                let mut lower = s.dk_u.rows_mut(n, n);
+                lower += &s.minv;
+                // Weighted sums, in place (nalgebra's axpy is for vectors).
+                let w = RK4_WEIGHTS[stage];
+                s.sum_x.zip_apply(&s.dk_x, |sum, dk| *sum += w * dk);
+                s.sum_u.zip_apply(&s.dk_u, |sum, dk| *sum += w * dk);
+            }
+        }
+        for i in 0..2 * n {
+            let slope: f64 = (0..4).map(|stage| RK4_WEIGHTS[stage] * s.k[stage][i]).sum();
+            next[i] = x[i] + tau / 6.0 * slope;
+        }
         Ok(())
     }
 }

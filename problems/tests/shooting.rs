@@ -54,11 +54,28 @@ fn worst_node_error(problem: &mut dyn ShootingProblem, t: usize, x: &[f64], u: &
     errors
 }
 
+/// A bundled config with its integrator replaced.
+fn load_with_integrator(config: &str, integrator: oxotica_problems::Integrator) -> ComposedShooting {
+    let file = repo(config);
+    let mut parsed = oxotica_problems::Config::from_file(&file).unwrap();
+    match &mut parsed.problem.kind {
+        oxotica_problems::ProblemKind::Shooting(s) => s.integrator = integrator,
+        _ => panic!("{config} is a shooting config"),
+    }
+    oxotica_problems::compose(parsed, &file).unwrap().shooting().unwrap()
+}
+
 #[test]
 fn every_node_derivative_matches_central_differences() {
+    for integrator in [oxotica_problems::Integrator::SemiImplicitEuler, oxotica_problems::Integrator::RungeKutta4] {
+        node_derivatives_match(load_with_integrator("configs/problems/panda_reach_dynamics.yaml", integrator));
+    }
+}
+
+fn node_derivatives_match(mut composed: ComposedShooting) {
     use rand::rngs::StdRng;
     use rand::{RngExt, SeedableRng};
-    let mut composed = load("configs/problems/panda_reach_dynamics.yaml");
+    let integrator = composed.problem.settings().integrator;
     let problem = &mut composed.problem;
     let (nx, nu) = (problem.state_dim(), problem.control_dim());
     let mut rng = StdRng::seed_from_u64(5);
@@ -74,12 +91,20 @@ fn every_node_derivative_matches_central_differences() {
     }
     for (name, error) in ["F_x", "F_u", "L_x", "L_u"].iter().zip(worst) {
         // The costs' Gauss-Newton Hessian is not checked here: L_x is exact, L_xx approximate.
-        assert!(error < 1e-6, "{name} differs from central differences by {error:e}");
+        assert!(error < 1e-6, "{integrator:?}: {name} differs from central differences by {error:e}");
     }
 }
 
 #[test]
 fn the_pendulum_swings_up_within_its_torque_limit() {
+    // The same swing-up integrated by Runge-Kutta: its own optimum, upright at the limit too.
+    let mut rk4 =
+        load_with_integrator("configs/problems/pendulum_swing_up.yaml", oxotica_problems::Integrator::RungeKutta4);
+    let result = rk4.solver.solve(&mut rk4.problem, &[], &[], false);
+    assert_eq!(result.status, Status::Converged, "rk4: {}", result.message);
+    let last = result.xs.last().unwrap();
+    assert!((last[0] - std::f64::consts::PI).abs() < 1e-2 && last[1].abs() < 1e-2, "rk4 ends at {last:?}");
+    assert!(result.us.iter().all(|u| u[0].abs() <= 2.0));
     let mut composed = load("configs/problems/pendulum_swing_up.yaml");
     assert_eq!(composed.solver_name, "BoxFDDP");
     let (_, upper) = composed.problem.control_bounds().map(|(l, u)| (l.to_vec(), u.to_vec())).unwrap();
