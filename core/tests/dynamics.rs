@@ -306,3 +306,30 @@ fn bad_states_are_refused_naming_the_joint() {
     let message = dynamics.rnea_derivatives(&zeros, &[f64::INFINITY; 7], &zeros).map(|_| ()).unwrap_err().to_string();
     assert!(message.contains("v[0]"), "{message}");
 }
+
+#[test]
+fn joint_damping_adds_d_v_and_its_derivative() {
+    let damped = pendulum("")
+        .replace(r#"<axis xyz="0 1 0"/>"#, r#"<axis xyz="0 1 0"/><dynamics damping="0.7" friction="0.1"/>"#);
+    let robot = Arc::new(Robot::from_urdf_str(&damped).unwrap());
+    let mut plain = Dynamics::new(robot.clone()).unwrap();
+    let mut dynamics = Dynamics::new(robot).unwrap().with_joint_damping().unwrap();
+    let (q, v, a) = ([0.4], [1.5], [-0.3]);
+    let tau = dynamics.rnea(&q, &v, &a).unwrap()[0];
+    assert!((tau - plain.rnea(&q, &v, &a).unwrap()[0] - 0.7 * 1.5).abs() < 1e-12);
+    assert!((dynamics.aba(&q, &v, &[tau]).unwrap()[0] - a[0]).abs() < 1e-12, "ABA inverts the damped RNEA");
+    let h = 1e-6;
+    let numeric =
+        (dynamics.rnea(&q, &[v[0] + h], &a).unwrap()[0] - dynamics.rnea(&q, &[v[0] - h], &a).unwrap()[0]) / (2.0 * h);
+    let analytic = dynamics.rnea_derivatives(&q, &v, &a).unwrap().dtau_dv[(0, 0)];
+    assert!((analytic - numeric).abs() < 1e-8 && (analytic - 0.7).abs() < 1e-12, "{analytic} vs {numeric}");
+    let ddq_dv = dynamics.aba_derivatives(&q, &v, &[tau]).unwrap().ddq_dv[(0, 0)];
+    let numeric = (dynamics.aba(&q, &[v[0] + h], &[tau]).unwrap()[0]
+        - dynamics.aba(&q, &[v[0] - h], &[tau]).unwrap()[0])
+        / (2.0 * h);
+    assert!((ddq_dv - numeric).abs() < 1e-7, "{ddq_dv} vs {numeric}");
+    // A negative damping is refused naming the joint.
+    let bad = damped.replace(r#"damping="0.7""#, r#"damping="-1""#);
+    let error = Dynamics::new(Arc::new(Robot::from_urdf_str(&bad).unwrap())).unwrap().with_joint_damping().unwrap_err();
+    assert!(error.to_string().contains("joint 'swing'"), "{error}");
+}

@@ -414,6 +414,7 @@ fn compose_shooting(
         )?,
         control_limits,
         start_velocity: shooting.start_velocity.clone().unwrap_or_else(|| vec![0.0; n]),
+        joint_damping: shooting.joint_damping,
     };
     let mut problem = DynamicShootingProblem::new(robot, scene, tasks, start, settings).map_err(|e| match &e {
         // The dynamics read the URDF's inertials: an error there is the URDF's.

@@ -344,6 +344,8 @@ pub struct ShootingConfig {
     pub terminal_velocity_weight: PerJoint,
     pub control_limits: ControlLimits,
     pub start_velocity: Option<Vec<f64>>,
+    /// The URDF's joint damping in the dynamics (`damping: urdf`; default `none`).
+    pub joint_damping: bool,
 }
 
 /// Where a shooting problem's torque limits come from.
@@ -562,6 +564,8 @@ struct RawProblemConfig {
     control_limits: Option<RawVelocityLimits>,
     #[serde(default)]
     start_velocity: Option<Vec<f64>>,
+    #[serde(default)]
+    damping: Option<String>,
 }
 
 impl RawProblemConfig {
@@ -668,7 +672,7 @@ impl RawProblemConfig {
     }
 
     /// The shooting type's own keys, with whether each is given.
-    fn shooting_keys(&self) -> [(&'static str, bool); 8] {
+    fn shooting_keys(&self) -> [(&'static str, bool); 9] {
         [
             ("integrator", self.integrator.is_some()),
             ("position_weight", self.position_weight.is_some()),
@@ -678,6 +682,7 @@ impl RawProblemConfig {
             ("terminal_velocity_weight", self.terminal_velocity_weight.is_some()),
             ("control_limits", self.control_limits.is_some()),
             ("start_velocity", self.start_velocity.is_some()),
+            ("damping", self.damping.is_some()),
         ]
     }
 
@@ -733,6 +738,13 @@ impl RawProblemConfig {
                 }
             },
         };
+        let joint_damping = match self.damping.as_deref() {
+            None | Some("none") => false,
+            Some("urdf") => true,
+            Some(other) => {
+                return refuse("damping", &format!("'{other}': give urdf (the URDF's <dynamics damping>) or none"));
+            }
+        };
         let all = |value: Option<PerJoint>, default: f64| value.unwrap_or(PerJoint::All(default));
         let kind = ProblemKind::Shooting(ShootingConfig {
             steps,
@@ -745,6 +757,7 @@ impl RawProblemConfig {
             terminal_velocity_weight: all(self.terminal_velocity_weight, DEFAULT_SHOOTING_TERMINAL_VELOCITY_WEIGHT),
             control_limits,
             start_velocity: self.start_velocity,
+            joint_damping,
         });
         let RawProblemConfig { cost, history, .. } = self;
         Ok(ProblemConfig { kind, cost, equality: Vec::new(), inequality: Vec::new(), history })

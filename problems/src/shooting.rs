@@ -97,6 +97,8 @@ pub struct ShootingSettings {
     pub control_limits: Option<(Vec<f64>, Vec<f64>)>,
     /// The initial velocity (zeros by default).
     pub start_velocity: Vec<f64>,
+    /// Whether the dynamics include the URDF's joint damping.
+    pub joint_damping: bool,
 }
 
 /// A shooting problem: the dynamics, the cost tasks on `q` and the weights per node.
@@ -167,7 +169,10 @@ impl DynamicShootingProblem {
                 }
             }
         }
-        let dynamics = Dynamics::new(robot.clone()).map_err(|e| trajectory("robot", e.to_string()))?;
+        let mut dynamics = Dynamics::new(robot.clone()).map_err(|e| trajectory("robot", e.to_string()))?;
+        if settings.joint_damping {
+            dynamics = dynamics.with_joint_damping().map_err(|e| trajectory("robot", e.to_string()))?;
+        }
         let allowed =
             Allowed { name: "DynamicTimeIndexedShooting", bounded: false, constraints: false, recent_states: false };
         let recent = RecentStates::at_rest(&start);

@@ -163,6 +163,7 @@ solver: {type: SOLVER}
         (with("tau: 0.0", "BoxFDDP"), "problem.tau: must be a positive time step"),
         (with("tau: .nan", "BoxFDDP"), "problem.tau"),
         (with("integrator: rk5", "BoxFDDP"), "'rk5' is not an integrator"),
+        (with("damping: viscous", "BoxFDDP"), "problem.damping: 'viscous': give urdf"),
         (with("control_limits: -1.0", "BoxFDDP"), "problem.control_limits[0]: must be >= 0"),
         (with("control_weight: [1, 2]", "BoxFDDP"), "problem.control_weight: 2 values"),
         (with("velocity_weight: -1.0", "BoxFDDP"), "velocity_weight"),

@@ -47,6 +47,7 @@ impl Dynamics {
         for b in 0..self.bodies.len() {
             let acceleration = self.parent_seen_from(b, &self.accelerations, self.root_acceleration);
             self.velocities[b] = Motion::ZERO;
+            self.speeds[b] = 0.0;
             self.momenta[b] = Force::ZERO;
             self.accelerations[b] = acceleration;
             self.forces[b] = self.bodies[b].inertia.apply(&acceleration);
@@ -58,7 +59,7 @@ impl Dynamics {
     fn accumulate_forces(&mut self) {
         for b in (0..self.bodies.len()).rev() {
             let body = &self.bodies[b];
-            self.tau[body.column] = body.subspace.dot(&self.forces[b]);
+            self.tau[body.column] = body.subspace.dot(&self.forces[b]) + body.damping * self.speeds[b];
             if let Some(p) = body.parent {
                 let carried = self.placements[b].act_force(&self.forces[b]);
                 self.forces[p] += carried;
@@ -112,7 +113,7 @@ impl Dynamics {
             if pivot.is_nan() || pivot <= 0.0 {
                 return Err(DynamicsError::Singular { joint: self.joint_name(b), pivot });
             }
-            let u = tau[body.column] - body.subspace.dot(&self.bias[b]);
+            let u = tau[body.column] - body.damping * v[body.column] - body.subspace.dot(&self.bias[b]);
             self.inertia_axis[b] = u_vec;
             self.pivot[b] = pivot;
             self.reduced_torque[b] = u;

@@ -74,6 +74,8 @@ pub enum DynamicsError {
     Length { what: &'static str, got: usize, expected: usize, names: String },
     #[error("{what}[{index}] (joint '{joint}') is not finite ({value})")]
     NonFinite { what: &'static str, index: usize, joint: String, value: f64 },
+    #[error("joint '{joint}': <dynamics damping=\"{value}\"> must be finite and >= 0")]
+    BadDamping { joint: String, value: f64 },
     #[error(
         "the mass matrix is singular at this state (joint '{joint}': pivot {pivot:e}): a body's \
          inertia about its joint axis is zero"
@@ -173,6 +175,21 @@ impl Dynamics {
         };
         dynamics.set_gravity(Vector3::new(0.0, 0.0, -STANDARD_GRAVITY));
         Ok(dynamics)
+    }
+
+    /// The same dynamics with the URDF's joint damping (`<dynamics damping>`): a torque
+    /// `-d qd` at each joint, so `tau = M a + C v + g + D v` (`d tau/d v` gains `D`). Coulomb
+    /// friction (`friction`) is not modelled: it is not smooth.
+    pub fn with_joint_damping(mut self) -> Result<Self, DynamicsError> {
+        let joints = self.robot.model().joints();
+        for body in &mut self.bodies {
+            let (damping, _) = joints[body.joint].damping_and_friction();
+            if !(damping.is_finite() && damping >= 0.0) {
+                return Err(DynamicsError::BadDamping { joint: joints[body.joint].name().into(), value: damping });
+            }
+            body.damping = damping;
+        }
+        Ok(self)
     }
 
     /// The same dynamics under gravity `g` (world axes, m/s^2).

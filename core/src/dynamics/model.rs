@@ -28,6 +28,8 @@ pub(crate) struct Body {
     pub inertia: SpatialInertia,
     /// The same as a 6x6 matrix (ABA starts from it).
     pub inertia_matrix: nalgebra::Matrix6<f64>,
+    /// Viscous damping `d` (torque `-d qd`); 0 unless [`super::Dynamics::with_joint_damping`].
+    pub damping: f64,
     /// Bodies `b..subtree_end` are this body and its descendants (bodies in depth-first order).
     pub subtree_end: usize,
 }
@@ -85,6 +87,7 @@ pub(crate) fn build_bodies(robot: &Robot) -> Result<Vec<Body>, DynamicsError> {
                 subspace,
                 inertia: SpatialInertia::ZERO,
                 inertia_matrix: nalgebra::Matrix6::zeros(),
+                damping: 0.0,
                 subtree_end: 0,
             });
             let child = &links[joint.child_link()];
