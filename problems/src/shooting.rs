@@ -429,14 +429,7 @@ impl ShootingProblem for DynamicShootingProblem {
     fn terminal_derivatives(&mut self, x: &[f64], d: &mut NodeDerivatives) -> Result<(), NodeError> {
         let n = self.dynamics.dof();
         let tasks = self.task_cost(self.settings.steps, &x[..n], true)?;
-        d.lx.fill(0.0);
-        d.lxx.fill(0.0);
-        for c in 0..n {
-            d.lx[c] = self.residual_gradient[c];
-            for r in 0..n {
-                d.lxx[(r, c)] = self.gauss_newton[(r, c)];
-            }
-        }
+        self.task_derivatives_into(d, 1.0);
         let state = self.state_cost(x, &self.settings.terminal_state_weight, Some((&mut d.lx, &mut d.lxx, 1.0)));
         d.cost = tasks + state;
         Ok(())
@@ -444,6 +437,20 @@ impl ShootingProblem for DynamicShootingProblem {
 }
 
 impl DynamicShootingProblem {
+    /// `lx = scale (g, 0)`, `lxx = scale [[H, 0], [0, 0]]` from the last [`Self::task_cost`]'s
+    /// gradient `g` and Gauss-Newton Hessian `H` (on `q`).
+    fn task_derivatives_into(&self, d: &mut NodeDerivatives, scale: f64) {
+        let n = self.dynamics.dof();
+        d.lx.fill(0.0);
+        d.lxx.fill(0.0);
+        for c in 0..n {
+            d.lx[c] = scale * self.residual_gradient[c];
+            for r in 0..n {
+                d.lxx[(r, c)] = scale * self.gauss_newton[(r, c)];
+            }
+        }
+    }
+
     /// A running node's cost and its derivatives (`lx`, `lu`, `lxx`, `luu`, `lxu`, `cost`).
     fn running_cost_derivatives(
         &mut self,
@@ -455,14 +462,7 @@ impl DynamicShootingProblem {
         let n = self.dynamics.dof();
         let tau = self.settings.tau;
         let tasks = self.task_cost(t, &x[..n], true)?;
-        d.lx.fill(0.0);
-        d.lxx.fill(0.0);
-        for c in 0..n {
-            d.lx[c] = tau * self.residual_gradient[c];
-            for r in 0..n {
-                d.lxx[(r, c)] = tau * self.gauss_newton[(r, c)];
-            }
-        }
+        self.task_derivatives_into(d, tau);
         let state = self.state_cost(x, &self.settings.state_weight, Some((&mut d.lx, &mut d.lxx, tau)));
         let mut control = 0.0;
         d.luu.fill(0.0);
