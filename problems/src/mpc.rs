@@ -5,12 +5,14 @@
 //! cycle solves to convergence (a loop starts from an optimal plan, as on a real robot, where
 //! it is computed before the motion starts); its time is reported apart.
 //!
-//! The reference goes round a horizontal circle (`radius`, `period`) about the task's own goal.
+//! The reference goes round a horizontal circle (`radius`, `period`) starting at the task's own
+//! goal; each node's goal is where the reference will be at that node's time (it is known
+//! ahead), so the horizon plans along it rather than towards where it is now.
 
 use std::time::Instant;
 
 use nalgebra::Vector3;
-use oxotica_core::{Dynamics, FrameRequest, Goal, Kinematics};
+use oxotica_core::{Dynamics, FrameRequest, Kinematics};
 use oxotica_solvers::ShootingProblem;
 use oxotica_solvers::ddp::{Fddp, FddpSettings};
 use serde::Serialize;
@@ -105,7 +107,12 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
         let reference = centre + Vector3::new(angle.cos() - 1.0, angle.sin(), 0.0) * settings.radius;
         let started = Instant::now();
         problem.set_initial_state(&x)?;
-        problem.set_goal_of(task, Goal::Values(reference.as_slice()))?;
+        // The reference where it will be at each node of the horizon: it is known ahead.
+        for node in 0..=t {
+            let ahead = std::f64::consts::TAU * (time + node as f64 * tau) / settings.period;
+            let point = centre + Vector3::new(ahead.cos() - 1.0, ahead.sin(), 0.0) * settings.radius;
+            problem.set_goal_at(task, node, point.as_slice())?;
+        }
         let result = match k {
             0 => first.solve(problem, &xs, &us, false),
             _ => solver.solve(problem, &xs, &us, false),

@@ -111,6 +111,9 @@ pub struct DynamicShootingProblem {
     /// `weights[t][i] / rho_i`: the multiple of task `i`'s stacked (`sqrt(rho)`-weighted) rows
     /// at node `t` (`t = T` the terminal node).
     multipliers: Vec<Vec<f64>>,
+    /// Per task, goals per node given by [`Self::set_goal_at`]: `(values per node, values)`
+    /// for nodes `0..=T` (`None`: the task's own goal at every node).
+    node_goals: Vec<Option<(usize, Vec<f64>)>>,
     recent: RecentStates,
     /// Per running node, the last `running` call's `(x, u)` and the accelerations ABA gave
     /// there (`2n + n + n` values): a rollout's derivatives at the same point reuse them.
@@ -180,11 +183,13 @@ impl DynamicShootingProblem {
         let x0: Vec<f64> = start.iter().chain(&settings.start_velocity).copied().collect();
         let x_ref: Vec<f64> = start.iter().copied().chain(std::iter::repeat_n(0.0, n)).collect();
         let multipliers = vec![vec![1.0; core.tasks().len()]; settings.steps + 1];
+        let node_goals = vec![None; core.tasks().len()];
         Ok(DynamicShootingProblem {
             core,
             dynamics,
             x0,
             x_ref,
+            node_goals,
             multipliers,
             recent,
             rollout: vec![0.0; settings.steps * 4 * n],
@@ -217,9 +222,36 @@ impl DynamicShootingProblem {
         Ok(())
     }
 
-    /// A task's goal, at every node (allocation-free with a [`TaskId`]).
+    /// A task's goal, at every node (allocation-free with a [`TaskId`]; forgets its goals per
+    /// node).
     pub fn set_goal_of(&mut self, id: TaskId, goal: Goal<'_>) -> Result<(), ProblemError> {
+        self.node_goals[id.index()] = None;
         self.core.stack_mut().set_goal_of(id, goal)
+    }
+
+    /// A task's goal at one node (`0..=T`, `T` the terminal node), as numbers (a point, a
+    /// posture): the other nodes keep the task's goal until given theirs. Allocation-free after
+    /// the first call for the task.
+    pub fn set_goal_at(&mut self, id: TaskId, node: usize, goal: &[f64]) -> Result<(), ProblemError> {
+        let nodes = self.settings.steps + 1;
+        if node >= nodes {
+            return Err(ProblemError::Trajectory {
+                key: "node".into(),
+                why: format!("node {node}: the problem has nodes 0 to {}", nodes - 1),
+            });
+        }
+        // Checked by the map itself (its length and values).
+        self.core.stack_mut().set_goal_of(id, Goal::Values(goal))?;
+        let dim = goal.len();
+        let slot = &mut self.node_goals[id.index()];
+        if slot.as_ref().is_none_or(|(d, _)| *d != dim) {
+            // Every node starts at the goal just given.
+            *slot = Some((dim, goal.repeat(nodes)));
+        }
+        if let Some((_, values)) = slot {
+            values[node * dim..(node + 1) * dim].copy_from_slice(goal);
+        }
+        Ok(())
     }
 
     pub fn task_id(&self, name: &str) -> Result<TaskId, ProblemError> {
@@ -263,6 +295,13 @@ impl DynamicShootingProblem {
     /// fills `residual_gradient = sum m_i J_i^T s_i`, `gauss_newton = sum m_i J_i^T J_i`.
     fn task_cost(&mut self, node: usize, q: &[f64], derivatives: bool) -> Result<f64, NodeError> {
         let error = |message: String| NodeError { node, message };
+        for (i, goals) in self.node_goals.iter().enumerate() {
+            if let Some((dim, values)) = goals {
+                let goal = Goal::Values(&values[node * dim..(node + 1) * dim]);
+                let id = TaskId::from_index(i);
+                self.core.stack_mut().set_goal_of(id, goal).map_err(|e| error(e.to_string()))?;
+            }
+        }
         let kinematics = self.core.kinematics_mut();
         kinematics.update(q).map_err(|e| error(e.to_string()))?;
         if derivatives {

@@ -208,11 +208,15 @@ fn model_predictive_control_tracks_a_moving_point_within_the_torque_limits() {
     };
     let report = run_mpc(&mut composed, &settings).unwrap();
     assert_eq!(report.cycles.len(), 100);
-    // The reference moves at 0.31 m/s; one iteration a cycle keeps within 2 cm of it.
-    assert!(report.mean_error < 0.02 && report.max_error < 0.03, "{} / {}", report.mean_error, report.max_error);
+    // The reference moves at 0.31 m/s; with its future as the nodes' goals, one iteration a
+    // cycle keeps within 2 mm of it (one goal over the horizon trailed it by 7 mm).
+    assert!(report.mean_error < 2e-3 && report.max_error < 3e-3, "{} / {}", report.mean_error, report.max_error);
     assert!(report.peak_torque_ratio.unwrap() <= 1.0);
     // The frame really moved round: the reference's last point is 0.1 m * sqrt(2) from its first.
     let (first, last) = (report.cycles[0].position, report.cycles[99].position);
+    // A goal for a node past the horizon is refused.
+    let id = composed.problem.task_id("reach").unwrap();
+    assert!(composed.problem.set_goal_at(id, 31, &[0.0, 0.0, 0.0]).unwrap_err().to_string().contains("nodes 0 to 30"));
     let moved = ((last[0] - first[0]).powi(2) + (last[1] - first[1]).powi(2)).sqrt();
     assert!(moved > 0.1, "the hand moved {moved} m");
 }
