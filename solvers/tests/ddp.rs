@@ -124,6 +124,10 @@ fn fddp_solves_an_lqr_in_one_step_even_from_a_trajectory_with_gaps() {
     assert!(result.max_gap < 1e-12, "gaps closed: {}", result.max_gap);
     let worst = result.us.iter().zip(&expected).map(|(u, e)| (u[0] - e).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-8, "controls differ from Riccati's by {worst}");
+    // A guess of the wrong size is a status naming it, not a panic.
+    let bad = solver.solve(&mut problem, &[vec![1.0; 3]], &[], false);
+    assert_eq!(bad.status, Status::NumericalFailure);
+    assert!(bad.message.contains("state 0 has 3 values; the state has 2"), "{}", bad.message);
 }
 
 /// A pendulum `m l^2 th'' = u - m g l sin(th) - b th'` (th = 0 hanging), semi-implicit Euler.

@@ -218,6 +218,30 @@ impl Workspace {
         let start = Instant::now();
         let deadline = crate::solver::deadline_after(start, settings.time_limit);
         let x0 = problem.initial_state().to_vec();
+        let wrong_state = xs.iter().take(self.horizon + 1).position(|x| x.len() != self.nx);
+        let wrong_control = us.iter().take(self.horizon).position(|u| u.len() != self.nu);
+        if wrong_state.is_some() || wrong_control.is_some() {
+            let message = match (wrong_state, wrong_control) {
+                (Some(t), _) => {
+                    format!("the initial guess's state {t} has {} values; the state has {}", xs[t].len(), self.nx)
+                }
+                (_, Some(t)) => {
+                    format!("the initial guess's control {t} has {} values; a control has {}", us[t].len(), self.nu)
+                }
+                _ => unreachable!("one of them is wrong"),
+            };
+            return ShootingResult {
+                xs: Vec::new(),
+                us: Vec::new(),
+                status: Status::NumericalFailure,
+                iterations: 0,
+                cost: f64::NAN,
+                stop: f64::NAN,
+                max_gap: f64::NAN,
+                solve_time: start.elapsed(),
+                message,
+            };
+        }
         for t in 0..=self.horizon {
             self.xs[t].copy_from_slice(xs.get(t).map_or(&x0, |x| x));
         }
