@@ -184,3 +184,24 @@ fn the_dynamics_and_their_derivatives_allocate_nothing() {
     assert_eq!(allocations, 0, "the dynamics allocated {allocations} times");
     assert!(dynamics.aba(&q, &v, &a).unwrap().iter().all(|x| x.is_finite() && *x != 0.0));
 }
+
+#[test]
+fn fddp_iterations_allocate_nothing() {
+    // A solve allocates its result and nothing per iteration: one iteration or ten, the count
+    // of allocations is the same.
+    use oxotica_solvers::ShootingProblem;
+    use oxotica_solvers::ddp::{Fddp, FddpSettings};
+    let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems/panda_reach_dynamics.yaml");
+    let mut composed = oxotica_problems::load(&config).unwrap().shooting().unwrap();
+    let us = vec![composed.problem.gravity_controls().unwrap(); composed.problem.horizon()];
+    let mut count = |iterations: usize| {
+        let mut solver = Fddp::with_box_limits(FddpSettings { max_iterations: iterations, ..FddpSettings::default() });
+        solver.solve(&mut composed.problem, &[], &us, false); // sizes the buffers
+        let before = allocations();
+        let result = solver.solve(&mut composed.problem, &[], &us, false);
+        assert_eq!(result.iterations, iterations, "{}", result.message);
+        allocations() - before
+    };
+    let (one, ten) = (count(1), count(10));
+    assert_eq!(one, ten, "iterations allocated: {one} allocations for one, {ten} for ten");
+}

@@ -75,8 +75,8 @@ fn apply_stage(a_q: &DMatrix<f64>, a_v: &DMatrix<f64>, m: &DMatrix<f64>, out: &m
     let n = a_q.nrows();
     out.rows_mut(0, n).copy_from(&m.rows(n, n));
     let mut bottom = out.rows_mut(n, n);
-    bottom.gemm(1.0, a_q, &m.rows(0, n), 0.0);
-    bottom.gemm(1.0, a_v, &m.rows(n, n), 1.0);
+    oxotica_core::dense::gemm(1.0, a_q, &m.rows(0, n), 0.0, &mut bottom);
+    oxotica_core::dense::gemm(1.0, a_v, &m.rows(n, n), 1.0, &mut bottom);
 }
 
 /// The stage weights and offsets of classic Runge-Kutta (offsets in units of `tau`).

@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 use super::box_qp::BoxQp;
 use super::{NodeDerivatives, NodeError, ShootingProblem};
 use crate::solver::Status;
-use oxotica_core::dense::{cholesky_in_place, solve_with_cholesky};
+use oxotica_core::dense::{cholesky_in_place, gemm, solve_with_cholesky};
 
 /// FDDP's settings (Crocoddyl's defaults).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -414,18 +414,17 @@ impl Workspace {
         for t in (0..t_end).rev() {
             let d = &self.derivatives[t];
             let (vx_next, vxx_next) = (&self.vx[t + 1], &self.vxx[t + 1]);
-            // Transposed copies first: nalgebra's plain products use the packed kernels,
-            // its transposed ones do not.
+            // Transposed copies first, so that every product below reads its columns in order.
             d.fx.transpose_to(&mut self.fx_t);
             d.fu.transpose_to(&mut self.fu_t);
-            self.fx_vxx.gemm(1.0, &self.fx_t, vxx_next, 0.0);
-            self.fu_vxx.gemm(1.0, &self.fu_t, vxx_next, 0.0);
+            gemm(1.0, &self.fx_t, vxx_next, 0.0, &mut self.fx_vxx);
+            gemm(1.0, &self.fu_t, vxx_next, 0.0, &mut self.fu_vxx);
             self.qxx.copy_from(&d.lxx);
-            self.qxx.gemm(1.0, &self.fx_vxx, &d.fx, 1.0);
+            gemm(1.0, &self.fx_vxx, &d.fx, 1.0, &mut self.qxx);
             self.qxu.copy_from(&d.lxu);
-            self.qxu.gemm(1.0, &self.fx_vxx, &d.fu, 1.0);
+            gemm(1.0, &self.fx_vxx, &d.fu, 1.0, &mut self.qxu);
             self.quu.copy_from(&d.luu);
-            self.quu.gemm(1.0, &self.fu_vxx, &d.fu, 1.0);
+            gemm(1.0, &self.fu_vxx, &d.fu, 1.0, &mut self.quu);
             self.qx.copy_from(&d.lx);
             self.qx.gemv_tr(1.0, &d.fx, vx_next, 1.0);
             self.qu.copy_from(&d.lu);
@@ -496,10 +495,10 @@ impl Workspace {
             vx.gemv_tr(1.0, gains, &self.quu_k, 1.0);
             // Q_xx - 2 Q_xu K + K^T Q_uu K, symmetrised: Q_xx - Q_xu K - (Q_xu K)^T + K^T Q_uu K.
             vxx.copy_from(&self.qxx);
-            vxx.gemm(-2.0, &self.qxu, gains, 1.0);
-            self.fu_vxx.gemm(1.0, &self.quu, gains, 0.0); // scratch: Q_uu K
+            gemm(-2.0, &self.qxu, gains, 1.0, vxx);
+            gemm(1.0, &self.quu, gains, 0.0, &mut self.fu_vxx); // scratch: Q_uu K
             gains.transpose_to(&mut self.gains_t);
-            vxx.gemm(1.0, &self.gains_t, &self.fu_vxx, 1.0);
+            gemm(1.0, &self.gains_t, &self.fu_vxx, 1.0, vxx);
             symmetrise(vxx);
             add_diagonal(vxx, regularization);
             if !is_feasible {
