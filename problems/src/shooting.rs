@@ -218,7 +218,13 @@ impl DynamicShootingProblem {
         if !(weight.is_finite() && weight >= 0.0) {
             return Err(ProblemError::Weight { task: task.into(), index: Some(id.index()), rho: weight });
         }
-        self.multipliers[node][id.index()] = weight / rho;
+        let Some(weights) = self.multipliers.get_mut(node) else {
+            return Err(ProblemError::Trajectory {
+                key: "node".into(),
+                why: format!("node {node}: the problem has nodes 0 to {}", self.settings.steps),
+            });
+        };
+        weights[id.index()] = weight / rho;
         Ok(())
     }
 

@@ -217,6 +217,7 @@ fn model_predictive_control_tracks_a_moving_point_within_the_torque_limits() {
     // A goal for a node past the horizon is refused.
     let id = composed.problem.task_id("reach").unwrap();
     assert!(composed.problem.set_goal_at(id, 31, &[0.0, 0.0, 0.0]).unwrap_err().to_string().contains("nodes 0 to 30"));
+    assert!(composed.problem.set_weight_at("reach", 31, 1.0).unwrap_err().to_string().contains("nodes 0 to 30"));
     let moved = ((last[0] - first[0]).powi(2) + (last[1] - first[1]).powi(2)).sqrt();
     assert!(moved > 0.1, "the hand moved {moved} m");
 }
