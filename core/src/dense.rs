@@ -1,5 +1,5 @@
 //! Small dense linear algebra on column-major slices (nalgebra's `DMatrix` storage), in place
-//! and without allocating: the Cholesky factor, solves and the inverse it gives, a product.
+//! and without allocating: the Cholesky factor, solves and the inverse it gives, products.
 //! For the few-by-few systems of the dynamics and of DDP's per-node steps, where a general
 //! routine's set-up costs more than the arithmetic.
 
@@ -28,39 +28,12 @@ pub fn cholesky_in_place(m: &mut [f64], n: usize) -> Result<(), usize> {
     Ok(())
 }
 
-/// `out = (L L^T)^-1` (column-major), each column through `L y = e_c` and `L^T x = y`.
+/// `out = (L L^T)^-1` (column-major), column by column through [`solve_with_cholesky`].
 pub fn invert_from_cholesky(l: &[f64], out: &mut [f64], n: usize) {
-    for c in 0..n {
-        let column = &mut out[c * n..(c + 1) * n];
+    for (c, column) in out.chunks_exact_mut(n.max(1)).take(n).enumerate() {
         column.fill(0.0);
-        for i in c..n {
-            let mut sum = if i == c { 1.0 } else { 0.0 };
-            for k in c..i {
-                sum -= l[k * n + i] * column[k];
-            }
-            column[i] = sum / l[i * n + i];
-        }
-        for i in (0..n).rev() {
-            let mut sum = column[i];
-            for k in i + 1..n {
-                sum -= l[i * n + k] * column[k];
-            }
-            column[i] = sum / l[i * n + i];
-        }
-    }
-}
-
-/// `out = -a b` for column-major `n x n` slices.
-pub fn negated_product(a: &[f64], b: &[f64], out: &mut [f64], n: usize) {
-    for c in 0..n {
-        let column = &mut out[c * n..(c + 1) * n];
-        column.fill(0.0);
-        for k in 0..n {
-            let factor = -b[c * n + k];
-            for (o, x) in column.iter_mut().zip(&a[k * n..(k + 1) * n]) {
-                *o += x * factor;
-            }
-        }
+        column[c] = 1.0;
+        solve_with_cholesky(l, column, n);
     }
 }
 
@@ -224,7 +197,7 @@ mod tests {
         solve_with_cholesky(l.as_slice(), &mut x, 5);
         assert!((&a * nalgebra::DVector::from_column_slice(&x) - b).norm() < 1e-12);
         let mut product = DMatrix::zeros(5, 5);
-        negated_product(a.as_slice(), inverse.as_slice(), product.as_mut_slice(), 5);
+        gemm(-1.0, &a, &inverse, 0.0, &mut product);
         assert!((product + DMatrix::identity(5, 5)).abs().max() < 1e-12);
         let mut by_gemm = DMatrix::from_element(5, 5, 1.0);
         gemm(2.0, &a, &inverse, -1.0, &mut by_gemm);

@@ -240,9 +240,8 @@ impl Dynamics {
         self.run_rnea_derivatives(v, a.as_slice(), true);
         self.ddq = a;
         self.invert_mass()?;
-        let n = self.dof();
-        crate::dense::negated_product(self.minv.as_slice(), self.dtau_dq.as_slice(), self.ddq_dq.as_mut_slice(), n);
-        crate::dense::negated_product(self.minv.as_slice(), self.dtau_dv.as_slice(), self.ddq_dv.as_mut_slice(), n);
+        crate::dense::gemm(-1.0, &self.minv, &self.dtau_dq, 0.0, &mut self.ddq_dq);
+        crate::dense::gemm(-1.0, &self.minv, &self.dtau_dv, 0.0, &mut self.ddq_dv);
         Ok(())
     }
 
