@@ -333,3 +333,54 @@ fn joint_damping_adds_d_v_and_its_derivative() {
     let error = Dynamics::new(Arc::new(Robot::from_urdf_str(&bad).unwrap())).unwrap().with_joint_damping().unwrap_err();
     assert!(error.to_string().contains("joint 'swing'"), "{error}");
 }
+
+/// A tree, not a chain: a base turning about z carrying two two-link arms, so that subtrees
+/// end before the last body and derivatives cross branches.
+fn two_armed() -> String {
+    let link = |name: &str, z: f64| {
+        format!(
+            r#"<link name="{name}"><inertial><origin xyz="0.05 0.02 {z}"/><mass value="1.3"/>
+               <inertia ixx="0.02" iyy="0.03" izz="0.015" ixy="0.001" ixz="0" iyz="0.002"/></inertial></link>"#
+        )
+    };
+    let joint = |name: &str, parent: &str, child: &str, xyz: &str, axis: &str| {
+        format!(
+            r#"<joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/>
+               <origin xyz="{xyz}" rpy="0.1 0.2 0.3"/><axis xyz="{axis}"/><limit lower="-3" upper="3" effort="10" velocity="2"/></joint>"#
+        )
+    };
+    let mut urdf = String::from(r#"<robot name="two_armed"><link name="world"/>"#);
+    for (name, z) in
+        [("base", 0.1), ("left_upper", -0.2), ("left_lower", -0.15), ("right_upper", -0.2), ("right_lower", -0.1)]
+    {
+        urdf += &link(name, z);
+    }
+    urdf += &joint("turn", "world", "base", "0 0 0.5", "0 0 1");
+    urdf += &joint("left_shoulder", "base", "left_upper", "0 0.3 0", "0 1 0");
+    urdf += &joint("left_elbow", "left_upper", "left_lower", "0 0 -0.4", "1 0 0");
+    urdf += &joint("right_shoulder", "base", "right_upper", "0 -0.3 0", "0 1 0");
+    urdf += &joint("right_elbow", "right_upper", "right_lower", "0 0 -0.4", "0.6 0.8 0");
+    urdf + "</robot>"
+}
+
+#[test]
+fn a_branching_tree_has_the_derivatives_of_central_differences() {
+    let mut dynamics = Dynamics::new(Arc::new(Robot::from_urdf_str(&two_armed()).unwrap())).unwrap();
+    let n = dynamics.dof();
+    assert_eq!(n, 5);
+    let mut probe = dynamics.clone();
+    for [q, v, a, tau] in random_states(&mut dynamics, 20, 13) {
+        let d = dynamics.rnea_derivatives(&q, &v, &a).unwrap();
+        let (dtau_dq, dtau_dv) = (d.dtau_dq.clone(), d.dtau_dv.clone());
+        let mass = dynamics.mass_matrix(&q).unwrap().clone();
+        let mut rnea = |q: &[f64], v: &[f64], a: &[f64]| probe.rnea(q, v, a).unwrap().clone();
+        assert!(worst_matrix(&dtau_dq, &central_differences(&q, n, |x| rnea(x, &v, &a))) < 1e-6);
+        assert!(worst_matrix(&dtau_dv, &central_differences(&v, n, |x| rnea(&q, x, &a))) < 1e-6);
+        assert!(worst_matrix(&mass, &central_differences(&a, n, |x| rnea(&q, &v, x))) < 1e-6, "M = dtau/da");
+        // The two arms' joints are coupled only through the base.
+        let d = dynamics.aba_derivatives(&q, &v, &tau).unwrap();
+        let ddq_dq = d.ddq_dq.clone();
+        let mut aba = |q: &[f64]| probe.aba(q, &v, &tau).unwrap().clone();
+        assert!(worst_matrix(&ddq_dq, &central_differences(&q, n, |x| aba(x))) < 1e-6);
+    }
+}

@@ -220,24 +220,14 @@ fn depth_first(bodies: Vec<Body>) -> Vec<Body> {
             body
         })
         .collect();
-    // A body's subtree ends where the next body that is not its descendant starts.
+    // In depth-first order a subtree is contiguous: it ends where its last child's does.
+    for (b, body) in sorted.iter_mut().enumerate() {
+        body.subtree_end = b + 1;
+    }
     for b in (0..n).rev() {
-        sorted[b].subtree_end = b + 1;
-        let mut c = b + 1;
-        while c < n && is_descendant(&sorted, c, b) {
-            c = sorted[c].subtree_end;
+        if let Some(p) = sorted[b].parent {
+            sorted[p].subtree_end = sorted[p].subtree_end.max(sorted[b].subtree_end);
         }
-        sorted[b].subtree_end = c;
     }
     sorted
-}
-
-fn is_descendant(bodies: &[Body], mut c: usize, ancestor: usize) -> bool {
-    while let Some(p) = bodies[c].parent {
-        if p == ancestor {
-            return true;
-        }
-        c = p;
-    }
-    false
 }
