@@ -98,20 +98,22 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
     let gravity = problem.gravity_controls().map_err(|e| ProblemError::Start(e.to_string()))?;
     let mut xs: Vec<Vec<f64>> = vec![x.clone(); t + 1];
     let mut us: Vec<Vec<f64>> = vec![gravity; t];
+    // Round the circle from the centre's side: the reference starts at the task's goal.
+    let reference_at = |time: f64| {
+        let angle = std::f64::consts::TAU * time / settings.period;
+        centre + Vector3::new(angle.cos() - 1.0, angle.sin(), 0.0) * settings.radius
+    };
     let cycles_count = (settings.duration / tau).round() as usize;
     let mut cycles = Vec::with_capacity(cycles_count);
     let h = tau / settings.plant_substeps as f64;
     for k in 0..cycles_count {
         let time = k as f64 * tau;
-        let angle = std::f64::consts::TAU * time / settings.period;
-        let reference = centre + Vector3::new(angle.cos() - 1.0, angle.sin(), 0.0) * settings.radius;
+        let reference = reference_at(time);
         let started = Instant::now();
         problem.set_initial_state(&x)?;
         // The reference where it will be at each node of the horizon: it is known ahead.
         for node in 0..=t {
-            let ahead = std::f64::consts::TAU * (time + node as f64 * tau) / settings.period;
-            let point = centre + Vector3::new(ahead.cos() - 1.0, ahead.sin(), 0.0) * settings.radius;
-            problem.set_goal_at(task, node, point.as_slice())?;
+            problem.set_goal_at(task, node, reference_at(time + node as f64 * tau).as_slice())?;
         }
         let result = match k {
             0 => first.solve(problem, &xs, &us, false),

@@ -79,6 +79,16 @@ fn apply_stage(a_q: &DMatrix<f64>, a_v: &DMatrix<f64>, m: &DMatrix<f64>, out: &m
     oxotica_core::dense::gemm(1.0, a_v, &m.rows(n, n), 1.0, &mut bottom);
 }
 
+/// Semi-implicit Euler: `v' = v + tau a`, `q' = q + tau v'`, into `next = (q', v')`.
+fn euler_step(q: &[f64], v: &[f64], a: &[f64], tau: f64, next: &mut [f64]) {
+    let n = q.len();
+    for i in 0..n {
+        let v_next = v[i] + tau * a[i];
+        next[n + i] = v_next;
+        next[i] = q[i] + tau * v_next;
+    }
+}
+
 /// The stage weights and offsets of classic Runge-Kutta (offsets in units of `tau`).
 const RK4_WEIGHTS: [f64; 4] = [1.0, 2.0, 2.0, 1.0];
 const RK4_OFFSETS: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
@@ -375,12 +385,7 @@ impl DynamicShootingProblem {
         kept[2 * n..3 * n].copy_from_slice(u);
         kept[3 * n..].copy_from_slice(a.as_slice());
         self.rollout_valid[node] = true;
-        let tau = self.settings.tau;
-        for i in 0..n {
-            let v_next = v[i] + tau * a[i];
-            next[n + i] = v_next;
-            next[i] = q[i] + tau * v_next;
-        }
+        euler_step(q, v, a.as_slice(), self.settings.tau, next);
         Ok(())
     }
 }
@@ -442,11 +447,7 @@ impl ShootingProblem for DynamicShootingProblem {
         };
         let derivatives = derivatives.map_err(|e| NodeError { node: t, message: e.to_string() })?;
         let (a, a_q, a_v, minv) = (derivatives.ddq, derivatives.ddq_dq, derivatives.ddq_dv, derivatives.minv);
-        for i in 0..n {
-            let v_next = v[i] + tau * a[i];
-            d.next[n + i] = v_next;
-            d.next[i] = q[i] + tau * v_next;
-        }
+        euler_step(q, v, a.as_slice(), tau, d.next.as_mut_slice());
         // F_x, F_u of the module's doc.
         d.fx.fill(0.0);
         for c in 0..n {
