@@ -30,7 +30,7 @@ START = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
 GOAL = np.array([0.4, 0.3, 0.4])
 
 
-def problem(horizon, dt=0.01):
+def problem(horizon, dt=0.01, box=False):
     full = pin.buildModelFromUrdf(str(ROOT / "configs/robots/panda.urdf"))
     locked = [full.getJointId(n) for n in full.names[1:] if "finger" in n]
     model = pin.buildReducedModel(full, locked, pin.neutral(full))
@@ -55,6 +55,8 @@ def problem(horizon, dt=0.01):
         return crocoddyl.IntegratedActionModelEuler(crocoddyl.DifferentialActionModelFreeFwdDynamics(state, actuation, c), step)
 
     running = node(costs(1.0, 1e-2, 1e-2, 1e-4), dt)
+    if box:
+        running.u_lb, running.u_ub = -model.effortLimit, model.effortLimit
     terminal = node(costs(1e4, 0.0, 1.0, 0.0), 0.0)
     return crocoddyl.ShootingProblem(x0, [running] * horizon, terminal), x0
 
@@ -63,12 +65,13 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--horizons", default="100,30")
     parser.add_argument("--solves", type=int, default=10)
+    parser.add_argument("--box", action="store_true", help="Box-FDDP under the URDF's effort limits")
     args = parser.parse_args()
     for horizon in [int(t) for t in args.horizons.split(",")]:
-        shooting, x0 = problem(horizon)
+        shooting, x0 = problem(horizon, box=args.box)
         times = []
         for _ in range(args.solves):
-            solver = crocoddyl.SolverFDDP(shooting)
+            solver = crocoddyl.SolverBoxFDDP(shooting) if args.box else crocoddyl.SolverFDDP(shooting)
             solver.th_stop = 1e-9
             xs, us = [x0] * (horizon + 1), shooting.quasiStatic([x0] * horizon)
             start = time.perf_counter()
@@ -77,7 +80,7 @@ def main():
         iterations = solver.iter + 1
         median = statistics.median(times)
         print(
-            f"Crocoddyl {crocoddyl.__version__} FDDP, T = {horizon}: {iterations} iterations, cost {solver.cost:.9e}: "
+            f"Crocoddyl {crocoddyl.__version__} {'Box-FDDP' if args.box else 'FDDP'}, T = {horizon}: {iterations} iterations, cost {solver.cost:.9e}: "
             f"median solve {1e3 * median:.2f} ms, {1e6 * median / iterations:.1f} us per iteration"
         )
 

@@ -5,13 +5,17 @@
 //! `g_0 = x_0 - xs_0`, `g_{t+1} = f_t(xs_t, us_t) - xs_{t+1}`. The backward pass is DDP's on
 //! the local quadratic model with the gaps in the value gradient (`Vx_t += Vxx_t g_t`):
 //! `Q_uu = L_uu + F_u^T V'_xx F_u (+ reg)`, `k = Q_uu^-1 Q_u`, `K = Q_uu^-1 Q_xu^T`,
-//! `V_x = Q_x - Q_xu k + K^T (Q_uu k - Q_u)`, `V_xx = Q_xx - Q_xu K - K^T Q_xu^T + K^T Q_uu K`
-//! (`+ reg`); with control limits `k` comes from the box QP of `(Q_uu, Q_u)` on
-//! `[lower - u, upper - u]` and the clamped rows of `K` are zero. The forward pass rolls out
+//! `V_x = Q_x - K^T Q_u`, `V_xx = Q_xx - Q_xu K - K^T Q_xu^T + K^T Q_uu K` (`+ reg`); with
+//! control limits `k` comes from the box QP of `(Q_uu, Q_u)` on `[lower - u, upper - u]` and
+//! the clamped rows of `K` are zero. (`V_x` is Crocoddyl's: the model's gradient at the full
+//! step, `Q_x - Q_xu k + K^T (Q_uu k - Q_u)`, is the same without limits, but with controls
+//! clamped it carries their move too, and Box-FDDP took 89 iterations on the Panda reach
+//! where this takes 28 and Crocoddyl 44.) The forward pass rolls out
 //! `u = us - alpha k - K (x - xs)` from `x = f(...) + (alpha - 1) g` (closing the gaps by
 //! `alpha`; a full step closes them), controls clamped into the limits; a step is taken
 //! when the cost falls by a tenth of the expected improvement
-//! `alpha (d1 + alpha d2 / 2)` (or, while gaps stay open, rises by less than twice it).
+//! `alpha (d1 + alpha d2 / 2)` (or `|d1|` is nil), or, for an ascent direction while gaps
+//! are open, rises by less than twice its expected rise.
 //! The regularisation falls after long steps and rises after the shortest and after a
 //! backward pass with an indefinite `Q_uu`. Stops when the last step started feasible and a
 //! full step's expected improvement `|d1 + d2 / 2|` falls below `stop_tolerance` (Crocoddyl
@@ -292,6 +296,26 @@ impl Workspace {
                     }
                 }
             }
+            if std::env::var("FDDP_DEBUG").is_ok() {
+                let (mut kt, mut km) = (0, 0.0f64);
+                for t in 0..self.horizon {
+                    let m = self.k[t].amax();
+                    if m > km {
+                        km = m;
+                        kt = t;
+                    }
+                }
+                let t = kt;
+                eprintln!(
+                    "  max |k| {km:e} at node {t}: k {:?} us {:?} qu_k {:e} kquuk {:e} free {:?} vxx_amax {:e}",
+                    self.k[t].as_slice(),
+                    self.us[t].as_slice(),
+                    self.qu_k[t],
+                    self.k_quu_k[t],
+                    self.box_qp.free,
+                    self.vxx[t + 1].amax()
+                );
+            }
             let (dg, dq) = self.gap_terms(is_feasible);
             let mut improvement = (dg, dq);
             recalc = false;
@@ -304,11 +328,20 @@ impl Workspace {
                 improvement = (d1, d2);
                 let expected = length * (d1 + 0.5 * length * d2);
                 let actual = cost - trial_cost;
-                let accept = if expected > 0.0 {
-                    d1 < GRADIENT_THRESHOLD || actual > ACCEPT_STEP * expected
+                // Crocoddyl's rule: a descent direction's step must give a share of the expected
+                // decrease (or the gradient be nil); an ascent direction is taken only to close
+                // gaps, for a cost increase within a multiple of the expected one. Without the
+                // |d1| a direction with a hugely negative d1 (a poor model) passed as "nil".
+                let accept = if expected >= 0.0 {
+                    d1.abs() < GRADIENT_THRESHOLD || actual > ACCEPT_STEP * expected
                 } else {
-                    d1 < GRADIENT_THRESHOLD || actual < ACCEPT_NEGATIVE_STEP * expected
+                    !is_feasible && actual > ACCEPT_NEGATIVE_STEP * expected
                 };
+                if std::env::var("FDDP_DEBUG").is_ok() {
+                    eprintln!(
+                        "it {iteration} a={length} cost {cost:e} trial {trial_cost:e} d1 {d1:e} d2 {d2:e} reg {regularization:e} accept {accept}"
+                    );
+                }
                 if accept {
                     was_feasible = is_feasible;
                     is_feasible = was_feasible || length == 1.0;
@@ -484,15 +517,13 @@ impl Workspace {
                     }
                 }
             }
-            // Value function: V_x = Q_x - Q_xu k + K^T (Q_uu k - Q_u), V_xx as in the module doc.
+            // Value function: V_x = Q_x - K^T Q_u (Crocoddyl's), V_xx as in the module doc.
             self.quu_k.gemv(1.0, &self.quu, k, 0.0);
             self.qu_k[t] = self.qu.dot(k);
             self.k_quu_k[t] = k.dot(&self.quu_k);
             let (vx, vxx) = (&mut self.vx[t], &mut self.vxx[t]);
             vx.copy_from(&self.qx);
-            vx.gemv(-1.0, &self.qxu, k, 1.0);
-            self.quu_k -= &self.qu;
-            vx.gemv_tr(1.0, gains, &self.quu_k, 1.0);
+            vx.gemv_tr(-1.0, gains, &self.qu, 1.0);
             // Q_xx - 2 Q_xu K + K^T Q_uu K, symmetrised: Q_xx - Q_xu K - (Q_xu K)^T + K^T Q_uu K.
             vxx.copy_from(&self.qxx);
             gemm(-2.0, &self.qxu, gains, 1.0, vxx);
