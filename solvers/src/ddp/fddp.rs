@@ -296,26 +296,6 @@ impl Workspace {
                     }
                 }
             }
-            if std::env::var("FDDP_DEBUG").is_ok() {
-                let (mut kt, mut km) = (0, 0.0f64);
-                for t in 0..self.horizon {
-                    let m = self.k[t].amax();
-                    if m > km {
-                        km = m;
-                        kt = t;
-                    }
-                }
-                let t = kt;
-                eprintln!(
-                    "  max |k| {km:e} at node {t}: k {:?} us {:?} qu_k {:e} kquuk {:e} free {:?} vxx_amax {:e}",
-                    self.k[t].as_slice(),
-                    self.us[t].as_slice(),
-                    self.qu_k[t],
-                    self.k_quu_k[t],
-                    self.box_qp.free,
-                    self.vxx[t + 1].amax()
-                );
-            }
             let (dg, dq) = self.gap_terms(is_feasible);
             let mut improvement = (dg, dq);
             recalc = false;
@@ -337,11 +317,6 @@ impl Workspace {
                 } else {
                     !is_feasible && actual > ACCEPT_NEGATIVE_STEP * expected
                 };
-                if std::env::var("FDDP_DEBUG").is_ok() {
-                    eprintln!(
-                        "it {iteration} a={length} cost {cost:e} trial {trial_cost:e} d1 {d1:e} d2 {d2:e} reg {regularization:e} accept {accept}"
-                    );
-                }
                 if accept {
                     was_feasible = is_feasible;
                     is_feasible = was_feasible || length == 1.0;
