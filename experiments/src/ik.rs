@@ -189,6 +189,7 @@ pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
                     goal: None,
                     params: serde_yaml_ng::from_str("{frame: lwr_grasp_frame, radius: 0.05}")?,
                     schedule: Vec::new(),
+                    loss: None,
                     origin: None,
                 }
                 .injected_from(

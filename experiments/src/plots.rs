@@ -404,3 +404,78 @@ pub fn trajectory_paths(path: &Path, title: &str, paths: &[FramePath], posts: &[
         Ok(())
     })
 }
+
+/// A model-predictive loop over time, three panels sharing the time axis: how far the frame is
+/// from the reference, each cycle's compute time against the 1 ms budget of a 1 kHz loop, and
+/// each actuated joint's torque over its limit.
+pub fn mpc_cycles(path: &Path, title: &str, report: &oxotica_problems::mpc::MpcReport) -> Result<()> {
+    // Drawn beside `path` and renamed over it once whole: a failed plot leaves no broken PNG.
+    oxotica_core::files::write_through(path, |partial| {
+        register_font();
+        let err = plot_error(path);
+        let root = BitMapBackend::new(partial, (900, 860)).into_drawing_area();
+        root.fill(&WHITE).map_err(&err)?;
+        let root = root.titled(title, ("sans-serif", 18)).map_err(&err)?;
+        let panels = root.split_evenly((3, 1));
+        let cycles = &report.cycles;
+        let end = cycles.last().map_or(1.0, |c| c.time).max(1e-3);
+        let panel = |area, caption: &str, y: std::ops::Range<f64>, y_desc: &str| {
+            let mut chart = ChartBuilder::on(area)
+                .caption(caption, ("sans-serif", 15))
+                .margin(8)
+                .x_label_area_size(30)
+                .y_label_area_size(60)
+                .build_cartesian_2d(0.0..end, y)
+                .map_err(&err)?;
+            chart
+                .configure_mesh()
+                .x_desc("time (s)")
+                .y_desc(y_desc)
+                .label_style(("sans-serif", 12))
+                .draw()
+                .map_err(&err)?;
+            Ok::<_, anyhow::Error>(chart)
+        };
+        let top_error = cycles.iter().map(|c| c.error * 1e3).fold(0.0, f64::max).max(1e-3) * 1.1;
+        let caption = format!(
+            "tracking: mean {:.2} mm, max {:.2} mm after the start-up",
+            report.mean_error * 1e3,
+            report.max_error * 1e3
+        );
+        let mut chart = panel(&panels[0], &caption, 0.0..top_error, "distance (mm)")?;
+        chart.draw_series(LineSeries::new(cycles.iter().map(|c| (c.time, c.error * 1e3)), BLUE)).map_err(&err)?;
+        // The first cycle solves to convergence: its time is reported apart, not drawn.
+        let computed: Vec<(f64, f64)> = cycles.iter().skip(1).map(|c| (c.time, c.compute * 1e3)).collect();
+        let top_compute = computed.iter().map(|p| p.1).fold(1.0, f64::max) * 1.1;
+        let caption = format!(
+            "cycle time: median {:.3} ms, p95 {:.3} ms (dashed: 1 ms)",
+            report.median_compute * 1e3,
+            report.p95_compute * 1e3
+        );
+        let mut chart = panel(&panels[1], &caption, 0.0..top_compute, "compute (ms)")?;
+        chart.draw_series(LineSeries::new(computed, RED)).map_err(&err)?;
+        chart
+            .draw_series(DashedLineSeries::new([(0.0, 1.0), (end, 1.0)], 6, 4, BLACK.stroke_width(1)))
+            .map_err(&err)?;
+        let joints = cycles.first().map_or(0, |c| c.torque.len());
+        let (caption, scale): (String, Vec<f64>) = match &report.torque_limits {
+            Some(limits) => ("torque / limit per actuated joint".into(), limits.iter().map(|l| 1.0 / l).collect()),
+            None => ("torque per actuated joint (N m; no limits)".into(), vec![1.0; joints]),
+        };
+        let reach =
+            cycles.iter().flat_map(|c| c.torque.iter().zip(&scale).map(|(u, s)| (u * s).abs())).fold(1e-3, f64::max);
+        let bound = if report.torque_limits.is_some() { reach.max(1.0) } else { reach } * 1.05;
+        let mut chart = panel(&panels[2], &caption, -bound..bound, "")?;
+        for (j, s) in scale.iter().enumerate() {
+            let colour = Palette99::pick(j).to_rgba();
+            chart
+                .draw_series(LineSeries::new(cycles.iter().map(|c| (c.time, c.torque[j] * s)), colour))
+                .map_err(&err)?
+                .label(format!("u{j}"))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour));
+        }
+        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(&err)?;
+        root.present().map_err(&err)?;
+        Ok(())
+    })
+}

@@ -14,14 +14,14 @@ use oxotica_core::{Geometry, Goal, MeshOptions, Robot, RobotModel, Scene, TaskMa
 use oxotica_solvers::{Planner, PlannerPlugin, ShootingSolver, ShootingSolverPlugin, Solver, SolverPlugin};
 
 use crate::config::{
-    Config, ConfigError, ControlLimits, EndPoseConfig, GoalConfig, InitialTrajectory, MeshPolicy, ProblemKind,
-    ScheduleEntry, ShapeConfig, ShootingConfig, TaskConfig, VelocityLimits, build_plugin, join_path,
+    Config, ConfigError, ControlLimits, EndPoseConfig, GoalConfig, InitialTrajectory, MeshPolicy, PositionBounds,
+    ProblemKind, ScheduleEntry, ShapeConfig, ShootingConfig, TaskConfig, VelocityLimits, build_plugin, join_path,
 };
 use crate::end_pose::EndPoseProblem;
 use crate::problem_core::TaskProblem;
 use crate::sampling::{SamplingError, SamplingProblem};
 use crate::schedule::{self, Picked};
-use crate::shooting::{DynamicShootingProblem, ShootingSettings};
+use crate::shooting::{DynamicShootingProblem, ShootingSettings, StateBounds};
 use crate::task_stack::{ProblemError, Task, TaskKind};
 use crate::time_indexed::{TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};
 
@@ -221,6 +221,13 @@ pub fn compose(config: Config, file: &Path) -> Result<Composed, ConfigError> {
                 Some(origin) => (origin.file.as_path(), origin.key.clone()),
                 None => (file, format!("problem.{key}[{i}]")),
             };
+            if entry.loss.is_some() && !matches!(p.kind, ProblemKind::Shooting(_)) {
+                return Err(ConfigError::new(
+                    entry_file,
+                    join_path(&at, "loss"),
+                    format!("a robust loss is for DynamicTimeIndexedShooting costs; {} costs are L2", p.kind.name()),
+                ));
+            }
             tasks.push(build_task(entry, kind, entry_file, &at)?);
             origins.push((entry_file, at));
         }
@@ -356,17 +363,49 @@ fn compose_shooting(
     if shooting.steps > MAX_STEPS {
         return Err(err("problem.steps", format!("{} steps: at most {MAX_STEPS}", shooting.steps)));
     }
-    let per_joint = |key: &str, values: &crate::config::PerJoint| {
-        let values = values.for_joints(n);
-        match values.len() == n {
-            true => Ok(values),
-            false => {
-                Err(err(&format!("problem.{key}"), format!("{} values; the robot controls {n} joints", values.len())))
+    let names = robot.controlled_joint_names();
+    let actuated: Vec<usize> = match &shooting.actuated {
+        None => (0..n).collect(),
+        Some(list) => {
+            let mut picked = Vec::with_capacity(list.len());
+            for (i, name) in list.iter().enumerate() {
+                let at = format!("problem.actuated[{i}]");
+                let Some(j) = names.iter().position(|c| c == name) else {
+                    return Err(err(&at, format!("'{name}' is not a controlled joint; they are {}", names.join(", "))));
+                };
+                if picked.contains(&j) {
+                    return Err(err(&at, format!("'{name}' is listed twice")));
+                }
+                picked.push(j);
             }
+            if picked.is_empty() {
+                return Err(err("problem.actuated", "lists no joint: a shooting problem needs a control".into()));
+            }
+            // `u` in state order, whatever order the list gave.
+            picked.sort_unstable();
+            picked
         }
     };
+    let na = actuated.len();
+    let sized = |key: &str, values: &crate::config::PerJoint, len: usize, what: &str| {
+        let values = values.for_joints(len);
+        match values.len() == len {
+            true => Ok(values),
+            false => Err(err(&format!("problem.{key}"), format!("{} values; the robot {what}", values.len()))),
+        }
+    };
+    let per_joint =
+        |key: &str, values: &crate::config::PerJoint| sized(key, values, n, &format!("controls {n} joints"));
+    let per_actuated = |key: &str, values: &crate::config::PerJoint| {
+        sized(
+            key,
+            values,
+            na,
+            &format!("actuates {na} joints ({})", actuated.iter().map(|&j| names[j]).collect::<Vec<_>>().join(", ")),
+        )
+    };
     let weights = |key: &str, values: &crate::config::PerJoint| {
-        let values = per_joint(key, values)?;
+        let values = if key == "control_weight" { per_actuated(key, values)? } else { per_joint(key, values)? };
         match values.iter().position(|w| !(w.is_finite() && *w >= 0.0)) {
             Some(i) => {
                 Err(err(&format!("problem.{key}[{i}]"), format!("a weight must be finite and >= 0, got {}", values[i])))
@@ -380,15 +419,16 @@ fn compose_shooting(
     let control_limits = match &shooting.control_limits {
         ControlLimits::Off => None,
         ControlLimits::Model => {
+            let joints = robot.controlled_joints();
             let dynamics_limits: Vec<f64> =
-                robot.controlled_joints().iter().map(|&j| robot.model().joints()[j].effort_limit()).collect();
+                actuated.iter().map(|&a| robot.model().joints()[joints[a]].effort_limit()).collect();
             dynamics_limits
                 .iter()
                 .any(|l| l.is_finite())
                 .then(|| (dynamics_limits.iter().map(|l| -l).collect(), dynamics_limits))
         }
         ControlLimits::Symmetric(values) => {
-            let upper = per_joint("control_limits", values)?;
+            let upper = per_actuated("control_limits", values)?;
             if let Some(i) = upper.iter().position(|l| l.is_nan() || *l < 0.0) {
                 return Err(err(&format!("problem.control_limits[{i}]"), format!("must be >= 0, got {}", upper[i])));
             }
@@ -415,14 +455,27 @@ fn compose_shooting(
         control_limits,
         start_velocity: shooting.start_velocity.clone().unwrap_or_else(|| vec![0.0; n]),
         joint_damping: shooting.joint_damping,
+        state_bounds: state_bounds(shooting, &robot).map_err(|(key, why)| err(&format!("problem.{key}"), why))?,
+        actuated,
     };
     let mut problem = DynamicShootingProblem::new(robot, scene, tasks, start, settings).map_err(|e| match &e {
         // The dynamics read the URDF's inertials: an error there is the URDF's.
         ProblemError::Trajectory { key, why } if key == "robot" => err("robot.urdf", why.clone()),
         ProblemError::Trajectory { key, why } => err(&format!("problem.{key}"), why.clone()),
         ProblemError::Start(what) => err("robot.start", what.clone()),
+        ProblemError::Setup { index, source, .. } => {
+            let (entry_file, at) = &origins[*index];
+            ConfigError::new(entry_file, join_path(at, "params"), source.to_string())
+        }
         _ => err("problem", e.to_string()),
     })?;
+    for (entry, (entry_file, at)) in config.problem.cost.iter().zip(origins) {
+        if let Some(loss) = entry.loss {
+            let loss_err = |why: String| ConfigError::new(entry_file, join_path(at, "loss"), why);
+            loss.check().map_err(loss_err)?;
+            problem.set_loss(entry.task_name(), loss).map_err(|e| loss_err(e.to_string()))?;
+        }
+    }
     // Schedules: weights per node (step s of 1..=T is the node at x_s, `final` the terminal).
     for (entry, (entry_file, at)) in config.problem.cost.iter().zip(origins) {
         for (k, item) in entry.schedule.iter().enumerate() {
@@ -463,6 +516,53 @@ fn compose_shooting(
     };
     let solver_name = plugin.name.to_string();
     Ok(ComposedShooting { problem, solver, solver_name, config, file: file.to_path_buf() })
+}
+
+/// The state bounds a shooting config asks for (`None` when no joint has one); errors name
+/// the key below `problem`.
+fn state_bounds(shooting: &ShootingConfig, robot: &Robot) -> Result<Option<StateBounds>, (String, String)> {
+    let n = robot.dof();
+    let (mut lower, mut upper) = (vec![f64::NEG_INFINITY; 2 * n], vec![f64::INFINITY; 2 * n]);
+    match &shooting.position_bounds {
+        PositionBounds::Off => {}
+        PositionBounds::Model => {
+            let (lo, hi) = robot.position_limits();
+            lower[..n].copy_from_slice(&lo);
+            upper[..n].copy_from_slice(&hi);
+        }
+        PositionBounds::Given(pairs) => {
+            if pairs.len() != n {
+                let why = format!("{} pairs; give [lower, upper] for each of the {n} controlled joints", pairs.len());
+                return Err(("state_bounds.position".into(), why));
+            }
+            for (i, [lo, hi]) in pairs.iter().enumerate() {
+                (lower[i], upper[i]) = (*lo, *hi);
+            }
+        }
+    }
+    let velocity = match &shooting.velocity_bounds {
+        VelocityLimits::Off => None,
+        VelocityLimits::Model => Some(robot.velocity_limits()),
+        VelocityLimits::Given(values) => Some(values.for_joints(n)),
+    };
+    if let Some(velocity) = velocity {
+        if velocity.len() != n {
+            let why = format!("{} values; give one number or one per controlled joint ({n})", velocity.len());
+            return Err(("state_bounds.velocity".into(), why));
+        }
+        if let Some(i) = velocity.iter().position(|v| v.is_nan() || *v < 0.0) {
+            return Err((format!("state_bounds.velocity[{i}]"), format!("must be >= 0, got {}", velocity[i])));
+        }
+        for (i, v) in velocity.iter().enumerate() {
+            (lower[n + i], upper[n + i]) = (-v, *v);
+        }
+    }
+    let weight = shooting.state_bound_weight;
+    if !(weight.is_finite() && weight > 0.0) {
+        return Err(("state_bound_weight".into(), format!("must be positive, got {weight}")));
+    }
+    let any = lower.iter().chain(&upper).any(|b| b.is_finite());
+    Ok(any.then_some(StateBounds { lower, upper, weight }))
 }
 
 /// The waypoints `problem.initial` names (`None`: the start held), the start first.

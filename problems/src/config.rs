@@ -346,6 +346,23 @@ pub struct ShootingConfig {
     pub start_velocity: Option<Vec<f64>>,
     /// The URDF's joint damping in the dynamics (`damping: urdf`; default `none`).
     pub joint_damping: bool,
+    /// The joints the controls drive, by name (`None`: all).
+    pub actuated: Option<Vec<String>>,
+    /// Position and velocity bounds (by default the URDF's position limits and no velocity
+    /// bound) and the barrier's weight.
+    pub position_bounds: PositionBounds,
+    pub velocity_bounds: VelocityLimits,
+    pub state_bound_weight: f64,
+}
+
+/// Where a shooting problem's position bounds come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PositionBounds {
+    /// The URDF's position limits (`urdf`, the default; continuous joints have none).
+    Model,
+    Off,
+    /// `[lower, upper]` per joint.
+    Given(Vec<[f64; 2]>),
 }
 
 /// Where a shooting problem's torque limits come from.
@@ -364,6 +381,8 @@ pub const DEFAULT_SHOOTING_TAU: f64 = 0.01;
 pub const DEFAULT_SHOOTING_VELOCITY_WEIGHT: f64 = 1e-2;
 pub const DEFAULT_SHOOTING_CONTROL_WEIGHT: f64 = 1e-4;
 pub const DEFAULT_SHOOTING_TERMINAL_VELOCITY_WEIGHT: f64 = 1.0;
+/// The state bounds' barrier weight: a 1 N m pull past a bound leaves it by ~1e-4 rad.
+pub const DEFAULT_STATE_BOUND_WEIGHT: f64 = 1e4;
 
 /// The keys of the sampling type.
 #[derive(Debug, Clone, PartialEq)]
@@ -474,6 +493,30 @@ enum RawVelocityLimits {
     Values(PerJoint),
 }
 
+/// What `state_bounds:` may hold before it is typed: `urdf`, `none`, or per part.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged, expecting = "`urdf`, `none`, or {position: .., velocity: ..}")]
+enum RawStateBounds {
+    Word(String),
+    Parts(RawStateBoundParts),
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawStateBoundParts {
+    #[serde(default)]
+    position: Option<RawPositionBounds>,
+    #[serde(default)]
+    velocity: Option<RawVelocityLimits>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged, expecting = "`urdf`, `none`, or [lower, upper] per controlled joint")]
+enum RawPositionBounds {
+    Word(String),
+    Pairs(Vec<[f64; 2]>),
+}
+
 impl EndPoseConfig {
     pub fn new(kind: EndPoseKind) -> Self {
         EndPoseConfig { kind, dt: DEFAULT_DT }
@@ -566,6 +609,12 @@ struct RawProblemConfig {
     start_velocity: Option<Vec<f64>>,
     #[serde(default)]
     damping: Option<String>,
+    #[serde(default)]
+    actuated: Option<Vec<String>>,
+    #[serde(default)]
+    state_bounds: Option<RawStateBounds>,
+    #[serde(default)]
+    state_bound_weight: Option<f64>,
 }
 
 impl RawProblemConfig {
@@ -672,7 +721,7 @@ impl RawProblemConfig {
     }
 
     /// The shooting type's own keys, with whether each is given.
-    fn shooting_keys(&self) -> [(&'static str, bool); 9] {
+    fn shooting_keys(&self) -> [(&'static str, bool); 12] {
         [
             ("integrator", self.integrator.is_some()),
             ("position_weight", self.position_weight.is_some()),
@@ -683,6 +732,9 @@ impl RawProblemConfig {
             ("control_limits", self.control_limits.is_some()),
             ("start_velocity", self.start_velocity.is_some()),
             ("damping", self.damping.is_some()),
+            ("actuated", self.actuated.is_some()),
+            ("state_bounds", self.state_bounds.is_some()),
+            ("state_bound_weight", self.state_bound_weight.is_some()),
         ]
     }
 
@@ -708,7 +760,8 @@ impl RawProblemConfig {
             return refuse(
                 key,
                 "a DynamicTimeIndexedShooting problem takes steps, tau, integrator, the position, velocity and \
-                 control weights (and terminal ones), control_limits, start_velocity and cost tasks",
+                 control weights (and terminal ones), control_limits, state_bounds, state_bound_weight, \
+                 actuated, start_velocity, damping and cost tasks",
             );
         }
         let Some(steps) = self.steps else {
@@ -745,6 +798,52 @@ impl RawProblemConfig {
                 return refuse("damping", &format!("'{other}': give urdf (the URDF's <dynamics damping>) or none"));
             }
         };
+        let (position_bounds, velocity_bounds) = match self.state_bounds {
+            // Velocity bounds are asked for: a stiff penalty on them destabilised the Panda's
+            // one-iteration MPC (0.1 mm tracking became 250 mm).
+            None => (PositionBounds::Model, VelocityLimits::Off),
+            Some(RawStateBounds::Word(word)) => match word.as_str() {
+                "urdf" => (PositionBounds::Model, VelocityLimits::Model),
+                "none" => (PositionBounds::Off, VelocityLimits::Off),
+                _ => {
+                    return refuse(
+                        "state_bounds",
+                        &format!("'{word}': give urdf (the default), none, or {{position: .., velocity: ..}}"),
+                    );
+                }
+            },
+            Some(RawStateBounds::Parts(parts)) => {
+                let position = match parts.position {
+                    None => PositionBounds::Model,
+                    Some(RawPositionBounds::Pairs(pairs)) => PositionBounds::Given(pairs),
+                    Some(RawPositionBounds::Word(word)) => match word.as_str() {
+                        "urdf" => PositionBounds::Model,
+                        "none" => PositionBounds::Off,
+                        _ => {
+                            return refuse(
+                                "state_bounds.position",
+                                &format!("'{word}': give urdf, none or [lower, upper] per joint"),
+                            );
+                        }
+                    },
+                };
+                let velocity = match parts.velocity {
+                    None => VelocityLimits::Off,
+                    Some(RawVelocityLimits::Values(values)) => VelocityLimits::Given(values),
+                    Some(RawVelocityLimits::Word(word)) => match word.as_str() {
+                        "urdf" => VelocityLimits::Model,
+                        "none" => VelocityLimits::Off,
+                        _ => {
+                            return refuse(
+                                "state_bounds.velocity",
+                                &format!("'{word}': give urdf, none, a number or one per joint"),
+                            );
+                        }
+                    },
+                };
+                (position, velocity)
+            }
+        };
         let all = |value: Option<PerJoint>, default: f64| value.unwrap_or(PerJoint::All(default));
         let kind = ProblemKind::Shooting(ShootingConfig {
             steps,
@@ -758,6 +857,10 @@ impl RawProblemConfig {
             control_limits,
             start_velocity: self.start_velocity,
             joint_damping,
+            actuated: self.actuated,
+            position_bounds,
+            velocity_bounds,
+            state_bound_weight: self.state_bound_weight.unwrap_or(DEFAULT_STATE_BOUND_WEIGHT),
         });
         let RawProblemConfig { cost, history, .. } = self;
         Ok(ProblemConfig { kind, cost, equality: Vec::new(), inequality: Vec::new(), history })
@@ -819,6 +922,9 @@ pub struct TaskConfig {
     /// Time-indexed problems: the task's weight, goal and activity per step.
     #[serde(default)]
     pub schedule: Vec<ScheduleEntry>,
+    /// Shooting problems: a robust loss on the task's residual (L2 by default).
+    #[serde(default)]
+    pub loss: Option<crate::robust_loss::RobustLoss>,
     /// Set when another file (a scenario, a benchmark) adds this entry to a problem: errors
     /// about it then name that file and key, not the problem file.
     #[serde(skip)]

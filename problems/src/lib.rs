@@ -12,6 +12,7 @@ pub mod goals;
 pub mod jacobian_suite;
 pub mod mpc;
 pub mod problem_core;
+pub mod robust_loss;
 pub mod sampling;
 mod schedule;
 pub mod shooting;
@@ -25,7 +26,8 @@ pub use config::{
 };
 pub use end_pose::{EndPoseKind, EndPoseProblem};
 pub use problem_core::{ProblemCore, TaskProblem};
+pub use robust_loss::RobustLoss;
 pub use sampling::{Contact, SamplingError, SamplingProblem};
-pub use shooting::{DynamicShootingProblem, Integrator, ShootingSettings};
+pub use shooting::{DynamicShootingProblem, Integrator, ShootingSettings, StateBounds};
 pub use task_stack::{ProblemError, Task, TaskId, TaskKind, TaskPass, TaskStack};
 pub use time_indexed::{StepGoal, TimeIndexedKind, TimeIndexedProblem, TrajectorySettings};

@@ -70,6 +70,8 @@ pub struct MpcReport {
     pub max_error: f64,
     /// The largest `|u_i| / limit_i` applied (`None` without limits).
     pub peak_torque_ratio: Option<f64>,
+    /// The upper control limits, one per actuated joint (`None` without limits).
+    pub torque_limits: Option<Vec<f64>>,
 }
 
 /// Runs the loop on `composed`'s problem with Box-FDDP when the problem has control limits
@@ -82,7 +84,8 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
     let frame = kinematics
         .add_frame(FrameRequest::link(&settings.frame))
         .map_err(|e| ProblemError::Trajectory { key: "frame".into(), why: e.to_string() })?;
-    let (t, n, tau) = (problem.horizon(), problem.control_dim(), problem.settings().tau);
+    let (t, n, tau) = (problem.horizon(), problem.dof(), problem.settings().tau);
+    let actuated = problem.settings().actuated.clone();
     let limits = problem.control_bounds().map(|(lo, hi)| (lo.to_vec(), hi.to_vec()));
     let make = |max_iterations: usize| {
         let settings = FddpSettings { max_iterations, ..FddpSettings::default() };
@@ -106,6 +109,7 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
     let cycles_count = (settings.duration / tau).round() as usize;
     let mut cycles = Vec::with_capacity(cycles_count);
     let h = tau / settings.plant_substeps as f64;
+    let mut joint_torques = vec![0.0; n];
     for k in 0..cycles_count {
         let time = k as f64 * tau;
         let reference = reference_at(time);
@@ -142,10 +146,13 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
             state: x.clone(),
             compute,
         });
-        // The plant: the torque held over the node, ABA at the finer step.
+        // The plant: the torque held over the node (on the actuated joints), ABA at the finer step.
+        for (&j, &value) in actuated.iter().zip(&u) {
+            joint_torques[j] = value;
+        }
         for _ in 0..settings.plant_substeps {
             let (q, v) = x.split_at(n);
-            let a = plant.aba(q, v, &u).map_err(|e| ProblemError::Start(format!("the plant: {e}")))?;
+            let a = plant.aba(q, v, &joint_torques).map_err(|e| ProblemError::Start(format!("the plant: {e}")))?;
             for i in 0..n {
                 x[n + i] += h * a[i];
                 x[i] += h * x[n + i];
@@ -157,7 +164,7 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
     let at = |p: f64| compute.get(((compute.len().max(1) - 1) as f64 * p).round() as usize).copied().unwrap_or(0.0);
     let settled: Vec<f64> = cycles.iter().filter(|c| c.time >= settings.settle).map(|c| c.error).collect();
     let peak_torque_ratio = limits.as_ref().map(|(_, upper)| {
-        let ratio = |c: &MpcCycle| (0..n).map(|i| c.torque[i].abs() / upper[i]).fold(0.0, f64::max);
+        let ratio = |c: &MpcCycle| (0..upper.len()).map(|i| c.torque[i].abs() / upper[i]).fold(0.0, f64::max);
         cycles.iter().map(ratio).fold(0.0, f64::max)
     });
     Ok(MpcReport {
@@ -172,6 +179,7 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
         mean_error: settled.iter().sum::<f64>() / settled.len().max(1) as f64,
         max_error: settled.iter().copied().fold(0.0, f64::max),
         peak_torque_ratio,
+        torque_limits: limits.map(|(_, upper)| upper),
         cycles,
     })
 }
@@ -185,7 +193,7 @@ fn centre_of(
     kinematics: &mut Kinematics,
     frame: oxotica_core::FrameId,
 ) -> Result<Vector3<f64>, ProblemError> {
-    let n = problem.control_dim();
+    let n = problem.dof();
     let residual = problem.task_residual(task, &x[..n])?;
     if residual.len() != 3 {
         return Err(ProblemError::Trajectory {

@@ -16,7 +16,17 @@
 //!   diagonal. Terminal cost `1/2 sum_i w_T,i |r_i|^2 + 1/2 |x - x_ref|^2_Qf`.
 //! * A task's weight is its `rho` at every node unless its schedule sets it: step `s` of
 //!   `1..=T` is the node at `x_s` (`final` the terminal node); node 0 keeps `rho`.
+//! * Actuation: `u` drives the `actuated` joints (all by default), `tau = S^T u` with `S` the
+//!   selection (Crocoddyl's actuation model); the others are passive (an acrobot's shoulder).
+//!   `F_u` is `F_tau S^T`: the actuated columns of `M^-1`.
 //! * Control limits: the URDF's effort limits by default (Box-FDDP keeps them exactly).
+//! * State bounds (by default the URDF's position limits; velocity limits when asked): a barrier
+//!   cost `1/2 w_b sum_i (max(0, x_i - ub_i)^2 + max(0, lb_i - x_i)^2)` at every node
+//!   (Crocoddyl's `ActivationModelQuadraticBarrier` on the state), integrated over running nodes
+//!   like the other costs: zero inside the bounds, so a motion that keeps them is solved as
+//!   without them; a penalty, not a constraint: a motion pressed against a bound exceeds it by
+//!   about `force / w_b` ([`DynamicShootingProblem::state_bound_violation`] reports it).
+//! * Robust losses per cost task ([`RobustLoss`]: L2, Huber, pseudo-Huber on `|r|^2`).
 
 use std::sync::Arc;
 
@@ -25,6 +35,7 @@ use oxotica_core::{Dynamics, DynamicsError, EvalContext, Goal, RecentStates, Rob
 use oxotica_solvers::ddp::{NodeDerivatives, NodeError, ShootingProblem};
 
 use crate::problem_core::{Allowed, ProblemCore};
+use crate::robust_loss::RobustLoss;
 use crate::task_stack::{ProblemError, Task, TaskId, TaskKind};
 
 /// How a node integrates the dynamics.
@@ -52,8 +63,9 @@ struct StageBuffers {
 }
 
 impl StageBuffers {
-    fn new(n: usize) -> Self {
-        let (square, tall) = (|| DMatrix::zeros(2 * n, 2 * n), || DMatrix::zeros(2 * n, n));
+    /// For `n` joints of which `na` are actuated.
+    fn new(n: usize, na: usize) -> Self {
+        let (square, tall) = (|| DMatrix::zeros(2 * n, 2 * n), || DMatrix::zeros(2 * n, na));
         StageBuffers {
             point: vec![0.0; 2 * n],
             k: std::array::from_fn(|_| vec![0.0; 2 * n]),
@@ -109,6 +121,20 @@ pub struct ShootingSettings {
     pub start_velocity: Vec<f64>,
     /// Whether the dynamics include the URDF's joint damping.
     pub joint_damping: bool,
+    /// The joints `u` drives (indices of controlled joints, increasing); `control_weight` and
+    /// `control_limits` have one value per actuated joint.
+    pub actuated: Vec<usize>,
+    /// Position and velocity bounds kept by the barrier cost (`None`: none).
+    pub state_bounds: Option<StateBounds>,
+}
+
+/// Bounds on `x = (q, v)` (`2n` each, infinite where a joint has none) and the barrier's
+/// weight `w_b`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateBounds {
+    pub lower: Vec<f64>,
+    pub upper: Vec<f64>,
+    pub weight: f64,
 }
 
 /// A shooting problem: the dynamics, the cost tasks on `q` and the weights per node.
@@ -125,13 +151,18 @@ pub struct DynamicShootingProblem {
     /// for nodes `0..=T` (`None`: the task's own goal at every node).
     node_goals: Vec<Option<(usize, Vec<f64>)>>,
     recent: RecentStates,
+    /// Per cost task, the loss on its residual (L2 unless set).
+    losses: Vec<RobustLoss>,
+    /// `S^T u`: the joint torques of the last control expanded.
+    joint_torques: Vec<f64>,
     /// Per running node, the last `running` call's `(x, u)` and the accelerations ABA gave
-    /// there (`2n + n + n` values): a rollout's derivatives at the same point reuse them.
+    /// there (`2n + na + n` values): a rollout's derivatives at the same point reuse them.
     rollout: Vec<f64>,
     rollout_valid: Vec<bool>,
     stages: StageBuffers,
     // Scratch.
     residual_gradient: DVector<f64>,
+    loss_gradient: DVector<f64>,
     gauss_newton: DMatrix<f64>,
 }
 
@@ -144,7 +175,14 @@ impl DynamicShootingProblem {
         settings: ShootingSettings,
     ) -> Result<Self, ProblemError> {
         let n = robot.dof();
+        let na = settings.actuated.len();
         let trajectory = |key: &str, why: String| ProblemError::Trajectory { key: key.into(), why };
+        if na == 0 || settings.actuated.windows(2).any(|w| w[0] >= w[1]) || settings.actuated[na - 1] >= n {
+            return Err(trajectory(
+                "actuated",
+                format!("{:?}: give distinct controlled joints, at least one (of {n})", settings.actuated),
+            ));
+        }
         if settings.steps == 0 {
             return Err(trajectory("steps", "must be at least 1".into()));
         }
@@ -153,33 +191,57 @@ impl DynamicShootingProblem {
         }
         for (key, values, len) in [
             ("state_weight", &settings.state_weight, 2 * n),
-            ("control_weight", &settings.control_weight, n),
+            ("control_weight", &settings.control_weight, na),
             ("terminal_state_weight", &settings.terminal_state_weight, 2 * n),
             ("start_velocity", &settings.start_velocity, n),
         ] {
             if values.len() != len {
                 return Err(trajectory(
                     key,
-                    format!("{} values; give {len} (the robot controls {n} joints)", values.len()),
+                    format!("{} values; give {len} (the robot controls {n} joints, {na} actuated)", values.len()),
                 ));
             }
             if let Some(i) = values.iter().position(|w| !w.is_finite() || (key != "start_velocity" && *w < 0.0)) {
                 return Err(trajectory(&format!("{key}[{i}]"), format!("must be finite and >= 0, got {}", values[i])));
             }
         }
+        let names = robot.controlled_joint_names();
         if let Some((lower, upper)) = &settings.control_limits {
-            for i in 0..n {
+            if lower.len() != na || upper.len() != na {
+                return Err(trajectory("control_limits", format!("{} values; give {na}", lower.len())));
+            }
+            for i in 0..na {
                 if lower[i].is_nan() || upper[i].is_nan() || lower[i] > upper[i] {
                     return Err(trajectory(
                         &format!("control_limits[{i}]"),
                         format!(
                             "[{}, {}] is not an interval (joint '{}')",
-                            lower[i],
-                            upper[i],
-                            robot.controlled_joint_names()[i]
+                            lower[i], upper[i], names[settings.actuated[i]]
                         ),
                     ));
                 }
+            }
+        }
+        if let Some(bounds) = &settings.state_bounds {
+            if bounds.lower.len() != 2 * n || bounds.upper.len() != 2 * n {
+                return Err(trajectory("state_bounds", format!("{} values; give {}", bounds.lower.len(), 2 * n)));
+            }
+            if let Some(i) = (0..2 * n)
+                .find(|&i| bounds.lower[i].is_nan() || bounds.upper[i].is_nan() || bounds.lower[i] > bounds.upper[i])
+            {
+                let what = if i < n { "position" } else { "velocity" };
+                return Err(trajectory(
+                    "state_bounds",
+                    format!(
+                        "the {what} bounds of joint '{}', [{}, {}], are not an interval",
+                        names[i % n],
+                        bounds.lower[i],
+                        bounds.upper[i]
+                    ),
+                ));
+            }
+            if !(bounds.weight.is_finite() && bounds.weight > 0.0) {
+                return Err(trajectory("state_bound_weight", format!("must be positive, got {}", bounds.weight)));
             }
         }
         let mut dynamics = Dynamics::new(robot.clone()).map_err(|e| trajectory("robot", e.to_string()))?;
@@ -194,6 +256,7 @@ impl DynamicShootingProblem {
         let x_ref: Vec<f64> = start.iter().copied().chain(std::iter::repeat_n(0.0, n)).collect();
         let multipliers = vec![vec![1.0; core.tasks().len()]; settings.steps + 1];
         let node_goals = vec![None; core.tasks().len()];
+        let losses = vec![RobustLoss::L2; core.tasks().len()];
         Ok(DynamicShootingProblem {
             core,
             dynamics,
@@ -202,10 +265,13 @@ impl DynamicShootingProblem {
             node_goals,
             multipliers,
             recent,
-            rollout: vec![0.0; settings.steps * 4 * n],
+            losses,
+            joint_torques: vec![0.0; n],
+            rollout: vec![0.0; settings.steps * (3 * n + na)],
             rollout_valid: vec![false; settings.steps],
-            stages: StageBuffers::new(n),
+            stages: StageBuffers::new(n, na),
             residual_gradient: DVector::zeros(n),
+            loss_gradient: DVector::zeros(n),
             gauss_newton: DMatrix::zeros(n, n),
             settings,
         })
@@ -219,6 +285,29 @@ impl DynamicShootingProblem {
     }
     pub fn dynamics(&self) -> &Dynamics {
         &self.dynamics
+    }
+    /// The robot's controlled joints `n` (`x` has `2n` values; `u` one per actuated joint).
+    pub fn dof(&self) -> usize {
+        self.dynamics.dof()
+    }
+    /// The names of the joints the controls drive, in `u`'s order.
+    pub fn actuated_joint_names(&self) -> Vec<&str> {
+        let names = self.core.kinematics().robot().controlled_joint_names();
+        self.settings.actuated.iter().map(|&j| names[j]).collect()
+    }
+
+    /// The loss on cost task `task`'s residual (L2 until set).
+    pub fn set_loss(&mut self, task: &str, loss: RobustLoss) -> Result<(), ProblemError> {
+        let id = self.core.task_id(task)?;
+        loss.check().map_err(|why| ProblemError::Trajectory { key: "loss".into(), why })?;
+        self.losses[id.index()] = loss;
+        Ok(())
+    }
+
+    /// The largest amount by which `x` leaves its state bounds (0 inside, or without bounds).
+    pub fn state_bound_violation(&self, x: &[f64]) -> f64 {
+        let Some(bounds) = &self.settings.state_bounds else { return 0.0 };
+        (0..x.len()).map(|i| (x[i] - bounds.upper[i]).max(bounds.lower[i] - x[i]).max(0.0)).fold(0.0, f64::max)
     }
 
     /// Sets task `task`'s weight at node `node` (`0..=T`, `T` terminal; 0 leaves it out there).
@@ -301,16 +390,26 @@ impl DynamicShootingProblem {
         Ok(())
     }
 
-    /// The torques that hold the start still: gravity compensation, a natural first guess.
+    /// The torques that hold the start still: gravity compensation at the actuated joints, a
+    /// natural first guess (an underactuated robot may not be held by them).
     pub fn gravity_controls(&mut self) -> Result<Vec<f64>, DynamicsError> {
         let n = self.dynamics.dof();
-        Ok(self.dynamics.gravity_torques(&self.x0[..n])?.as_slice().to_vec())
+        let gravity = self.dynamics.gravity_torques(&self.x0[..n])?;
+        Ok(self.settings.actuated.iter().map(|&j| gravity[j]).collect())
+    }
+
+    /// `S^T u` into `joint_torques`.
+    fn expand_controls(joint_torques: &mut [f64], actuated: &[usize], u: &[f64]) {
+        joint_torques.fill(0.0);
+        for (&j, &value) in actuated.iter().zip(u) {
+            joint_torques[j] = value;
+        }
     }
 
     /// Evaluates the cost tasks at `q`; returns `1/2 sum_i m_i |s_i|^2`, and with `derivatives`
     /// fills `residual_gradient = sum m_i J_i^T s_i`, `gauss_newton = sum m_i J_i^T J_i`.
     fn task_cost(&mut self, node: usize, q: &[f64], derivatives: bool) -> Result<f64, NodeError> {
-        let error = |message: String| NodeError { node, message };
+        let error = |message: String| NodeError { node, message: message.into() };
         for (i, goals) in self.node_goals.iter().enumerate() {
             if let Some((dim, values)) = goals {
                 let goal = Goal::Values(&values[node * dim..(node + 1) * dim]);
@@ -339,23 +438,41 @@ impl DynamicShootingProblem {
             if stack.tasks()[i].kind() != TaskKind::Cost {
                 continue;
             }
-            let m = multipliers[i];
-            let s = &values[row..row + rows];
-            cost += 0.5 * m * s.iter().map(|v| v * v).sum::<f64>();
-            if derivatives && m != 0.0 {
-                let j = jacobian.rows(row, rows);
-                for (c, g) in self.residual_gradient.iter_mut().enumerate() {
-                    *g += m * j.column(c).iter().zip(s).map(|(a, b)| a * b).sum::<f64>();
-                }
-                self.gauss_newton.gemm_tr(m, &j, &j, 1.0);
-            }
+            let (m, s) = (multipliers[i], &values[row..row + rows]);
+            let j = jacobian.rows(row, rows);
             row += rows;
+            let squared = s.iter().map(|v| v * v).sum::<f64>();
+            let rho = stack.tasks()[i].rho();
+            if self.losses[i] == RobustLoss::L2 || rho == 0.0 {
+                cost += 0.5 * m * squared;
+                if derivatives && m != 0.0 {
+                    for (c, g) in self.residual_gradient.iter_mut().enumerate() {
+                        *g += m * j.column(c).iter().zip(s).map(|(a, b)| a * b).sum::<f64>();
+                    }
+                    self.gauss_newton.gemm_tr(m, &j, &j, 1.0);
+                }
+                continue;
+            }
+            // The stacked rows are `s = sqrt(rho) r`, `m = w / rho` (the module's doc and
+            // robust_loss's): cost `1/2 w f(|r|^2)`, gradient `m f' J_s^T s`, Hessian
+            // `m f' J_s^T J_s + (2 m f'' / rho) (J_s^T s)(J_s^T s)^T`.
+            let [f, f1, f2] = self.losses[i].evaluate(squared / rho);
+            cost += 0.5 * m * rho * f;
+            if derivatives && m != 0.0 {
+                let g = &mut self.loss_gradient;
+                for (c, g) in g.iter_mut().enumerate() {
+                    *g = j.column(c).iter().zip(s).map(|(a, b)| a * b).sum::<f64>();
+                }
+                self.residual_gradient.axpy(m * f1, g, 1.0);
+                self.gauss_newton.gemm_tr(m * f1, &j, &j, 1.0);
+                self.gauss_newton.ger(2.0 * m * f2 / rho, g, g, 1.0);
+            }
         }
         Ok(cost)
     }
 
-    /// `1/2 |x - x_ref|^2_W` and, with `derivatives`, adds `scale W (x - x_ref)` and `scale W` to
-    /// `lx`, `lxx`.
+    /// `1/2 |x - x_ref|^2_W` plus the state bounds' barrier and, with `derivatives`, adds
+    /// `scale` times their gradients and (diagonal) Hessians to `lx`, `lxx`.
     fn state_cost(&self, x: &[f64], weight: &[f64], d: Option<(&mut DVector<f64>, &mut DMatrix<f64>, f64)>) -> f64 {
         let mut cost = 0.0;
         let mut d = d;
@@ -365,6 +482,19 @@ impl DynamicShootingProblem {
             if let Some((lx, lxx, scale)) = d.as_mut() {
                 lx[i] += *scale * weight[i] * e;
                 lxx[(i, i)] += *scale * weight[i];
+            }
+        }
+        if let Some(bounds) = &self.settings.state_bounds {
+            for i in 0..x.len() {
+                // The signed distance outside the bound it crosses (0 inside both).
+                let outside = (x[i] - bounds.upper[i]).max(0.0) + (x[i] - bounds.lower[i]).min(0.0);
+                if outside != 0.0 {
+                    cost += 0.5 * bounds.weight * outside * outside;
+                    if let Some((lx, lxx, scale)) = d.as_mut() {
+                        lx[i] += *scale * bounds.weight * outside;
+                        lxx[(i, i)] += *scale * bounds.weight;
+                    }
+                }
             }
         }
         cost
@@ -379,11 +509,16 @@ impl DynamicShootingProblem {
         if self.settings.integrator == Integrator::RungeKutta4 {
             return self.runge_kutta(node, x, u, next, false);
         }
-        let a = self.dynamics.aba(q, v, u).map_err(|e| NodeError { node, message: e.to_string() })?;
-        let kept = &mut self.rollout[node * 4 * n..(node + 1) * 4 * n];
+        Self::expand_controls(&mut self.joint_torques, &self.settings.actuated, u);
+        let a = self
+            .dynamics
+            .aba(q, v, &self.joint_torques)
+            .map_err(|e| NodeError { node, message: e.to_string().into() })?;
+        let stride = 3 * n + u.len();
+        let kept = &mut self.rollout[node * stride..(node + 1) * stride];
         kept[..2 * n].copy_from_slice(x);
-        kept[2 * n..3 * n].copy_from_slice(u);
-        kept[3 * n..].copy_from_slice(a.as_slice());
+        kept[2 * n..2 * n + u.len()].copy_from_slice(u);
+        kept[2 * n + u.len()..].copy_from_slice(a.as_slice());
         self.rollout_valid[node] = true;
         euler_step(q, v, a.as_slice(), self.settings.tau, next);
         Ok(())
@@ -398,7 +533,7 @@ impl ShootingProblem for DynamicShootingProblem {
         2 * self.dynamics.dof()
     }
     fn control_dim(&self) -> usize {
-        self.dynamics.dof()
+        self.settings.actuated.len()
     }
     fn initial_state(&self) -> &[f64] {
         &self.x0
@@ -439,13 +574,18 @@ impl ShootingProblem for DynamicShootingProblem {
             return self.running_cost_derivatives(t, x, u, d);
         }
         // The rollout's accelerations at this very (x, u), if it left them: ABA is not run again.
-        let kept = &self.rollout[t * 4 * n..(t + 1) * 4 * n];
-        let same = self.rollout_valid[t] && kept[..2 * n] == *x && kept[2 * n..3 * n] == *u;
+        let na = u.len();
+        let stride = 3 * n + na;
+        let kept = &self.rollout[t * stride..(t + 1) * stride];
+        let same = self.rollout_valid[t] && kept[..2 * n] == *x && kept[2 * n..2 * n + na] == *u;
         let derivatives = match same {
-            true => self.dynamics.aba_derivatives_from(q, v, &kept[3 * n..]),
-            false => self.dynamics.aba_derivatives(q, v, u),
+            true => self.dynamics.aba_derivatives_from(q, v, &kept[2 * n + na..]),
+            false => {
+                Self::expand_controls(&mut self.joint_torques, &self.settings.actuated, u);
+                self.dynamics.aba_derivatives(q, v, &self.joint_torques)
+            }
         };
-        let derivatives = derivatives.map_err(|e| NodeError { node: t, message: e.to_string() })?;
+        let derivatives = derivatives.map_err(|e| NodeError { node: t, message: e.to_string().into() })?;
         let (a, a_q, a_v, minv) = (derivatives.ddq, derivatives.ddq_dq, derivatives.ddq_dv, derivatives.minv);
         euler_step(q, v, a.as_slice(), tau, d.next.as_mut_slice());
         // F_x, F_u of the module's doc.
@@ -456,12 +596,17 @@ impl ShootingProblem for DynamicShootingProblem {
                 d.fx[(r, n + c)] = tau * tau * a_v[(r, c)];
                 d.fx[(n + r, c)] = tau * a_q[(r, c)];
                 d.fx[(n + r, n + c)] = tau * a_v[(r, c)];
-                d.fu[(r, c)] = tau * tau * minv[(r, c)];
-                d.fu[(n + r, c)] = tau * minv[(r, c)];
             }
             d.fx[(c, c)] += 1.0;
             d.fx[(c, n + c)] += tau;
             d.fx[(n + c, n + c)] += 1.0;
+        }
+        // F_u: the actuated columns of M^-1.
+        for (c, &j) in self.settings.actuated.iter().enumerate() {
+            for r in 0..n {
+                d.fu[(r, c)] = tau * tau * minv[(r, j)];
+                d.fu[(n + r, c)] = tau * minv[(r, j)];
+            }
         }
         self.running_cost_derivatives(t, x, u, d)
     }
@@ -534,8 +679,9 @@ impl DynamicShootingProblem {
     ) -> Result<(), NodeError> {
         let n = self.dynamics.dof();
         let tau = self.settings.tau;
-        let error = |e: oxotica_core::DynamicsError| NodeError { node, message: e.to_string() };
-        let s = &mut self.stages;
+        let error = |e: oxotica_core::DynamicsError| NodeError { node, message: e.to_string().into() };
+        Self::expand_controls(&mut self.joint_torques, &self.settings.actuated, u);
+        let (s, torques) = (&mut self.stages, &self.joint_torques);
         if derivatives {
             s.sum_x.fill(0.0);
             s.sum_u.fill(0.0);
@@ -550,13 +696,13 @@ impl DynamicShootingProblem {
             }
             let (q, v) = s.point.split_at(n);
             let a = if derivatives {
-                let d = self.dynamics.aba_derivatives(q, v, u).map_err(error)?;
+                let d = self.dynamics.aba_derivatives(q, v, torques).map_err(error)?;
                 s.a_q.copy_from(d.ddq_dq);
                 s.a_v.copy_from(d.ddq_dv);
                 s.minv.copy_from(d.minv);
                 d.ddq
             } else {
-                self.dynamics.aba(q, v, u).map_err(error)?
+                self.dynamics.aba(q, v, torques).map_err(error)?
             };
             s.k[stage][..n].copy_from_slice(v);
             s.k[stage][n..].copy_from_slice(a.as_slice());
@@ -576,8 +722,12 @@ impl DynamicShootingProblem {
                 }
                 apply_stage(&s.a_q, &s.a_v, &s.previous_x, &mut s.dk_x);
                 apply_stage(&s.a_q, &s.a_v, &s.previous_u, &mut s.dk_u);
-                let mut lower = s.dk_u.rows_mut(n, n);
-                lower += &s.minv;
+                // + B_i = [[0], [M^-1 S^T]]: the actuated columns.
+                for (c, &j) in self.settings.actuated.iter().enumerate() {
+                    for r in 0..n {
+                        s.dk_u[(n + r, c)] += s.minv[(r, j)];
+                    }
+                }
                 // Weighted sums, in place (nalgebra's axpy is for vectors).
                 let w = RK4_WEIGHTS[stage];
                 s.sum_x.zip_apply(&s.dk_x, |sum, dk| *sum += w * dk);

@@ -221,3 +221,176 @@ fn model_predictive_control_tracks_a_moving_point_within_the_torque_limits() {
     let moved = ((last[0] - first[0]).powi(2) + (last[1] - first[1]).powi(2)).sqrt();
     assert!(moved > 0.1, "the hand moved {moved} m");
 }
+
+/// A config's text with `from` replaced, composed as if it were the bundled file.
+fn load_edited(config: &str, edits: &[(&str, &str)]) -> ComposedShooting {
+    let file = repo(config);
+    let mut text = std::fs::read_to_string(&file).unwrap();
+    for (from, to) in edits {
+        assert!(text.contains(from), "{config} has no '{from}'");
+        text = text.replace(from, to);
+    }
+    let parsed = oxotica_problems::Config::from_str(&text, &file).unwrap();
+    oxotica_problems::compose(parsed, &file).unwrap().shooting().unwrap()
+}
+
+#[test]
+fn derivatives_hold_underactuated_with_state_bounds_and_robust_losses() {
+    // The acrobot drives its elbow alone: F_u is the elbow's column of the dynamics.
+    for integrator in [oxotica_problems::Integrator::SemiImplicitEuler, oxotica_problems::Integrator::RungeKutta4] {
+        let acrobot = load_with_integrator("configs/problems/acrobot_swing_up.yaml", integrator);
+        assert_eq!(acrobot.problem.actuated_joint_names(), vec!["elbow"]);
+        node_derivatives_match(acrobot);
+    }
+    // The Panda with bounds the random states cross (|q| <= 1, |v| <= 0.5 drawn) and a Huber
+    // then a pseudo-Huber loss whose delta the residuals cross.
+    for loss in ["{type: huber, delta: 0.3}", "{type: pseudo_huber, delta: 0.3}"] {
+        let bounds = "steps: 100\n  state_bounds: {position: [[-0.5, 0.5], [-0.5, 0.5], [-0.5, 0.5], [-2.0, -0.2], \
+                      [-0.5, 0.5], [-0.5, 0.5], [-0.5, 0.5]], velocity: 0.2}";
+        let composed = load_edited(
+            "configs/problems/panda_reach_dynamics.yaml",
+            &[("steps: 100", bounds), ("name: reach", &format!("name: reach\n      loss: {loss}"))],
+        );
+        node_derivatives_match(composed);
+    }
+}
+
+#[test]
+fn a_huber_loss_pulls_with_a_bounded_gradient_and_an_exact_hessian_on_a_linear_map() {
+    // JointPose is linear (J = 1): the loss's Hessian is exact, and beyond delta the gradient of
+    // 1/2 w f(r^2) is w delta sign(r), however far the goal.
+    let delta = 0.2;
+    let mut composed = load_edited(
+        "configs/problems/pendulum_swing_up.yaml",
+        &[("name: upright", &format!("name: upright\n      loss: {{type: huber, delta: {delta}}}"))],
+    );
+    let problem = &mut composed.problem;
+    let (nx, nu, tau) = (problem.state_dim(), problem.control_dim(), problem.settings().tau);
+    let (rho, goal) = (1e-2, std::f64::consts::PI);
+    let mut d = NodeDerivatives::new(nx, nu);
+    for q in [0.0, 1.0, 2.9, 3.0, 3.25, 5.0] {
+        let x = [q, 0.3];
+        problem.running_derivatives(5, &x, &[0.1], &mut d).unwrap();
+        let r: f64 = q - goal;
+        // The task's part of l_q (the state regularisation on q is zero: position_weight 0).
+        let expected = if r.abs() <= delta { tau * rho * r } else { tau * rho * delta * r.signum() };
+        assert!((d.lx[0] - expected).abs() < 1e-15, "q = {q}: l_q {} vs {expected}", d.lx[0]);
+        let hessian = if r.abs() <= delta { tau * rho } else { 0.0 };
+        assert!((d.lxx[(0, 0)] - hessian).abs() < 1e-15, "q = {q}: l_qq {} vs {hessian}", d.lxx[(0, 0)]);
+    }
+}
+
+#[test]
+fn state_bounds_keep_a_joint_inside_a_range_the_free_reach_leaves() {
+    use oxotica_solvers::Status;
+    let mut free = load("configs/problems/panda_reach_dynamics.yaml");
+    let result = free.solver.solve(&mut free.problem, &[], &[], false);
+    let widest = result.xs.iter().map(|x| x[2]).fold(0.0, f64::max);
+    assert!(widest > 0.5, "the free reach turns joint 3 to {widest}");
+    let pairs = "[[-2.8973, 2.8973], [-1.7628, 1.7628], [-0.3, 0.3], [-3.0718, -0.0698], [-2.8973, 2.8973], \
+                 [-0.0175, 3.7525], [-2.8973, 2.8973]]";
+    let mut bounded = load_edited(
+        "configs/problems/panda_reach_dynamics.yaml",
+        &[("steps: 100", &format!("steps: 100\n  state_bounds: {{position: {pairs}}}"))],
+    );
+    let result = bounded.solver.solve(&mut bounded.problem, &[], &[], false);
+    assert_eq!(result.status, Status::Converged, "{}", result.message);
+    let excess = result.xs.iter().map(|x| bounded.problem.state_bound_violation(x)).fold(0.0, f64::max);
+    // A penalty: pressed against the bound it exceeds it by about the pull over its weight.
+    assert!(excess < 1e-3, "joint 3 leaves its bound by {excess} rad");
+    let last = result.xs.last().unwrap();
+    let robot = bounded.problem.core().kinematics().robot().clone();
+    let mut kinematics = oxotica_core::Kinematics::new(robot);
+    let tcp = kinematics.add_frame(oxotica_core::FrameRequest::link("panda_hand_tcp")).unwrap();
+    kinematics.update(&last[..7]).unwrap();
+    let miss = (kinematics.pose(tcp).translation.vector - nalgebra::Vector3::new(0.4, 0.3, 0.4)).norm();
+    assert!(miss < 1e-2, "the bounded reach ends {miss} m from the goal");
+}
+
+#[test]
+fn the_acrobot_stands_up_on_its_passive_shoulder() {
+    let mut composed = load("configs/problems/acrobot_swing_up.yaml");
+    assert_eq!(composed.problem.control_dim(), 1);
+    let result = composed.solver.solve(&mut composed.problem, &[], &[], false);
+    assert_eq!(result.status, Status::Converged, "{}", result.message);
+    let last = result.xs.last().unwrap();
+    assert!((last[0] - std::f64::consts::PI).abs() < 5e-3 && last[1].abs() < 5e-3, "ends at {last:?}");
+    assert!(last[2].abs() < 0.1 && last[3].abs() < 0.1, "ends moving: {last:?}");
+    assert!(result.us.iter().all(|u| u.len() == 1 && u[0].abs() <= 20.0));
+    // The shoulder is passive: every node's rollout, with no torque there, is the trajectory.
+    assert!(result.max_gap < 1e-12);
+}
+
+#[test]
+fn a_joint_pose_goal_given_as_goal_is_the_same_as_its_nominal() {
+    let mut nominal = load("configs/problems/pendulum_swing_up.yaml");
+    let mut goal = load_edited(
+        "configs/problems/pendulum_swing_up.yaml",
+        &[("params: {nominal: [3.141592653589793]}", "goal: [3.141592653589793]")],
+    );
+    let id = nominal.problem.task_id("upright").unwrap();
+    for q in [0.0, 1.0, 3.0] {
+        assert_eq!(nominal.problem.task_residual(id, &[q]).unwrap(), goal.problem.task_residual(id, &[q]).unwrap());
+    }
+    let message = config_error(
+        &std::fs::read_to_string(repo("configs/problems/pendulum_swing_up.yaml"))
+            .unwrap()
+            .replace("params: {nominal: [3.141592653589793]}", "goal: [1.0, 2.0]"),
+    );
+    assert!(message.contains("problem.cost[0]") && message.contains("2 values"), "{message}");
+}
+
+#[test]
+fn bad_actuation_bounds_and_losses_are_refused_by_name() {
+    let acrobot = std::fs::read_to_string(repo("configs/problems/acrobot_swing_up.yaml")).unwrap();
+    let with = |from: &str, to: &str| {
+        assert!(acrobot.contains(from));
+        acrobot.replace(from, to)
+    };
+    let cases = [
+        (
+            with("\n  actuated: [elbow]", "\n  actuated: [wrist]"),
+            "problem.actuated[0]: 'wrist' is not a controlled joint",
+        ),
+        (with("\n  actuated: [elbow]", "\n  actuated: [elbow, elbow]"), "problem.actuated[1]: 'elbow' is listed twice"),
+        (with("\n  actuated: [elbow]", "\n  actuated: []"), "problem.actuated: lists no joint"),
+        (
+            with("\n  actuated: [elbow]", "\n  actuated: [elbow]\n  control_limits: [1, 2]"),
+            "problem.control_limits: 2 values",
+        ),
+        (
+            with("control_weight: 1.0e-2", "control_weight: [1, 1]"),
+            "problem.control_weight: 2 values; the robot actuates 1",
+        ),
+        (with("\n  actuated: [elbow]", "\n  actuated: [elbow]\n  state_bounds: soft"), "problem.state_bounds: 'soft'"),
+        (
+            with("\n  actuated: [elbow]", "\n  actuated: [elbow]\n  state_bounds: {position: [[0, 1]]}"),
+            "problem.state_bounds.position: 1 pairs",
+        ),
+        (
+            with("\n  actuated: [elbow]", "\n  actuated: [elbow]\n  state_bounds: {position: [[1, 0], [0, 1]]}"),
+            "position bounds of joint 'shoulder', [1, 0], are not an interval",
+        ),
+        (
+            with("\n  actuated: [elbow]", "\n  actuated: [elbow]\n  state_bounds: {velocity: -1}"),
+            "problem.state_bounds.velocity[0]: must be >= 0",
+        ),
+        (
+            with("\n  actuated: [elbow]", "\n  actuated: [elbow]\n  state_bound_weight: 0"),
+            "problem.state_bound_weight: must be positive",
+        ),
+        (
+            with("name: upright", "name: upright\n      loss: {type: huber, delta: 0}"),
+            "problem.cost[0].loss: delta must be a positive",
+        ),
+        (with("name: upright", "name: upright\n      loss: {type: cauchy}"), "unknown variant `cauchy`"),
+    ];
+    for (yaml, expected) in cases {
+        let message = config_error(&yaml);
+        assert!(message.contains(expected), "expected '{expected}' in: {message}");
+    }
+    // A robust loss is a shooting problem's: a kinematic problem's cost refuses it.
+    let reach = std::fs::read_to_string(repo("configs/problems/lwr_reach.yaml")).unwrap();
+    let message = config_error(&reach.replacen("- map: ", "- loss: {type: huber, delta: 0.1}\n      map: ", 1));
+    assert!(message.contains("loss: a robust loss is for DynamicTimeIndexedShooting costs"), "{message}");
+}

@@ -56,14 +56,15 @@ impl Shooting {
         self.composed.lock().unwrap_or_else(|p| p.into_inner()).problem.horizon()
     }
 
-    /// Solves from the start held under `us` (`T` x `n`; default: gravity compensation).
+    /// Solves from the start held under `us` (`T` x the actuated joints; default: gravity
+    /// compensation).
     #[pyo3(signature = (us=None))]
     fn solve(&self, py: Python<'_>, us: Option<&Bound<'_, PyAny>>) -> PyResult<ShootingResult> {
         let mut composed = self.composed.lock().unwrap_or_else(|p| p.into_inner());
-        let (t, n) = (composed.problem.horizon(), composed.problem.control_dim());
+        let (t, n, nu) = (composed.problem.horizon(), composed.problem.dof(), composed.problem.control_dim());
         let us = match us {
             Some(given) => {
-                let us = rows(given, "us", n)?;
+                let us = rows(given, "us", nu)?;
                 if us.len() != t {
                     return Err(pyo3::exceptions::PyValueError::new_err(format!(
                         "us has {} rows; give T = {t}",
@@ -78,7 +79,7 @@ impl Shooting {
         let result = py.detach(|| composed.solver.solve(&mut composed.problem, &[], &us, false));
         Ok(ShootingResult {
             xs: array(py, &result.xs, 2 * n).unbind(),
-            us: array(py, &result.us, n).unbind(),
+            us: array(py, &result.us, nu).unbind(),
             status: format!("{:?}", result.status),
             iterations: result.iterations,
             cost: result.cost,

@@ -61,3 +61,14 @@ def test_the_pendulum_swings_up(root):
     assert np.abs(result.us).max() <= 2.0
     with pytest.raises(oxotica.ConfigError, match="Shooting"):
         oxotica.Trajectory.from_yaml(str(root / "configs/problems/pendulum_swing_up.yaml"))
+
+
+def test_the_acrobot_takes_one_torque_a_node(root):
+    shooting = oxotica.Shooting.from_yaml(str(root / "configs/problems/acrobot_swing_up.yaml"))
+    result = shooting.solve()
+    assert result.status == "Converged"
+    # Two joints, the elbow alone actuated: states (q, v) of 4, controls of 1.
+    assert result.xs.shape == (401, 4) and result.us.shape == (400, 1)
+    np.testing.assert_allclose(result.xs[-1][:2], [np.pi, 0.0], atol=5e-3)
+    with pytest.raises(ValueError, match="2 columns, expected 1"):
+        shooting.solve(np.zeros((400, 2)))

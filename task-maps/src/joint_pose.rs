@@ -31,6 +31,7 @@ pub struct JointPose {
     columns: Vec<usize>,
     /// Whether the params gave the nominal posture.
     nominal_given: bool,
+    set_up: bool,
 }
 
 impl FromParams for JointPose {
@@ -46,7 +47,7 @@ impl FromParams for JointPose {
         }
         let nominal_given = params.nominal.is_some();
         let nominal = params.nominal.unwrap_or_default();
-        Ok(JointPose { joint_names: params.joints, nominal, nominal_given, columns: Vec::new() })
+        Ok(JointPose { joint_names: params.joints, nominal, nominal_given, columns: Vec::new(), set_up: false })
     }
 }
 
@@ -75,11 +76,12 @@ impl TaskMap for JointPose {
             self.nominal = vec![0.0; self.columns.len()];
         } else if self.nominal.len() != self.columns.len() {
             return Err(TaskMapError::Invalid(format!(
-                "nominal has {} values, the robot controls {} joints",
+                "the nominal posture (its goal) has {} values for {} joints",
                 self.nominal.len(),
                 self.columns.len()
             )));
         }
+        self.set_up = true;
         Ok(())
     }
 
@@ -100,6 +102,19 @@ impl TaskMap for JointPose {
     }
 
     fn set_goal(&mut self, goal: Goal<'_>) -> Result<(), GoalError> {
+        if !self.set_up {
+            // A config's `goal:` comes before set-up, when the joints are not yet counted (with
+            // `joints` they are): set-up checks the count against the robot.
+            let count = match (&self.joint_names, goal) {
+                (Some(names), _) => names.len(),
+                (None, Goal::Values(v)) => v.len(),
+                (None, Goal::Pose(_)) => {
+                    return Err(GoalError::Shape("a posture needs joint values, got a pose".into()));
+                }
+            };
+            self.nominal = goal.values(count)?.to_vec();
+            return Ok(());
+        }
         let values = goal.values(self.columns.len())?;
         self.nominal.copy_from_slice(values);
         Ok(())

@@ -43,6 +43,9 @@ pub struct MpcArgs {
     /// page beside it) for the viewer.
     #[arg(long, value_name = "FILE.json")]
     pub run_file: Option<PathBuf>,
+    /// Draw the loop as a PNG: tracking error, cycle time and torques over time.
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
     /// Print JSON (without the cycles) instead of text.
     #[arg(long)]
     pub json: bool,
@@ -75,7 +78,7 @@ pub fn mpc(args: &MpcArgs) -> Result<MpcReport> {
     let report = run_mpc(&mut composed, &settings).with_context(|| format!("{}", args.config.display()))?;
     if let Some(path) = &args.run_file {
         use oxotica_experiments::run_file::{CycleView, RunFile, RunView, round6};
-        let (core, n) = (composed.problem.core(), composed.problem.settings().start_velocity.len());
+        let (core, n) = (composed.problem.core(), composed.problem.dof());
         let title = format!("mpc: {}", args.config.display());
         let mut run = RunFile::new("mpc", &title, 1.0 / report.tau, core.kinematics().robot(), core.scene());
         let cycles = report
@@ -99,6 +102,10 @@ pub fn mpc(args: &MpcArgs) -> Result<MpcReport> {
             metrics: serde_json::Value::Null,
         });
         oxotica_viewer::page::write_run_file(&run, path)?;
+    }
+    if let Some(path) = &args.plot {
+        let title = format!("MPC of {}, T = {} nodes of {} s", args.config.display(), report.horizon, report.tau);
+        oxotica_experiments::plots::mpc_cycles(path, &title, &report)?;
     }
     if let Some(path) = &args.log {
         oxotica::model::files::write_atomically(path, csv(&report).as_bytes())

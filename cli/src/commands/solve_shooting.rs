@@ -16,11 +16,16 @@ pub struct ShootingReport {
     pub steps: usize,
     pub tau: f64,
     pub joints: usize,
+    /// The joints the controls drive (all unless the config's `actuated` picks some).
+    pub actuated: usize,
     pub result: ShootingResult,
     /// Solve time over iterations, s.
     pub time_per_iteration: f64,
     /// The largest `|u_i| / limit_i` over the nodes (`None` without limits).
     pub peak_torque_ratio: Option<f64>,
+    /// The largest amount a node's state leaves its bounds by (`None` without state bounds:
+    /// they are a penalty, so a motion pressed against one exceeds it slightly).
+    pub state_bound_excess: Option<f64>,
     /// The last node's state `(q, v)`.
     pub last: Vec<f64>,
 }
@@ -42,8 +47,9 @@ pub fn solve_shooting(args: &SolveArgs, mut composed: ComposedShooting) -> Resul
         result.us.iter().map(ratio).fold(0.0, f64::max)
     });
     if let Some(path) = &args.trajectory {
-        let names = problem.core().kinematics().robot().controlled_joint_names();
-        oxotica::model::files::write_atomically(path, csv(&names, problem.settings().tau, &result).as_bytes())
+        let joints = problem.core().kinematics().robot().controlled_joint_names();
+        let table = csv(&joints, &problem.actuated_joint_names(), problem.settings().tau, &result);
+        oxotica::model::files::write_atomically(path, table.as_bytes())
             .with_context(|| format!("cannot write --trajectory '{}'", path.display()))?;
     }
     if let Some(path) = &args.run_file {
@@ -54,7 +60,13 @@ pub fn solve_shooting(args: &SolveArgs, mut composed: ComposedShooting) -> Resul
     Ok(ShootingReport {
         steps: problem.horizon(),
         tau: problem.settings().tau,
-        joints: n,
+        joints: problem.dof(),
+        actuated: n,
+        state_bound_excess: problem
+            .settings()
+            .state_bounds
+            .as_ref()
+            .map(|_| result.xs.iter().map(|x| problem.state_bound_violation(x)).fold(0.0, f64::max)),
         time_per_iteration: result.solve_time.as_secs_f64() / result.iterations.max(1) as f64,
         peak_torque_ratio,
         last: result.xs.last().cloned().unwrap_or_default(),
@@ -72,7 +84,7 @@ pub fn write_run_file(
     xs: &[Vec<f64>],
 ) -> Result<()> {
     use oxotica_experiments::run_file::{RunFile, RunView};
-    let (core, n) = (problem.core(), problem.control_dim());
+    let (core, n) = (problem.core(), problem.dof());
     let mut run = RunFile::new("solve", title, 1.0 / problem.settings().tau, core.kinematics().robot(), core.scene());
     let last = xs.len().saturating_sub(1);
     let cycles = xs
@@ -85,10 +97,11 @@ pub fn write_run_file(
     Ok(())
 }
 
-/// `node,time_s,q_<joint>...,v_<joint>...,tau_<joint>...` (the last node has no torque).
-fn csv(names: &[&str], tau: f64, result: &ShootingResult) -> String {
+/// `node,time_s,q_<joint>...,v_<joint>...,tau_<actuated joint>...` (the last node has no
+/// torque).
+fn csv(joints: &[&str], actuated: &[&str], tau: f64, result: &ShootingResult) -> String {
     let mut out = String::from("node,time_s");
-    for prefix in ["q", "v", "tau"] {
+    for (prefix, names) in [("q", joints), ("v", joints), ("tau", actuated)] {
         for name in names {
             out += &format!(",{prefix}_{name}");
         }
@@ -101,7 +114,7 @@ fn csv(names: &[&str], tau: f64, result: &ShootingResult) -> String {
             out += &format!(",{v:.9}");
         }
         if u.is_none() {
-            out += &",".repeat(names.len());
+            out += &",".repeat(actuated.len());
         }
         out.push('\n');
     }
@@ -115,8 +128,16 @@ pub fn text(config: &str, solver: &str, r: &ShootingReport) -> String {
         Some(ratio) => format!("peak torque {:.1}% of the limit", 100.0 * ratio),
         None => "no torque limits".into(),
     };
+    let bounds = match r.state_bound_excess {
+        Some(excess) => format!("state bounds exceeded by at most {excess:.1e}"),
+        None => "no state bounds".into(),
+    };
+    let joints = match r.actuated == r.joints {
+        true => format!("{} joints", r.joints),
+        false => format!("{} joints ({} actuated)", r.joints, r.actuated),
+    };
     format!(
-        "{config} with {solver}\n{:?} ({}) after {} iterations, cost {:.9e}, expected improvement {:.2e}, largest gap {:.1e}\n    {} nodes of {} s, {} joints; solve {:.2} ms ({:.1} us per iteration); {limits}\n    x_T = [{}]",
+        "{config} with {solver}\n{:?} ({}) after {} iterations, cost {:.9e}, expected improvement {:.2e}, largest gap {:.1e}\n    {} nodes of {} s, {joints}; solve {:.2} ms ({:.1} us per iteration); {limits}; {bounds}\n    x_T = [{}]",
         s.status,
         s.message,
         s.iterations,
@@ -125,7 +146,6 @@ pub fn text(config: &str, solver: &str, r: &ShootingReport) -> String {
         s.max_gap,
         r.steps,
         r.tau,
-        r.joints,
         s.solve_time.as_secs_f64() * 1e3,
         r.time_per_iteration * 1e6,
         values(&r.last)

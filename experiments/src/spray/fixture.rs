@@ -34,6 +34,7 @@ impl SprayFixture {
             goal: None,
             params: serde_yaml_ng::from_str("{frame: lwr_spray_nozzle, radius: 0.05}")?,
             schedule: Vec::new(),
+            loss: None,
             origin: None,
         });
         let mut problem =

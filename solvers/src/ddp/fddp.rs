@@ -404,7 +404,7 @@ impl Workspace {
             self.gaps.iter_mut().for_each(|g| g.fill(0.0));
         }
         if !cost.is_finite() {
-            return Err(NodeError { node: self.horizon, message: format!("the cost is {cost}") });
+            return Err(NodeError { node: self.horizon, message: format!("the cost is {cost}").into() });
         }
         Ok(cost)
     }

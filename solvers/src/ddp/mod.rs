@@ -20,7 +20,9 @@ use oxotica_core::{FromParams, ParamError, inventory};
 #[error("node {node}: {message}")]
 pub struct NodeError {
     pub node: usize,
-    pub message: String,
+    /// Borrowed where the solver itself refuses a trial (a rollout that diverged): a line
+    /// search meets those in its iterations, which allocate nothing.
+    pub message: std::borrow::Cow<'static, str>,
 }
 
 /// A node's transition and cost with their derivatives (`Fx = df/dx`, `Lxu = d2l/dxdu`, ...).
