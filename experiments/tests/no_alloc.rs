@@ -205,3 +205,39 @@ fn fddp_iterations_allocate_nothing() {
     let (one, ten) = (count(1), count(10));
     assert_eq!(one, ten, "iterations allocated: {one} allocations for one, {ten} for ten");
 }
+
+#[test]
+fn a_model_predictive_cycle_allocates_nothing() {
+    // What `oxotica mpc` times each cycle: the measured state, a goal per node, one Box-FDDP
+    // iteration from the kept solution, the first torque read, the shift.
+    use oxotica_solvers::ShootingProblem;
+    use oxotica_solvers::ddp::{Fddp, FddpSettings};
+    let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems/panda_track_dynamics.yaml");
+    let mut composed = oxotica_problems::load(&config).unwrap().shooting().unwrap();
+    let problem = &mut composed.problem;
+    let task = problem.task_id("reach").unwrap();
+    let mut solver = Fddp::with_box_limits(FddpSettings::default());
+    let us = vec![problem.gravity_controls().unwrap(); problem.horizon()];
+    solver.solve(problem, &[], &us, false);
+    solver.settings.max_iterations = 1;
+    let mut x = problem.initial_state().to_vec();
+    let mut u = vec![0.0; problem.control_dim()];
+    let mut cycle = |k: usize, problem: &mut oxotica_problems::DynamicShootingProblem| {
+        x[7] = 0.01 * k as f64; // a measured state that moved
+        problem.set_initial_state(&x).unwrap();
+        for node in 0..=problem.horizon() {
+            let goal = [0.307 + 1e-3 * (k + node) as f64, 0.0, 0.487];
+            problem.set_goal_at(task, node, &goal).unwrap();
+        }
+        let summary = solver.solve_again(problem, false);
+        assert_eq!(summary.iterations, 1, "{}", summary.message);
+        u.copy_from_slice(solver.us()[0].as_slice());
+        solver.shift();
+    };
+    cycle(0, problem); // the goals per node sized once
+    let before = allocations();
+    for k in 1..6 {
+        cycle(k, problem);
+    }
+    assert_eq!(allocations() - before, 0, "five cycles allocated");
+}

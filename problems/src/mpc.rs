@@ -87,11 +87,10 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
     let (t, n, tau) = (problem.horizon(), problem.dof(), problem.settings().tau);
     let actuated = problem.settings().actuated.clone();
     let limits = problem.control_bounds().map(|(lo, hi)| (lo.to_vec(), hi.to_vec()));
-    let make = |max_iterations: usize| {
-        let settings = FddpSettings { max_iterations, ..FddpSettings::default() };
-        if limits.is_some() { Fddp::with_box_limits(settings) } else { Fddp::new(settings) }
+    let mut solver = match limits.is_some() {
+        true => Fddp::with_box_limits(FddpSettings::default()),
+        false => Fddp::new(FddpSettings::default()),
     };
-    let (mut first, mut solver) = (make(FddpSettings::default().max_iterations), make(settings.iterations));
     let (mut first_solve, mut first_iterations) = (0.0, 0);
     let mut plant: Dynamics = problem.dynamics().clone();
     let mut x = problem.initial_state().to_vec();
@@ -99,8 +98,8 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
     // The circle's centre: the task's goal as configured, read back as the point it pulls to.
     let centre = centre_of(problem, task, &x, &mut kinematics, frame)?;
     let gravity = problem.gravity_controls().map_err(|e| ProblemError::Start(e.to_string()))?;
-    let mut xs: Vec<Vec<f64>> = vec![x.clone(); t + 1];
-    let mut us: Vec<Vec<f64>> = vec![gravity; t];
+    let us: Vec<Vec<f64>> = vec![gravity; t];
+    let mut u = vec![0.0; problem.control_dim()];
     // Round the circle from the centre's side: the reference starts at the task's goal.
     let reference_at = |time: f64| {
         let angle = std::f64::consts::TAU * time / settings.period;
@@ -119,22 +118,22 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
         for node in 0..=t {
             problem.set_goal_at(task, node, reference_at(time + node as f64 * tau).as_slice())?;
         }
-        let result = match k {
-            0 => first.solve(problem, &xs, &us, false),
-            _ => solver.solve(problem, &xs, &us, false),
+        let iterations = if k == 0 {
+            // From the start held under gravity compensation, to convergence.
+            let iterations = solver.solve(problem, &[], &us, false).iterations;
+            solver.settings.max_iterations = settings.iterations;
+            iterations
+        } else {
+            // From the last solution shifted by one node: nothing allocated.
+            solver.solve_again(problem, false).iterations
         };
+        u.copy_from_slice(solver.us()[0].as_slice());
+        // Warm start of the next cycle.
+        solver.shift();
         let compute = started.elapsed().as_secs_f64();
         if k == 0 {
-            (first_solve, first_iterations) = (compute, result.iterations);
+            (first_solve, first_iterations) = (compute, iterations);
         }
-        let u = result.us[0].clone();
-        // Warm start of the next cycle: the solution shifted by one node.
-        xs.clear();
-        xs.extend(result.xs.iter().skip(1).cloned());
-        xs.push(result.xs[t].clone());
-        us.clear();
-        us.extend(result.us.iter().skip(1).cloned());
-        us.push(result.us[t - 1].clone());
         kinematics.update(&x[..n]).map_err(|e| ProblemError::Start(e.to_string()))?;
         let position = kinematics.pose(frame).translation.vector;
         cycles.push(MpcCycle {

@@ -88,6 +88,19 @@ pub struct ShootingResult {
     pub message: String,
 }
 
+/// A solve's outcome without its trajectory, which stays in the solver ([`Fddp::xs`],
+/// [`Fddp::us`]): what a control loop reads each cycle without allocating.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ShootingSummary {
+    pub status: Status,
+    pub iterations: usize,
+    pub cost: f64,
+    pub stop: f64,
+    pub max_gap: f64,
+    pub solve_time: Duration,
+    pub message: &'static str,
+}
+
 /// FDDP (controls unlimited) or Box-FDDP (the problem's control limits kept), with the buffers
 /// of the last problem size it solved (made again when the size changes).
 pub struct Fddp {
@@ -124,7 +137,81 @@ impl Fddp {
             _ => self.work = Some(Workspace::new(size, bounds)),
         }
         let work = self.work.as_mut().expect("made above");
-        work.solve(&self.settings, problem, xs, us, feasible)
+        let start = Instant::now();
+        if let Err(message) = work.set_guess(problem, xs, us) {
+            return ShootingResult {
+                xs: Vec::new(),
+                us: Vec::new(),
+                status: Status::NumericalFailure,
+                iterations: 0,
+                cost: f64::NAN,
+                stop: f64::NAN,
+                max_gap: f64::NAN,
+                solve_time: start.elapsed(),
+                message,
+            };
+        }
+        let feasible = feasible && us.len() == work.horizon;
+        let summary = work.solve(&self.settings, problem, feasible, start);
+        ShootingResult {
+            xs: work.xs.iter().map(|x| x.as_slice().to_vec()).collect(),
+            us: work.us.iter().map(|u| u.as_slice().to_vec()).collect(),
+            status: summary.status,
+            iterations: summary.iterations,
+            cost: summary.cost,
+            stop: summary.stop,
+            max_gap: summary.max_gap,
+            solve_time: summary.solve_time,
+            message: summary.message.to_string(),
+        }
+    }
+
+    /// Solves again from the solver's own last trajectory (after [`Self::shift`], say), for a
+    /// problem of the size it last solved: nothing is allocated. `feasible` says the kept
+    /// states are the kept controls' rollout from the problem's `x_0` (after a shift and a new
+    /// measured state they are not).
+    pub fn solve_again(&mut self, problem: &mut dyn ShootingProblem, feasible: bool) -> ShootingSummary {
+        let start = Instant::now();
+        let size = (problem.horizon(), problem.state_dim(), problem.control_dim());
+        match &mut self.work {
+            Some(work) if (work.horizon, work.nx, work.nu) == size => {
+                work.x0.copy_from_slice(problem.initial_state());
+                work.solve(&self.settings, problem, feasible, start)
+            }
+            _ => ShootingSummary {
+                status: Status::NumericalFailure,
+                iterations: 0,
+                cost: f64::NAN,
+                stop: f64::NAN,
+                max_gap: f64::NAN,
+                solve_time: start.elapsed(),
+                message: "no trajectory of this problem's size to start from: solve it first",
+            },
+        }
+    }
+
+    /// Moves the kept trajectory one node earlier, the last state and control repeated: the
+    /// warm start of a receding horizon's next cycle.
+    pub fn shift(&mut self) {
+        if let Some(work) = &mut self.work {
+            work.xs.rotate_left(1);
+            let t = work.horizon;
+            let (head, last) = work.xs.split_at_mut(t);
+            last[0].copy_from(&head[t - 1]);
+            work.us.rotate_left(1);
+            if t >= 2 {
+                let (head, last) = work.us.split_at_mut(t - 1);
+                last[0].copy_from(&head[t - 2]);
+            }
+        }
+    }
+
+    /// The last solve's states (`T + 1`) and controls (`T`); empty before any solve.
+    pub fn xs(&self) -> &[DVector<f64>] {
+        self.work.as_ref().map_or(&[], |w| &w.xs)
+    }
+    pub fn us(&self) -> &[DVector<f64>] {
+        self.work.as_ref().map_or(&[], |w| &w.us)
     }
 }
 
@@ -133,6 +220,7 @@ struct Workspace {
     horizon: usize,
     nx: usize,
     nu: usize,
+    x0: DVector<f64>,
     derivatives: Vec<NodeDerivatives>,
     xs: Vec<DVector<f64>>,
     us: Vec<DVector<f64>>,
@@ -176,6 +264,7 @@ impl Workspace {
             horizon: t,
             nx,
             nu,
+            x0: DVector::zeros(nx),
             derivatives: (0..=t).map(|_| NodeDerivatives::new(nx, nu)).collect(),
             xs: vectors(t + 1, nx),
             us: vectors(t, nu),
@@ -211,17 +300,10 @@ impl Workspace {
         }
     }
 
-    fn solve(
-        &mut self,
-        settings: &FddpSettings,
-        problem: &mut dyn ShootingProblem,
-        xs: &[Vec<f64>],
-        us: &[Vec<f64>],
-        feasible: bool,
-    ) -> ShootingResult {
-        let start = Instant::now();
-        let deadline = crate::solver::deadline_after(start, settings.time_limit);
-        let x0 = problem.initial_state().to_vec();
+    /// `x_0` and the initial guess (`x_0` held and zero controls past the lists' ends), or
+    /// why the guess does not fit.
+    fn set_guess(&mut self, problem: &dyn ShootingProblem, xs: &[Vec<f64>], us: &[Vec<f64>]) -> Result<(), String> {
+        self.x0.copy_from_slice(problem.initial_state());
         let wrong_state = xs.iter().take(self.horizon + 1).position(|x| x.len() != self.nx);
         let wrong_control = us.iter().take(self.horizon).position(|u| u.len() != self.nu);
         if wrong_state.is_some() || wrong_control.is_some() {
@@ -234,20 +316,13 @@ impl Workspace {
                 }
                 _ => unreachable!("one of them is wrong"),
             };
-            return ShootingResult {
-                xs: Vec::new(),
-                us: Vec::new(),
-                status: Status::NumericalFailure,
-                iterations: 0,
-                cost: f64::NAN,
-                stop: f64::NAN,
-                max_gap: f64::NAN,
-                solve_time: start.elapsed(),
-                message,
-            };
+            return Err(message);
         }
         for t in 0..=self.horizon {
-            self.xs[t].copy_from_slice(xs.get(t).map_or(&x0, |x| x));
+            match xs.get(t) {
+                Some(x) => self.xs[t].copy_from_slice(x),
+                None => self.xs[t].copy_from(&self.x0),
+            }
         }
         for t in 0..self.horizon {
             match us.get(t) {
@@ -258,7 +333,35 @@ impl Workspace {
                 crate::solver::clamp_into(self.us[t].as_mut_slice(), lo, hi);
             }
         }
-        let mut is_feasible = feasible && us.len() == self.horizon;
+        Ok(())
+    }
+
+    /// FDDP from the kept `xs`, `us` and `x0`.
+    fn solve(
+        &mut self,
+        settings: &FddpSettings,
+        problem: &mut dyn ShootingProblem,
+        feasible: bool,
+        start: Instant,
+    ) -> ShootingSummary {
+        let deadline = crate::solver::deadline_after(start, settings.time_limit);
+        // `x0` is read by the passes while they borrow the rest: moved out for the solve.
+        let x0 = std::mem::replace(&mut self.x0, DVector::zeros(0));
+        let summary = self.iterate(settings, problem, feasible, start, deadline, x0.as_slice());
+        self.x0 = x0;
+        summary
+    }
+
+    fn iterate(
+        &mut self,
+        settings: &FddpSettings,
+        problem: &mut dyn ShootingProblem,
+        feasible: bool,
+        start: Instant,
+        deadline: Option<Instant>,
+        x0: &[f64],
+    ) -> ShootingSummary {
+        let mut is_feasible = feasible;
         let mut was_feasible = false;
         let mut regularization = settings.regularization_initial;
         let mut cost = f64::NAN;
@@ -273,7 +376,7 @@ impl Workspace {
                 break;
             }
             if recalc {
-                match self.calc_derivatives(problem, &x0, is_feasible, was_feasible) {
+                match self.calc_derivatives(problem, x0, is_feasible, was_feasible) {
                     Ok(c) => cost = c,
                     Err(_) => {
                         outcome = (Status::NumericalFailure, "the dynamics or costs failed at the current trajectory");
@@ -302,7 +405,7 @@ impl Workspace {
             let mut length = 1.0;
             for attempt in 0..STEP_LENGTHS {
                 length = 0.5f64.powi(attempt as i32);
-                let Ok(trial_cost) = self.forward_pass(problem, &x0, length, is_feasible) else { continue };
+                let Ok(trial_cost) = self.forward_pass(problem, x0, length, is_feasible) else { continue };
                 let dv = self.trial_gap_term(is_feasible);
                 let (d1, d2) = (dg + dv, dq - 2.0 * dv);
                 improvement = (d1, d2);
@@ -344,20 +447,18 @@ impl Workspace {
             }
         }
         // The trajectory's own cost and gaps (values only: no derivatives).
-        let (cost, max_gap) = match self.evaluate(problem, &x0) {
+        let (cost, max_gap) = match self.evaluate(problem, x0) {
             Ok(evaluated) => evaluated,
             Err(_) => (cost, f64::NAN),
         };
-        ShootingResult {
-            xs: self.xs.iter().map(|x| x.as_slice().to_vec()).collect(),
-            us: self.us.iter().map(|u| u.as_slice().to_vec()).collect(),
+        ShootingSummary {
             status: outcome.0,
             iterations,
             cost,
             stop,
             max_gap,
             solve_time: start.elapsed(),
-            message: outcome.1.to_string(),
+            message: outcome.1,
         }
     }
 

@@ -11,7 +11,7 @@ mod fddp;
 
 use nalgebra::{DMatrix, DVector};
 
-pub use fddp::{Fddp, FddpSettings, ShootingResult};
+pub use fddp::{Fddp, FddpSettings, ShootingResult, ShootingSummary};
 
 use oxotica_core::{FromParams, ParamError, inventory};
 
