@@ -334,6 +334,37 @@ fn joint_damping_adds_d_v_and_its_derivative() {
     assert!(error.to_string().contains("joint 'swing'"), "{error}");
 }
 
+#[test]
+fn smoothed_coulomb_friction_adds_f_tanh_and_its_derivative() {
+    let rough = pendulum("")
+        .replace(r#"<axis xyz="0 1 0"/>"#, r#"<axis xyz="0 1 0"/><dynamics damping="0.7" friction="0.3"/>"#);
+    let robot = Arc::new(Robot::from_urdf_str(&rough).unwrap());
+    let mut plain = Dynamics::new(robot.clone()).unwrap().with_joint_damping().unwrap();
+    let speed = 0.05;
+    let mut dynamics = Dynamics::new(robot).unwrap().with_joint_damping().unwrap().with_joint_friction(speed).unwrap();
+    let h = 1e-7;
+    // Fast (friction ~ f sign v), slow (within the smoothing) and backwards.
+    for v in [1.5, 0.02, -0.01, -0.8] {
+        let (q, a) = ([0.4], [-0.3]);
+        let tau = dynamics.rnea(&q, &[v], &a).unwrap()[0];
+        let friction = tau - plain.rnea(&q, &[v], &a).unwrap()[0];
+        assert!((friction - 0.3 * (v / speed).tanh()).abs() < 1e-12, "v = {v}: friction {friction}");
+        assert!((dynamics.aba(&q, &[v], &[tau]).unwrap()[0] - a[0]).abs() < 1e-12, "ABA inverts RNEA at {v}");
+        let numeric =
+            (dynamics.rnea(&q, &[v + h], &a).unwrap()[0] - dynamics.rnea(&q, &[v - h], &a).unwrap()[0]) / (2.0 * h);
+        let analytic = dynamics.rnea_derivatives(&q, &[v], &a).unwrap().dtau_dv[(0, 0)];
+        assert!((analytic - numeric).abs() < 1e-6 * analytic.abs().max(1.0), "v = {v}: {analytic} vs {numeric}");
+        let ddq_dv = dynamics.aba_derivatives(&q, &[v], &[tau]).unwrap().ddq_dv[(0, 0)];
+        let numeric = (dynamics.aba(&q, &[v + h], &[tau]).unwrap()[0] - dynamics.aba(&q, &[v - h], &[tau]).unwrap()[0])
+            / (2.0 * h);
+        assert!((ddq_dv - numeric).abs() < 1e-6 * ddq_dv.abs().max(1.0), "v = {v}: {ddq_dv} vs {numeric}");
+    }
+    let robot = Arc::new(Robot::from_urdf_str(&rough.replace(r#"friction="0.3""#, r#"friction="nan""#)).unwrap());
+    let error = Dynamics::new(robot.clone()).unwrap().with_joint_friction(speed).unwrap_err();
+    assert!(error.to_string().contains("joint 'swing'") && error.to_string().contains("friction"), "{error}");
+    assert!(Dynamics::new(robot).unwrap().with_joint_friction(0.0).unwrap_err().to_string().contains("positive"));
+}
+
 /// A tree, not a chain: a base turning about z carrying two two-link arms, so that subtrees
 /// end before the last body and derivatives cross branches.
 fn two_armed() -> String {

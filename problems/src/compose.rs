@@ -455,6 +455,7 @@ fn compose_shooting(
         control_limits,
         start_velocity: shooting.start_velocity.clone().unwrap_or_else(|| vec![0.0; n]),
         joint_damping: shooting.joint_damping,
+        joint_friction: shooting.joint_friction,
         state_bounds: state_bounds(shooting, &robot).map_err(|(key, why)| err(&format!("problem.{key}"), why))?,
         actuated,
     };

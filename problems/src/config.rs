@@ -346,6 +346,9 @@ pub struct ShootingConfig {
     pub start_velocity: Option<Vec<f64>>,
     /// The URDF's joint damping in the dynamics (`damping: urdf`; default `none`).
     pub joint_damping: bool,
+    /// The URDF's Coulomb friction, smoothed over this speed (`friction: urdf`,
+    /// `friction_speed`; default none).
+    pub joint_friction: Option<f64>,
     /// The joints the controls drive, by name (`None`: all).
     pub actuated: Option<Vec<String>>,
     /// Position and velocity bounds (by default the URDF's position limits and no velocity
@@ -381,6 +384,8 @@ pub const DEFAULT_SHOOTING_TAU: f64 = 0.01;
 pub const DEFAULT_SHOOTING_VELOCITY_WEIGHT: f64 = 1e-2;
 pub const DEFAULT_SHOOTING_CONTROL_WEIGHT: f64 = 1e-4;
 pub const DEFAULT_SHOOTING_TERMINAL_VELOCITY_WEIGHT: f64 = 1.0;
+/// The speed over which Coulomb friction is smoothed (`f tanh(qd / speed)`), rad/s.
+pub const DEFAULT_FRICTION_SPEED: f64 = 0.05;
 /// The state bounds' barrier weight: a 1 N m pull past a bound leaves it by ~1e-4 rad.
 pub const DEFAULT_STATE_BOUND_WEIGHT: f64 = 1e4;
 
@@ -610,6 +615,10 @@ struct RawProblemConfig {
     #[serde(default)]
     damping: Option<String>,
     #[serde(default)]
+    friction: Option<String>,
+    #[serde(default)]
+    friction_speed: Option<f64>,
+    #[serde(default)]
     actuated: Option<Vec<String>>,
     #[serde(default)]
     state_bounds: Option<RawStateBounds>,
@@ -721,7 +730,7 @@ impl RawProblemConfig {
     }
 
     /// The shooting type's own keys, with whether each is given.
-    fn shooting_keys(&self) -> [(&'static str, bool); 12] {
+    fn shooting_keys(&self) -> [(&'static str, bool); 14] {
         [
             ("integrator", self.integrator.is_some()),
             ("position_weight", self.position_weight.is_some()),
@@ -732,6 +741,8 @@ impl RawProblemConfig {
             ("control_limits", self.control_limits.is_some()),
             ("start_velocity", self.start_velocity.is_some()),
             ("damping", self.damping.is_some()),
+            ("friction", self.friction.is_some()),
+            ("friction_speed", self.friction_speed.is_some()),
             ("actuated", self.actuated.is_some()),
             ("state_bounds", self.state_bounds.is_some()),
             ("state_bound_weight", self.state_bound_weight.is_some()),
@@ -761,7 +772,7 @@ impl RawProblemConfig {
                 key,
                 "a DynamicTimeIndexedShooting problem takes steps, tau, integrator, the position, velocity and \
                  control weights (and terminal ones), control_limits, state_bounds, state_bound_weight, \
-                 actuated, start_velocity, damping and cost tasks",
+                 actuated, start_velocity, damping, friction, friction_speed and cost tasks",
             );
         }
         let Some(steps) = self.steps else {
@@ -796,6 +807,19 @@ impl RawProblemConfig {
             Some("urdf") => true,
             Some(other) => {
                 return refuse("damping", &format!("'{other}': give urdf (the URDF's <dynamics damping>) or none"));
+            }
+        };
+        let joint_friction = match (self.friction.as_deref(), self.friction_speed) {
+            (None | Some("none"), None) => None,
+            (None | Some("none"), Some(_)) => {
+                return refuse("friction_speed", "smooths the URDF's friction: give friction: urdf as well");
+            }
+            (Some("urdf"), speed) => Some(speed.unwrap_or(DEFAULT_FRICTION_SPEED)),
+            (Some(other), _) => {
+                return refuse(
+                    "friction",
+                    &format!("'{other}': give urdf (the URDF's <dynamics friction>, smoothed) or none"),
+                );
             }
         };
         let (position_bounds, velocity_bounds) = match self.state_bounds {
@@ -857,6 +881,7 @@ impl RawProblemConfig {
             control_limits,
             start_velocity: self.start_velocity,
             joint_damping,
+            joint_friction,
             actuated: self.actuated,
             position_bounds,
             velocity_bounds,

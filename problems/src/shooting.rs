@@ -26,6 +26,8 @@
 //!   like the other costs: zero inside the bounds, so a motion that keeps them is solved as
 //!   without them; a penalty, not a constraint: a motion pressed against a bound exceeds it by
 //!   about `force / w_b` ([`DynamicShootingProblem::state_bound_violation`] reports it).
+//! * Joint damping `d qd` and Coulomb friction smoothed as `f tanh(qd / s)` from the URDF, when
+//!   asked (`damping: urdf`, `friction: urdf`): in the dynamics, so in their derivatives.
 //! * Robust losses per cost task ([`RobustLoss`]: L2, Huber, pseudo-Huber on `|r|^2`).
 
 use std::sync::Arc;
@@ -121,6 +123,8 @@ pub struct ShootingSettings {
     pub start_velocity: Vec<f64>,
     /// Whether the dynamics include the URDF's joint damping.
     pub joint_damping: bool,
+    /// The URDF's Coulomb friction, smoothed over this speed (`None`: no friction).
+    pub joint_friction: Option<f64>,
     /// The joints `u` drives (indices of controlled joints, increasing); `control_weight` and
     /// `control_limits` have one value per actuated joint.
     pub actuated: Vec<usize>,
@@ -247,6 +251,12 @@ impl DynamicShootingProblem {
         let mut dynamics = Dynamics::new(robot.clone()).map_err(|e| trajectory("robot", e.to_string()))?;
         if settings.joint_damping {
             dynamics = dynamics.with_joint_damping().map_err(|e| trajectory("robot", e.to_string()))?;
+        }
+        if let Some(speed) = settings.joint_friction {
+            if !(speed.is_finite() && speed > 0.0) {
+                return Err(trajectory("friction_speed", format!("must be a positive speed, got {speed}")));
+            }
+            dynamics = dynamics.with_joint_friction(speed).map_err(|e| trajectory("robot", e.to_string()))?;
         }
         let allowed =
             Allowed { name: "DynamicTimeIndexedShooting", bounded: false, constraints: false, recent_states: false };

@@ -242,6 +242,13 @@ fn derivatives_hold_underactuated_with_state_bounds_and_robust_losses() {
         assert_eq!(acrobot.problem.actuated_joint_names(), vec!["elbow"]);
         node_derivatives_match(acrobot);
     }
+    // With the URDF's damping and its friction smoothed over 0.3 rad/s (the random speeds,
+    // within +-0.5 rad/s, cross the smoothing).
+    let rough = "actuated: [elbow]\n  damping: urdf\n  friction: urdf\n  friction_speed: 0.3";
+    node_derivatives_match(load_edited(
+        "configs/problems/acrobot_swing_up.yaml",
+        &[("actuated: [elbow]\n", &format!("{rough}\n"))],
+    ));
     // The Panda with bounds the random states cross (|q| <= 1, |v| <= 0.5 drawn) and a Huber
     // then a pseudo-Huber loss whose delta the residuals cross.
     for loss in ["{type: huber, delta: 0.3}", "{type: pseudo_huber, delta: 0.3}"] {
@@ -384,6 +391,15 @@ fn bad_actuation_bounds_and_losses_are_refused_by_name() {
             "problem.cost[0].loss: delta must be a positive",
         ),
         (with("name: upright", "name: upright\n      loss: {type: cauchy}"), "unknown variant `cauchy`"),
+        (with("\n  actuated: [elbow]", "\n  actuated: [elbow]\n  friction: wet"), "problem.friction: 'wet'"),
+        (
+            with("\n  actuated: [elbow]", "\n  actuated: [elbow]\n  friction_speed: 0.1"),
+            "problem.friction_speed: smooths the URDF's friction",
+        ),
+        (
+            with("\n  actuated: [elbow]", "\n  actuated: [elbow]\n  friction: urdf\n  friction_speed: 0"),
+            "problem.friction_speed: must be a positive speed",
+        ),
     ];
     for (yaml, expected) in cases {
         let message = config_error(&yaml);

@@ -59,7 +59,7 @@ impl Dynamics {
     fn accumulate_forces(&mut self) {
         for b in (0..self.bodies.len()).rev() {
             let body = &self.bodies[b];
-            self.tau[body.column] = body.subspace.dot(&self.forces[b]) + body.damping * self.speeds[b];
+            self.tau[body.column] = body.subspace.dot(&self.forces[b]) + body.passive_torque(self.speeds[b]);
             if let Some(p) = body.parent {
                 let carried = self.placements[b].act_force(&self.forces[b]);
                 self.forces[p] += carried;
@@ -113,7 +113,7 @@ impl Dynamics {
             if pivot.is_nan() || pivot <= 0.0 {
                 return Err(DynamicsError::Singular { joint: self.joint_name(b), pivot });
             }
-            let u = tau[body.column] - body.damping * v[body.column] - body.subspace.dot(&self.bias[b]);
+            let u = tau[body.column] - body.passive_torque(v[body.column]) - body.subspace.dot(&self.bias[b]);
             self.inertia_axis[b] = u_vec;
             self.pivot[b] = pivot;
             self.reduced_torque[b] = u;

@@ -176,8 +176,8 @@ impl Dynamics {
             let coriolis_axis = t.coriolis.apply_transpose(&axis);
             let d_force_q = axis.cross_force(&t.force) + t.inertia.apply(&t.c) + t.coriolis.apply(&w);
             let d_force_v = -(t.coriolis.apply(&axis) + t.inertia.apply(&w) * 2.0);
-            let (column, damping) = (self.bodies[b].column, self.bodies[b].damping);
-            self.tau[column] = axis.dot(&t.force) + damping * v[column];
+            let column = self.bodies[b].column;
+            self.tau[column] = axis.dot(&t.force) + self.bodies[b].passive_torque(v[column]);
             let (force, inertia, coriolis) = (t.force, t.inertia, t.coriolis);
             let t = &mut self.world[b];
             t.inertia_axis = inertia_axis;
@@ -210,7 +210,7 @@ impl Dynamics {
             }
         }
         for body in &self.bodies {
-            self.dtau_dv[(body.column, body.column)] += body.damping;
+            self.dtau_dv[(body.column, body.column)] += body.passive_slope(v[body.column]);
         }
         if mass {
             self.fill_mass();

@@ -76,6 +76,10 @@ pub enum DynamicsError {
     NonFinite { what: &'static str, index: usize, joint: String, value: f64 },
     #[error("joint '{joint}': <dynamics damping=\"{value}\"> must be finite and >= 0")]
     BadDamping { joint: String, value: f64 },
+    #[error("joint '{joint}': <dynamics friction=\"{value}\"> must be finite and >= 0")]
+    BadFriction { joint: String, value: f64 },
+    #[error("the friction's smoothing speed must be positive, got {speed}")]
+    BadFrictionSpeed { speed: f64 },
     #[error(
         "the mass matrix is singular at this state (joint '{joint}': pivot {pivot:e}): a body's \
          inertia about its joint axis is zero"
@@ -178,8 +182,7 @@ impl Dynamics {
     }
 
     /// The same dynamics with the URDF's joint damping (`<dynamics damping>`): a torque
-    /// `-d qd` at each joint, so `tau = M a + C v + g + D v` (`d tau/d v` gains `D`). Coulomb
-    /// friction (`friction`) is not modelled: it is not smooth.
+    /// `-d qd` at each joint, so `tau = M a + C v + g + D v` (`d tau/d v` gains `D`).
     pub fn with_joint_damping(mut self) -> Result<Self, DynamicsError> {
         let joints = self.robot.model().joints();
         for body in &mut self.bodies {
@@ -188,6 +191,25 @@ impl Dynamics {
                 return Err(DynamicsError::BadDamping { joint: joints[body.joint].name().into(), value: damping });
             }
             body.damping = damping;
+        }
+        Ok(self)
+    }
+
+    /// The same dynamics with the URDF's Coulomb friction (`<dynamics friction>`), smoothed so
+    /// that it has derivatives: a torque `-f tanh(qd / speed)` at each joint (within ~1 % of
+    /// `-f sign(qd)` beyond `2.6 speed`; `d tau / d v` gains `f / speed (1 - tanh^2)`). At rest
+    /// it is zero: a smooth model cannot hold a joint still against a torque below `f`.
+    pub fn with_joint_friction(mut self, speed: f64) -> Result<Self, DynamicsError> {
+        if !(speed.is_finite() && speed > 0.0) {
+            return Err(DynamicsError::BadFrictionSpeed { speed });
+        }
+        let joints = self.robot.model().joints();
+        for body in &mut self.bodies {
+            let (_, friction) = joints[body.joint].damping_and_friction();
+            if !(friction.is_finite() && friction >= 0.0) {
+                return Err(DynamicsError::BadFriction { joint: joints[body.joint].name().into(), value: friction });
+            }
+            (body.friction, body.friction_speed) = (friction, speed);
         }
         Ok(self)
     }

@@ -30,11 +30,29 @@ pub(crate) struct Body {
     pub inertia_matrix: nalgebra::Matrix6<f64>,
     /// Viscous damping `d` (torque `-d qd`); 0 unless [`super::Dynamics::with_joint_damping`].
     pub damping: f64,
+    /// Coulomb friction `f` smoothed over `friction_speed` `s` (torque `-f tanh(qd / s)`); 0
+    /// unless [`super::Dynamics::with_joint_friction`].
+    pub friction: f64,
+    pub friction_speed: f64,
     /// Bodies `b..subtree_end` are this body and its descendants (bodies in depth-first order).
     pub subtree_end: usize,
 }
 
 impl Body {
+    /// The torque the joint's damping and friction take at speed `qd` (`d qd + f tanh(qd / s)`,
+    /// which the motor must supply on top of the rigid bodies' own).
+    #[inline]
+    pub fn passive_torque(&self, qd: f64) -> f64 {
+        self.damping * qd + self.friction * (qd / self.friction_speed).tanh()
+    }
+
+    /// Its derivative in `qd`: `d + f / s (1 - tanh^2(qd / s))`.
+    #[inline]
+    pub fn passive_slope(&self, qd: f64) -> f64 {
+        let t = (qd / self.friction_speed).tanh();
+        self.damping + self.friction / self.friction_speed * (1.0 - t * t)
+    }
+
     /// The joint's frame in the parent body's frame at joint value `q`: `tree * exp(S q)`.
     #[inline]
     pub fn placement(&self, q: f64) -> Placement {
@@ -88,6 +106,8 @@ pub(crate) fn build_bodies(robot: &Robot) -> Result<Vec<Body>, DynamicsError> {
                 inertia: SpatialInertia::ZERO,
                 inertia_matrix: nalgebra::Matrix6::zeros(),
                 damping: 0.0,
+                friction: 0.0,
+                friction_speed: 1.0,
                 subtree_end: 0,
             });
             let child = &links[joint.child_link()];
