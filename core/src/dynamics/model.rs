@@ -43,12 +43,19 @@ impl Body {
     /// which the motor must supply on top of the rigid bodies' own).
     #[inline]
     pub fn passive_torque(&self, qd: f64) -> f64 {
-        self.damping * qd + self.friction * (qd / self.friction_speed).tanh()
+        // Most models have no friction: no tanh on the hot path for them.
+        match self.friction == 0.0 {
+            true => self.damping * qd,
+            false => self.damping * qd + self.friction * (qd / self.friction_speed).tanh(),
+        }
     }
 
     /// Its derivative in `qd`: `d + f / s (1 - tanh^2(qd / s))`.
     #[inline]
     pub fn passive_slope(&self, qd: f64) -> f64 {
+        if self.friction == 0.0 {
+            return self.damping;
+        }
         let t = (qd / self.friction_speed).tanh();
         self.damping + self.friction / self.friction_speed * (1.0 - t * t)
     }
