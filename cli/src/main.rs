@@ -11,8 +11,8 @@ mod gamepad;
 
 use clap::{Parser, Subcommand};
 use commands::{
-    bench, bench_collision, bench_dynamics, bench_ik, bench_motionbenchmaker, bench_planning, bench_trajectory, emit,
-    experiments, jacobians, kinematics, mpc, plan, plugins, solve, view,
+    bench, bench_collision, bench_dynamics, bench_ik, bench_instructions, bench_motionbenchmaker, bench_planning,
+    bench_trajectory, emit, experiments, jacobians, kinematics, mpc, plan, plugins, solve, view,
 };
 
 #[derive(Parser)]
@@ -83,6 +83,9 @@ enum BenchCommand {
     Trajectory(bench_trajectory::TrajectoryBenchArgs),
     /// A planner on a family of problems: the config's start to random valid goal states.
     Planning(bench_planning::PlanningBenchArgs),
+    /// Fixed workloads counted in instructions under callgrind, checked against the committed
+    /// baseline (the CI's performance guard; --write rewrites it).
+    Instructions(bench_instructions::InstructionsArgs),
     /// MotionBenchMaker's problems (VAMP's archives of MoveIt scenes and requests), per family.
     Motionbenchmaker(bench_motionbenchmaker::MotionBenchMakerArgs),
 }
@@ -217,6 +220,27 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 emit(&serde_json::to_string_pretty(&report)?);
             } else {
                 emit(&bench_motionbenchmaker::text(&report));
+            }
+        }
+        Command::Bench { which: BenchCommand::Instructions(args), json } => {
+            if let Some(name) = &args.run {
+                return bench_instructions::run_one(name);
+            }
+            let report = bench_instructions::instructions(&args)?;
+            if json {
+                emit(&serde_json::to_string_pretty(&report)?);
+            } else {
+                emit(&bench_instructions::text(&report));
+            }
+            let slower = bench_instructions::regressions(&report);
+            if !slower.is_empty() {
+                let names: Vec<&str> = slower.iter().map(|w| w.name.as_str()).collect();
+                anyhow::bail!(
+                    "{} rose more than {:.0}% in instructions over {}: find the cause, or rewrite the baseline with --write and say why in the commit",
+                    names.join(", "),
+                    100.0 * report.tolerance,
+                    args.baseline.display()
+                );
             }
         }
         Command::Bench { which: BenchCommand::Planning(args), json } => {

@@ -616,3 +616,14 @@ fn plan_optimise_writes_the_optimised_trajectory_at_its_own_time_step() {
     // A template that is not a trajectory is refused before anything is planned.
     assert!(error_of(&["plan", &config, "--optimise", &config]).contains("takes a time-indexed problem"));
 }
+
+#[test]
+fn every_instruction_count_workload_runs_natively() {
+    // What callgrind counts in CI (`oxotica bench instructions`): each workload on its own.
+    for name in ["kinematics", "pose_ik", "collision_ik", "dynamics", "fddp", "planning"] {
+        let out = oxotica(&["bench", "instructions", "--run", name]);
+        assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+    }
+    let out = oxotica(&["bench", "instructions", "--run", "nothing"]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("no workload 'nothing'"));
+}

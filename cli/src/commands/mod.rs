@@ -4,6 +4,7 @@ pub mod bench;
 pub mod bench_collision;
 pub mod bench_dynamics;
 pub mod bench_ik;
+pub mod bench_instructions;
 pub mod bench_motionbenchmaker;
 pub mod bench_planning;
 pub mod bench_trajectory;
