@@ -41,14 +41,40 @@ pub struct InstructionsArgs {
     pub run: Option<String>,
 }
 
-/// The workloads: name, what it counts, and the function that sets it up and runs it.
-const WORKLOADS: &[(&str, &str, fn() -> Result<()>)] = &[
-    ("kinematics", "LWR: FK of every link + the flange's Jacobian at 1000 random states", kinematics),
-    ("pose_ik", "LWR pose IK (lwr_reach.yaml, Levenberg-Marquardt): 20 random reachable targets", pose_ik),
-    ("collision_ik", "LWR reach past a post (lwr_collision_reach.yaml, SQP on Clarabel), from its start", collision_ik),
-    ("dynamics", "Panda: RNEA + ABA + ABA derivatives at 200 random states", dynamics),
-    ("fddp", "Panda tracking (panda_track_dynamics.yaml, T = 30): one Box-FDDP solve to convergence", fddp),
-    ("planning", "LWR among posts (lwr_posts_plan.yaml): RRT-Connect + simplification, seeds 0-4", planning),
+/// A workload: its name, what it counts, and the function that sets it up and runs it.
+struct Workload {
+    name: &'static str,
+    what: &'static str,
+    run: fn() -> Result<()>,
+}
+
+const WORKLOADS: &[Workload] = &[
+    Workload {
+        name: "kinematics",
+        what: "LWR: FK of every link + the flange's Jacobian at 1000 random states",
+        run: kinematics,
+    },
+    Workload {
+        name: "pose_ik",
+        what: "LWR pose IK (lwr_reach.yaml, Levenberg-Marquardt): 20 random reachable targets",
+        run: pose_ik,
+    },
+    Workload {
+        name: "collision_ik",
+        what: "LWR reach past a post (lwr_collision_reach.yaml, SQP), from its start",
+        run: collision_ik,
+    },
+    Workload { name: "dynamics", what: "Panda: RNEA + ABA + ABA derivatives at 200 random states", run: dynamics },
+    Workload {
+        name: "fddp",
+        what: "Panda tracking (panda_track_dynamics.yaml, T = 30): one Box-FDDP solve to convergence",
+        run: fddp,
+    },
+    Workload {
+        name: "planning",
+        what: "LWR among posts (lwr_posts_plan.yaml): RRT-Connect + simplification, seeds 0-4",
+        run: planning,
+    },
 ];
 
 /// The baseline file: a count per workload and how it was made.
@@ -62,6 +88,8 @@ pub struct Baseline {
 #[derive(Debug, Serialize)]
 pub struct Counted {
     pub name: String,
+    /// What the count is of.
+    pub what: String,
     pub instructions: u64,
     pub baseline: Option<u64>,
     /// `instructions / baseline - 1`.
@@ -175,14 +203,14 @@ fn planning() -> Result<()> {
 
 /// `--run NAME`: one workload, natively (callgrind's child).
 pub fn run_one(name: &str) -> Result<()> {
-    match WORKLOADS.iter().find(|(n, _, _)| *n == name) {
-        Some((_, _, work)) => work(),
+    match WORKLOADS.iter().find(|w| w.name == name) {
+        Some(workload) => (workload.run)(),
         None => bail!("no workload '{name}': they are {}", names().join(", ")),
     }
 }
 
 fn names() -> Vec<&'static str> {
-    WORKLOADS.iter().map(|(n, _, _)| *n).collect()
+    WORKLOADS.iter().map(|w| w.name).collect()
 }
 
 /// Counts every workload under callgrind, then checks them against the baseline or writes it.
@@ -208,7 +236,9 @@ pub fn instructions(args: &InstructionsArgs) -> Result<InstructionsReport> {
     let scratch = std::env::temp_dir().join(format!("oxotica-instructions-{}", std::process::id()));
     std::fs::create_dir_all(&scratch)?;
     let mut workloads = Vec::new();
-    for (name, _, _) in WORKLOADS.iter().filter(|(n, _, _)| args.only.is_empty() || args.only.iter().any(|o| o == n)) {
+    for Workload { name, what, .. } in
+        WORKLOADS.iter().filter(|w| args.only.is_empty() || args.only.iter().any(|o| o == w.name))
+    {
         let out = scratch.join(format!("{name}.callgrind"));
         let status = Command::new("valgrind")
             .args(["--tool=callgrind", "--collect-atstart=no", "--toggle-collect=*bench_instructions::counted*"])
@@ -227,7 +257,13 @@ pub fn instructions(args: &InstructionsArgs) -> Result<InstructionsReport> {
         }
         let before = baseline.as_ref().and_then(|b| b.instructions.get(*name).copied());
         let change = before.map(|b| instructions as f64 / b as f64 - 1.0);
-        workloads.push(Counted { name: name.to_string(), instructions, baseline: before, change });
+        workloads.push(Counted {
+            name: name.to_string(),
+            what: what.to_string(),
+            instructions,
+            baseline: before,
+            change,
+        });
     }
     std::fs::remove_dir(&scratch).ok();
     if args.write {
@@ -297,6 +333,7 @@ mod tests {
         std::fs::remove_dir_all(&dir).ok();
         let counted = |name: &str, instructions: u64, baseline: u64| Counted {
             name: name.into(),
+            what: String::new(),
             instructions,
             baseline: Some(baseline),
             change: Some(instructions as f64 / baseline as f64 - 1.0),
