@@ -498,6 +498,27 @@ enum RawVelocityLimits {
     Values(PerJoint),
 }
 
+impl RawVelocityLimits {
+    /// Numbers as given, `urdf` the model's, `none` none; another word is handed back.
+    fn typed(self) -> Result<VelocityLimits, String> {
+        match self {
+            RawVelocityLimits::Values(values) => Ok(VelocityLimits::Given(values)),
+            RawVelocityLimits::Word(word) => {
+                urdf_or_none(&word, VelocityLimits::Model, VelocityLimits::Off).ok_or(word)
+            }
+        }
+    }
+}
+
+/// A key's source of limits by name: `urdf` is `model`, `none` is `off`, another word `None`.
+fn urdf_or_none<T>(word: &str, model: T, off: T) -> Option<T> {
+    match word {
+        "urdf" => Some(model),
+        "none" => Some(off),
+        _ => None,
+    }
+}
+
 /// What `state_bounds:` may hold before it is typed: `urdf`, `none`, or per part.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(untagged, expecting = "`urdf`, `none`, or {position: .., velocity: ..}")]
@@ -684,19 +705,15 @@ impl RawProblemConfig {
                     return refuse("steps", &format!("{} needs steps: T, the states to solve for", kind.name()));
                 };
                 let defaults = TimeIndexedConfig::new(kind, steps);
-                let velocity_limits = match self.velocity_limits {
+                let velocity_limits = match self.velocity_limits.map(RawVelocityLimits::typed) {
                     None => defaults.velocity_limits.clone(),
-                    Some(RawVelocityLimits::Values(values)) => VelocityLimits::Given(values),
-                    Some(RawVelocityLimits::Word(word)) => match word.as_str() {
-                        "urdf" => VelocityLimits::Model,
-                        "none" => VelocityLimits::Off,
-                        _ => {
-                            return refuse(
-                                "velocity_limits",
-                                &format!("'{word}': give a number, one per joint, `urdf` (the default) or `none`"),
-                            );
-                        }
-                    },
+                    Some(Ok(limits)) => limits,
+                    Some(Err(word)) => {
+                        return refuse(
+                            "velocity_limits",
+                            &format!("'{word}': give a number, one per joint, `urdf` (the default) or `none`"),
+                        );
+                    }
                 };
                 let initial = match self.initial.clone().map(RawInitial::typed) {
                     None => InitialTrajectory::Held,
@@ -788,19 +805,16 @@ impl RawProblemConfig {
                 );
             }
         };
-        let control_limits = match self.control_limits {
-            None => ControlLimits::Model,
-            Some(RawVelocityLimits::Values(values)) => ControlLimits::Symmetric(values),
-            Some(RawVelocityLimits::Word(word)) => match word.as_str() {
-                "urdf" => ControlLimits::Model,
-                "none" => ControlLimits::Off,
-                _ => {
-                    return refuse(
-                        "control_limits",
-                        &format!("'{word}': give a number, one per joint, `urdf` (the default) or `none`"),
-                    );
-                }
-            },
+        let control_limits = match self.control_limits.map(RawVelocityLimits::typed) {
+            None | Some(Ok(VelocityLimits::Model)) => ControlLimits::Model,
+            Some(Ok(VelocityLimits::Off)) => ControlLimits::Off,
+            Some(Ok(VelocityLimits::Given(values))) => ControlLimits::Symmetric(values),
+            Some(Err(word)) => {
+                return refuse(
+                    "control_limits",
+                    &format!("'{word}': give a number, one per joint, `urdf` (the default) or `none`"),
+                );
+            }
         };
         let joint_damping = match self.damping.as_deref() {
             None | Some("none") => false,
@@ -826,44 +840,35 @@ impl RawProblemConfig {
             // Velocity bounds are asked for: a stiff penalty on them destabilised the Panda's
             // one-iteration MPC (0.1 mm tracking became 250 mm).
             None => (PositionBounds::Model, VelocityLimits::Off),
-            Some(RawStateBounds::Word(word)) => match word.as_str() {
-                "urdf" => (PositionBounds::Model, VelocityLimits::Model),
-                "none" => (PositionBounds::Off, VelocityLimits::Off),
-                _ => {
+            Some(RawStateBounds::Word(word)) => {
+                let both = (PositionBounds::Model, VelocityLimits::Model);
+                let Some(bounds) = urdf_or_none(&word, both, (PositionBounds::Off, VelocityLimits::Off)) else {
                     return refuse(
                         "state_bounds",
                         &format!("'{word}': give urdf (the default), none, or {{position: .., velocity: ..}}"),
                     );
-                }
-            },
+                };
+                bounds
+            }
             Some(RawStateBounds::Parts(parts)) => {
                 let position = match parts.position {
                     None => PositionBounds::Model,
                     Some(RawPositionBounds::Pairs(pairs)) => PositionBounds::Given(pairs),
-                    Some(RawPositionBounds::Word(word)) => match word.as_str() {
-                        "urdf" => PositionBounds::Model,
-                        "none" => PositionBounds::Off,
-                        _ => {
-                            return refuse(
-                                "state_bounds.position",
-                                &format!("'{word}': give urdf, none or [lower, upper] per joint"),
-                            );
-                        }
-                    },
+                    Some(RawPositionBounds::Word(word)) => {
+                        let Some(bounds) = urdf_or_none(&word, PositionBounds::Model, PositionBounds::Off) else {
+                            let why = format!("'{word}': give urdf, none or [lower, upper] per joint");
+                            return refuse("state_bounds.position", &why);
+                        };
+                        bounds
+                    }
                 };
-                let velocity = match parts.velocity {
+                let velocity = match parts.velocity.map(RawVelocityLimits::typed) {
                     None => VelocityLimits::Off,
-                    Some(RawVelocityLimits::Values(values)) => VelocityLimits::Given(values),
-                    Some(RawVelocityLimits::Word(word)) => match word.as_str() {
-                        "urdf" => VelocityLimits::Model,
-                        "none" => VelocityLimits::Off,
-                        _ => {
-                            return refuse(
-                                "state_bounds.velocity",
-                                &format!("'{word}': give urdf, none, a number or one per joint"),
-                            );
-                        }
-                    },
+                    Some(Ok(limits)) => limits,
+                    Some(Err(word)) => {
+                        let why = format!("'{word}': give urdf, none, a number or one per joint");
+                        return refuse("state_bounds.velocity", &why);
+                    }
                 };
                 (position, velocity)
             }
