@@ -161,6 +161,26 @@ fn contiguous_mut<S: nalgebra::RawStorageMut<f64, nalgebra::Dyn, nalgebra::Dyn>>
         .then(|| unsafe { std::slice::from_raw_parts_mut(m.as_mut_ptr(), rows * cols) })
 }
 
+/// `a . b` with four running sums (the compiler keeps them in vector lanes: a plain fold's one
+/// sum is a chain of dependent adds).
+#[inline]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    if a.len() < 8 {
+        // A Jacobian's few rows: the plain loop, without the chunks' set-up.
+        return a.iter().zip(b).map(|(x, y)| x * y).sum();
+    }
+    let (mut s, n) = ([0.0f64; 4], a.len().min(b.len()));
+    let (a4, b4) = (a[..n].chunks_exact(4), b[..n].chunks_exact(4));
+    let (a_rest, b_rest) = (a4.remainder(), b4.remainder());
+    for (x, y) in a4.zip(b4) {
+        for k in 0..4 {
+            s[k] += x[k] * y[k];
+        }
+    }
+    let rest: f64 = a_rest.iter().zip(b_rest).map(|(x, y)| x * y).sum();
+    (s[0] + s[2]) + (s[1] + s[3]) + rest
+}
+
 /// Solves `L L^T x = b` in place (`b` becomes `x`) with `l` from [`cholesky_in_place`].
 pub fn solve_with_cholesky(l: &[f64], b: &mut [f64], n: usize) {
     for i in 0..n {

@@ -7,7 +7,8 @@
 //! numeric factorisation after that fills the same buffers: nothing allocates, nothing dense
 //! in the `n` of a trajectory.
 
-use nalgebra::{Cholesky, DMatrix, DVector};
+use nalgebra::{DMatrix, DVector};
+use oxotica_core::dense::{cholesky_in_place, dot, solve_with_cholesky};
 
 use crate::problem::{CscView, Jacobians, Problem};
 use crate::sparse_cholesky::SparseCholesky;
@@ -177,8 +178,20 @@ impl NormalEquations {
         let r = problem.cost_residual();
         match (self, problem.jacobians()) {
             (NormalEquations::Dense { hessian, .. }, Jacobians::Dense(dense)) => {
-                dense.cost.tr_mul_to(&nalgebra::DVectorView::from_slice(r, r.len()), gradient);
-                dense.cost.tr_mul_to(dense.cost, hessian);
+                // Column dot products on the contiguous columns, the upper triangle mirrored:
+                // nalgebra's generic products took 18 % of a pose IK solve's instructions.
+                let (rows, n) = dense.cost.shape();
+                let (j, h) = (dense.cost.as_slice(), hessian.as_mut_slice());
+                let column = |c: usize| &j[c * rows..(c + 1) * rows];
+                for c in 0..n {
+                    let cc = column(c);
+                    gradient[c] = dot(cc, r);
+                    for i in 0..=c {
+                        let value = dot(column(i), cc);
+                        h[c * n + i] = value;
+                        h[i * n + c] = value;
+                    }
+                }
             }
             (NormalEquations::Sparse(normal), Jacobians::Sparse(sparse)) => {
                 sparse.cost.tr_mul(r, gradient.as_mut_slice());
@@ -223,12 +236,10 @@ impl NormalEquations {
                         step[j] = 0.0;
                     }
                 }
-                let factor = Cholesky::new_unchecked(std::mem::take(system));
-                let factored = (0..n).all(|i| factor.l_dirty()[(i, i)].is_finite() && factor.l_dirty()[(i, i)] > 0.0);
+                let factored = cholesky_in_place(system.as_mut_slice(), n).is_ok();
                 if factored {
-                    factor.solve_mut(step);
+                    solve_with_cholesky(system.as_slice(), step.as_mut_slice(), n);
                 }
-                *system = factor.unpack_dirty();
                 factored
             }
             NormalEquations::Sparse(normal) => normal.solve(free, damping, step.as_mut_slice()),
