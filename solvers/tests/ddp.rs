@@ -130,6 +130,32 @@ fn fddp_solves_an_lqr_in_one_step_even_from_a_trajectory_with_gaps() {
     assert!(bad.message.contains("state 0 has 3 values; the state has 2"), "{}", bad.message);
 }
 
+#[test]
+fn a_kept_trajectory_shifts_by_a_node_and_solves_again_from_there() {
+    let mut problem = lqr();
+    let mut solver = Fddp::new(FddpSettings::default());
+    // Before any solve there is nothing to start from: a status, not a panic.
+    assert_eq!(solver.solve_again(&mut problem, false).status, Status::NumericalFailure);
+    let result = solver.solve(&mut problem, &[], &[], false);
+    let t = problem.horizon;
+    solver.shift();
+    for (k, x) in solver.xs().iter().enumerate() {
+        assert_eq!(x.as_slice(), result.xs[(k + 1).min(t)].as_slice(), "state {k}");
+    }
+    for (k, u) in solver.us().iter().enumerate() {
+        assert_eq!(u.as_slice(), result.us[(k + 1).min(t - 1)].as_slice(), "control {k}");
+    }
+    // The next cycle's measured state is the old x_1: from the shifted guess, the Riccati
+    // answer of the problem started there, in at most two steps (an LQR).
+    problem.x0 = result.xs[1].as_slice().to_vec();
+    let again = solver.solve_again(&mut problem, false);
+    assert_eq!(again.status, Status::Converged, "{}", again.message);
+    assert!(again.iterations <= 2, "{} iterations", again.iterations);
+    let expected = riccati(&problem);
+    let worst = solver.us().iter().zip(&expected).map(|(u, e)| (u[0] - e).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-8, "controls differ from Riccati's by {worst}");
+}
+
 /// A pendulum `m l^2 th'' = u - m g l sin(th) - b th'` (th = 0 hanging), semi-implicit Euler.
 struct Pendulum {
     horizon: usize,
