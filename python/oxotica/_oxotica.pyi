@@ -186,7 +186,7 @@ class Planner:
     def timed(self, path: ArrayLike, dt: float = 0.02) -> Tuple[List[float], FloatArray]: ...
 
 class ShootingResult:
-    """A shooting solve: ``xs`` (T + 1 x 2n: q then v), ``us`` (T x n torques)."""
+    """A shooting solve: ``xs`` (T + 1 x 2n: q then v), ``us`` (T x the actuated joints' torques)."""
 
     xs: FloatArray
     us: FloatArray
@@ -207,6 +207,13 @@ class Shooting:
     def steps(self) -> int: ...
     def solve(self, us: Optional[ArrayLike] = None) -> ShootingResult:
         """Solves from the start held under ``us`` (default: gravity compensation)."""
+    def set_initial_state(self, x: ArrayLike) -> None:
+        """The state the first node starts from (2n values, q then v): a measured state."""
+    def set_goal(self, name: str, goal: Any, node: Optional[int] = None) -> None:
+        """A cost task's goal at every node, or at one (0 to T; then numbers: a point, a posture)."""
+    def solve_shifted(self, iterations: int = 1) -> ShootingResult:
+        """A receding horizon's next cycle: the last solution shifted one node, then at most
+        ``iterations`` iterations from it and the current initial state."""
 
 class Trajectory:
     """A time-indexed (trajectory) problem composed from YAML: T states tau seconds apart."""

@@ -10,8 +10,10 @@ use oxotica::problems::compose::ComposedShooting;
 use oxotica::solvers::ShootingProblem;
 use pyo3::prelude::*;
 
-use crate::arrays::rows;
+use crate::arrays::{rows, vector};
 use crate::errors::{config_error, problem_error};
+use crate::problem::{StoredGoal, goal_from};
+use oxotica::model::Goal;
 
 /// A dynamics problem from YAML and its solver.
 #[pyclass(module = "oxotica._oxotica", frozen)]
@@ -85,6 +87,56 @@ impl Shooting {
             cost: result.cost,
             max_gap: result.max_gap,
             solve_time: result.solve_time.as_secs_f64(),
+        })
+    }
+
+    /// The state the first node starts from (`2n` values, q then v): a model-predictive
+    /// loop's measured state.
+    fn set_initial_state(&self, x: &Bound<'_, PyAny>) -> PyResult<()> {
+        let mut composed = self.composed.lock().unwrap_or_else(|p| p.into_inner());
+        let x = vector(x, "x", Some(composed.problem.state_dim()))?;
+        composed.problem.set_initial_state(&x).map_err(problem_error)
+    }
+
+    /// A cost task's goal at every node, or at one (`node` 0 to T, T the terminal node; then
+    /// the goal is numbers: a point, a posture).
+    #[pyo3(signature = (name, goal, node=None))]
+    fn set_goal(&self, name: &str, goal: &Bound<'_, PyAny>, node: Option<usize>) -> PyResult<()> {
+        let mut composed = self.composed.lock().unwrap_or_else(|p| p.into_inner());
+        let problem = &mut composed.problem;
+        let id = problem.task_id(name).map_err(problem_error)?;
+        match node {
+            Some(t) => problem.set_goal_at(id, t, &vector(goal, "goal", None)?),
+            None => match goal_from(goal, "goal")? {
+                StoredGoal::Values(v) => problem.set_goal_of(id, Goal::Values(&v)),
+                StoredGoal::Pose(pose) => problem.set_goal_of(id, Goal::Pose(&pose)),
+            },
+        }
+        .map_err(problem_error)
+    }
+
+    /// A receding horizon's next cycle: the last solution shifted one node earlier, then at most
+    /// `iterations` iterations from it and the current initial state (Rust's
+    /// `ShootingSolver::solve_shifted`, allocation-free there).
+    #[pyo3(signature = (iterations=1))]
+    fn solve_shifted(&self, py: Python<'_>, iterations: usize) -> PyResult<ShootingResult> {
+        if iterations == 0 {
+            return Err(pyo3::exceptions::PyValueError::new_err("iterations must be at least 1"));
+        }
+        let mut composed = self.composed.lock().unwrap_or_else(|p| p.into_inner());
+        let composed = &mut *composed;
+        let summary = py.detach(|| composed.solver.solve_shifted(&mut composed.problem, iterations));
+        let (xs, us) = composed.solver.kept();
+        let rows_of = |v: &[nalgebra::DVector<f64>]| v.iter().map(|r| r.as_slice().to_vec()).collect::<Vec<_>>();
+        let (nx, nu) = (composed.problem.state_dim(), composed.problem.control_dim());
+        Ok(ShootingResult {
+            xs: array(py, &rows_of(xs), nx).unbind(),
+            us: array(py, &rows_of(us), nu).unbind(),
+            status: format!("{:?}", summary.status),
+            iterations: summary.iterations,
+            cost: summary.cost,
+            max_gap: summary.max_gap,
+            solve_time: summary.solve_time.as_secs_f64(),
         })
     }
 }

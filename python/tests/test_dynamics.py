@@ -72,3 +72,24 @@ def test_the_acrobot_takes_one_torque_a_node(root):
     np.testing.assert_allclose(result.xs[-1][:2], [np.pi, 0.0], atol=5e-3)
     with pytest.raises(ValueError, match="2 columns, expected 1"):
         shooting.solve(np.zeros((400, 2)))
+
+
+def test_a_receding_horizon_from_python(root):
+    shooting = oxotica.Shooting.from_yaml(str(root / "configs/problems/panda_track_dynamics.yaml"))
+    with pytest.raises(ValueError, match="at least 1"):
+        shooting.solve_shifted(0)
+    first = shooting.solve()
+    assert first.status == "Converged"
+    # The plant did what the plan said: the next cycle starts at x_1, the goal moved a little.
+    shooting.set_initial_state(first.xs[1])
+    for node in range(shooting.steps + 1):
+        shooting.set_goal("reach", [0.307, 0.001 * node, 0.487], node=node)
+    cycle = shooting.solve_shifted(iterations=1)
+    assert cycle.iterations == 1 and cycle.xs.shape == first.xs.shape and cycle.us.shape == first.us.shape
+    np.testing.assert_allclose(cycle.xs[0], first.xs[1], atol=1e-12)
+    # One iteration from the shifted plan stays near its torques (the goal moved by 1 mm a node).
+    assert np.abs(cycle.us[0] - first.us[1]).max() < 5.0
+    with pytest.raises(ValueError, match="14 values|x has"):
+        shooting.set_initial_state([0.0] * 3)
+    with pytest.raises(oxotica.ProblemError, match="node 31"):
+        shooting.set_goal("reach", [0.3, 0.0, 0.5], node=31)

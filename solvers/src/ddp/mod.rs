@@ -13,6 +13,18 @@ use nalgebra::{DMatrix, DVector};
 
 pub use fddp::{Fddp, FddpSettings, ShootingResult, ShootingSummary};
 
+impl Fddp {
+    /// [`ShootingSolver::solve_shifted`]: shift, then [`Fddp::solve_again`] with the iteration
+    /// budget replaced for this call.
+    pub fn solve_shifted(&mut self, problem: &mut dyn ShootingProblem, iterations: usize) -> ShootingSummary {
+        self.shift();
+        let budget = std::mem::replace(&mut self.settings.max_iterations, iterations);
+        let summary = self.solve_again(problem, false);
+        self.settings.max_iterations = budget;
+        summary
+    }
+}
+
 use oxotica_core::{FromParams, ParamError, inventory};
 
 /// What a node's evaluation could not do (a state with no finite dynamics, say).
@@ -90,6 +102,11 @@ pub trait ShootingSolver: Send {
         us: &[Vec<f64>],
         feasible: bool,
     ) -> ShootingResult;
+    /// A receding horizon's next cycle: the kept trajectory shifted one node earlier, then at
+    /// most `iterations` iterations from it and the problem's (new) `x_0`; nothing allocated.
+    fn solve_shifted(&mut self, problem: &mut dyn ShootingProblem, iterations: usize) -> ShootingSummary;
+    /// The kept trajectory: states (`T + 1`) and controls (`T`) of the last solve.
+    fn kept(&self) -> (&[DVector<f64>], &[DVector<f64>]);
 }
 
 oxotica_core::plugin_kind! {
@@ -149,6 +166,12 @@ impl ShootingSolver for Fddp {
     ) -> ShootingResult {
         Fddp::solve(self, problem, xs, us, feasible)
     }
+    fn solve_shifted(&mut self, problem: &mut dyn ShootingProblem, iterations: usize) -> ShootingSummary {
+        Fddp::solve_shifted(self, problem, iterations)
+    }
+    fn kept(&self) -> (&[DVector<f64>], &[DVector<f64>]) {
+        (self.xs(), self.us())
+    }
 }
 
 impl ShootingSolver for BoxFddp {
@@ -163,6 +186,12 @@ impl ShootingSolver for BoxFddp {
         feasible: bool,
     ) -> ShootingResult {
         self.0.solve(problem, xs, us, feasible)
+    }
+    fn solve_shifted(&mut self, problem: &mut dyn ShootingProblem, iterations: usize) -> ShootingSummary {
+        self.0.solve_shifted(problem, iterations)
+    }
+    fn kept(&self) -> (&[DVector<f64>], &[DVector<f64>]) {
+        (self.0.xs(), self.0.us())
     }
 }
 
