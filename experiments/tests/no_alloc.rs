@@ -209,7 +209,7 @@ fn fddp_iterations_allocate_nothing() {
 #[test]
 fn a_model_predictive_cycle_allocates_nothing() {
     // What `oxotica mpc` times each cycle: the measured state, a goal per node, one Box-FDDP
-    // iteration from the kept solution, the first torque read, the shift.
+    // iteration from the kept solution shifted by a node, the first torque read.
     use oxotica_solvers::ShootingProblem;
     use oxotica_solvers::ddp::{Fddp, FddpSettings};
     let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/problems/panda_track_dynamics.yaml");
@@ -219,7 +219,6 @@ fn a_model_predictive_cycle_allocates_nothing() {
     let mut solver = Fddp::with_box_limits(FddpSettings::default());
     let us = vec![problem.gravity_controls().unwrap(); problem.horizon()];
     solver.solve(problem, &[], &us, false);
-    solver.settings.max_iterations = 1;
     let mut x = problem.initial_state().to_vec();
     let mut u = vec![0.0; problem.control_dim()];
     let mut cycle = |k: usize, problem: &mut oxotica_problems::DynamicShootingProblem| {
@@ -229,10 +228,9 @@ fn a_model_predictive_cycle_allocates_nothing() {
             let goal = [0.307 + 1e-3 * (k + node) as f64, 0.0, 0.487];
             problem.set_goal_at(task, node, &goal).unwrap();
         }
-        let summary = solver.solve_again(problem, false);
+        let summary = solver.solve_shifted(problem, 1);
         assert_eq!(summary.iterations, 1, "{}", summary.message);
         u.copy_from_slice(solver.us()[0].as_slice());
-        solver.shift();
     };
     cycle(0, problem); // the goals per node sized once
     let before = allocations();

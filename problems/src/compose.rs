@@ -472,9 +472,14 @@ fn compose_shooting(
     })?;
     for (entry, (entry_file, at)) in config.problem.cost.iter().zip(origins) {
         if let Some(loss) = entry.loss {
-            let loss_err = |why: String| ConfigError::new(entry_file, join_path(at, "loss"), why);
-            loss.check().map_err(loss_err)?;
-            problem.set_loss(entry.task_name(), loss).map_err(|e| loss_err(e.to_string()))?;
+            // set_loss checks delta; its reason alone, under this entry's key.
+            problem.set_loss(entry.task_name(), loss).map_err(|e| {
+                let why = match e {
+                    ProblemError::Trajectory { why, .. } => why,
+                    other => other.to_string(),
+                };
+                ConfigError::new(entry_file, join_path(at, "loss"), why)
+            })?;
         }
     }
     // Schedules: weights per node (step s of 1..=T is the node at x_s, `final` the terminal).

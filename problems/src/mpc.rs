@@ -85,7 +85,6 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
         .add_frame(FrameRequest::link(&settings.frame))
         .map_err(|e| ProblemError::Trajectory { key: "frame".into(), why: e.to_string() })?;
     let (t, n, tau) = (problem.horizon(), problem.dof(), problem.settings().tau);
-    let actuated = problem.settings().actuated.clone();
     let limits = problem.control_bounds().map(|(lo, hi)| (lo.to_vec(), hi.to_vec()));
     let mut solver = match limits.is_some() {
         true => Fddp::with_box_limits(FddpSettings::default()),
@@ -118,18 +117,13 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
         for node in 0..=t {
             problem.set_goal_at(task, node, reference_at(time + node as f64 * tau).as_slice())?;
         }
-        let iterations = if k == 0 {
+        let iterations = match k {
             // From the start held under gravity compensation, to convergence.
-            let iterations = solver.solve(problem, &[], &us, false).iterations;
-            solver.settings.max_iterations = settings.iterations;
-            iterations
-        } else {
+            0 => solver.solve(problem, &[], &us, false).iterations,
             // From the last solution shifted by one node: nothing allocated.
-            solver.solve_again(problem, false).iterations
+            _ => solver.solve_shifted(problem, settings.iterations).iterations,
         };
         u.copy_from_slice(solver.us()[0].as_slice());
-        // Warm start of the next cycle.
-        solver.shift();
         let compute = started.elapsed().as_secs_f64();
         if k == 0 {
             (first_solve, first_iterations) = (compute, iterations);
@@ -146,9 +140,7 @@ pub fn run_mpc(composed: &mut ComposedShooting, settings: &MpcSettings) -> Resul
             compute,
         });
         // The plant: the torque held over the node (on the actuated joints), ABA at the finer step.
-        for (&j, &value) in actuated.iter().zip(&u) {
-            joint_torques[j] = value;
-        }
+        problem.joint_torques_of(&u, &mut joint_torques);
         for _ in 0..settings.plant_substeps {
             let (q, v) = x.split_at(n);
             let a = plant.aba(q, v, &joint_torques).map_err(|e| ProblemError::Start(format!("the plant: {e}")))?;

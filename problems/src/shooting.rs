@@ -408,6 +408,12 @@ impl DynamicShootingProblem {
         Ok(self.settings.actuated.iter().map(|&j| gravity[j]).collect())
     }
 
+    /// The joint torques `S^T u` of a control (zero at the passive joints), into `out` (`n`):
+    /// what a plant integrating the robot applies.
+    pub fn joint_torques_of(&self, u: &[f64], out: &mut [f64]) {
+        Self::expand_controls(out, &self.settings.actuated, u);
+    }
+
     /// `S^T u` into `joint_torques`.
     fn expand_controls(joint_torques: &mut [f64], actuated: &[usize], u: &[f64]) {
         joint_torques.fill(0.0);

@@ -190,6 +190,16 @@ impl Fddp {
         }
     }
 
+    /// A receding horizon's next cycle: [`Self::shift`], then [`Self::solve_again`] with at most
+    /// `iterations` iterations (the settings' budget is kept for later solves).
+    pub fn solve_shifted(&mut self, problem: &mut dyn ShootingProblem, iterations: usize) -> ShootingSummary {
+        self.shift();
+        let budget = std::mem::replace(&mut self.settings.max_iterations, iterations);
+        let summary = self.solve_again(problem, false);
+        self.settings.max_iterations = budget;
+        summary
+    }
+
     /// Moves the kept trajectory one node earlier, the last state and control repeated: the
     /// warm start of a receding horizon's next cycle.
     pub fn shift(&mut self) {

@@ -13,18 +13,6 @@ use nalgebra::{DMatrix, DVector};
 
 pub use fddp::{Fddp, FddpSettings, ShootingResult, ShootingSummary};
 
-impl Fddp {
-    /// [`ShootingSolver::solve_shifted`]: shift, then [`Fddp::solve_again`] with the iteration
-    /// budget replaced for this call.
-    pub fn solve_shifted(&mut self, problem: &mut dyn ShootingProblem, iterations: usize) -> ShootingSummary {
-        self.shift();
-        let budget = std::mem::replace(&mut self.settings.max_iterations, iterations);
-        let summary = self.solve_again(problem, false);
-        self.settings.max_iterations = budget;
-        summary
-    }
-}
-
 use oxotica_core::{FromParams, ParamError, inventory};
 
 /// What a node's evaluation could not do (a state with no finite dynamics, say).
