@@ -133,11 +133,18 @@ pub struct SamplingProblem {
     body_sweeps: Vec<f64>,
     /// Pairs the state cannot move, found apart at set-up and not checked again.
     decided_pairs: Vec<(usize, usize)>,
-    /// The bodies' bounds and bounding spheres (world) at the last state checked.
-    placed: Vec<PlacedBound>,
+    /// The obstacles' bounding spheres, apart from the rest for the pass that culls most pairs.
+    obstacle_spheres: Vec<Sphere>,
+    /// The bodies' bounding spheres (world) at the state being checked.
     spheres: Vec<Sphere>,
-    /// Every body's cover spheres (world) at the last state checked.
+    /// The bodies' bounds and cover spheres (world), placed when a pair first needs them: at
+    /// the state being checked when their `*_placed_at` is `state_number`.
+    placed: Vec<PlacedBound>,
     placed_covers: Vec<Sphere>,
+    bound_placed_at: Vec<u64>,
+    cover_placed_at: Vec<u64>,
+    /// Counts the states the bodies were placed at.
+    state_number: u64,
     /// Each pair's last direction proving it apart (body-major for the obstacles, then the
     /// self pairs): where the next check of the pair starts.
     obstacle_directions: Vec<Vector3<f64>>,
@@ -276,6 +283,8 @@ impl SamplingProblem {
         let obstacle_directions = vec![Vector3::zeros(); bodies.len() * obstacles.len()];
         let self_directions = vec![Vector3::zeros(); self_pairs.len()];
         let spheres = vec![Sphere { centre: Point3::origin(), radius: 0.0 }; bodies.len()];
+        let obstacle_spheres = obstacles.iter().map(|o| o.sphere).collect();
+        let (bound_placed_at, cover_placed_at) = (vec![0; bodies.len()], vec![0; bodies.len()]);
         let problem = SamplingProblem {
             kinematics,
             scene,
@@ -294,9 +303,13 @@ impl SamplingProblem {
             body_sweeps,
             self_pairs,
             decided_pairs,
-            placed,
+            obstacle_spheres,
             spheres,
+            placed,
             placed_covers,
+            bound_placed_at,
+            cover_placed_at,
+            state_number: 0,
             obstacle_directions,
             self_directions,
             deciding: None,
@@ -388,61 +401,114 @@ impl SamplingProblem {
         if self.kinematics.update(x).is_err() {
             return Err(Pair::Kinematics);
         }
+        // Only the bounding spheres are placed for every body: they cull most pairs, and the
+        // bounds and covers are placed for the few left ([`SamplingProblem::place_bound`]).
+        self.state_number += 1;
         for (i, body) in self.bodies.iter().enumerate() {
             let pose = self.kinematics.pose(body.frame);
-            self.placed[i] = body.shape.bound.placed(pose);
             self.spheres[i] = Sphere { centre: pose * body.sphere.centre, radius: body.sphere.radius };
-            for (placed, s) in self.placed_covers[body.covers_at.clone()].iter_mut().zip(&body.cover) {
-                *placed = Sphere { centre: pose * s.centre, radius: s.radius };
-            }
             self.body_sweeps[i] = if want > 0.0 { swept(&body.levers, direction) } else { 0.0 };
         }
         // The pair that decided the last check goes first: nearby states are decided by the
         // same pair, and the smaller the step so far, the sooner the others are culled.
         let first = self.deciding;
         let mut step = want;
-        let take = |problem: &mut Self, pair: Pair, step: &mut f64| -> Result<(), Pair> {
-            let allowed = problem.pair_step(pair, *step, direction).inspect_err(|_| problem.deciding = Some(pair))?;
-            if allowed < *step {
-                (*step, problem.deciding) = (allowed, Some(pair));
-            }
-            Ok(())
-        };
         if let Some(pair) = first {
-            take(self, pair, &mut step)?;
+            let sweep = match pair {
+                Pair::Bodies(k) => self.self_sweep(k, step, direction),
+                _ => 0.0,
+            };
+            self.take(pair, &mut step, sweep)?;
         }
-        let (bodies, obstacles, self_pairs) = self.sizes();
-        let scene_pairs = (0..bodies).flat_map(|i| (0..obstacles).map(move |o| Pair::Obstacle(i, o)));
-        for pair in scene_pairs.chain((0..self_pairs).map(Pair::Bodies)) {
+        // A pair whose bounding spheres are farther apart than the step needs leaves it as it is
+        // (the first test of `pair_step`, done here in a tight loop over the spheres alone).
+        for i in 0..self.bodies.len() {
+            let (sphere, sweep) = (self.spheres[i], self.body_sweeps[i]);
+            for o in 0..self.obstacle_spheres.len() {
+                if sphere.apart(&self.obstacle_spheres[o], self.margin + step * sweep) {
+                    continue;
+                }
+                let pair = Pair::Obstacle(i, o);
+                if Some(pair) != first {
+                    self.take(pair, &mut step, 0.0)?;
+                }
+            }
+        }
+        for k in 0..self.self_pairs.len() {
+            let (a, b) = self.self_pairs[k];
+            let sweep = self.self_sweep(k, step, direction);
+            if self.spheres[a].apart(&self.spheres[b], step * sweep) {
+                continue;
+            }
+            let pair = Pair::Bodies(k);
             if Some(pair) != first {
-                take(self, pair, &mut step)?;
+                self.take(pair, &mut step, sweep)?;
             }
         }
         Ok(step.max(0.0))
     }
 
-    /// The step one pair allows along `direction`, at most `step` (see
-    /// [`SamplingProblem::free_step_or_contact`]); `Err` when it is too close.
-    fn pair_step(&mut self, pair: Pair, step: f64, direction: &[f64]) -> Result<f64, Pair> {
+    /// How far self pair `k`'s bodies move apart along `direction` per unit of step (0 when no
+    /// step is asked).
+    fn self_sweep(&self, k: usize, step: f64, direction: &[f64]) -> f64 {
+        if step > 0.0 { swept(&self.self_levers[k], direction) } else { 0.0 }
+    }
+
+    /// Takes `pair`'s step ([`SamplingProblem::pair_step`]) when it is shorter than `step`,
+    /// and the pair as the deciding one; `Err` when the pair is too close.
+    fn take(&mut self, pair: Pair, step: &mut f64, self_sweep: f64) -> Result<(), Pair> {
+        let allowed = self.pair_step(pair, *step, self_sweep).inspect_err(|_| self.deciding = Some(pair))?;
+        if allowed < *step {
+            (*step, self.deciding) = (allowed, Some(pair));
+        }
+        Ok(())
+    }
+
+    /// Body `i`'s bound at the state being checked, placed on first use.
+    fn place_bound(&mut self, i: usize) {
+        if self.bound_placed_at[i] != self.state_number {
+            let body = &self.bodies[i];
+            self.placed[i] = body.shape.bound.placed(self.kinematics.pose(body.frame));
+            self.bound_placed_at[i] = self.state_number;
+        }
+    }
+
+    /// Body `i`'s cover spheres at the state being checked, placed on first use.
+    fn place_cover(&mut self, i: usize) {
+        let body = &self.bodies[i];
+        if self.cover_placed_at[i] != self.state_number {
+            let pose = self.kinematics.pose(body.frame);
+            for (placed, s) in self.placed_covers[body.covers_at.clone()].iter_mut().zip(&body.cover) {
+                *placed = Sphere { centre: pose * s.centre, radius: s.radius };
+            }
+            self.cover_placed_at[i] = self.state_number;
+        }
+    }
+
+    /// The step one pair allows, at most `step` (see [`SamplingProblem::free_step_or_contact`]);
+    /// `Err` when it is too close. `self_sweep`: a self pair's [`SamplingProblem::self_sweep`].
+    fn pair_step(&mut self, pair: Pair, step: f64, self_sweep: f64) -> Result<f64, Pair> {
         // The step a pair `gap` apart allows, for shapes moving `sweep` apart per unit of step.
         let allows =
             |gap: f64, margin: f64, sweep: f64| if sweep > 0.0 { (gap - margin) / sweep } else { f64::INFINITY };
         match pair {
             Pair::Kinematics => Ok(step),
             Pair::Obstacle(i, o) => {
-                let (body, obstacle) = (&self.bodies[i], &self.obstacles[o]);
-                let (pose, sweep, margin) = (self.kinematics.pose(body.frame), self.body_sweeps[i], self.margin);
+                let (sweep, margin) = (self.body_sweeps[i], self.margin);
                 // Farther than this, the pair leaves the step as it is.
                 let needed = margin + step * sweep;
-                if self.spheres[i].apart(&obstacle.sphere, needed)
-                    || bound_at_least(&self.placed[i], &obstacle.bound, needed)
-                {
+                if self.spheres[i].apart(&self.obstacle_spheres[o], needed) {
+                    return Ok(step);
+                }
+                self.place_bound(i);
+                if bound_at_least(&self.placed[i], &self.obstacles[o].bound, needed) {
                     return Ok(step);
                 }
                 // A cheap bound that keeps at least half the step is taken as it is.
                 let enough = margin + 0.5 * step * sweep;
-                let cover = &self.placed_covers[body.covers_at.clone()];
-                if !cover.is_empty() {
+                if !self.bodies[i].cover.is_empty() {
+                    self.place_cover(i);
+                    let (cover, obstacle) = (&self.placed_covers[self.bodies[i].covers_at.clone()], &self.obstacles[o]);
                     let mut gap = f64::INFINITY;
                     for s in cover {
                         gap = gap.min(obstacle.fixed.gap(s));
@@ -454,6 +520,8 @@ impl SamplingProblem {
                         return Ok(step.min(allows(gap, margin, sweep)));
                     }
                 }
+                let (body, obstacle) = (&self.bodies[i], &self.obstacles[o]);
+                let pose = self.kinematics.pose(body.frame);
                 let warm = &mut self.obstacle_directions[i * self.obstacles.len() + o];
                 let gap = gap_up_to(&body.shape, pose, &obstacle.shape, &obstacle.pose, needed, warm);
                 if gap.is_nan() || gap < margin {
@@ -463,17 +531,23 @@ impl SamplingProblem {
             }
             Pair::Bodies(k) => {
                 let (a, b) = self.self_pairs[k];
-                let sweep = if step > 0.0 { swept(&self.self_levers[k], direction) } else { 0.0 };
+                let sweep = self_sweep;
                 let needed = step * sweep;
-                let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
-                if self.spheres[a].apart(&self.spheres[b], needed)
-                    || bound_at_least(&self.placed[a], &self.placed[b], needed)
-                {
+                if self.spheres[a].apart(&self.spheres[b], needed) {
+                    return Ok(step);
+                }
+                self.place_bound(a);
+                self.place_bound(b);
+                if bound_at_least(&self.placed[a], &self.placed[b], needed) {
                     return Ok(step);
                 }
                 // The covers' nearest spheres, taken as they are when they keep half the step.
-                let (ca, cb) = (&self.placed_covers[ba.covers_at.clone()], &self.placed_covers[bb.covers_at.clone()]);
-                if !ca.is_empty() && !cb.is_empty() {
+                if !self.bodies[a].cover.is_empty() && !self.bodies[b].cover.is_empty() {
+                    self.place_cover(a);
+                    self.place_cover(b);
+                    let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
+                    let (ca, cb) =
+                        (&self.placed_covers[ba.covers_at.clone()], &self.placed_covers[bb.covers_at.clone()]);
                     let enough = 0.5 * needed;
                     let mut gap = f64::INFINITY;
                     'pairs: for s in ca {
@@ -490,6 +564,7 @@ impl SamplingProblem {
                         return Ok(step.min(allows(gap, 0.0, sweep)));
                     }
                 }
+                let (ba, bb) = (&self.bodies[a], &self.bodies[b]);
                 let (pa, pb) = (self.kinematics.pose(ba.frame), self.kinematics.pose(bb.frame));
                 let gap = gap_up_to(&ba.shape, pa, &bb.shape, pb, needed, &mut self.self_directions[k]);
                 // Two shapes of the robot may touch (the margin is the environment's).
@@ -840,6 +915,7 @@ mod tests {
         // refused however coarse the resolution, and taken without the wall.
         let mut problem = posts();
         problem.obstacles.clear();
+        problem.obstacle_spheres.clear();
         problem.margin = 0.0;
         let start = problem.start.clone();
         let mut other = start.clone();
@@ -866,6 +942,7 @@ mod tests {
             fixed: FixedShape::new(&shape, &pose),
             shape,
         });
+        problem.obstacle_spheres = problem.obstacles.iter().map(|o| o.sphere).collect();
         problem.obstacle_directions = vec![Vector3::zeros(); problem.bodies.len() * problem.obstacles.len()];
         problem.deciding = None;
         assert!(problem.is_valid(&start) && problem.is_valid(&other));
