@@ -320,19 +320,56 @@ impl ConvexMesh {
 }
 
 /// A convex hull's support function by hill climbing on its vertex graph: from the vertex
-/// farthest along the nearest of 26 fixed directions, step to a neighbour further along the
-/// direction until none is. On a convex polytope a vertex no neighbour improves on is the
-/// farthest, so this is exact, and it takes a few steps instead of a scan of every vertex (parry's
-/// `ConvexPolyhedron` scans them all: ~3 us a pair at 300 vertices).
+/// farthest along the direction of a cube map's cell the direction falls in, step to a
+/// neighbour further along the direction until none is. On a convex polytope a vertex no
+/// neighbour improves on is the farthest, so this is exact, and it takes a step or two instead
+/// of a scan of every vertex (parry's `ConvexPolyhedron` scans them all: ~3 us a pair at 300
+/// vertices).
 pub struct HullSupport {
     vertices: Vec<Vector>,
     /// Neighbours of vertex `i`: `neighbours[starts[i]..starts[i + 1]]`.
     starts: Vec<u32>,
     neighbours: Vec<u32>,
-    /// The farthest vertex along each of the 26 directions of a cube's faces, edges and
-    /// corners (index `9 (x + 1) + 3 (y + 1) + (z + 1)`; the centre unused): a climb starts
-    /// from the landmark nearest the direction.
-    landmarks: [u32; 27],
+    /// The farthest vertex along the centre direction of each cell of a cube map (six faces
+    /// of `CELLS` x `CELLS`, [`cube_map_cell`]): a climb starts from the direction's cell.
+    landmarks: Vec<u32>,
+}
+
+/// Cells along each edge of a face of the landmarks' cube map: 6 x 8 x 8 = 384 directions,
+/// near enough any direction that a climb from its cell's landmark is a step or two.
+const CELLS: usize = 8;
+
+/// The cube map cell a direction falls in: the face of its largest component (axis and sign),
+/// then the other two components over it, cut into `CELLS` each.
+fn cube_map_cell(dir: Vector) -> usize {
+    let a = [dir.x, dir.y, dir.z];
+    let axis = if a[0].abs() >= a[1].abs() && a[0].abs() >= a[2].abs() {
+        0
+    } else if a[1].abs() >= a[2].abs() {
+        1
+    } else {
+        2
+    };
+    let largest = a[axis].abs();
+    let face = 2 * axis + usize::from(a[axis] < 0.0);
+    let cell = |c: f64| {
+        let t = if largest > 0.0 { (c / largest + 1.0) * 0.5 } else { 0.5 };
+        ((t * CELLS as f64) as usize).min(CELLS - 1)
+    };
+    let (u, v) = (a[(axis + 1) % 3], a[(axis + 2) % 3]);
+    (face * CELLS + cell(u)) * CELLS + cell(v)
+}
+
+/// The direction through the centre of cube map cell `index` ([`cube_map_cell`]'s inverse).
+fn cube_map_direction(index: usize) -> Vector {
+    let (face, u, v) = (index / (CELLS * CELLS), index / CELLS % CELLS, index % CELLS);
+    let centre = |i: usize| -1.0 + (2 * i + 1) as f64 / CELLS as f64;
+    let axis = face / 2;
+    let mut a = [0.0; 3];
+    a[axis] = if face % 2 == 0 { 1.0 } else { -1.0 };
+    a[(axis + 1) % 3] = centre(u);
+    a[(axis + 2) % 3] = centre(v);
+    Vector::new(a[0], a[1], a[2])
 }
 
 impl HullSupport {
@@ -351,36 +388,21 @@ impl HullSupport {
             neighbours.extend_from_slice(list);
             starts.push(neighbours.len() as u32);
         }
-        let mut landmarks = [0u32; 27];
-        for x in -1..=1i32 {
-            for y in -1..=1i32 {
-                for z in -1..=1i32 {
-                    let dir = Vector::new(f64::from(x), f64::from(y), f64::from(z));
-                    let farthest =
-                        (0..vertices.len()).max_by(|&a, &b| vertices[a].dot(dir).total_cmp(&vertices[b].dot(dir)));
-                    landmarks[(9 * (x + 1) + 3 * (y + 1) + (z + 1)) as usize] = farthest.unwrap_or(0) as u32;
-                }
-            }
-        }
+        let landmarks = (0..6 * CELLS * CELLS)
+            .map(|cell| {
+                let dir = cube_map_direction(cell);
+                let farthest =
+                    (0..vertices.len()).max_by(|&a, &b| vertices[a].dot(dir).total_cmp(&vertices[b].dot(dir)));
+                farthest.unwrap_or(0) as u32
+            })
+            .collect();
         HullSupport { vertices: vertices.to_vec(), starts, neighbours, landmarks }
     }
 }
 
 impl SupportMap for HullSupport {
     fn local_support_point(&self, dir: Vector) -> Vector {
-        // The cube direction nearest `dir`: a component counts when it is at least
-        // tan(22.5 deg) of the largest.
-        let largest = dir.x.abs().max(dir.y.abs()).max(dir.z.abs());
-        let step = |c: f64| {
-            if c.abs() < 0.4142 * largest {
-                1
-            } else if c > 0.0 {
-                2
-            } else {
-                0
-            }
-        };
-        let landmark = self.landmarks[9 * step(dir.x) + 3 * step(dir.y) + step(dir.z)] as usize;
+        let landmark = self.landmarks[cube_map_cell(dir)] as usize;
         // The start depends on the direction alone, so the answer does too (also among
         // vertices tied along it, and whichever thread asked before): the distance a map
         // reports does not depend on what was queried earlier.
@@ -423,6 +445,27 @@ mod support_tests {
             let scan = hull.points().iter().map(|p| p.dot(dir)).fold(f64::NEG_INFINITY, f64::max);
             assert!((support.local_support_point(dir).dot(dir) - scan).abs() < 1e-12, "{k}");
         }
+    }
+
+    #[test]
+    fn every_cube_map_cell_holds_its_centre_direction() {
+        for cell in 0..6 * CELLS * CELLS {
+            let dir = cube_map_direction(cell);
+            assert_eq!(cube_map_cell(dir), cell, "{dir:?}");
+            // And directions near the cell's corners, scaled, fall in it too.
+            for (du, dv) in [(0.9, 0.9), (-0.9, 0.9), (0.9, -0.9), (-0.9, -0.9)] {
+                let half = 1.0 / CELLS as f64;
+                let axis = cell / (CELLS * CELLS) / 2;
+                let mut a = [dir.x, dir.y, dir.z];
+                a[(axis + 1) % 3] += du * half;
+                a[(axis + 2) % 3] += dv * half;
+                let near = Vector::new(a[0], a[1], a[2]) * 3.7;
+                assert_eq!(cube_map_cell(near), cell, "{near:?}");
+            }
+        }
+        // The zero direction and NaN land in some cell rather than out of the table.
+        assert!(cube_map_cell(Vector::ZERO) < 6 * CELLS * CELLS);
+        assert!(cube_map_cell(Vector::new(f64::NAN, 0.0, 1.0)) < 6 * CELLS * CELLS);
     }
 }
 
