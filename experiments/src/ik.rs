@@ -1,6 +1,8 @@
-//! The IK benchmark (`oxotica bench ik`): pose IK on random reachable targets for the LWR with
-//! LevenbergMarquardt, and with Sqp carrying K AvoidLookAtSphere rows (points placed so
-//! that most are inactive; K = 0 is the plain pose problem), all rows or screened.
+//! The IK benchmark (`oxotica bench ik`): pose IK on random reachable targets of the config's
+//! `reach` task (its frame's pose at random states; `lwr_reach.yaml`, `panda_reach.yaml`,
+//! `ur5_reach.yaml`) with LevenbergMarquardt, and with Sqp carrying K AvoidLookAtSphere rows on
+//! that frame (points placed so that most are inactive; K = 0 is the plain pose problem), all
+//! rows or screened.
 
 use std::path::Path;
 
@@ -73,19 +75,28 @@ pub struct IkRun {
     pub feasible_rate: f64,
 }
 
-/// Random targets: the grasp frame's pose at uniformly random states within the limits.
-/// A random reachable target: the grasp frame's pose at a random state, and that state.
+/// A random reachable target: the reach frame's pose at a random state, and that state.
 #[derive(Debug, Clone)]
 pub struct Target {
     pub pose: Isometry3<f64>,
     pub state: Vec<f64>,
 }
 
+/// The frame of the config's cost task named `reach` (its `params.frame`).
+pub fn reach_frame(config: &Config) -> Result<String> {
+    let reach = config.problem.cost.iter().find(|t| t.name.as_deref() == Some("reach"));
+    let frame = reach.and_then(|t| t.params.get("frame")).and_then(|f| f.as_str());
+    frame
+        .map(str::to_string)
+        .ok_or_else(|| anyhow::anyhow!("the config needs a cost task named 'reach' with params.frame"))
+}
+
+/// Uniformly random states within the limits, and the reach frame's pose at each.
 pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<Vec<Target>> {
     let composed = oxotica_problems::compose(config.clone(), file).and_then(oxotica_problems::Composed::end_pose)?;
     let robot = composed.problem.kinematics().robot().clone();
     let mut kin = Kinematics::new(robot.clone());
-    let frame = kin.add_frame(FrameRequest::link("lwr_grasp_frame"))?;
+    let frame = kin.add_frame(FrameRequest::link(&reach_frame(config)?))?;
     let mut rng = StdRng::seed_from_u64(seed);
     let mut out = Vec::with_capacity(count);
     for _ in 0..count {
@@ -121,7 +132,12 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
     let (mut times, mut iterations) = (Vec::new(), Vec::new());
     let mut qp_iterations = 0;
     let (mut successes, mut feasible, mut attainable, mut attained) = (0, 0, 0, 0);
-    let frame = composed.problem.kinematics().frame_id("lwr_grasp_frame").expect("the reach task's frame");
+    let frame_name = reach_frame(config)?;
+    let frame = composed
+        .problem
+        .kinematics()
+        .frame_id(&frame_name)
+        .ok_or_else(|| anyhow::anyhow!("no frame {frame_name} in the problem"))?;
     for target in goals {
         let goal = &target.pose;
         composed.problem.set_goal_of(reach, oxotica_core::Goal::Pose(goal))?;
@@ -167,6 +183,7 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
 pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
     let base = Config::from_file(&args.config)?;
     let goals = targets(&base, &args.config, args.targets, args.seed)?;
+    let frame = reach_frame(&base)?;
     // LM with the config's own settings (its restarts and budget).
     let mut lm = base.clone();
     lm.solver.kind = "LevenbergMarquardt".into();
@@ -187,14 +204,14 @@ pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
                     name: Some("spheres".into()),
                     rho: None,
                     goal: None,
-                    params: serde_yaml_ng::from_str("{frame: lwr_grasp_frame, radius: 0.05}")?,
+                    params: serde_yaml_ng::from_str(&format!("{{frame: {frame}, radius: 0.05}}"))?,
                     schedule: Vec::new(),
                     loss: None,
                     origin: None,
                 }
                 .injected_from(
                     Path::new("oxotica bench ik"),
-                    format!("--rows {rows} (AvoidLookAtSphere rows on lwr_grasp_frame)"),
+                    format!("--rows {rows} (AvoidLookAtSphere rows on {frame})"),
                 ),
             );
             config.solver.kind = "Sqp".into();

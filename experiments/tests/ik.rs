@@ -10,6 +10,25 @@ fn repo(path: &str) -> PathBuf {
 }
 
 #[test]
+fn targets_are_poses_of_each_configs_reach_frame_and_lm_reaches_them() {
+    // The Panda's tool-centre frame and the UR5's tool0 (with their wrist offsets), as the
+    // configs name them: LM meets each random target within the success tolerances.
+    for (config, required) in [("configs/problems/panda_reach.yaml", 0.95), ("configs/problems/ur5_reach.yaml", 0.9)] {
+        let file = repo(config);
+        let base = Config::from_file(&file).unwrap();
+        assert!(oxotica_experiments::ik::reach_frame(&base).is_ok(), "{config}");
+        let goals = oxotica_experiments::ik::targets(&base, &file, 30, 5).unwrap();
+        let run = oxotica_experiments::ik::run(&base, &file, &goals, 0, None).unwrap();
+        assert!(run.success_rate >= required, "{config}: {run:?}");
+    }
+    // A config without a `reach` task is refused, not guessed.
+    let mut renamed = Config::from_file(&repo("configs/problems/lwr_reach.yaml")).unwrap();
+    renamed.problem.cost[0].name = Some("grasp".into());
+    let err = oxotica_experiments::ik::reach_frame(&renamed).unwrap_err();
+    assert!(err.to_string().contains("'reach'"), "{err}");
+}
+
+#[test]
 fn both_solvers_reach_random_reachable_pose_targets() {
     let file = repo("configs/problems/lwr_reach.yaml");
     let base = Config::from_file(&file).unwrap();
