@@ -1,6 +1,9 @@
 # Pose-reaching inverse kinematics for the UR5 as MotionBenchMaker mounts it (VAMP's resources:
 # six arm joints, a wrist with offsets): bring `tool0` to a goal pose within the joint limits.
-# The goal is tool0's pose at q = [0.4, -1.2, 1.3, -1.6, -1.4, 0.3].
+# The goal is tool0's pose at q = [0.4, -1.2, 1.3, -1.6, -1.4, 0.3]. Every joint of this
+# model turns within [-pi, pi], which cuts many of a 6-DoF arm's IK branches in two: LM from the
+# start ends in a local minimum (against a limit) for about half of random targets, so it may
+# restart up to 30 times (10 left 3.5-4 % of 200 random targets unsolved).
 # `oxotica bench ik --config configs/problems/ur5_reach.yaml` replaces it with random reachable
 # ones.
 robot:
@@ -19,5 +22,5 @@ solver:
   type: LevenbergMarquardt
   params:
     max_iterations: 100
-    restarts: 10
+    restarts: 30
     time_budget: 0.01
