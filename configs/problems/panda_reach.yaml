@@ -1,6 +1,8 @@
 # Pose-reaching inverse kinematics for the Franka Panda (example-robot-data's model): bring the
 # hand's tool-centre frame to a goal pose within the joint limits. The goal is that frame's pose
 # at q = [0.3, -0.4, 0.2, -2.0, 0.1, 1.8, 0.5]; the fingers are not in the planning group.
+# Joints 4 and 6 turn within narrow ranges, where LM from the start can end against a limit:
+# up to 30 restarts (10 left 1 % of 200 random targets unsolved at one seed of three).
 # `oxotica bench ik --config configs/problems/panda_reach.yaml` replaces the goal with random
 # reachable ones.
 robot:
@@ -20,5 +22,5 @@ solver:
   type: LevenbergMarquardt
   params:
     max_iterations: 100
-    restarts: 10
+    restarts: 30
     time_budget: 0.01
