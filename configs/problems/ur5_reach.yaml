@@ -2,8 +2,9 @@
 # six arm joints, a wrist with offsets): bring `tool0` to a goal pose within the joint limits.
 # The goal is tool0's pose at q = [0.4, -1.2, 1.3, -1.6, -1.4, 0.3]. Every joint of this
 # model turns within [-pi, pi], which cuts many of a 6-DoF arm's IK branches in two: LM from the
-# start ends in a local minimum (against a limit) for about half of random targets, so it may
-# restart up to 30 times (10 left 3.5-4 % of 200 random targets unsolved).
+# start stops against a limit for more than half of random targets. It then restarts with the
+# angle carried round to the other limit (the same pose), or at random after that; up to 50
+# restarts (30 left 1 of 200 targets unsolved in one draw of six, 10 left 3.5-4 %).
 # `oxotica bench ik --config configs/problems/ur5_reach.yaml` replaces it with random reachable
 # ones.
 robot:
@@ -22,5 +23,5 @@ solver:
   type: LevenbergMarquardt
   params:
     max_iterations: 100
-    restarts: 30
+    restarts: 50
     time_budget: 0.01

@@ -916,6 +916,20 @@ impl Robot {
     pub fn position_limits(&self) -> (Vec<f64>, Vec<f64>) {
         self.controlled.iter().map(|&j| self.model.joints[j].position_limits()).unzip()
     }
+    /// Which of the state vector's entries are revolute joints whose limits span a full turn
+    /// or more (MotionBenchMaker's UR5: every joint within [-pi, pi]): at either limit the
+    /// same angle as 2 pi inside it.
+    pub fn full_turns(&self) -> Vec<bool> {
+        self.controlled
+            .iter()
+            .map(|&j| {
+                let joint = &self.model.joints[j];
+                let (lo, hi) = joint.position_limits();
+                // (URDFs round pi: 3.14159265 leaves a span 7e-9 short of 2 pi.)
+                joint.kind() == JointKind::Revolute && hi - lo >= std::f64::consts::TAU - 1e-6
+            })
+            .collect()
+    }
     /// Velocity limits of the state vector's entries (`inf` where the URDF gives none).
     pub fn velocity_limits(&self) -> Vec<f64> {
         self.controlled.iter().map(|&j| self.model.joints[j].velocity).collect()

@@ -191,6 +191,27 @@ fn every_mixed_joint_link_jacobian_matches_finite_differences() {
 }
 
 #[test]
+fn full_turns_are_revolute_joints_whose_limits_span_two_pi() {
+    // Within [-3.14159265, 3.14159265] (pi as URDFs round it) a full turn; +-3 is not; nor are
+    // a continuous joint (unbounded) or a prismatic one however long.
+    let urdf = |shoulder: &str, slide: f64| {
+        format!(
+            r#"<robot name="turns"><link name="base"/><link name="a"/><link name="b"/><link name="c"/>
+            <joint name="spin" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
+            <joint name="shoulder" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/>
+              <limit lower="-{shoulder}" upper="{shoulder}" effort="1" velocity="1"/></joint>
+            <joint name="slide" type="prismatic"><parent link="b"/><child link="c"/><axis xyz="1 0 0"/>
+              <limit lower="-{slide}" upper="{slide}" effort="1" velocity="1"/></joint></robot>"#
+        )
+    };
+    let turns = |shoulder: &str, slide: f64| Robot::from_urdf_str(&urdf(shoulder, slide)).unwrap().full_turns();
+    assert_eq!(turns("3.14159265", 5.0), [false, true, false]);
+    assert_eq!(turns("3.0", 5.0), [false, false, false]);
+    assert_eq!(turns("6.3", 5.0), [false, true, false]);
+    assert!(load("kuka_lwr.urdf").full_turns().iter().all(|t| !t));
+}
+
+#[test]
 fn mimic_joints_follow_their_master() {
     let robot = load("mixed_joints.urdf");
     let model = robot.model();

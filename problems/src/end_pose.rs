@@ -127,6 +127,10 @@ impl Problem for EndPoseProblem {
         self.core.joint_bounds()
     }
 
+    fn full_turns(&self) -> &[bool] {
+        self.core.full_turns()
+    }
+
     fn evaluate(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError> {
         self.evaluate_blocks(x, jacobians, false)
     }

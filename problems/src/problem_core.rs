@@ -33,6 +33,8 @@ pub struct ProblemCore {
     stack: TaskStack,
     lower: Vec<f64>,
     upper: Vec<f64>,
+    /// Which bounded entries span a full turn ([`Robot::full_turns`]; none when unbounded).
+    full_turns: Vec<bool>,
     start: Vec<f64>,
 }
 
@@ -54,6 +56,7 @@ impl ProblemCore {
         } else {
             (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n])
         };
+        let full_turns = if allowed.bounded { robot.full_turns() } else { vec![false; n] };
         check_within_limits(&robot, &start, &lower, &upper)?;
         let reads_recent = |task: &&Task| task.map().reads_recent_states();
         if let Some((index, task)) =
@@ -67,7 +70,7 @@ impl ProblemCore {
         if !allowed.constraints && (stack.has(TaskKind::Equality) || stack.has(TaskKind::Inequality)) {
             return Err(ProblemError::Constraints { kind: allowed.name });
         }
-        Ok(ProblemCore { kinematics, scene, stack, lower, upper, start })
+        Ok(ProblemCore { kinematics, scene, stack, lower, upper, full_turns, start })
     }
 
     pub fn tasks(&self) -> &[Task] {
@@ -114,6 +117,10 @@ impl ProblemCore {
     /// The joint bounds (`-inf`, `inf` where the type has none).
     pub fn joint_bounds(&self) -> (&[f64], &[f64]) {
         (&self.lower, &self.upper)
+    }
+    /// Which entries are revolute joints whose bounds span a full turn.
+    pub fn full_turns(&self) -> &[bool] {
+        &self.full_turns
     }
     /// A new start state, checked like the first (length, finite, within the bounds).
     pub fn set_start(&mut self, start: &[f64]) -> Result<(), ProblemError> {

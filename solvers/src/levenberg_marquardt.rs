@@ -18,6 +18,10 @@
 //!
 //! `restarts` random restarts (uniform within the bounds, seeded) are tried while the best cost
 //! stays above `restart_above` and the time budget allows; IK uses them to escape local minima.
+//! A run that stopped with an angle against a bound that spans a full turn (`Problem::full_turns`),
+//! its gradient pushing out, restarts instead from its own answer with that angle carried round
+//! to the other bound: the same pose, with room to go on (an arm whose joints all turn within
+//! [-pi, pi] stops there in most of its local minima).
 
 use std::time::{Duration, Instant};
 
@@ -219,8 +223,14 @@ impl Solver for LevenbergMarquardt {
         let mut best_damping = 0.0;
         // A run that never evaluates leaves the start as the answer, not an unvisited state.
         self.buffers.best.copy_from_slice(&start);
+        let mut carried = false;
         for attempt in 0..=self.settings.restarts {
-            if attempt > 0 {
+            // One carry round per run from elsewhere: carried answers that stop against another
+            // bound again go to a random state, not round and round.
+            carried = attempt > 0
+                && !carried
+                && carried_round(problem.full_turns(), &self.buffers, &lower, &upper, &mut start);
+            if attempt > 0 && !carried {
                 random_state_within(&mut self.rng, &lower, &upper, x0, &mut start);
             }
             let (status, reason, iterations, cost) = self.run(problem, &start, &lower, &upper, deadline);
@@ -257,6 +267,27 @@ impl Solver for LevenbergMarquardt {
             reason: best_reason,
         }
     }
+}
+
+/// The last run's answer with every full-turn angle it stopped against a bound, pushing out,
+/// carried round to the same angle at the other end (`out`); false, `out` untouched, when it
+/// stopped against none.
+fn carried_round(turns: &[bool], last: &Buffers, lower: &[f64], upper: &[f64], out: &mut [f64]) -> bool {
+    use std::f64::consts::TAU;
+    let (x, gradient) = (&last.x, &last.gradient);
+    let pushes_out =
+        |i: usize| turns[i] && ((x[i] >= upper[i] && gradient[i] < 0.0) || (x[i] <= lower[i] && gradient[i] > 0.0));
+    if !(0..turns.len().min(x.len())).any(pushes_out) {
+        return false;
+    }
+    for i in 0..out.len() {
+        out[i] = match (i < turns.len() && pushes_out(i), x[i] >= upper[i]) {
+            (true, true) => (x[i] - TAU).max(lower[i]),
+            (true, false) => (x[i] + TAU).min(upper[i]),
+            (false, _) => x[i],
+        };
+    }
+    true
 }
 
 fn failed(x: Vec<f64>, setup_time: Duration, why: String) -> SolveResult {

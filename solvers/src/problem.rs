@@ -19,6 +19,12 @@ pub trait Problem {
     fn dof(&self) -> usize;
     /// Lower and upper state bounds (`-inf` / `inf` where there are none).
     fn bounds(&self) -> (&[f64], &[f64]);
+    /// Which state entries are angles whose bounds span a full turn: at a bound, the same angle
+    /// as `2 pi` back inside it. A solver stopped against such a bound may restart from the
+    /// state with the angle carried round. Empty (the default) when none is known.
+    fn full_turns(&self) -> &[bool] {
+        &[]
+    }
     /// Evaluates every row at `x` (and the Jacobians when asked). Errors on a non-finite state.
     fn evaluate(&mut self, x: &[f64], jacobians: bool) -> Result<(), EvaluationError>;
     /// Evaluates the cost rows at `x` at least; the constraint blocks may keep older values.

@@ -22,6 +22,8 @@ type Rule = fn(&[f64], &mut Rows) -> bool;
 
 /// A problem from a function that fills the rows (returning false where it cannot be evaluated).
 struct Analytic {
+    /// Which variables are angles whose bounds span a full turn (none by default).
+    full_turns: Vec<bool>,
     lower: Vec<f64>,
     upper: Vec<f64>,
     rows: Rows,
@@ -32,6 +34,7 @@ impl Analytic {
     /// `n` variables, with `(cost, equality, inequality)` row counts.
     fn new(n: usize, (nr, ne, ni): (usize, usize, usize), rule: Rule) -> Self {
         Analytic {
+            full_turns: Vec::new(),
             lower: vec![f64::NEG_INFINITY; n],
             upper: vec![f64::INFINITY; n],
             rows: Rows {
@@ -59,6 +62,9 @@ impl Problem for Analytic {
     }
     fn bounds(&self) -> (&[f64], &[f64]) {
         (&self.lower, &self.upper)
+    }
+    fn full_turns(&self) -> &[bool] {
+        &self.full_turns
     }
     fn evaluate(&mut self, x: &[f64], _jacobians: bool) -> Result<(), EvaluationError> {
         if (self.rule)(x, &mut self.rows) {
@@ -175,6 +181,46 @@ fn a_bound_active_least_squares_stops_on_its_bounds() {
         assert_near(&result.x, &[1.0, -1.0, 0.5], 1e-7, &name);
         assert!((result.cost - (1.0 + 4.0)).abs() < 1e-6, "{result:?}");
     }
+}
+
+#[test]
+fn levenberg_marquardt_carries_an_angle_stopped_at_a_full_turn_bound_round_to_the_other_end() {
+    // An angle in [-pi, pi] brought to -2.9 (r = its point on the circle less the goal's), from
+    // 2.0: the descent climbs to pi, the same angle as -pi, and stops there against the bound.
+    use std::f64::consts::PI;
+    let goal = -2.9f64;
+    let angle = |full_turns: Vec<bool>| {
+        let mut problem = Analytic::new(1, (2, 0, 0), |x, rows| {
+            let goal = -2.9f64;
+            rows.r[0] = x[0].cos() - goal.cos();
+            rows.r[1] = x[0].sin() - goal.sin();
+            rows.jr[(0, 0)] = -x[0].sin();
+            rows.jr[(1, 0)] = x[0].cos();
+            true
+        })
+        .bounded(-PI, PI);
+        problem.full_turns = full_turns;
+        problem
+    };
+    let stuck = lm(LevenbergMarquardtSettings::default()).solve(&mut angle(vec![true]), &[2.0]);
+    assert!((stuck.x[0] - PI).abs() < 1e-9 && stuck.cost > 1e-3, "{stuck:?}");
+    // One restart: the answer carried round to -pi, from where the goal is downhill. The
+    // random state a restart would draw is never drawn: every seed gives the same answer.
+    for seed in 0..8 {
+        let settings = LevenbergMarquardtSettings { restarts: 1, seed, ..Default::default() };
+        let carried = lm(settings).solve(&mut angle(vec![true]), &[2.0]);
+        assert_eq!(carried.status, Status::Converged, "seed {seed}: {carried:?}");
+        assert!((carried.x[0] - goal).abs() < 1e-9, "seed {seed}: {carried:?}");
+    }
+    // A problem that knows no full turns restarts at random (the answer then depends on the
+    // seed: some of these restarts land where the descent leads back up to pi).
+    let answers: Vec<f64> = (0..8)
+        .map(|seed| {
+            let settings = LevenbergMarquardtSettings { restarts: 1, seed, ..Default::default() };
+            lm(settings).solve(&mut angle(Vec::new()), &[2.0]).x[0]
+        })
+        .collect();
+    assert!(answers.iter().any(|x| (x - PI).abs() < 1e-9), "{answers:?}");
 }
 
 #[test]
