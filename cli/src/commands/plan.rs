@@ -90,9 +90,6 @@ pub struct PlanReport {
 
 /// Every segment of `path` valid at a tenth of `problem`'s resolution.
 pub fn recheck(problem: &mut SamplingProblem, path: &[Vec<f64>]) -> bool {
-    if std::env::var_os("NO_RECHECK").is_some() {
-        return true;
-    }
     let fine = problem.resolution() / 10.0;
     problem.path_valid_at(path, fine)
 }
