@@ -35,6 +35,8 @@ pub struct IkBenchSettings {
     pub sqp_budget: f64,
     /// Further Sqp settings for every SQP run (`qp_solver: clarabel`, `hessian: ...`).
     pub sqp_settings: Vec<(String, serde_yaml_ng::Value)>,
+    /// Solve each target from a random state (seeded) instead of the config's start.
+    pub random_starts: bool,
 }
 
 /// A solve succeeds when it converged and meets the constraints.
@@ -52,6 +54,8 @@ pub const ORIENTATION_TOLERANCE: f64 = 1e-3;
 #[derive(Debug, Serialize)]
 pub struct IkRun {
     pub solver: String,
+    /// Whether each target was solved from a random state of its own (else the config's start).
+    pub random_starts: bool,
     /// AvoidLookAtSphere rows in the problem (0: the plain pose problem).
     pub sphere_rows: usize,
     /// Rows the SQP's QPs take (screening), when capped.
@@ -80,6 +84,8 @@ pub struct IkRun {
 pub struct Target {
     pub pose: Isometry3<f64>,
     pub state: Vec<f64>,
+    /// Where the solve starts (`None`: the config's start).
+    pub start: Option<Vec<f64>>,
 }
 
 /// The frame of the config's cost task named `reach` (its `params.frame`).
@@ -102,9 +108,21 @@ pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<
     for _ in 0..count {
         let state = oxotica_core::testing::random_state(&robot, &mut rng);
         kin.update(&state)?;
-        out.push(Target { pose: *kin.pose(frame), state });
+        out.push(Target { pose: *kin.pose(frame), state, start: None });
     }
     Ok(out)
+}
+
+/// Gives every target a start of its own: a uniformly random state, drawn apart from the
+/// targets' (seeded).
+pub fn with_random_starts(goals: &mut [Target], config: &Config, file: &Path, seed: u64) -> Result<()> {
+    let composed = oxotica_problems::compose(config.clone(), file).and_then(oxotica_problems::Composed::end_pose)?;
+    let robot = composed.problem.kinematics().robot().clone();
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x5eed_0f_57a7);
+    for goal in goals {
+        goal.start = Some(oxotica_core::testing::random_state(&robot, &mut rng));
+    }
+    Ok(())
 }
 
 /// History points for the K-row runs: scattered 1.5-2.5 m from the base, where an approach
@@ -144,7 +162,7 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
         // The exact pose can only be reached where the constraints allow it.
         composed.problem.evaluate(&target.state, false)?;
         let pose_is_feasible = composed.problem.max_violation() <= 0.0;
-        let result = composed.solver.solve(&mut composed.problem, &start);
+        let result = composed.solver.solve(&mut composed.problem, target.start.as_deref().unwrap_or(&start));
         composed.problem.evaluate(&result.x, false)?;
         let pose = composed.problem.kinematics().pose(frame);
         let position_error = (pose.translation.vector - goal.translation.vector).norm();
@@ -164,6 +182,7 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
     let n = goals.len() as f64;
     Ok(IkRun {
         solver: composed.solver_name.clone(),
+        random_starts: goals.iter().any(|g| g.start.is_some()),
         sphere_rows,
         qp_inequality_cap: cap,
         relaxed_start: false,
@@ -182,7 +201,10 @@ pub fn run(config: &Config, file: &Path, goals: &[Target], sphere_rows: usize, c
 
 pub fn ik(args: &IkBenchSettings) -> Result<Vec<IkRun>> {
     let base = Config::from_file(&args.config)?;
-    let goals = targets(&base, &args.config, args.targets, args.seed)?;
+    let mut goals = targets(&base, &args.config, args.targets, args.seed)?;
+    if args.random_starts {
+        with_random_starts(&mut goals, &base, &args.config, args.seed)?;
+    }
     let frame = reach_frame(&base)?;
     // LM with the config's own settings (its restarts and budget).
     let mut lm = base.clone();
@@ -241,7 +263,9 @@ fn settings_label(settings: &[(String, serde_yaml_ng::Value)]) -> String {
 }
 
 pub fn table(runs: &[IkRun]) -> String {
-    let mut out = format!(
+    let from = if runs.iter().any(|r| r.random_starts) { "random starts" } else { "the config's start" };
+    let mut out = format!("from {from}\n");
+    out += &format!(
         "{:<20} {:>6} {:>7} {:>8} {:>8} {:>9} {:>11} {:>11} {:>11} {:>10} {:>10} {:>8}\n",
         "solver",
         "rows",

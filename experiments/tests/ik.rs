@@ -29,6 +29,25 @@ fn targets_are_poses_of_each_configs_reach_frame_and_lm_reaches_them() {
 }
 
 #[test]
+fn random_starts_are_states_within_the_limits_and_lm_reaches_the_targets_from_them() {
+    let file = repo("configs/problems/lwr_reach.yaml");
+    let base = Config::from_file(&file).unwrap();
+    let mut goals = oxotica_experiments::ik::targets(&base, &file, 30, 8).unwrap();
+    oxotica_experiments::ik::with_random_starts(&mut goals, &base, &file, 8).unwrap();
+    let composed =
+        oxotica_problems::compose(base.clone(), &file).and_then(oxotica_problems::Composed::end_pose).unwrap();
+    let (lower, upper) = oxotica_solvers::Problem::bounds(&composed.problem);
+    let config_start = composed.problem.start().to_vec();
+    for goal in &goals {
+        let start = goal.start.as_ref().expect("a start each");
+        assert!(start.iter().zip(lower.iter().zip(upper)).all(|(x, (lo, hi))| lo <= x && x <= hi), "{start:?}");
+        assert!(*start != config_start && *start != goal.state, "{start:?}");
+    }
+    let run = oxotica_experiments::ik::run(&base, &file, &goals, 0, None).unwrap();
+    assert!(run.success_rate >= 0.95, "{run:?}");
+}
+
+#[test]
 fn both_solvers_reach_random_reachable_pose_targets() {
     let file = repo("configs/problems/lwr_reach.yaml");
     let base = Config::from_file(&file).unwrap();

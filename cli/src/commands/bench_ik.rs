@@ -25,6 +25,9 @@ pub struct IkBenchArgs {
     /// `--sqp-set qp_solver=clarabel --sqp-set hessian=constraints`.
     #[arg(long = "sqp-set", value_parser = sqp_setting)]
     pub sqp_settings: Vec<(String, serde_yaml_ng::Value)>,
+    /// Solve each target from a random state (seeded) instead of the config's start.
+    #[arg(long)]
+    pub random_starts: bool,
 }
 
 /// `KEY=VALUE` with the value read as YAML, checked against Sqp's settings.
@@ -48,6 +51,7 @@ impl IkBenchArgs {
             sqp_restarts: self.sqp_restarts,
             sqp_budget: self.sqp_budget,
             sqp_settings: self.sqp_settings.clone(),
+            random_starts: self.random_starts,
         }
     }
 }
