@@ -118,7 +118,7 @@ pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<
 pub fn with_random_starts(goals: &mut [Target], config: &Config, file: &Path, seed: u64) -> Result<()> {
     let composed = oxotica_problems::compose(config.clone(), file).and_then(oxotica_problems::Composed::end_pose)?;
     let robot = composed.problem.kinematics().robot().clone();
-    let mut rng = StdRng::seed_from_u64(seed ^ 0x5eed_0f_57a7);
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x5eed_0f57_a7a7);
     for goal in goals {
         goal.start = Some(oxotica_core::testing::random_state(&robot, &mut rng));
     }
