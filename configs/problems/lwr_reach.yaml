@@ -17,5 +17,8 @@ solver:
   type: LevenbergMarquardt
   params:
     max_iterations: 100
+    # 0.3 of J^T J's largest diagonal entry at first, not the default 1e-3: measured faster
+    # (median -10 %, p90 halved) at 100 % on three draws of 200 targets (docs/benchmarks.md).
+    initial_damping: 0.3
     restarts: 10
     time_budget: 0.01
