@@ -61,7 +61,11 @@ def run_pink(robot, targets):
     import pink.exceptions
     from pink.tasks import FrameTask
 
-    model = pin.buildModelFromUrdf(str(URDF))
+    # Pinocchio's URDF parser (pin 3.8's urdfdom) refuses the version="1.1" our LWR declares
+    # for its capsules, and the capsules: pink needs only the kinematics, so the file is read
+    # as URDF 1.0 with the collision capsules as cylinders.
+    text = URDF.read_text().replace("<capsule ", "<cylinder ").replace('version="1.1"', 'version="1.0"')
+    model = pin.buildModelFromXML(text)
     data = model.createData()
     times, wins = [], 0
     for target in targets:
