@@ -37,8 +37,8 @@ use serde::{Deserialize, Serialize};
 use crate::normal_equations::{NormalEquations, linearised_cost};
 use crate::problem::Problem;
 use crate::solver::{
-    SetupError, SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
-    random_state_within,
+    SetupError, SolveResult, Solver, SolverPlugin, Status, Unsupported, carry_full_turns, check_dense_size, clamp_into,
+    deadline_after, random_state_within,
 };
 
 /// Settings, with the defaults `LevenbergMarquardt` uses when a key is absent.
@@ -229,7 +229,7 @@ impl Solver for LevenbergMarquardt {
             // bound again go to a random state, not round and round.
             carried = attempt > 0
                 && !carried
-                && carried_round(problem.full_turns(), &self.buffers, &lower, &upper, &mut start);
+                && carried_round(problem.full_turns(), &self.buffers, (&lower, &upper), &mut start);
             if attempt > 0 && !carried {
                 random_state_within(&mut self.rng, &lower, &upper, x0, &mut start);
             }
@@ -269,25 +269,12 @@ impl Solver for LevenbergMarquardt {
     }
 }
 
-/// The last run's answer with every full-turn angle it stopped against a bound, pushing out,
-/// carried round to the same angle at the other end (`out`); false, `out` untouched, when it
-/// stopped against none.
-fn carried_round(turns: &[bool], last: &Buffers, lower: &[f64], upper: &[f64], out: &mut [f64]) -> bool {
-    use std::f64::consts::TAU;
+/// The last run's answer with every full-turn angle it stopped against a bound, its gradient
+/// pushing out, carried round to the same angle at the other end (`out`); false when none.
+fn carried_round(turns: &[bool], last: &Buffers, bounds: (&[f64], &[f64]), out: &mut [f64]) -> bool {
     let (x, gradient) = (&last.x, &last.gradient);
-    let pushes_out =
-        |i: usize| turns[i] && ((x[i] >= upper[i] && gradient[i] < 0.0) || (x[i] <= lower[i] && gradient[i] > 0.0));
-    if !(0..turns.len().min(x.len())).any(pushes_out) {
-        return false;
-    }
-    for i in 0..out.len() {
-        out[i] = match (i < turns.len() && pushes_out(i), x[i] >= upper[i]) {
-            (true, true) => (x[i] - TAU).max(lower[i]),
-            (true, false) => (x[i] + TAU).min(upper[i]),
-            (false, _) => x[i],
-        };
-    }
-    true
+    let pushes_out = |i: usize| if x[i] >= bounds.1[i] { gradient[i] < 0.0 } else { gradient[i] > 0.0 };
+    carry_full_turns(turns, x, bounds, pushes_out, out)
 }
 
 fn failed(x: Vec<f64>, setup_time: Duration, why: String) -> SolveResult {

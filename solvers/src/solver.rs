@@ -112,6 +112,31 @@ pub fn random_state_within(
     }
 }
 
+/// A restart for a run that ended at `x`: every full-turn variable (`Problem::full_turns`) at a
+/// bound that `stuck` says it was pushed against, carried round to the same angle at the other
+/// bound, the rest as `x` (into `out`). False, `out` untouched, when there is none to carry.
+pub(crate) fn carry_full_turns(
+    turns: &[bool],
+    x: &[f64],
+    (lower, upper): (&[f64], &[f64]),
+    stuck: impl Fn(usize) -> bool,
+    out: &mut [f64],
+) -> bool {
+    use std::f64::consts::TAU;
+    let at_bound = |i: usize| turns[i] && (x[i] >= upper[i] || x[i] <= lower[i]) && stuck(i);
+    if !(0..turns.len().min(x.len())).any(at_bound) {
+        return false;
+    }
+    for i in 0..out.len() {
+        out[i] = match (i < turns.len() && at_bound(i), x[i] >= upper[i]) {
+            (true, true) => (x[i] - TAU).max(lower[i]),
+            (true, false) => (x[i] + TAU).min(upper[i]),
+            (false, _) => x[i],
+        };
+    }
+    true
+}
+
 /// The most random restarts a solver takes: each may run to its iteration limit, so a count
 /// beyond this (without a time budget) would not end in any useful time.
 pub const MAX_RESTARTS: usize = 10_000;

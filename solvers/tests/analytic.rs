@@ -184,7 +184,7 @@ fn a_bound_active_least_squares_stops_on_its_bounds() {
 }
 
 #[test]
-fn levenberg_marquardt_carries_an_angle_stopped_at_a_full_turn_bound_round_to_the_other_end() {
+fn restarts_carry_an_angle_stopped_at_a_full_turn_bound_round_to_the_other_end() {
     // An angle in [-pi, pi] brought to -2.9 (r = its point on the circle less the goal's), from
     // 2.0: the descent climbs to pi, the same angle as -pi, and stops there against the bound.
     use std::f64::consts::PI;
@@ -205,12 +205,18 @@ fn levenberg_marquardt_carries_an_angle_stopped_at_a_full_turn_bound_round_to_th
     let stuck = lm(LevenbergMarquardtSettings::default()).solve(&mut angle(vec![true]), &[2.0]);
     assert!((stuck.x[0] - PI).abs() < 1e-9 && stuck.cost > 1e-3, "{stuck:?}");
     // One restart: the answer carried round to -pi, from where the goal is downhill. The
-    // random state a restart would draw is never drawn: every seed gives the same answer.
+    // random state a restart would draw is never drawn: every seed gives the same answer. The
+    // SQP's restarts carry the same way.
     for seed in 0..8 {
         let settings = LevenbergMarquardtSettings { restarts: 1, seed, ..Default::default() };
-        let carried = lm(settings).solve(&mut angle(vec![true]), &[2.0]);
-        assert_eq!(carried.status, Status::Converged, "seed {seed}: {carried:?}");
-        assert!((carried.x[0] - goal).abs() < 1e-9, "seed {seed}: {carried:?}");
+        let sqp_settings = SqpSettings { restarts: 1, seed, restart_above: 1e-12, ..Default::default() };
+        let solvers: [(&str, Box<dyn Solver>); 2] =
+            [("LM", Box::new(lm(settings))), ("SQP", Box::new(sqp(sqp_settings)))];
+        for (name, mut solver) in solvers {
+            let carried = solver.solve(&mut angle(vec![true]), &[2.0]);
+            assert_eq!(carried.status, Status::Converged, "{name}, seed {seed}: {carried:?}");
+            assert!((carried.x[0] - goal).abs() < 1e-6, "{name}, seed {seed}: {carried:?}");
+        }
     }
     // A problem that knows no full turns restarts at random (the answer then depends on the
     // seed: some of these restarts land where the descent leads back up to pi).

@@ -67,8 +67,8 @@ use crate::curvature::HessianChoice;
 use crate::levenberg_marquardt::{LevenbergMarquardt, LevenbergMarquardtSettings};
 use crate::problem::{Jacobians, Problem};
 use crate::solver::{
-    SetupError, SolveResult, Solver, SolverPlugin, Status, Unsupported, check_dense_size, clamp_into, deadline_after,
-    random_state_within,
+    SetupError, SolveResult, Solver, SolverPlugin, Status, Unsupported, carry_full_turns, check_dense_size, clamp_into,
+    deadline_after, random_state_within,
 };
 use crate::subproblem::QpOutcome;
 
@@ -506,10 +506,17 @@ impl Solver for Sqp {
         let mut restart = x.clone();
         // Whether the problem is evaluated at the best attempt's answer (finish needs no other).
         let mut holds_best = false;
+        // One carry round per attempt from elsewhere (as LevenbergMarquardt's restarts): an
+        // attempt that ended with a full-turn angle on a bound goes on from the other end.
+        let mut carried = false;
         for attempt in 0..=s.restarts {
             if attempt > 0 {
                 holds_best = false;
-                random_state_within(&mut self.rng, &lower, &upper, x0, &mut restart);
+                carried = !carried
+                    && carry_full_turns(problem.full_turns(), &qp.b.x, (&lower, &upper), |_| true, &mut restart);
+                if !carried {
+                    random_state_within(&mut self.rng, &lower, &upper, x0, &mut restart);
+                }
                 if problem.evaluate(&restart, true).is_err() {
                     continue;
                 }
