@@ -97,10 +97,15 @@ pub fn reach_frame(config: &Config) -> Result<String> {
         .ok_or_else(|| anyhow::anyhow!("the config needs a cost task named 'reach' with params.frame"))
 }
 
+/// The robot of an end-pose config, as its problem composes it (joints, start, base).
+fn robot_of(config: &Config, file: &Path) -> Result<std::sync::Arc<oxotica_core::Robot>> {
+    let composed = oxotica_problems::compose(config.clone(), file).and_then(oxotica_problems::Composed::end_pose)?;
+    Ok(composed.problem.kinematics().robot().clone())
+}
+
 /// Uniformly random states within the limits, and the reach frame's pose at each.
 pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<Vec<Target>> {
-    let composed = oxotica_problems::compose(config.clone(), file).and_then(oxotica_problems::Composed::end_pose)?;
-    let robot = composed.problem.kinematics().robot().clone();
+    let robot = robot_of(config, file)?;
     let mut kin = Kinematics::new(robot.clone());
     let frame = kin.add_frame(FrameRequest::link(&reach_frame(config)?))?;
     let mut rng = StdRng::seed_from_u64(seed);
@@ -116,8 +121,7 @@ pub fn targets(config: &Config, file: &Path, count: usize, seed: u64) -> Result<
 /// Gives every target a start of its own: a uniformly random state, drawn apart from the
 /// targets' (seeded).
 pub fn with_random_starts(goals: &mut [Target], config: &Config, file: &Path, seed: u64) -> Result<()> {
-    let composed = oxotica_problems::compose(config.clone(), file).and_then(oxotica_problems::Composed::end_pose)?;
-    let robot = composed.problem.kinematics().robot().clone();
+    let robot = robot_of(config, file)?;
     let mut rng = StdRng::seed_from_u64(seed ^ 0x5eed_0f57_a7a7);
     for goal in goals {
         goal.start = Some(oxotica_core::testing::random_state(&robot, &mut rng));

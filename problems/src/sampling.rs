@@ -75,8 +75,21 @@ struct Obstacle {
     /// The same, for telling spheres clear of it.
     fixed: FixedShape,
     bound: PlacedBound,
-    /// A sphere holding it, world frame (an infinite radius for a half-space).
-    sphere: Sphere,
+}
+
+impl Obstacle {
+    /// `shape` at `pose`, and a sphere holding it (world frame).
+    fn new(name: &str, pose: Isometry3<f64>, shape: PlacedShape) -> (Self, Sphere) {
+        let Sphere { centre, radius } = bounding_sphere(&shape);
+        let obstacle = Obstacle {
+            name: name.to_string(),
+            pose,
+            fixed: FixedShape::new(&shape, &pose),
+            bound: shape.bound.placed(&pose),
+            shape,
+        };
+        (obstacle, Sphere { centre: pose * centre, radius })
+    }
 }
 
 /// A sphere holding `shape` (inflated), in its owner's frame: the cheapest test of a pair,
@@ -249,22 +262,12 @@ impl SamplingProblem {
                 }
             }
         }
-        let obstacles: Vec<Obstacle> = scene
+        // Each with a sphere holding it, world frame (an infinite radius for a half-space).
+        let (obstacles, obstacle_spheres): (Vec<Obstacle>, Vec<Sphere>) = scene
             .objects()
             .filter(|(_, o)| o.collides())
-            .filter_map(|(_, o)| {
-                let shape = o.shape()?.clone();
-                let Sphere { centre, radius } = bounding_sphere(&shape);
-                Some(Obstacle {
-                    name: o.name().to_string(),
-                    pose: *o.pose(),
-                    fixed: FixedShape::new(&shape, o.pose()),
-                    bound: shape.bound.placed(o.pose()),
-                    sphere: Sphere { centre: o.pose() * centre, radius },
-                    shape,
-                })
-            })
-            .collect();
+            .filter_map(|(_, o)| Some(Obstacle::new(o.name(), *o.pose(), o.shape()?.clone())))
+            .unzip();
         let mut covers = 0;
         for body in &mut bodies {
             body.covers_at = covers..covers + body.cover.len();
@@ -283,7 +286,6 @@ impl SamplingProblem {
         let obstacle_directions = vec![Vector3::zeros(); bodies.len() * obstacles.len()];
         let self_directions = vec![Vector3::zeros(); self_pairs.len()];
         let spheres = vec![Sphere { centre: Point3::origin(), radius: 0.0 }; bodies.len()];
-        let obstacle_spheres = obstacles.iter().map(|o| o.sphere).collect();
         let (bound_placed_at, cover_placed_at) = (vec![0; bodies.len()], vec![0; bodies.len()]);
         let problem = SamplingProblem {
             kinematics,
@@ -934,15 +936,9 @@ mod tests {
         let turn = nalgebra::UnitQuaternion::rotation_between(&Vector3::x(), &normal).unwrap();
         let pose = Isometry3::from_parts(nalgebra::Translation3::from(mid), turn);
         let shape = placed_shape(&wall, &Isometry3::identity()).unwrap();
-        problem.obstacles.push(Obstacle {
-            name: "wall".into(),
-            pose,
-            bound: shape.bound.placed(&pose),
-            sphere: Sphere { centre: pose * bounding_sphere(&shape).centre, radius: bounding_sphere(&shape).radius },
-            fixed: FixedShape::new(&shape, &pose),
-            shape,
-        });
-        problem.obstacle_spheres = problem.obstacles.iter().map(|o| o.sphere).collect();
+        let (wall, sphere) = Obstacle::new("wall", pose, shape);
+        problem.obstacles.push(wall);
+        problem.obstacle_spheres.push(sphere);
         problem.obstacle_directions = vec![Vector3::zeros(); problem.bodies.len() * problem.obstacles.len()];
         problem.deciding = None;
         assert!(problem.is_valid(&start) && problem.is_valid(&other));
